@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(evonav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(EVONAV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(EVONAV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+
+# SPEC 8: reproducible floating point (no fused multiply-add contraction, no fast-math).
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+
+add_compile_definitions(EVONAV_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(mazes)
+add_subdirectory(controllers)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(EVONAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+add_library(evonav_controllers INTERFACE)
+target_include_directories(evonav_controllers INTERFACE ${PROJECT_SOURCE_DIR})

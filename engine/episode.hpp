@@ -1,0 +1,68 @@
+// One interaction sequence (SPEC 4): from a start pose with every target present, read the sensors, ask the
+// controller, move; stop at a collision, at the step budget or (test-maze evaluation) at the first touch.
+//
+// F1 term per step: V (1 - sqrt(dv)) (1 - I), V = |wL + wR| / (2 max_wheel), dv = |wL - wR| / (2 max_wheel)
+//   (both in [0, 1]; for max_wheel = 0.5 these are the paper's |wL + wR| and |wL - wR|), I = max IR value
+//   read before the move.
+// F2 term per step: H if the step touched a target, else 1 / (1 + d), d = distance from the centre to the
+//   nearest present target after the move.
+// F1 and F2 are the sums over the steps made, divided by max_steps. A colliding step scores nothing.
+#pragma once
+
+#include "controllers/controller.hpp"
+#include "engine/pose.hpp"
+#include "engine/robot.hpp"
+#include "mazes/maze.hpp"
+
+#include <string>
+#include <vector>
+
+namespace evonav::engine {
+
+class World;
+
+struct EpisodeOptions {
+  int max_steps = 200;
+  bool learn = false;           // Interact #a: call the controller's learning hook every step
+  bool stop_on_touch = false;   // test-maze evaluation: the first touch ends the episode ("reached")
+  bool record = false;          // keep the trajectory
+  double target_score = 50.0;   // H
+};
+
+enum class EndReason { budget, collision, reached };
+std::string to_string(EndReason reason);
+
+struct StepRecord {
+  int step = 0;        // 0 is the start pose; step j is the pose after the j-th move
+  Pose pose;
+  double wheel_left = 0.0, wheel_right = 0.0;  // clamped commands of this step
+  double f1_term = 0.0, f2_term = 0.0;
+  int controller_class = -1;                   // e.g. the winning Kohonen neuron
+  controllers::Inputs inputs{};                // sensor values read before this step's move
+  std::vector<int> touched;                    // target indices touched by this step
+  bool reappeared = false;
+  bool collided = false;
+};
+
+struct EpisodeResult {
+  double f1 = 0.0;
+  double f2 = 0.0;
+  int steps = 0;                 // steps made, the colliding one included
+  EndReason end = EndReason::budget;
+  std::vector<int> touched;      // target indices in the order they were touched
+  int first_touch_step = -1;     // step of the first touch, -1 if none
+  double path_length = 0.0;      // cm travelled by the centre
+  Pose start;
+  Pose final_pose;
+  std::vector<StepRecord> trajectory;  // only with EpisodeOptions::record; trajectory[0] is the start
+};
+
+// Runs one episode in `world` (whose robot is re-placed at `start`). Throws std::invalid_argument for a start
+// pose that touches a wall.
+EpisodeResult run_episode(World& world, const Pose& start, controllers::Controller& controller,
+                          const EpisodeOptions& options);
+// Convenience: builds the world for this one episode.
+EpisodeResult run_episode(const mazes::Maze& maze, const RobotSpec& spec, const Pose& start,
+                          controllers::Controller& controller, const EpisodeOptions& options);
+
+}  // namespace evonav::engine

@@ -1,0 +1,75 @@
+#include "engine/robot.hpp"
+
+#include "mazes/json_fields.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace evonav::engine {
+
+using mazes::InputError;
+using mazes::JsonFields;
+
+std::array<SensorPlace, kSensorPlaces> RobotSpec::default_places() {
+  constexpr double phi[kSensorPlaces] = {68, 43, 13, -13, -43, -68, -158, 158};
+  constexpr double psi[kSensorPlaces] = {90, 45, 10, -10, -45, -90, 180, 180};
+  std::array<SensorPlace, kSensorPlaces> out{};
+  for (int k = 0; k < kSensorPlaces; ++k) out[k] = {phi[k] * kDeg, psi[k] * kDeg};
+  return out;
+}
+
+RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
+  const JsonFields f(j, file);
+  f.only({"radius", "wheel_radius", "axle", "max_wheel", "dt", "sensors", "ir_range", "ir_span_deg", "ir_rays",
+          "target_range", "target_span_deg", "target_occlusion", "comment"});
+  RobotSpec s;
+  s.radius = f.number_or("radius", s.radius, 0.1, 100.0);
+  s.wheel_radius = f.number_or("wheel_radius", s.wheel_radius, 0.01, 100.0);
+  s.axle = f.number_or("axle", s.axle, 0.01, 200.0);
+  s.max_wheel = f.number_or("max_wheel", s.max_wheel, 1e-6, 100.0);
+  s.dt = f.number_or("dt", s.dt, 1e-3, 1000.0);
+  s.ir_range = f.number_or("ir_range", s.ir_range, 0.01, 1000.0);
+  s.ir_span = f.number_or("ir_span_deg", s.ir_span / RobotSpec::kDeg, 0.0, 180.0) * RobotSpec::kDeg;
+  s.ir_rays = static_cast<int>(f.integer_or("ir_rays", s.ir_rays, 1, 64));
+  s.target_range = f.number_or("target_range", s.target_range, 0.01, 1.0e5);
+  s.target_span = f.number_or("target_span_deg", s.target_span / RobotSpec::kDeg, 0.0, 360.0) * RobotSpec::kDeg;
+  s.target_occlusion = f.boolean_or("target_occlusion", s.target_occlusion);
+  if (f.has("sensors")) {
+    const auto& arr = f.require("sensors");
+    if (!arr.is_array() || arr.size() != kSensorPlaces) {
+      f.fail("sensors", fmt::format("expected an array of {} objects {{\"phi_deg\", \"psi_deg\"}}", kSensorPlaces));
+    }
+    for (int k = 0; k < kSensorPlaces; ++k) {
+      const JsonFields p(arr[k], file, fmt::format("sensors[{}]", k));
+      p.only({"phi_deg", "psi_deg"});
+      s.places[k] = {p.number("phi_deg", -360, 360) * RobotSpec::kDeg, p.number("psi_deg", -360, 360) * RobotSpec::kDeg};
+    }
+  }
+  if (s.max_step_distance() > 1000.0) {
+    f.fail("dt", fmt::format("wheel_radius * max_wheel * dt = {} cm per step is absurd (allowed up to 1000)",
+                             s.max_step_distance()));
+  }
+  return s;
+}
+
+RobotSpec load_robot_spec(const std::string& path) { return parse_robot_spec(mazes::read_json_file(path), path); }
+
+nlohmann::json to_json(const RobotSpec& s) {
+  nlohmann::json j;
+  j["radius"] = s.radius;
+  j["wheel_radius"] = s.wheel_radius;
+  j["axle"] = s.axle;
+  j["max_wheel"] = s.max_wheel;
+  j["dt"] = s.dt;
+  j["sensors"] = nlohmann::json::array();
+  for (const auto& p : s.places) j["sensors"].push_back({{"phi_deg", p.phi / RobotSpec::kDeg}, {"psi_deg", p.psi / RobotSpec::kDeg}});
+  j["ir_range"] = s.ir_range;
+  j["ir_span_deg"] = s.ir_span / RobotSpec::kDeg;
+  j["ir_rays"] = s.ir_rays;
+  j["target_range"] = s.target_range;
+  j["target_span_deg"] = s.target_span / RobotSpec::kDeg;
+  j["target_occlusion"] = s.target_occlusion;
+  return j;
+}
+
+}  // namespace evonav::engine

@@ -1,0 +1,47 @@
+// The robot (SPEC 2, 3): a Khepera-like differential-drive disc with eight sensor places on its rim.
+// Each place holds an IR (obstacle) sensor and a target sensor facing the same way.
+// Lengths in cm, angles in radians (degrees in the JSON file), time in s, wheel speeds in rad/s.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <array>
+#include <string>
+
+namespace evonav::engine {
+
+inline constexpr int kSensorPlaces = 8;
+
+struct SensorPlace {
+  double phi = 0.0;  // body angle of the sensor's position on the rim, relative to the heading
+  double psi = 0.0;  // body angle the sensor faces, relative to the heading
+};
+
+struct RobotSpec {
+  double radius = 2.75;        // body disc (Khepera: 5.5 cm diameter)
+  double wheel_radius = 1.0;
+  double axle = 5.3;           // wheel separation, A1: Khepera I value (not in the paper)
+  double max_wheel = 0.5;      // wheel commands are clamped to [-max_wheel, max_wheel] rad/s
+  double dt = 5.0;             // control step; full speed moves wheel_radius * max_wheel * dt = 2.5 cm
+  // A2: Khepera I layout as used by KiKS (SPEC 3 table), degrees converted to radians.
+  std::array<SensorPlace, kSensorPlaces> places = default_places();
+  double ir_range = 5.0;       // cm; IR value = 1 - d / ir_range
+  double ir_span = 6.0 * kDeg; // total fan width
+  int ir_rays = 3;             // A3: rays per IR fan, spread evenly over the span
+  double target_range = 100.0; // cm; target value = 1 - d / target_range
+  double target_span = 30.0 * kDeg;
+  bool target_occlusion = false;  // A4 switch: walls hide targets when true
+
+  static constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  static std::array<SensorPlace, kSensorPlaces> default_places();
+
+  // Farthest a step can move the centre at full speed on both wheels.
+  double max_step_distance() const { return wheel_radius * max_wheel * dt; }
+};
+
+// Parses a robot spec; absent fields keep the defaults. Throws mazes::InputError naming file and field.
+RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file);
+RobotSpec load_robot_spec(const std::string& path);
+nlohmann::json to_json(const RobotSpec& spec);
+
+}  // namespace evonav::engine

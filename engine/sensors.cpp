@@ -1,0 +1,88 @@
+#include "engine/sensors.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace evonav::engine {
+
+namespace {
+
+mazes::Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
+
+// Body-frame vector v rotated into the world by heading (c, s) = (cos, sin).
+mazes::Vec2 rotate(mazes::Vec2 v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+
+}  // namespace
+
+SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    Place& p = places_[k];
+    p.rim = unit(spec.places[k].phi);
+    p.facing = unit(spec.places[k].psi);
+    for (int r = 0; r < spec.ir_rays; ++r) {
+      const double offset = spec.ir_rays == 1 ? 0.0 : -0.5 * spec.ir_span + spec.ir_span * r / (spec.ir_rays - 1);
+      p.rays.push_back(unit(spec.places[k].psi + offset));
+    }
+  }
+  const double c = std::cos(0.5 * spec.target_span);
+  cos_half_span2_ = c * c;
+  wide_span_ = c < 0.0;
+}
+
+void SensorArray::read(const World& world, const TargetField& targets, controllers::Inputs& x) const {
+  read_ir(world, x);
+  read_targets(world, targets, x);
+}
+
+void SensorArray::read_ir(const World& world, controllers::Inputs& x) const {
+  const Pose& pose = world.pose();
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    const Place& p = places_[k];
+    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
+    double nearest = 1.0;
+    for (const auto& dir : p.rays) {
+      nearest = std::min(nearest, world.near_ray_fraction(origin, origin + spec_.ir_range * rotate(dir, c, s)));
+    }
+    x[k] = 1.0 - nearest;  // 1 - d / ir_range with d = fraction * ir_range
+  }
+}
+
+void SensorArray::read_targets(const World& world, const TargetField& targets, controllers::Inputs& x) const {
+  const Pose& pose = world.pose();
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const double range2 = spec_.target_range * spec_.target_range;
+  const auto& tp = targets.positions();
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    const Place& p = places_[k];
+    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
+    const mazes::Vec2 facing = rotate(p.facing, c, s);
+    double best2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < targets.size(); ++i) {
+      if (!targets.present(i)) continue;
+      const mazes::Vec2 u = tp[i] - origin;
+      const double d2 = mazes::dot(u, u);
+      if (d2 > range2 || d2 >= best2) continue;
+      // Inside the cone: angle(u, facing) <= span / 2, tested without atan2.
+      const double proj = mazes::dot(u, facing);
+      const bool in_cone = wide_span_ ? (proj >= 0.0 || proj * proj <= cos_half_span2_ * d2)
+                                      : (proj >= 0.0 && proj * proj >= cos_half_span2_ * d2);
+      if (!in_cone && d2 > 0.0) continue;
+      if (spec_.target_occlusion && world.ray_fraction(origin, tp[i]) < 1.0) continue;  // A4 switch
+      best2 = d2;
+    }
+    x[kSensorPlaces + k] = std::isinf(best2) ? 0.0 : 1.0 - std::sqrt(best2) / spec_.target_range;
+  }
+}
+
+std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) const {
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  std::vector<std::array<mazes::Vec2, 2>> out;
+  for (const Place& p : places_) {
+    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
+    for (const auto& dir : p.rays) out.push_back({origin, origin + spec_.ir_range * rotate(dir, c, s)});
+  }
+  return out;
+}
+
+}  // namespace evonav::engine

@@ -1,0 +1,71 @@
+#include "engine/targets.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace evonav::engine {
+
+TargetField::TargetField(std::vector<mazes::Vec2> positions, double touch_radius)
+    : positions_(std::move(positions)), radius2_(touch_radius * touch_radius) {
+  if (positions_.empty()) throw std::invalid_argument("a target field needs at least one target");
+  reset();
+}
+
+void TargetField::reset() {
+  present_.assign(positions_.size(), 1);
+  armed_.assign(positions_.size(), 1);
+  remaining_ = size();
+  touched_.clear();
+  reappeared_ = false;
+}
+
+void TargetField::consume(int index) {
+  if (index < 0 || index >= size()) throw std::out_of_range("target index out of range");
+  if (present_[index]) {
+    present_[index] = 0;
+    --remaining_;
+  }
+  if (remaining_ == 0) throw std::invalid_argument("cannot consume every target: they reappear at once");
+}
+
+int TargetField::update(mazes::Vec2 c) {
+  touched_.clear();
+  reappeared_ = false;
+  for (int i = 0; i < size(); ++i) {
+    if (!present_[i]) continue;
+    const mazes::Vec2 d = positions_[i] - c;
+    const bool near = mazes::dot(d, d) <= radius2_;
+    if (!armed_[i]) {
+      armed_[i] = near ? 0 : 1;  // A6: re-armed once the centre has left the touch radius
+      continue;
+    }
+    if (near) {
+      present_[i] = 0;
+      --remaining_;
+      touched_.push_back(i);
+    }
+  }
+  if (remaining_ == 0) {
+    reappeared_ = true;
+    remaining_ = size();
+    for (int i = 0; i < size(); ++i) {
+      present_[i] = 1;
+      const mazes::Vec2 d = positions_[i] - c;
+      armed_[i] = mazes::dot(d, d) > radius2_ ? 1 : 0;
+    }
+  }
+  return static_cast<int>(touched_.size());
+}
+
+double TargetField::nearest_distance(mazes::Vec2 p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < size(); ++i) {
+    if (!present_[i]) continue;
+    const mazes::Vec2 d = positions_[i] - p;
+    best = std::min(best, mazes::dot(d, d));
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace evonav::engine

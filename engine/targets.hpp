@@ -1,0 +1,45 @@
+// Targets of a maze during one episode (SPEC 4).
+// A target is touched when the robot centre is within touch_radius (the robot radius, A5) of it after a step.
+// A touched target is consumed; when all are consumed they all reappear, and a reappeared target can be touched
+// again only once the centre has been farther than touch_radius from it (A6).
+#pragma once
+
+#include "mazes/geometry.hpp"
+
+#include <vector>
+
+namespace evonav::engine {
+
+class TargetField {
+ public:
+  TargetField(std::vector<mazes::Vec2> positions, double touch_radius);
+
+  // Every target present and armed (start of an episode).
+  void reset();
+  // Marks targets as consumed (e.g. `evonav sense --consumed`).
+  void consume(int index);
+
+  // Applies the robot's new centre: arms, touches and consumes; reappears all when none is left.
+  // Returns the number of targets touched; their indices are in touched().
+  int update(mazes::Vec2 centre);
+  const std::vector<int>& touched() const { return touched_; }
+  bool reappeared() const { return reappeared_; }
+
+  // Distance from p to the nearest present target.
+  double nearest_distance(mazes::Vec2 p) const;
+
+  const std::vector<mazes::Vec2>& positions() const { return positions_; }
+  bool present(int i) const { return present_[i] != 0; }
+  int size() const { return static_cast<int>(positions_.size()); }
+
+ private:
+  std::vector<mazes::Vec2> positions_;
+  double radius2_;
+  std::vector<char> present_;
+  std::vector<char> armed_;
+  int remaining_ = 0;
+  std::vector<int> touched_;
+  bool reappeared_ = false;
+};
+
+}  // namespace evonav::engine

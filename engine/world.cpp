@@ -1,0 +1,250 @@
+#include "engine/world.hpp"
+
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+namespace evonav::engine {
+
+namespace {
+
+b2Vec2 to_units(mazes::Vec2 p) {
+  return {static_cast<float>(p.x / kCmPerUnit), static_cast<float>(p.y / kCmPerUnit)};
+}
+
+// Box2D's per-step limits, with a margin so float rounding never triggers its clipping.
+constexpr double kMaxSubstepTranslation = 0.95 * b2_maxTranslation;  // units
+constexpr double kMaxSubstepRotation = 0.95 * b2_maxRotation;        // rad
+
+class CollectNearby final : public b2QueryCallback {
+ public:
+  CollectNearby(std::vector<b2Fixture*>& out, const b2Body* skip) : out_(out), skip_(skip) {}
+  bool ReportFixture(b2Fixture* f) override {
+    if (f->GetBody() != skip_) out_.push_back(f);
+    return true;
+  }
+
+ private:
+  std::vector<b2Fixture*>& out_;
+  const b2Body* skip_;
+};
+
+class NearestHit final : public b2RayCastCallback {
+ public:
+  explicit NearestHit(const b2Body* skip) : skip_(skip) {}
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (f->GetBody() == skip_) return -1.0f;  // ignore the robot, keep going
+    nearest = std::min(nearest, fraction);
+    return fraction;  // clip the ray to this hit
+  }
+  float nearest = 1.0f;
+
+ private:
+  const b2Body* skip_;
+};
+
+double ray_over(const std::vector<b2Fixture*>& fixtures, mazes::Vec2 a, mazes::Vec2 b) {
+  b2RayCastInput in;
+  in.p1 = to_units(a);
+  in.p2 = to_units(b);
+  in.maxFraction = 1.0f;
+  float best = 1.0f;
+  for (const b2Fixture* f : fixtures) {
+    b2RayCastOutput out;
+    if (f->RayCast(&out, in, 0) && out.fraction < best) best = out.fraction;
+  }
+  return best;
+}
+
+}  // namespace
+
+void init_box2d() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // Creating one contact of every shape pair fills Box2D's static contact registers.
+    b2World w({0.0f, 0.0f});
+    b2BodyDef def;
+    b2Body* ground = w.CreateBody(&def);
+    b2EdgeShape edge;
+    edge.SetTwoSided({-1, 0}, {1, 0});
+    ground->CreateFixture(&edge, 0.0f);
+    b2PolygonShape box;
+    box.SetAsBox(0.5f, 0.5f);
+    ground->CreateFixture(&box, 0.0f);
+    b2CircleShape circle;
+    circle.m_radius = 0.5f;
+    ground->CreateFixture(&circle, 0.0f);
+    def.type = b2_dynamicBody;
+    b2Body* body = w.CreateBody(&def);
+    body->CreateFixture(&circle, 1.0f);
+    w.Step(0.01f, 1, 1);
+  });
+}
+
+World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec_(spec) {
+  init_box2d();
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetAllowSleeping(false);
+  world_->SetContinuousPhysics(true);
+
+  b2BodyDef wall_def;  // static by default
+  walls_ = world_->CreateBody(&wall_def);
+  b2FixtureDef fd;
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  for (const auto& s : maze_.all_segments()) {
+    b2EdgeShape e;
+    e.SetTwoSided(to_units(s.a), to_units(s.b));
+    e.m_radius = 0.0f;  // exact geometry: no skin around walls
+    fd.shape = &e;
+    walls_->CreateFixture(&fd);
+  }
+  for (const auto& b : maze_.boxes) {
+    b2PolygonShape p;
+    const b2Vec2 lo = to_units(b.lo), hi = to_units(b.hi);
+    const b2Vec2 corners[4] = {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}};
+    p.Set(corners, 4);
+    p.m_radius = 0.0f;
+    fd.shape = &p;
+    walls_->CreateFixture(&fd);
+  }
+  for (const auto& c : maze_.circles) {
+    b2CircleShape cs;
+    cs.m_p = to_units(c.centre);
+    cs.m_radius = static_cast<float>(c.radius / kCmPerUnit);
+    fd.shape = &cs;
+    walls_->CreateFixture(&fd);
+  }
+}
+
+World::~World() = default;
+
+void World::place(const Pose& pose) {
+  const double c = mazes::clearance(maze_, pose.position());
+  if (c <= spec_.radius) {
+    throw std::invalid_argument(fmt::format("pose ({}, {}) puts the robot disc {} a wall or obstacle (clearance {:.4g} "
+                                            "cm, needs > {} cm)",
+                                            pose.x, pose.y, c < 0 ? "inside" : "against", c, spec_.radius));
+  }
+  // A fresh body each time: no contacts or impulses survive from an earlier episode.
+  if (robot_ != nullptr) world_->DestroyBody(robot_);
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = to_units(pose.position());
+  def.angle = static_cast<float>(pose.heading);
+  def.allowSleep = false;
+  robot_ = world_->CreateBody(&def);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(spec_.radius / kCmPerUnit);
+  b2FixtureDef fd;
+  fd.shape = &disc;
+  fd.density = 1.0f;
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  robot_->CreateFixture(&fd);
+  pose_ = {pose.x, pose.y, wrap_angle(pose.heading)};
+  refresh_nearby();
+}
+
+void World::refresh_nearby() {
+  // Reach of the sensors from the current pose and of the disc during the next step.
+  const double reach = (spec_.radius + std::max(spec_.ir_range, spec_.max_step_distance())) / kCmPerUnit + 1e-3;
+  const b2Vec2 c = to_units(pose_.position());
+  b2AABB box;
+  box.lowerBound = {static_cast<float>(c.x - reach), static_cast<float>(c.y - reach)};
+  box.upperBound = {static_cast<float>(c.x + reach), static_cast<float>(c.y + reach)};
+  nearby_.clear();
+  CollectNearby collect(nearby_, robot_);
+  world_->QueryAABB(&collect, box);
+}
+
+bool World::sweep_collides(const Pose& from, double v, double omega, double t) const {
+  if (nearby_.empty()) return false;
+  // Chords of the arc, few enough to be cheap, many enough that each strays less than kArcTolerance.
+  const double turn = std::abs(omega * t);
+  int pieces = 1;
+  if (turn > 0.0 && v != 0.0) {
+    const double rho = std::abs(v / omega);
+    if (rho > kArcTolerance) {
+      const double max_piece = 2.0 * std::acos(1.0 - kArcTolerance / rho);
+      pieces = std::max(1, static_cast<int>(std::ceil(turn / max_piece)));
+    }
+  }
+  const float disc = static_cast<float>(spec_.radius / kCmPerUnit);
+  b2DistanceProxy chord;
+  chord.m_count = 2;
+  chord.m_radius = 0.0f;
+  chord.m_vertices = chord.m_buffer;
+  b2DistanceInput in;
+  in.proxyB = chord;  // re-pointed below: b2DistanceProxy holds a pointer into its own buffer
+  in.transformA.SetIdentity();
+  in.transformB.SetIdentity();
+  in.useRadii = false;
+  Pose a = from;
+  for (int i = 1; i <= pieces; ++i) {
+    const Pose b = arc_pose(from, v, omega, t * i / pieces);
+    in.proxyB.m_buffer[0] = to_units(a.position());
+    in.proxyB.m_buffer[1] = to_units(b.position());
+    in.proxyB.m_vertices = in.proxyB.m_buffer;
+    for (const b2Fixture* f : nearby_) {
+      in.proxyA.Set(f->GetShape(), 0);
+      b2SimplexCache cache;
+      cache.count = 0;
+      b2DistanceOutput out;
+      b2Distance(&out, &cache, &in);
+      if (out.distance < disc + in.proxyA.m_radius) return true;
+    }
+    a = b;
+  }
+  return false;
+}
+
+bool World::step(double wheel_left, double wheel_right) {
+  const double wl = std::clamp(wheel_left, -spec_.max_wheel, spec_.max_wheel);
+  const double wr = std::clamp(wheel_right, -spec_.max_wheel, spec_.max_wheel);
+  const double v = spec_.wheel_radius * (wl + wr) / 2.0;
+  const double omega = spec_.wheel_radius * (wr - wl) / spec_.axle;
+  const double dist_units = std::abs(v) * spec_.dt / kCmPerUnit;
+  const int substeps = std::max({1, static_cast<int>(std::ceil(dist_units / kMaxSubstepTranslation)),
+                                 static_cast<int>(std::ceil(std::abs(omega) * spec_.dt / kMaxSubstepRotation))});
+  const double h = spec_.dt / substeps;
+  const Pose start = pose_;
+  for (int i = 1; i <= substeps; ++i) {
+    const Pose from = arc_pose(start, v, omega, h * (i - 1));
+    const Pose to = arc_pose(start, v, omega, h * i);
+    const bool collides = sweep_collides(from, v, omega, h);
+    // Velocities that carry Box2D's body from where it is now to the arc point of this substep.
+    const b2Vec2 here = robot_->GetPosition();
+    const b2Vec2 there = to_units(to.position());
+    const float inv_h = static_cast<float>(1.0 / h);
+    robot_->SetLinearVelocity({(there.x - here.x) * inv_h, (there.y - here.y) * inv_h});
+    robot_->SetAngularVelocity(static_cast<float>(omega));
+    world_->Step(static_cast<float>(h), 1, 1);
+    if (collides) {
+      const b2Vec2 p = robot_->GetPosition();
+      pose_ = {p.x * kCmPerUnit, p.y * kCmPerUnit, wrap_angle(robot_->GetAngle())};
+      robot_->SetLinearVelocity({0.0f, 0.0f});
+      robot_->SetAngularVelocity(0.0f);
+      refresh_nearby();
+      return true;
+    }
+  }
+  pose_ = arc_pose(start, v, omega, spec_.dt);
+  refresh_nearby();
+  return false;
+}
+
+double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const { return ray_over(nearby_, a, b); }
+
+double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
+  NearestHit hit(robot_);
+  world_->RayCast(&hit, to_units(a), to_units(b));
+  return hit.nearest;
+}
+
+}  // namespace evonav::engine

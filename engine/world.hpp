@@ -1,0 +1,72 @@
+// The Box2D world of one maze and one robot (SPEC 2).
+//
+// Walls are two-sided zero-thickness edges, boxes and discs are solid; all are fixtures of one static body.
+// The robot is a dynamic circle body driven kinematically: each control step sets its velocities so that
+// it follows the exact arc of the differential drive. One Box2D length unit is kCmPerUnit cm, so a
+// full-speed step (2.5 cm) stays below b2_maxTranslation and is never clipped; steps are split into the
+// fewest substeps that keep translation and rotation under Box2D's limits.
+//
+// Collision: a step collides when the robot disc, swept along the arc (checked on chords whose sagitta is
+// below kArcTolerance), would overlap a fixture. The robot then stops where Box2D's continuous (TOI)
+// solver stops it, or at the end of the substep if the overlap was shallower than Box2D's slop.
+// The authoritative pose is kept in double precision; in free space it is the exact arc end pose.
+#pragma once
+
+#include "engine/pose.hpp"
+#include "engine/robot.hpp"
+#include "mazes/maze.hpp"
+
+#include <memory>
+#include <vector>
+
+class b2World;
+class b2Body;
+class b2Fixture;
+
+namespace evonav::engine {
+
+inline constexpr double kCmPerUnit = 2.0;      // Box2D length unit in cm
+inline constexpr double kArcTolerance = 1e-3;  // cm: how far the checked chords may stray from the arc
+
+// Box2D's lazy one-time initialisation (contact registers) is not thread-safe; every World constructor calls
+// this, which runs it exactly once. Call it yourself before starting threads if you like.
+void init_box2d();
+
+class World {
+ public:
+  World(const mazes::Maze& maze, const RobotSpec& spec);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mazes::Maze& maze() const { return maze_; }
+  const RobotSpec& spec() const { return spec_; }
+
+  // Puts the robot at `pose` at rest. Throws std::invalid_argument if the disc would touch a wall.
+  void place(const Pose& pose);
+  const Pose& pose() const { return pose_; }
+
+  // Moves the robot for one control step (dt) with wheel speeds clamped to [-max_wheel, max_wheel].
+  // Returns true if the step collided; then pose() is where Box2D stopped the robot.
+  bool step(double wheel_left, double wheel_right);
+
+  // Fraction in [0, 1] along the ray a -> b (cm) of the nearest wall or obstacle hit; 1 if none.
+  // Only fixtures near the robot are considered: use for rays starting within ir_range of the rim.
+  double near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
+  // The same over every fixture of the maze (used for target occlusion, A4).
+  double ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
+
+ private:
+  void refresh_nearby();
+  bool sweep_collides(const Pose& from, double v, double omega, double t) const;
+
+  mazes::Maze maze_;
+  RobotSpec spec_;
+  std::unique_ptr<b2World> world_;
+  b2Body* walls_ = nullptr;
+  b2Body* robot_ = nullptr;
+  Pose pose_;
+  std::vector<b2Fixture*> nearby_;  // wall fixtures within reach of the sensors and of the next step
+};
+
+}  // namespace evonav::engine

@@ -1,0 +1,118 @@
+#include "mazes/json_fields.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace evonav::mazes {
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open file for reading", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    std::string what = e.what();
+    const auto at = what.find("parse error");
+    throw InputError(fmt::format("{}: malformed JSON: {}", path, at == std::string::npos ? what : what.substr(at)));
+  }
+}
+
+std::string type_name(const nlohmann::json& value) { return value.type_name(); }
+
+double finite_number(const nlohmann::json& value, const std::string& what) {
+  if (!value.is_number()) throw InputError(fmt::format("{}: expected a number, got {}", what, type_name(value)));
+  const double v = value.get<double>();
+  if (!std::isfinite(v)) throw InputError(fmt::format("{}: expected a finite number, got {}", what, v));
+  return v;
+}
+
+JsonFields::JsonFields(const nlohmann::json& object, std::string file, std::string where)
+    : object_(object), file_(std::move(file)), where_(std::move(where)) {
+  if (!object_.is_object()) {
+    throw InputError(fmt::format("{}: {}: expected an object, got {}", file_, where_.empty() ? "(top level)" : where_,
+                                 type_name(object_)));
+  }
+}
+
+std::string JsonFields::field(const std::string& key) const {
+  return fmt::format("{}: {}", file_, where_.empty() ? key : where_ + "." + key);
+}
+
+void JsonFields::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(fmt::format("{}: {}", field(key), reason));
+}
+
+bool JsonFields::has(const std::string& key) const { return object_.contains(key); }
+
+const nlohmann::json& JsonFields::require(const std::string& key) const {
+  const auto it = object_.find(key);
+  if (it == object_.end()) fail(key, "missing field");
+  return *it;
+}
+
+double JsonFields::number(const std::string& key, double lo, double hi) const {
+  const double v = finite_number(require(key), field(key));
+  if (v < lo || v > hi) fail(key, fmt::format("{} is out of range, allowed [{}, {}]", v, lo, hi));
+  return v;
+}
+
+double JsonFields::number_or(const std::string& key, double fallback, double lo, double hi) const {
+  return has(key) ? number(key, lo, hi) : fallback;
+}
+
+long long JsonFields::integer(const std::string& key, long long lo, long long hi) const {
+  const auto& v = require(key);
+  if (!v.is_number_integer()) fail(key, fmt::format("expected an integer, got {}", v.dump()));
+  // Unsigned values above the signed range come back negative from get<long long>(); treat as huge.
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
+    fail(key, fmt::format("{} is out of range, allowed [{}, {}]", v.dump(), lo, hi));
+  }
+  const long long i = v.get<long long>();
+  if (i < lo || i > hi) fail(key, fmt::format("{} is out of range, allowed [{}, {}]", i, lo, hi));
+  return i;
+}
+
+long long JsonFields::integer_or(const std::string& key, long long fallback, long long lo, long long hi) const {
+  return has(key) ? integer(key, lo, hi) : fallback;
+}
+
+bool JsonFields::boolean_or(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const auto& v = object_.at(key);
+  if (!v.is_boolean()) fail(key, fmt::format("expected true or false, got {}", v.dump()));
+  return v.get<bool>();
+}
+
+std::string JsonFields::string(const std::string& key) const {
+  const auto& v = require(key);
+  if (!v.is_string()) fail(key, fmt::format("expected a string, got {}", type_name(v)));
+  return v.get<std::string>();
+}
+
+std::string JsonFields::string_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+JsonFields JsonFields::object(const std::string& key) const {
+  return JsonFields(require(key), file_, where_.empty() ? key : where_ + "." + key);
+}
+
+void JsonFields::only(std::initializer_list<const char*> known) const {
+  for (const auto& [key, value] : object_.items()) {
+    bool ok = false;
+    std::string allowed;
+    for (const char* k : known) {
+      ok = ok || key == k;
+      allowed += allowed.empty() ? k : std::string(", ") + k;
+    }
+    if (!ok) fail(key, fmt::format("unknown field (allowed: {})", allowed));
+  }
+}
+
+}  // namespace evonav::mazes

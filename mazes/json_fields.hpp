@@ -1,0 +1,61 @@
+// Reading hand-edited JSON files with messages that name the file, the field and what is allowed.
+// Shared by every loader (mazes, robot spec, genomes, configs): "FILE: FIELD: reason".
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace evonav::mazes {
+
+// Bad user input (file, field or value). The CLI reports what() and exits with code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads and parses a JSON file; throws InputError naming the file for a missing file or malformed JSON.
+nlohmann::json read_json_file(const std::string& path);
+
+// A view of one JSON object inside a file, with typed, range-checked accessors.
+class JsonFields {
+ public:
+  // `where` is the path of this object inside the file ("" for the root, "starts[2]" ...).
+  JsonFields(const nlohmann::json& object, std::string file, std::string where = "");
+
+  bool has(const std::string& key) const;
+  const nlohmann::json& require(const std::string& key) const;
+  // A finite number in [lo, hi].
+  double number(const std::string& key, double lo, double hi) const;
+  double number_or(const std::string& key, double fallback, double lo, double hi) const;
+  // An integer in [lo, hi].
+  long long integer(const std::string& key, long long lo, long long hi) const;
+  long long integer_or(const std::string& key, long long fallback, long long lo, long long hi) const;
+  bool boolean_or(const std::string& key, bool fallback) const;
+  std::string string(const std::string& key) const;
+  std::string string_or(const std::string& key, const std::string& fallback) const;
+  // The sub-object `key`, as a JsonFields.
+  JsonFields object(const std::string& key) const;
+  // Rejects keys not in `known` (catches typos in hand-edited files).
+  void only(std::initializer_list<const char*> known) const;
+
+  // "FILE: FIELD" for the field `key` of this object.
+  std::string field(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+
+  const nlohmann::json& json() const { return object_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  const nlohmann::json& object_;
+  std::string file_;
+  std::string where_;
+};
+
+// Checks that `value` is a finite number; `what` names it ("FILE: FIELD").
+double finite_number(const nlohmann::json& value, const std::string& what);
+// The JSON type name for messages ("string", "array", ...).
+std::string type_name(const nlohmann::json& value);
+
+}  // namespace evonav::mazes

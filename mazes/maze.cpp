@@ -1,0 +1,165 @@
+#include "mazes/maze.hpp"
+
+#include "mazes/json_fields.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace evonav::mazes {
+
+namespace {
+
+constexpr double kMaxArena = 1.0e5;  // cm; a kilometre-sized arena is a typo, not a maze
+
+// A fixed-length array of finite numbers at `where`.
+std::vector<double> numbers(const nlohmann::json& v, const std::string& where, std::size_t count) {
+  if (!v.is_array() || v.size() != count) {
+    throw InputError(fmt::format("{}: expected an array of {} numbers, got {}", where, count,
+                                 v.is_array() ? fmt::format("{} elements", v.size()) : type_name(v)));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(finite_number(v[i], fmt::format("{}[{}]", where, i)));
+  return out;
+}
+
+const nlohmann::json& array_field(const JsonFields& f, const std::string& key) {
+  const auto& v = f.require(key);
+  if (!v.is_array()) f.fail(key, fmt::format("expected an array, got {}", type_name(v)));
+  return v;
+}
+
+}  // namespace
+
+std::vector<Segment> Maze::border() const {
+  return {{{0, 0}, {width, 0}}, {{width, 0}, {width, height}}, {{width, height}, {0, height}}, {{0, height}, {0, 0}}};
+}
+
+std::vector<Segment> Maze::all_segments() const {
+  auto all = border();
+  all.insert(all.end(), segments.begin(), segments.end());
+  return all;
+}
+
+double clearance(const Maze& maze, Vec2 p) {
+  // Border: distance to the nearest side, negative outside the arena.
+  double d = std::min({p.x, maze.width - p.x, p.y, maze.height - p.y});
+  for (const auto& s : maze.segments) d = std::min(d, distance_to_segment(p, s));
+  for (const auto& b : maze.boxes) d = std::min(d, signed_distance_to_box(p, b));
+  for (const auto& c : maze.circles) d = std::min(d, signed_distance_to_circle(p, c));
+  return d;
+}
+
+Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_clearance) {
+  const JsonFields f(root, file);
+  f.only({"name", "size", "segments", "boxes", "circles", "targets", "starts", "comment"});
+  Maze m;
+  m.name = f.string("name");
+  const auto size = numbers(f.require("size"), f.field("size"), 2);
+  m.width = size[0];
+  m.height = size[1];
+  for (double s : size) {
+    if (s <= 0.0 || s > kMaxArena) {
+      f.fail("size", fmt::format("[{}, {}]: width and height must be in (0, {}] cm", m.width, m.height, kMaxArena));
+    }
+  }
+  const auto inside = [&](double x, double y) { return x >= 0 && x <= m.width && y >= 0 && y <= m.height; };
+  const auto outside_msg = [&](const std::string& where, const std::string& what) {
+    return InputError(fmt::format("{}: {}: {} lies outside the arena [0, {}] x [0, {}]", file, where, what, m.width,
+                                  m.height));
+  };
+
+  const auto& segs = array_field(f, "segments");
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const auto where = fmt::format("segments[{}]", i);
+    const auto v = numbers(segs[i], fmt::format("{}: {}", file, where), 4);
+    const Segment s{{v[0], v[1]}, {v[2], v[3]}};
+    if (!inside(v[0], v[1]) || !inside(v[2], v[3])) throw outside_msg(where, "an end point");
+    if (v[0] == v[2] && v[1] == v[3]) throw InputError(fmt::format("{}: {}: zero-length segment", file, where));
+    m.segments.push_back(s);
+  }
+  if (f.has("boxes")) {
+    const auto& boxes = array_field(f, "boxes");
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const auto where = fmt::format("boxes[{}]", i);
+      const auto v = numbers(boxes[i], fmt::format("{}: {}", file, where), 4);
+      if (!(v[2] > v[0] && v[3] > v[1])) {
+        throw InputError(fmt::format("{}: {}: expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin", file,
+                                     where));
+      }
+      if (!inside(v[0], v[1]) || !inside(v[2], v[3])) throw outside_msg(where, "a corner");
+      m.boxes.push_back({{v[0], v[1]}, {v[2], v[3]}});
+    }
+  }
+  if (f.has("circles")) {
+    const auto& circles = array_field(f, "circles");
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const auto where = fmt::format("circles[{}]", i);
+      const auto v = numbers(circles[i], fmt::format("{}: {}", file, where), 3);
+      if (v[2] <= 0.0) throw InputError(fmt::format("{}: {}: radius {} must be > 0", file, where, v[2]));
+      if (!inside(v[0] - v[2], v[1] - v[2]) || !inside(v[0] + v[2], v[1] + v[2])) throw outside_msg(where, "the disc");
+      m.circles.push_back({{v[0], v[1]}, v[2]});
+    }
+  }
+
+  const auto check_clear = [&](const std::string& where, Vec2 p) {
+    if (!inside(p.x, p.y)) throw outside_msg(where, fmt::format("({}, {})", p.x, p.y));
+    const double c = clearance(m, p);
+    if (c <= min_clearance) {
+      throw InputError(fmt::format("{}: {}: ({}, {}) is {} a wall or obstacle (clearance {:.4g} cm, needs > {} cm, "
+                                   "the robot radius)",
+                                   file, where, p.x, p.y, c < 0 ? "inside" : "too close to", c, min_clearance));
+    }
+  };
+  const auto& targets = array_field(f, "targets");
+  if (targets.empty()) f.fail("targets", "a maze needs at least one target");
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const auto where = fmt::format("targets[{}]", i);
+    const auto v = numbers(targets[i], fmt::format("{}: {}", file, where), 2);
+    m.targets.push_back({v[0], v[1]});
+    check_clear(where, m.targets.back());
+  }
+  const auto& starts = array_field(f, "starts");
+  if (starts.empty()) f.fail("starts", "a maze needs at least one start");
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const auto where = fmt::format("starts[{}]", i);
+    const JsonFields s(starts[i], file, where);
+    s.only({"x", "y", "heading_deg"});
+    const double inf = std::numeric_limits<double>::infinity();
+    StartPose p;
+    p.position = {s.number("x", -inf, inf), s.number("y", -inf, inf)};
+    p.heading = s.number("heading_deg", -360.0, 360.0) * std::numbers::pi / 180.0;
+    check_clear(where, p.position);
+    m.starts.push_back(p);
+  }
+  return m;
+}
+
+Maze load_maze(const std::string& path, double min_clearance) {
+  return parse_maze(read_json_file(path), path, min_clearance);
+}
+
+nlohmann::json to_json(const Maze& m) {
+  nlohmann::json j;
+  j["name"] = m.name;
+  j["size"] = {m.width, m.height};
+  j["segments"] = nlohmann::json::array();
+  for (const auto& s : m.segments) j["segments"].push_back({s.a.x, s.a.y, s.b.x, s.b.y});
+  j["boxes"] = nlohmann::json::array();
+  for (const auto& b : m.boxes) j["boxes"].push_back({b.lo.x, b.lo.y, b.hi.x, b.hi.y});
+  j["circles"] = nlohmann::json::array();
+  for (const auto& c : m.circles) j["circles"].push_back({c.centre.x, c.centre.y, c.radius});
+  j["targets"] = nlohmann::json::array();
+  for (const auto& t : m.targets) j["targets"].push_back({t.x, t.y});
+  j["starts"] = nlohmann::json::array();
+  for (const auto& s : m.starts) {
+    j["starts"].push_back({{"x", s.position.x}, {"y", s.position.y}, {"heading_deg", s.heading * 180.0 / std::numbers::pi}});
+  }
+  return j;
+}
+
+}  // namespace evonav::mazes

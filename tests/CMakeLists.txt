@@ -1,0 +1,20 @@
+include(GoogleTest)
+set(EVONAV_TEST_DATA "${PROJECT_SOURCE_DIR}")
+
+function(evonav_test name)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE EVONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             EVONAV_BINARY="$<TARGET_FILE:evonav>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+#evonav_test(test_geometry evonav_mazes)
+#evonav_test(test_maze evonav_mazes)
+#evonav_test(test_robot evonav_engine)
+#evonav_test(test_world evonav_engine)
+#evonav_test(test_sensors evonav_engine)
+#evonav_test(test_targets evonav_engine)
+#evonav_test(test_episode evonav_engine TBB::tbb)
+#evonav_test(test_cli evonav_engine)

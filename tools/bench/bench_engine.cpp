@@ -1,0 +1,120 @@
+// Speed of one control step (physics + 16 sensors) in the training maze, with its breakdown.
+// Run: build/tools/bench/bench_engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include "controllers/controller.hpp"
+#include "engine/sensors.hpp"
+#include "engine/targets.hpp"
+#include "engine/world.hpp"
+#include "mazes/maze.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace evonav;
+
+// A scripted wall follower: turns away from what the front sensors see, hugs the right-hand wall.
+controllers::Wheels wall_follower(const controllers::Inputs& x) {
+  const double front = std::max({x[1], x[2], x[3], x[4]});
+  if (front > 0.1) return {-0.2, 0.2};                // obstacle ahead: spin left
+  if (x[5] < 0.05) return {0.5, 0.3};                 // lost the right wall: curve right
+  if (x[5] > 0.5) return {0.3, 0.5};                  // too close on the right: curve left
+  return {0.5, 0.5};
+}
+
+struct Fixture {
+  mazes::Maze maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");
+  engine::RobotSpec spec;
+  engine::World world{maze, spec};
+  engine::SensorArray sensors{spec};
+  engine::TargetField targets{maze.targets, spec.radius};
+  controllers::Inputs x{};
+  engine::Pose start() const { return {maze.starts[0].position.x, maze.starts[0].position.y, maze.starts[0].heading}; }
+  int steps = 0;
+  // One control step of the episode loop; restarts after a collision or 200 steps.
+  void control_step() {
+    sensors.read(world, targets, x);
+    const auto w = wall_follower(x);
+    const bool hit = world.step(w.left, w.right);
+    targets.update(world.pose().position());
+    if (hit || ++steps == 200) restart();
+  }
+  void restart() {
+    world.place(start());
+    targets.reset();
+    steps = 0;
+  }
+};
+
+void BM_ControlStep(benchmark::State& state) {
+  Fixture f;
+  f.restart();
+  for (auto _ : state) {
+    f.control_step();
+    benchmark::DoNotOptimize(f.x);
+  }
+}
+BENCHMARK(BM_ControlStep);
+
+// Breakdown: each part measured on the poses the control-step loop visits.
+void BM_Physics(benchmark::State& state) {
+  Fixture f;
+  f.restart();
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.sensors.read(f.world, f.targets, f.x);
+    const auto w = wall_follower(f.x);
+    state.ResumeTiming();
+    const bool hit = f.world.step(w.left, w.right);
+    state.PauseTiming();
+    f.targets.update(f.world.pose().position());
+    if (hit || ++f.steps == 200) f.restart();
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_Physics);
+
+void BM_IrSensors(benchmark::State& state) {
+  Fixture f;
+  f.restart();
+  int n = 0;
+  for (auto _ : state) {
+    f.sensors.read_ir(f.world, f.x);
+    benchmark::DoNotOptimize(f.x);
+    if (++n % 16 == 0) {
+      state.PauseTiming();
+      f.control_step();
+      state.ResumeTiming();
+    }
+  }
+}
+BENCHMARK(BM_IrSensors);
+
+void BM_TargetSensors(benchmark::State& state) {
+  Fixture f;
+  f.restart();
+  int n = 0;
+  for (auto _ : state) {
+    f.sensors.read_targets(f.world, f.targets, f.x);
+    benchmark::DoNotOptimize(f.x);
+    if (++n % 16 == 0) {
+      state.PauseTiming();
+      f.control_step();
+      state.ResumeTiming();
+    }
+  }
+}
+BENCHMARK(BM_TargetSensors);
+
+void BM_WorldBuild(benchmark::State& state) {
+  const auto maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");
+  const engine::RobotSpec spec;
+  for (auto _ : state) {
+    engine::World w(maze, spec);
+    benchmark::DoNotOptimize(&w);
+  }
+}
+BENCHMARK(BM_WorldBuild);
+
+}  // namespace
+
+BENCHMARK_MAIN();

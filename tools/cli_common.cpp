@@ -1,0 +1,128 @@
+#include "tools/cli_common.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <unistd.h>
+
+namespace evonav::tools {
+
+namespace {
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = text.find(',', begin);
+    parts.push_back(text.substr(begin, comma - begin));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return parts;
+}
+
+}  // namespace
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& what, std::size_t count) {
+  const auto parts = split(text);
+  if (parts.size() != count) {
+    throw InputError(fmt::format("{} '{}': expected {} comma-separated numbers, got {}", what, text, count, parts.size()));
+  }
+  std::vector<double> out;
+  for (const auto& p : parts) {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), v);
+    if (p.empty() || ec != std::errc() || end != p.data() + p.size()) {
+      throw InputError(fmt::format("{} '{}': '{}' is not a number", what, text, p));
+    }
+    if (!std::isfinite(v)) throw InputError(fmt::format("{} '{}': '{}' is not a finite number", what, text, p));
+    out.push_back(v);
+  }
+  return out;
+}
+
+engine::Pose parse_pose(const std::string& text, const std::string& what) {
+  const auto v = parse_numbers(text, what + " (X,Y,HEADING_DEG)", 3);
+  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+}
+
+std::vector<int> parse_indices(const std::string& text, const std::string& what) {
+  std::vector<int> out;
+  if (text.empty()) return out;
+  for (const auto& p : split(text)) {
+    int v = 0;
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), v);
+    if (p.empty() || ec != std::errc() || end != p.data() + p.size() || v < 0) {
+      throw InputError(fmt::format("{} '{}': '{}' is not a non-negative integer", what, text, p));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+engine::RobotSpec load_robot(const std::string& path) {
+  return path.empty() ? engine::RobotSpec{} : engine::load_robot_spec(path);
+}
+
+mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot) {
+  return mazes::load_maze(path, robot.radius);
+}
+
+engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
+                          const std::string& pose_text) {
+  const bool by_index = start_index >= 0;
+  if (by_index == !pose_text.empty()) throw InputError("give exactly one of --start K and --pose X,Y,HEADING_DEG");
+  if (by_index) {
+    if (start_index >= static_cast<int>(maze.starts.size())) {
+      throw InputError(fmt::format("--start {}: the maze '{}' has starts 0..{}", start_index, maze.name,
+                                   maze.starts.size() - 1));
+    }
+    const auto& s = maze.starts[start_index];
+    return {s.position.x, s.position.y, s.heading};
+  }
+  const engine::Pose p = parse_pose(pose_text, "--pose");
+  const double c = mazes::clearance(maze, p.position());
+  if (c <= robot.radius) {
+    throw InputError(fmt::format("--pose {}: the robot disc (radius {} cm) {} a wall or obstacle of maze '{}' "
+                                 "(clearance {:.4g} cm)",
+                                 pose_text, robot.radius, c < 0 ? "lies inside" : "overlaps or touches", maze.name, c));
+  }
+  return p;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, expected a file path", path));
+  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(fmt::format("{}: cannot write (folder missing or not writable)", path));
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(fmt::format("{}: write failed", path));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(fmt::format("{}: cannot rename temporary file into place", path));
+  }
+}
+
+std::string exact(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+}  // namespace evonav::tools

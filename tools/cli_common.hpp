@@ -1,0 +1,47 @@
+// Helpers shared by the `evonav` subcommands: strict number parsing, input loading, atomic output files.
+#pragma once
+
+#include "engine/pose.hpp"
+#include "engine/robot.hpp"
+#include "mazes/json_fields.hpp"
+#include "mazes/maze.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace evonav::tools {
+
+using mazes::InputError;
+
+// What a subcommand runs after parsing; returns the exit code.
+using Runner = std::function<int()>;
+
+// Comma-separated finite numbers; `what` names the option in messages ("--pose").
+std::vector<double> parse_numbers(const std::string& text, const std::string& what, std::size_t count);
+// "X,Y,HEADING_DEG" -> pose in cm and radians.
+engine::Pose parse_pose(const std::string& text, const std::string& what);
+// Comma-separated non-negative integers.
+std::vector<int> parse_indices(const std::string& text, const std::string& what);
+
+// Loads the robot spec (defaults when path is empty) and the maze validated for that robot's radius.
+engine::RobotSpec load_robot(const std::string& path);
+mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot);
+
+// The start pose from --start K or --pose X,Y,H (exactly one given), checked against the maze.
+engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
+                          const std::string& pose_text);
+
+// Writes `content` to `path` atomically (temporary file in the same folder, then rename).
+void write_file_atomic(const std::string& path, const std::string& content);
+
+// Full-precision decimal text of a double (shortest form that reads back to the same value).
+std::string exact(double v);
+
+// Registration of each subcommand (one file each).
+void add_sense_command(CLI::App& app, Runner& run);
+void add_drive_command(CLI::App& app, Runner& run);
+
+}  // namespace evonav::tools

@@ -1,0 +1,85 @@
+// `evonav drive`: one episode with constant wheel speeds, as CSV (one row per step).
+#include "controllers/controller.hpp"
+#include "engine/episode.hpp"
+#include "engine/world.hpp"
+#include "tools/cli_common.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <numbers>
+
+namespace evonav::tools {
+
+namespace {
+
+std::string events(const engine::StepRecord& r) {
+  std::string e;
+  const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
+  for (int t : r.touched) add(fmt::format("touch:{}", t));
+  if (r.reappeared) add("reappear");
+  if (r.collided) add("collision");
+  return e;
+}
+
+}  // namespace
+
+void add_drive_command(CLI::App& app, Runner& run) {
+  struct Args {
+    std::string maze, pose, wheels, robot, out;
+    int start = -1;
+    long long steps = 200;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("drive", "Drive one episode and print its trajectory as CSV");
+  cmd->add_option("--maze", args->maze, "maze file (JSON)")->required();
+  cmd->add_option("--start", args->start, "index of a start pose of the maze");
+  cmd->add_option("--pose", args->pose, "start pose X,Y,HEADING_DEG instead of --start");
+  cmd->add_option("--wheels", args->wheels, "constant wheel speeds WL,WR in rad/s, each in [-max_wheel, max_wheel]")
+      ->required();
+  cmd->add_option("--steps", args->steps, "step budget (max_steps)")->capture_default_str();
+  cmd->add_option("--robot", args->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
+  cmd->add_option("--out", args->out, "write the CSV to this file instead of standard output");
+  cmd->callback([&run, args] {
+    run = [args] {
+      const auto robot = load_robot(args->robot);
+      const auto maze = load_maze_for(args->maze, robot);
+      const auto start = choose_start(maze, robot, args->start, args->pose);
+      const auto w = parse_numbers(args->wheels, "--wheels (WL,WR)", 2);
+      for (double v : w) {
+        if (v < -robot.max_wheel || v > robot.max_wheel) {
+          throw InputError(fmt::format("--wheels {}: {} is out of range, allowed [{}, {}] rad/s", args->wheels, v,
+                                       -robot.max_wheel, robot.max_wheel));
+        }
+      }
+      if (args->steps < 1 || args->steps > 10'000'000) {
+        throw InputError(fmt::format("--steps {}: allowed 1..10000000", args->steps));
+      }
+      controllers::ConstantController controller(w[0], w[1]);
+      engine::EpisodeOptions options;
+      options.max_steps = static_cast<int>(args->steps);
+      options.record = true;
+      const auto result = engine::run_episode(maze, robot, start, controller, options);
+
+      std::string csv = "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event\n";
+      for (const auto& r : result.trajectory) {
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.step, exact(r.pose.x), exact(r.pose.y),
+                           exact(r.pose.heading * 180.0 / std::numbers::pi), exact(r.wheel_left),
+                           exact(r.wheel_right), exact(r.f1_term), exact(r.f2_term), events(r));
+      }
+      csv += fmt::format("# F1={} F2={} steps={} end={} touched={}\n", exact(result.f1), exact(result.f2),
+                         result.steps, engine::to_string(result.end), result.touched.size());
+      if (args->out.empty()) {
+        std::cout << csv;
+      } else {
+        write_file_atomic(args->out, csv);
+        std::cerr << fmt::format("evonav drive: {} steps, end={}, F1={:.4f}, F2={:.4f}; trajectory written to {}\n",
+                                 result.steps, engine::to_string(result.end), result.f1, result.f2, args->out);
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace evonav::tools

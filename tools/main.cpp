@@ -1,0 +1,41 @@
+// The `evonav` command line: one subcommand per file (tools/cmd_*.cpp). Exit codes: 0 success,
+// 2 bad input (file, field, option or value), 1 internal error.
+#include "tools/cli_common.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace evonav::tools;
+  CLI::App app{"evonav: evolve and test neuro-controllers for a Khepera-like robot in Box2D mazes"};
+  app.set_version_flag("--version", std::string("evonav ") + EVONAV_VERSION);
+  app.require_subcommand(1);
+  Runner run;
+  add_sense_command(app, run);
+  add_drive_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "evonav: " << e.what() << "\nRun 'evonav --help' (or 'evonav COMMAND --help') for the options.\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "evonav: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return run ? run() : 2;
+  } catch (const InputError& e) {
+    std::cerr << "evonav: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "evonav: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
