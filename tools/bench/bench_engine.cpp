@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 namespace {
 
 using namespace evonav;
@@ -55,55 +57,34 @@ void BM_ControlStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ControlStep);
 
-// Breakdown: each part measured on the poses the control-step loop visits.
-void BM_Physics(benchmark::State& state) {
+// Breakdown of BM_ControlStep: the same loop with a clock read around each part (the clock reads add
+// ~20 ns per part; the counters are mean ns per control step).
+void BM_ControlStepBreakdown(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
   Fixture f;
   f.restart();
+  double physics = 0, ir = 0, target = 0;
   for (auto _ : state) {
-    state.PauseTiming();
-    f.sensors.read(f.world, f.targets, f.x);
+    const auto t0 = Clock::now();
+    f.sensors.read_ir(f.world, f.x);
+    const auto t1 = Clock::now();
+    f.sensors.read_targets(f.world, f.targets, f.x);
+    const auto t2 = Clock::now();
     const auto w = wall_follower(f.x);
-    state.ResumeTiming();
     const bool hit = f.world.step(w.left, w.right);
-    state.PauseTiming();
+    const auto t3 = Clock::now();
     f.targets.update(f.world.pose().position());
     if (hit || ++f.steps == 200) f.restart();
-    state.ResumeTiming();
+    ir += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    target += std::chrono::duration<double, std::nano>(t2 - t1).count();
+    physics += std::chrono::duration<double, std::nano>(t3 - t2).count();
   }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["physics_ns"] = physics / n;
+  state.counters["ir_ns"] = ir / n;
+  state.counters["target_ns"] = target / n;
 }
-BENCHMARK(BM_Physics);
-
-void BM_IrSensors(benchmark::State& state) {
-  Fixture f;
-  f.restart();
-  int n = 0;
-  for (auto _ : state) {
-    f.sensors.read_ir(f.world, f.x);
-    benchmark::DoNotOptimize(f.x);
-    if (++n % 16 == 0) {
-      state.PauseTiming();
-      f.control_step();
-      state.ResumeTiming();
-    }
-  }
-}
-BENCHMARK(BM_IrSensors);
-
-void BM_TargetSensors(benchmark::State& state) {
-  Fixture f;
-  f.restart();
-  int n = 0;
-  for (auto _ : state) {
-    f.sensors.read_targets(f.world, f.targets, f.x);
-    benchmark::DoNotOptimize(f.x);
-    if (++n % 16 == 0) {
-      state.PauseTiming();
-      f.control_step();
-      state.ResumeTiming();
-    }
-  }
-}
-BENCHMARK(BM_TargetSensors);
+BENCHMARK(BM_ControlStepBreakdown);
 
 void BM_WorldBuild(benchmark::State& state) {
   const auto maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");

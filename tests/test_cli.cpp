@@ -1,0 +1,137 @@
+// The `evonav` command line end to end: output formats and bad-input handling (exit code 2).
+#include "engine/sensors.hpp"
+#include "engine/targets.hpp"
+#include "engine/world.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace evonav;
+using evonav::testing::run_evonav;
+using evonav::testing::source;
+
+namespace {
+const std::string kTraining = source("mazes/training.json");
+}
+
+TEST(Cli, SenseMatchesTheLibraryBitForBit) {
+  const auto r = run_evonav("sense --maze " + kTraining + " --pose 60,30,-90 --consumed 2,6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["ir"].size(), 8u);
+  ASSERT_EQ(j["target"].size(), 8u);
+  const auto maze = mazes::load_maze(kTraining);
+  engine::World w(maze, {});
+  w.place({60, 30, -90 * evonav::testing::kDeg});
+  engine::TargetField t(maze.targets, 2.75);
+  t.consume(2);
+  t.consume(6);
+  controllers::Inputs x{};
+  engine::SensorArray(engine::RobotSpec{}).read(w, t, x);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(j["ir"][k].get<double>(), x[k]) << k;
+    EXPECT_EQ(j["target"][k].get<double>(), x[8 + k]) << k;
+  }
+}
+
+TEST(Cli, DriveWritesCsvWithEventsAndScores) {
+  const auto r = run_evonav("drive --maze " + kTraining + " --start 0 --wheels 0.5,0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event");
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("0,95,5,180,", 0), 0u) << line;
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_GE(rows.size(), 2u);
+  // From (95, 5) facing left, the robot touches target 0 (90, 6) at step 1 (centre (92.5, 5), 2.69 cm away)
+  // and hits the left wall at step 37 (x = 2.5 < R).
+  EXPECT_NE(rows[0].find(",touch:0"), std::string::npos) << rows[0];
+  EXPECT_NE(rows[rows.size() - 2].rfind("37,", 0), std::string::npos) << rows[rows.size() - 2];
+  EXPECT_NE(rows[rows.size() - 2].find("collision"), std::string::npos);
+  EXPECT_EQ(rows.back().rfind("# F1=", 0), 0u) << rows.back();
+  EXPECT_NE(rows.back().find("end=collision"), std::string::npos);
+}
+
+TEST(Cli, DriveToFileReportsWhereItWent) {
+  const std::string out = ::testing::TempDir() + "drive_out.csv";
+  const auto r = run_evonav("drive --maze " + kTraining + " --start 2 --wheels 0.5,0.4 --steps 20 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find(out), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
+struct BadCall {
+  const char* name;
+  std::string args;
+  std::string expect;  // substring of stderr
+};
+
+class CliRejects : public ::testing::TestWithParam<BadCall> {};
+
+void PrintTo(const BadCall& c, std::ostream* os) { *os << c.name; }
+
+TEST_P(CliRejects, WithExitCode2AndAClearMessage) {
+  const auto r = run_evonav(GetParam().args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliRejects,
+    ::testing::Values(
+        BadCall{"unknown_option", "sense --maze " + kTraining + " --pose 50,30,0 --colour red", "--colour"},
+        BadCall{"unknown_command", "fly", "fly"},
+        BadCall{"no_command", "", "subcommand"},
+        BadCall{"pose_short", "sense --maze " + kTraining + " --pose 50,30", "expected 3"},
+        BadCall{"pose_text", "sense --maze " + kTraining + " --pose 50,abc,0", "'abc' is not a number"},
+        BadCall{"pose_nan", "sense --maze " + kTraining + " --pose nan,30,0", "not a finite number"},
+        BadCall{"pose_inf", "sense --maze " + kTraining + " --pose 50,inf,0", "not a finite number"},
+        BadCall{"pose_in_wall", "sense --maze " + kTraining + " --pose 45,20,0", "overlaps or touches"},
+        BadCall{"pose_outside", "sense --maze " + kTraining + " --pose 150,20,0", "lies inside"},
+        BadCall{"consumed_bad", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 1,x", "not a non-negative"},
+        BadCall{"consumed_range", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 13", "targets 0..12"},
+        BadCall{"missing_maze", "sense --maze /nonexistent.json --pose 50,30,0", "/nonexistent.json: cannot open"},
+        BadCall{"start_range", "drive --maze " + kTraining + " --start 4 --wheels 0.5,0.5", "starts 0..3"},
+        BadCall{"start_and_pose", "drive --maze " + kTraining + " --start 1 --pose 60,30,0 --wheels 0,0", "exactly one"},
+        BadCall{"wheels_range", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.7", "allowed [-0.5, 0.5]"},
+        BadCall{"wheels_nan", "drive --maze " + kTraining + " --start 1 --wheels 0.5,nan", "not a finite"},
+        BadCall{"steps_zero", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --steps 0", "--steps 0"},
+        BadCall{"steps_text", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --steps many", "--steps"},
+        BadCall{"out_unwritable", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --out /nonexistent/d/x.csv",
+                "cannot write"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, BadMazeFileIsReportedWithField) {
+  const std::string path = ::testing::TempDir() + "cli_bad_maze.json";
+  std::ofstream(path) << R"({"name": "x", "size": [100, 60], "segments": [[0, 0, 200, 0]], "targets": [[5,5]],
+                            "starts": [{"x": 50, "y": 30, "heading_deg": 0}]})";
+  const auto r = run_evonav("drive --maze " + path + " --start 0 --wheels 0.5,0.5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ": segments[0]"), std::string::npos) << r.err;
+}
+
+TEST(Cli, FailedRunLeavesNoOutputFile) {
+  const std::string out = ::testing::TempDir() + "never.csv";
+  std::filesystem::remove(out);
+  const auto r = run_evonav("drive --maze " + kTraining + " --start 9 --wheels 0.5,0.5 --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  EXPECT_EQ(run_evonav("--help").exit_code, 0);
+  const auto v = run_evonav("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.out.find("evonav"), std::string::npos);
+}

@@ -1,0 +1,197 @@
+// Episodes: scoring on scripted motions computed by hand (SPEC 4), end reasons, learning hook,
+// independence of worlds across threads.
+#include "engine/episode.hpp"
+#include "engine/world.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+using namespace evonav;
+using engine::Pose;
+using evonav::testing::arena;
+using evonav::testing::kDeg;
+
+namespace {
+
+// Replays a script of wheel commands and records what the engine asked.
+class Scripted final : public controllers::Controller {
+ public:
+  explicit Scripted(std::vector<controllers::Wheels> script) : script_(std::move(script)) {}
+  void begin_episode(bool learning) override {
+    began_learning = learning;
+    i_ = 0;
+    learn_steps.clear();
+  }
+  controllers::Wheels act(const controllers::Inputs&) override {
+    const auto w = script_[std::min(i_, script_.size() - 1)];
+    ++i_;
+    return w;
+  }
+  void learn(const controllers::Inputs&, int step) override { learn_steps.push_back(step); }
+  int last_class() const override { return static_cast<int>(i_ % 3); }
+  bool began_learning = false;
+  std::vector<int> learn_steps;
+
+ private:
+  std::vector<controllers::Wheels> script_;
+  std::size_t i_ = 0;
+};
+
+}  // namespace
+
+TEST(Episode, StraightRunPastOneTargetScoresByHand) {
+  // Full speed along y = 50 from x = 20 toward a target at (100, 50), far from every wall.
+  const auto maze = arena(300, 100, {}, {{100, 50}});
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.max_steps = 40;
+  o.record = true;
+  const auto r = engine::run_episode(maze, {}, {20, 50, 0}, c, o);
+  ASSERT_EQ(r.end, engine::EndReason::budget);
+  ASSERT_EQ(r.steps, 40);
+  double f2 = 0;
+  for (int j = 1; j <= 40; ++j) {
+    const double d = std::abs(100 - (20 + 2.5 * j));
+    // Step 31 (d = 2.5 <= R) touches; the lone target reappears at once, unarmed until the robot is
+    // farther than R (A6), so steps 32 and 33 (d = 0, 2.5) score 1 / (1 + d) like every other step.
+    const double term = j == 31 ? 50.0 : 1 / (1 + d);
+    f2 += term;
+    EXPECT_NEAR(r.trajectory[j].f2_term, term, 1e-12) << j;
+    EXPECT_DOUBLE_EQ(r.trajectory[j].f1_term, 1.0) << j;  // V = 1, dv = 0, I = 0
+  }
+  EXPECT_EQ(r.touched, std::vector<int>{0});
+  EXPECT_EQ(r.first_touch_step, 31);
+  EXPECT_TRUE(r.trajectory[31].reappeared);
+  EXPECT_DOUBLE_EQ(r.f1, 1.0);
+  EXPECT_NEAR(r.f2, f2 / 40, 1e-12);
+  EXPECT_NEAR(r.path_length, 100.0, 1e-12);
+}
+
+TEST(Episode, TurningAndSpinningF1Terms) {
+  const auto maze = arena(300, 300, {}, {{290, 290}});
+  Scripted c({{0.5, 0.3}, {-0.5, 0.5}, {-0.5, -0.5}, {0.2, 0.0}});
+  engine::EpisodeOptions o;
+  o.max_steps = 4;
+  o.record = true;
+  const auto r = engine::run_episode(maze, {}, {150, 150, 0}, c, o);
+  EXPECT_NEAR(r.trajectory[1].f1_term, 0.8 * (1 - std::sqrt(0.2)), 1e-15);
+  EXPECT_EQ(r.trajectory[2].f1_term, 0.0);  // spin in place: V = 0
+  EXPECT_NEAR(r.trajectory[3].f1_term, 1.0, 1e-15);  // full speed backwards: V = |-1| = 1
+  EXPECT_NEAR(r.trajectory[4].f1_term, 0.2 * (1 - std::sqrt(0.2)), 1e-15);
+  EXPECT_NEAR(r.f1, (0.8 * (1 - std::sqrt(0.2)) + 1.0 + 0.2 * (1 - std::sqrt(0.2))) / 4, 1e-15);
+}
+
+TEST(Episode, ApproachingAWallTermsAndCollisionScoreNothing) {
+  // Toward the right border x = 100 from x = 80 along y = 50. Sensors 2 and 3 (phi = +-13 deg, psi = +-10 deg)
+  // see the wall first: nearest ray at 7 deg from the normal, d = (100 - ox) / cos 7deg.
+  const auto maze = arena(100, 100, {}, {{10, 90}});
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.record = true;
+  const auto r = engine::run_episode(maze, {}, {80, 50, 0}, c, o);
+  // Contact when x > 97.25: step 7 (95 -> 97.5) collides.
+  ASSERT_EQ(r.end, engine::EndReason::collision);
+  ASSERT_EQ(r.steps, 7);
+  double f1 = 0;
+  for (int j = 1; j <= 6; ++j) {
+    const double x_before = 80 + 2.5 * (j - 1);
+    const double ox = x_before + 2.75 * std::cos(13 * kDeg);
+    const double d = (100 - ox) / std::cos(7 * kDeg);
+    const double front = d < 5 ? 1 - d / 5 : 0.0;
+    // The side sensors 1 and 4 (phi 43, psi 45 -> nearest ray 42 deg) can be nearer still.
+    const double ox1 = x_before + 2.75 * std::cos(43 * kDeg);
+    const double d1 = (100 - ox1) / std::cos(42 * kDeg);
+    const double side = d1 < 5 ? 1 - d1 / 5 : 0.0;
+    const double I = std::max(front, side);
+    EXPECT_NEAR(r.trajectory[j].f1_term, 1 - I, 2e-6) << j;
+    f1 += 1 - I;
+  }
+  EXPECT_EQ(r.trajectory[7].f1_term, 0.0);
+  EXPECT_EQ(r.trajectory[7].f2_term, 0.0);
+  EXPECT_TRUE(r.trajectory[7].collided);
+  EXPECT_NEAR(r.f1, f1 / 200, 1e-8);
+}
+
+TEST(Episode, StopOnTouchEndsReached) {
+  const auto maze = arena(300, 100, {}, {{100, 50}});
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.max_steps = 500;
+  o.stop_on_touch = true;
+  const auto r = engine::run_episode(maze, {}, {20, 50, 0}, c, o);
+  EXPECT_EQ(r.end, engine::EndReason::reached);
+  EXPECT_EQ(r.steps, 31);
+  EXPECT_EQ(r.first_touch_step, 31);
+}
+
+TEST(Episode, LearningHookGetsEveryStepOnlyWhenLearning) {
+  const auto maze = arena(300, 300, {}, {{290, 290}});
+  Scripted c({{0.1, 0.1}});
+  engine::EpisodeOptions o;
+  o.max_steps = 5;
+  o.record = true;
+  engine::run_episode(maze, {}, {150, 150, 0}, c, o);
+  EXPECT_FALSE(c.began_learning);
+  EXPECT_TRUE(c.learn_steps.empty());
+  o.learn = true;
+  const auto r = engine::run_episode(maze, {}, {150, 150, 0}, c, o);
+  EXPECT_TRUE(c.began_learning);
+  EXPECT_EQ(c.learn_steps, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(r.trajectory[1].controller_class, 1);  // recorded from last_class()
+  EXPECT_EQ(r.trajectory[2].controller_class, 2);
+}
+
+TEST(Episode, RejectsStartTouchingAWall) {
+  const auto maze = arena(300, 300);
+  controllers::ConstantController c(0.5, 0.5);
+  EXPECT_THROW(engine::run_episode(maze, {}, {1, 150, 0}, c, {}), std::invalid_argument);
+}
+
+namespace {
+
+std::vector<double> signature(const engine::EpisodeResult& r) {
+  std::vector<double> s = {r.f1, r.f2, static_cast<double>(r.steps), r.final_pose.x, r.final_pose.y,
+                           r.final_pose.heading};
+  return s;
+}
+
+engine::EpisodeResult curvy(engine::World& w, int i) {
+  controllers::ConstantController c(0.5, 0.5 - 0.01 * (i % 50));
+  engine::EpisodeOptions o;
+  const auto& s = w.maze().starts[i % 4];
+  return engine::run_episode(w, {s.position.x, s.position.y, s.heading}, c, o);
+}
+
+}  // namespace
+
+TEST(Episode, ReusedWorldGivesTheSameBitsAsAFreshOne) {
+  const auto maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  engine::World reused(maze, {});
+  for (int i = 0; i < 60; ++i) {
+    const auto a = curvy(reused, i);
+    engine::World fresh(maze, {});
+    const auto b = curvy(fresh, i);
+    EXPECT_EQ(signature(a), signature(b)) << i;
+  }
+}
+
+TEST(Episode, WorldsOnManyThreadsAreIndependent) {
+  const auto maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  const int n = 200;
+  std::vector<std::vector<double>> serial(n), parallel(n);
+  for (int i = 0; i < n; ++i) {
+    engine::World w(maze, {});
+    serial[i] = signature(curvy(w, i));
+  }
+  tbb::parallel_for(0, n, [&](int i) {
+    engine::World w(maze, {});
+    parallel[i] = signature(curvy(w, i));
+  });
+  EXPECT_EQ(serial, parallel);
+  // and they are not all the same episode
+  EXPECT_NE(serial[0], serial[7]);
+}

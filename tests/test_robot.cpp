@@ -1,0 +1,68 @@
+#include "engine/robot.hpp"
+#include "mazes/json_fields.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace evonav;
+using evonav::testing::kDeg;
+using nlohmann::json;
+
+TEST(RobotSpec, DefaultsAreSpec2And3) {
+  const engine::RobotSpec s;
+  EXPECT_DOUBLE_EQ(s.radius, 2.75);
+  EXPECT_DOUBLE_EQ(s.wheel_radius, 1.0);
+  EXPECT_DOUBLE_EQ(s.axle, 5.3);
+  EXPECT_DOUBLE_EQ(s.max_wheel, 0.5);
+  EXPECT_DOUBLE_EQ(s.dt, 5.0);
+  EXPECT_DOUBLE_EQ(s.max_step_distance(), 2.5);
+  const double phi[] = {68, 43, 13, -13, -43, -68, -158, 158};
+  const double psi[] = {90, 45, 10, -10, -45, -90, 180, 180};
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_DOUBLE_EQ(s.places[k].phi, phi[k] * kDeg) << k;
+    EXPECT_DOUBLE_EQ(s.places[k].psi, psi[k] * kDeg) << k;
+  }
+  EXPECT_DOUBLE_EQ(s.ir_range, 5.0);
+  EXPECT_DOUBLE_EQ(s.ir_span, 6 * kDeg);
+  EXPECT_EQ(s.ir_rays, 3);
+  EXPECT_DOUBLE_EQ(s.target_range, 100.0);
+  EXPECT_DOUBLE_EQ(s.target_span, 30 * kDeg);
+  EXPECT_FALSE(s.target_occlusion);
+}
+
+TEST(RobotSpec, ParseOverridesOnlyGivenFields) {
+  const auto s = engine::parse_robot_spec(json{{"axle", 5.0}, {"ir_rays", 5}, {"target_occlusion", true}}, "r.json");
+  EXPECT_DOUBLE_EQ(s.axle, 5.0);
+  EXPECT_EQ(s.ir_rays, 5);
+  EXPECT_TRUE(s.target_occlusion);
+  EXPECT_DOUBLE_EQ(s.radius, 2.75);
+}
+
+TEST(RobotSpec, RoundTrip) {
+  engine::RobotSpec s;
+  s.radius = 3.0;
+  s.places[2].phi = 11 * kDeg;
+  const auto again = engine::parse_robot_spec(engine::to_json(s), "r.json");
+  EXPECT_EQ(engine::to_json(again).dump(), engine::to_json(s).dump());
+}
+
+TEST(RobotSpec, RejectsBadValuesNamingTheField) {
+  const std::vector<std::pair<json, std::string>> cases = {
+      {json{{"radius", -1}}, "r.json: radius: -1 is out of range"},
+      {json{{"ir_rays", 0}}, "r.json: ir_rays: 0 is out of range"},
+      {json{{"ir_rays", 2.5}}, "r.json: ir_rays: expected an integer"},
+      {json{{"axle", "wide"}}, "r.json: axle: expected a number"},
+      {json{{"sensors", json::array()}}, "r.json: sensors: expected an array of 8"},
+      {json{{"target_occlusion", 1}}, "r.json: target_occlusion: expected true or false"},
+      {json{{"radus", 2}}, "r.json: radus: unknown field"},
+  };
+  for (const auto& [j, expect] : cases) {
+    try {
+      engine::parse_robot_spec(j, "r.json");
+      ADD_FAILURE() << "accepted " << j.dump();
+    } catch (const mazes::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  }
+}

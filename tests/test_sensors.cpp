@@ -1,0 +1,159 @@
+// Sensors against hand geometry (SPEC 3).
+#include "engine/sensors.hpp"
+#include "engine/targets.hpp"
+#include "engine/world.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evonav;
+using engine::Pose;
+using evonav::testing::arena;
+using evonav::testing::kDeg;
+
+namespace {
+
+const double kPhi[] = {68, 43, 13, -13, -43, -68, -158, 158};
+const double kPsi[] = {90, 45, 10, -10, -45, -90, 180, 180};
+constexpr double R = 2.75;
+
+controllers::Inputs read(const mazes::Maze& maze, const Pose& pose, const engine::RobotSpec& spec = {},
+                         const std::vector<int>& consumed = {}) {
+  engine::World w(maze, spec);
+  w.place(pose);
+  engine::TargetField t(maze.targets, spec.radius);
+  for (int i : consumed) t.consume(i);
+  controllers::Inputs x{};
+  engine::SensorArray(spec).read(w, t, x);
+  return x;
+}
+
+// The pose that puts sensor k's origin at (ox, oy) facing world angle `facing`.
+Pose pose_for_sensor(int k, double ox, double oy, double facing) {
+  const double heading = facing - kPsi[k] * kDeg;
+  return {ox - R * std::cos(heading + kPhi[k] * kDeg), oy - R * std::sin(heading + kPhi[k] * kDeg), heading};
+}
+
+}  // namespace
+
+TEST(Sensors, EmptySpaceReadsZero) {
+  const auto maze = arena(400, 400, {}, {{395, 395}});  // the only target is ~346 cm away
+  const auto x = read(maze, {100, 100, 0.3});
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(x[i], 0.0) << i;
+}
+
+TEST(Sensors, WallInFrontOfEachSensorReadsOneMinusDOver5) {
+  // The left border x = 0, sensor k facing it squarely (-x) with its origin at distance d.
+  const auto maze = arena(200, 200, {}, {{195, 195}});
+  for (int k = 0; k < 8; ++k) {
+    for (double d : {0.5, 1.0, 2.5, 4.0, 4.9}) {
+      const Pose p = pose_for_sensor(k, d, 100, std::numbers::pi);
+      const auto x = read(maze, p);
+      EXPECT_NEAR(x[k], 1.0 - d / 5.0, 2e-6) << "sensor " << k << " d=" << d;
+    }
+  }
+}
+
+TEST(Sensors, FanEdgeRaySeesWhatTheCentreRayMisses) {
+  // A short wall 3 cm ahead of sensor 2, just below its centre ray: only the +3 degree ray (pointing
+  // 183 degrees, i.e. down-left) reaches it, at distance 3 / cos(3 deg).
+  for (double sign : {1.0, -1.0}) {
+    const double y0 = 100;
+    const double ox = 50;
+    const auto maze = arena(200, 200, {{{ox - 3, y0 - sign * 0.3}, {ox - 3, y0 - sign * 0.1}}}, {{195, 195}});
+    const auto x = read(maze, pose_for_sensor(2, ox, y0, std::numbers::pi));
+    EXPECT_NEAR(x[2], 1.0 - 3.0 / std::cos(3 * kDeg) / 5.0, 2e-6) << sign;
+    // One ray only: the same wall out of the fan's reach is unseen.
+    const auto off = arena(200, 200, {{{ox - 3, y0 - sign * 0.5}, {ox - 3, y0 - sign * 0.2}}}, {{195, 195}});
+    EXPECT_EQ(read(off, pose_for_sensor(2, ox, y0, std::numbers::pi))[2], 0.0) << sign;
+  }
+}
+
+TEST(Sensors, SingleRayFanSeesOnlyAlongTheFacing) {
+  engine::RobotSpec one;
+  one.ir_rays = 1;
+  const auto maze = arena(200, 200, {{{47, 99.7}, {47, 99.9}}}, {{195, 195}});
+  EXPECT_EQ(read(maze, pose_for_sensor(2, 50, 100, std::numbers::pi), one)[2], 0.0);
+  EXPECT_GT(read(maze, pose_for_sensor(2, 50, 100, std::numbers::pi))[2], 0.0);
+}
+
+TEST(Sensors, WallExactlyAtRangeReadsZero) {
+  const auto maze = arena(200, 200, {}, {{195, 195}});
+  const auto at = read(maze, pose_for_sensor(3, 5.0, 100, std::numbers::pi));
+  EXPECT_NEAR(at[3], 0.0, 2e-6);
+  EXPECT_GE(at[3], 0.0);
+  const auto beyond = read(maze, pose_for_sensor(3, 5.2, 100, std::numbers::pi));
+  EXPECT_EQ(beyond[3], 0.0);
+}
+
+TEST(Sensors, TargetInsideConeAndRange) {
+  // Sensor 1 (facing 45 degrees left of the heading) at (150, 150) facing +x; targets placed around it.
+  const double ox = 150, oy = 150;
+  const Pose p = pose_for_sensor(1, ox, oy, 0.0);
+  const auto at = [&](double dist, double deg) {
+    return mazes::Vec2{ox + dist * std::cos(deg * kDeg), oy + dist * std::sin(deg * kDeg)};
+  };
+  struct Case {
+    double dist, deg, expect;
+  };
+  const std::vector<Case> cases = {
+      {50, 0, 0.5},   {50, 14.9, 0.5},  {50, -14.9, 0.5}, {50, 15.2, 0.0}, {50, -15.2, 0.0},
+      {99.9, 5, 1 - 0.999}, {100.1, 5, 0.0}, {20, 180, 0.0}, {10, 90, 0.0},
+  };
+  for (const auto& c : cases) {
+    const auto maze = arena(400, 400, {}, {at(c.dist, c.deg)});
+    EXPECT_NEAR(read(maze, p)[8 + 1], c.expect, 1e-12) << c.dist << " at " << c.deg;
+  }
+}
+
+TEST(Sensors, NearestTargetInTheConeWins) {
+  const double ox = 150, oy = 150;
+  const Pose p = pose_for_sensor(4, ox, oy, 0.0);
+  const auto maze = arena(400, 400, {}, {{ox + 80, oy}, {ox + 30, oy + 5}, {ox + 10, oy + 50}});
+  // In the cone: 80 cm at 0 deg and 30.4 cm at 9.5 deg; (ox+10, oy+50) is at 78.7 deg, outside.
+  EXPECT_NEAR(read(maze, p)[8 + 4], 1.0 - std::hypot(30.0, 5.0) / 100.0, 1e-12);
+}
+
+TEST(Sensors, ConsumedTargetsAreUnseen) {
+  const double ox = 150, oy = 150;
+  const Pose p = pose_for_sensor(0, ox, oy, 0.0);
+  const auto maze = arena(400, 400, {}, {{ox + 40, oy}, {ox + 60, oy}, {350, 50}});
+  EXPECT_NEAR(read(maze, p)[8], 0.6, 1e-12);
+  EXPECT_NEAR(read(maze, p, {}, {0})[8], 0.4, 1e-12);
+  EXPECT_EQ(read(maze, p, {}, {0, 1})[8], 0.0);
+}
+
+TEST(Sensors, OcclusionIsASwitch) {
+  const double ox = 150, oy = 150;
+  const Pose p = pose_for_sensor(3, ox, oy, 0.0);
+  const auto maze = arena(400, 400, {{{ox + 20, oy - 10}, {ox + 20, oy + 10}}}, {{ox + 40, oy}});
+  EXPECT_NEAR(read(maze, p)[8 + 3], 0.6, 1e-12);  // A4 default: walls do not hide targets
+  engine::RobotSpec occluding;
+  occluding.target_occlusion = true;
+  EXPECT_EQ(read(maze, p, occluding)[8 + 3], 0.0);
+}
+
+TEST(Sensors, InputOrderIsIrThenTarget) {
+  // Wall close on the robot's left (sensor 0 faces +90 deg), a target straight behind (sensors 6, 7).
+  const auto maze = arena(200, 200, {{{0, 104}, {200, 104}}}, {{50, 100}});
+  const auto x = read(maze, {100, 100, 0});
+  const double oy0 = 100 + R * std::sin(68 * kDeg);
+  EXPECT_NEAR(x[0], 1.0 - (104 - oy0) / 5.0, 2e-6);
+  EXPECT_EQ(x[5], 0.0);  // right side sees nothing
+  const double ox6 = 100 + R * std::cos(-158 * kDeg), oy6 = 100 + R * std::sin(-158 * kDeg);
+  EXPECT_NEAR(x[8 + 6], 1.0 - std::hypot(ox6 - 50, oy6 - 100) / 100.0, 1e-12);
+  EXPECT_EQ(x[8 + 2], 0.0);  // front target sensors see nothing
+}
+
+TEST(Sensors, IrRaysForDrawingStartOnTheRim) {
+  const engine::SensorArray s{engine::RobotSpec{}};
+  const auto rays = s.ir_rays({10, 20, 0.4});
+  ASSERT_EQ(rays.size(), 24u);
+  for (const auto& r : rays) {
+    EXPECT_NEAR(mazes::distance(r[0], {10, 20}), R, 1e-12);
+    EXPECT_NEAR(mazes::distance(r[0], r[1]), 5.0, 1e-12);
+  }
+}

@@ -1,0 +1,65 @@
+// Small helpers shared by the tests: building mazes in code, degrees, running the CLI.
+#pragma once
+
+#include "mazes/maze.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <unistd.h>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace evonav::testing {
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+// An empty arena with optional inner geometry; one start at its centre unless given.
+inline mazes::Maze arena(double w, double h, std::vector<mazes::Segment> segments = {},
+                         std::vector<mazes::Vec2> targets = {}, std::vector<mazes::Box> boxes = {},
+                         std::vector<mazes::Circle> circles = {}) {
+  mazes::Maze m;
+  m.name = "test";
+  m.width = w;
+  m.height = h;
+  m.segments = std::move(segments);
+  m.boxes = std::move(boxes);
+  m.circles = std::move(circles);
+  m.targets = targets.empty() ? std::vector<mazes::Vec2>{{w - 5, h - 5}} : std::move(targets);
+  m.starts = {{{w / 2, h / 2}, 0.0}};
+  return m;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs the evonav binary with `args` (a shell-quoted string).
+inline CommandResult run_evonav(const std::string& args, const std::string& env = "") {
+  static int counter = 0;
+  const std::string err_path = ::testing::TempDir() + "evonav_err_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".txt";
+  const std::string cmd = env + " " EVONAV_BINARY " " + args + " 2>" + err_path;
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (FILE* f = std::fopen(err_path.c_str(), "r")) {
+    while ((n = std::fread(buf.data(), 1, buf.size(), f)) > 0) r.err.append(buf.data(), n);
+    std::fclose(f);
+  }
+  std::remove(err_path.c_str());
+  return r;
+}
+
+inline std::string source(const std::string& rel) { return std::string(EVONAV_SOURCE_DIR) + "/" + rel; }
+
+}  // namespace evonav::testing

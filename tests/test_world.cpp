@@ -1,0 +1,204 @@
+// Physics against hand geometry: exact arc poses, collision steps, never crossing walls.
+#include "engine/world.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evonav;
+using engine::Pose;
+using evonav::testing::arena;
+using evonav::testing::kDeg;
+
+namespace {
+
+// The textbook closed form of the differential drive over time T (omega != 0 branch).
+Pose closed_form(const Pose& p, double wl, double wr, double T) {
+  const engine::RobotSpec s;
+  const double v = s.wheel_radius * (wl + wr) / 2, w = s.wheel_radius * (wr - wl) / s.axle;
+  if (w == 0) return {p.x + v * T * std::cos(p.heading), p.y + v * T * std::sin(p.heading), p.heading};
+  const double R = v / w;
+  return {p.x + R * (std::sin(p.heading + w * T) - std::sin(p.heading)),
+          p.y - R * (std::cos(p.heading + w * T) - std::cos(p.heading)), p.heading + w * T};
+}
+
+double angle_diff(double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi); }
+
+}  // namespace
+
+TEST(World, FullSpeedStepMovesExactly2_5cm) {
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  for (double heading : {0.0, 30.0, 90.0, 180.0, -135.0}) {
+    w.place({100, 100, heading * kDeg});
+    ASSERT_FALSE(w.step(0.5, 0.5));
+    EXPECT_NEAR(mazes::distance(w.pose().position(), {100, 100}), 2.5, 1e-12) << heading;
+    EXPECT_NEAR(w.pose().x, 100 + 2.5 * std::cos(heading * kDeg), 1e-12);
+    EXPECT_NEAR(w.pose().y, 100 + 2.5 * std::sin(heading * kDeg), 1e-12);
+  }
+}
+
+TEST(World, FreeStepEndsOnTheExactArc) {
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  const std::vector<std::pair<double, double>> wheels = {
+      {0.5, 0.3}, {0.3, 0.5}, {0.0, 0.5}, {-0.5, 0.5}, {0.5, -0.5}, {-0.2, -0.4}, {0.5, 0.4999}, {0.1, 0.0}};
+  for (const auto& [wl, wr] : wheels) {
+    const Pose start{100, 100, 20 * kDeg};
+    w.place(start);
+    ASSERT_FALSE(w.step(wl, wr));
+    const Pose expect = closed_form(start, wl, wr, 5.0);
+    EXPECT_NEAR(w.pose().x, expect.x, 1e-9) << wl << "," << wr;
+    EXPECT_NEAR(w.pose().y, expect.y, 1e-9) << wl << "," << wr;
+    EXPECT_NEAR(angle_diff(w.pose().heading, expect.heading), 0.0, 1e-12) << wl << "," << wr;
+  }
+}
+
+TEST(World, SpinInPlaceTurnsWithoutMoving) {
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  w.place({100, 100, 0});
+  ASSERT_FALSE(w.step(-0.5, 0.5));
+  EXPECT_DOUBLE_EQ(w.pose().x, 100);
+  EXPECT_DOUBLE_EQ(w.pose().y, 100);
+  EXPECT_NEAR(w.pose().heading, 5.0 * 1.0 / 5.3, 1e-15);  // omega = r (wR - wL) / L = 1 / 5.3 rad/s
+}
+
+TEST(World, ManyStepsAccumulateTheArcExactly) {
+  // A full circle of the same arc, step by step, against the closed form over the total time.
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  const Pose start{100, 100, 0};
+  w.place(start);
+  for (int i = 0; i < 40; ++i) ASSERT_FALSE(w.step(0.3, 0.5));
+  const Pose expect = closed_form(start, 0.3, 0.5, 200.0);
+  EXPECT_NEAR(w.pose().x, expect.x, 1e-9);
+  EXPECT_NEAR(w.pose().y, expect.y, 1e-9);
+}
+
+TEST(World, WheelCommandsAreClamped) {
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  w.place({100, 100, 0});
+  ASSERT_FALSE(w.step(3.0, 7.0));
+  EXPECT_NEAR(w.pose().x, 102.5, 1e-12);
+}
+
+TEST(World, LongStepsAreSplitNotClipped) {
+  // A fast robot: 10 cm per step, beyond Box2D's per-step translation limit.
+  engine::RobotSpec fast;
+  fast.dt = 20.0;
+  const auto maze = arena(200, 200);
+  engine::World w(maze, fast);
+  w.place({50, 100, 0});
+  ASSERT_FALSE(w.step(0.5, 0.5));
+  EXPECT_NEAR(w.pose().x, 60.0, 1e-12);
+  // and it still stops at a wall it would jump over in one Box2D step
+  const auto walled = arena(200, 200, {{{70, 50}, {70, 150}}});
+  engine::World v(walled, fast);
+  v.place({60, 100, 0});
+  EXPECT_TRUE(v.step(0.5, 0.5));
+  EXPECT_LT(v.pose().x, 70.0 - 2.7);
+}
+
+// Drive straight at the left border from distance D (centre to wall) at angle a to its normal:
+// the disc overlaps when D - k * 2.5 cos(a) < R, so the first colliding step is the smallest such k.
+TEST(World, CollisionStepMatchesHandComputation) {
+  const auto maze = arena(300, 300);
+  engine::World w(maze, {});
+  const double R = 2.75;
+  int checked = 0;
+  for (double D : {3.0, 3.5, 5.2, 7.9, 12.0, 20.3, 33.3, 50.1}) {
+    for (double a_deg : {0.0, 10.0, 25.0, 40.0, 55.0, 70.0, -30.0}) {
+      const double a = a_deg * kDeg;
+      const double per_step = 2.5 * std::cos(a);
+      const double k_real = (D - R) / per_step;
+      if (std::abs(k_real - std::round(k_real)) < 1e-3) continue;  // too close to touching exactly
+      const int expect = static_cast<int>(std::floor(k_real)) + 1;
+      w.place({D, 150, std::numbers::pi + a});
+      int collided_at = -1;
+      for (int k = 1; k <= expect + 2; ++k) {
+        if (w.step(0.5, 0.5)) {
+          collided_at = k;
+          break;
+        }
+      }
+      EXPECT_EQ(collided_at, expect) << "D=" << D << " a=" << a_deg;
+      EXPECT_GT(w.pose().x, R - 0.05) << "crossed the wall: D=" << D << " a=" << a_deg;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(World, TwoSidedWallsStopTheRobotFromBothSides) {
+  const auto maze = arena(200, 100, {{{100, 10}, {100, 90}}});
+  engine::World w(maze, {});
+  for (int side : {-1, 1}) {
+    for (double a_deg : {0.0, 20.0, -45.0}) {
+      const double heading = (side < 0 ? 0.0 : std::numbers::pi) + a_deg * kDeg;
+      w.place({100 + side * 20.0, 50, heading});
+      bool hit = false;
+      for (int k = 0; k < 30 && !hit; ++k) hit = w.step(0.5, 0.5);
+      ASSERT_TRUE(hit) << side << " " << a_deg;
+      EXPECT_GT(side * (w.pose().x - 100), 2.7) << "crossed from side " << side;
+    }
+  }
+}
+
+TEST(World, SolidBoxesAndDiscsStopTheRobot) {
+  const auto maze = arena(200, 100, {}, {}, {{{100, 40}, {120, 60}}}, {{{50, 50}, 5}});
+  engine::World w(maze, {});
+  w.place({80, 50, 0});  // box face at x = 100: contact when x > 97.25, i.e. after step 7 (97.5)
+  int k = 0;
+  while (!w.step(0.5, 0.5)) ++k;
+  EXPECT_EQ(k + 1, 7);
+  EXPECT_LT(w.pose().x, 100 - 2.7);
+  w.place({80, 50, std::numbers::pi});  // disc edge at x = 55: contact when x < 57.75, i.e. step 9 (57.5)
+  k = 0;
+  while (!w.step(0.5, 0.5)) ++k;
+  EXPECT_EQ(k + 1, 9);
+  EXPECT_GT(w.pose().x, 57.7);
+}
+
+TEST(World, GrazingAWallEndMidStepIsDetected) {
+  // The tip (100, 97.3) passes 2.7 cm from the centre line y = 100: the disc overlaps it only in the middle
+  // of step 11 (98.75 -> 101.25); both end poses of that step are 2.975 cm from the tip.
+  const auto maze = arena(200, 200, {{{100, 50}, {100, 97.3}}});
+  engine::World w(maze, {});
+  w.place({73.75, 100, 0});
+  int k = 0;
+  while (!w.step(0.5, 0.5) && k < 20) ++k;
+  EXPECT_EQ(k + 1, 11);
+  // A tip 2.8 cm away is passed without touching.
+  const auto clear = arena(200, 200, {{{100, 50}, {100, 97.2}}});
+  engine::World c(clear, {});
+  c.place({73.75, 100, 0});
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(c.step(0.5, 0.5)) << i;
+}
+
+TEST(World, SpinningAgainstAWallNeverCollides) {
+  const auto maze = arena(200, 200);
+  engine::World w(maze, {});
+  w.place({2.80, 100, 0});
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(w.step(0.5, -0.5));
+}
+
+TEST(World, PlaceRejectsOverlappingPoses) {
+  const auto maze = arena(200, 200, {}, {}, {{{100, 100}, {120, 120}}});
+  engine::World w(maze, {});
+  EXPECT_THROW(w.place({2.0, 50, 0}), std::invalid_argument);
+  EXPECT_THROW(w.place({110, 110, 0}), std::invalid_argument);
+  EXPECT_NO_THROW(w.place({2.76, 50, 0}));
+}
+
+TEST(World, RayFractionAgainstAKnownWall) {
+  const auto maze = arena(200, 200, {{{100, 0}, {100, 200}}});
+  engine::World w(maze, {});
+  w.place({50, 50, 0});
+  EXPECT_NEAR(w.ray_fraction({60, 80}, {110, 80}), 0.8, 1e-6);
+  EXPECT_NEAR(w.ray_fraction({110, 80}, {60, 80}), 0.2, 1e-6);  // two-sided
+  EXPECT_EQ(w.ray_fraction({60, 80}, {90, 80}), 1.0);
+}
