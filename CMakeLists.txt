@@ -26,6 +26,7 @@ add_compile_definitions(EVONAV_VERSION="${PROJECT_VERSION}")
 add_subdirectory(mazes)
 add_subdirectory(controllers)
 add_subdirectory(engine)
+add_subdirectory(evolution)
 add_subdirectory(tools)
 
 if(EVONAV_BUILD_TESTS)

@@ -1,2 +1,3 @@
-add_library(evonav_controllers INTERFACE)
-target_include_directories(evonav_controllers INTERFACE ${PROJECT_SOURCE_DIR})
+add_library(evonav_controllers kind.cpp cpnc.cpp ffnc.cpp)
+target_include_directories(evonav_controllers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(evonav_controllers PUBLIC Eigen3::Eigen)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 
 namespace evonav::controllers {
 
@@ -26,6 +27,8 @@ class Controller {
   virtual void learn(const Inputs& /*x*/, int /*step*/) {}
   // The class (e.g. winning Kohonen neuron) behind the last act(), or -1 if the kind has none.
   virtual int last_class() const { return -1; }
+  // Writes what lifetime learning changed into `genes` (the controller's own gene layout); no-op otherwise.
+  virtual void learnt_genes(std::span<double> /*genes*/) const {}
 };
 
 // Drives with fixed wheel speeds; used by `evonav drive --wheels` and by the engine's tests.

@@ -1,6 +1,6 @@
 #include "mazes/maze.hpp"
 
-#include "mazes/json_fields.hpp"
+#include "mazes/io.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -2,6 +2,7 @@
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
+#include "evolution/genome.hpp"
 
 #include "test_util.hpp"
 
@@ -108,6 +109,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"wheels_nan", "drive --maze " + kTraining + " --start 1 --wheels 0.5,nan", "not a finite"},
         BadCall{"steps_zero", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --steps 0", "--steps 0"},
         BadCall{"steps_text", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --steps many", "--steps"},
+        BadCall{"genome_kind", "genome random --kind som --seed 1 --out /tmp/x.json", "unknown controller kind 'som'"},
+        BadCall{"genome_neurons", "genome random --kind cpnc --neurons 0 --seed 1 --out /tmp/x.json", "neurons = 0"},
+        BadCall{"genome_no_sub", "genome", "subcommand"},
+        BadCall{"genome_missing", "genome eval --genome /nonexistent/g.json --input 0", "/nonexistent/g.json: cannot open"},
+        BadCall{"drive_both", "drive --maze " + kTraining + " --start 1 --wheels 0,0 --genome /tmp/g.json", "excludes"},
+        BadCall{"save_without_learn", "drive --maze " + kTraining + " --start 1 --wheels 0,0 --save-learnt /tmp/l.json",
+                "--save-learnt needs --learn"},
         BadCall{"out_unwritable", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --out /nonexistent/d/x.csv",
                 "cannot write"}),
     [](const auto& info) { return std::string(info.param.name); });
@@ -134,4 +142,72 @@ TEST(Cli, HelpAndVersionExitZero) {
   const auto v = run_evonav("--version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_NE(v.out.find("evonav"), std::string::npos);
+}
+
+namespace {
+
+// A two-neuron CPNC whose outputs are easy to compute by hand: W0 = 0.2, W1 = 0.8, G0 = (0.3, -0.6),
+// G1 = (1, 0.5), slope 2.
+std::string two_neuron_genome() {
+  evolution::Genome g;
+  g.kind = "cpnc";
+  g.params.neurons = 2;
+  g.genes.assign(37, 0.2);
+  for (int i = 16; i < 32; ++i) g.genes[i] = 0.8;
+  g.genes[32] = 0.3;
+  g.genes[33] = -0.6;
+  g.genes[34] = 1.0;
+  g.genes[35] = 0.5;
+  g.genes[36] = 2.0;
+  const std::string path = ::testing::TempDir() + "two_neuron.json";
+  evolution::save_genome(path, g);
+  return path;
+}
+
+}  // namespace
+
+TEST(Cli, GenomeEvalMatchesAHandComputation) {
+  const auto path = two_neuron_genome();
+  const auto r = run_evonav("genome eval --genome " + path + " --input 0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["winner"], 1);
+  EXPECT_DOUBLE_EQ(j["wheels"][0].get<double>(), 1 / (1 + std::exp(-2.0)) - 0.5);
+  EXPECT_DOUBLE_EQ(j["wheels"][1].get<double>(), 1 / (1 + std::exp(-1.0)) - 0.5);
+  const auto bad = run_evonav("genome eval --genome " + path + " --input 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1.5");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("value 15 = 1.5 is out of range"), std::string::npos) << bad.err;
+  const auto short_input = run_evonav("genome eval --genome " + path + " --input 0,0");
+  EXPECT_EQ(short_input.exit_code, 2);
+  EXPECT_NE(short_input.err.find("expected 16"), std::string::npos) << short_input.err;
+}
+
+TEST(Cli, GenomeRandomIsSeededAndValid) {
+  const std::string a = ::testing::TempDir() + "ga.json", b = ::testing::TempDir() + "gb.json",
+                    c = ::testing::TempDir() + "gc.json";
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 5 --out " + a).exit_code, 0);
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 5 --out " + b).exit_code, 0);
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 6 --out " + c).exit_code, 0);
+  const auto ga = evolution::load_genome(a), gb = evolution::load_genome(b), gc = evolution::load_genome(c);
+  EXPECT_EQ(ga.genes, gb.genes);
+  EXPECT_NE(ga.genes, gc.genes);
+  EXPECT_EQ(ga.kind, "ffnc");
+}
+
+TEST(Cli, DriveWithGenomeLearnsAndSavesTheLamarckianGenome) {
+  const auto path = two_neuron_genome();
+  const std::string learnt = ::testing::TempDir() + "learnt.json";
+  std::filesystem::remove(learnt);
+  const auto r = run_evonav("drive --maze " + kTraining + " --start 3 --genome " + path + " --learn --save-learnt " + learnt);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event,class");
+  const auto before = evolution::load_genome(path);
+  const auto after = evolution::load_genome(learnt);
+  EXPECT_NE(std::vector<double>(after.genes.begin(), after.genes.begin() + 32),
+            std::vector<double>(before.genes.begin(), before.genes.begin() + 32));  // Kohonen layer learnt
+  EXPECT_EQ(std::vector<double>(after.genes.begin() + 32, after.genes.end()),
+            std::vector<double>(before.genes.begin() + 32, before.genes.end()));   // Grossberg and slope kept
 }

@@ -1,4 +1,4 @@
-#include "mazes/json_fields.hpp"
+#include "mazes/io.hpp"
 #include "mazes/maze.hpp"
 
 #include "test_util.hpp"

@@ -1,5 +1,5 @@
 #include "engine/robot.hpp"
-#include "mazes/json_fields.hpp"
+#include "mazes/io.hpp"
 
 #include "test_util.hpp"
 

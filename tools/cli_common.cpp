@@ -4,11 +4,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <unistd.h>
 
 namespace evonav::tools {
 
@@ -93,30 +89,6 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
                                  pose_text, robot.radius, c < 0 ? "lies inside" : "overlaps or touches", maze.name, c));
   }
   return p;
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, expected a file path", path));
-  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(fmt::format("{}: cannot write (folder missing or not writable)", path));
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(fmt::format("{}: write failed", path));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot rename temporary file into place", path));
-  }
 }
 
 std::string exact(double v) {

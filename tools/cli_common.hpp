@@ -3,7 +3,7 @@
 
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
-#include "mazes/json_fields.hpp"
+#include "mazes/io.hpp"
 #include "mazes/maze.hpp"
 
 #include <CLI/CLI.hpp>
@@ -15,6 +15,7 @@
 namespace evonav::tools {
 
 using mazes::InputError;
+using mazes::write_file_atomic;
 
 // What a subcommand runs after parsing; returns the exit code.
 using Runner = std::function<int()>;
@@ -34,14 +35,12 @@ mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robo
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
                           const std::string& pose_text);
 
-// Writes `content` to `path` atomically (temporary file in the same folder, then rename).
-void write_file_atomic(const std::string& path, const std::string& content);
-
 // Full-precision decimal text of a double (shortest form that reads back to the same value).
 std::string exact(double v);
 
 // Registration of each subcommand (one file each).
 void add_sense_command(CLI::App& app, Runner& run);
 void add_drive_command(CLI::App& app, Runner& run);
+void add_genome_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

@@ -2,6 +2,7 @@
 #include "controllers/controller.hpp"
 #include "engine/episode.hpp"
 #include "engine/world.hpp"
+#include "evolution/genome.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>
@@ -27,17 +28,23 @@ std::string events(const engine::StepRecord& r) {
 
 void add_drive_command(CLI::App& app, Runner& run) {
   struct Args {
-    std::string maze, pose, wheels, robot, out;
+    std::string maze, pose, wheels, genome, robot, out, save_learnt;
     int start = -1;
     long long steps = 200;
+    bool learn = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("drive", "Drive one episode and print its trajectory as CSV");
   cmd->add_option("--maze", args->maze, "maze file (JSON)")->required();
   cmd->add_option("--start", args->start, "index of a start pose of the maze");
   cmd->add_option("--pose", args->pose, "start pose X,Y,HEADING_DEG instead of --start");
-  cmd->add_option("--wheels", args->wheels, "constant wheel speeds WL,WR in rad/s, each in [-max_wheel, max_wheel]")
-      ->required();
+  auto* wheels = cmd->add_option("--wheels", args->wheels,
+                                 "constant wheel speeds WL,WR in rad/s, each in [-max_wheel, max_wheel]");
+  auto* genome = cmd->add_option("--genome", args->genome, "drive with the controller of this genome file");
+  wheels->excludes(genome);
+  cmd->add_flag("--learn", args->learn, "run the episode as Interact #a: the controller learns (CPNC)");
+  cmd->add_option("--save-learnt", args->save_learnt,
+                  "with --learn: write the genome with the learnt first layer (Lamarckian write-back, A12)");
   cmd->add_option("--steps", args->steps, "step budget (max_steps)")->capture_default_str();
   cmd->add_option("--robot", args->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
   cmd->add_option("--out", args->out, "write the CSV to this file instead of standard output");
@@ -46,27 +53,41 @@ void add_drive_command(CLI::App& app, Runner& run) {
       const auto robot = load_robot(args->robot);
       const auto maze = load_maze_for(args->maze, robot);
       const auto start = choose_start(maze, robot, args->start, args->pose);
-      const auto w = parse_numbers(args->wheels, "--wheels (WL,WR)", 2);
-      for (double v : w) {
-        if (v < -robot.max_wheel || v > robot.max_wheel) {
-          throw InputError(fmt::format("--wheels {}: {} is out of range, allowed [{}, {}] rad/s", args->wheels, v,
-                                       -robot.max_wheel, robot.max_wheel));
-        }
-      }
+      if (args->wheels.empty() == args->genome.empty()) throw InputError("give exactly one of --wheels and --genome");
+      if (!args->save_learnt.empty() && !args->learn) throw InputError("--save-learnt needs --learn");
       if (args->steps < 1 || args->steps > 10'000'000) {
         throw InputError(fmt::format("--steps {}: allowed 1..10000000", args->steps));
       }
-      controllers::ConstantController controller(w[0], w[1]);
+      std::unique_ptr<controllers::Controller> controller;
+      evolution::Genome g;
+      if (!args->genome.empty()) {
+        g = evolution::load_genome(args->genome);
+        controller = g.kind_ref().build(g.genes, g.params);
+      } else {
+        const auto w = parse_numbers(args->wheels, "--wheels (WL,WR)", 2);
+        for (double v : w) {
+          if (v < -robot.max_wheel || v > robot.max_wheel) {
+            throw InputError(fmt::format("--wheels {}: {} is out of range, allowed [{}, {}] rad/s", args->wheels, v,
+                                         -robot.max_wheel, robot.max_wheel));
+          }
+        }
+        controller = std::make_unique<controllers::ConstantController>(w[0], w[1]);
+      }
       engine::EpisodeOptions options;
       options.max_steps = static_cast<int>(args->steps);
       options.record = true;
-      const auto result = engine::run_episode(maze, robot, start, controller, options);
+      options.learn = args->learn;
+      const auto result = engine::run_episode(maze, robot, start, *controller, options);
 
-      std::string csv = "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event\n";
+      // CPNC runs get a last column with the winning Kohonen neuron of each step.
+      const bool classes = !args->genome.empty() && controller->last_class() >= 0;
+      std::string csv = classes ? "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event,class\n"
+                                : "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event\n";
       for (const auto& r : result.trajectory) {
-        csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.step, exact(r.pose.x), exact(r.pose.y),
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}", r.step, exact(r.pose.x), exact(r.pose.y),
                            exact(r.pose.heading * 180.0 / std::numbers::pi), exact(r.wheel_left),
                            exact(r.wheel_right), exact(r.f1_term), exact(r.f2_term), events(r));
+        csv += classes ? fmt::format(",{}\n", r.controller_class) : "\n";
       }
       csv += fmt::format("# F1={} F2={} steps={} end={} touched={}\n", exact(result.f1), exact(result.f2),
                          result.steps, engine::to_string(result.end), result.touched.size());
@@ -76,6 +97,12 @@ void add_drive_command(CLI::App& app, Runner& run) {
         write_file_atomic(args->out, csv);
         std::cerr << fmt::format("evonav drive: {} steps, end={}, F1={:.4f}, F2={:.4f}; trajectory written to {}\n",
                                  result.steps, engine::to_string(result.end), result.f1, result.f2, args->out);
+      }
+      if (!args->save_learnt.empty()) {
+        controller->learnt_genes(g.genes);
+        g.objectives.reset();  // they belonged to the genome before learning
+        evolution::save_genome(args->save_learnt, g);
+        std::cerr << fmt::format("evonav drive: learnt genome written to {}\n", args->save_learnt);
       }
       return 0;
     };

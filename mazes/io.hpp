@@ -1,5 +1,5 @@
-// Reading hand-edited JSON files with messages that name the file, the field and what is allowed.
-// Shared by every loader (mazes, robot spec, genomes, configs): "FILE: FIELD: reason".
+// File input/output shared by every layer: reading hand-edited JSON with messages that name the file, the
+// field and what is allowed ("FILE: FIELD: reason"), and atomic writes (no partial output on failure).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -17,6 +17,10 @@ class InputError : public std::runtime_error {
 
 // Reads and parses a JSON file; throws InputError naming the file for a missing file or malformed JSON.
 nlohmann::json read_json_file(const std::string& path);
+
+// Writes `content` to `path` atomically (temporary file in the same folder, then rename). Throws InputError
+// naming the path if it cannot be written.
+void write_file_atomic(const std::string& path, const std::string& content);
 
 // A view of one JSON object inside a file, with typed, range-checked accessors.
 class JsonFields {

@@ -1,8 +1,10 @@
-#include "mazes/json_fields.hpp"
+#include "mazes/io.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -112,6 +114,30 @@ void JsonFields::only(std::initializer_list<const char*> known) const {
       allowed += allowed.empty() ? k : std::string(", ") + k;
     }
     if (!ok) fail(key, fmt::format("unknown field (allowed: {})", allowed));
+  }
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, expected a file path", path));
+  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(fmt::format("{}: cannot write (folder missing or not writable)", path));
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError(fmt::format("{}: write failed", path));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError(fmt::format("{}: cannot rename temporary file into place", path));
   }
 }
 

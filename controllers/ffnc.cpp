@@ -1,0 +1,47 @@
+#include "controllers/ffnc.hpp"
+
+#include <stdexcept>
+
+namespace evonav::controllers {
+
+Ffnc::Ffnc(std::span<const double> genes, const ControllerParams& params) {
+  const Layout l{params.neurons};
+  if (static_cast<int>(genes.size()) != l.count()) throw std::invalid_argument("ffnc: wrong gene count");
+  u_.resize(l.neurons, kInputs);
+  v_.resize(2, l.neurons);
+  for (int j = 0; j < l.neurons; ++j) {
+    for (int i = 0; i < kInputs; ++i) u_(j, i) = genes[l.first(j, i)];
+    for (int k = 0; k < 2; ++k) v_(k, j) = genes[l.second(j, k)];
+  }
+  slope_ = genes[l.slope()];
+}
+
+Wheels Ffnc::act(const Inputs& x) {
+  const Eigen::Map<const Eigen::Matrix<double, kInputs, 1>> in(x.data());
+  const Eigen::VectorXd h = (slope_ * (u_ * in)).unaryExpr([](double z) { return sigmoid(z); });
+  const Eigen::Vector2d o = (slope_ * (v_ * h)).unaryExpr([](double z) { return sigmoid(z); });
+  return {o[0] - 0.5, o[1] - 0.5};
+}
+
+namespace {
+
+class FfncKind final : public ControllerKind {
+ public:
+  std::string name() const override { return "ffnc"; }
+  int gene_count(const ControllerParams& p) const override { return Layout{p.neurons}.count(); }
+  std::vector<GeneBounds> bounds(const ControllerParams& p) const override {
+    const Layout l{p.neurons};
+    std::vector<GeneBounds> b(l.count(), {-1.0, 1.0});  // A9: first and second layer in [-1, 1]
+    b[l.slope()] = {kSlopeLo, kSlopeHi};
+    return b;
+  }
+  std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
+    return std::make_unique<Ffnc>(genes, p);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ControllerKind> make_ffnc_kind() { return std::make_unique<FfncKind>(); }
+
+}  // namespace evonav::controllers

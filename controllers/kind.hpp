@@ -1,0 +1,90 @@
+// Controller kinds (SPEC 5): what the engine and the evolution layer know of a controller type.
+// A kind has a name, a gene count and per-gene bounds for given parameters, a builder (genes -> controller),
+// optional lifetime learning, and optional hooks the evolution layer calls (which genes mutation may touch,
+// a crossover of its own). Register a new kind with KindRegistry::add(); nothing else changes.
+#pragma once
+
+#include "controllers/controller.hpp"
+
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace evonav::controllers {
+
+// A10: how the Kohonen winner is chosen.
+enum class WinnerRule { euclidean, dot };
+
+// Parameters of a kind. Each kind reads what it needs; `extra` carries parameters of kinds added from outside.
+struct ControllerParams {
+  int neurons = 9;                              // Kohonen / hidden neurons (paper: 9 are optimal)
+  WinnerRule winner = WinnerRule::euclidean;    // A10 switch
+  double alpha0 = 0.5;                          // A11: learning rate at step 0
+  double tau = 50.0;                            // A11: decay constant in steps, alpha_j = alpha0 exp(-j / tau)
+  bool lamarckian = true;                       // A12 switch: write the learnt first layer back into the genome
+  std::map<std::string, double> extra;
+};
+
+struct GeneBounds {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+// Operators the evolution layer lends to a kind's crossover: its random stream and its bounded SBX.
+class CrossoverOps {
+ public:
+  virtual ~CrossoverOps() = default;
+  virtual double uniform() = 0;  // in [0, 1)
+  // Bounded SBX on one pair of genes, in place (Deb's formula, the evolution layer's eta_c).
+  virtual void sbx(double& a, double& b, double lo, double hi) = 0;
+};
+
+// The phase of the paper's two-phase procedure a hook is called in (1 or 2); kinds without phases ignore it.
+struct CrossoverCall {
+  std::span<const double> parent1, parent2;
+  std::span<double> child1, child2;  // enter as copies of parent1 and parent2
+  int phase = 2;
+};
+
+class ControllerKind {
+ public:
+  virtual ~ControllerKind() = default;
+  virtual std::string name() const = 0;
+  virtual int gene_count(const ControllerParams& p) const = 0;
+  virtual std::vector<GeneBounds> bounds(const ControllerParams& p) const = 0;
+  virtual std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const = 0;
+  // Whether the kind learns during an episode (then evaluations run Interact #a before #b).
+  virtual bool learns() const { return false; }
+  // Which genes mutation may change in `phase` (default: all).
+  virtual std::vector<bool> mutable_genes(const ControllerParams& p, int /*phase*/) const {
+    return std::vector<bool>(gene_count(p), true);
+  }
+  // A crossover of the kind's own; return false to let the evolution layer use plain gene-wise SBX.
+  virtual bool crossover(const ControllerParams&, CrossoverCall&, CrossoverOps&) const { return false; }
+  // Checks the parameters; throws std::invalid_argument naming the offending one.
+  virtual void check(const ControllerParams& p) const;
+};
+
+// Kinds by name. The built-in `cpnc` and `ffnc` are always present.
+class KindRegistry {
+ public:
+  static KindRegistry& instance();
+  // Adds a kind; throws std::invalid_argument if the name is taken.
+  void add(std::unique_ptr<ControllerKind> kind);
+  // The kind called `name`; throws std::invalid_argument listing the known names.
+  const ControllerKind& get(const std::string& name) const;
+  const ControllerKind* find(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  KindRegistry();
+  std::map<std::string, std::unique_ptr<ControllerKind>> kinds_;
+};
+
+std::string to_string(WinnerRule rule);
+// "euclidean" or "dot"; throws std::invalid_argument otherwise.
+WinnerRule winner_rule_from_string(const std::string& s);
+
+}  // namespace evonav::controllers

@@ -1,0 +1,167 @@
+#include "evolution/genome.hpp"
+
+#include "mazes/io.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace evonav::evolution {
+
+using mazes::InputError;
+using mazes::JsonFields;
+
+const controllers::ControllerKind& Genome::kind_ref() const { return controllers::KindRegistry::instance().get(kind); }
+
+Genome random_genome(const std::string& kind, const controllers::ControllerParams& params, Rng& rng) {
+  Genome g;
+  g.kind = kind;
+  g.params = params;
+  const auto& k = g.kind_ref();
+  k.check(params);
+  for (const auto& b : k.bounds(params)) g.genes.push_back(rng.uniform(b.lo, b.hi));
+  return g;
+}
+
+void validate(const Genome& g, const std::string& where) {
+  const auto* kind = controllers::KindRegistry::instance().find(g.kind);
+  if (kind == nullptr) {
+    std::string known;
+    for (const auto& n : controllers::KindRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("{}: kind: unknown controller kind '{}' (known: {})", where, g.kind, known));
+  }
+  try {
+    kind->check(g.params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: params: {}", where, e.what()));
+  }
+  const auto bounds = kind->bounds(g.params);
+  if (g.genes.size() != bounds.size()) {
+    throw InputError(fmt::format("{}: genes: {} genes, but kind '{}' with {} neurons needs {}", where, g.genes.size(),
+                                 g.kind, g.params.neurons, bounds.size()));
+  }
+  for (std::size_t i = 0; i < g.genes.size(); ++i) {
+    const double v = g.genes[i];
+    if (!std::isfinite(v)) throw InputError(fmt::format("{}: genes[{}]: {} is not finite", where, i, v));
+    if (v < bounds[i].lo || v > bounds[i].hi) {
+      throw InputError(fmt::format("{}: genes[{}]: {} is outside the bounds [{}, {}] of kind '{}'", where, i, v,
+                                   bounds[i].lo, bounds[i].hi, g.kind));
+    }
+  }
+}
+
+nlohmann::json params_to_json(const controllers::ControllerParams& p) {
+  nlohmann::json j = {{"neurons", p.neurons},
+                      {"winner", controllers::to_string(p.winner)},
+                      {"alpha0", p.alpha0},
+                      {"tau", p.tau},
+                      {"lamarckian", p.lamarckian}};
+  for (const auto& [k, v] : p.extra) j["extra"][k] = v;
+  return j;
+}
+
+nlohmann::json to_json(const Genome& g) {
+  nlohmann::json j;
+  j["kind"] = g.kind;
+  j["params"] = params_to_json(g.params);
+  if (!g.genes.empty()) j["slope"] = g.genes.back();
+  j["genes"] = g.genes;
+  if (g.objectives) j["objectives"] = {{"f1", g.objectives->f1}, {"f2", g.objectives->f2}};
+  if (g.origin) {
+    j["origin"] = {{"run", g.origin->run},
+                   {"case", g.origin->case_name},
+                   {"generation", g.origin->generation},
+                   {"seed", g.origin->seed},
+                   {"start", g.origin->start}};
+  }
+  return j;
+}
+
+controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
+                                               const std::string& where) {
+  const JsonFields f(j, file, where);
+  f.only({"neurons", "winner", "alpha0", "tau", "lamarckian", "extra"});
+  controllers::ControllerParams p;
+  p.neurons = static_cast<int>(f.integer_or("neurons", p.neurons, 1, 1000));
+  const std::string winner = f.string_or("winner", controllers::to_string(p.winner));
+  try {
+    p.winner = controllers::winner_rule_from_string(winner);
+  } catch (const std::invalid_argument& e) {
+    f.fail("winner", e.what());
+  }
+  p.alpha0 = f.number_or("alpha0", p.alpha0, 0.0, 1.0);
+  p.tau = f.number_or("tau", p.tau, 1e-9, 1e12);
+  p.lamarckian = f.boolean_or("lamarckian", p.lamarckian);
+  if (f.has("extra")) {
+    const JsonFields e = f.object("extra");
+    for (const auto& [k, v] : e.json().items()) p.extra[k] = mazes::finite_number(v, e.field(k));
+  }
+  return p;
+}
+
+Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
+  const JsonFields f(j, file);
+  f.only({"kind", "params", "slope", "genes", "objectives", "origin"});
+  Genome g;
+  g.kind = f.string("kind");
+  if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
+  const auto& genes = f.require("genes");
+  if (!genes.is_array()) f.fail("genes", fmt::format("expected an array of numbers, got {}", mazes::type_name(genes)));
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    g.genes.push_back(mazes::finite_number(genes[i], fmt::format("{}: genes[{}]", file, i)));
+  }
+  validate(g, file);
+  if (f.has("slope")) {
+    const double s = f.number("slope", -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+    if (s != g.genes.back()) {
+      f.fail("slope", fmt::format("{} differs from the last gene genes[{}] = {} (the slope is that gene; edit it there)",
+                                  s, g.genes.size() - 1, g.genes.back()));
+    }
+  }
+  if (f.has("objectives")) {
+    const JsonFields o = f.object("objectives");
+    o.only({"f1", "f2"});
+    const double big = std::numeric_limits<double>::max();
+    g.objectives = Objectives{o.number("f1", -big, big), o.number("f2", -big, big)};
+  }
+  if (f.has("origin")) {
+    const JsonFields o = f.object("origin");
+    o.only({"run", "case", "generation", "seed", "start"});
+    Origin origin;
+    origin.run = o.string_or("run", "");
+    origin.case_name = o.string_or("case", "");
+    origin.generation = static_cast<int>(o.integer_or("generation", -1, -1, 1'000'000'000));
+    if (o.has("seed")) {
+      const auto& s = o.require("seed");
+      if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<long long>() >= 0)) {
+        o.fail("seed", "expected a non-negative integer");
+      }
+      origin.seed = s.get<std::uint64_t>();
+    }
+    origin.start = static_cast<int>(o.integer_or("start", -1, -1, 1'000'000));
+    g.origin = origin;
+  }
+  return g;
+}
+
+Genome load_genome(const std::string& path) { return genome_from_json(mazes::read_json_file(path), path); }
+
+std::string genome_text(const Genome& g) {
+  // One field per line in a fixed, readable order; each value compact.
+  const nlohmann::json j = to_json(g);
+  std::string out = "{\n";
+  bool first = true;
+  for (const char* key : {"kind", "params", "slope", "objectives", "origin", "genes"}) {
+    if (!j.contains(key)) continue;
+    out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
+    first = false;
+  }
+  return out + "\n}\n";
+}
+
+void save_genome(const std::string& path, const Genome& g) { mazes::write_file_atomic(path, genome_text(g)); }
+
+}  // namespace evonav::evolution

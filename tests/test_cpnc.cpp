@@ -1,0 +1,184 @@
+// CPNC forward pass, winner rule, learning and write-back against hand computations (SPEC 5).
+#include "controllers/cpnc.hpp"
+
+#include "evolution/random.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evonav::controllers;
+
+namespace {
+
+double sig(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+
+// Two neurons: W0 = 0.2 everywhere, W1 = 0.8 everywhere, G0 = (0.3, -0.6), G1 = (1.0, 0.5), slope 2.
+std::vector<double> two_neurons() {
+  std::vector<double> g(16 * 2 + 4 + 1);
+  for (int i = 0; i < 16; ++i) g[i] = 0.2;
+  for (int i = 16; i < 32; ++i) g[i] = 0.8;
+  g[32] = 0.3;
+  g[33] = -0.6;
+  g[34] = 1.0;
+  g[35] = 0.5;
+  g[36] = 2.0;
+  return g;
+}
+
+ControllerParams n(int neurons) {
+  ControllerParams p;
+  p.neurons = neurons;
+  return p;
+}
+
+Inputs filled(double v) {
+  Inputs x;
+  x.fill(v);
+  return x;
+}
+
+}  // namespace
+
+TEST(Cpnc, GeneLayoutIsA8) {
+  const Layout l{9};
+  EXPECT_EQ(l.count(), 163);
+  EXPECT_EQ(l.first(0, 0), 0);
+  EXPECT_EQ(l.first(3, 5), 53);
+  EXPECT_EQ(l.first(8, 15), 143);
+  EXPECT_EQ(l.second(0, 0), 144);
+  EXPECT_EQ(l.second(0, 1), 145);
+  EXPECT_EQ(l.second(4, 1), 153);
+  EXPECT_EQ(l.second(8, 1), 161);
+  EXPECT_EQ(l.slope(), 162);
+  EXPECT_EQ(Layout{4}.count(), 16 * 4 + 2 * 4 + 1);
+}
+
+TEST(Cpnc, ForwardPassByHand) {
+  Cpnc c(two_neurons(), n(2));
+  // x = 0.3: ||x - W0||^2 = 16 * 0.01, ||x - W1||^2 = 16 * 0.25 -> neuron 0 wins.
+  const auto w = c.act(filled(0.3));
+  EXPECT_EQ(c.last_class(), 0);
+  EXPECT_DOUBLE_EQ(w.left, sig(2.0 * 0.3) - 0.5);
+  EXPECT_DOUBLE_EQ(w.right, sig(2.0 * -0.6) - 0.5);
+  const auto w1 = c.act(filled(0.9));
+  EXPECT_EQ(c.last_class(), 1);
+  EXPECT_DOUBLE_EQ(w1.left, sig(2.0 * 1.0) - 0.5);
+  EXPECT_DOUBLE_EQ(w1.right, sig(2.0 * 0.5) - 0.5);
+}
+
+TEST(Cpnc, WhichGeneDrivesWhichWheel) {
+  // Changing genes[16n + 2j + k] changes wheel k of neuron j only.
+  auto g = two_neurons();
+  g[16 * 2 + 2 * 1 + 0] = -1.0;  // neuron 1, left wheel
+  Cpnc c(g, n(2));
+  const auto w1 = c.act(filled(0.9));
+  EXPECT_DOUBLE_EQ(w1.left, sig(-2.0) - 0.5);
+  EXPECT_DOUBLE_EQ(w1.right, sig(1.0) - 0.5);
+  const auto w0 = c.act(filled(0.3));
+  EXPECT_DOUBLE_EQ(w0.left, sig(0.6) - 0.5);
+}
+
+TEST(Cpnc, TiesGoToTheLowestIndex) {
+  // Three neurons: W0 far away, W1 and W2 mirror images about x = 0.5.
+  std::vector<double> g(16 * 3 + 6 + 1, 0.0);
+  for (int i = 0; i < 16; ++i) {
+    g[i] = 1.0;
+    g[16 + i] = 0.4;
+    g[32 + i] = 0.6;
+  }
+  g.back() = 1.0;
+  Cpnc c(g, n(3));
+  c.act(filled(0.5));
+  EXPECT_EQ(c.last_class(), 1);
+  std::vector<double> equal = two_neurons();
+  for (int i = 16; i < 32; ++i) equal[i] = 0.2;  // W1 == W0
+  Cpnc tie(equal, n(2));
+  tie.act(filled(0.7));
+  EXPECT_EQ(tie.last_class(), 0);
+}
+
+TEST(Cpnc, DotProductWinnerIsASwitch) {
+  ControllerParams p = n(2);
+  p.winner = WinnerRule::dot;
+  Cpnc c(two_neurons(), p);
+  c.act(filled(0.3));  // x.W0 = 16 * 0.06 < x.W1 = 16 * 0.24
+  EXPECT_EQ(c.last_class(), 1);
+}
+
+TEST(Cpnc, OneLearningStepMovesOnlyTheWinnerByAlphaTimesError) {
+  Cpnc c(two_neurons(), n(2));
+  Inputs x = filled(0.3);
+  x[5] = 0.9;
+  c.act(x);
+  ASSERT_EQ(c.last_class(), 0);
+  c.learn(x, 0);  // alpha_0 = 0.5
+  for (int i = 0; i < 16; ++i) EXPECT_DOUBLE_EQ(c.genes()[i], 0.2 + 0.5 * (x[i] - 0.2)) << i;
+  for (int i = 16; i < 37; ++i) EXPECT_EQ(c.genes()[i], two_neurons()[i]) << i;  // W1, G and s untouched
+  c.act(x);
+  c.learn(x, 10);  // alpha_10 = 0.5 exp(-10 / 50)
+  const double a = 0.5 * std::exp(-10.0 / 50.0);
+  const double w5 = 0.2 + 0.5 * (0.9 - 0.2);
+  EXPECT_DOUBLE_EQ(c.genes()[5], w5 + a * (0.9 - w5));
+}
+
+TEST(Cpnc, DecayScheduleIsA11) {
+  Cpnc c(two_neurons(), n(2));
+  EXPECT_DOUBLE_EQ(c.rate(0), 0.5);
+  EXPECT_DOUBLE_EQ(c.rate(50), 0.5 * std::exp(-1.0));
+  EXPECT_DOUBLE_EQ(c.rate(199), 0.5 * std::exp(-199.0 / 50.0));
+  ControllerParams p = n(2);
+  p.alpha0 = 0.3;
+  p.tau = 10;
+  Cpnc d(two_neurons(), p);
+  EXPECT_DOUBLE_EQ(d.rate(20), 0.3 * std::exp(-2.0));
+}
+
+TEST(Cpnc, LearningStaysWithinBounds) {
+  ControllerParams p = n(9);
+  p.alpha0 = 1.0;
+  evonav::evolution::Rng rng(7);
+  std::vector<double> g(163);
+  for (auto& v : g) v = rng.uniform();
+  Cpnc c(g, p);
+  for (int step = 0; step < 500; ++step) {
+    Inputs x;
+    for (auto& v : x) v = rng.uniform() < 0.3 ? (rng.coin() ? 1.0 : 0.0) : rng.uniform();
+    c.act(x);
+    c.learn(x, step % 3);
+  }
+  for (int i = 0; i < 144; ++i) {
+    EXPECT_GE(c.genes()[i], 0.0);
+    EXPECT_LE(c.genes()[i], 1.0);
+  }
+}
+
+TEST(Cpnc, WriteBackCopiesTheLearntFirstLayerOnly) {
+  Cpnc c(two_neurons(), n(2));
+  const Inputs x = filled(0.6);
+  c.act(x);
+  c.learn(x, 0);
+  std::vector<double> genes(37, -7.0);
+  c.learnt_genes(genes);
+  for (int i = 0; i < 32; ++i) EXPECT_EQ(genes[i], c.genes()[i]);
+  for (int i = 32; i < 37; ++i) EXPECT_EQ(genes[i], -7.0);
+}
+
+TEST(Cpnc, KindBoundsAndMutableGenes) {
+  const auto kind = make_cpnc_kind();
+  const auto b = kind->bounds(n(9));
+  ASSERT_EQ(b.size(), 163u);
+  EXPECT_EQ(b[0].lo, 0.0);
+  EXPECT_EQ(b[143].hi, 1.0);
+  EXPECT_EQ(b[144].lo, -1.0);
+  EXPECT_EQ(b[161].hi, 1.0);
+  EXPECT_EQ(b[162].lo, 0.5);
+  EXPECT_EQ(b[162].hi, 5.0);
+  const auto m = kind->mutable_genes(n(9), 1);
+  EXPECT_EQ(std::count(m.begin(), m.end(), true), 19);  // 18 Grossberg + slope
+  EXPECT_FALSE(m[143]);
+  EXPECT_TRUE(m[144]);
+  EXPECT_TRUE(kind->learns());
+  EXPECT_THROW(kind->check([] { auto p = n(9); p.tau = 0; return p; }()), std::invalid_argument);
+  EXPECT_THROW(kind->check(n(0)), std::invalid_argument);
+}
