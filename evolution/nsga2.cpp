@@ -1,0 +1,232 @@
+#include "evolution/nsga2.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace evonav::evolution {
+
+bool dominates(const Objs& a, const Objs& b) {
+  bool better = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] > b[k]) return false;
+    better = better || a[k] < b[k];
+  }
+  return better;
+}
+
+std::vector<std::vector<int>> non_dominated_sort(const std::vector<Objs>& objs, std::vector<int>* rank_out) {
+  const int n = static_cast<int>(objs.size());
+  std::vector<std::vector<int>> dominated(n);
+  std::vector<int> count(n, 0), rank(n, 0);
+  std::vector<std::vector<int>> fronts(1);
+  for (int p = 0; p < n; ++p) {
+    for (int q = p + 1; q < n; ++q) {
+      if (dominates(objs[p], objs[q])) {
+        dominated[p].push_back(q);
+        ++count[q];
+      } else if (dominates(objs[q], objs[p])) {
+        dominated[q].push_back(p);
+        ++count[p];
+      }
+    }
+  }
+  for (int p = 0; p < n; ++p) {
+    if (count[p] == 0) fronts[0].push_back(p);
+  }
+  for (std::size_t i = 0; i < fronts.size() && !fronts[i].empty(); ++i) {
+    std::vector<int> next;
+    for (int p : fronts[i]) {
+      rank[p] = static_cast<int>(i);
+      for (int q : dominated[p]) {
+        if (--count[q] == 0) next.push_back(q);
+      }
+    }
+    std::sort(next.begin(), next.end());
+    if (!next.empty()) fronts.push_back(std::move(next));
+  }
+  if (fronts.back().empty()) fronts.pop_back();
+  if (rank_out) *rank_out = std::move(rank);
+  return fronts;
+}
+
+std::vector<double> crowding_distance(const std::vector<Objs>& objs, const std::vector<int>& front) {
+  const int m = static_cast<int>(front.size());
+  std::vector<double> d(m, 0.0);
+  if (m == 0) return d;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (m <= 2) return std::vector<double>(m, inf);
+  std::vector<int> order(m);
+  for (std::size_t k = 0; k < objs[front[0]].size(); ++k) {
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return objs[front[a]][k] < objs[front[b]][k]; });
+    const double lo = objs[front[order.front()]][k], hi = objs[front[order.back()]][k];
+    if (!(hi > lo)) continue;  // constant objective (e.g. the held one of a SOOP): no information
+    d[order.front()] = inf;
+    d[order.back()] = inf;
+    for (int i = 1; i + 1 < m; ++i) {
+      d[order[i]] += (objs[front[order[i + 1]]][k] - objs[front[order[i - 1]]][k]) / (hi - lo);
+    }
+  }
+  return d;
+}
+
+int tournament(const std::vector<int>& rank, const std::vector<double>& crowding, Rng& rng) {
+  const auto n = static_cast<std::uint64_t>(rank.size());
+  const int a = static_cast<int>(rng.below(n));
+  int b = static_cast<int>(rng.below(n - 1));
+  if (b >= a) ++b;  // two distinct members
+  if (rank[a] != rank[b]) return rank[a] < rank[b] ? a : b;
+  if (crowding[a] != crowding[b]) return crowding[a] > crowding[b] ? a : b;
+  return rng.coin() ? a : b;
+}
+
+void rank_and_crowding(const std::vector<Objs>& objs, std::vector<int>& rank, std::vector<double>& crowding) {
+  const auto fronts = non_dominated_sort(objs, &rank);
+  crowding.assign(objs.size(), 0.0);
+  for (const auto& f : fronts) {
+    const auto d = crowding_distance(objs, f);
+    for (std::size_t i = 0; i < f.size(); ++i) crowding[f[i]] = d[i];
+  }
+}
+
+Survivors survive(const std::vector<Objs>& objs, int n) {
+  if (n > static_cast<int>(objs.size())) throw std::invalid_argument("survive: more survivors than candidates");
+  Survivors s;
+  std::vector<int> rank;
+  const auto fronts = non_dominated_sort(objs, &rank);
+  for (const auto& f : fronts) {
+    const auto d = crowding_distance(objs, f);
+    std::vector<int> order(f.size());
+    std::iota(order.begin(), order.end(), 0);
+    const int room = n - static_cast<int>(s.index.size());
+    if (static_cast<int>(f.size()) > room) {
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] > d[b]; });
+      order.resize(room);
+    }
+    for (int i : order) {
+      s.index.push_back(f[i]);
+      s.rank.push_back(rank[f[i]]);
+      s.crowding.push_back(d[i]);
+    }
+    if (static_cast<int>(s.index.size()) == n) break;
+  }
+  // As in Deb's reference code, the crowding of the cut front is the one computed over the whole front.
+  return s;
+}
+
+void sbx_pair(double& a, double& b, double lo, double hi, double eta, Rng& rng) {
+  constexpr double kEps = 1.0e-14;
+  if (rng.uniform() > 0.5) return;
+  if (std::abs(a - b) <= kEps) return;
+  const double y1 = std::min(a, b), y2 = std::max(a, b);
+  const double u = rng.uniform();
+  const double expo = 1.0 / (eta + 1.0);
+  const auto betaq = [&](double beta) {
+    const double alpha = 2.0 - std::pow(beta, -(eta + 1.0));
+    return u <= 1.0 / alpha ? std::pow(u * alpha, expo) : std::pow(1.0 / (2.0 - u * alpha), expo);
+  };
+  double c1 = 0.5 * ((y1 + y2) - betaq(1.0 + 2.0 * (y1 - lo) / (y2 - y1)) * (y2 - y1));
+  double c2 = 0.5 * ((y1 + y2) + betaq(1.0 + 2.0 * (hi - y2) / (y2 - y1)) * (y2 - y1));
+  c1 = std::clamp(c1, lo, hi);
+  c2 = std::clamp(c2, lo, hi);
+  if (rng.uniform() <= 0.5) {
+    a = c2;
+    b = c1;
+  } else {
+    a = c1;
+    b = c2;
+  }
+}
+
+double polynomial_mutation(double x, double lo, double hi, double eta, Rng& rng) {
+  if (!(hi > lo)) return x;
+  const double d1 = (x - lo) / (hi - lo), d2 = (hi - x) / (hi - lo);
+  const double u = rng.uniform();
+  const double pow_m = 1.0 / (eta + 1.0);
+  double dq;
+  if (u <= 0.5) {
+    const double v = 2.0 * u + (1.0 - 2.0 * u) * std::pow(1.0 - d1, eta + 1.0);
+    dq = std::pow(v, pow_m) - 1.0;
+  } else {
+    const double v = 2.0 * (1.0 - u) + 2.0 * (u - 0.5) * std::pow(1.0 - d2, eta + 1.0);
+    dq = 1.0 - std::pow(v, pow_m);
+  }
+  return std::clamp(x + dq * (hi - lo), lo, hi);
+}
+
+double hypervolume_max2d(std::vector<std::pair<double, double>> pts, std::pair<double, double> ref) {
+  // Sweep by the first objective, best first; each point adds the strip above the best second objective so far.
+  std::erase_if(pts, [&](const auto& p) { return !(p.first > ref.first && p.second > ref.second); });
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second > b.second;
+  });
+  double area = 0.0, best2 = ref.second;
+  for (const auto& [f1, f2] : pts) {
+    if (f2 > best2) {
+      area += (f1 - ref.first) * (f2 - best2);
+      best2 = f2;
+    }
+  }
+  return area;
+}
+
+double hypervolume_min2d(std::vector<std::pair<double, double>> pts, std::pair<double, double> ref) {
+  for (auto& p : pts) p = {-p.first, -p.second};
+  return hypervolume_max2d(std::move(pts), {-ref.first, -ref.second});
+}
+
+Nsga2Result nsga2(const Problem& problem, const Nsga2Options& o) {
+  const int nv = static_cast<int>(problem.lo.size());
+  if (o.population < 2) throw std::invalid_argument("nsga2: population must be >= 2");
+  if (nv == 0 || problem.hi.size() != problem.lo.size()) throw std::invalid_argument("nsga2: bad bounds");
+  const double pm = o.mutation_probability < 0 ? 1.0 / nv : o.mutation_probability;
+  Rng init = stream(o.seed, "initial");
+  std::vector<std::vector<double>> pop(o.population, std::vector<double>(nv));
+  std::vector<Objs> f(o.population, Objs(problem.objectives));
+  for (int i = 0; i < o.population; ++i) {
+    for (int v = 0; v < nv; ++v) pop[i][v] = init.uniform(problem.lo[v], problem.hi[v]);
+    problem.evaluate(pop[i], f[i]);
+  }
+  std::vector<int> rank;
+  std::vector<double> crowd;
+  rank_and_crowding(f, rank, crowd);
+  for (int g = 1; g <= o.generations; ++g) {
+    Rng sel = stream(o.seed, "tournament", g), cx = stream(o.seed, "crossover", g), mut = stream(o.seed, "mutation", g);
+    std::vector<std::vector<double>> kids;
+    while (static_cast<int>(kids.size()) < o.population) {
+      auto c1 = pop[tournament(rank, crowd, sel)];
+      auto c2 = pop[tournament(rank, crowd, sel)];
+      if (cx.uniform() < o.crossover_probability) {
+        for (int v = 0; v < nv; ++v) sbx_pair(c1[v], c2[v], problem.lo[v], problem.hi[v], o.eta_c, cx);
+      }
+      for (auto* c : {&c1, &c2}) {
+        for (int v = 0; v < nv; ++v) {
+          if (mut.uniform() < pm) (*c)[v] = polynomial_mutation((*c)[v], problem.lo[v], problem.hi[v], o.eta_m, mut);
+        }
+      }
+      kids.push_back(std::move(c1));
+      if (static_cast<int>(kids.size()) < o.population) kids.push_back(std::move(c2));  // odd: drop one child
+    }
+    std::vector<std::vector<double>> all = pop;
+    std::vector<Objs> fall = f;
+    for (auto& k : kids) {
+      Objs fk(problem.objectives);
+      problem.evaluate(k, fk);
+      all.push_back(std::move(k));
+      fall.push_back(std::move(fk));
+    }
+    const auto s = survive(fall, o.population);
+    for (int i = 0; i < o.population; ++i) {
+      pop[i] = all[s.index[i]];
+      f[i] = fall[s.index[i]];
+    }
+    rank = s.rank;
+    crowd = s.crowding;
+  }
+  return {pop, f, rank};
+}
+
+}  // namespace evonav::evolution

@@ -1,0 +1,80 @@
+// NSGA-II building blocks (Deb et al. 2002) and a generic optimiser for box-bounded real problems.
+// Objectives are MINIMISED here (Deb's convention); the robot procedure negates F1 and F2.
+#pragma once
+
+#include "evolution/random.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace evonav::evolution {
+
+using Objs = std::vector<double>;
+
+// a dominates b: no worse in every objective and better in one (minimisation).
+bool dominates(const Objs& a, const Objs& b);
+
+// Fast non-dominated sorting: fronts of indices into `objs`, best first. rank[i] = front of i (0-based).
+std::vector<std::vector<int>> non_dominated_sort(const std::vector<Objs>& objs, std::vector<int>* rank = nullptr);
+
+// Crowding distance of the members of one front (same order as `front`); boundary points get +infinity.
+// An objective with zero range contributes nothing.
+std::vector<double> crowding_distance(const std::vector<Objs>& objs, const std::vector<int>& front);
+
+// Binary tournament: two distinct random members; lower rank wins, then larger crowding, then a fair coin.
+int tournament(const std::vector<int>& rank, const std::vector<double>& crowding, Rng& rng);
+
+// Elitist survival: the indices of the best `n` of `objs` by rank, the last front cut by crowding distance
+// (larger first, ties by index). Also returns rank and crowding of the survivors (in the returned order).
+struct Survivors {
+  std::vector<int> index;
+  std::vector<int> rank;
+  std::vector<double> crowding;
+};
+Survivors survive(const std::vector<Objs>& objs, int n);
+
+// Rank and crowding of a whole population (for the next tournament).
+void rank_and_crowding(const std::vector<Objs>& objs, std::vector<int>& rank, std::vector<double>& crowding);
+
+// Deb's bounded SBX on one pair of genes (the reference NSGA-II code): with probability 0.5 the pair is
+// recombined with distribution index eta (children clamped to [lo, hi], then swapped with probability 0.5);
+// otherwise both are left as they are.
+void sbx_pair(double& a, double& b, double lo, double hi, double eta, Rng& rng);
+
+// Deb's bounded polynomial mutation of one gene with distribution index eta (always mutates; the caller
+// decides with the mutation probability).
+double polynomial_mutation(double x, double lo, double hi, double eta, Rng& rng);
+
+// Area dominated by `points` (any order, dominated points allowed) with respect to `ref`, MAXIMISING both
+// objectives: points not better than ref in both objectives contribute nothing. The S-measure of the paper
+// is hypervolume_max2d(front, {0, 0}).
+double hypervolume_max2d(std::vector<std::pair<double, double>> points, std::pair<double, double> ref = {0.0, 0.0});
+// The same for minimisation (ZDT convention), e.g. reference (1.1, 1.1).
+double hypervolume_min2d(std::vector<std::pair<double, double>> points, std::pair<double, double> ref);
+
+// A generic NSGA-II for box-bounded real problems with any number of objectives (minimised).
+struct Problem {
+  std::vector<double> lo, hi;  // bounds per variable
+  int objectives = 2;
+  std::function<void(const std::vector<double>& x, Objs& f)> evaluate;
+};
+
+struct Nsga2Options {
+  int population = 100;
+  int generations = 250;       // offspring generations after the initial population
+  double crossover_probability = 0.9;  // per pair of parents
+  double eta_c = 20.0;
+  double eta_m = 20.0;
+  double mutation_probability = -1.0;  // per gene; < 0 means 1 / number of variables
+  std::uint64_t seed = 1;
+};
+
+struct Nsga2Result {
+  std::vector<std::vector<double>> x;
+  std::vector<Objs> f;
+  std::vector<int> rank;
+};
+
+Nsga2Result nsga2(const Problem& problem, const Nsga2Options& options);
+
+}  // namespace evonav::evolution
