@@ -49,6 +49,65 @@ void Cpnc::learnt_genes(std::span<double> genes) const {
   std::copy(genes_.begin(), genes_.begin() + layout_.second_begin(), genes.begin());
 }
 
+std::vector<int> match_classes(std::span<const double> p1, std::span<const double> p2, const Layout& l,
+                               const std::vector<int>& order) {
+  std::vector<int> match(l.neurons, -1);
+  std::vector<bool> taken(l.neurons, false);
+  for (int i : order) {
+    int best = -1;
+    double best_d = 0.0;
+    for (int m = 0; m < l.neurons; ++m) {
+      if (taken[m]) continue;
+      double d = 0.0;
+      for (int k = 0; k < kInputs; ++k) {
+        const double e = p1[l.first(i, k)] - p2[l.first(m, k)];
+        d += e * e;
+      }
+      if (best < 0 || d < best_d) {
+        best = m;
+        best_d = d;
+      }
+    }
+    match[i] = best;
+    taken[best] = true;
+  }
+  return match;
+}
+
+void cpnc_crossover(const ControllerParams& params, CrossoverCall& call, CrossoverOps& ops) {
+  const Layout l{params.neurons};
+  auto& c1 = call.child1;
+  auto& c2 = call.child2;
+  if (call.phase == 1) {
+    if (ops.uniform() >= call.probability) return;
+    for (int j = 0; j < l.neurons; ++j) {
+      for (int k = 0; k < 2; ++k) ops.sbx(c1[l.second(j, k)], c2[l.second(j, k)], kSecondLo, kSecondHi);
+    }
+    ops.sbx(c1[l.slope()], c2[l.slope()], kSlopeLo, kSlopeHi);  // A14
+    return;
+  }
+  // A random order of parent 1's neurons (Fisher-Yates on the evolution layer's stream).
+  std::vector<int> order(l.neurons);
+  for (int i = 0; i < l.neurons; ++i) order[i] = i;
+  for (int i = l.neurons - 1; i > 0; --i) {
+    const int r = std::min(i, static_cast<int>(ops.uniform() * (i + 1)));
+    std::swap(order[i], order[r]);
+  }
+  const auto match = match_classes(call.parent1, call.parent2, l, order);
+  for (int i : order) {
+    if (ops.uniform() >= call.probability) continue;
+    const int m = match[i];
+    for (int k = 0; k < 2; ++k) ops.sbx(c1[l.second(i, k)], c2[l.second(m, k)], kSecondLo, kSecondHi);
+    for (int d = 0; d < kInputs; ++d) {
+      double& a = c1[l.first(i, d)];
+      double& b = c2[l.first(m, d)];
+      if (params.kohonen_crossover == KohonenCrossover::sbx) ops.sbx(a, b, 0.0, 1.0);
+      else if (params.kohonen_crossover == KohonenCrossover::swap) std::swap(a, b);
+    }
+  }
+  ops.sbx(c1[l.slope()], c2[l.slope()], kSlopeLo, kSlopeHi);
+}
+
 namespace {
 
 class CpncKind final : public ControllerKind {
@@ -66,6 +125,10 @@ class CpncKind final : public ControllerKind {
     return std::make_unique<Cpnc>(genes, p);
   }
   bool learns() const override { return true; }
+  bool crossover(const ControllerParams& p, CrossoverCall& call, CrossoverOps& ops) const override {
+    cpnc_crossover(p, call, ops);
+    return true;
+  }
   // The Kohonen layer changes only by learning and crossover: mutation touches Grossberg and slope genes.
   std::vector<bool> mutable_genes(const ControllerParams& p, int) const override {
     const Layout l{p.neurons};

@@ -34,6 +34,21 @@ class Cpnc final : public Controller {
   int winner_ = -1;
 };
 
+// Class matching of the phase-2 crossover (paper 3.5, Figure 5): the neurons of parent 1, taken in `order`, are
+// each matched to the nearest (Euclidean on Kohonen vectors, ties to the lowest index) not yet matched neuron of
+// parent 2. Returns match[i] = the neuron of parent 2 matched to neuron i of parent 1.
+std::vector<int> match_classes(std::span<const double> parent1, std::span<const double> parent2, const Layout& layout,
+                               const std::vector<int>& order);
+
+// The CPNC crossover (the kind's hook).
+//   phase 1 (EA#1): with the given probability, SBX on every Grossberg weight paired by neuron index and on the
+//     slope (A14); the Kohonen layers are copied (child 1 from parent 1, child 2 from parent 2).
+//   phase 2 (EA#2): neurons are class-matched in a random order; each matched pair is crossed with the given
+//     probability: SBX on its Grossberg weights and, per params.kohonen_crossover (A16), SBX on / swap of / no
+//     change to its Kohonen vectors. The slope is SBX-crossed in every call. Child 1 keeps parent 1's neuron
+//     order, child 2 parent 2's.
+void cpnc_crossover(const ControllerParams& params, CrossoverCall& call, CrossoverOps& ops);
+
 std::unique_ptr<ControllerKind> make_cpnc_kind();
 
 }  // namespace evonav::controllers

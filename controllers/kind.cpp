@@ -54,4 +54,20 @@ WinnerRule winner_rule_from_string(const std::string& s) {
   throw std::invalid_argument("winner rule '" + s + "' is unknown (allowed: euclidean, dot)");
 }
 
+std::string to_string(KohonenCrossover mode) {
+  switch (mode) {
+    case KohonenCrossover::sbx: return "sbx";
+    case KohonenCrossover::keep: return "keep";
+    case KohonenCrossover::swap: return "swap";
+  }
+  return "?";
+}
+
+KohonenCrossover kohonen_crossover_from_string(const std::string& s) {
+  if (s == "sbx") return KohonenCrossover::sbx;
+  if (s == "keep") return KohonenCrossover::keep;
+  if (s == "swap") return KohonenCrossover::swap;
+  throw std::invalid_argument("kohonen_crossover '" + s + "' is unknown (allowed: sbx, keep, swap)");
+}
+
 }  // namespace evonav::controllers

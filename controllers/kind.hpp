@@ -16,6 +16,8 @@ namespace evonav::controllers {
 
 // A10: how the Kohonen winner is chosen.
 enum class WinnerRule { euclidean, dot };
+// A16: what the phase-2 class-matched crossover does to a matched pair's Kohonen vectors.
+enum class KohonenCrossover { sbx, keep, swap };
 
 // Parameters of a kind. Each kind reads what it needs; `extra` carries parameters of kinds added from outside.
 struct ControllerParams {
@@ -24,6 +26,7 @@ struct ControllerParams {
   double alpha0 = 0.5;                          // A11: learning rate at step 0
   double tau = 50.0;                            // A11: decay constant in steps, alpha_j = alpha0 exp(-j / tau)
   bool lamarckian = true;                       // A12 switch: write the learnt first layer back into the genome
+  KohonenCrossover kohonen_crossover = KohonenCrossover::sbx;  // A16 switch
   std::map<std::string, double> extra;
 };
 
@@ -41,11 +44,14 @@ class CrossoverOps {
   virtual void sbx(double& a, double& b, double lo, double hi) = 0;
 };
 
-// The phase of the paper's two-phase procedure a hook is called in (1 or 2); kinds without phases ignore it.
+// One crossover of two parents. `phase` is the phase of the paper's two-phase procedure (1 or 2; kinds without
+// phases ignore it); `probability` the configured crossover probability of that phase, which the kind applies
+// as it sees fit (CPNC: per pair of parents in phase 1, per matched neuron pair in phase 2).
 struct CrossoverCall {
   std::span<const double> parent1, parent2;
   std::span<double> child1, child2;  // enter as copies of parent1 and parent2
   int phase = 2;
+  double probability = 1.0;
 };
 
 class ControllerKind {
@@ -84,6 +90,9 @@ class KindRegistry {
 };
 
 std::string to_string(WinnerRule rule);
+std::string to_string(KohonenCrossover mode);
+// "sbx", "keep" or "swap"; throws std::invalid_argument otherwise.
+KohonenCrossover kohonen_crossover_from_string(const std::string& s);
 // "euclidean" or "dot"; throws std::invalid_argument otherwise.
 WinnerRule winner_rule_from_string(const std::string& s);
 

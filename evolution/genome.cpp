@@ -58,7 +58,8 @@ nlohmann::json params_to_json(const controllers::ControllerParams& p) {
                       {"winner", controllers::to_string(p.winner)},
                       {"alpha0", p.alpha0},
                       {"tau", p.tau},
-                      {"lamarckian", p.lamarckian}};
+                      {"lamarckian", p.lamarckian},
+                      {"kohonen_crossover", controllers::to_string(p.kohonen_crossover)}};
   for (const auto& [k, v] : p.extra) j["extra"][k] = v;
   return j;
 }
@@ -83,7 +84,7 @@ nlohmann::json to_json(const Genome& g) {
 controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
                                                const std::string& where) {
   const JsonFields f(j, file, where);
-  f.only({"neurons", "winner", "alpha0", "tau", "lamarckian", "extra"});
+  f.only({"neurons", "winner", "alpha0", "tau", "lamarckian", "kohonen_crossover", "extra"});
   controllers::ControllerParams p;
   p.neurons = static_cast<int>(f.integer_or("neurons", p.neurons, 1, 1000));
   const std::string winner = f.string_or("winner", controllers::to_string(p.winner));
@@ -95,6 +96,12 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
   p.alpha0 = f.number_or("alpha0", p.alpha0, 0.0, 1.0);
   p.tau = f.number_or("tau", p.tau, 1e-9, 1e12);
   p.lamarckian = f.boolean_or("lamarckian", p.lamarckian);
+  try {
+    p.kohonen_crossover = controllers::kohonen_crossover_from_string(
+        f.string_or("kohonen_crossover", controllers::to_string(p.kohonen_crossover)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("kohonen_crossover", e.what());
+  }
   if (f.has("extra")) {
     const JsonFields e = f.object("extra");
     for (const auto& [k, v] : e.json().items()) p.extra[k] = mazes::finite_number(v, e.field(k));

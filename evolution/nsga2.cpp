@@ -113,7 +113,6 @@ Survivors survive(const std::vector<Objs>& objs, int n) {
     }
     if (static_cast<int>(s.index.size()) == n) break;
   }
-  // As in Deb's reference code, the crowding of the cut front is the one computed over the whole front.
   return s;
 }
 
@@ -223,8 +222,7 @@ Nsga2Result nsga2(const Problem& problem, const Nsga2Options& o) {
       pop[i] = all[s.index[i]];
       f[i] = fall[s.index[i]];
     }
-    rank = s.rank;
-    crowd = s.crowding;
+    rank_and_crowding(f, rank, crowd);
   }
   return {pop, f, rank};
 }

@@ -25,7 +25,9 @@ std::vector<double> crowding_distance(const std::vector<Objs>& objs, const std::
 int tournament(const std::vector<int>& rank, const std::vector<double>& crowding, Rng& rng);
 
 // Elitist survival: the indices of the best `n` of `objs` by rank, the last front cut by crowding distance
-// (larger first, ties by index). Also returns rank and crowding of the survivors (in the returned order).
+// (larger first, ties by index), with each survivor's rank and crowding in the merged set. The next tournament
+// uses rank and crowding recomputed over the survivors (rank_and_crowding), so that a population alone,
+// as stored in a checkpoint, determines the next generation.
 struct Survivors {
   std::vector<int> index;
   std::vector<int> rank;

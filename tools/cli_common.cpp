@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <numbers>
 
@@ -89,6 +90,12 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
                                  pose_text, robot.radius, c < 0 ? "lies inside" : "overlaps or touches", maze.name, c));
   }
   return p;
+}
+
+std::string default_maze(const std::string& name) {
+  const std::string local = "mazes/" + name + ".json";
+  if (std::filesystem::exists(local)) return local;
+  return std::string(EVONAV_SOURCE_DIR) + "/" + local;
 }
 
 std::string exact(double v) {

@@ -38,9 +38,13 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
 // Full-precision decimal text of a double (shortest form that reads back to the same value).
 std::string exact(double v);
 
+// A bundled maze ("training", "testing"): mazes/NAME.json if it exists here, else the one in the source tree.
+std::string default_maze(const std::string& name);
+
 // Registration of each subcommand (one file each).
 void add_sense_command(CLI::App& app, Runner& run);
 void add_drive_command(CLI::App& app, Runner& run);
 void add_genome_command(CLI::App& app, Runner& run);
+void add_evolve_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

@@ -1,0 +1,145 @@
+#include "evolution/config.hpp"
+
+#include "evolution/genome.hpp"
+#include "mazes/io.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace evonav::evolution {
+
+using mazes::InputError;
+using mazes::JsonFields;
+
+std::string to_string(Mode m) {
+  switch (m) {
+    case Mode::moop: return "moop";
+    case Mode::soop_f1: return "soop-f1";
+    case Mode::soop_f2: return "soop-f2";
+  }
+  return "?";
+}
+
+Mode mode_from_string(const std::string& s) {
+  if (s == "moop") return Mode::moop;
+  if (s == "soop-f1") return Mode::soop_f1;
+  if (s == "soop-f2") return Mode::soop_f2;
+  throw std::invalid_argument("mode '" + s + "' is unknown (allowed: moop, soop-f1, soop-f2)");
+}
+
+std::string EvolutionConfig::case_name() const { return controller + "-" + to_string(mode); }
+
+nlohmann::json to_json(const EvolutionConfig& c) {
+  nlohmann::json j;
+  j["controller"] = c.controller;
+  j["mode"] = to_string(c.mode);
+  j["params"] = params_to_json(c.params);
+  j["population"] = c.population;
+  j["groups"] = c.groups;
+  j["generations_phase1"] = c.generations_phase1;
+  j["generations_phase2"] = c.generations_phase2;
+  j["crossover_phase1"] = c.crossover_phase1;
+  j["crossover_phase2"] = c.crossover_phase2;
+  j["eta_c"] = c.eta_c;
+  j["eta_m"] = c.eta_m;
+  j["mutation_probability"] = c.mutation_probability;
+  j["max_steps"] = c.max_steps;
+  j["target_score"] = c.target_score;
+  j["starts"] = c.starts == StartAssignment::inherit ? "inherit" : "all";
+  j["reevaluate_survivors"] = c.reevaluate_survivors;
+  j["seed"] = c.seed;
+  j["name"] = c.name;
+  j["maze_file"] = c.maze_file;
+  if (!c.maze.name.empty()) j["maze"] = mazes::to_json(c.maze);
+  j["robot"] = engine::to_json(c.robot);
+  return j;
+}
+
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig c) {
+  const JsonFields f(j, file);
+  f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
+          "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
+          "target_score", "starts", "reevaluate_survivors", "seed", "name", "maze_file", "maze", "robot", "version",
+          "comment"});
+  c.controller = f.string_or("controller", c.controller);
+  if (f.has("mode")) {
+    try {
+      c.mode = mode_from_string(f.string("mode"));
+    } catch (const std::invalid_argument& e) {
+      f.fail("mode", e.what());
+    }
+  }
+  if (f.has("params")) {
+    // Start from the current params so a partial "params" object overrides only what it names.
+    nlohmann::json merged = params_to_json(c.params);
+    merged.update(f.require("params"));
+    c.params = params_from_json(merged, file, "params");
+  }
+  c.population = static_cast<int>(f.integer_or("population", c.population, 2, 100000));
+  c.groups = static_cast<int>(f.integer_or("groups", c.groups, 1, 1000));
+  c.generations_phase1 = static_cast<int>(f.integer_or("generations_phase1", c.generations_phase1, 0, 1000000));
+  c.generations_phase2 = static_cast<int>(f.integer_or("generations_phase2", c.generations_phase2, 0, 1000000));
+  c.crossover_phase1 = f.number_or("crossover_phase1", c.crossover_phase1, 0.0, 1.0);
+  c.crossover_phase2 = f.number_or("crossover_phase2", c.crossover_phase2, 0.0, 1.0);
+  c.eta_c = f.number_or("eta_c", c.eta_c, 0.0, 1000.0);
+  c.eta_m = f.number_or("eta_m", c.eta_m, 0.0, 1000.0);
+  c.mutation_probability = f.number_or("mutation_probability", c.mutation_probability, 0.0, 1.0);
+  c.max_steps = static_cast<int>(f.integer_or("max_steps", c.max_steps, 1, 1000000));
+  c.target_score = f.number_or("target_score", c.target_score, 0.0, 1e9);
+  if (f.has("starts")) {
+    const auto s = f.string("starts");
+    if (s != "inherit" && s != "all") f.fail("starts", fmt::format("'{}' is unknown (allowed: inherit, all)", s));
+    c.starts = s == "inherit" ? StartAssignment::inherit : StartAssignment::all;
+  }
+  c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
+  if (f.has("seed")) {
+    const auto& s = f.require("seed");
+    if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<long long>() >= 0)) {
+      f.fail("seed", fmt::format("expected a non-negative integer, got {}", s.dump()));
+    }
+    c.seed = s.get<std::uint64_t>();
+  }
+  c.name = f.string_or("name", c.name);
+  if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
+  if (f.has("maze")) {
+    c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
+    c.maze_file = f.string_or("maze_file", c.maze_file);
+  } else if (f.has("maze_file") || c.maze.name.empty()) {
+    c.maze_file = f.string_or("maze_file", c.maze_file);
+    c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
+  }
+  validate(c, file);
+  return c;
+}
+
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file) {
+  const EvolutionConfig defaults;
+  return config_from_json(j, file, defaults);
+}
+
+void validate(const EvolutionConfig& c, const std::string& where) {
+  const auto* kind = controllers::KindRegistry::instance().find(c.controller);
+  if (kind == nullptr) {
+    std::string known;
+    for (const auto& n : controllers::KindRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("{}: controller: unknown controller kind '{}' (known: {})", where, c.controller, known));
+  }
+  try {
+    kind->check(c.params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: params: {}", where, e.what()));
+  }
+  if (c.population < 2) throw InputError(fmt::format("{}: population: {} must be >= 2", where, c.population));
+  if (c.groups < 1 || c.population / c.groups < 2) {
+    throw InputError(fmt::format("{}: groups: {} groups of a population of {} leave fewer than 2 per group", where,
+                                 c.groups, c.population));
+  }
+  if (c.generations() < 1) {
+    throw InputError(fmt::format("{}: generations_phase1 + generations_phase2 must be >= 1", where));
+  }
+  if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
+}
+
+}  // namespace evonav::evolution

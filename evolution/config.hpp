@@ -1,0 +1,59 @@
+// Every number and switch of an evolution run (SPEC 6), with the paper's defaults. JSON in config files and in
+// RUN/config.json; `evonav config defaults` prints the defaults.
+#pragma once
+
+#include "controllers/kind.hpp"
+#include "engine/robot.hpp"
+#include "mazes/maze.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace evonav::evolution {
+
+enum class Mode { moop, soop_f1, soop_f2 };
+// A15: where an individual is evaluated in phase 2.
+enum class StartAssignment { inherit, all };
+
+struct EvolutionConfig {
+  std::string controller = "cpnc";
+  Mode mode = Mode::moop;
+  controllers::ControllerParams params;
+  int population = 56;
+  int groups = 4;                       // phase 1: group g evolves on its own from start g (mod the maze's starts)
+  int generations_phase1 = 50;
+  int generations_phase2 = 250;
+  double crossover_phase1 = 1.0;        // CPNC: per pair of parents; plain SBX: per pair of parents
+  double crossover_phase2 = 0.5;        // CPNC: per class-matched neuron pair; plain SBX: per pair of parents
+  double eta_c = 20.0;
+  double eta_m = 20.0;
+  double mutation_probability = 0.0;    // per mutable gene; 0 means 1 / (number of mutable genes) (A13)
+  int max_steps = 200;
+  double target_score = 50.0;           // H
+  StartAssignment starts = StartAssignment::inherit;  // A15 switch
+  bool reevaluate_survivors = false;    // A19 switch
+  std::uint64_t seed = 1;
+  std::string name = "run";             // label written into the origin of saved genomes
+  std::string maze_file = "mazes/training.json";
+  mazes::Maze maze;                     // loaded from maze_file (and embedded in RUN/config.json)
+  engine::RobotSpec robot;
+
+  int generations() const { return generations_phase1 + generations_phase2; }
+  std::string case_name() const;        // "cpnc-moop", ...
+};
+
+std::string to_string(Mode m);
+Mode mode_from_string(const std::string& s);  // throws std::invalid_argument listing the allowed modes
+
+// The whole config as JSON (the maze embedded under "maze").
+nlohmann::json to_json(const EvolutionConfig& c);
+// Applies the fields present in `j` on top of `base`; validates everything. `file` names the source in messages.
+// A "maze" object is used as is; otherwise "maze_file" is loaded.
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file);  // on top of the defaults
+// Checks the whole config (ranges, kind, groups vs population); throws mazes::InputError naming the field.
+void validate(const EvolutionConfig& c, const std::string& where);
+
+}  // namespace evonav::evolution

@@ -1,0 +1,311 @@
+#include "evolution/procedure.hpp"
+
+#include "evolution/nsga2.hpp"
+#include "mazes/io.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace evonav::evolution {
+
+namespace {
+
+class Ops final : public controllers::CrossoverOps {
+ public:
+  Ops(Rng& rng, double eta) : rng_(rng), eta_(eta) {}
+  double uniform() override { return rng_.uniform(); }
+  void sbx(double& a, double& b, double lo, double hi) override { sbx_pair(a, b, lo, hi, eta_, rng_); }
+
+ private:
+  Rng& rng_;
+  double eta_;
+};
+
+engine::EpisodeOptions episode_options(const EvolutionConfig& c) {
+  engine::EpisodeOptions o;
+  o.max_steps = c.max_steps;
+  o.target_score = c.target_score;
+  return o;
+}
+
+}  // namespace
+
+Evolution::Evolution(EvolutionConfig config)
+    : config_(std::move(config)),
+      kind_(&controllers::KindRegistry::instance().get(config_.controller)),
+      evaluator_(config_.maze, config_.robot, episode_options(config_)) {
+  validate(config_, "config");
+  const auto bounds = kind_->bounds(config_.params);
+  const auto gs = groups(1);
+  for (int g = 0; g < static_cast<int>(gs.size()); ++g) {
+    Rng rng = stream(config_.seed, "initial", static_cast<std::uint64_t>(g));
+    for (int i = gs[g].first; i < gs[g].second; ++i) {
+      Individual ind;
+      ind.id = state_.next_id++;
+      ind.start = g % static_cast<int>(config_.maze.starts.size());
+      for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
+      state_.population.push_back(std::move(ind));
+    }
+  }
+}
+
+Evolution::Evolution(EvolutionConfig config, EvolutionState state)
+    : config_(std::move(config)),
+      kind_(&controllers::KindRegistry::instance().get(config_.controller)),
+      evaluator_(config_.maze, config_.robot, episode_options(config_)),
+      state_(std::move(state)) {
+  validate(config_, "config");
+  const std::size_t genes = kind_->bounds(config_.params).size();
+  if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
+    throw mazes::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
+                                        state_.population.size(), config_.population));
+  }
+  for (const auto& ind : state_.population) {
+    if (ind.genes.size() != genes) throw mazes::InputError("checkpoint: a member has the wrong gene count");
+  }
+}
+
+std::vector<std::pair<int, int>> Evolution::groups(int phase) const {
+  const int n = config_.population;
+  if (phase == 2 || config_.groups == 1) return {{0, n}};
+  std::vector<std::pair<int, int>> out;
+  const int base = n / config_.groups, extra = n % config_.groups;
+  int begin = 0;
+  for (int g = 0; g < config_.groups; ++g) {
+    const int size = base + (g < extra ? 1 : 0);
+    out.push_back({begin, begin + size});
+    begin += size;
+  }
+  return out;
+}
+
+Objs Evolution::selection_objectives(const Individual& ind) const {
+  // NSGA-II minimises; the held objective of a SOOP is the constant 0 (paper 3.5).
+  switch (config_.mode) {
+    case Mode::moop: return {-ind.f1, -ind.f2};
+    case Mode::soop_f1: return {-ind.f1, 0.0};
+    case Mode::soop_f2: return {0.0, -ind.f2};
+  }
+  return {};
+}
+
+EvalRequest Evolution::request_for(const Individual& ind) const {
+  EvalRequest r;
+  r.genes = ind.genes;
+  r.own_start = ind.start;
+  if (config_.starts == StartAssignment::all) {
+    for (int s = 0; s < static_cast<int>(config_.maze.starts.size()); ++s) r.starts.push_back(s);
+  } else {
+    r.starts = {ind.start};
+  }
+  return r;
+}
+
+void Evolution::apply(Individual& ind, const Evaluation& e) const {
+  ind.f1 = e.f1;
+  ind.f2 = e.f2;
+  ind.touches = e.touches;
+  ind.genes = e.genes;
+}
+
+std::vector<Individual> Evolution::offspring(const std::vector<Individual>& members, int generation, int group) const {
+  const int phase = phase_of(generation);
+  const auto g = static_cast<std::uint64_t>(generation), grp = static_cast<std::uint64_t>(group);
+  Rng sel = stream(config_.seed, "tournament", g, grp);
+  Rng cx = stream(config_.seed, "crossover", g, grp);
+  Rng mut = stream(config_.seed, "mutation", g, grp);
+  std::vector<Objs> objs;
+  for (const auto& m : members) objs.push_back(selection_objectives(m));
+  std::vector<int> rank;
+  std::vector<double> crowd;
+  rank_and_crowding(objs, rank, crowd);
+
+  const auto bounds = kind_->bounds(config_.params);
+  const auto mask = kind_->mutable_genes(config_.params, phase);
+  const auto mutable_count = std::count(mask.begin(), mask.end(), true);
+  const double pm = config_.mutation_probability > 0.0 ? config_.mutation_probability
+                                                       : 1.0 / static_cast<double>(std::max<long>(1, mutable_count));
+  const double pc = phase == 1 ? config_.crossover_phase1 : config_.crossover_phase2;
+  Ops ops(cx, config_.eta_c);
+
+  std::vector<Individual> kids;
+  const int n = static_cast<int>(members.size());
+  while (static_cast<int>(kids.size()) < n) {
+    const Individual& p1 = members[tournament(rank, crowd, sel)];
+    const Individual& p2 = members[tournament(rank, crowd, sel)];
+    Individual c1 = p1, c2 = p2;
+    controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
+    if (!kind_->crossover(config_.params, call, ops) && cx.uniform() < pc) {
+      for (std::size_t i = 0; i < bounds.size(); ++i) sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
+    }
+    for (Individual* c : {&c1, &c2}) {
+      for (std::size_t i = 0; i < bounds.size(); ++i) {
+        if (mask[i] && mut.uniform() < pm) {
+          c->genes[i] = polynomial_mutation(c->genes[i], bounds[i].lo, bounds[i].hi, config_.eta_m, mut);
+        }
+      }
+      c->f1 = c->f2 = 0.0;
+      c->touches = 0;
+    }
+    kids.push_back(std::move(c1));  // child k inherits the start point of parent k (A15)
+    if (static_cast<int>(kids.size()) < n) kids.push_back(std::move(c2));  // an odd count drops one child
+  }
+  return kids;
+}
+
+GenerationRecord Evolution::step() {
+  const int generation = state_.generation + 1;
+  const int phase = phase_of(generation);
+  auto& pop = state_.population;
+  GenerationRecord rec;
+
+  // Members evaluated this generation: the random population at g = 1, every member with A19.
+  std::vector<char> member_evaluated(pop.size(), 0);
+  if (generation == 1 || config_.reevaluate_survivors) {
+    std::vector<EvalRequest> reqs;
+    for (const auto& ind : pop) reqs.push_back(request_for(ind));
+    const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
+    for (std::size_t i = 0; i < pop.size(); ++i) apply(pop[i], res[i]);
+    std::fill(member_evaluated.begin(), member_evaluated.end(), 1);
+    state_.evaluations += static_cast<long long>(pop.size());
+  }
+
+  const auto gs = groups(phase);
+  std::vector<std::vector<Individual>> kids(gs.size());
+  std::vector<Individual> all_kids;
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    const std::vector<Individual> members(pop.begin() + gs[g].first, pop.begin() + gs[g].second);
+    kids[g] = offspring(members, generation, static_cast<int>(g));
+    for (auto& k : kids[g]) k.id = state_.next_id++;
+  }
+  std::vector<EvalRequest> reqs;
+  for (const auto& ks : kids) {
+    for (const auto& k : ks) reqs.push_back(request_for(k));
+  }
+  const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
+  state_.evaluations += static_cast<long long>(res.size());
+  std::size_t r = 0;
+  for (auto& ks : kids) {
+    for (auto& k : ks) apply(k, res[r++]);
+  }
+
+  std::vector<Individual> next;
+  next.reserve(pop.size());
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    std::vector<Individual> merged(pop.begin() + gs[g].first, pop.begin() + gs[g].second);
+    const std::size_t members = merged.size();
+    merged.insert(merged.end(), kids[g].begin(), kids[g].end());
+    std::vector<Objs> objs;
+    for (const auto& m : merged) objs.push_back(selection_objectives(m));
+    std::vector<int> rank;
+    non_dominated_sort(objs, &rank);
+    const auto s = survive(objs, static_cast<int>(members));
+    std::vector<char> survived(merged.size(), 0);
+    for (int i : s.index) survived[i] = 1;
+    for (std::size_t i = 0; i < merged.size(); ++i) {
+      const bool evaluated = i >= members || member_evaluated[gs[g].first + i];
+      if (evaluated) rec.rows.push_back({merged[i].id, merged[i].start, merged[i].f1, merged[i].f2, rank[i], survived[i] != 0});
+    }
+    for (int i : s.index) next.push_back(std::move(merged[i]));
+  }
+  pop = std::move(next);
+  state_.generation = generation;
+  rec.summary = summarise(generation);
+  return rec;
+}
+
+std::vector<int> Evolution::first_front() const {
+  std::vector<Objs> objs;
+  for (const auto& ind : state_.population) objs.push_back({-ind.f1, -ind.f2});
+  auto fronts = non_dominated_sort(objs);
+  return fronts.empty() ? std::vector<int>{} : fronts[0];
+}
+
+int Evolution::best(bool f2) const {
+  int b = 0;
+  for (int i = 1; i < static_cast<int>(state_.population.size()); ++i) {
+    const auto& p = state_.population[i];
+    const auto& q = state_.population[b];
+    if ((f2 ? p.f2 : p.f1) > (f2 ? q.f2 : q.f1)) b = i;
+  }
+  return b;
+}
+
+Summary Evolution::summarise(int generation) const {
+  Summary s;
+  s.generation = generation;
+  s.phase = phase_of(generation);
+  s.evaluations = state_.evaluations;
+  const auto& pop = state_.population;
+  s.best_f1 = pop[best(false)].f1;
+  s.best_f2 = pop[best(true)].f2;
+  std::vector<std::pair<double, double>> front;
+  for (int i : first_front()) front.push_back({pop[i].f1, pop[i].f2});
+  s.front_size = static_cast<int>(front.size());
+  s.s_measure = hypervolume_max2d(front);
+  int reached = 0;
+  for (const auto& p : pop) {
+    s.mean_f1 += p.f1;
+    s.mean_f2 += p.f2;
+    reached += p.touches > 0;
+  }
+  s.mean_f1 /= static_cast<double>(pop.size());
+  s.mean_f2 /= static_cast<double>(pop.size());
+  s.reached_fraction = static_cast<double>(reached) / static_cast<double>(pop.size());
+  return s;
+}
+
+Genome Evolution::genome_of(const Individual& ind) const {
+  Genome g;
+  g.kind = config_.controller;
+  g.params = config_.params;
+  g.genes = ind.genes;
+  g.objectives = Objectives{ind.f1, ind.f2};
+  g.origin = Origin{config_.name, config_.case_name(), state_.generation, config_.seed, ind.start};
+  return g;
+}
+
+nlohmann::json to_json(const EvolutionState& s) {
+  nlohmann::json j;
+  j["generation"] = s.generation;
+  j["next_id"] = s.next_id;
+  j["evaluations"] = s.evaluations;
+  j["population"] = nlohmann::json::array();
+  for (const auto& ind : s.population) {
+    j["population"].push_back({{"id", ind.id},
+                               {"start", ind.start},
+                               {"f1", ind.f1},
+                               {"f2", ind.f2},
+                               {"touches", ind.touches},
+                               {"genes", ind.genes}});
+  }
+  return j;
+}
+
+EvolutionState state_from_json(const nlohmann::json& j, const std::string& file) {
+  try {
+    EvolutionState s;
+    s.generation = j.at("generation").get<int>();
+    s.next_id = j.at("next_id").get<std::uint64_t>();
+    s.evaluations = j.at("evaluations").get<long long>();
+    for (const auto& p : j.at("population")) {
+      Individual ind;
+      ind.id = p.at("id").get<std::uint64_t>();
+      ind.start = p.at("start").get<int>();
+      ind.f1 = p.at("f1").get<double>();
+      ind.f2 = p.at("f2").get<double>();
+      ind.touches = p.at("touches").get<int>();
+      ind.genes = p.at("genes").get<std::vector<double>>();
+      s.population.push_back(std::move(ind));
+    }
+    return s;
+  } catch (const nlohmann::json::exception& e) {
+    throw mazes::InputError(fmt::format("{}: not a valid checkpoint ({})", file, e.what()));
+  }
+}
+
+}  // namespace evonav::evolution

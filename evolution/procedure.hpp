@@ -1,0 +1,107 @@
+// The paper's evolutionary procedure (SPEC 6, paper 3.5 and Figure 4) for any controller kind.
+//
+// Generation g = 1 .. P1 + P2. At g = 1 the random population is evaluated. Every generation then makes one
+// offspring per member by binary tournament, crossover (the kind's hook or plain gene-wise SBX) and polynomial
+// mutation of the kind's mutable genes, evaluates the offspring, and keeps the best of members + offspring
+// (NSGA-II survival on the selection objectives). In phase 1 (g <= P1) each group does this on its own, from its
+// own start point; in phase 2 the groups are one population and an offspring inherits the start point of its
+// parent (child k from parent k, A15). Selection objectives: moop (F1, F2); soop-f1 (F1, 0); soop-f2 (0, F2).
+//
+// Random streams (SPEC 8), all from the run seed: "initial" (per group), "tournament", "crossover", "mutation"
+// (per generation and group). Nothing else draws random numbers, so a run is a pure function of its config.
+#pragma once
+
+#include "evolution/config.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace evonav::evolution {
+
+struct Individual {
+  std::uint64_t id = 0;
+  std::vector<double> genes;
+  double f1 = 0.0;
+  double f2 = 0.0;
+  int start = 0;     // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
+  int touches = 0;   // targets touched in its last Interact #b
+};
+
+// One evaluation of a generation, for RUN/generations.csv.
+struct EvalRow {
+  std::uint64_t id = 0;
+  int start = 0;
+  double f1 = 0.0, f2 = 0.0;
+  int rank = 0;        // NSGA-II rank in the merged members + offspring of its group
+  bool survived = false;
+};
+
+struct Summary {
+  int generation = 0;
+  int phase = 1;
+  double best_f1 = 0.0, best_f2 = 0.0;
+  double s_measure = 0.0;   // area dominated by the (F1, F2) first front of the population, reference (0, 0)
+  int front_size = 0;
+  double mean_f1 = 0.0, mean_f2 = 0.0;
+  double reached_fraction = 0.0;  // share of the population that touched a target in Interact #b
+  long long evaluations = 0;      // cumulative
+};
+
+struct GenerationRecord {
+  Summary summary;
+  std::vector<EvalRow> rows;
+};
+
+// Everything needed to continue a run bit-identically (with its config).
+struct EvolutionState {
+  int generation = 0;  // completed generations
+  std::uint64_t next_id = 0;
+  long long evaluations = 0;
+  std::vector<Individual> population;
+};
+
+class Evolution {
+ public:
+  explicit Evolution(EvolutionConfig config);
+  Evolution(EvolutionConfig config, EvolutionState state);
+
+  bool done() const { return state_.generation >= config_.generations(); }
+  int generation() const { return state_.generation; }
+  int phase_of(int generation) const { return generation <= config_.generations_phase1 ? 1 : 2; }
+  // Runs the next generation.
+  GenerationRecord step();
+
+  const EvolutionConfig& config() const { return config_; }
+  const EvolutionState& state() const { return state_; }
+  const std::vector<Individual>& population() const { return state_.population; }
+  // Indices of the (F1, F2) non-dominated members, in population order.
+  std::vector<int> first_front() const;
+  // The member with the largest F1 (or F2); ties to the lowest index.
+  int best(bool f2) const;
+  // A member as a genome file with objectives and origin.
+  Genome genome_of(const Individual& ind) const;
+
+  // [begin, end) of each group in `phase`.
+  std::vector<std::pair<int, int>> groups(int phase) const;
+
+ private:
+  std::vector<double> selection_objectives(const Individual& ind) const;
+  EvalRequest request_for(const Individual& ind) const;
+  void apply(Individual& ind, const Evaluation& e) const;
+  std::vector<Individual> offspring(const std::vector<Individual>& members, int generation, int group) const;
+  Summary summarise(int generation) const;
+
+  EvolutionConfig config_;
+  const controllers::ControllerKind* kind_;
+  Evaluator evaluator_;
+  EvolutionState state_;
+};
+
+nlohmann::json to_json(const EvolutionState& s);
+EvolutionState state_from_json(const nlohmann::json& j, const std::string& file);
+
+}  // namespace evonav::evolution

@@ -1,0 +1,153 @@
+#include "evolution/run.hpp"
+
+#include "mazes/io.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+
+namespace evonav::evolution {
+
+namespace fs = std::filesystem;
+using mazes::InputError;
+
+namespace {
+
+const char* kGenerationsHeader = "generation,individual,group,f1,f2,rank,survived\n";
+const char* kSummaryHeader =
+    "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations\n";
+
+std::string num(double v) {
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+
+void append(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  out << text;
+  out.flush();
+  if (!out) throw InputError(fmt::format("{}: write failed", path));
+}
+
+std::string rows_text(int generation, const GenerationRecord& rec) {
+  std::string out;
+  for (const auto& r : rec.rows) {
+    out += fmt::format("{},{},{},{},{},{},{}\n", generation, r.id, r.start, num(r.f1), num(r.f2), r.rank,
+                       r.survived ? 1 : 0);
+  }
+  return out;
+}
+
+std::string summary_text(const Summary& s) {
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", s.generation, s.phase, num(s.best_f1), num(s.best_f2),
+                     num(s.s_measure), s.front_size, num(s.mean_f1), num(s.mean_f2), num(s.reached_fraction),
+                     s.evaluations);
+}
+
+std::string genomes_text(const Evolution& evo, const std::vector<int>& members) {
+  std::string out = fmt::format("{{\"generation\": {}, \"case\": \"{}\", \"individuals\": [\n", evo.generation(),
+                                evo.config().case_name());
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    out += to_json(evo.genome_of(evo.population()[members[i]])).dump();
+    out += i + 1 < members.size() ? ",\n" : "\n";
+  }
+  return out + "]}\n";
+}
+
+void write_checkpoint(const std::string& dir, const Evolution& evo, bool complete) {
+  nlohmann::json j = to_json(evo.state());
+  j["complete"] = complete;
+  j["files"] = {{"generations.csv", fs::file_size(path_in(dir, "generations.csv"))},
+                {"summary.csv", fs::file_size(path_in(dir, "summary.csv"))}};
+  mazes::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n");
+}
+
+void write_final(const std::string& dir, const Evolution& evo) {
+  std::vector<int> all(evo.population().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  mazes::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
+  mazes::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
+  save_genome(path_in(dir, "best_f1.json"), evo.genome_of(evo.population()[evo.best(false)]));
+  save_genome(path_in(dir, "best_f2.json"), evo.genome_of(evo.population()[evo.best(true)]));
+}
+
+bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
+  const std::string gen_csv = path_in(dir, "generations.csv"), sum_csv = path_in(dir, "summary.csv");
+  while (!evo.done()) {
+    const auto rec = evo.step();
+    append(gen_csv, rows_text(evo.generation(), rec));
+    append(sum_csv, summary_text(rec.summary));
+    write_checkpoint(dir, evo, false);
+    if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
+    if (!evo.done() && hooks.should_stop && hooks.should_stop()) return false;
+  }
+  write_final(dir, evo);
+  write_checkpoint(dir, evo, true);
+  return true;
+}
+
+nlohmann::json read_checkpoint(const std::string& dir) { return mazes::read_json_file(path_in(dir, "checkpoint.json")); }
+
+}  // namespace
+
+bool has_run(const std::string& dir) { return fs::exists(path_in(dir, "config.json")); }
+
+bool run_complete(const std::string& dir) {
+  if (!fs::exists(path_in(dir, "checkpoint.json"))) return false;
+  return read_checkpoint(dir).value("complete", false);
+}
+
+EvolutionConfig load_run_config(const std::string& dir) {
+  const auto path = path_in(dir, "config.json");
+  return config_from_json(mazes::read_json_file(path), path);
+}
+
+bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks) {
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("{}: exists and is not a folder", dir));
+  if (has_run(dir)) {
+    throw InputError(fmt::format("{}: already holds a run (continue it with --resume {}, or choose another --out)", dir, dir));
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create the run folder ({})", dir, ec.message()));
+  validate(config, "config");
+  Evolution evo(config);
+  nlohmann::json cj = to_json(config);
+  cj["version"] = EVONAV_VERSION;
+  mazes::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
+  mazes::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+  mazes::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
+  return run_loop(dir, evo, hooks);
+}
+
+bool resume_run(const std::string& dir, const RunHooks& hooks) {
+  if (!has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
+  const EvolutionConfig config = load_run_config(dir);
+  if (!fs::exists(path_in(dir, "checkpoint.json"))) {
+    // Interrupted before the first generation finished: start over in place.
+    mazes::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
+    mazes::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+    Evolution evo(config);
+    return run_loop(dir, evo, hooks);
+  }
+  const auto cp = read_checkpoint(dir);
+  if (cp.value("complete", false)) return true;
+  for (const char* name : {"generations.csv", "summary.csv"}) {
+    const auto want = cp.at("files").at(name).get<std::uintmax_t>();
+    const auto path = path_in(dir, name);
+    if (!fs::exists(path) || fs::file_size(path) < want) {
+      throw InputError(fmt::format("{}: shorter than its checkpoint says; the run folder is damaged", path));
+    }
+    fs::resize_file(path, want);  // drop rows of a generation that did not reach its checkpoint
+  }
+  Evolution evo(config, state_from_json(cp, path_in(dir, "checkpoint.json")));
+  return run_loop(dir, evo, hooks);
+}
+
+}  // namespace evonav::evolution

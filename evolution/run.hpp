@@ -1,0 +1,43 @@
+// A run folder (DESIGN "Output layout of a run"): an evolution that writes its records as it goes, checkpoints
+// after every generation and can be resumed to end with files byte-identical to an uninterrupted run.
+//
+//   RUN/config.json       every parameter and switch, the seed, the maze, the program version
+//   RUN/generations.csv   generation,individual,group,f1,f2,rank,survived   one row per evaluation
+//                         (individual = its id; group = the start point it was evaluated from; rank = NSGA-II rank
+//                         among members + offspring of its group; survived = 1 if it entered the population)
+//   RUN/summary.csv       generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,
+//                         evaluations
+//   RUN/population.json   final population (genome files with objectives and origin)
+//   RUN/front.json        final (F1, F2) first front; RUN/best_f1.json, RUN/best_f2.json the best members
+//   RUN/checkpoint.json   state after the last finished generation, and the CSV lengths that go with it
+// CSV rows are appended per generation; the checkpoint (written atomically after them) records how long the CSVs
+// were, and a resume cuts them back to that length, so nothing half-written survives an interruption.
+#pragma once
+
+#include "evolution/config.hpp"
+#include "evolution/procedure.hpp"
+
+#include <functional>
+#include <string>
+
+namespace evonav::evolution {
+
+struct RunHooks {
+  // Called after every finished (and checkpointed) generation.
+  std::function<void(const Evolution&, const Summary&)> on_generation;
+  // Polled after every generation; true stops the run there (its checkpoint is kept).
+  std::function<bool()> should_stop;
+};
+
+// Starts a new run in `dir` (created if missing; refused if it already holds a run or is a file).
+// Returns true when the run completed, false when should_stop ended it early.
+bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks = {});
+// Continues the run in `dir` from its checkpoint (a completed run returns true at once).
+bool resume_run(const std::string& dir, const RunHooks& hooks = {});
+// Whether `dir` holds a run, and whether it is complete.
+bool has_run(const std::string& dir);
+bool run_complete(const std::string& dir);
+// The config stored in a run folder.
+EvolutionConfig load_run_config(const std::string& dir);
+
+}  // namespace evonav::evolution

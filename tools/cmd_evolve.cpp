@@ -1,0 +1,161 @@
+// `evonav evolve`: one evolution run into a run folder, with progress, checkpoints, clean interruption and
+// --resume. `evonav config defaults`: the full default config as JSON.
+#include "evolution/run.hpp"
+#include "tools/cli_common.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+namespace evonav::tools {
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60) : fmt::format("{}:{:02}", s / 60, s % 60);
+}
+
+}  // namespace
+
+void install_stop_signals() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+int stop_signal() { return g_signal; }
+
+std::unique_ptr<tbb::global_control> limit_threads(int threads) {
+  if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
+  const int n = threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
+  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
+}
+
+std::pair<int, int> parse_generations(const std::string& text) {
+  const auto plus = text.find('+');
+  const auto bad = [&] {
+    return InputError(fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250)", text));
+  };
+  if (plus == std::string::npos) throw bad();
+  const auto p1 = parse_indices(text.substr(0, plus), "--generations");
+  const auto p2 = parse_indices(text.substr(plus + 1), "--generations");
+  if (p1.size() != 1 || p2.size() != 1) throw bad();
+  if (p1[0] + p2[0] < 1) throw InputError(fmt::format("--generations '{}': needs at least one generation", text));
+  return {p1[0], p2[0]};
+}
+
+void add_evolve_command(CLI::App& app, Runner& run) {
+  struct Args {
+    std::string controller, mode, out, generations, config, maze, resume;
+    std::uint64_t seed = 1;
+    int threads = 0;
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("evolve", "Evolve controllers with the paper's procedure into a run folder");
+  cmd->add_option("--controller", a->controller, "controller kind: cpnc, ffnc, ... (default cpnc)");
+  cmd->add_option("--mode", a->mode, "moop, soop-f1 or soop-f2 (default moop)");
+  auto* seed = cmd->add_option("--seed", a->seed, "run seed (default 1)");
+  cmd->add_option("--out", a->out, "run folder to create");
+  cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations, e.g. 50+250 (default)");
+  cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
+  cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
+  cmd->add_option("--maze", a->maze, "maze file (default mazes/training.json)");
+  cmd->add_option("--resume", a->resume, "continue the interrupted run in this folder");
+  cmd->add_flag("--quiet", a->quiet, "no progress line and no final summary");
+  cmd->callback([&run, a, seed] {
+    run = [a, seed] {
+      const auto threads = limit_threads(a->threads);
+      const bool resuming = !a->resume.empty();
+      if (resuming && (!a->out.empty() || !a->config.empty() || !a->controller.empty() || !a->mode.empty() ||
+                       !a->generations.empty() || !a->maze.empty() || seed->count() > 0)) {
+        throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
+      }
+      if (!resuming && a->out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
+      evolution::EvolutionConfig config;
+      std::string dir = resuming ? a->resume : a->out;
+      if (resuming) {
+        config = evolution::load_run_config(dir);
+      } else {
+        nlohmann::json j = nlohmann::json::object();
+        std::string source = "command line";
+        if (!a->config.empty()) {
+          j = mazes::read_json_file(a->config);
+          source = a->config;
+        }
+        if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
+        if (!a->controller.empty()) j["controller"] = a->controller;
+        if (!a->mode.empty()) j["mode"] = a->mode;
+        if (seed->count() > 0) j["seed"] = a->seed;
+        if (!a->generations.empty()) {
+          const auto [p1, p2] = parse_generations(a->generations);
+          j["generations_phase1"] = p1;
+          j["generations_phase2"] = p2;
+        }
+        if (!a->maze.empty()) {
+          j.erase("maze");
+          j["maze_file"] = a->maze;
+        }
+        if (!j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = default_maze("training");
+        config = evolution::config_from_json(j, source);
+      }
+
+      const bool tty = ::isatty(2) != 0 && !a->quiet;
+      const auto t0 = std::chrono::steady_clock::now();
+      int done_here = 0;
+      evolution::RunHooks hooks;
+      hooks.should_stop = [] { return stop_signal() != 0; };
+      hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
+        ++done_here;
+        if (!tty) return;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const int total = evo.config().generations();
+        const double eta = elapsed / done_here * (total - s.generation);
+        const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
+        std::cerr << fmt::format("\r{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s | ETA {}   ",
+                                 evo.config().case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2,
+                                 s.s_measure, rate, clock_text(eta))
+                  << std::flush;
+      };
+      install_stop_signals();
+      const bool complete = resuming ? evolution::resume_run(dir, hooks) : evolution::start_run(dir, config, hooks);
+      if (tty) std::cerr << "\n";
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!complete) {
+        const int sig = stop_signal();
+        std::cerr << fmt::format("evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
+                                 "generation.\nResume with: evonav evolve --resume {}\n",
+                                 sig == SIGINT ? "SIGINT" : "SIGTERM", dir, dir);
+        return 128 + (sig != 0 ? sig : SIGINT);
+      }
+      if (!a->quiet) {
+        std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
+                                 config.case_name(), done_here, elapsed, dir);
+      }
+      return 0;
+    };
+  });
+
+  auto* cfg = app.add_subcommand("config", "Show configuration");
+  cfg->require_subcommand(1);
+  auto* defaults = cfg->add_subcommand("defaults", "Print the full default evolution config as JSON");
+  defaults->callback([&run] {
+    run = [] {
+      const evolution::EvolutionConfig defaults;
+      std::cout << evolution::to_json(defaults).dump(2) << "\n";
+      return 0;
+    };
+  });
+}
+
+}  // namespace evonav::tools
