@@ -85,6 +85,7 @@ void add_evolve_command(CLI::App& app, Runner& run) {
       evolution::EvolutionConfig config;
       std::string dir = resuming ? a->resume : a->out;
       if (resuming) {
+        if (!evolution::has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
         config = evolution::load_run_config(dir);
       } else {
         nlohmann::json j = nlohmann::json::object();

@@ -1,0 +1,216 @@
+// `evonav evolve` end to end: SIGKILL at several moments then --resume gives the files of an uninterrupted run;
+// SIGINT/SIGTERM stop cleanly; configs and flags; bad input.
+#include "mazes/io.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+extern char** environ;
+
+using evonav::testing::run_evonav;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRunArgs = "evolve --controller ffnc --mode moop --seed 3 --generations 10+40 --quiet";
+
+std::string fresh(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_cli_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+pid_t spawn(const std::string& args) {
+  std::vector<std::string> parts = {EVONAV_BINARY};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) parts.push_back(w);
+  std::vector<char*> argv;
+  for (auto& p : parts) argv.push_back(p.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+int checkpoint_generation(const std::string& dir) {
+  try {
+    return evonav::mazes::read_json_file(dir + "/checkpoint.json").at("generation").get<int>();
+  } catch (...) {
+    return 0;
+  }
+}
+
+// Waits until the run in `dir` has checkpointed generation >= g (or the process ended); returns false if it ended.
+bool wait_for_generation(pid_t pid, const std::string& dir, int g) {
+  for (int i = 0; i < 20000; ++i) {
+    if (checkpoint_generation(dir) >= g) return true;
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  return false;
+}
+
+const std::vector<std::string> kFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
+                                         "front.json",  "best_f1.json",    "best_f2.json", "checkpoint.json"};
+
+}  // namespace
+
+TEST(EvolveCli, SigkillAtSeveralMomentsThenResumeMatchesAnUninterruptedRun) {
+  const auto ref = fresh("ref");
+  ASSERT_EQ(run_evonav(kRunArgs + " --out " + ref).exit_code, 0);
+  int killed = 0;
+  for (int at : {2, 11, 23, 37, 48}) {
+    const auto d = fresh("kill" + std::to_string(at));
+    const pid_t pid = spawn(kRunArgs + " --out " + d);
+    if (wait_for_generation(pid, d, at)) {
+      // Kill at a moment unrelated to generation boundaries: a short, varying delay after the checkpoint.
+      std::this_thread::sleep_for(std::chrono::microseconds(300 * at));
+      kill(pid, SIGKILL);
+      int status = 0;
+      waitpid(pid, &status, 0);
+      killed += WIFSIGNALED(status) ? 1 : 0;
+    }
+    const auto r = run_evonav("evolve --resume " + d + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref) / f)) << f << " after kill at " << at;
+  }
+  EXPECT_GE(killed, 3) << "the runs finished before they could be killed";
+}
+
+TEST(EvolveCli, SigintAndSigtermStopCleanlyAndSayHowToResume) {
+  const auto ref = fresh("ref_sig");
+  ASSERT_EQ(run_evonav(kRunArgs + " --out " + ref).exit_code, 0);
+  for (int sig : {SIGINT, SIGTERM}) {
+    const auto d = fresh("sig" + std::to_string(sig));
+    const std::string err = ::testing::TempDir() + "sig_err.txt";
+    const std::string cmd = std::string(EVONAV_BINARY) + " " + kRunArgs + " --out " + d + " 2>" + err + " & echo $!";
+    FILE* p = popen(cmd.c_str(), "r");
+    int pid = 0;
+    ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+    pclose(p);
+    // popen's shell is gone; the evolve process is not our child: poll for its end with kill(pid, 0).
+    for (int i = 0; i < 20000 && checkpoint_generation(d) < 5; ++i) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    kill(pid, sig);
+    for (int i = 0; i < 20000 && kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    const auto msg = slurp(err);
+    if (checkpoint_generation(d) < 50) {
+      EXPECT_NE(msg.find("Resume with: evonav evolve --resume " + d), std::string::npos) << msg;
+    }
+    ASSERT_EQ(run_evonav("evolve --resume " + d + " --quiet").exit_code, 0);
+    for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref) / f)) << f;
+  }
+}
+
+TEST(EvolveCli, ExitCodeOfAStoppedRunIs128PlusTheSignal) {
+  const auto d = fresh("code");
+  const pid_t pid = spawn(kRunArgs + " --out " + d);
+  ASSERT_TRUE(wait_for_generation(pid, d, 3));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+}
+
+TEST(EvolveCli, ConfigDefaultsAndOverrides) {
+  const auto r = run_evonav("config defaults");
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["population"], 56);
+  EXPECT_EQ(j["groups"], 4);
+  EXPECT_EQ(j["generations_phase1"], 50);
+  EXPECT_EQ(j["generations_phase2"], 250);
+  EXPECT_EQ(j["crossover_phase1"], 1.0);
+  EXPECT_EQ(j["crossover_phase2"], 0.5);
+  EXPECT_EQ(j["eta_c"], 20.0);
+  EXPECT_EQ(j["max_steps"], 200);
+  EXPECT_EQ(j["params"]["kohonen_crossover"], "sbx");
+  const std::string cfg = ::testing::TempDir() + "evolve_cfg.json";
+  std::ofstream(cfg) << R"({"population": 10, "groups": 2, "generations_phase1": 1, "generations_phase2": 2,
+                            "seed": 4, "params": {"tau": 25}})";
+  const auto d = fresh("cfg");
+  const auto ok = run_evonav("evolve --config " + cfg + " --seed 9 --quiet --out " + d);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto stored = evonav::mazes::read_json_file(d + "/config.json");
+  EXPECT_EQ(stored["population"], 10);
+  EXPECT_EQ(stored["seed"], 9);  // the flag wins over the file
+  EXPECT_EQ(stored["params"]["tau"], 25.0);
+  EXPECT_EQ(stored["params"]["alpha0"], 0.5);  // untouched defaults stay
+  EXPECT_TRUE(stored.contains("maze"));
+}
+
+struct BadEvolve {
+  const char* name;
+  std::string args;
+  std::string expect;
+};
+void PrintTo(const BadEvolve& b, std::ostream* os) { *os << b.name; }
+
+class EvolveRejects : public ::testing::TestWithParam<BadEvolve> {};
+
+TEST_P(EvolveRejects, WithExitCode2) {
+  const auto r = run_evonav(GetParam().args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, EvolveRejects,
+    ::testing::Values(BadEvolve{"no_out", "evolve --seed 1", "--out RUN"},
+                      BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x", "mode 'best' is unknown"},
+                      BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
+                      BadEvolve{"bad_generations", "evolve --generations 300 --out /tmp/evonav_x", "expected P1+P2"},
+                      BadEvolve{"zero_generations", "evolve --generations 0+0 --out /tmp/evonav_x", "at least one"},
+                      BadEvolve{"threads", "evolve --threads -1 --out /tmp/evonav_x", "--threads -1"},
+                      BadEvolve{"resume_and_seed", "evolve --resume /tmp/evonav_x --seed 3", "--resume takes"},
+                      BadEvolve{"resume_nothing", "evolve --resume /nonexistent/run", "holds no run"},
+                      BadEvolve{"missing_config", "evolve --config /nonexistent.json --out /tmp/evonav_x", "cannot open"},
+                      BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(EvolveCli, BadConfigFieldsAreNamed) {
+  const std::string cfg = ::testing::TempDir() + "evolve_bad_cfg.json";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"populaton": 10})", "populaton: unknown field"},
+      {R"({"population": 1})", "population: 1 is out of range"},
+      {R"({"population": 10, "groups": 6})", "groups: 6 groups of a population of 10"},
+      {R"({"eta_c": -1})", "eta_c: -1 is out of range"},
+      {R"({"starts": "some"})", "starts: 'some' is unknown"},
+      {R"({"params": {"kohonen_crossover": "mix"}})", "params.kohonen_crossover"},
+      {R"({"max_steps": 2.5})", "max_steps: expected an integer"},
+      {R"([1, 2])", "expected a JSON object"},
+  };
+  for (const auto& [text, expect] : cases) {
+    std::ofstream(cfg) << text;
+    const auto d = fresh("badcfg");
+    const auto r = run_evonav("evolve --config " + cfg + " --out " + d);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << text << " -> " << r.err;
+    EXPECT_FALSE(fs::exists(d)) << "a refused config left a run folder behind";
+  }
+}

@@ -1,0 +1,133 @@
+// Run folders: the files of DESIGN.md, stop and resume to byte-identical files, refusing to overwrite.
+#include "evolution/run.hpp"
+#include "mazes/io.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace evonav;
+using namespace evonav::evolution;
+namespace fs = std::filesystem;
+
+namespace {
+
+EvolutionConfig small() {
+  EvolutionConfig c;
+  c.controller = "cpnc";
+  c.population = 8;
+  c.groups = 2;
+  c.generations_phase1 = 3;
+  c.generations_phase2 = 5;
+  c.max_steps = 60;
+  c.maze_file = evonav::testing::source("mazes/training.json");
+  c.maze = mazes::load_maze(c.maze_file);
+  return c;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_run_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::vector<std::string> kFiles = {"config.json",  "generations.csv", "summary.csv", "population.json",
+                                         "front.json",   "best_f1.json",    "best_f2.json", "checkpoint.json"};
+
+void expect_same_files(const std::string& a, const std::string& b) {
+  for (const auto& f : kFiles) {
+    ASSERT_TRUE(fs::exists(fs::path(a) / f)) << f;
+    EXPECT_EQ(slurp(fs::path(a) / f), slurp(fs::path(b) / f)) << f << " differs";
+  }
+}
+
+int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+}  // namespace
+
+TEST(Run, WritesTheRunFolder) {
+  const auto d = fresh_dir("files");
+  ASSERT_TRUE(start_run(d, small()));
+  const auto summary = slurp(fs::path(d) / "summary.csv");
+  EXPECT_EQ(lines(summary), 1 + 8);  // header + one row per generation
+  EXPECT_EQ(summary.substr(0, summary.find('\n')),
+            "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations");
+  EXPECT_EQ(lines(slurp(fs::path(d) / "generations.csv")), 1 + 8 + 8 * 8);  // header + initial + offspring
+  const auto pop = nlohmann::json::parse(slurp(fs::path(d) / "population.json"));
+  EXPECT_EQ(pop["individuals"].size(), 8u);
+  EXPECT_EQ(pop["individuals"][0]["origin"]["case"], "cpnc-moop");
+  EXPECT_EQ(pop["individuals"][0]["genes"].size(), 163u);
+  EXPECT_TRUE(run_complete(d));
+  // The stored config reads back as the same config (maze embedded).
+  EXPECT_EQ(to_json(load_run_config(d)).dump(), to_json(small()).dump());
+}
+
+TEST(Run, StopAndResumeEndsByteIdentical) {
+  const auto whole = fresh_dir("whole"), parts = fresh_dir("parts");
+  ASSERT_TRUE(start_run(whole, small()));
+  int seen = 0;
+  RunHooks stop_at_3;
+  stop_at_3.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
+  stop_at_3.should_stop = [&] { return seen == 3; };
+  EXPECT_FALSE(start_run(parts, small(), stop_at_3));
+  EXPECT_FALSE(run_complete(parts));
+  EXPECT_TRUE(resume_run(parts));
+  expect_same_files(whole, parts);
+}
+
+TEST(Run, ResumeDropsRowsWrittenAfterTheLastCheckpoint) {
+  // A kill between appending a generation's rows and writing its checkpoint leaves extra rows behind.
+  const auto whole = fresh_dir("whole2"), crashed = fresh_dir("crashed");
+  ASSERT_TRUE(start_run(whole, small()));
+  int seen = 0;
+  RunHooks stop;
+  stop.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
+  stop.should_stop = [&] { return seen == 5; };
+  EXPECT_FALSE(start_run(crashed, small(), stop));
+  std::ofstream(fs::path(crashed) / "generations.csv", std::ios::app) << "6,999,0,0.1,0.2,0,1\n6,1000,0";
+  std::ofstream(fs::path(crashed) / "summary.csv", std::ios::app) << "6,2,0.5";
+  EXPECT_TRUE(resume_run(crashed));
+  expect_same_files(whole, crashed);
+}
+
+TEST(Run, OneAndTwoThreadsGiveTheSameBytes) {
+  const auto one = fresh_dir("t1"), two = fresh_dir("t2");
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    ASSERT_TRUE(start_run(one, small()));
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    ASSERT_TRUE(start_run(two, small()));
+  }
+  expect_same_files(one, two);
+}
+
+TEST(Run, RefusesToOverwriteOrToResumeNothing) {
+  const auto d = fresh_dir("refuse");
+  ASSERT_TRUE(start_run(d, small()));
+  try {
+    start_run(d, small());
+    FAIL();
+  } catch (const mazes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("already holds a run"), std::string::npos) << e.what();
+  }
+  const auto file = ::testing::TempDir() + "evonav_run_is_a_file";
+  std::ofstream(file) << "x";
+  EXPECT_THROW(start_run(file, small()), mazes::InputError);
+  EXPECT_THROW(resume_run(fresh_dir("empty")), mazes::InputError);
+  EXPECT_TRUE(resume_run(d));  // a complete run: nothing to do
+}
