@@ -27,6 +27,7 @@ add_subdirectory(mazes)
 add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(evolution)
+add_subdirectory(render)
 add_subdirectory(tools)
 
 if(EVONAV_BUILD_TESTS)

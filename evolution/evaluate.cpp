@@ -1,6 +1,7 @@
 #include "evolution/evaluate.hpp"
 
 #include "engine/world.hpp"
+#include "evolution/genome.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -64,6 +65,25 @@ std::vector<Evaluation> Evaluator::evaluate_all(const controllers::ControllerKin
   std::vector<Evaluation> out(requests.size());
   tbb::parallel_for(std::size_t{0}, requests.size(), [&](std::size_t i) { out[i] = evaluate(kind, params, requests[i]); });
   return out;
+}
+
+bool scored_after_learning(const Genome& g) { return g.kind_ref().learns() && !g.params.lamarckian; }
+
+engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const engine::RobotSpec& robot,
+                                 const engine::Pose& start, const engine::EpisodeOptions& options, bool learn_first) {
+  const auto& kind = g.kind_ref();
+  auto controller = kind.build(g.genes, g.params);
+  engine::World world(maze, robot);
+  if (learn_first && kind.learns()) {
+    engine::EpisodeOptions learn = options;
+    learn.learn = true;
+    learn.record = false;
+    learn.stop_on_touch = false;
+    engine::run_episode(world, start, *controller, learn);
+  }
+  engine::EpisodeOptions frozen = options;
+  frozen.learn = false;
+  return engine::run_episode(world, start, *controller, frozen);
 }
 
 }  // namespace evonav::evolution

@@ -61,4 +61,15 @@ class Evaluator {
 
 engine::Pose start_pose(const mazes::Maze& maze, int start);
 
+struct Genome;
+// Whether a genome's recorded objectives came from an episode after learning from its stored genes: true for a
+// learning kind without Lamarckian write-back (A12). A Lamarckian genome already holds the weights learnt in
+// Interact #a, so its frozen episode is the scored one.
+bool scored_after_learning(const Genome& g);
+// Runs the controller of `g` from `start` (recorded when options.record), after an Interact #a from the same
+// start when `learn_first` (and the kind learns). With learn_first = scored_after_learning(g) and the training
+// options, this replays exactly the episode the genome was scored on.
+engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const engine::RobotSpec& robot,
+                                 const engine::Pose& start, const engine::EpisodeOptions& options, bool learn_first);
+
 }  // namespace evonav::evolution

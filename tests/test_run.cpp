@@ -1,4 +1,5 @@
 // Run folders: the files of DESIGN.md, stop and resume to byte-identical files, refusing to overwrite.
+#include "evolution/evaluate.hpp"
 #include "evolution/run.hpp"
 #include "mazes/io.hpp"
 
@@ -73,6 +74,23 @@ TEST(Run, WritesTheRunFolder) {
   EXPECT_TRUE(run_complete(d));
   // The stored config reads back as the same config (maze embedded).
   EXPECT_EQ(to_json(load_run_config(d)).dump(), to_json(small()).dump());
+}
+
+TEST(Run, SavedBestGenomesReplayTheirRecordedObjectives) {
+  for (const bool lamarckian : {true, false}) {
+  auto c = small();
+  c.params.lamarckian = lamarckian;
+  const auto d = fresh_dir(lamarckian ? "replay_lam" : "replay_bald");
+  ASSERT_TRUE(start_run(d, c));
+  for (const char* f : {"best_f1.json", "best_f2.json"}) {
+    const auto g = load_genome((fs::path(d) / f).string());
+    engine::EpisodeOptions o;
+    o.max_steps = small().max_steps;
+    const auto r = run_genome(g, small().maze, {}, start_pose(small().maze, g.origin->start), o, scored_after_learning(g));
+    EXPECT_EQ(r.f1, g.objectives->f1) << f;
+    EXPECT_EQ(r.f2, g.objectives->f2) << f;
+  }
+  }
 }
 
 TEST(Run, StopAndResumeEndsByteIdentical) {

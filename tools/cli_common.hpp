@@ -46,5 +46,6 @@ void add_sense_command(CLI::App& app, Runner& run);
 void add_drive_command(CLI::App& app, Runner& run);
 void add_genome_command(CLI::App& app, Runner& run);
 void add_evolve_command(CLI::App& app, Runner& run);
+void add_render_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

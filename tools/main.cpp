@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_drive_command(app, run);
   add_genome_command(app, run);
   add_evolve_command(app, run);
+  add_render_command(app, run);
   std::string names;
   bool known = false;
   for (const auto* sub : app.get_subcommands({})) {

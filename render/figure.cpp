@@ -1,0 +1,286 @@
+#include "render/figure.hpp"
+
+#include "render/png.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace evonav::render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLeft = 70, kRight = 270, kTop = 60, kBottom = 84;  // margins in pixels
+const Rgb kInk{0.08f, 0.08f, 0.1f}, kGrid{0.9f, 0.9f, 0.9f}, kSolid{0.38f, 0.38f, 0.42f}, kMuted{0.45f, 0.45f, 0.45f};
+const Rgb kTarget{0.85f, 0.33f, 0.1f}, kConsumed{0.62f, 0.62f, 0.62f}, kCollision{0.84f, 0.1f, 0.11f};
+const Rgb kReached{0.95f, 0.7f, 0.05f}, kRay{0.9f, 0.45f, 0.45f};
+
+Rgb mix(Rgb a, Rgb b, double t) {
+  return {static_cast<float>(a.r + (b.r - a.r) * t), static_cast<float>(a.g + (b.g - a.g) * t),
+          static_cast<float>(a.b + (b.b - a.b) * t)};
+}
+
+struct Painter {
+  Canvas& c;
+  const Frame& f;
+  const mazes::Maze& maze;
+  const FigureOptions& o;
+  double px(double cm) const { return cm * f.scale; }
+  Vec2 at(Vec2 w) const { return f.to_canvas(w); }
+
+  void grid_and_axes() {
+    const double fs = 12;
+    for (int x = 0; x <= static_cast<int>(maze.width); x += 10) {
+      c.line(at({double(x), 0}), at({double(x), maze.height}), 1.0, kGrid);
+      c.line(at({double(x), 0}), at({double(x), 0}) - Vec2{0, 6}, 1.2, kInk);
+      const auto s = std::to_string(x);
+      c.text(at({double(x), 0}) - Vec2{Canvas::text_width(s, fs) / 2, 8 + fs}, s, fs, kInk);
+    }
+    for (int y = 0; y <= static_cast<int>(maze.height); y += 10) {
+      c.line(at({0, double(y)}), at({maze.width, double(y)}), 1.0, kGrid);
+      c.line(at({0, double(y)}), at({0, double(y)}) - Vec2{6, 0}, 1.2, kInk);
+      const auto s = std::to_string(y);
+      c.text(at({0, double(y)}) - Vec2{10 + Canvas::text_width(s, fs), fs / 2}, s, fs, kInk);
+    }
+    const Vec2 xl = at({maze.width / 2, 0}) - Vec2{Canvas::text_width("x (cm)", fs) / 2, 2 * fs + 16};
+    c.text(xl, "x (cm)", fs, kInk);
+    c.text(at({0, maze.height}) + Vec2{-52, 12}, "y (cm)", fs, kInk);
+  }
+
+  void obstacles() {
+    for (const auto& b : maze.boxes) c.rect(at(b.lo), at(b.hi), kSolid);
+    for (const auto& ci : maze.circles) c.disc(at(ci.centre), px(ci.radius), kSolid);
+    const double w = std::max(3.0, px(0.45));
+    for (const auto& s : maze.all_segments()) {
+      c.line(at(s.a), at(s.b), w, kInk);
+      c.disc(at(s.a), w / 2, kInk);
+      c.disc(at(s.b), w / 2, kInk);
+    }
+  }
+
+  void targets(const std::vector<bool>& consumed, bool numbers) {
+    for (std::size_t i = 0; i < maze.targets.size(); ++i) {
+      const Vec2 p = at(maze.targets[i]);
+      if (consumed[i]) {
+        c.ring(p, px(0.9), 2.0, kConsumed);
+      } else {
+        c.disc(p, px(1.0), kTarget);
+      }
+      if (numbers) c.text(p + Vec2{px(1.2), px(0.6)}, std::to_string(i), 11, kTarget);
+    }
+  }
+
+  void arrow(Vec2 from_w, double heading, double len_cm, Rgb col, double width = 3.0) {
+    const Vec2 a = at(from_w);
+    const Vec2 d{std::cos(heading), std::sin(heading)};
+    const Vec2 b = a + px(len_cm) * d;
+    c.line(a, b - 9.0 * d, width, col);
+    const Vec2 n{-d.y, d.x};
+    c.triangle(b, b - 12.0 * d + 6.0 * n, b - 12.0 * d - 6.0 * n, col);
+    c.disc(a, width, col);
+  }
+
+  void body(const engine::Pose& p, Rgb col) {
+    const double r = px(o.robot_radius);
+    const Vec2 centre = at(p.position());
+    c.ring(centre, r, 1.6, col);
+    c.line(centre, centre + r * Vec2{std::cos(p.heading), std::sin(p.heading)}, 1.6, col);
+  }
+
+  void end_marker(const engine::EpisodeResult& e, Rgb path_colour) {
+    const Vec2 p = at(e.final_pose.position());
+    switch (e.end) {
+      case engine::EndReason::collision: c.cross(p, 9, 3.5, kCollision); break;
+      case engine::EndReason::reached: c.star(p, 13, kReached); c.ring(p, 13.5, 1.0, kInk); break;
+      case engine::EndReason::budget: c.disc(p, 6, path_colour); c.ring(p, 6, 1.2, kInk); break;
+    }
+  }
+
+  // A 10 cm bar in the legend column, at its bottom.
+  void scale_bar() {
+    const Vec2 a{f.left + maze.width * f.scale + 24, f.bottom + 8};
+    c.line(a, a + Vec2{px(10), 0}, 3, kInk);
+    c.line(a + Vec2{0, -5}, a + Vec2{0, 5}, 2, kInk);
+    c.line(a + Vec2{px(10), -5}, a + Vec2{px(10), 5}, 2, kInk);
+    c.text(a + Vec2{px(5) - Canvas::text_width("10 cm", 12) / 2, 9}, "10 cm", 12, kInk);
+  }
+
+  void title_and_caption() {
+    if (!o.title.empty()) {
+      const double cx = f.left + maze.width * f.scale / 2;
+      c.text({cx - Canvas::text_width(o.title, 15) / 2, static_cast<double>(f.height) - 30}, o.title, 15, kInk);
+    }
+    if (!o.caption.empty()) c.text({kLeft, 14}, o.caption, 12, kMuted);
+  }
+};
+
+Rgb path_colour(const PathSpec& p, std::size_t index, int step, int steps) {
+  switch (p.colour) {
+    case PathColour::time: return sequential(steps > 0 ? static_cast<double>(step) / steps : 0.0);
+    case PathColour::klass: return categorical(std::max(0, p.episode.trajectory[step].controller_class));
+    case PathColour::solid: return categorical(static_cast<int>(index));
+  }
+  return kInk;
+}
+
+std::vector<bool> consumed_at_end(const mazes::Maze& maze, const engine::EpisodeResult& e) {
+  std::vector<bool> consumed(maze.targets.size(), false);
+  for (const auto& s : e.trajectory) {
+    if (s.reappeared) std::fill(consumed.begin(), consumed.end(), false);
+    for (int t : s.touched) {
+      if (!s.reappeared) consumed[t] = true;
+    }
+  }
+  return consumed;
+}
+
+}  // namespace
+
+Rgb sequential(double t) {
+  // Viridis, sampled at 9 points and interpolated.
+  static const Rgb v[] = {{0.267f, 0.005f, 0.329f}, {0.283f, 0.141f, 0.458f}, {0.254f, 0.265f, 0.530f},
+                          {0.207f, 0.372f, 0.553f}, {0.164f, 0.471f, 0.558f}, {0.128f, 0.567f, 0.551f},
+                          {0.135f, 0.659f, 0.518f}, {0.267f, 0.749f, 0.441f}, {0.478f, 0.821f, 0.318f}};
+  // The last viridis yellows vanish on white paper: stop at light green.
+  t = std::clamp(t, 0.0, 1.0) * 8.0;
+  const int i = std::min(7, static_cast<int>(t));
+  return mix(v[i], v[i + 1], t - i);
+}
+
+Rgb categorical(int i) {
+  static const Rgb c[] = {{0.12f, 0.47f, 0.71f}, {0.84f, 0.15f, 0.16f}, {0.17f, 0.63f, 0.17f}, {0.58f, 0.40f, 0.74f},
+                          {1.00f, 0.50f, 0.05f}, {0.55f, 0.34f, 0.29f}, {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f},
+                          {0.74f, 0.74f, 0.13f}, {0.09f, 0.75f, 0.81f}, {0.0f, 0.0f, 0.5f},   {0.5f, 0.0f, 0.0f}};
+  return c[((i % 12) + 12) % 12];
+}
+
+Frame figure_frame(const mazes::Maze& maze, const FigureOptions& o) {
+  Frame f;
+  f.scale = o.scale;
+  f.left = kLeft;
+  f.bottom = kBottom;
+  f.width = static_cast<int>(std::ceil(kLeft + maze.width * o.scale + kRight));
+  f.height = static_cast<int>(std::ceil(kBottom + maze.height * o.scale + kTop));
+  return f;
+}
+
+Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, const FigureOptions& o,
+                   const std::string& png_path) {
+  const Frame f = figure_frame(maze, o);
+  Canvas c(f.width, f.height);
+  Painter p{c, f, maze, o};
+  p.grid_and_axes();
+  p.obstacles();
+  p.targets(paths.empty() ? std::vector<bool>(maze.targets.size(), false) : consumed_at_end(maze, paths[0].episode),
+            false);
+
+  std::set<int> classes;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const auto& path = paths[k];
+    const auto& traj = path.episode.trajectory;
+    const int steps = static_cast<int>(traj.size()) - 1;
+    for (const auto& r : path.rays) c.line(p.at(r[0]), p.at(r[1]), 1.0, kRay);
+    const double w = std::max(2.5, p.px(0.3));
+    if (path.colour == PathColour::solid || path.dashed) {
+      std::vector<Vec2> pts;
+      for (const auto& s : traj) pts.push_back(p.at(s.pose.position()));
+      c.polyline(pts, w, path_colour(path, k, 0, steps), path.dashed ? 12.0 : 0.0);
+    } else {
+      for (int i = 0; i < steps; ++i) {
+        const Rgb col = path_colour(path, k, i + 1, steps);
+        c.line(p.at(traj[i].pose.position()), p.at(traj[i + 1].pose.position()), w, col);
+        c.disc(p.at(traj[i + 1].pose.position()), w / 2, col);
+        if (path.colour == PathColour::klass) classes.insert(traj[i + 1].controller_class);
+      }
+    }
+    for (int i = 0; i <= steps; ++i) {
+      const bool last = i == steps;
+      if (last || (o.body_every > 0 && i > 0 && i % o.body_every == 0)) {
+        p.body(traj[i].pose, last ? kInk : mix(path_colour(path, k, i, steps), Rgb{1, 1, 1}, 0.15));
+      }
+    }
+    if (!traj.empty()) p.arrow(traj[0].pose.position(), traj[0].pose.heading, 6.0, kInk);
+    p.end_marker(path.episode, path_colour(path, k, steps, steps));
+  }
+
+  // Legend, right of the arena.
+  const double lx = f.left + maze.width * o.scale + 24;
+  double ly = f.height - kTop - 8;
+  const auto entry = [&](const std::string& s) {
+    c.text({lx + 34, ly - 5}, s, 12, kInk);
+    ly -= 24;
+  };
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const auto& path = paths[k];
+    const int steps = static_cast<int>(path.episode.trajectory.size()) - 1;
+    if (paths.size() > 1 || path.colour == PathColour::solid) {
+      c.polyline({{lx, ly}, {lx + 26, ly}}, 3.5, path_colour(path, k, 0, steps), path.dashed ? 7.0 : 0.0);
+      entry(path.label.empty() ? fmt::format("path {}", k + 1) : path.label);
+    }
+    if (path.colour == PathColour::time) {
+      for (int i = 0; i < 26; ++i) c.rect({lx + i, ly - 6}, {lx + i + 1.2, ly + 6}, sequential(i / 25.0));
+      entry(fmt::format("step 0 .. {}", steps));
+    }
+  }
+  if (!classes.empty()) {
+    c.text({lx, ly - 5}, "Kohonen winner:", 12, kInk);
+    ly -= 22;
+    for (int k : classes) {
+      c.rect({lx + 6, ly - 6}, {lx + 20, ly + 6}, categorical(std::max(0, k)));
+      entry(fmt::format("neuron {}", k));
+    }
+  }
+  ly -= 6;
+  p.arrow(Vec2{(lx + 2 - f.left) / f.scale, (ly - f.bottom) / f.scale}, 0.0, 26.0 / f.scale, kInk, 2.5);
+  entry("start");
+  c.disc({lx + 13, ly}, p.px(1.0), kTarget);
+  entry("target");
+  c.ring({lx + 13, ly}, p.px(0.9), 2.0, kConsumed);
+  entry("target consumed");
+  c.cross({lx + 13, ly}, 7, 3, kCollision);
+  entry("collision");
+  c.star({lx + 13, ly}, 10, kReached);
+  entry("target reached");
+  c.disc({lx + 13, ly}, 5, kMuted);
+  entry("steps ran out");
+  c.ring({lx + 13, ly}, 8, 1.6, kMuted);
+  entry(o.body_every > 0 ? fmt::format("robot every {} steps", o.body_every) : "robot at the end");
+
+  p.scale_bar();
+  p.title_and_caption();
+  write_png(png_path, {f.width, f.height, c.pixels()});
+  return f;
+}
+
+Frame render_maze(const mazes::Maze& maze, const FigureOptions& o, const std::string& png_path) {
+  const Frame f = figure_frame(maze, o);
+  Canvas c(f.width, f.height);
+  Painter p{c, f, maze, o};
+  p.grid_and_axes();
+  p.obstacles();
+  p.targets(std::vector<bool>(maze.targets.size(), false), true);
+  for (std::size_t i = 0; i < maze.starts.size(); ++i) {
+    const auto& s = maze.starts[i];
+    p.arrow(s.position, s.heading, 6.0, kInk);
+    c.ring(p.at(s.position), p.px(o.robot_radius), 1.6, kMuted);
+    c.text(p.at(s.position) + Vec2{-4, -p.px(o.robot_radius) - 16}, fmt::format("S{}", i), 12, kInk);
+  }
+  const double lx = f.left + maze.width * o.scale + 24;
+  double ly = f.height - kTop - 8;
+  c.text({lx, ly - 5}, fmt::format("{} targets, {} starts", maze.targets.size(), maze.starts.size()), 12, kInk);
+  ly -= 28;
+  c.disc({lx + 13, ly}, p.px(1.0), kTarget);
+  c.text({lx + 34, ly - 5}, "target (index)", 12, kInk);
+  ly -= 24;
+  p.arrow(Vec2{(lx + 2 - f.left) / f.scale, (ly - f.bottom) / f.scale}, 0.0, 26.0 / f.scale, kInk, 2.5);
+  c.text({lx + 34, ly - 5}, "start Sk", 12, kInk);
+  p.scale_bar();
+  p.title_and_caption();
+  write_png(png_path, {f.width, f.height, c.pixels()});
+  return f;
+}
+
+}  // namespace evonav::render
