@@ -86,6 +86,10 @@ void init_box2d() {
   });
 }
 
+std::string box2d_version() {
+  return fmt::format("{}.{}.{}", b2_version.major, b2_version.minor, b2_version.revision);
+}
+
 World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec_(spec) {
   init_box2d();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));

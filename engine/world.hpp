@@ -17,6 +17,7 @@
 #include "mazes/maze.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 class b2World;
@@ -31,6 +32,8 @@ inline constexpr double kArcTolerance = 1e-3;  // cm: how far the checked chords
 // Box2D's lazy one-time initialisation (contact registers) is not thread-safe; every World constructor calls
 // this, which runs it exactly once. Call it yourself before starting threads if you like.
 void init_box2d();
+// "2.4.1": the Box2D library the engine runs on.
+std::string box2d_version();
 
 class World {
  public:

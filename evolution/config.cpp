@@ -54,6 +54,7 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["maze_file"] = c.maze_file;
   if (!c.maze.name.empty()) j["maze"] = mazes::to_json(c.maze);
   j["robot"] = engine::to_json(c.robot);
+  if (!c.initial.empty()) j["initial"] = c.initial;
   return j;
 }
 
@@ -62,7 +63,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
           "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
           "target_score", "starts", "reevaluate_survivors", "seed", "name", "maze_file", "maze", "robot", "version",
-          "comment"});
+          "initial", "comment"});
   c.controller = f.string_or("controller", c.controller);
   if (f.has("mode")) {
     try {
@@ -110,6 +111,19 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
     c.maze_file = f.string_or("maze_file", c.maze_file);
     c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
   }
+  if (f.has("initial")) {
+    const auto& init = f.require("initial");
+    if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");
+    c.initial.clear();
+    for (std::size_t i = 0; i < init.size(); ++i) {
+      if (!init[i].is_array()) f.fail("initial", fmt::format("member {} is not an array of genes", i));
+      std::vector<double> genes;
+      for (std::size_t k = 0; k < init[i].size(); ++k) {
+        genes.push_back(mazes::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
+      }
+      c.initial.push_back(std::move(genes));
+    }
+  }
   validate(c, file);
   return c;
 }
@@ -140,6 +154,18 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: generations_phase1 + generations_phase2 must be >= 1", where));
   }
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
+  if (!c.initial.empty()) {
+    if (static_cast<int>(c.initial.size()) != c.population) {
+      throw InputError(fmt::format("{}: initial: {} members for a population of {}", where, c.initial.size(), c.population));
+    }
+    for (std::size_t i = 0; i < c.initial.size(); ++i) {
+      Genome g;
+      g.kind = c.controller;
+      g.params = c.params;
+      g.genes = c.initial[i];
+      validate(g, fmt::format("{}: initial[{}]", where, i));
+    }
+  }
 }
 
 }  // namespace evonav::evolution

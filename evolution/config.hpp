@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace evonav::evolution {
 
@@ -39,6 +40,9 @@ struct EvolutionConfig {
   std::string maze_file = "mazes/training.json";
   mazes::Maze maze;                     // loaded from maze_file (and embedded in RUN/config.json)
   engine::RobotSpec robot;
+  // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
+  // adaptation study; its size must equal `population`.
+  std::vector<std::vector<double>> initial;
 
   int generations() const { return generations_phase1 + generations_phase2; }
   std::string case_name() const;        // "cpnc-moop", ...

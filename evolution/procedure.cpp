@@ -47,7 +47,11 @@ Evolution::Evolution(EvolutionConfig config)
       Individual ind;
       ind.id = state_.next_id++;
       ind.start = g % static_cast<int>(config_.maze.starts.size());
-      for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
+      if (config_.initial.empty()) {
+        for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
+      } else {
+        ind.genes = config_.initial[static_cast<std::size_t>(i)];
+      }
       state_.population.push_back(std::move(ind));
     }
   }

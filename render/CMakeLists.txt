@@ -1,6 +1,6 @@
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(evonav_render canvas.cpp png.cpp figure.cpp)
+add_library(evonav_render canvas.cpp png.cpp figure.cpp charts.cpp)
 target_include_directories(evonav_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evonav_render PUBLIC evonav_engine evonav_mazes PRIVATE PkgConfig::OSMESA PNG::PNG fmt::fmt)

@@ -47,5 +47,6 @@ void add_drive_command(CLI::App& app, Runner& run);
 void add_genome_command(CLI::App& app, Runner& run);
 void add_evolve_command(CLI::App& app, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
+void add_experiment_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

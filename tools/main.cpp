@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_genome_command(app, run);
   add_evolve_command(app, run);
   add_render_command(app, run);
+  add_experiment_command(app, run);
   std::string names;
   bool known = false;
   for (const auto* sub : app.get_subcommands({})) {

@@ -1,0 +1,166 @@
+#include "evolution/report.hpp"
+
+#include "controllers/kind.hpp"
+
+#include "engine/world.hpp"
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace evonav::evolution {
+
+namespace {
+
+std::string f3(double v) { return fmt::format("{:.3f}", v); }
+
+std::string median_iqr(const std::vector<double>& v) {
+  if (v.empty()) return "-";
+  return fmt::format("{} [{}, {}]", f3(median(v)), f3(quantile(v, 0.25)), f3(quantile(v, 0.75)));
+}
+
+std::string pvalue(const RankSum& t) {
+  return fmt::format("{} ({}, W = {})", t.p < 0.001 ? fmt::format("{:.2e}", t.p) : fmt::format("{:.3f}", t.p),
+                     t.exact ? "exact" : "normal approx.", t.w);
+}
+
+struct PaperRow {
+  Mode mode;
+  const char* what;
+  const char* cpnc;
+  const char* ffnc;
+  const char* p;
+};
+
+}  // namespace
+
+std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& x) {
+  const auto& run = c.run;
+  std::string md;
+  md += "# evonav experiment report\n\n";
+  md += fmt::format("Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
+                    "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
+                    "threads.\n\n",
+                    EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+  if (!x.command.empty()) md += fmt::format("Command: `{}`\n\n", x.command);
+
+  md += "## Setup\n\n| parameter | value |\n|---|---|\n";
+  const auto row = [&](const std::string& k, const std::string& v) { md += fmt::format("| {} | {} |\n", k, v); };
+  row("cases", fmt::format("{} x {}", fmt::join(c.controllers, ", "), [&] {
+        std::vector<std::string> m;
+        for (auto mode : c.modes) m.push_back(to_string(mode));
+        return fmt::format("{}", fmt::join(m, ", "));
+      }()));
+  row("runs per case", std::to_string(c.runs));
+  row("base seed", fmt::format("{} (run i of case C: stream_seed(base, C, i), SPEC 8)", c.seed));
+  row("population, groups", fmt::format("{}, {} (phase 1)", run.population, run.groups));
+  row("generations", fmt::format("{} + {} = {}", run.generations_phase1, run.generations_phase2, run.generations()));
+  row("crossover probability", fmt::format("phase 1: {}, phase 2: {}", run.crossover_phase1, run.crossover_phase2));
+  row("SBX / PM distribution index", fmt::format("eta_c = {}, eta_m = {}", run.eta_c, run.eta_m));
+  row("mutation probability (A13)", run.mutation_probability > 0 ? fmt::format("{}", run.mutation_probability)
+                                                                  : "1 / number of mutable genes");
+  row("episode", fmt::format("{} steps, H = {}", run.max_steps, run.target_score));
+  row("Kohonen / hidden neurons", std::to_string(run.params.neurons));
+  row("A1 axle", fmt::format("{} cm", run.robot.axle));
+  row("A3 rays per IR sensor", std::to_string(run.robot.ir_rays));
+  row("A4 walls occlude targets", run.robot.target_occlusion ? "yes" : "no");
+  row("A7 test-maze budget", fmt::format("{} steps, frozen, stop at the target", c.test_steps));
+  row("A10 winner rule", controllers::to_string(run.params.winner));
+  row("A11 learning rate", fmt::format("alpha0 = {}, tau = {}", run.params.alpha0, run.params.tau));
+  row("A12 write-back", run.params.lamarckian ? "Lamarckian" : "Baldwinian");
+  row("A15 start points", run.starts == StartAssignment::inherit ? "inherit (offspring from its parent's start)" : "all");
+  row("A16 Kohonen crossover (phase 2)", controllers::to_string(run.params.kohonen_crossover));
+  row("A19 re-evaluate survivors", run.reevaluate_survivors ? "yes" : "no");
+  row("mazes", fmt::format("training `{}` ({} targets, {} starts), testing `{}`", run.maze_file, run.maze.targets.size(),
+                           run.maze.starts.size(), c.testing_maze_file));
+  row("adaptation study", c.adaptation_runs > 0 ? fmt::format("{} runs per mode and initial population, {} in the testing maze",
+                                                              c.adaptation_runs, c.adaptation_controller)
+                                                : "skipped");
+  row("versions", fmt::format("evonav {}, Box2D {}, compiler {}", EVONAV_VERSION, engine::box2d_version(), __VERSION__));
+
+  md += "\n## Table 1: final generation, over runs (median [25%, 75%])\n\n";
+  md += "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) |\n";
+  md += "|---|---|---|---|---|---|---|\n";
+  const PaperRow paper[] = {{Mode::soop_f1, "best F1, SOOP-F1", "0.7 [0.5, 0.7]", "0.7 [0.4, 0.7]", "not significant"},
+                            {Mode::soop_f2, "best F2, SOOP-F2", "2.1 [1.6, 2.6]", "1.8 [1.55, 1.85]", "0.013"},
+                            {Mode::moop, "S-measure, MOOP", "1.55 [0.95, 1.7]", "1.3 [0.85, 1.4]", "-"}};
+  for (const auto& p : paper) {
+    const auto it = r.table1.find(p.mode);
+    if (it == r.table1.end()) continue;
+    const auto& t = it->second;
+    const auto get = [&](const char* k) { return t.values.count(k) ? median_iqr(t.values.at(k)) : std::string("-"); };
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.what, get("cpnc"), p.cpnc, get("ffnc"), p.ffnc,
+                      t.values.size() == 2 ? pvalue(t.test) : "-", p.p);
+  }
+  md += "\nEvery value per run is in `tables/table1.csv`; the tests in `tables/wilcoxon.csv`.\n";
+
+  md += "\n## Generalisation test (testing maze, start (5, 55) facing right, target (80, 10))\n\n";
+  md += "| case | tested | reached the target | median steps to the target | paper |\n|---|---|---|---|---|\n";
+  for (const auto& [name, tr] : r.reached) {
+    std::vector<double> steps;
+    for (const auto& t : r.tested) {
+      if (t.case_name == name && t.reached) steps.push_back(t.steps);
+    }
+    const bool moop = name.find("moop") != std::string::npos;
+    const bool f2 = name.find("soop-f2") != std::string::npos;
+    const bool cpnc = name.rfind("cpnc", 0) == 0;
+    const char* claim = cpnc ? (moop || f2 ? "reached (Figures 14, 15)" : "not reached (not shown)")
+                             : (moop || f2 ? "none reached" : "not reached (not shown)");
+    md += fmt::format("| {} | {} ({}) | {} | {} | {} |\n", name, tr.first, moop ? "combined front" : "best of each run",
+                      tr.second, steps.empty() ? "-" : f3(median(steps)), claim);
+  }
+  md += "\nThe controllers that reached the target:\n\n";
+  int listed = 0;
+  for (const auto& t : r.tested) {
+    if (!t.reached) continue;
+    md += fmt::format("- {} run {} ({}): {} steps, path {:.1f} cm, training F1 {}, F2 {} - `{}`\n", t.case_name, t.run,
+                      t.source, t.steps, t.path_length, f3(t.f1), f3(t.f2), t.genome_file);
+    ++listed;
+  }
+  if (listed == 0) md += "- none\n";
+  md += "\nEvery tested controller: `tables/generalisation.csv`.\n";
+
+  if (!r.adaptation_final_reach.empty()) {
+    md += "\n## Adaptation study (CPNC evolved in the testing maze)\n\n";
+    md += "| mode | initial population | reached fraction, generation 1 | reached fraction, last generation |\n|---|---|---|---|\n";
+    for (const auto& [name, final_reach] : r.adaptation_final_reach) {
+      const auto dash = name.rfind('-');
+      md += fmt::format("| {} | {} | {} | {} |\n", name.substr(0, dash), name.substr(dash + 1), f3(r.adaptation_start_reach.at(name)),
+                        f3(final_reach));
+    }
+    md += "\nMedians over runs of the share of the population that touched the target in its scored episode. "
+          "Paper (4.4): the pre-trained populations reach the target almost from the start; the random ones far less.\n";
+  }
+
+  md += "\n## Figures\n\n";
+  if (x.gnuplot_missing) {
+    md += "gnuplot was not found, so the charts were not drawn. Their scripts and data are in `figures/` and `series/`: "
+          "install gnuplot (`apt-get install gnuplot-nox`) and run `cd figures && for f in *.gp; do gnuplot \"$f\"; done`.\n\n";
+  }
+  for (const auto& f : x.figures) {
+    if (f.drawn) {
+      md += fmt::format("**{}**\n\n![{}]({})\n\n", f.caption, f.caption, f.file);
+    } else {
+      md += fmt::format("**{}**: not drawn (script `{}`)\n\n", f.caption, f.file.substr(0, f.file.size() - 4) + ".gp");
+    }
+  }
+
+  md += "## Where our numbers differ from the paper\n\n";
+  md += "The mazes are reconstructions (A18) and SPEC.md fixes what the paper leaves open, so exact agreement is not "
+        "expected; the comparisons above show the differences as they are. ";
+  const auto t1 = r.table1.find(Mode::moop);
+  if (t1 != r.table1.end() && t1->second.values.count("cpnc") && t1->second.values.count("ffnc")) {
+    md += fmt::format("Median S-measure: CPNC {} vs FFNC {} here, 1.55 vs 1.3 in the paper. ",
+                      f3(median(t1->second.values.at("cpnc"))), f3(median(t1->second.values.at("ffnc"))));
+  }
+  int cpnc_reached = 0, ffnc_reached = 0;
+  for (const auto& t : r.tested) {
+    if (!t.reached) continue;
+    (t.case_name.rfind("cpnc", 0) == 0 ? cpnc_reached : ffnc_reached)++;
+  }
+  md += fmt::format("In the testing maze {} CPNC and {} FFNC controllers reached the target (paper: CPNCs from MOOP and "
+                    "SOOP-F2 did, no FFNC did).\n",
+                    cpnc_reached, ffnc_reached);
+  return md;
+}
+
+}  // namespace evonav::evolution

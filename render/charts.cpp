@@ -1,0 +1,78 @@
+#include "render/charts.hpp"
+
+#include "mazes/io.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace evonav::render {
+
+namespace fs = std::filesystem;
+
+void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
+  std::string s;
+  s += "set terminal pngcairo size 1000,560 font 'sans,11' noenhanced\n";
+  s += fmt::format("set output '{}'\n", spec.png);
+  s += "set datafile separator ','\n";
+  s += fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\n", spec.title, spec.xlabel, spec.ylabel);
+  s += "set grid lc rgb '#dddddd'\nset key outside right top\nset border lw 1.2\n";
+  std::vector<std::string> plots;
+  const int n = static_cast<int>(spec.series.size());
+  switch (spec.kind) {
+    case ChartKind::boxes: {
+      s += "set boxwidth 2.6 absolute\nset style fill solid 0.35 border\nset offsets 4, 4, 0, 0\n";
+      for (int i = 0; i < n; ++i) {
+        const auto& c = spec.series[i];
+        const double shift = n == 1 ? 0.0 : (i - (n - 1) / 2.0) * 3.0;
+        plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):4:3:7:6 with candlesticks whiskerbars lc rgb '{}' "
+                                    "lw 1.2 title '{}'",
+                                    c.csv, shift, c.colour, c.label));
+        plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):5:5:5:5 with candlesticks lc rgb 'black' lw 2 notitle",
+                                    c.csv, shift));
+        plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):8 with points pt 3 ps 0.8 lc rgb 'black' notitle", c.csv, shift));
+        if (!c.outliers.empty()) {
+          plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):2 with points pt 7 ps 0.4 lc rgb '{}' notitle",
+                                      c.outliers, shift, c.colour));
+        }
+      }
+      break;
+    }
+    case ChartKind::scatter: {
+      for (int i = 0; i < n; ++i) {
+        const auto& c = spec.series[i];
+        if (i == 0) {
+          plots.push_back(fmt::format("'{}' skip 1 using 2:3:1 with points pt 7 ps 0.7 lc variable title '{}'", c.csv, c.label));
+        } else {
+          plots.push_back(fmt::format("'{}' skip 1 using 1:2 with linespoints pt 6 ps 1.2 lw 2 lc rgb '{}' title '{}'",
+                                      c.csv, c.colour, c.label));
+        }
+      }
+      break;
+    }
+    case ChartKind::lines: {
+      s += "set yrange [0:1.05]\n";
+      for (const auto& c : spec.series) {
+        const auto colon = c.csv.rfind(':');
+        plots.push_back(fmt::format("'{}' skip 1 using 1:{} with lines lw 2 lc rgb '{}' title '{}'", c.csv.substr(0, colon),
+                                    c.csv.substr(colon + 1), c.colour, c.label));
+      }
+      break;
+    }
+  }
+  s += "plot ";
+  for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n     " : "") + plots[i];
+  s += "\n";
+  mazes::write_file_atomic(script_path, s);
+}
+
+bool gnuplot_available() { return std::system("gnuplot -e \"set terminal pngcairo\" >/dev/null 2>&1") == 0; }
+
+bool run_gnuplot(const std::string& script_path) {
+  const fs::path p(script_path);
+  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}' >/dev/null 2>&1", p.parent_path().string(), p.filename().string());
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace evonav::render

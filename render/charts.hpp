@@ -1,0 +1,37 @@
+// Statistical charts drawn by gnuplot (headless `pngcairo`) from the CSV files an experiment writes. The scripts
+// are always written next to the figures, so a user without gnuplot can draw them later (`gnuplot FILE.gp`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace evonav::render {
+
+struct ChartSeries {
+  std::string csv;      // path relative to the script's folder
+  std::string label;
+  std::string colour;   // "#1f77b4"
+  std::string outliers; // for boxes: CSV of generation,value (optional)
+};
+
+enum class ChartKind {
+  boxes,    // CSV generation,n,whisker_lo,q1,median,q3,whisker_hi,mean; series side by side per generation
+  scatter,  // CSV with columns x,y,group (fronts: f1,f2,run); the first series as points, the others as lines
+  lines,    // CSV generation,<columns>: each series plots column `label` index given in csv after ':'
+};
+
+struct ChartSpec {
+  ChartKind kind = ChartKind::boxes;
+  std::string title, xlabel, ylabel;
+  std::string png;                 // output file name, relative to the script's folder
+  std::vector<ChartSeries> series;
+};
+
+// Writes `script_path` (a gnuplot script); the PNG goes next to it.
+void write_chart_script(const ChartSpec& spec, const std::string& script_path);
+// Whether gnuplot (with pngcairo) can be run here.
+bool gnuplot_available();
+// Runs gnuplot on a script in its own folder; returns false (and leaves no PNG) if it failed.
+bool run_gnuplot(const std::string& script_path);
+
+}  // namespace evonav::render

@@ -1,0 +1,235 @@
+// `evonav experiment`: the whole study in one command (runs, analyses, figures, report.md).
+#include "evolution/evaluate.hpp"
+#include "evolution/experiment.hpp"
+#include "evolution/report.hpp"
+#include "render/charts.hpp"
+#include "render/figure.hpp"
+#include "tools/cli_common.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+
+namespace evonav::tools {
+
+namespace fs = std::filesystem;
+
+// From cmd_evolve.cpp.
+void install_stop_signals();
+int stop_signal();
+std::unique_ptr<tbb::global_control> limit_threads(int threads);
+std::pair<int, int> parse_generations(const std::string& text);
+
+namespace {
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
+}
+
+void draw_path_figures(const evolution::ExperimentConfig& c, const evolution::ExperimentResults& r, const std::string& out,
+                       std::vector<evolution::ReportFigure>& figures) {
+  for (const auto& pf : r.path_figures) {
+    const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
+    const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
+    engine::EpisodeOptions o;
+    o.record = true;
+    o.max_steps = pf.testing ? c.test_steps : c.run.max_steps;
+    o.stop_on_touch = pf.testing;
+    const auto start = evolution::start_pose(maze, pf.start);
+    render::PathSpec p;
+    p.label = g.origin ? g.origin->run : g.kind;
+    // Training figures replay the scored episode; the test is frozen (SPEC 4).
+    p.episode = evolution::run_genome(g, maze, c.run.robot, start, o, !pf.testing && evolution::scored_after_learning(g));
+    p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
+    if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0) p.colour = render::PathColour::time;
+    render::FigureOptions fo;
+    fo.robot_radius = c.run.robot.radius;
+    fo.title = pf.title;
+    fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
+                             p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
+    fs::create_directories(fs::path(out) / "figures");
+    render::render_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
+    figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
+  }
+}
+
+void draw_charts(const evolution::ExperimentConfig& c, const std::string& out, bool gnuplot,
+                 std::vector<evolution::ReportFigure>& figures) {
+  const fs::path dir = fs::path(out) / "figures";
+  fs::create_directories(dir);
+  const std::map<std::string, std::string> colour = {{"cpnc", "#1f77b4"}, {"ffnc", "#d62728"}, {"pretrained", "#1f77b4"},
+                                                     {"random", "#2ca02c"}};
+  const auto col = [&](const std::string& k) { return colour.count(k) ? colour.at(k) : std::string("#555555"); };
+  std::vector<std::pair<render::ChartSpec, std::string>> charts;  // spec, caption
+  const auto boxes = [&](const std::string& file, const std::string& title, const std::string& ylabel, evolution::Mode m,
+                         const std::string& metric) {
+    render::ChartSpec s;
+    s.kind = render::ChartKind::boxes;
+    s.title = title;
+    s.xlabel = "generation";
+    s.ylabel = ylabel;
+    s.png = file;
+    for (const auto& k : c.controllers) {
+      const std::string base = fmt::format("../series/box_{}-{}_{}", k, evolution::to_string(m), metric);
+      s.series.push_back({base + ".csv", k, col(k), base + "_outliers.csv"});
+    }
+    charts.push_back({s, title});
+  };
+  boxes("fig06-soop-f1-best-f1.png", "Figure 6: SOOP-F1, best F1 over runs", "best F1", evolution::Mode::soop_f1, "best_f1");
+  boxes("fig07-soop-f2-best-f2.png", "Figure 7: SOOP-F2, best F2 over runs", "best F2", evolution::Mode::soop_f2, "best_f2");
+  boxes("fig13-moop-s-measure.png", "Figure 13: MOOP, S-measure over runs", "S-measure", evolution::Mode::moop, "s_measure");
+  for (const auto& k : c.controllers) {
+    render::ChartSpec s;
+    s.kind = render::ChartKind::scatter;
+    s.title = fmt::format("Figure 12: {} MOOP, final fronts of every run and the combined front", k);
+    s.xlabel = "F1";
+    s.ylabel = "F2";
+    s.png = fmt::format("fig12-{}-moop-fronts.png", k);
+    s.series.push_back({fmt::format("../series/fronts_{}-moop.csv", k), "run fronts (colour = run)", col(k), ""});
+    s.series.push_back({fmt::format("../series/combined_front_{}-moop.csv", k), "combined front", "#000000", ""});
+    charts.push_back({s, s.title});
+  }
+  if (c.adaptation_runs > 0) {
+    for (const auto m : c.adaptation_modes) {
+      const std::string mode = evolution::to_string(m);
+      render::ChartSpec s;
+      s.kind = render::ChartKind::boxes;
+      s.title = fmt::format("Figures 17/18: adaptation in the testing maze ({}), best F1 over runs", mode);
+      s.xlabel = "generation";
+      s.ylabel = "best F1";
+      s.png = fmt::format("fig17-18-adapt-{}-best-f1.png", mode);
+      for (const char* init : {"pretrained", "random"}) {
+        const std::string base = fmt::format("../series/adapt_{}-{}_best_f1", mode, init);
+        s.series.push_back({base + ".csv", init, col(init), base + "_outliers.csv"});
+      }
+      charts.push_back({s, s.title});
+      render::ChartSpec l;
+      l.kind = render::ChartKind::lines;
+      l.title = fmt::format("Figure 19: adaptation ({}), fraction of the population reaching the target (median)", mode);
+      l.xlabel = "generation";
+      l.ylabel = "fraction reaching the target";
+      l.png = fmt::format("fig19-adapt-{}-reach.png", mode);
+      l.series.push_back({fmt::format("../series/adapt_{}_reach.csv:2", mode), "pre-trained", col("pretrained"), ""});
+      l.series.push_back({fmt::format("../series/adapt_{}_reach.csv:3", mode), "random", col("random"), ""});
+      charts.push_back({l, l.title});
+    }
+  }
+  for (const auto& [spec, caption] : charts) {
+    const auto script = (dir / (spec.png.substr(0, spec.png.size() - 4) + ".gp")).string();
+    render::write_chart_script(spec, script);
+    bool drawn = false;
+    if (gnuplot) {
+      drawn = render::run_gnuplot(script);
+      if (!drawn) fs::remove(dir / spec.png);
+    }
+    figures.push_back({"figures/" + spec.png, caption, drawn});
+  }
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app, Runner& run) {
+  struct Args {
+    std::string preset = "paper", out, config, generations;
+    int runs = 0, adaptation_runs = -1, threads = 0;
+    std::uint64_t seed = 0;
+    bool quiet = false, no_figures = false;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("experiment", "Run the paper's whole study and write report.md with tables and figures");
+  cmd->add_option("--preset", a->preset, "paper (the paper's numbers), quick (about a minute) or tiny")->capture_default_str();
+  cmd->add_option("--out", a->out, "experiment folder (re-running on it continues)")->required();
+  cmd->add_option("--runs", a->runs, "runs per case (paper: 30)");
+  cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations of every run, e.g. 50+250");
+  auto* seed = cmd->add_option("--seed", a->seed, "base seed");
+  cmd->add_option("--adaptation-runs", a->adaptation_runs, "runs per adaptation case (0 skips the adaptation study)");
+  cmd->add_option("--config", a->config, "JSON overriding any experiment field (see experiment.json of a run)");
+  cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
+  cmd->add_flag("--no-figures", a->no_figures, "skip path figures and charts (tables and report only)");
+  cmd->add_flag("--quiet", a->quiet, "no progress line");
+  cmd->callback([&run, a, seed] {
+    run = [a, seed] {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto threads = limit_threads(a->threads);
+      auto c = evolution::experiment_preset(a->preset);
+      c.run.maze_file = default_maze("training");
+      c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
+      c.testing_maze_file = default_maze("testing");
+      c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
+      if (!a->config.empty()) c = evolution::experiment_from_json(mazes::read_json_file(a->config), a->config, c);
+      if (a->runs != 0) {
+        if (a->runs < 1 || a->runs > 10000) throw InputError(fmt::format("--runs {}: allowed 1..10000", a->runs));
+        c.runs = a->runs;
+      }
+      if (!a->generations.empty()) std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a->generations);
+      if (seed->count() > 0) c.seed = a->seed;
+      if (a->adaptation_runs >= 0) {
+        if (a->adaptation_runs > 10000) throw InputError(fmt::format("--adaptation-runs {}: allowed 0..10000", a->adaptation_runs));
+        c.adaptation_runs = a->adaptation_runs;
+      }
+      evolution::validate(c.run, "experiment run template");
+
+      const bool tty = ::isatty(2) != 0 && !a->quiet;
+      std::mutex mu;
+      auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+      evolution::ExperimentHooks hooks;
+      hooks.should_stop = [] { return stop_signal() != 0; };
+      int first_done = -1;
+      hooks.on_progress = [&](const evolution::ExperimentProgress& p) {
+        if (!tty) return;
+        std::lock_guard lock(mu);
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::milliseconds(200) && p.done != p.total) return;
+        last = now;
+        if (first_done < 0) first_done = p.done;
+        const double elapsed = std::chrono::duration<double>(now - t0).count();
+        const int here = p.done - first_done;
+        const std::string eta = here > 0 ? clock_text(elapsed / here * (p.total - p.done)) : "?";
+        std::string running;
+        for (std::size_t i = 0; i < p.running.size() && i < 3; ++i) running += (i ? ", " : "") + p.running[i];
+        std::cerr << fmt::format("\r[{}] runs {}/{} done | running {} | ETA {}        ", p.stage, p.done, p.total, running, eta)
+                  << std::flush;
+      };
+      install_stop_signals();
+      const bool complete = evolution::run_experiment(c, a->out, hooks);
+      if (tty) std::cerr << "\n";
+      if (!complete) {
+        const int sig = stop_signal();
+        std::cerr << fmt::format("evonav experiment: stopped by {}; every finished run and the last checkpoint of the "
+                                 "others are kept.\nContinue with the same command (same --out).\n",
+                                 sig == SIGTERM ? "SIGTERM" : "SIGINT");
+        return 128 + (sig != 0 ? sig : SIGINT);
+      }
+      if (!a->quiet) std::cerr << "evonav experiment: runs complete; analysing...\n";
+      const auto results = evolution::analyse_experiment(c, a->out);
+      evolution::ReportExtras extras;
+      extras.threads = a->threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : a->threads;
+      extras.command = fmt::format("evonav experiment --preset {} --out {}", a->preset, a->out);
+      if (!a->no_figures) {
+        draw_path_figures(c, results, a->out, extras.figures);
+        const bool gnuplot = render::gnuplot_available();
+        extras.gnuplot_missing = !gnuplot;
+        draw_charts(c, a->out, gnuplot, extras.figures);
+      }
+      extras.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto report = (fs::path(a->out) / "report.md").string();
+      mazes::write_file_atomic(report, evolution::report_markdown(c, results, extras));
+      if (!a->quiet) {
+        std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace evonav::tools
