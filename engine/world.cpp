@@ -48,13 +48,27 @@ class NearestHit final : public b2RayCastCallback {
   const b2Body* skip_;
 };
 
+bool overlaps(const b2AABB& a, const b2AABB& b) {
+  return a.lowerBound.x <= b.upperBound.x && b.lowerBound.x <= a.upperBound.x && a.lowerBound.y <= b.upperBound.y &&
+         b.lowerBound.y <= a.upperBound.y;
+}
+
+b2AABB box_of(b2Vec2 a, b2Vec2 b, float margin) {
+  b2AABB box;
+  box.lowerBound = {std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin};
+  box.upperBound = {std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin};
+  return box;
+}
+
 double ray_over(const std::vector<b2Fixture*>& fixtures, mazes::Vec2 a, mazes::Vec2 b) {
   b2RayCastInput in;
   in.p1 = to_units(a);
   in.p2 = to_units(b);
   in.maxFraction = 1.0f;
+  const b2AABB ray = box_of(in.p1, in.p2, 1e-4f);
   float best = 1.0f;
   for (const b2Fixture* f : fixtures) {
+    if (!overlaps(ray, f->GetAABB(0))) continue;  // cheap rejection before the exact ray cast
     b2RayCastOutput out;
     if (f->RayCast(&out, in, 0) && out.fraction < best) best = out.fraction;
   }
@@ -195,7 +209,9 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t) c
     in.proxyB.m_buffer[0] = to_units(a.position());
     in.proxyB.m_buffer[1] = to_units(b.position());
     in.proxyB.m_vertices = in.proxyB.m_buffer;
+    const b2AABB swept = box_of(in.proxyB.m_buffer[0], in.proxyB.m_buffer[1], disc + 1e-4f);
     for (const b2Fixture* f : nearby_) {
+      if (!overlaps(swept, f->GetAABB(0))) continue;  // cheap rejection before the exact distance
       in.proxyA.Set(f->GetShape(), 0);
       b2SimplexCache cache;
       cache.count = 0;
@@ -220,23 +236,24 @@ bool World::step(double wheel_left, double wheel_right) {
   const Pose start = pose_;
   for (int i = 1; i <= substeps; ++i) {
     const Pose from = arc_pose(start, v, omega, h * (i - 1));
+    // Free space: the exact arc, nothing for Box2D to resolve (its body is brought along when it matters).
+    if (!sweep_collides(from, v, omega, h)) continue;
+    // A contact in this substep: Box2D's body starts where the robot is and is driven toward the arc point;
+    // its continuous (TOI) solver stops it at the wall.
     const Pose to = arc_pose(start, v, omega, h * i);
-    const bool collides = sweep_collides(from, v, omega, h);
-    // Velocities that carry Box2D's body from where it is now to the arc point of this substep.
-    const b2Vec2 here = robot_->GetPosition();
+    const b2Vec2 here = to_units(from.position());
+    robot_->SetTransform(here, static_cast<float>(from.heading));
     const b2Vec2 there = to_units(to.position());
     const float inv_h = static_cast<float>(1.0 / h);
     robot_->SetLinearVelocity({(there.x - here.x) * inv_h, (there.y - here.y) * inv_h});
     robot_->SetAngularVelocity(static_cast<float>(omega));
     world_->Step(static_cast<float>(h), 1, 1);
-    if (collides) {
-      const b2Vec2 p = robot_->GetPosition();
-      pose_ = {p.x * kCmPerUnit, p.y * kCmPerUnit, wrap_angle(robot_->GetAngle())};
-      robot_->SetLinearVelocity({0.0f, 0.0f});
-      robot_->SetAngularVelocity(0.0f);
-      refresh_nearby();
-      return true;
-    }
+    const b2Vec2 p = robot_->GetPosition();
+    pose_ = {p.x * kCmPerUnit, p.y * kCmPerUnit, wrap_angle(robot_->GetAngle())};
+    robot_->SetLinearVelocity({0.0f, 0.0f});
+    robot_->SetAngularVelocity(0.0f);
+    refresh_nearby();
+    return true;
   }
   pose_ = arc_pose(start, v, omega, spec_.dt);
   refresh_nearby();

@@ -1,15 +1,17 @@
 // The Box2D world of one maze and one robot (SPEC 2).
 //
 // Walls are two-sided zero-thickness edges, boxes and discs are solid; all are fixtures of one static body.
-// The robot is a dynamic circle body driven kinematically: each control step sets its velocities so that
-// it follows the exact arc of the differential drive. One Box2D length unit is kCmPerUnit cm, so a
+// The robot is a dynamic circle body driven kinematically. One Box2D length unit is kCmPerUnit cm, so a
 // full-speed step (2.5 cm) stays below b2_maxTranslation and is never clipped; steps are split into the
 // fewest substeps that keep translation and rotation under Box2D's limits.
 //
-// Collision: a step collides when the robot disc, swept along the arc (checked on chords whose sagitta is
-// below kArcTolerance), would overlap a fixture. The robot then stops where Box2D's continuous (TOI)
-// solver stops it, or at the end of the substep if the overlap was shallower than Box2D's slop.
-// The authoritative pose is kept in double precision; in free space it is the exact arc end pose.
+// Each substep is first swept: the robot disc moved along the arc (checked with b2Distance on chords whose
+// sagitta is below kArcTolerance) against the fixtures near the robot. In free space the robot lands on the
+// exact arc end pose (double precision) and Box2D has nothing to resolve, so its body is not stepped. When the
+// sweep touches a fixture, the body is put at the substep's start, its velocities are set toward the arc point
+// and Box2D steps: the robot stops where Box2D's continuous (TOI) solver stops it (or at the end of the substep
+// if the overlap was shallower than Box2D's slop), and the step collides. Either way the result of a free step
+// is the same; skipping Box2D's step there halves the cost of a control step.
 #pragma once
 
 #include "engine/pose.hpp"

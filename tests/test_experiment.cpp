@@ -1,0 +1,181 @@
+// The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
+#include "evolution/experiment.hpp"
+#include "evolution/nsga2.hpp"
+#include "evolution/run.hpp"
+#include "mazes/io.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace evonav;
+using namespace evonav::evolution;
+namespace fs = std::filesystem;
+using evonav::testing::run_evonav;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<std::string>> csv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream ls(line);
+    for (std::string v; std::getline(ls, v, ',');) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The tiny experiment, run once through the CLI for the whole file.
+const std::string& experiment_dir() {
+  static const std::string dir = [] {
+    // ctest runs each test in its own process: each gets its own experiment folder.
+    const std::string d = ::testing::TempDir() + "evonav_experiment_tiny_" + std::to_string(::getpid());
+    fs::remove_all(d);
+    const auto r = run_evonav("experiment --preset tiny --quiet --out " + d);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+ExperimentConfig tiny_config() {
+  return experiment_from_json(mazes::read_json_file(experiment_dir() + "/experiment.json"), "experiment.json",
+                              experiment_preset("tiny"));
+}
+
+}  // namespace
+
+TEST(Experiment, WritesEveryFileOfTheReport) {
+  const fs::path d = experiment_dir();
+  for (const char* f : {"report.md", "experiment.json", "tables/table1.csv", "tables/wilcoxon.csv",
+                        "tables/generalisation.csv", "tables/generalisation_summary.csv",
+                        "series/box_cpnc-moop_s_measure.csv", "series/fronts_cpnc-moop.csv",
+                        "series/combined_front_ffnc-moop.csv", "series/adapt_moop_reach.csv"}) {
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  }
+  const auto report = slurp(d / "report.md");
+  // Every image the report embeds exists, relative to report.md.
+  std::size_t pos = 0;
+  int images = 0;
+  while ((pos = report.find("](figures/", pos)) != std::string::npos) {
+    const auto end = report.find(')', pos);
+    const std::string rel = report.substr(pos + 2, end - pos - 2);
+    EXPECT_TRUE(fs::exists(d / rel)) << rel;
+    ++images;
+    pos = end;
+  }
+  EXPECT_GE(images, 10 + 8);  // 10 path figures + the charts (gnuplot is installed by the set-up script)
+  EXPECT_NE(report.find("Table 1"), std::string::npos);
+  EXPECT_NE(report.find("| best F2, SOOP-F2 |"), std::string::npos);
+  EXPECT_NE(report.find("2.1 [1.6, 2.6]"), std::string::npos);  // the paper's value beside ours
+  EXPECT_NE(report.find("Generalisation test"), std::string::npos);
+  EXPECT_NE(report.find("wall time"), std::string::npos);
+}
+
+TEST(Experiment, Table1MediansEqualThoseRecomputedFromTheRunFiles) {
+  const fs::path d = experiment_dir();
+  const auto c = tiny_config();
+  std::map<std::string, std::vector<double>> finals;  // "cpnc,best_f1" -> values
+  for (const auto& r : training_runs(c, d.string())) {
+    const auto rows = csv(fs::path(r.dir) / "summary.csv");
+    const auto& last = rows.back();
+    const int col = r.config.mode == Mode::soop_f1 ? 2 : (r.config.mode == Mode::soop_f2 ? 3 : 4);
+    finals[r.config.controller + "," + to_string(r.config.mode)].push_back(std::stod(last[col]));
+  }
+  int checked = 0;
+  for (const auto& row : csv(d / "tables" / "table1.csv")) {
+    const auto& v = finals.at(row[2] + "," + row[0]);
+    EXPECT_EQ(std::stoul(row[3]), v.size());
+    EXPECT_NEAR(std::stod(row[4]), median(v), 1e-12) << row[0] << " " << row[2];
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+TEST(Experiment, CombinedFrontIsNonDominatedAndMadeOfRunFrontPoints) {
+  const fs::path d = experiment_dir();
+  for (const char* k : {"cpnc", "ffnc"}) {
+    std::set<std::pair<double, double>> run_points;
+    for (const auto& row : csv(d / "series" / fmt::format("fronts_{}-moop.csv", k))) {
+      run_points.insert({std::stod(row[1]), std::stod(row[2])});
+    }
+    const auto combined = csv(d / "series" / fmt::format("combined_front_{}-moop.csv", k));
+    ASSERT_FALSE(combined.empty());
+    std::vector<Objs> pts;
+    for (const auto& row : combined) {
+      const std::pair<double, double> p{std::stod(row[0]), std::stod(row[1])};
+      EXPECT_TRUE(run_points.count(p)) << "a combined-front point that no run front has";
+      pts.push_back({-p.first, -p.second});
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      for (std::size_t j = 0; j < pts.size(); ++j) EXPECT_FALSE(dominates(pts[i], pts[j])) << k;
+    }
+    // Nothing of the run fronts dominates a combined-front point.
+    for (const auto& q : run_points) {
+      for (const auto& p : pts) EXPECT_FALSE(dominates({-q.first, -q.second}, p));
+    }
+  }
+}
+
+TEST(Experiment, GeneralisationTableCoversEveryTestedController) {
+  const fs::path d = experiment_dir();
+  const auto rows = csv(d / "tables" / "generalisation.csv");
+  std::map<std::string, int> tested, reached;
+  for (const auto& r : rows) {
+    ++tested[r[0]];
+    reached[r[0]] += r[6] == "1";
+    EXPECT_TRUE(fs::exists(d / r[3])) << r[3];  // the genome file it names
+    EXPECT_TRUE(r[9] == "reached" || r[9] == "collision" || r[9] == "budget");
+    if (r[6] == "1") EXPECT_EQ(r[9], "reached");
+  }
+  EXPECT_EQ(tested["cpnc-soop-f2"], 2);  // the best of each of the 2 runs
+  for (const auto& r : csv(d / "tables" / "generalisation_summary.csv")) {
+    EXPECT_EQ(std::stoi(r[1]), tested[r[0]]);
+    EXPECT_EQ(std::stoi(r[2]), reached[r[0]]);
+  }
+}
+
+TEST(Experiment, RerunningContinuesWithoutRedoingRuns) {
+  const fs::path d = experiment_dir();
+  const auto before = fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv");
+  const auto r = run_evonav("experiment --preset tiny --quiet --no-figures --out " + d.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv"), before);
+  // Other settings on the same folder are refused.
+  const auto other = run_evonav("experiment --preset tiny --runs 3 --quiet --out " + d.string());
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+}
+
+TEST(Experiment, RunSeedsDifferAcrossRunsAndCases) {
+  const auto refs = training_runs(tiny_config(), "x");
+  std::set<std::uint64_t> seeds;
+  for (const auto& r : refs) seeds.insert(r.config.seed);
+  EXPECT_EQ(seeds.size(), refs.size());
+  EXPECT_EQ(refs.size(), 6u * 2u);
+}
+
+TEST(Experiment, BadOptionsAreRefused) {
+  EXPECT_EQ(run_evonav("experiment --preset huge --out /tmp/evonav_x").exit_code, 2);
+  EXPECT_EQ(run_evonav("experiment --preset tiny --runs -3 --out /tmp/evonav_x").exit_code, 2);
+  EXPECT_EQ(run_evonav("experiment --preset tiny --generations 3 --out /tmp/evonav_x").exit_code, 2);
+}
