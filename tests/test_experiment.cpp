@@ -179,3 +179,15 @@ TEST(Experiment, BadOptionsAreRefused) {
   EXPECT_EQ(run_evonav("experiment --preset tiny --runs -3 --out /tmp/evonav_x").exit_code, 2);
   EXPECT_EQ(run_evonav("experiment --preset tiny --generations 3 --out /tmp/evonav_x").exit_code, 2);
 }
+
+TEST(Experiment, QuickPresetSmoke) {
+  // The README's main job: the quick preset end to end, figures included.
+  const std::string d = ::testing::TempDir() + "evonav_experiment_quick_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  const auto r = run_evonav("experiment --preset quick --quiet --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(fs::path(d) / "report.md"));
+  EXPECT_TRUE(fs::exists(fs::path(d) / "figures" / "fig13-moop-s-measure.png"));
+  EXPECT_TRUE(fs::exists(fs::path(d) / "figures" / "fig14a2-cpnc-moop-best-f2-testing.png"));
+  fs::remove_all(d);
+}

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Sets up (Debian packages + Release build) and runs the main job on the bundled mazes.
+# Sets up (Debian packages + Release build) and runs the main job on the bundled mazes: the paper's study at the
+# quick preset (about a minute on 2 cores), with tables, figures and report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh build
-out=${EVONAV_DEMO_OUT:-demo}
-mkdir -p "$out"
-build/tools/evonav drive --maze mazes/training.json --start 0 --wheels 0.5,0.45 --out "$out/drive-training.csv"
-echo "demo: output in $out/"
+out=${EVONAV_DEMO_OUT:-demo/experiment}
+build/tools/evonav experiment --preset quick --out "$out"
+echo "demo: report in $out/report.md (figures in $out/figures/, tables in $out/tables/)"
