@@ -10,9 +10,15 @@ endif()
 
 option(EVONAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EVONAV_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(EVONAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EVONAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # SPEC 8: reproducible floating point (no fused multiply-add contraction, no fast-math).
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
+if(EVONAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -29,6 +35,10 @@ add_subdirectory(engine)
 add_subdirectory(evolution)
 add_subdirectory(render)
 add_subdirectory(tools)
+
+if(EVONAV_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(EVONAV_BUILD_TESTS)
   enable_testing()

@@ -57,7 +57,14 @@ nlohmann::json to_json(const EvolutionConfig& c);
 // A "maze" object is used as is; otherwise "maze_file" is loaded.
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file);  // on top of the defaults
-// Checks the whole config (ranges, kind, groups vs population); throws mazes::InputError naming the field.
+// Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
+double estimated_steps(const EvolutionConfig& c);
+// Resource guards: a run above this many control steps (days of CPU) or this much memory is refused up front.
+inline constexpr double kMaxRunSteps = 2e11;
+inline constexpr double kMaxRunBytes = 4e9;
+
+// Checks the whole config (ranges, kind, groups vs population, resource guards); throws mazes::InputError naming
+// the field.
 void validate(const EvolutionConfig& c, const std::string& where);
 
 }  // namespace evonav::evolution

@@ -11,6 +11,7 @@
 namespace evonav::mazes {
 
 nlohmann::json read_json_file(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open file for reading", path));
   std::ostringstream text;

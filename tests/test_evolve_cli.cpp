@@ -14,13 +14,10 @@
 #include <sstream>
 #include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
-extern char** environ;
-
 using evonav::testing::run_evonav;
+using evonav::testing::spawn;
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,22 +35,6 @@ std::string slurp(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-pid_t spawn(const std::string& args) {
-  std::vector<std::string> parts = {EVONAV_BINARY};
-  std::istringstream in(args);
-  for (std::string w; in >> w;) parts.push_back(w);
-  std::vector<char*> argv;
-  for (auto& p : parts) argv.push_back(p.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
 }
 
 int checkpoint_generation(const std::string& dir) {

@@ -11,7 +11,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
+#include <sys/wait.h>
+#include <thread>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -189,5 +192,29 @@ TEST(Experiment, QuickPresetSmoke) {
   EXPECT_TRUE(fs::exists(fs::path(d) / "report.md"));
   EXPECT_TRUE(fs::exists(fs::path(d) / "figures" / "fig13-moop-s-measure.png"));
   EXPECT_TRUE(fs::exists(fs::path(d) / "figures" / "fig14a2-cpnc-moop-best-f2-testing.png"));
+  fs::remove_all(d);
+}
+
+TEST(Experiment, SigintStopsCleanlyAndTheSameCommandContinues) {
+  const std::string d = ::testing::TempDir() + "evonav_experiment_sigint_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  const std::string args = "experiment --preset tiny --generations 10+800 --adaptation-runs 0 --no-figures --quiet --out " + d;
+  const pid_t pid = evonav::testing::spawn(args);
+  // Wait until some run has checkpointed, then interrupt.
+  for (int i = 0; i < 20000; ++i) {
+    if (fs::exists(fs::path(d) / "runs" / "cpnc-soop-f1" / "run-01" / "checkpoint.json")) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the experiment finished before the signal";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(fs::path(d) / "report.md"));
+  const auto r = run_evonav(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(fs::path(d) / "report.md"));
   fs::remove_all(d);
 }

@@ -10,6 +10,11 @@
 #include <array>
 #include <cstdio>
 #include <unistd.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sstream>
+
+extern char** environ;
 #include <numbers>
 #include <string>
 #include <vector>
@@ -58,6 +63,23 @@ inline CommandResult run_evonav(const std::string& args, const std::string& env 
   }
   std::remove(err_path.c_str());
   return r;
+}
+
+// Starts the evonav binary with `args` (split on spaces) in the background, stderr to /dev/null; returns its pid.
+inline pid_t spawn(const std::string& args) {
+  std::vector<std::string> parts = {EVONAV_BINARY};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) parts.push_back(w);
+  std::vector<char*> argv;
+  for (auto& p : parts) argv.push_back(p.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
 }
 
 inline std::string source(const std::string& rel) { return std::string(EVONAV_SOURCE_DIR) + "/" + rel; }

@@ -1,0 +1,61 @@
+// Inputs kept from fuzzing and from bugs (tests/regressions/TARGET/*) and the fuzz corpus (tools/fuzz/corpus):
+// each loader must accept them or reject them with InputError; nothing else may escape.
+#include "evolution/config.hpp"
+#include "evolution/genome.hpp"
+#include "mazes/io.hpp"
+#include "mazes/maze.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace evonav;
+namespace fs = std::filesystem;
+
+namespace {
+
+template <typename F>
+int check_folder(const std::string& dir, F&& load) {
+  int n = 0;
+  if (!fs::exists(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++n;
+    try {
+      load(e.path().string());
+    } catch (const mazes::InputError&) {
+    } catch (const std::exception& ex) {
+      ADD_FAILURE() << e.path() << ": " << ex.what();
+    }
+  }
+  return n;
+}
+
+void load_maze(const std::string& p) { mazes::load_maze(p); }
+void load_genome(const std::string& p) { evolution::load_genome(p); }
+void load_config(const std::string& p) {
+  auto j = mazes::read_json_file(p);
+  if (j.is_object() && !j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = evonav::testing::source("mazes/training.json");
+  evolution::config_from_json(j, p);
+}
+
+}  // namespace
+
+TEST(Regressions, KeptInputsAreAcceptedOrCleanlyRejected) {
+  int n = 0;
+  n += check_folder(evonav::testing::source("tests/regressions/maze"), load_maze);
+  n += check_folder(evonav::testing::source("tests/regressions/genome"), load_genome);
+  n += check_folder(evonav::testing::source("tests/regressions/config"), load_config);
+  EXPECT_GE(n, 3);
+}
+
+TEST(Regressions, FuzzCorpusIsValid) {
+  // The seeds of the fuzzers are valid files: they load without error.
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/maze"))) EXPECT_NO_THROW(load_maze(e.path().string()));
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/genome"))) EXPECT_NO_THROW(load_genome(e.path().string()));
+  const auto cwd = fs::current_path();
+  fs::current_path(EVONAV_SOURCE_DIR);  // config corpus names mazes relative to the repo root
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/config"))) EXPECT_NO_THROW(load_config(e.path().string())) << e.path();
+  fs::current_path(cwd);
+}
