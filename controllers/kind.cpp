@@ -35,9 +35,13 @@ const ControllerKind* KindRegistry::find(const std::string& name) const {
 
 const ControllerKind& KindRegistry::get(const std::string& name) const {
   if (const auto* k = find(name)) return *k;
-  std::string known;
-  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown controller kind '" + name + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown controller kind '" + name + "' (known: " + known() + ")");
+}
+
+std::string KindRegistry::known() const {
+  std::string out;
+  for (const auto& n : names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 std::vector<std::string> KindRegistry::names() const {

@@ -83,6 +83,8 @@ class KindRegistry {
   const ControllerKind& get(const std::string& name) const;
   const ControllerKind* find(const std::string& name) const;
   std::vector<std::string> names() const;
+  // The names, comma-separated, for messages.
+  std::string known() const;
 
  private:
   KindRegistry();

@@ -95,13 +95,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
     c.starts = s == "inherit" ? StartAssignment::inherit : StartAssignment::all;
   }
   c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
-  if (f.has("seed")) {
-    const auto& s = f.require("seed");
-    if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<long long>() >= 0)) {
-      f.fail("seed", fmt::format("expected a non-negative integer, got {}", s.dump()));
-    }
-    c.seed = s.get<std::uint64_t>();
-  }
+  c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
   if (f.has("maze")) {
@@ -144,9 +138,8 @@ double estimated_steps(const EvolutionConfig& c) {
 void validate(const EvolutionConfig& c, const std::string& where) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   if (kind == nullptr) {
-    std::string known;
-    for (const auto& n : controllers::KindRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("{}: controller: unknown controller kind '{}' (known: {})", where, c.controller, known));
+    throw InputError(fmt::format("{}: controller: unknown controller kind '{}' (known: {})", where, c.controller,
+                                 controllers::KindRegistry::instance().known()));
   }
   try {
     kind->check(c.params);

@@ -138,11 +138,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   if (f.has("controllers")) c.controllers = strings("controllers");
   if (f.has("modes")) c.modes = modes("modes");
   if (f.has("adaptation_modes")) c.adaptation_modes = modes("adaptation_modes");
-  if (f.has("seed")) {
-    const auto& s = f.require("seed");
-    if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<long long>() >= 0)) f.fail("seed", "expected a non-negative integer");
-    c.seed = s.get<std::uint64_t>();
-  }
+  c.seed = f.unsigned_or("seed", c.seed);
   if (f.has("run")) {
     nlohmann::json merged = to_json(c.run);
     merged.erase("maze");

@@ -29,9 +29,8 @@ Genome random_genome(const std::string& kind, const controllers::ControllerParam
 void validate(const Genome& g, const std::string& where) {
   const auto* kind = controllers::KindRegistry::instance().find(g.kind);
   if (kind == nullptr) {
-    std::string known;
-    for (const auto& n : controllers::KindRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("{}: kind: unknown controller kind '{}' (known: {})", where, g.kind, known));
+    throw InputError(fmt::format("{}: kind: unknown controller kind '{}' (known: {})", where, g.kind,
+                                 controllers::KindRegistry::instance().known()));
   }
   try {
     kind->check(g.params);
@@ -141,13 +140,7 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
     origin.run = o.string_or("run", "");
     origin.case_name = o.string_or("case", "");
     origin.generation = static_cast<int>(o.integer_or("generation", -1, -1, 1'000'000'000));
-    if (o.has("seed")) {
-      const auto& s = o.require("seed");
-      if (!s.is_number_unsigned() && !(s.is_number_integer() && s.get<long long>() >= 0)) {
-        o.fail("seed", "expected a non-negative integer");
-      }
-      origin.seed = s.get<std::uint64_t>();
-    }
+    origin.seed = o.unsigned_or("seed", 0);
     origin.start = static_cast<int>(o.integer_or("start", -1, -1, 1'000'000));
     g.origin = origin;
   }

@@ -85,6 +85,15 @@ long long JsonFields::integer_or(const std::string& key, long long fallback, lon
   return has(key) ? integer(key, lo, hi) : fallback;
 }
 
+std::uint64_t JsonFields::unsigned_or(const std::string& key, std::uint64_t fallback) const {
+  if (!has(key)) return fallback;
+  const auto& v = object_.at(key);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0)) {
+    fail(key, fmt::format("expected a non-negative integer, got {}", v.dump()));
+  }
+  return v.get<std::uint64_t>();
+}
+
 bool JsonFields::boolean_or(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const auto& v = object_.at(key);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +38,8 @@ class JsonFields {
   long long integer(const std::string& key, long long lo, long long hi) const;
   long long integer_or(const std::string& key, long long fallback, long long lo, long long hi) const;
   bool boolean_or(const std::string& key, bool fallback) const;
+  // A non-negative integer of the full 64-bit range (seeds).
+  std::uint64_t unsigned_or(const std::string& key, std::uint64_t fallback) const;
   std::string string(const std::string& key) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
   // The sub-object `key`, as a JsonFields.

@@ -35,6 +35,9 @@ mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robo
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
                           const std::string& pose_text);
 
+// "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
+std::string clock_text(double seconds);
+
 // Full-precision decimal text of a double (shortest form that reads back to the same value).
 std::string exact(double v);
 

@@ -31,10 +31,6 @@ std::pair<int, int> parse_generations(const std::string& text);
 
 namespace {
 
-std::string clock_text(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
-  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-}
 
 void draw_path_figures(const evolution::ExperimentConfig& c, const evolution::ExperimentResults& r, const std::string& out,
                        std::vector<evolution::ReportFigure>& figures) {
