@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 
 using evonav::testing::run_evonav;
+using evonav::testing::slurp;
 using evonav::testing::spawn;
 namespace fs = std::filesystem;
 
@@ -30,12 +31,6 @@ std::string fresh(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int checkpoint_generation(const std::string& dir) {
   try {

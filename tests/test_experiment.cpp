@@ -23,15 +23,10 @@ using namespace evonav;
 using namespace evonav::evolution;
 namespace fs = std::filesystem;
 using evonav::testing::run_evonav;
+using evonav::testing::slurp;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::vector<std::string>> csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

@@ -14,6 +14,7 @@
 
 using namespace evonav;
 namespace fs = std::filesystem;
+using evonav::testing::slurp;
 
 namespace {
 
@@ -45,12 +46,6 @@ engine::EpisodeResult straight(int steps, engine::EndReason end, double y = 30.0
 
 std::string out(const std::string& name) { return ::testing::TempDir() + "evonav_render_" + name + ".png"; }
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int brightness(const render::Image& img, std::array<int, 2> px) {
   const auto* p = img.at(px[0], px[1]);

@@ -16,6 +16,7 @@
 using namespace evonav;
 using namespace evonav::evolution;
 namespace fs = std::filesystem;
+using evonav::testing::slurp;
 
 namespace {
 
@@ -38,12 +39,6 @@ std::string fresh_dir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::vector<std::string> kFiles = {"config.json",  "generations.csv", "summary.csv", "population.json",
                                          "front.json",   "best_f1.json",    "best_f2.json", "checkpoint.json"};

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <fstream>
 #include <sstream>
 
 extern char** environ;
@@ -80,6 +81,14 @@ inline pid_t spawn(const std::string& args) {
   posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   return pid;
+}
+
+// The bytes of a file ("" if it cannot be read).
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 inline std::string source(const std::string& rel) { return std::string(EVONAV_SOURCE_DIR) + "/" + rel; }
