@@ -48,22 +48,21 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     const Pose before = world.pose();
     const bool collided = world.step(wl, wr);
     result.steps = j + 1;
-    StepRecord rec;
-    if (options.record) {
+    // The step's record, only when recording (the loop is the hottest path of the project).
+    const auto record = [&]() -> StepRecord& {
+      StepRecord& rec = result.trajectory.emplace_back();
       rec.step = j + 1;
+      rec.pose = world.pose();
       rec.wheel_left = wl;
       rec.wheel_right = wr;
       rec.controller_class = controller.last_class();
       rec.inputs = x;
-    }
+      return rec;
+    };
     if (collided) {
       result.end = EndReason::collision;
       result.path_length += mazes::distance(before.position(), world.pose().position());
-      if (options.record) {
-        rec.pose = world.pose();
-        rec.collided = true;
-        result.trajectory.push_back(std::move(rec));
-      }
+      if (options.record) record().collided = true;
       break;
     }
     result.path_length += std::abs(spec.wheel_radius * (wl + wr) / 2.0) * spec.dt;
@@ -78,12 +77,11 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
       result.touched.insert(result.touched.end(), targets.touched().begin(), targets.touched().end());
     }
     if (options.record) {
-      rec.pose = world.pose();
+      StepRecord& rec = record();
       rec.f1_term = f1;
       rec.f2_term = f2;
       rec.touched = targets.touched();
       rec.reappeared = targets.reappeared();
-      result.trajectory.push_back(std::move(rec));
     }
     if (touched > 0 && options.stop_on_touch) {
       result.end = EndReason::reached;
