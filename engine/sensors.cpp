@@ -29,34 +29,44 @@ SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   wide_span_ = c < 0.0;
 }
 
-void SensorArray::read(const World& world, const TargetField& targets, controllers::Inputs& x) const {
-  read_ir(world, x);
-  read_targets(world, targets, x);
+SensorArray::Frame SensorArray::frame(const Pose& pose) const {
+  Frame f;
+  f.c = std::cos(pose.heading);
+  f.s = std::sin(pose.heading);
+  for (int k = 0; k < kSensorPlaces; ++k) f.origin[k] = pose.position() + spec_.radius * rotate(places_[k].rim, f.c, f.s);
+  return f;
 }
 
-void SensorArray::read_ir(const World& world, controllers::Inputs& x) const {
-  const Pose& pose = world.pose();
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+void SensorArray::read(const World& world, const TargetField& targets, controllers::Inputs& x) const {
+  const Frame f = frame(world.pose());
+  read_ir(world, f, x);
+  read_targets(world, targets, f, x);
+}
+
+void SensorArray::read_ir(const World& world, controllers::Inputs& x) const { read_ir(world, frame(world.pose()), x); }
+
+void SensorArray::read_targets(const World& world, const TargetField& targets, controllers::Inputs& x) const {
+  read_targets(world, targets, frame(world.pose()), x);
+}
+
+void SensorArray::read_ir(const World& world, const Frame& f, controllers::Inputs& x) const {
   for (int k = 0; k < kSensorPlaces; ++k) {
-    const Place& p = places_[k];
-    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
+    const mazes::Vec2 origin = f.origin[k];
     double nearest = 1.0;
-    for (const auto& dir : p.rays) {
-      nearest = std::min(nearest, world.near_ray_fraction(origin, origin + spec_.ir_range * rotate(dir, c, s)));
+    for (const auto& dir : places_[k].rays) {
+      nearest = std::min(nearest, world.near_ray_fraction(origin, origin + spec_.ir_range * rotate(dir, f.c, f.s)));
     }
     x[k] = 1.0 - nearest;  // 1 - d / ir_range with d = fraction * ir_range
   }
 }
 
-void SensorArray::read_targets(const World& world, const TargetField& targets, controllers::Inputs& x) const {
-  const Pose& pose = world.pose();
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+void SensorArray::read_targets(const World& world, const TargetField& targets, const Frame& f,
+                               controllers::Inputs& x) const {
   const double range2 = spec_.target_range * spec_.target_range;
   const auto& tp = targets.positions();
   for (int k = 0; k < kSensorPlaces; ++k) {
-    const Place& p = places_[k];
-    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
-    const mazes::Vec2 facing = rotate(p.facing, c, s);
+    const mazes::Vec2 origin = f.origin[k];
+    const mazes::Vec2 facing = rotate(places_[k].facing, f.c, f.s);
     double best2 = std::numeric_limits<double>::infinity();
     for (int i = 0; i < targets.size(); ++i) {
       if (!targets.present(i)) continue;
@@ -76,11 +86,10 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
 }
 
 std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) const {
-  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const Frame f = frame(pose);
   std::vector<std::array<mazes::Vec2, 2>> out;
-  for (const Place& p : places_) {
-    const mazes::Vec2 origin = pose.position() + spec_.radius * rotate(p.rim, c, s);
-    for (const auto& dir : p.rays) out.push_back({origin, origin + spec_.ir_range * rotate(dir, c, s)});
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    for (const auto& dir : places_[k].rays) out.push_back({f.origin[k], f.origin[k] + spec_.ir_range * rotate(dir, f.c, f.s)});
   }
   return out;
 }

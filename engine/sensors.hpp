@@ -38,6 +38,15 @@ class SensorArray {
     mazes::Vec2 facing;  // unit vector of psi_k in the body frame
     std::vector<mazes::Vec2> rays;  // unit ray directions in the body frame
   };
+  // The world-frame sensor origins at `pose`, with the heading's (cos, sin).
+  struct Frame {
+    double c = 1.0, s = 0.0;
+    std::array<mazes::Vec2, kSensorPlaces> origin;
+  };
+  Frame frame(const Pose& pose) const;
+  void read_ir(const World& world, const Frame& f, controllers::Inputs& x) const;
+  void read_targets(const World& world, const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
+
   RobotSpec spec_;
   std::array<Place, kSensorPlaces> places_;
   double cos_half_span2_;  // cos^2 of half the target span

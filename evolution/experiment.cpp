@@ -319,7 +319,6 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
   const fs::path root(out);
   const auto series = [&](const std::string& name, const std::string& text) {
     write((root / "series" / name).string(), text);
-    res.series_files.push_back("series/" + name);
   };
   const auto save = [&](const std::string& rel, const Genome& g) {
     fs::create_directories((root / rel).parent_path());

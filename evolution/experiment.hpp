@@ -96,11 +96,9 @@ struct ExperimentResults {
   std::map<Mode, CaseTable> table1;
   std::vector<TestedController> tested;
   std::map<std::string, std::pair<int, int>> reached;  // case -> (tested, reached)
-  std::map<std::string, std::vector<std::string>> adaptation_series;  // label -> csv
   std::map<std::string, double> adaptation_final_reach;  // "moop-pretrained" -> median reached fraction at the end
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;
-  std::vector<std::string> series_files;
 };
 
 // Runs (or continues) every run of the experiment in `out`; returns false if should_stop ended it early.

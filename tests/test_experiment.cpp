@@ -143,7 +143,9 @@ TEST(Experiment, GeneralisationTableCoversEveryTestedController) {
     reached[r[0]] += r[6] == "1";
     EXPECT_TRUE(fs::exists(d / r[3])) << r[3];  // the genome file it names
     EXPECT_TRUE(r[9] == "reached" || r[9] == "collision" || r[9] == "budget");
-    if (r[6] == "1") EXPECT_EQ(r[9], "reached");
+    if (r[6] == "1") {
+      EXPECT_EQ(r[9], "reached");
+    }
   }
   EXPECT_EQ(tested["cpnc-soop-f2"], 2);  // the best of each of the 2 runs
   for (const auto& r : csv(d / "tables" / "generalisation_summary.csv")) {

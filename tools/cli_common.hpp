@@ -8,7 +8,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <tbb/global_control.h>
+
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,14 @@ mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robo
 // The start pose from --start K or --pose X,Y,H (exactly one given), checked against the maze.
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
                           const std::string& pose_text);
+
+// SIGINT/SIGTERM set a flag that long commands poll between generations; stop_signal() is it (0 = none).
+void install_stop_signals();
+int stop_signal();
+// Limits oneTBB to `threads` workers (0 = all cores) for the lifetime of the returned object.
+std::unique_ptr<tbb::global_control> limit_threads(int threads);
+// "P1+P2" -> phase-1 and phase-2 generations.
+std::pair<int, int> parse_generations(const std::string& text);
 
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
 std::string clock_text(double seconds);

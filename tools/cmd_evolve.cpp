@@ -16,40 +16,6 @@
 
 namespace evonav::tools {
 
-namespace {
-
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
-
-}  // namespace
-
-void install_stop_signals() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-}
-
-int stop_signal() { return g_signal; }
-
-std::unique_ptr<tbb::global_control> limit_threads(int threads) {
-  if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
-  const int n = threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
-  return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
-}
-
-std::pair<int, int> parse_generations(const std::string& text) {
-  const auto plus = text.find('+');
-  const auto bad = [&] {
-    return InputError(fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250)", text));
-  };
-  if (plus == std::string::npos) throw bad();
-  const auto p1 = parse_indices(text.substr(0, plus), "--generations");
-  const auto p2 = parse_indices(text.substr(plus + 1), "--generations");
-  if (p1.size() != 1 || p2.size() != 1) throw bad();
-  if (p1[0] + p2[0] < 1) throw InputError(fmt::format("--generations '{}': needs at least one generation", text));
-  return {p1[0], p2[0]};
-}
-
 void add_evolve_command(CLI::App& app, Runner& run) {
   struct Args {
     std::string controller, mode, out, generations, config, maze, resume;

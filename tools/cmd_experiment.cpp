@@ -23,12 +23,6 @@ namespace evonav::tools {
 
 namespace fs = std::filesystem;
 
-// From cmd_evolve.cpp.
-void install_stop_signals();
-int stop_signal();
-std::unique_ptr<tbb::global_control> limit_threads(int threads);
-std::pair<int, int> parse_generations(const std::string& text);
-
 namespace {
 
 
