@@ -27,6 +27,10 @@ class Controller {
   virtual void learn(const Inputs& /*x*/, int /*step*/) {}
   // The class (e.g. winning Kohonen neuron) behind the last act(), or -1 if the kind has none.
   virtual int last_class() const { return -1; }
+  // How many classes the controller has (0 if none), and the distance from the last act()'s input to its
+  // class prototype (the quantisation error of that step; 0 if the kind has no prototypes).
+  virtual int classes() const { return 0; }
+  virtual double last_distance() const { return 0.0; }
   // Writes what lifetime learning changed into `genes` (the controller's own gene layout); no-op otherwise.
   virtual void learnt_genes(std::span<double> /*genes*/) const {}
 };

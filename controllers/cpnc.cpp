@@ -8,16 +8,58 @@ namespace evonav::controllers {
 
 Cpnc::Cpnc(std::span<const double> genes, const ControllerParams& params)
     : layout_{params.neurons}, params_(params), genes_(genes.begin(), genes.end()) {
-  if (static_cast<int>(genes_.size()) != layout_.count()) throw std::invalid_argument("cpnc: wrong gene count");
+  if (static_cast<int>(genes_.size()) != layout_.count()) {
+    throw std::invalid_argument("cpnc: " + std::to_string(genes_.size()) + " genes, but " +
+                                std::to_string(layout_.neurons) + " neurons need " + std::to_string(layout_.count()));
+  }
+  double smallest = 0.0;
+  for (int j = 0; j < layout_.neurons; ++j) {
+    double* w = genes_.data() + layout_.first(j, 0);
+    double n2 = 0.0;
+    for (int i = 0; i < kInputs; ++i) n2 += w[i] * w[i];
+    if (j == 0 || n2 < smallest) {
+      smallest = n2;
+      zero_winner_ = j;
+    }
+    if (params_.normalise == Normalise::unit && n2 > 0.0) {
+      const double n = std::sqrt(n2);
+      for (int i = 0; i < kInputs; ++i) w[i] /= n;
+    }
+  }
 }
 
-int Cpnc::winner(const Inputs& x) const {
+void Cpnc::begin_episode(bool learning) {
+  learning_ = learning;
+  if (params_.winner == WinnerRule::conscience) frequency_.assign(layout_.neurons, 1.0 / layout_.neurons);
+}
+
+Inputs Cpnc::seen(const Inputs& x, bool& zero) const {
+  zero = false;
+  if (params_.normalise == Normalise::none) return x;
+  double n2 = 0.0;
+  for (double v : x) n2 += v * v;
+  zero = n2 == 0.0;
+  if (zero) return x;
+  const double n = std::sqrt(n2);
+  Inputs v;
+  for (int i = 0; i < kInputs; ++i) v[i] = x[i] / n;
+  return v;
+}
+
+double Cpnc::distance2(const Inputs& v, int j) const {
+  const double* w = genes_.data() + layout_.first(j, 0);
+  double d = 0.0;
+  for (int i = 0; i < kInputs; ++i) d += (v[i] - w[i]) * (v[i] - w[i]);
+  return d;
+}
+
+int Cpnc::plain_winner(const Inputs& x) const {
   int best = 0;
   double best_score = 0.0;
   for (int j = 0; j < layout_.neurons; ++j) {
     const double* w = genes_.data() + layout_.first(j, 0);
     double score = 0.0;
-    if (params_.winner == WinnerRule::euclidean) {
+    if (params_.winner != WinnerRule::dot) {
       for (int i = 0; i < kInputs; ++i) score += (x[i] - w[i]) * (x[i] - w[i]);
     } else {
       for (int i = 0; i < kInputs; ++i) score -= x[i] * w[i];  // A10 switch: largest dot product wins
@@ -30,19 +72,89 @@ int Cpnc::winner(const Inputs& x) const {
   return best;
 }
 
+int Cpnc::winner(const Inputs& x) const {
+  bool zero = false;
+  const Inputs v = seen(x, zero);
+  return zero ? zero_winner_ : plain_winner(v);
+}
+
 Wheels Cpnc::act(const Inputs& x) {
-  winner_ = winner(x);
+  bool zero = false;
+  const Inputs v = seen(x, zero);
+  if (zero) {
+    winner_ = zero_winner_;
+  } else if (params_.winner == WinnerRule::conscience && learning_) {
+    // A22: DeSieno's conscience. The frequencies follow the plain winner; the biased winner learns and acts.
+    const int n = layout_.neurons;
+    int plain = 0, biased = 0;
+    double plain_d = 0.0, biased_d = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double d = distance2(v, j);
+      const double b = params_.conscience_c * (1.0 / n - frequency_[j]);
+      if (j == 0 || d < plain_d) {
+        plain = j;
+        plain_d = d;
+      }
+      if (j == 0 || d - b < biased_d) {
+        biased = j;
+        biased_d = d - b;
+      }
+    }
+    for (int j = 0; j < n; ++j) frequency_[j] += params_.conscience_beta * ((j == plain ? 1.0 : 0.0) - frequency_[j]);
+    winner_ = biased;
+  } else {
+    winner_ = plain_winner(v);
+  }
+  distance_ = std::sqrt(distance2(v, winner_));
   const double s = genes_[layout_.slope()];
   return {sigmoid(s * genes_[layout_.second(winner_, 0)]) - 0.5, sigmoid(s * genes_[layout_.second(winner_, 1)]) - 0.5};
 }
 
 double Cpnc::rate(int step) const { return params_.alpha0 * std::exp(-step / params_.tau); }
 
+double Cpnc::neighbourhood_factor(int j, int winner, int step) const {
+  if (j == winner) return 1.0;
+  double d2 = 0.0;
+  switch (params_.neighbourhood) {
+    case Neighbourhood::none: return 0.0;
+    case Neighbourhood::ring: {
+      const int d = std::abs(j - winner);
+      const int ring = std::min(d, layout_.neurons - d);
+      d2 = static_cast<double>(ring) * ring;
+      break;
+    }
+    case Neighbourhood::grid: {
+      const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(layout_.neurons))));
+      const double dx = j % side - winner % side, dy = j / side - winner / side;
+      d2 = dx * dx + dy * dy;
+      break;
+    }
+  }
+  const double sigma = params_.neighbourhood_sigma0 * std::exp(-step / params_.tau);
+  return std::exp(-d2 / (2.0 * sigma * sigma));
+}
+
 void Cpnc::learn(const Inputs& x, int step) {
-  const int j = winner_ >= 0 ? winner_ : winner(x);
+  bool zero = false;
+  const Inputs v = seen(x, zero);
+  if (zero) return;  // A21: a zero input has no direction to learn
+  if (winner_ < 0) winner_ = plain_winner(v);
   const double a = rate(step);
-  double* w = genes_.data() + layout_.first(j, 0);
-  for (int i = 0; i < kInputs; ++i) w[i] = std::clamp(w[i] + a * (x[i] - w[i]), 0.0, 1.0);
+  for (int j = 0; j < layout_.neurons; ++j) {
+    const double h = neighbourhood_factor(j, winner_, step);
+    if (h == 0.0) continue;
+    const double ah = a * h;
+    double* w = genes_.data() + layout_.first(j, 0);
+    double n2 = 0.0;
+    for (int i = 0; i < kInputs; ++i) {
+      w[i] = std::clamp(w[i] + ah * (v[i] - w[i]), 0.0, 1.0);
+      n2 += w[i] * w[i];
+    }
+    if (params_.normalise == Normalise::unit && n2 > 0.0) {
+      const double n = std::sqrt(n2);
+      for (int i = 0; i < kInputs; ++i) w[i] /= n;
+    }
+  }
 }
 
 void Cpnc::learnt_genes(std::span<double> genes) const {
@@ -124,22 +236,47 @@ class CpncKind final : public ControllerKind {
   std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
     return std::make_unique<Cpnc>(genes, p);
   }
+  std::vector<GeneBounds> initial_bounds(const ControllerParams& p) const override {
+    auto b = bounds(p);
+    if (p.kohonen_init == KohonenInit::small) {
+      for (int i = 0; i < Layout{p.neurons}.second_begin(); ++i) b[i] = {0.0, p.kohonen_init_eps};  // A20
+    }
+    return b;
+  }
+  int sampled_prototypes(const ControllerParams& p) const override {
+    return p.kohonen_init == KohonenInit::sampled ? p.neurons : 0;  // A20
+  }
   bool learns() const override { return true; }
   bool crossover(const ControllerParams& p, CrossoverCall& call, CrossoverOps& ops) const override {
     cpnc_crossover(p, call, ops);
     return true;
   }
-  // The Kohonen layer changes only by learning and crossover: mutation touches Grossberg and slope genes.
+  // The Kohonen layer changes only by learning and crossover: mutation touches Grossberg and slope genes
+  // (A24 kohonen_mutation: the first layer too).
   std::vector<bool> mutable_genes(const ControllerParams& p, int) const override {
     const Layout l{p.neurons};
     std::vector<bool> m(l.count(), true);
-    std::fill(m.begin(), m.begin() + l.second_begin(), false);
+    if (!p.kohonen_mutation) std::fill(m.begin(), m.begin() + l.second_begin(), false);
     return m;
   }
   void check(const ControllerParams& p) const override {
     ControllerKind::check(p);
     if (!(p.alpha0 >= 0.0 && p.alpha0 <= 1.0)) throw std::invalid_argument("alpha0 must be in [0, 1]");
     if (!(p.tau > 0.0 && std::isfinite(p.tau))) throw std::invalid_argument("tau must be a finite number > 0");
+    const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+    if (!in(p.kohonen_init_eps, 1e-9, 1.0)) {
+      throw std::invalid_argument("kohonen_init_eps = " + std::to_string(p.kohonen_init_eps) + " must be in (0, 1]");
+    }
+    if (!in(p.conscience_c, 0.0, 1e6)) {
+      throw std::invalid_argument("conscience_c = " + std::to_string(p.conscience_c) + " must be in [0, 1e6]");
+    }
+    if (!in(p.conscience_beta, 0.0, 1.0)) {
+      throw std::invalid_argument("conscience_beta = " + std::to_string(p.conscience_beta) + " must be in [0, 1]");
+    }
+    if (!in(p.neighbourhood_sigma0, 1e-9, 1e6)) {
+      throw std::invalid_argument("neighbourhood_sigma0 = " + std::to_string(p.neighbourhood_sigma0) +
+                                  " must be in (0, 1e6]");
+    }
   }
 };
 

@@ -3,6 +3,7 @@
 #include "controllers/cpnc.hpp"
 #include "controllers/ffnc.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace evonav::controllers {
@@ -50,12 +51,41 @@ std::vector<std::string> KindRegistry::names() const {
   return out;
 }
 
-std::string to_string(WinnerRule rule) { return rule == WinnerRule::euclidean ? "euclidean" : "dot"; }
+namespace {
 
-WinnerRule winner_rule_from_string(const std::string& s) {
-  if (s == "euclidean") return WinnerRule::euclidean;
-  if (s == "dot") return WinnerRule::dot;
-  throw std::invalid_argument("winner rule '" + s + "' is unknown (allowed: euclidean, dot)");
+// The names of an enum's values, in order; from_string finds a name or throws naming the allowed ones.
+template <typename E, std::size_t N>
+E from_name(const std::array<const char*, N>& names, const std::string& s, const char* what) {
+  std::string allowed;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (s == names[i]) return static_cast<E>(i);
+    allowed += (i ? ", " : "") + std::string(names[i]);
+  }
+  throw std::invalid_argument(std::string(what) + " '" + s + "' is unknown (allowed: " + allowed + ")");
+}
+
+constexpr std::array<const char*, 3> kWinner = {"euclidean", "dot", "conscience"};
+constexpr std::array<const char*, 3> kInit = {"uniform", "sampled", "small"};
+constexpr std::array<const char*, 2> kNormalise = {"none", "unit"};
+constexpr std::array<const char*, 2> kAlpha = {"episode", "lifetime"};
+constexpr std::array<const char*, 3> kNeighbourhood = {"none", "ring", "grid"};
+
+}  // namespace
+
+std::string to_string(WinnerRule v) { return kWinner[static_cast<std::size_t>(v)]; }
+std::string to_string(KohonenInit v) { return kInit[static_cast<std::size_t>(v)]; }
+std::string to_string(Normalise v) { return kNormalise[static_cast<std::size_t>(v)]; }
+std::string to_string(AlphaSchedule v) { return kAlpha[static_cast<std::size_t>(v)]; }
+std::string to_string(Neighbourhood v) { return kNeighbourhood[static_cast<std::size_t>(v)]; }
+
+WinnerRule winner_rule_from_string(const std::string& s) { return from_name<WinnerRule>(kWinner, s, "winner rule"); }
+KohonenInit kohonen_init_from_string(const std::string& s) { return from_name<KohonenInit>(kInit, s, "kohonen_init"); }
+Normalise normalise_from_string(const std::string& s) { return from_name<Normalise>(kNormalise, s, "normalise"); }
+AlphaSchedule alpha_schedule_from_string(const std::string& s) {
+  return from_name<AlphaSchedule>(kAlpha, s, "alpha_schedule");
+}
+Neighbourhood neighbourhood_from_string(const std::string& s) {
+  return from_name<Neighbourhood>(kNeighbourhood, s, "neighbourhood");
 }
 
 std::string to_string(KohonenCrossover mode) {

@@ -14,8 +14,17 @@
 
 namespace evonav::controllers {
 
-// A10: how the Kohonen winner is chosen.
-enum class WinnerRule { euclidean, dot };
+// A10, A22: how the Kohonen winner is chosen. `conscience` is DeSieno's frequency-sensitive winner (during
+// Interact #a only; frozen episodes take the Euclidean winner).
+enum class WinnerRule { euclidean, dot, conscience };
+// A20: how the first random prototypes are drawn.
+enum class KohonenInit { uniform, sampled, small };
+// A21: whether inputs and prototypes are scaled to unit length (the classical counter-propagation network).
+enum class Normalise { none, unit };
+// A23: whether the learning rate's step counter restarts every Interact #a or runs over the individual's life.
+enum class AlphaSchedule { episode, lifetime };
+// A25: which neurons learn besides the winner.
+enum class Neighbourhood { none, ring, grid };
 // A16: what the phase-2 class-matched crossover does to a matched pair's Kohonen vectors.
 enum class KohonenCrossover { sbx, keep, swap };
 
@@ -27,6 +36,15 @@ struct ControllerParams {
   double tau = 50.0;                            // A11: decay constant in steps, alpha_j = alpha0 exp(-j / tau)
   bool lamarckian = true;                       // A12 switch: write the learnt first layer back into the genome
   KohonenCrossover kohonen_crossover = KohonenCrossover::sbx;  // A16 switch
+  KohonenInit kohonen_init = KohonenInit::uniform;  // A20 switch
+  double kohonen_init_eps = 0.1;                    // A20 `small`: prototypes uniform in [0, eps]
+  Normalise normalise = Normalise::none;            // A21 switch
+  double conscience_c = 10.0;                       // A22 `conscience`: bias factor C (DeSieno 1988)
+  double conscience_beta = 0.01;                    // A22 `conscience`: rate of the running win frequency
+  AlphaSchedule alpha_schedule = AlphaSchedule::episode;  // A23 switch
+  bool kohonen_mutation = false;                    // A24 switch: polynomial mutation on the first layer too
+  Neighbourhood neighbourhood = Neighbourhood::none;  // A25 switch
+  double neighbourhood_sigma0 = 1.0;                // A25: Gaussian width at step 0 (in neurons), decays with tau
   std::map<std::string, double> extra;
 };
 
@@ -63,6 +81,11 @@ class ControllerKind {
   virtual std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const = 0;
   // Whether the kind learns during an episode (then evaluations run Interact #a before #b).
   virtual bool learns() const { return false; }
+  // Bounds of the random initial genes (default: bounds()); e.g. A20 `small` starts prototypes near 0.
+  virtual std::vector<GeneBounds> initial_bounds(const ControllerParams& p) const { return bounds(p); }
+  // How many leading blocks of kInputs genes are input prototypes that the evolution layer should replace by
+  // sensor vectors recorded in the maze (A20 `sampled`); 0 for none.
+  virtual int sampled_prototypes(const ControllerParams&) const { return 0; }
   // Which genes mutation may change in `phase` (default: all).
   virtual std::vector<bool> mutable_genes(const ControllerParams& p, int /*phase*/) const {
     return std::vector<bool>(gene_count(p), true);
@@ -95,7 +118,16 @@ std::string to_string(WinnerRule rule);
 std::string to_string(KohonenCrossover mode);
 // "sbx", "keep" or "swap"; throws std::invalid_argument otherwise.
 KohonenCrossover kohonen_crossover_from_string(const std::string& s);
-// "euclidean" or "dot"; throws std::invalid_argument otherwise.
+// "euclidean", "dot" or "conscience"; throws std::invalid_argument otherwise.
 WinnerRule winner_rule_from_string(const std::string& s);
+std::string to_string(KohonenInit v);
+std::string to_string(Normalise v);
+std::string to_string(AlphaSchedule v);
+std::string to_string(Neighbourhood v);
+// Each throws std::invalid_argument naming the value and the allowed ones.
+KohonenInit kohonen_init_from_string(const std::string& s);
+Normalise normalise_from_string(const std::string& s);
+AlphaSchedule alpha_schedule_from_string(const std::string& s);
+Neighbourhood neighbourhood_from_string(const std::string& s);
 
 }  // namespace evonav::controllers

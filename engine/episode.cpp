@@ -19,12 +19,40 @@ std::string to_string(EndReason reason) {
   return "?";
 }
 
+std::string to_string(OnContact v) { return v == OnContact::end ? "end" : "stop"; }
+
+OnContact on_contact_from_string(const std::string& s) {
+  if (s == "end") return OnContact::end;
+  if (s == "stop") return OnContact::stop;
+  throw std::invalid_argument("on_contact '" + s + "' is unknown (allowed: end, stop)");
+}
+
+ClusterStats cluster_stats(const EpisodeResult& r) {
+  ClusterStats c;
+  if (r.class_steps.empty()) return c;
+  c.valid = true;
+  c.classes = static_cast<int>(r.class_steps.size());
+  int total = 0, top = 0;
+  for (int n : r.class_steps) {
+    total += n;
+    top = std::max(top, n);
+  }
+  for (int n : r.class_steps) {
+    c.used += n > 0;
+    c.used_5pct += n > 0 && 20 * n >= total;  // at least 5% of the steps
+  }
+  c.dead = c.classes - c.used;
+  c.top_share = total > 0 ? static_cast<double>(top) / total : 0.0;
+  c.quantisation_error = r.quantisation_error;
+  return c;
+}
+
 EpisodeResult run_episode(World& world, const Pose& start, controllers::Controller& controller,
                           const EpisodeOptions& options) {
   if (options.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
   const RobotSpec& spec = world.spec();
   const SensorArray sensors(spec);
-  TargetField targets(world.maze().targets, spec.radius);  // A5: touch radius = robot radius
+  TargetField targets(world.maze().targets, spec.touch_radius);  // A5, A27
   world.place(start);
   controller.begin_episode(options.learn);
 
@@ -37,12 +65,19 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     result.trajectory.push_back(first);
   }
   const double speed_scale = 1.0 / (2.0 * spec.max_wheel);
-  double f1_sum = 0.0, f2_sum = 0.0;
+  double f1_sum = 0.0, f2_sum = 0.0, distance_sum = 0.0;
+  const int classes = controller.classes();
+  result.class_steps.assign(static_cast<std::size_t>(classes), 0);
   controllers::Inputs x{};
   for (int j = 0; j < options.max_steps; ++j) {
     sensors.read(world, targets, x);
     const controllers::Wheels w = controller.act(x);
-    if (options.learn) controller.learn(x, j);
+    if (classes > 0) {
+      const int c = controller.last_class();
+      if (c >= 0 && c < classes) ++result.class_steps[static_cast<std::size_t>(c)];
+      distance_sum += controller.last_distance();
+    }
+    if (options.learn) controller.learn(x, options.learn_step_offset + j);
     const double wl = std::clamp(w.left, -spec.max_wheel, spec.max_wheel);
     const double wr = std::clamp(w.right, -spec.max_wheel, spec.max_wheel);
     const Pose before = world.pose();
@@ -60,6 +95,12 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
       return rec;
     };
     if (collided) {
+      ++result.contacts;
+      if (options.on_contact == OnContact::stop) {  // A29: stay, count the step, go on
+        world.put_back(before);
+        if (options.record) record().collided = true;
+        continue;
+      }
       result.end = EndReason::collision;
       result.path_length += mazes::distance(before.position(), world.pose().position());
       if (options.record) record().collided = true;
@@ -88,6 +129,7 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
       break;
     }
   }
+  if (classes > 0 && result.steps > 0) result.quantisation_error = distance_sum / result.steps;
   result.f1 = f1_sum / options.max_steps;
   result.f2 = f2_sum / options.max_steps;
   result.final_pose = world.pose();

@@ -7,6 +7,10 @@
 // F2 term per step: H if the step touched a target, else 1 / (1 + d), d = distance from the centre to the
 //   nearest present target after the move.
 // F1 and F2 are the sums over the steps made, divided by max_steps. A colliding step scores nothing.
+// A29 on_contact: `end` (SPEC 2) ends the episode at the colliding step; `stop` puts the robot back where the
+//   step began, the step counts as made (and scores nothing), and the episode goes on.
+// Clustering diagnostics (always recorded, for controllers with classes): the steps each class won and the
+//   mean distance from an input to its winner's prototype (quantisation error).
 #pragma once
 
 #include "controllers/controller.hpp"
@@ -21,12 +25,19 @@ namespace evonav::engine {
 
 class World;
 
+enum class OnContact { end, stop };
+std::string to_string(OnContact v);
+// "end" or "stop"; throws std::invalid_argument otherwise.
+OnContact on_contact_from_string(const std::string& s);
+
 struct EpisodeOptions {
   int max_steps = 200;
   bool learn = false;           // Interact #a: call the controller's learning hook every step
   bool stop_on_touch = false;   // test-maze evaluation: the first touch ends the episode ("reached")
   bool record = false;          // keep the trajectory
   double target_score = 50.0;   // H
+  OnContact on_contact = OnContact::end;  // A29 switch
+  int learn_step_offset = 0;    // A23 lifetime: learning step j of this episode is step offset + j of the life
 };
 
 enum class EndReason { budget, collision, reached };
@@ -54,8 +65,23 @@ struct EpisodeResult {
   double path_length = 0.0;      // cm travelled by the centre
   Pose start;
   Pose final_pose;
+  int contacts = 0;              // blocked steps (on_contact = stop) or the colliding one (end)
+  std::vector<int> class_steps;  // steps won by each class (controllers with classes; empty otherwise)
+  double quantisation_error = 0.0;  // mean distance from a step's input to its winner's prototype
   std::vector<StepRecord> trajectory;  // only with EpisodeOptions::record; trajectory[0] is the start
 };
+
+// Clustering figures of one episode (paper: the Kohonen layer "clusters what the robot senses").
+struct ClusterStats {
+  bool valid = false;        // false for controllers without classes
+  int classes = 0;           // neurons
+  int used = 0;              // classes that won at least one step
+  int used_5pct = 0;         // classes that won at least 5% of the steps
+  int dead = 0;              // classes that won no step
+  double top_share = 0.0;    // share of the steps won by the most frequent class
+  double quantisation_error = 0.0;
+};
+ClusterStats cluster_stats(const EpisodeResult& r);
 
 // Runs one episode in `world` (whose robot is re-placed at `start`). Throws std::invalid_argument for a start
 // pose that touches a wall.

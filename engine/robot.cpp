@@ -3,6 +3,7 @@
 #include "mazes/io.hpp"
 
 #include <fmt/format.h>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
 namespace evonav::engine {
@@ -18,10 +19,18 @@ std::array<SensorPlace, kSensorPlaces> RobotSpec::default_places() {
   return out;
 }
 
+std::string to_string(TargetSensing v) { return v == TargetSensing::per_cone ? "per_cone" : "global_nearest"; }
+
+TargetSensing target_sensing_from_string(const std::string& s) {
+  if (s == "per_cone") return TargetSensing::per_cone;
+  if (s == "global_nearest") return TargetSensing::global_nearest;
+  throw std::invalid_argument("target_sensing '" + s + "' is unknown (allowed: per_cone, global_nearest)");
+}
+
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
   f.only({"radius", "wheel_radius", "axle", "max_wheel", "dt", "sensors", "ir_range", "ir_span_deg", "ir_rays",
-          "target_range", "target_span_deg", "target_occlusion", "comment"});
+          "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "comment"});
   RobotSpec s;
   s.radius = f.number_or("radius", s.radius, 0.1, 100.0);
   s.wheel_radius = f.number_or("wheel_radius", s.wheel_radius, 0.01, 100.0);
@@ -34,6 +43,12 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   s.target_range = f.number_or("target_range", s.target_range, 0.01, 1.0e5);
   s.target_span = f.number_or("target_span_deg", s.target_span / RobotSpec::kDeg, 0.0, 360.0) * RobotSpec::kDeg;
   s.target_occlusion = f.boolean_or("target_occlusion", s.target_occlusion);
+  try {
+    s.target_sensing = target_sensing_from_string(f.string_or("target_sensing", to_string(s.target_sensing)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("target_sensing", e.what());
+  }
+  s.touch_radius = f.number_or("touch_radius", s.radius, 0.0, 1000.0);  // A27: default R of this spec
   if (f.has("sensors")) {
     const auto& arr = f.require("sensors");
     if (!arr.is_array() || arr.size() != kSensorPlaces) {
@@ -69,6 +84,8 @@ nlohmann::json to_json(const RobotSpec& s) {
   j["target_range"] = s.target_range;
   j["target_span_deg"] = s.target_span / RobotSpec::kDeg;
   j["target_occlusion"] = s.target_occlusion;
+  j["target_sensing"] = to_string(s.target_sensing);
+  j["touch_radius"] = s.touch_radius;
   return j;
 }
 

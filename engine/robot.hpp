@@ -17,6 +17,12 @@ struct SensorPlace {
   double psi = 0.0;  // body angle the sensor faces, relative to the heading
 };
 
+// A28: which targets the target sensors report.
+enum class TargetSensing {
+  per_cone,        // each cone reports its nearest remaining target (SPEC 3)
+  global_nearest,  // only the nearest remaining target overall (from the centre), in whichever cones hold it
+};
+
 struct RobotSpec {
   double radius = 2.75;        // body disc (Khepera: 5.5 cm diameter)
   double wheel_radius = 1.0;
@@ -31,6 +37,8 @@ struct RobotSpec {
   double target_range = 100.0; // cm; target value = 1 - d / target_range
   double target_span = 30.0 * kDeg;
   bool target_occlusion = false;  // A4 switch: walls hide targets when true
+  TargetSensing target_sensing = TargetSensing::per_cone;  // A28 switch
+  double touch_radius = 2.75;  // A5, A27: a target is touched within this distance of the centre (default R)
 
   static constexpr double kDeg = 3.14159265358979323846 / 180.0;
   static std::array<SensorPlace, kSensorPlaces> default_places();
@@ -38,6 +46,10 @@ struct RobotSpec {
   // Farthest a step can move the centre at full speed on both wheels.
   double max_step_distance() const { return wheel_radius * max_wheel * dt; }
 };
+
+std::string to_string(TargetSensing v);
+// "per_cone" or "global_nearest"; throws std::invalid_argument otherwise.
+TargetSensing target_sensing_from_string(const std::string& s);
 
 // Parses a robot spec; absent fields keep the defaults. Throws mazes::InputError naming file and field.
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file);

@@ -6,7 +6,8 @@
 //   nothing within range and 1 an obstacle at the sensor itself. No noise.
 // Target sensor k (x[8 + k]): from the same place and facing, sees present targets within +-target_span/2 of
 //   the facing direction and within target_range; value = 1 - d / target_range for the nearest, 0 if none.
-//   Walls do not hide targets unless RobotSpec::target_occlusion is set (A4).
+//   Walls do not hide targets unless RobotSpec::target_occlusion is set (A4). With target_sensing =
+//   global_nearest (A28) only the remaining target nearest to the robot centre is seen, by the cones holding it.
 #pragma once
 
 #include "controllers/controller.hpp"

@@ -224,6 +224,14 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t) c
   return false;
 }
 
+void World::put_back(const Pose& pose) {
+  robot_->SetTransform(to_units(pose.position()), static_cast<float>(pose.heading));
+  robot_->SetLinearVelocity({0.0f, 0.0f});
+  robot_->SetAngularVelocity(0.0f);
+  pose_ = pose;
+  refresh_nearby();
+}
+
 bool World::step(double wheel_left, double wheel_right) {
   const double wl = std::clamp(wheel_left, -spec_.max_wheel, spec_.max_wheel);
   const double wr = std::clamp(wheel_right, -spec_.max_wheel, spec_.max_wheel);

@@ -50,6 +50,9 @@ class World {
   // Puts the robot at `pose` at rest. Throws std::invalid_argument if the disc would touch a wall.
   void place(const Pose& pose);
   const Pose& pose() const { return pose_; }
+  // Puts the robot back at a pose it held earlier in this episode, at rest, without the clearance check
+  // (A29 on_contact = stop: a blocked step leaves the robot where it was).
+  void put_back(const Pose& pose);
 
   // Moves the robot for one control step (dt) with wheel speeds clamped to [-max_wheel, max_wheel].
   // Returns true if the step collided; then pose() is where Box2D stopped the robot.

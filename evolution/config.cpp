@@ -31,6 +31,14 @@ Mode mode_from_string(const std::string& s) {
 
 std::string EvolutionConfig::case_name() const { return controller + "-" + to_string(mode); }
 
+engine::EpisodeOptions EvolutionConfig::episode_options() const {
+  engine::EpisodeOptions o;
+  o.max_steps = max_steps;
+  o.target_score = target_score;
+  o.on_contact = on_contact;
+  return o;
+}
+
 nlohmann::json to_json(const EvolutionConfig& c) {
   nlohmann::json j;
   j["controller"] = c.controller;
@@ -49,6 +57,7 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["target_score"] = c.target_score;
   j["starts"] = c.starts == StartAssignment::inherit ? "inherit" : "all";
   j["reevaluate_survivors"] = c.reevaluate_survivors;
+  j["on_contact"] = engine::to_string(c.on_contact);
   j["seed"] = c.seed;
   j["name"] = c.name;
   j["maze_file"] = c.maze_file;
@@ -62,7 +71,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   const JsonFields f(j, file);
   f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
           "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
-          "target_score", "starts", "reevaluate_survivors", "seed", "name", "maze_file", "maze", "robot", "version",
+          "target_score", "starts", "reevaluate_survivors", "on_contact", "seed", "name", "maze_file", "maze", "robot", "version",
           "initial", "comment"});
   c.controller = f.string_or("controller", c.controller);
   if (f.has("mode")) {
@@ -95,6 +104,11 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
     c.starts = s == "inherit" ? StartAssignment::inherit : StartAssignment::all;
   }
   c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
+  try {
+    c.on_contact = engine::on_contact_from_string(f.string_or("on_contact", engine::to_string(c.on_contact)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("on_contact", e.what());
+  }
   c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);

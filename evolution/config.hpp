@@ -3,6 +3,7 @@
 #pragma once
 
 #include "controllers/kind.hpp"
+#include "engine/episode.hpp"
 #include "engine/robot.hpp"
 #include "mazes/maze.hpp"
 
@@ -35,6 +36,7 @@ struct EvolutionConfig {
   double target_score = 50.0;           // H
   StartAssignment starts = StartAssignment::inherit;  // A15 switch
   bool reevaluate_survivors = false;    // A19 switch
+  engine::OnContact on_contact = engine::OnContact::end;  // A29 switch
   std::uint64_t seed = 1;
   std::string name = "run";             // label written into the origin of saved genomes
   std::string maze_file = "mazes/training.json";
@@ -45,6 +47,8 @@ struct EvolutionConfig {
   std::vector<std::vector<double>> initial;
 
   int generations() const { return generations_phase1 + generations_phase2; }
+  // The episode options of a scored training episode (max_steps, H, on_contact).
+  engine::EpisodeOptions episode_options() const;
   std::string case_name() const;        // "cpnc-moop", ...
 };
 

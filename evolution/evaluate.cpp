@@ -6,6 +6,9 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace evonav::evolution {
 
 struct Evaluator::Worlds {
@@ -32,10 +35,32 @@ engine::Pose start_pose(const mazes::Maze& maze, int start) {
   return {s.position.x, s.position.y, s.heading};
 }
 
+Clustering clustering_of(const engine::ClusterStats& s) {
+  Clustering c;
+  c.valid = s.valid;
+  c.used = s.used;
+  c.used_5pct = s.used_5pct;
+  c.dead = s.dead;
+  c.top_share = s.top_share;
+  c.quantisation_error = s.quantisation_error;
+  return c;
+}
+
+namespace {
+
+// The step offset of an Interact #a (A23): the life's count with `lifetime`, 0 with `episode`.
+int learning_offset(const controllers::ControllerParams& p, long long lived) {
+  if (p.alpha_schedule != controllers::AlphaSchedule::lifetime) return 0;
+  return static_cast<int>(std::min<long long>(lived, 1'000'000'000));
+}
+
+}  // namespace
+
 Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                                const EvalRequest& request) const {
   Evaluation e;
   e.genes.assign(request.genes.begin(), request.genes.end());
+  e.learning_steps = request.learning_steps;
   engine::World& w = world();
   int touches = 0;
   for (const int s : request.starts) {
@@ -44,17 +69,32 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     if (kind.learns()) {
       engine::EpisodeOptions learn = options_;
       learn.learn = true;
-      engine::run_episode(w, start, *controller, learn);  // Interact #a
-      if (params.lamarckian && s == request.own_start) controller->learnt_genes(e.genes);  // A12
+      learn.learn_step_offset = learning_offset(params, request.learning_steps);
+      const auto a = engine::run_episode(w, start, *controller, learn);  // Interact #a
+      if (params.lamarckian && s == request.own_start) {
+        controller->learnt_genes(e.genes);  // A12
+        if (params.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += a.steps;  // A23
+      }
     }
     const auto r = engine::run_episode(w, start, *controller, options_);  // Interact #b
     e.f1 += r.f1;
     e.f2 += r.f2;
     touches += static_cast<int>(r.touched.size());
+    const Clustering c = clustering_of(engine::cluster_stats(r));
+    e.clustering.valid = c.valid;
+    e.clustering.used += c.used;
+    e.clustering.used_5pct += c.used_5pct;
+    e.clustering.dead += c.dead;
+    e.clustering.top_share += c.top_share;
+    e.clustering.quantisation_error += c.quantisation_error;
   }
   const double n = static_cast<double>(request.starts.size());
   e.f1 /= n;
   e.f2 /= n;
+  for (double* v : {&e.clustering.used, &e.clustering.used_5pct, &e.clustering.dead, &e.clustering.top_share,
+                    &e.clustering.quantisation_error}) {
+    *v /= n;
+  }
   e.touches = touches / static_cast<int>(request.starts.size());
   return e;
 }
@@ -79,6 +119,7 @@ engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const
     learn.learn = true;
     learn.record = false;
     learn.stop_on_touch = false;
+    learn.learn_step_offset = learning_offset(g.params, g.learning_steps);
     engine::run_episode(world, start, *controller, learn);
   }
   engine::EpisodeOptions frozen = options;
@@ -86,4 +127,41 @@ engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const
   return engine::run_episode(world, start, *controller, frozen);
 }
 
+std::string to_string(TestLearn v) {
+  switch (v) {
+    case TestLearn::none: return "none";
+    case TestLearn::training: return "training";
+    case TestLearn::testing: return "testing";
+  }
+  return "?";
+}
+
+TestLearn test_learn_from_string(const std::string& s) {
+  if (s == "none") return TestLearn::none;
+  if (s == "training") return TestLearn::training;
+  if (s == "testing") return TestLearn::testing;
+  throw std::invalid_argument("test_learn '" + s + "' is unknown (allowed: none, training, testing)");
+}
+
+engine::EpisodeResult test_genome(const Genome& g, const mazes::Maze& testing, const engine::Pose& start,
+                                  const engine::EpisodeOptions& options, const mazes::Maze& training,
+                                  const engine::EpisodeOptions& learn, const engine::RobotSpec& robot, TestLearn how) {
+  const auto& kind = g.kind_ref();
+  if (how == TestLearn::none || !kind.learns()) return run_genome(g, testing, robot, start, options, false);
+  auto controller = kind.build(g.genes, g.params);
+  engine::EpisodeOptions a = learn;
+  a.learn = true;
+  a.record = false;
+  a.stop_on_touch = false;
+  a.learn_step_offset = learning_offset(g.params, g.learning_steps);
+  if (how == TestLearn::training) {
+    const int own = g.origin && g.origin->start >= 0 ? g.origin->start : 0;
+    engine::run_episode(training, robot, start_pose(training, own), *controller, a);
+  } else {
+    engine::run_episode(testing, robot, start, *controller, a);
+  }
+  engine::EpisodeOptions frozen = options;
+  frozen.learn = false;
+  return engine::run_episode(testing, robot, start, *controller, frozen);
+}
 }  // namespace evonav::evolution

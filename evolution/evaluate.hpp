@@ -19,11 +19,24 @@ class World;
 
 namespace evonav::evolution {
 
+// Clustering figures of a scored episode (engine::ClusterStats), averaged over the starts of an evaluation.
+struct Clustering {
+  bool valid = false;        // false for kinds without classes
+  double used = 0.0;         // classes that won at least one step
+  double used_5pct = 0.0;    // classes that won at least 5% of the steps
+  double dead = 0.0;         // classes that won no step
+  double top_share = 0.0;    // share of the steps of the most frequent class
+  double quantisation_error = 0.0;
+};
+Clustering clustering_of(const engine::ClusterStats& s);
+
 struct Evaluation {
   double f1 = 0.0;
   double f2 = 0.0;
   int touches = 0;                 // targets touched in Interact #b (averaged over starts for `all`, rounded down)
   std::vector<double> genes;       // the genome after evaluation: learnt first layer when Lamarckian (A12)
+  Clustering clustering;           // of Interact #b
+  long long learning_steps = 0;    // A23 lifetime: the life's learning steps after this evaluation
 };
 
 // One evaluation request: genes of `kind` evaluated from the maze's start points `starts` (objectives averaged);
@@ -32,6 +45,7 @@ struct EvalRequest {
   std::span<const double> genes;
   std::vector<int> starts;
   int own_start = 0;
+  long long learning_steps = 0;    // A23 lifetime: learning steps the genome has lived through
 };
 
 class Evaluator {
@@ -71,5 +85,21 @@ bool scored_after_learning(const Genome& g);
 // options, this replays exactly the episode the genome was scored on.
 engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const engine::RobotSpec& robot,
                                  const engine::Pose& start, const engine::EpisodeOptions& options, bool learn_first);
+
+// A26: how the generalisation test lets a learning kind learn before its frozen test episode.
+enum class TestLearn {
+  none,      // frozen as stored (A7)
+  training,  // an Interact #a in the training maze from the genome's own start, then frozen
+  testing,   // an Interact #a in the testing maze from the test start, then frozen
+};
+std::string to_string(TestLearn v);
+TestLearn test_learn_from_string(const std::string& s);  // throws std::invalid_argument naming the allowed values
+
+// The test episode of `g` in `testing` from `start` after the learning `how` asks for: an Interact #a of
+// `learn` options (the training episode's length and contact rule) in `training` from the genome's origin
+// start (or start 0), or in `testing` from `start`.
+engine::EpisodeResult test_genome(const Genome& g, const mazes::Maze& testing, const engine::Pose& start,
+                                  const engine::EpisodeOptions& options, const mazes::Maze& training,
+                                  const engine::EpisodeOptions& learn, const engine::RobotSpec& robot, TestLearn how);
 
 }  // namespace evonav::evolution

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <numeric>
 #include <set>
@@ -102,6 +103,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   j["testing_maze_file"] = c.testing_maze_file;
   if (!c.testing_maze.name.empty()) j["testing_maze"] = mazes::to_json(c.testing_maze);
   j["test_steps"] = c.test_steps;
+  j["test_learn"] = to_string(c.test_learn);
   j["adaptation_runs"] = c.adaptation_runs;
   j["adaptation_controller"] = c.adaptation_controller;
   j["adaptation_modes"] = amodes;
@@ -110,7 +112,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
 
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const mazes::JsonFields f(j, file);
-  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "test_steps",
+  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "test_steps", "test_learn",
           "adaptation_runs", "adaptation_controller", "adaptation_modes", "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
@@ -152,6 +154,11 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
+  try {
+    c.test_learn = test_learn_from_string(f.string_or("test_learn", to_string(c.test_learn)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("test_learn", e.what());
+  }
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
   c.adaptation_controller = f.string_or("adaptation_controller", c.adaptation_controller);
   for (const auto& k : c.controllers) {
@@ -278,7 +285,10 @@ bool run_experiment(const ExperimentConfig& c, const std::string& out, const Exp
   const auto path = (fs::path(out) / "experiment.json").string();
   const std::string text = to_json(c).dump(2) + "\n";
   if (fs::exists(path)) {
-    if (mazes::read_json_file(path) != nlohmann::json::parse(text)) {
+    // Read through the parser, so a file of an earlier version (without the fields added since) compares equal
+    // when it holds the same settings.
+    const ExperimentConfig stored = experiment_from_json(mazes::read_json_file(path), path, ExperimentConfig{});
+    if (to_json(stored) != nlohmann::json::parse(text)) {
       throw InputError(fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
                                    "or choose another --out",
                                    out));
@@ -302,7 +312,9 @@ std::map<std::string, std::vector<double>> read_summary(const std::string& dir) 
   while (std::getline(in, line)) {
     std::stringstream ls(line);
     std::size_t k = 0;
-    for (std::string v; std::getline(ls, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
+    for (std::string v; std::getline(ls, v, ',') && k < names.size(); ++k) {
+      cols[names[k]].push_back(v.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(v));  // empty: n/a
+    }
   }
   return cols;
 }
@@ -398,14 +410,21 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
   }
 
   // The generalisation test (SPEC 4): frozen, from the testing maze's start, test_steps, success = touch.
-  engine::EpisodeOptions test;
+  engine::EpisodeOptions test = c.run.episode_options();
   test.max_steps = c.test_steps;
   test.stop_on_touch = true;
   res.tested.resize(to_test.size());
   tbb::parallel_for(std::size_t{0}, to_test.size(), [&](std::size_t i) {
     const auto& [g, where] = to_test[i];
-    const auto e = run_genome(g, c.testing_maze, c.run.robot, start_pose(c.testing_maze, 0), test, false);
+    const auto e = test_genome(g, c.testing_maze, start_pose(c.testing_maze, 0), test, c.run.maze,
+                               c.run.episode_options(), c.run.robot, c.test_learn);
+    // The scored training episode, replayed, for its clustering figures.
+    const int own = g.origin && g.origin->start >= 0 ? g.origin->start : 0;
+    const auto scored = run_genome(g, c.run.maze, c.run.robot, start_pose(c.run.maze, own), c.run.episode_options(),
+                                   scored_after_learning(g));
     auto& t = res.tested[i];
+    t.training_clusters = engine::cluster_stats(scored);
+    t.test_clusters = engine::cluster_stats(e);
     t.case_name = where.first;
     t.run = where.second;
     t.source = sources[i].find("combined-front") != std::string::npos ? "front" : "best";
@@ -436,6 +455,52 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
     gsum += fmt::format("{},{},{},{}\n", name, tr.first, tr.second, st.empty() ? "" : num(median(st)));
   }
   write((root / "tables" / "generalisation_summary.csv").string(), gsum);
+
+  // Clustering of the tested controllers (kinds with classes), in their scored training episodes.
+  std::string cl = "case,run,source,genome,classes,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
+                   "quantisation_error,test_classes_used_5pct\n";
+  std::map<std::string, std::vector<const TestedController*>> by_case;
+  for (const auto& t : res.tested) {
+    if (!t.training_clusters.valid) continue;
+    const auto& k = t.training_clusters;
+    cl += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", t.case_name, t.run, t.source, t.genome_file, k.classes,
+                      k.used, k.used_5pct, k.dead, num(k.top_share), num(k.quantisation_error), t.test_clusters.used_5pct);
+    by_case[t.case_name].push_back(&t);
+  }
+  write((root / "tables" / "clustering.csv").string(), cl);
+  std::string csum = "case,controllers,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
+                     "quantisation_error,test_classes_used_5pct\n";
+  for (const auto& [name, ts] : by_case) {
+    CaseClustering cc;
+    cc.controllers = static_cast<int>(ts.size());
+    std::vector<double> used, used5, dead, top, qerr, test5;
+    int classes = 0;
+    for (const auto* t : ts) {
+      const auto& k = t->training_clusters;
+      used.push_back(k.used);
+      used5.push_back(k.used_5pct);
+      dead.push_back(k.dead);
+      top.push_back(k.top_share);
+      qerr.push_back(k.quantisation_error);
+      test5.push_back(t->test_clusters.used_5pct);
+      classes = std::max(classes, k.classes);
+    }
+    cc.used = median(used);
+    cc.used_5pct = median(used5);
+    cc.dead = median(dead);
+    cc.top_share = median(top);
+    cc.quantisation_error = median(qerr);
+    cc.test_used_5pct = median(test5);
+    cc.used_5pct_histogram.assign(static_cast<std::size_t>(classes) + 1, 0);
+    for (const auto* t : ts) ++cc.used_5pct_histogram[static_cast<std::size_t>(t->training_clusters.used_5pct)];
+    csum += fmt::format("{},{},{},{},{},{},{},{}\n", name, cc.controllers, num(cc.used), num(cc.used_5pct), num(cc.dead),
+                        num(cc.top_share), num(cc.quantisation_error), num(cc.test_used_5pct));
+    std::string hist = "classes_used_5pct,controllers\n";
+    for (std::size_t n = 0; n < cc.used_5pct_histogram.size(); ++n) hist += fmt::format("{},{}\n", n, cc.used_5pct_histogram[n]);
+    series(fmt::format("class_usage_{}.csv", name), hist);
+    res.clustering[name] = cc;
+  }
+  write((root / "tables" / "clustering_summary.csv").string(), csum);
 
   // Path figures: best of the soop cases in the training maze (Figures 9, 10), the moop best-F1 / best-F2 of the
   // combined front and the soop-f2 best in the testing maze (Figures 14, 15), for both controller kinds.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "evolution/config.hpp"
+#include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/statistics.hpp"
 
@@ -33,6 +34,7 @@ struct ExperimentConfig {
   std::string testing_maze_file = "mazes/testing.json";
   mazes::Maze testing_maze;
   int test_steps = 500;               // A7: budget of the test-maze evaluation
+  TestLearn test_learn = TestLearn::none;  // A26: learning before the frozen test
   int adaptation_runs = 10;           // per (mode, initial population); 0 skips the adaptation study
   std::string adaptation_controller = "cpnc";
   std::vector<Mode> adaptation_modes = {Mode::soop_f2, Mode::moop};
@@ -82,6 +84,16 @@ struct TestedController {
   int steps = 0;                            // steps to the target, or steps made
   double path_length = 0;
   std::string end;
+  engine::ClusterStats training_clusters;   // in its scored training episode (replayed)
+  engine::ClusterStats test_clusters;       // in the test episode
+};
+
+// Medians of the clustering figures of a case's tested controllers (in their scored training episodes).
+struct CaseClustering {
+  int controllers = 0;
+  double used = 0, used_5pct = 0, dead = 0, top_share = 0, quantisation_error = 0;
+  double test_used_5pct = 0;
+  std::vector<int> used_5pct_histogram;     // controllers by classes used (>= 5% of the steps): index 0..neurons
 };
 
 struct PathFigure {
@@ -96,6 +108,7 @@ struct ExperimentResults {
   std::map<Mode, CaseTable> table1;
   std::vector<TestedController> tested;
   std::map<std::string, std::pair<int, int>> reached;  // case -> (tested, reached)
+  std::map<std::string, CaseClustering> clustering;    // case -> medians (kinds with classes only)
   std::map<std::string, double> adaptation_final_reach;  // "moop-pretrained" -> median reached fraction at the end
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;

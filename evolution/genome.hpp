@@ -37,6 +37,8 @@ struct Genome {
   std::vector<double> genes;
   std::optional<Objectives> objectives;
   std::optional<Origin> origin;
+  // A23 lifetime: Kohonen learning steps the genome has already lived through (0 for a new genome).
+  long long learning_steps = 0;
 
   const controllers::ControllerKind& kind_ref() const;
 };

@@ -1,6 +1,8 @@
 #include "evolution/procedure.hpp"
 
+#include "evolution/initialise.hpp"
 #include "evolution/nsga2.hpp"
+#include "evolution/statistics.hpp"
 #include "mazes/io.hpp"
 
 #include <fmt/format.h>
@@ -25,21 +27,15 @@ class Ops final : public controllers::CrossoverOps {
   double eta_;
 };
 
-engine::EpisodeOptions episode_options(const EvolutionConfig& c) {
-  engine::EpisodeOptions o;
-  o.max_steps = c.max_steps;
-  o.target_score = c.target_score;
-  return o;
-}
-
 }  // namespace
 
 Evolution::Evolution(EvolutionConfig config)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.maze, config_.robot, episode_options(config_)) {
+      evaluator_(config_.maze, config_.robot, config_.episode_options()) {
   validate(config_, "config");
-  const auto bounds = kind_->bounds(config_.params);
+  const auto bounds = kind_->initial_bounds(config_.params);
+  const int sampled = kind_->sampled_prototypes(config_.params);
   const auto gs = groups(1);
   for (int g = 0; g < static_cast<int>(gs.size()); ++g) {
     Rng rng = stream(config_.seed, "initial", static_cast<std::uint64_t>(g));
@@ -49,6 +45,11 @@ Evolution::Evolution(EvolutionConfig config)
       ind.start = g % static_cast<int>(config_.maze.starts.size());
       if (config_.initial.empty()) {
         for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
+        if (sampled > 0) {  // A20: prototypes from a random-wheel episode at the individual's start
+          const auto inputs = random_wheel_inputs(config_.maze, config_.robot, config_.episode_options(),
+                                                  start_pose(config_.maze, ind.start), rng);
+          sample_prototypes(ind.genes, sampled, inputs, rng);
+        }
       } else {
         ind.genes = config_.initial[static_cast<std::size_t>(i)];
       }
@@ -60,7 +61,7 @@ Evolution::Evolution(EvolutionConfig config)
 Evolution::Evolution(EvolutionConfig config, EvolutionState state)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.maze, config_.robot, episode_options(config_)),
+      evaluator_(config_.maze, config_.robot, config_.episode_options()),
       state_(std::move(state)) {
   validate(config_, "config");
   const std::size_t genes = kind_->bounds(config_.params).size();
@@ -101,6 +102,7 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
   EvalRequest r;
   r.genes = ind.genes;
   r.own_start = ind.start;
+  r.learning_steps = ind.learning_steps;
   if (config_.starts == StartAssignment::all) {
     for (int s = 0; s < static_cast<int>(config_.maze.starts.size()); ++s) r.starts.push_back(s);
   } else {
@@ -114,6 +116,8 @@ void Evolution::apply(Individual& ind, const Evaluation& e) const {
   ind.f2 = e.f2;
   ind.touches = e.touches;
   ind.genes = e.genes;
+  ind.clustering = e.clustering;
+  ind.learning_steps = e.learning_steps;
 }
 
 std::vector<Individual> Evolution::offspring(const std::vector<Individual>& members, int generation, int group) const {
@@ -239,6 +243,27 @@ int Evolution::best(bool f2) const {
   return b;
 }
 
+Clustering median_clustering(const std::vector<Individual>& members) {
+  Clustering c;
+  std::vector<double> used, used5, dead, top, qerr;
+  for (const auto& m : members) {
+    if (!m.clustering.valid) continue;
+    used.push_back(m.clustering.used);
+    used5.push_back(m.clustering.used_5pct);
+    dead.push_back(m.clustering.dead);
+    top.push_back(m.clustering.top_share);
+    qerr.push_back(m.clustering.quantisation_error);
+  }
+  if (used.empty()) return c;
+  c.valid = true;
+  c.used = median(used);
+  c.used_5pct = median(used5);
+  c.dead = median(dead);
+  c.top_share = median(top);
+  c.quantisation_error = median(qerr);
+  return c;
+}
+
 Summary Evolution::summarise(int generation) const {
   Summary s;
   s.generation = generation;
@@ -260,6 +285,7 @@ Summary Evolution::summarise(int generation) const {
   s.mean_f1 /= static_cast<double>(pop.size());
   s.mean_f2 /= static_cast<double>(pop.size());
   s.reached_fraction = static_cast<double>(reached) / static_cast<double>(pop.size());
+  s.clustering = median_clustering(pop);
   return s;
 }
 
@@ -270,6 +296,7 @@ Genome Evolution::genome_of(const Individual& ind) const {
   g.genes = ind.genes;
   g.objectives = Objectives{ind.f1, ind.f2};
   g.origin = Origin{config_.name, config_.case_name(), state_.generation, config_.seed, ind.start};
+  g.learning_steps = ind.learning_steps;
   return g;
 }
 
@@ -286,6 +313,12 @@ nlohmann::json to_json(const EvolutionState& s) {
                                {"f2", ind.f2},
                                {"touches", ind.touches},
                                {"genes", ind.genes}});
+    auto& p = j["population"].back();
+    if (ind.clustering.valid) {
+      p["clustering"] = {ind.clustering.used, ind.clustering.used_5pct, ind.clustering.dead, ind.clustering.top_share,
+                         ind.clustering.quantisation_error};
+    }
+    if (ind.learning_steps > 0) p["learning_steps"] = ind.learning_steps;
   }
   return j;
 }
@@ -304,6 +337,12 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
       ind.f2 = p.at("f2").get<double>();
       ind.touches = p.at("touches").get<int>();
       ind.genes = p.at("genes").get<std::vector<double>>();
+      if (p.contains("clustering")) {  // absent in checkpoints of versions before the clustering diagnostics
+        const auto c = p.at("clustering").get<std::vector<double>>();
+        if (c.size() != 5) throw mazes::InputError(fmt::format("{}: population[].clustering: expected 5 numbers", file));
+        ind.clustering = {true, c[0], c[1], c[2], c[3], c[4]};
+      }
+      ind.learning_steps = p.value("learning_steps", 0LL);
       s.population.push_back(std::move(ind));
     }
     return s;

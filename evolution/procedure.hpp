@@ -7,8 +7,8 @@
 // own start point; in phase 2 the groups are one population and an offspring inherits the start point of its
 // parent (child k from parent k, A15). Selection objectives: moop (F1, F2); soop-f1 (F1, 0); soop-f2 (0, F2).
 //
-// Random streams (SPEC 8), all from the run seed: "initial" (per group), "tournament", "crossover", "mutation"
-// (per generation and group). Nothing else draws random numbers, so a run is a pure function of its config.
+// Random streams (SPEC 8), all from the run seed: "initial" (per group; A20 `sampled` draws its random wheels and
+// picks from it too), "tournament", "crossover", "mutation" (per generation and group). Nothing else draws random numbers, so a run is a pure function of its config.
 #pragma once
 
 #include "evolution/config.hpp"
@@ -29,6 +29,8 @@ struct Individual {
   double f2 = 0.0;
   int start = 0;     // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
   int touches = 0;   // targets touched in its last Interact #b
+  Clustering clustering;         // of its last Interact #b
+  long long learning_steps = 0;  // A23 lifetime: learning steps lived through
 };
 
 // One evaluation of a generation, for RUN/generations.csv.
@@ -49,6 +51,8 @@ struct Summary {
   double mean_f1 = 0.0, mean_f2 = 0.0;
   double reached_fraction = 0.0;  // share of the population that touched a target in Interact #b
   long long evaluations = 0;      // cumulative
+  // Medians over the population of its members' clustering figures (kinds with classes only).
+  Clustering clustering;
 };
 
 struct GenerationRecord {
@@ -100,6 +104,9 @@ class Evolution {
   Evaluator evaluator_;
   EvolutionState state_;
 };
+
+// Medians of the members' clustering figures (invalid if no member has classes).
+Clustering median_clustering(const std::vector<Individual>& members);
 
 nlohmann::json to_json(const EvolutionState& s);
 EvolutionState state_from_json(const nlohmann::json& j, const std::string& file);

@@ -63,8 +63,22 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   row("A1 axle", fmt::format("{} cm", run.robot.axle));
   row("A3 rays per IR sensor", std::to_string(run.robot.ir_rays));
   row("A4 walls occlude targets", run.robot.target_occlusion ? "yes" : "no");
-  row("A7 test-maze budget", fmt::format("{} steps, frozen, stop at the target", c.test_steps));
-  row("A10 winner rule", controllers::to_string(run.params.winner));
+  row("A7 test-maze budget", fmt::format("{} steps, stop at the target", c.test_steps));
+  row("A26 learning before the test", to_string(c.test_learn));
+  row("A20 Kohonen initialisation", run.params.kohonen_init == controllers::KohonenInit::small
+                                        ? fmt::format("small (uniform in [0, {}])", run.params.kohonen_init_eps)
+                                        : controllers::to_string(run.params.kohonen_init));
+  row("A21 normalisation", controllers::to_string(run.params.normalise));
+  row("A23 learning-rate schedule", controllers::to_string(run.params.alpha_schedule));
+  row("A24 Kohonen mutation", run.params.kohonen_mutation ? "on" : "off");
+  row("A25 neighbourhood", controllers::to_string(run.params.neighbourhood));
+  row("A27 touch radius", fmt::format("{} cm", run.robot.touch_radius));
+  row("A28 target sensing", engine::to_string(run.robot.target_sensing));
+  row("A29 on contact", engine::to_string(run.on_contact));
+  row("A10/A22 winner rule", run.params.winner == controllers::WinnerRule::conscience
+                                 ? fmt::format("conscience (C = {}, beta = {})", run.params.conscience_c,
+                                               run.params.conscience_beta)
+                                 : controllers::to_string(run.params.winner));
   row("A11 learning rate", fmt::format("alpha0 = {}, tau = {}", run.params.alpha0, run.params.tau));
   row("A12 write-back", run.params.lamarckian ? "Lamarckian" : "Baldwinian");
   row("A15 start points", run.starts == StartAssignment::inherit ? "inherit (offspring from its parent's start)" : "all");
@@ -118,6 +132,20 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   }
   if (listed == 0) md += "- none\n";
   md += "\nEvery tested controller: `tables/generalisation.csv`.\n";
+
+  if (!r.clustering.empty()) {
+    md += "\n## Clustering (the Kohonen layer of the tested controllers, in their scored training episodes)\n\n";
+    md += "| case | controllers | classes used | classes used (>= 5% of the steps) | dead prototypes | top-class share | "
+          "quantisation error | classes used in the test (>= 5%) |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, k] : r.clustering) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, k.controllers, f3(k.used), f3(k.used_5pct),
+                        f3(k.dead), f3(k.top_share), f3(k.quantisation_error), f3(k.test_used_5pct));
+    }
+    md += "\nMedians over the controllers (combined front for moop, best of each run for soop). A class is a Kohonen "
+          "neuron; it is used when it wins a step, dead when it wins none; the quantisation error is the mean distance "
+          "from an input to its winner's prototype. Per controller: `tables/clustering.csv`; the distribution of "
+          "classes used: `series/class_usage_CASE.csv`.\n";
+  }
 
   if (!r.adaptation_final_reach.empty()) {
     md += "\n## Adaptation study (CPNC evolved in the testing maze)\n\n";

@@ -18,6 +18,10 @@ namespace {
 
 const char* kGenerationsHeader = "generation,individual,group,f1,f2,rank,survived\n";
 const char* kSummaryHeader =
+    "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations,"
+    "classes_used,classes_used_5pct,dead_prototypes,top_class_share,quantisation_error\n";
+// The summary header of run folders written before the clustering columns (they resume in their own format).
+const char* kSummaryHeaderV1 =
     "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations\n";
 
 std::string num(double v) {
@@ -44,10 +48,25 @@ std::string rows_text(int generation, const GenerationRecord& rec) {
   return out;
 }
 
-std::string summary_text(const Summary& s) {
-  return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", s.generation, s.phase, num(s.best_f1), num(s.best_f2),
-                     num(s.s_measure), s.front_size, num(s.mean_f1), num(s.mean_f2), num(s.reached_fraction),
-                     s.evaluations);
+// One summary row; the clustering columns are empty for kinds without classes, absent in a V1 folder.
+std::string summary_text(const Summary& s, bool clustering_columns) {
+  std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", s.generation, s.phase, num(s.best_f1), num(s.best_f2),
+                                num(s.s_measure), s.front_size, num(s.mean_f1), num(s.mean_f2),
+                                num(s.reached_fraction), s.evaluations);
+  if (clustering_columns) {
+    const Clustering& c = s.clustering;
+    row += c.valid ? fmt::format(",{},{},{},{},{}", num(c.used), num(c.used_5pct), num(c.dead), num(c.top_share),
+                                 num(c.quantisation_error))
+                   : std::string(",,,,,");
+  }
+  return row + "\n";
+}
+
+bool has_clustering_columns(const std::string& summary_csv) {
+  std::ifstream in(summary_csv, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  return header + "\n" != kSummaryHeaderV1;
 }
 
 std::string genomes_text(const Evolution& evo, const std::vector<int>& members) {
@@ -79,10 +98,11 @@ void write_final(const std::string& dir, const Evolution& evo) {
 
 bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
   const std::string gen_csv = path_in(dir, "generations.csv"), sum_csv = path_in(dir, "summary.csv");
+  const bool clustering_columns = has_clustering_columns(sum_csv);
   while (!evo.done()) {
     const auto rec = evo.step();
     append(gen_csv, rows_text(evo.generation(), rec));
-    append(sum_csv, summary_text(rec.summary));
+    append(sum_csv, summary_text(rec.summary, clustering_columns));
     write_checkpoint(dir, evo, false);
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
     if (!evo.done() && hooks.should_stop && hooks.should_stop()) return false;

@@ -6,7 +6,9 @@
 //                         (individual = its id; group = the start point it was evaluated from; rank = NSGA-II rank
 //                         among members + offspring of its group; survived = 1 if it entered the population)
 //   RUN/summary.csv       generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,
-//                         evaluations
+//                         evaluations,classes_used,classes_used_5pct,dead_prototypes,top_class_share,
+//                         quantisation_error (medians over the population of each member's scored episode;
+//                         empty for kinds without classes; absent in folders of versions before them)
 //   RUN/population.json   final population (genome files with objectives and origin)
 //   RUN/front.json        final (F1, F2) first front; RUN/best_f1.json, RUN/best_f2.json the best members
 //   RUN/checkpoint.json   state after the last finished generation, and the CSV lengths that go with it

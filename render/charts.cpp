@@ -52,7 +52,7 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       break;
     }
     case ChartKind::lines: {
-      s += "set yrange [0:1.05]\n";
+      s += spec.unit_y ? "set yrange [0:1.05]\n" : "set yrange [0:*]\n";
       for (const auto& c : spec.series) {
         const auto colon = c.csv.rfind(':');
         plots.push_back(fmt::format("'{}' skip 1 using 1:{} with lines lw 2 lc rgb '{}' title '{}'", c.csv.substr(0, colon),

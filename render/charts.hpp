@@ -24,6 +24,7 @@ struct ChartSpec {
   ChartKind kind = ChartKind::boxes;
   std::string title, xlabel, ylabel;
   std::string png;                 // output file name, relative to the script's folder
+  bool unit_y = true;              // lines: y from 0 to 1.05 (fractions); false lets gnuplot choose
   std::vector<ChartSeries> series;
 };
 

@@ -60,7 +60,8 @@ TEST(Run, WritesTheRunFolder) {
   const auto summary = slurp(fs::path(d) / "summary.csv");
   EXPECT_EQ(lines(summary), 1 + 8);  // header + one row per generation
   EXPECT_EQ(summary.substr(0, summary.find('\n')),
-            "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations");
+            "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations,"
+            "classes_used,classes_used_5pct,dead_prototypes,top_class_share,quantisation_error");
   EXPECT_EQ(lines(slurp(fs::path(d) / "generations.csv")), 1 + 8 + 8 * 8);  // header + initial + offspring
   const auto pop = nlohmann::json::parse(slurp(fs::path(d) / "population.json"));
   EXPECT_EQ(pop["individuals"].size(), 8u);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -28,7 +29,7 @@ std::string events(const engine::StepRecord& r) {
 
 void add_drive_command(CLI::App& app, Runner& run) {
   struct Args {
-    std::string maze, pose, wheels, genome, robot, out, save_learnt;
+    std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact = "end";
     int start = -1;
     long long steps = 200;
     bool learn = false;
@@ -47,6 +48,8 @@ void add_drive_command(CLI::App& app, Runner& run) {
                   "with --learn: write the genome with the learnt first layer (Lamarckian write-back, A12)");
   cmd->add_option("--steps", args->steps, "step budget (max_steps)")->capture_default_str();
   cmd->add_option("--robot", args->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
+  cmd->add_option("--on-contact", args->on_contact, "end (SPEC 2) or stop: a blocked step stays in place (A29)")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "write the CSV to this file instead of standard output");
   cmd->callback([&run, args] {
     run = [args] {
@@ -77,6 +80,14 @@ void add_drive_command(CLI::App& app, Runner& run) {
       options.max_steps = static_cast<int>(args->steps);
       options.record = true;
       options.learn = args->learn;
+      try {
+        options.on_contact = engine::on_contact_from_string(args->on_contact);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(fmt::format("--on-contact: {}", e.what()));
+      }
+      if (g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {  // A23: the life's step count
+        options.learn_step_offset = static_cast<int>(std::min<long long>(g.learning_steps, 1'000'000'000));
+      }
       const auto result = engine::run_episode(maze, robot, start, *controller, options);
 
       // CPNC runs get a last column with the winning Kohonen neuron of each step.
@@ -100,6 +111,9 @@ void add_drive_command(CLI::App& app, Runner& run) {
       }
       if (!args->save_learnt.empty()) {
         controller->learnt_genes(g.genes);
+        if (g.params.alpha_schedule == controllers::AlphaSchedule::lifetime && g.params.lamarckian) {
+          g.learning_steps += result.steps;
+        }
         g.objectives.reset();  // they belonged to the genome before learning
         evolution::save_genome(args->save_learnt, g);
         std::cerr << fmt::format("evonav drive: learnt genome written to {}\n", args->save_learnt);

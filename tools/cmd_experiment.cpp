@@ -89,6 +89,25 @@ void draw_charts(const evolution::ExperimentConfig& c, const std::string& out, b
     s.series.push_back({fmt::format("../series/combined_front_{}-moop.csv", k), "combined front", "#000000", ""});
     charts.push_back({s, s.title});
   }
+  {
+    render::ChartSpec s;  // class usage: controllers by classes used, per case with classes
+    s.kind = render::ChartKind::lines;
+    s.title = "Clustering: controllers by Kohonen classes used (>= 5% of the steps), scored training episodes";
+    s.xlabel = "classes used";
+    s.ylabel = "controllers";
+    s.png = "clustering-class-usage.png";
+    s.unit_y = false;
+    const std::map<std::string, std::string> mode_colour = {{"soop-f1", "#2ca02c"}, {"soop-f2", "#ff7f0e"}, {"moop", "#1f77b4"}};
+    for (const auto& k : c.controllers) {
+      for (const auto m : c.modes) {
+        const std::string name = k + "-" + evolution::to_string(m);
+        if (!fs::exists(fs::path(out) / "series" / ("class_usage_" + name + ".csv"))) continue;
+        s.series.push_back({fmt::format("../series/class_usage_{}.csv:2", name), name,
+                            mode_colour.at(evolution::to_string(m)), ""});
+      }
+    }
+    if (!s.series.empty()) charts.push_back({s, s.title});
+  }
   if (c.adaptation_runs > 0) {
     for (const auto m : c.adaptation_modes) {
       const std::string mode = evolution::to_string(m);
