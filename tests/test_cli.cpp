@@ -6,6 +6,7 @@
 
 #include "test_util.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -210,4 +211,46 @@ TEST(Cli, DriveWithGenomeLearnsAndSavesTheLamarckianGenome) {
             std::vector<double>(before.genes.begin(), before.genes.begin() + 32));  // Kohonen layer learnt
   EXPECT_EQ(std::vector<double>(after.genes.begin() + 32, after.genes.end()),
             std::vector<double>(before.genes.begin() + 32, before.genes.end()));   // Grossberg and slope kept
+}
+
+TEST(Cli, GenomeInspectCountsTheWinnersOfTheDriveEpisode) {
+  // The classes inspect reports are the `class` column of `drive --genome` on the same episode.
+  const std::string g = ::testing::TempDir() + "inspect_g.json";
+  ASSERT_EQ(run_evonav("genome random --kind cpnc --seed 5 --out " + g).exit_code, 0);
+  const auto d = run_evonav("drive --maze " + kTraining + " --start 1 --genome " + g);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  std::vector<int> won(9, 0);
+  std::istringstream lines(d.out);
+  std::string line;
+  std::getline(lines, line);  // header
+  int steps = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const int cls = std::stoi(line.substr(line.rfind(',') + 1));
+    if (cls >= 0 && line.rfind("0,", 0) != 0) {
+      ++won[cls];
+      ++steps;
+    }
+  }
+  const auto r = run_evonav("genome inspect --json --maze " + kTraining + " --start 1 --genome " + g);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["neurons"].size(), 9u);
+  int used = 0, dead = 0;
+  for (int k = 0; k < 9; ++k) {
+    EXPECT_EQ(j["neurons"][k]["steps_won"].get<int>(), won[k]) << k;
+    EXPECT_EQ(j["neurons"][k]["dead"].get<bool>(), won[k] == 0) << k;
+    EXPECT_EQ(j["neurons"][k]["ir"].size(), 8u);
+    EXPECT_EQ(j["neurons"][k]["target"].size(), 8u);
+    used += won[k] > 0;
+    dead += won[k] == 0;
+  }
+  EXPECT_EQ(j["steps"].get<int>(), steps);
+  EXPECT_EQ(j["classes_used"].get<int>(), used);
+  EXPECT_EQ(j["dead_prototypes"].get<int>(), dead);
+  // The table form names the same figures.
+  const auto t = run_evonav("genome inspect --maze " + kTraining + " --start 1 --genome " + g);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find(fmt::format("classes used {}", used)), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("dead"), std::string::npos);
 }

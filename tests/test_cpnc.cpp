@@ -182,3 +182,161 @@ TEST(Cpnc, KindBoundsAndMutableGenes) {
   EXPECT_THROW(kind->check([] { auto p = n(9); p.tau = 0; return p; }()), std::invalid_argument);
   EXPECT_THROW(kind->check(n(0)), std::invalid_argument);
 }
+
+// ---- SPEC 10 switches (A20-A25) ----
+
+TEST(CpncSwitches, ConscienceHandsTheWinToTheLoserAfterTheDerivedNumberOfLosses) {
+  // W0 = 0.2, W1 = 0.8, x = 0.3: squared distances d0 = 16 * 0.01, d1 = 16 * 0.25; neuron 0 is the plain winner
+  // of every step. With p_j = 1/2 at the start and p_0 following the plain winner, after t steps
+  // p_0 - p_1 = 1 - (1 - beta)^t, so neuron 1 first wins at the smallest t with d1 - d0 < C (1 - (1 - beta)^t).
+  auto p = n(2);
+  p.winner = WinnerRule::conscience;
+  p.alpha0 = 0.0;  // prototypes stay put: only the conscience acts
+  const double d0 = 16 * 0.01, d1 = 16 * 0.25;
+  int expected = 0;
+  while (!(d1 - d0 < p.conscience_c * (1.0 - std::pow(1.0 - p.conscience_beta, expected)))) ++expected;
+  ASSERT_EQ(expected, 49);  // C = 10, beta = 0.01: 0.99^t < 0.616 from t = 49 on
+  Cpnc c(two_neurons(), p);
+  c.begin_episode(true);
+  int first = -1;
+  for (int t = 0; t < 200 && first < 0; ++t) {
+    c.act(filled(0.3));
+    c.learn(filled(0.3), t);
+    if (c.last_class() == 1) first = t;
+  }
+  EXPECT_EQ(first, expected);
+  // Frozen episodes take the plain Euclidean winner.
+  c.begin_episode(false);
+  for (int t = 0; t < 200; ++t) {
+    c.act(filled(0.3));
+    ASSERT_EQ(c.last_class(), 0) << t;
+  }
+}
+
+TEST(CpncSwitches, ConscienceFrequenciesFollowThePlainWinner) {
+  auto p = n(2);
+  p.winner = WinnerRule::conscience;
+  Cpnc c(two_neurons(), p);
+  c.begin_episode(true);
+  c.act(filled(0.3));
+  ASSERT_EQ(c.frequencies().size(), 2u);
+  EXPECT_DOUBLE_EQ(c.frequencies()[0], 0.5 + 0.01 * (1.0 - 0.5));
+  EXPECT_DOUBLE_EQ(c.frequencies()[1], 0.5 - 0.01 * 0.5);
+}
+
+TEST(CpncSwitches, UnitWinnerEqualsTheDotWinnerOnUnitVectors) {
+  evonav::evolution::Rng rng(11);
+  const int neurons = 9;
+  std::vector<double> genes(Layout{neurons}.count());
+  for (auto& v : genes) v = rng.uniform();
+  std::vector<double> unit_genes = genes;  // prototypes scaled to unit length by hand
+  for (int j = 0; j < neurons; ++j) {
+    double n2 = 0;
+    for (int i = 0; i < 16; ++i) n2 += genes[16 * j + i] * genes[16 * j + i];
+    for (int i = 0; i < 16; ++i) unit_genes[16 * j + i] = genes[16 * j + i] / std::sqrt(n2);
+  }
+  auto unit = n(neurons);
+  unit.normalise = Normalise::unit;
+  auto dot = n(neurons);
+  dot.winner = WinnerRule::dot;
+  const Cpnc a(genes, unit), b(unit_genes, dot);
+  for (int trial = 0; trial < 500; ++trial) {
+    Inputs x;
+    for (auto& v : x) v = rng.uniform() * rng.uniform();
+    ASSERT_EQ(a.winner(x), b.winner(x)) << trial;
+  }
+  // The stored prototypes became unit vectors.
+  for (int i = 0; i < 16 * neurons; ++i) EXPECT_NEAR(a.genes()[i], unit_genes[i], 1e-15);
+}
+
+TEST(CpncSwitches, UnitZeroInputGoesToTheSmallestPrototypeAndTeachesNothing) {
+  auto g = two_neurons();
+  for (int i = 0; i < 16; ++i) g[i] = 0.9;  // neuron 0 now has the larger norm
+  auto p = n(2);
+  p.normalise = Normalise::unit;
+  Cpnc c(g, p);
+  const auto before = c.genes();
+  c.begin_episode(true);
+  c.act(filled(0.0));
+  EXPECT_EQ(c.last_class(), 1);
+  c.learn(filled(0.0), 0);
+  EXPECT_EQ(c.genes(), before);
+}
+
+TEST(CpncSwitches, NeighbourhoodUpdateMovesEachNeuronByTheFormula) {
+  const int neurons = 9;
+  std::vector<double> genes(Layout{neurons}.count(), 0.5);
+  for (int i = 0; i < 16; ++i) genes[16 * 4 + i] = 0.1;  // neuron 4 (the grid centre) wins x = 0
+  for (const auto mode : {Neighbourhood::ring, Neighbourhood::grid}) {
+    auto p = n(neurons);
+    p.neighbourhood = mode;
+    Cpnc c(genes, p);
+    const Inputs x = filled(0.0);
+    c.act(x);
+    ASSERT_EQ(c.last_class(), 4);
+    const int step = 10;
+    c.learn(x, step);
+    // Squared neuron distances from neuron 4 worked out by hand.
+    const double ring[9] = {16, 9, 4, 1, 0, 1, 4, 9, 16};
+    const double grid[9] = {2, 1, 2, 1, 0, 1, 2, 1, 2};
+    const double sigma = p.neighbourhood_sigma0 * std::exp(-step / p.tau);
+    const double a = p.alpha0 * std::exp(-step / p.tau);
+    for (int j = 0; j < neurons; ++j) {
+      const double d2 = mode == Neighbourhood::ring ? ring[j] : grid[j];
+      const double h = std::exp(-d2 / (2 * sigma * sigma));
+      const double w0 = genes[16 * j];
+      EXPECT_NEAR(c.genes()[16 * j + 3], w0 + a * h * (0.0 - w0), 1e-15) << to_string(mode) << " neuron " << j;
+    }
+  }
+}
+
+TEST(CpncSwitches, WithoutNeighbourhoodOnlyTheWinnerLearns) {
+  Cpnc c(two_neurons(), n(2));
+  c.act(filled(0.3));
+  c.learn(filled(0.3), 0);
+  EXPECT_DOUBLE_EQ(c.genes()[0], 0.2 + 0.5 * (0.3 - 0.2));
+  EXPECT_DOUBLE_EQ(c.genes()[16], 0.8);
+}
+
+TEST(CpncSwitches, SmallInitAndKohonenMutationChangeTheKindsHooks) {
+  const auto& kind = KindRegistry::instance().get("cpnc");
+  auto p = n(9);
+  EXPECT_EQ(kind.initial_bounds(p)[0].hi, 1.0);
+  EXPECT_EQ(kind.sampled_prototypes(p), 0);
+  p.kohonen_init = KohonenInit::small;
+  p.kohonen_init_eps = 0.1;
+  const auto b = kind.initial_bounds(p);
+  EXPECT_EQ(b[143].hi, 0.1);
+  EXPECT_EQ(b[144].lo, -1.0);  // Grossberg bounds unchanged
+  EXPECT_EQ(kind.bounds(p)[0].hi, 1.0);  // the search bounds stay [0, 1]
+  p.kohonen_init = KohonenInit::sampled;
+  EXPECT_EQ(kind.sampled_prototypes(p), 9);
+  auto m = kind.mutable_genes(p, 2);
+  EXPECT_FALSE(m[0]);
+  p.kohonen_mutation = true;
+  m = kind.mutable_genes(p, 2);
+  EXPECT_TRUE(m[0] && m[143] && m[162]);
+}
+
+TEST(CpncSwitches, SwitchNamesRoundTripAndUnknownOnesAreNamed) {
+  EXPECT_EQ(winner_rule_from_string("conscience"), WinnerRule::conscience);
+  EXPECT_EQ(to_string(KohonenInit::sampled), "sampled");
+  EXPECT_EQ(normalise_from_string("unit"), Normalise::unit);
+  EXPECT_EQ(alpha_schedule_from_string("lifetime"), AlphaSchedule::lifetime);
+  EXPECT_EQ(neighbourhood_from_string("grid"), Neighbourhood::grid);
+  try {
+    neighbourhood_from_string("hex");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "neighbourhood 'hex' is unknown (allowed: none, ring, grid)");
+  }
+}
+
+TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
+  Cpnc c(two_neurons(), n(2));
+  c.act(filled(0.3));
+  double d2 = 0;
+  for (int i = 0; i < 16; ++i) d2 += (0.3 - 0.2) * (0.3 - 0.2);
+  EXPECT_DOUBLE_EQ(c.last_distance(), std::sqrt(d2));
+  EXPECT_EQ(c.classes(), 2);
+}

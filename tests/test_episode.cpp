@@ -33,6 +33,9 @@ class Scripted final : public controllers::Controller {
   }
   void learn(const controllers::Inputs&, int step) override { learn_steps.push_back(step); }
   int last_class() const override { return static_cast<int>(i_ % 3); }
+  int classes() const override { return classes_; }
+  double last_distance() const override { return 0.25 * static_cast<double>(i_); }
+  int classes_ = 0;
   bool began_learning = false;
   std::vector<int> learn_steps;
 
@@ -194,4 +197,103 @@ TEST(Episode, WorldsOnManyThreadsAreIndependent) {
   EXPECT_EQ(serial, parallel);
   // and they are not all the same episode
   EXPECT_NE(serial[0], serial[7]);
+}
+
+TEST(Episode, ClusteringDiagnosticsCountAScriptedEpisode) {
+  // The scripted controller's class after its k-th act() is k % 3 (k = 1..40) with distance 0.25 k, over
+  // 5 classes: classes 1, 2, 0 win 14, 13, 13 steps; classes 3, 4 none.
+  const auto maze = arena(400, 100, {}, {{390, 90}});
+  Scripted c({{0.5, 0.5}});
+  c.classes_ = 5;
+  engine::EpisodeOptions o;
+  o.max_steps = 40;
+  const auto r = engine::run_episode(maze, {}, {20, 50, 0}, c, o);
+  ASSERT_EQ(r.steps, 40);
+  EXPECT_EQ(r.class_steps, (std::vector<int>{13, 14, 13, 0, 0}));
+  double mean = 0;
+  for (int k = 1; k <= 40; ++k) mean += 0.25 * k / 40;
+  EXPECT_DOUBLE_EQ(r.quantisation_error, mean);
+  const auto s = engine::cluster_stats(r);
+  EXPECT_TRUE(s.valid);
+  EXPECT_EQ(s.used, 3);
+  EXPECT_EQ(s.used_5pct, 3);
+  EXPECT_EQ(s.dead, 2);
+  EXPECT_DOUBLE_EQ(s.top_share, 14.0 / 40);
+  // The 5% rule: 1 step of 40 (2.5%) is used but not counted at 5%; 2 of 40 (exactly 5%) counts.
+  engine::EpisodeResult e;
+  e.class_steps = {37, 1, 2};
+  const auto t = engine::cluster_stats(e);
+  EXPECT_EQ(t.used, 3);
+  EXPECT_EQ(t.used_5pct, 2);
+  EXPECT_EQ(t.dead, 0);
+  // A controller without classes has no figures.
+  controllers::ConstantController plain(0.5, 0.5);
+  EXPECT_FALSE(engine::cluster_stats(engine::run_episode(maze, {}, {20, 50, 0}, plain, o)).valid);
+}
+
+TEST(Episode, OnContactStopKeepsThePoseAndCountsTheStep) {
+  // Straight at the right border from x = 95: the first step (to 97.5 > 97.25) is blocked. With `stop` the
+  // robot stays at its start pose for every step, each step counts and scores nothing, and the budget ends it.
+  const auto maze = arena(100, 100, {}, {{10, 90}});
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.max_steps = 12;
+  o.record = true;
+  o.on_contact = engine::OnContact::stop;
+  const auto r = engine::run_episode(maze, {}, {95, 50, 0}, c, o);
+  EXPECT_EQ(r.end, engine::EndReason::budget);
+  EXPECT_EQ(r.steps, 12);
+  EXPECT_EQ(r.contacts, 12);
+  EXPECT_EQ(r.f1, 0.0);
+  EXPECT_EQ(r.f2, 0.0);
+  ASSERT_EQ(r.trajectory.size(), 13u);
+  for (const auto& s : r.trajectory) {
+    EXPECT_EQ(s.pose.x, 95.0);
+    EXPECT_EQ(s.pose.y, 50.0);
+    EXPECT_EQ(s.pose.heading, 0.0);
+  }
+  EXPECT_TRUE(r.trajectory[1].collided);
+  // The same approach with `end` stops at the first step.
+  o.on_contact = engine::OnContact::end;
+  const auto e = engine::run_episode(maze, {}, {95, 50, 0}, c, o);
+  EXPECT_EQ(e.end, engine::EndReason::collision);
+  EXPECT_EQ(e.steps, 1);
+}
+
+TEST(Episode, OnContactStopLetsATurnFreeTheRobot) {
+  // Blocked for 2 steps, then the script turns on the spot and drives away: the episode continues normally.
+  const auto maze = arena(100, 100, {}, {{10, 90}});
+  Scripted c({{0.5, 0.5}, {0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {-0.5, 0.5}, {0.5, 0.5}});
+  engine::EpisodeOptions o;
+  o.max_steps = 8;
+  o.on_contact = engine::OnContact::stop;
+  const auto r = engine::run_episode(maze, {}, {95, 50, 0}, c, o);
+  EXPECT_EQ(r.contacts, 2);
+  EXPECT_EQ(r.steps, 8);
+  EXPECT_LT(r.final_pose.x, 95.0);
+}
+
+TEST(Episode, TouchRadiusIsTheRobotSpecs) {
+  // A target 4 cm to the side of a straight run: untouched with R = 2.75, touched with touch_radius 4.5.
+  const auto maze = arena(300, 100, {}, {{60, 54}});
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.max_steps = 30;
+  EXPECT_TRUE(engine::run_episode(maze, {}, {20, 50, 0}, c, o).touched.empty());
+  engine::RobotSpec wide;
+  wide.touch_radius = 4.5;
+  const auto r = engine::run_episode(maze, wide, {20, 50, 0}, c, o);
+  ASSERT_FALSE(r.touched.empty());
+  EXPECT_EQ(r.first_touch_step, 16);  // x = 20 + 2.5 j = 60 at j = 16 (d = 4); at j = 15, d = hypot(2.5, 4) > 4.5
+}
+
+TEST(Episode, LearningStepsCarryTheLifetimeOffset) {
+  const auto maze = arena(300, 100, {}, {{290, 90}});
+  Scripted c({{0.5, 0.5}});
+  engine::EpisodeOptions o;
+  o.max_steps = 5;
+  o.learn = true;
+  o.learn_step_offset = 200;
+  engine::run_episode(maze, {}, {20, 50, 0}, c, o);
+  EXPECT_EQ(c.learn_steps, (std::vector<int>{200, 201, 202, 203, 204}));
 }

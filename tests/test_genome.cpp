@@ -2,6 +2,8 @@
 #include "evolution/genome.hpp"
 #include "mazes/io.hpp"
 
+#include "test_util.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -118,4 +120,51 @@ TEST(Genome, NeuronCountChangesTheGeneCount) {
 
 TEST(Genome, MissingFileIsNamed) {
   EXPECT_THROW(evolution::load_genome("/nonexistent/g.json"), mazes::InputError);
+}
+
+TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
+  auto rng = evolution::stream(2, "t");
+  auto g = evolution::random_genome("cpnc", {}, rng);
+  g.params.kohonen_init = controllers::KohonenInit::small;
+  g.params.kohonen_init_eps = 0.05;
+  g.params.normalise = controllers::Normalise::unit;
+  g.params.winner = controllers::WinnerRule::conscience;
+  g.params.conscience_c = 3;
+  g.params.conscience_beta = 0.2;
+  g.params.alpha_schedule = controllers::AlphaSchedule::lifetime;
+  g.params.kohonen_mutation = true;
+  g.params.neighbourhood = controllers::Neighbourhood::grid;
+  g.params.neighbourhood_sigma0 = 1.5;
+  g.learning_steps = 412;
+  const auto back = evolution::genome_from_json(nlohmann::json::parse(evolution::genome_text(g)), "g.json");
+  EXPECT_EQ(evolution::genome_text(back), evolution::genome_text(g));
+  EXPECT_EQ(back.params.neighbourhood, controllers::Neighbourhood::grid);
+  EXPECT_EQ(back.learning_steps, 412);
+  auto j = evolution::to_json(g);
+  j["params"]["kohonen_mutation"] = "yes";
+  try {
+    evolution::genome_from_json(j, "g.json");
+    FAIL();
+  } catch (const mazes::InputError& e) {
+    EXPECT_STREQ(e.what(), "g.json: params.kohonen_mutation: 'yes' is unknown (allowed: off, on)");
+  }
+  j["params"]["kohonen_mutation"] = "on";
+  j["params"]["winner"] = "fair";
+  try {
+    evolution::genome_from_json(j, "g.json");
+    FAIL();
+  } catch (const mazes::InputError& e) {
+    EXPECT_STREQ(e.what(), "g.json: params.winner: winner rule 'fair' is unknown (allowed: euclidean, dot, conscience)");
+  }
+}
+
+TEST(Genome, FilesOfEarlierVersionsStillLoad) {
+  // A committed genome of docs/experiment, written before the clustering switches: the defaults fill in.
+  const auto g = evolution::load_genome(evonav::testing::source("docs/experiment/genomes/cpnc-moop/combined-front-000.json"));
+  EXPECT_EQ(g.kind, "cpnc");
+  EXPECT_EQ(g.params.kohonen_init, controllers::KohonenInit::uniform);
+  EXPECT_EQ(g.params.normalise, controllers::Normalise::none);
+  EXPECT_EQ(g.params.neighbourhood, controllers::Neighbourhood::none);
+  EXPECT_FALSE(g.params.kohonen_mutation);
+  EXPECT_EQ(g.learning_steps, 0);
 }

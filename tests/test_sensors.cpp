@@ -157,3 +157,45 @@ TEST(Sensors, IrRaysForDrawingStartOnTheRim) {
     EXPECT_NEAR(mazes::distance(r[0], r[1]), 5.0, 1e-12);
   }
 }
+
+TEST(Sensors, GlobalNearestSensesOnlyTheNearestTargetOverall) {
+  // Robot at (150, 150) heading +x. Target A 30 cm straight ahead (the front cones 2 and 3 see it), target B
+  // 20 cm behind (cones 6 and 7). Per cone each sees its own; with global_nearest only B, the nearer to the
+  // centre, is sensed, so the front cones read 0.
+  const Pose p{150, 150, 0};
+  const auto maze = arena(400, 400, {}, {{180, 150}, {130, 150}});
+  const auto per_cone = read(maze, p);
+  EXPECT_GT(per_cone[8 + 2], 0.0);
+  EXPECT_GT(per_cone[8 + 6], 0.0);
+  engine::RobotSpec nearest;
+  nearest.target_sensing = engine::TargetSensing::global_nearest;
+  const auto x = read(maze, p, nearest);
+  EXPECT_EQ(x[8 + 2], 0.0);
+  EXPECT_EQ(x[8 + 3], 0.0);
+  // Sensor 6 sits at body angle -158 deg on the rim: its distance to B (130, 150) by hand.
+  const double ox = 150 + R * std::cos(-158 * kDeg), oy = 150 + R * std::sin(-158 * kDeg);
+  EXPECT_NEAR(x[8 + 6], 1.0 - std::hypot(130 - ox, 150 - oy) / 100.0, 1e-12);
+  EXPECT_EQ(x[8 + 6], per_cone[8 + 6]);
+  // Consumed B: A becomes the nearest and the front cones see it again.
+  const auto y = read(maze, p, nearest, {1});
+  EXPECT_EQ(y[8 + 2], per_cone[8 + 2]);
+  EXPECT_EQ(y[8 + 6], 0.0);
+}
+
+TEST(Sensors, RobotSpecReadsTheNewReadings) {
+  const auto s = engine::parse_robot_spec(nlohmann::json::parse(R"({"radius": 3, "target_sensing": "global_nearest"})"),
+                                          "robot.json");
+  EXPECT_EQ(s.target_sensing, engine::TargetSensing::global_nearest);
+  EXPECT_EQ(s.touch_radius, 3.0);  // A27: defaults to this spec's R
+  const auto t = engine::parse_robot_spec(nlohmann::json::parse(R"({"touch_radius": 5})"), "robot.json");
+  EXPECT_EQ(t.touch_radius, 5.0);
+  try {
+    engine::parse_robot_spec(nlohmann::json::parse(R"({"target_sensing": "all"})"), "robot.json");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("robot.json: target_sensing: target_sensing 'all' is unknown (allowed: "
+                                         "per_cone, global_nearest)"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -31,15 +31,17 @@ void draw_path_figures(const evolution::ExperimentConfig& c, const evolution::Ex
   for (const auto& pf : r.path_figures) {
     const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
     const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
-    engine::EpisodeOptions o;
+    engine::EpisodeOptions o = c.run.episode_options();
     o.record = true;
     o.max_steps = pf.testing ? c.test_steps : c.run.max_steps;
     o.stop_on_touch = pf.testing;
     const auto start = evolution::start_pose(maze, pf.start);
     render::PathSpec p;
     p.label = g.origin ? g.origin->run : g.kind;
-    // Training figures replay the scored episode; the test is frozen (SPEC 4).
-    p.episode = evolution::run_genome(g, maze, c.run.robot, start, o, !pf.testing && evolution::scored_after_learning(g));
+    // Training figures replay the scored episode; the test is the generalisation test's episode (A26).
+    p.episode = pf.testing ? evolution::test_genome(g, maze, start, o, c.run.maze, c.run.episode_options(), c.run.robot,
+                                                    c.test_learn)
+                           : evolution::run_genome(g, maze, c.run.robot, start, o, evolution::scored_after_learning(g));
     p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
     if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0) p.colour = render::PathColour::time;
     render::FigureOptions fo;

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 namespace evonav::tools {
 
@@ -25,7 +26,7 @@ std::string describe(const evolution::Genome& g) {
 
 void add_render_command(CLI::App& app, Runner& run) {
   struct Args {
-    std::string maze, pose, out, colour = "time", title, robot;
+    std::string maze, pose, out, colour = "time", title, robot, test_learn, training_maze;
     std::vector<std::string> genomes, labels;
     int start = -1, every = 10;
     long long steps = 200;
@@ -44,6 +45,10 @@ void add_render_command(CLI::App& app, Runner& run) {
   cmd->add_flag("--learn", a->learn,
                 "run Interact #a (learning) before the drawn episode; without it a Baldwinian genome still learns "
                 "first and a Lamarckian one (which holds its learnt weights) is drawn frozen, as it was scored");
+  cmd->add_option("--test-learn", a->test_learn,
+                  "as the generalisation test (A26): none (frozen as stored), training (an Interact #a in the "
+                  "training maze from the genome's own start, then frozen) or testing (an Interact #a in --maze first)");
+  cmd->add_option("--training-maze", a->training_maze, "training maze for --test-learn training (default: the bundled one)");
   cmd->add_option("--colour", a->colour, "path colour: time (sequential palette) or class (CPNC Kohonen winner)")
       ->capture_default_str();
   cmd->add_flag("--rays", a->rays, "draw the IR fans at the poses where the robot body is drawn");
@@ -65,6 +70,16 @@ void add_render_command(CLI::App& app, Runner& run) {
       }
       const auto robot = load_robot(a->robot);
       const auto maze = load_maze_for(a->maze, robot);
+      std::optional<evolution::TestLearn> test_learn;
+      if (!a->test_learn.empty()) {
+        if (a->learn) throw InputError("give at most one of --learn and --test-learn");
+        try {
+          test_learn = evolution::test_learn_from_string(a->test_learn);
+        } catch (const std::invalid_argument& e) {
+          throw InputError(fmt::format("--test-learn: {}", e.what()));
+        }
+      }
+      const auto training = load_maze_for(a->training_maze.empty() ? default_maze("training") : a->training_maze, robot);
       std::vector<evolution::Genome> genomes;
       for (const auto& path : a->genomes) genomes.push_back(evolution::load_genome(path));
       // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
@@ -86,7 +101,12 @@ void add_render_command(CLI::App& app, Runner& run) {
         const auto& g = genomes[i];
         render::PathSpec p;
         p.label = a->labels.empty() ? describe(g) : a->labels[i];
-        p.episode = evolution::run_genome(g, maze, robot, start, options, a->learn || evolution::scored_after_learning(g));
+        if (test_learn) {
+          engine::EpisodeOptions learn;  // an Interact #a of the training episode's length (SPEC 4)
+          p.episode = evolution::test_genome(g, maze, start, options, training, learn, robot, *test_learn);
+        } else {
+          p.episode = evolution::run_genome(g, maze, robot, start, options, a->learn || evolution::scored_after_learning(g));
+        }
         p.colour = genomes.size() > 1 ? render::PathColour::solid
                                       : (a->colour == "class" ? render::PathColour::klass : render::PathColour::time);
         if (a->colour == "class" && p.episode.trajectory.back().controller_class < 0) {
