@@ -29,6 +29,7 @@ find_package(TBB REQUIRED)
 
 add_compile_definitions(EVONAV_VERSION="${PROJECT_VERSION}")
 
+add_subdirectory(io)
 add_subdirectory(mazes)
 add_subdirectory(controllers)
 add_subdirectory(engine)

@@ -1,6 +1,7 @@
 #include "engine/robot.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 #include <stdexcept>
@@ -8,8 +9,8 @@
 
 namespace evonav::engine {
 
-using mazes::InputError;
-using mazes::JsonFields;
+using io::InputError;
+using io::JsonFields;
 
 std::array<SensorPlace, kSensorPlaces> RobotSpec::default_places() {
   constexpr double phi[kSensorPlaces] = {68, 43, 13, -13, -43, -68, -158, 158};
@@ -67,7 +68,7 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   return s;
 }
 
-RobotSpec load_robot_spec(const std::string& path) { return parse_robot_spec(mazes::read_json_file(path), path); }
+RobotSpec load_robot_spec(const std::string& path) { return parse_robot_spec(io::read_json_file(path), path); }
 
 nlohmann::json to_json(const RobotSpec& s) {
   nlohmann::json j;

@@ -51,7 +51,7 @@ std::string to_string(TargetSensing v);
 // "per_cone" or "global_nearest"; throws std::invalid_argument otherwise.
 TargetSensing target_sensing_from_string(const std::string& s);
 
-// Parses a robot spec; absent fields keep the defaults. Throws mazes::InputError naming file and field.
+// Parses a robot spec; absent fields keep the defaults. Throws io::InputError naming file and field.
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file);
 RobotSpec load_robot_spec(const std::string& path);
 nlohmann::json to_json(const RobotSpec& spec);

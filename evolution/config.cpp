@@ -1,7 +1,8 @@
 #include "evolution/config.hpp"
 
 #include "evolution/genome.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -10,8 +11,8 @@
 
 namespace evonav::evolution {
 
-using mazes::InputError;
-using mazes::JsonFields;
+using io::InputError;
+using io::JsonFields;
 
 std::string to_string(Mode m) {
   switch (m) {
@@ -29,7 +30,18 @@ Mode mode_from_string(const std::string& s) {
   throw std::invalid_argument("mode '" + s + "' is unknown (allowed: moop, soop-f1, soop-f2)");
 }
 
-std::string EvolutionConfig::case_name() const { return controller + "-" + to_string(mode); }
+std::string case_name(const std::string& controller, Mode m) { return controller + "-" + to_string(m); }
+
+std::string EvolutionConfig::case_name() const { return evolution::case_name(controller, mode); }
+
+std::vector<double> selection_objectives(Mode m, double f1, double f2) {
+  switch (m) {
+    case Mode::moop: return {-f1, -f2};
+    case Mode::soop_f1: return {-f1, 0.0};
+    case Mode::soop_f2: return {0.0, -f2};
+  }
+  return {};
+}
 
 engine::EpisodeOptions EvolutionConfig::episode_options() const {
   engine::EpisodeOptions o;
@@ -127,7 +139,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
       if (!init[i].is_array()) f.fail("initial", fmt::format("member {} is not an array of genes", i));
       std::vector<double> genes;
       for (std::size_t k = 0; k < init[i].size(); ++k) {
-        genes.push_back(mazes::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
+        genes.push_back(io::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
       }
       c.initial.push_back(std::move(genes));
     }

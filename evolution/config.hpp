@@ -53,6 +53,10 @@ struct EvolutionConfig {
 };
 
 std::string to_string(Mode m);
+// "cpnc-moop", ...: the name of a (controller, mode) case.
+std::string case_name(const std::string& controller, Mode m);
+// The objectives NSGA-II minimises for a mode (paper 3.5): moop (-F1, -F2); a SOOP holds the other at 0.
+std::vector<double> selection_objectives(Mode m, double f1, double f2);
 Mode mode_from_string(const std::string& s);  // throws std::invalid_argument listing the allowed modes
 
 // The whole config as JSON (the maze embedded under "maze").
@@ -67,7 +71,7 @@ double estimated_steps(const EvolutionConfig& c);
 inline constexpr double kMaxRunSteps = 2e11;
 inline constexpr double kMaxRunBytes = 4e9;
 
-// Checks the whole config (ranges, kind, groups vs population, resource guards); throws mazes::InputError naming
+// Checks the whole config (ranges, kind, groups vs population, resource guards); throws io::InputError naming
 // the field.
 void validate(const EvolutionConfig& c, const std::string& where);
 

@@ -1,6 +1,7 @@
 #include "evolution/genome.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,8 +12,8 @@
 
 namespace evonav::evolution {
 
-using mazes::InputError;
-using mazes::JsonFields;
+using io::InputError;
+using io::JsonFields;
 
 const controllers::ControllerKind& Genome::kind_ref() const { return controllers::KindRegistry::instance().get(kind); }
 
@@ -136,7 +137,7 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
   p.neighbourhood_sigma0 = f.number_or("neighbourhood_sigma0", p.neighbourhood_sigma0, 1e-9, 1e6);
   if (f.has("extra")) {
     const JsonFields e = f.object("extra");
-    for (const auto& [k, v] : e.json().items()) p.extra[k] = mazes::finite_number(v, e.field(k));
+    for (const auto& [k, v] : e.json().items()) p.extra[k] = io::finite_number(v, e.field(k));
   }
   return p;
 }
@@ -148,9 +149,9 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   g.kind = f.string("kind");
   if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
   const auto& genes = f.require("genes");
-  if (!genes.is_array()) f.fail("genes", fmt::format("expected an array of numbers, got {}", mazes::type_name(genes)));
+  if (!genes.is_array()) f.fail("genes", fmt::format("expected an array of numbers, got {}", io::type_name(genes)));
   for (std::size_t i = 0; i < genes.size(); ++i) {
-    g.genes.push_back(mazes::finite_number(genes[i], fmt::format("{}: genes[{}]", file, i)));
+    g.genes.push_back(io::finite_number(genes[i], fmt::format("{}: genes[{}]", file, i)));
   }
   validate(g, file);
   if (f.has("slope")) {
@@ -181,7 +182,7 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   return g;
 }
 
-Genome load_genome(const std::string& path) { return genome_from_json(mazes::read_json_file(path), path); }
+Genome load_genome(const std::string& path) { return genome_from_json(io::read_json_file(path), path); }
 
 std::string genome_text(const Genome& g) {
   // One field per line in a fixed, readable order; each value compact.
@@ -196,6 +197,6 @@ std::string genome_text(const Genome& g) {
   return out + "\n}\n";
 }
 
-void save_genome(const std::string& path, const Genome& g) { mazes::write_file_atomic(path, genome_text(g)); }
+void save_genome(const std::string& path, const Genome& g) { io::write_file_atomic(path, genome_text(g)); }
 
 }  // namespace evonav::evolution

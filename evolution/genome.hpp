@@ -46,7 +46,7 @@ struct Genome {
 // Genes drawn uniformly within the kind's bounds.
 Genome random_genome(const std::string& kind, const controllers::ControllerParams& params, Rng& rng);
 
-// Checks kind, parameters, gene count, finiteness and bounds; throws mazes::InputError starting with `where`.
+// Checks kind, parameters, gene count, finiteness and bounds; throws io::InputError starting with `where`.
 void validate(const Genome& g, const std::string& where);
 
 nlohmann::json to_json(const Genome& g);

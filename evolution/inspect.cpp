@@ -2,7 +2,8 @@
 
 #include "controllers/layout.hpp"
 #include "engine/world.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 
@@ -16,7 +17,7 @@ GenomeInspection inspect_genome(const Genome& g, const mazes::Maze& maze, const 
   const auto& kind = g.kind_ref();
   auto controller = kind.build(g.genes, g.params);
   const int n = controller->classes();
-  if (n == 0) throw mazes::InputError(fmt::format("genome inspect: kind '{}' has no Kohonen classes", g.kind));
+  if (n == 0) throw io::InputError(fmt::format("genome inspect: kind '{}' has no Kohonen classes", g.kind));
   engine::World world(maze, robot);
   if (learn && kind.learns()) {
     engine::EpisodeOptions a = options;

@@ -27,7 +27,7 @@ struct GenomeInspection {
   std::vector<NeuronReport> neurons;
 };
 
-// Throws mazes::InputError if the genome's kind has no classes.
+// Throws io::InputError if the genome's kind has no classes.
 GenomeInspection inspect_genome(const Genome& g, const mazes::Maze& maze, const engine::RobotSpec& robot,
                                 const engine::Pose& start, engine::EpisodeOptions options, bool learn);
 

@@ -2,8 +2,8 @@
 
 #include "evolution/initialise.hpp"
 #include "evolution/nsga2.hpp"
-#include "evolution/statistics.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -66,11 +66,11 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
   validate(config_, "config");
   const std::size_t genes = kind_->bounds(config_.params).size();
   if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
-    throw mazes::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
+    throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
                                         state_.population.size(), config_.population));
   }
   for (const auto& ind : state_.population) {
-    if (ind.genes.size() != genes) throw mazes::InputError("checkpoint: a member has the wrong gene count");
+    if (ind.genes.size() != genes) throw io::InputError("checkpoint: a member has the wrong gene count");
   }
 }
 
@@ -89,13 +89,7 @@ std::vector<std::pair<int, int>> Evolution::groups(int phase) const {
 }
 
 Objs Evolution::selection_objectives(const Individual& ind) const {
-  // NSGA-II minimises; the held objective of a SOOP is the constant 0 (paper 3.5).
-  switch (config_.mode) {
-    case Mode::moop: return {-ind.f1, -ind.f2};
-    case Mode::soop_f1: return {-ind.f1, 0.0};
-    case Mode::soop_f2: return {0.0, -ind.f2};
-  }
-  return {};
+  return evolution::selection_objectives(config_.mode, ind.f1, ind.f2);
 }
 
 EvalRequest Evolution::request_for(const Individual& ind) const {
@@ -243,6 +237,17 @@ int Evolution::best(bool f2) const {
   return b;
 }
 
+namespace {
+
+// The median as R's type-7 quantile (study/statistics), which the evolution layer cannot include.
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : v[n / 2 - 1] + 0.5 * (v[n / 2] - v[n / 2 - 1]);
+}
+
+}  // namespace
+
 Clustering median_clustering(const std::vector<Individual>& members) {
   Clustering c;
   std::vector<double> used, used5, dead, top, qerr;
@@ -256,11 +261,11 @@ Clustering median_clustering(const std::vector<Individual>& members) {
   }
   if (used.empty()) return c;
   c.valid = true;
-  c.used = median(used);
-  c.used_5pct = median(used5);
-  c.dead = median(dead);
-  c.top_share = median(top);
-  c.quantisation_error = median(qerr);
+  c.used = median_of(used);
+  c.used_5pct = median_of(used5);
+  c.dead = median_of(dead);
+  c.top_share = median_of(top);
+  c.quantisation_error = median_of(qerr);
   return c;
 }
 
@@ -339,7 +344,7 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
       ind.genes = p.at("genes").get<std::vector<double>>();
       if (p.contains("clustering")) {  // absent in checkpoints of versions before the clustering diagnostics
         const auto c = p.at("clustering").get<std::vector<double>>();
-        if (c.size() != 5) throw mazes::InputError(fmt::format("{}: population[].clustering: expected 5 numbers", file));
+        if (c.size() != 5) throw io::InputError(fmt::format("{}: population[].clustering: expected 5 numbers", file));
         ind.clustering = {true, c[0], c[1], c[2], c[3], c[4]};
       }
       ind.learning_steps = p.value("learning_steps", 0LL);
@@ -347,7 +352,7 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
     }
     return s;
   } catch (const nlohmann::json::exception& e) {
-    throw mazes::InputError(fmt::format("{}: not a valid checkpoint ({})", file, e.what()));
+    throw io::InputError(fmt::format("{}: not a valid checkpoint ({})", file, e.what()));
   }
 }
 

@@ -1,18 +1,18 @@
 #include "evolution/run.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <filesystem>
-#include <fstream>
 
 namespace evonav::evolution {
 
 namespace fs = std::filesystem;
-using mazes::InputError;
+using io::InputError;
 
 namespace {
 
@@ -24,25 +24,13 @@ const char* kSummaryHeader =
 const char* kSummaryHeaderV1 =
     "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations\n";
 
-std::string num(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
-
 std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
-void append(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::app);
-  out << text;
-  out.flush();
-  if (!out) throw InputError(fmt::format("{}: write failed", path));
-}
 
 std::string rows_text(int generation, const GenerationRecord& rec) {
   std::string out;
   for (const auto& r : rec.rows) {
-    out += fmt::format("{},{},{},{},{},{},{}\n", generation, r.id, r.start, num(r.f1), num(r.f2), r.rank,
+    out += fmt::format("{},{},{},{},{},{},{}\n", generation, r.id, r.start, io::number(r.f1), io::number(r.f2), r.rank,
                        r.survived ? 1 : 0);
   }
   return out;
@@ -50,23 +38,21 @@ std::string rows_text(int generation, const GenerationRecord& rec) {
 
 // One summary row; the clustering columns are empty for kinds without classes, absent in a V1 folder.
 std::string summary_text(const Summary& s, bool clustering_columns) {
-  std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", s.generation, s.phase, num(s.best_f1), num(s.best_f2),
-                                num(s.s_measure), s.front_size, num(s.mean_f1), num(s.mean_f2),
-                                num(s.reached_fraction), s.evaluations);
+  std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", s.generation, s.phase, io::number(s.best_f1), io::number(s.best_f2),
+                                io::number(s.s_measure), s.front_size, io::number(s.mean_f1), io::number(s.mean_f2),
+                                io::number(s.reached_fraction), s.evaluations);
   if (clustering_columns) {
     const Clustering& c = s.clustering;
-    row += c.valid ? fmt::format(",{},{},{},{},{}", num(c.used), num(c.used_5pct), num(c.dead), num(c.top_share),
-                                 num(c.quantisation_error))
+    row += c.valid ? fmt::format(",{},{},{},{},{}", io::number(c.used), io::number(c.used_5pct), io::number(c.dead), io::number(c.top_share),
+                                 io::number(c.quantisation_error))
                    : std::string(",,,,,");
   }
   return row + "\n";
 }
 
 bool has_clustering_columns(const std::string& summary_csv) {
-  std::ifstream in(summary_csv, std::ios::binary);
-  std::string header;
-  std::getline(in, header);
-  return header + "\n" != kSummaryHeaderV1;
+  const std::string text = io::read_text_file(summary_csv);
+  return text.substr(0, text.find('\n') + 1) != kSummaryHeaderV1;
 }
 
 std::string genomes_text(const Evolution& evo, const std::vector<int>& members) {
@@ -84,14 +70,17 @@ void write_checkpoint(const std::string& dir, const Evolution& evo, bool complet
   j["complete"] = complete;
   j["files"] = {{"generations.csv", fs::file_size(path_in(dir, "generations.csv"))},
                 {"summary.csv", fs::file_size(path_in(dir, "summary.csv"))}};
-  mazes::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n");
+  // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run, issue 12); the rename keeps them
+  // atomic against a killed process, and the final one (complete) is synced.
+  io::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n",
+                        complete ? io::Durability::fsync : io::Durability::no_fsync);
 }
 
 void write_final(const std::string& dir, const Evolution& evo) {
   std::vector<int> all(evo.population().size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  mazes::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
-  mazes::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
+  io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
+  io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
   save_genome(path_in(dir, "best_f1.json"), evo.genome_of(evo.population()[evo.best(false)]));
   save_genome(path_in(dir, "best_f2.json"), evo.genome_of(evo.population()[evo.best(true)]));
 }
@@ -101,8 +90,8 @@ bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
   const bool clustering_columns = has_clustering_columns(sum_csv);
   while (!evo.done()) {
     const auto rec = evo.step();
-    append(gen_csv, rows_text(evo.generation(), rec));
-    append(sum_csv, summary_text(rec.summary, clustering_columns));
+    io::append_file(gen_csv, rows_text(evo.generation(), rec));
+    io::append_file(sum_csv, summary_text(rec.summary, clustering_columns));
     write_checkpoint(dir, evo, false);
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
     if (!evo.done() && hooks.should_stop && hooks.should_stop()) return false;
@@ -112,7 +101,7 @@ bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
   return true;
 }
 
-nlohmann::json read_checkpoint(const std::string& dir) { return mazes::read_json_file(path_in(dir, "checkpoint.json")); }
+nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_file(path_in(dir, "checkpoint.json")); }
 
 }  // namespace
 
@@ -125,7 +114,7 @@ bool run_complete(const std::string& dir) {
 
 EvolutionConfig load_run_config(const std::string& dir) {
   const auto path = path_in(dir, "config.json");
-  return config_from_json(mazes::read_json_file(path), path);
+  return config_from_json(io::read_json_file(path), path);
 }
 
 bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks) {
@@ -140,9 +129,9 @@ bool start_run(const std::string& dir, const EvolutionConfig& config, const RunH
   Evolution evo(config);
   nlohmann::json cj = to_json(config);
   cj["version"] = EVONAV_VERSION;
-  mazes::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
-  mazes::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
-  mazes::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
+  io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
+  io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+  io::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
   return run_loop(dir, evo, hooks);
 }
 
@@ -151,8 +140,8 @@ bool resume_run(const std::string& dir, const RunHooks& hooks) {
   const EvolutionConfig config = load_run_config(dir);
   if (!fs::exists(path_in(dir, "checkpoint.json"))) {
     // Interrupted before the first generation finished: start over in place.
-    mazes::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
-    mazes::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+    io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
+    io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
     Evolution evo(config);
     return run_loop(dir, evo, hooks);
   }

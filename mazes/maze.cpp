@@ -1,6 +1,7 @@
 #include "mazes/maze.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,13 @@
 #include <numbers>
 
 namespace evonav::mazes {
+
+using io::finite_number;
+using io::InputError;
+using io::JsonFields;
+using io::type_name;
+using io::read_json_file;
+using io::write_file_atomic;
 
 namespace {
 

@@ -1,6 +1,7 @@
 #include "render/charts.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 
@@ -64,7 +65,7 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   s += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n     " : "") + plots[i];
   s += "\n";
-  mazes::write_file_atomic(script_path, s);
+  io::write_file_atomic(script_path, s);
 }
 
 bool gnuplot_available() { return std::system("gnuplot -e \"set terminal pngcairo\" >/dev/null 2>&1") == 0; }

@@ -44,7 +44,7 @@ struct Frame {
 
 Frame figure_frame(const mazes::Maze& maze, const FigureOptions& options);
 
-// Writes a PNG of the paths in the maze. Throws mazes::InputError for an unwritable path (no file is left).
+// Writes a PNG of the paths in the maze. Throws io::InputError for an unwritable path (no file is left).
 Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, const FigureOptions& options,
                    const std::string& png_path);
 // The maze alone, with its targets (numbered) and start poses (numbered arrows).

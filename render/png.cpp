@@ -1,6 +1,7 @@
 #include "render/png.hpp"
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <png.h>
 
@@ -31,7 +32,7 @@ void write_png(const std::string& path, const Image& image) {
   for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.at(0, y)));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  mazes::write_file_atomic(path, bytes);
+  io::write_file_atomic(path, bytes);
 }
 
 Image read_png(const std::string& path) {

@@ -14,7 +14,7 @@ struct Image {
   const std::uint8_t* at(int x, int y) const { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
 };
 
-// Throws mazes::InputError naming the path if it cannot be written.
+// Throws io::InputError naming the path if it cannot be written.
 void write_png(const std::string& path, const Image& image);
 // Throws std::runtime_error if the file is not a readable PNG.
 Image read_png(const std::string& path);

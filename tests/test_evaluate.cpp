@@ -3,7 +3,8 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/procedure.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 

@@ -1,6 +1,7 @@
 // `evonav evolve` end to end: SIGKILL at several moments then --resume gives the files of an uninterrupted run;
 // SIGINT/SIGTERM stop cleanly; configs and flags; bad input.
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -34,7 +35,7 @@ std::string fresh(const std::string& name) {
 
 int checkpoint_generation(const std::string& dir) {
   try {
-    return evonav::mazes::read_json_file(dir + "/checkpoint.json").at("generation").get<int>();
+    return evonav::io::read_json_file(dir + "/checkpoint.json").at("generation").get<int>();
   } catch (...) {
     return 0;
   }
@@ -132,7 +133,7 @@ TEST(EvolveCli, ConfigDefaultsAndOverrides) {
   const auto d = fresh("cfg");
   const auto ok = run_evonav("evolve --config " + cfg + " --seed 9 --quiet --out " + d);
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
-  const auto stored = evonav::mazes::read_json_file(d + "/config.json");
+  const auto stored = evonav::io::read_json_file(d + "/config.json");
   EXPECT_EQ(stored["population"], 10);
   EXPECT_EQ(stored["seed"], 9);  // the flag wins over the file
   EXPECT_EQ(stored["params"]["tau"], 25.0);

@@ -1,8 +1,9 @@
 // The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
-#include "evolution/experiment.hpp"
+#include "evolution/study/analysis.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/run.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -21,6 +22,7 @@
 
 using namespace evonav;
 using namespace evonav::evolution;
+using namespace evonav::study;
 namespace fs = std::filesystem;
 using evonav::testing::run_evonav;
 using evonav::testing::slurp;
@@ -56,7 +58,7 @@ const std::string& experiment_dir() {
 }
 
 ExperimentConfig tiny_config() {
-  return experiment_from_json(mazes::read_json_file(experiment_dir() + "/experiment.json"), "experiment.json",
+  return experiment_from_json(io::read_json_file(experiment_dir() + "/experiment.json"), "experiment.json",
                               experiment_preset("tiny"));
 }
 

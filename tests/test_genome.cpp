@@ -1,6 +1,7 @@
 // Genome files: random genomes, JSON round trip, and every load error.
 #include "evolution/genome.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -26,7 +27,7 @@ evolution::Genome sample(const std::string& kind = "cpnc") {
 std::string load_error(const json& j) {
   try {
     evolution::genome_from_json(j, "g.json");
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     return e.what();
   }
   return "(accepted)";
@@ -119,7 +120,7 @@ TEST(Genome, NeuronCountChangesTheGeneCount) {
 }
 
 TEST(Genome, MissingFileIsNamed) {
-  EXPECT_THROW(evolution::load_genome("/nonexistent/g.json"), mazes::InputError);
+  EXPECT_THROW(evolution::load_genome("/nonexistent/g.json"), io::InputError);
 }
 
 TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
@@ -145,7 +146,7 @@ TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
   try {
     evolution::genome_from_json(j, "g.json");
     FAIL();
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_STREQ(e.what(), "g.json: params.kohonen_mutation: 'yes' is unknown (allowed: off, on)");
   }
   j["params"]["kohonen_mutation"] = "on";
@@ -153,7 +154,7 @@ TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
   try {
     evolution::genome_from_json(j, "g.json");
     FAIL();
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_STREQ(e.what(), "g.json: params.winner: winner rule 'fair' is unknown (allowed: euclidean, dot, conscience)");
   }
 }

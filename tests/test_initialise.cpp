@@ -3,7 +3,8 @@
 #include "engine/world.hpp"
 #include "evolution/initialise.hpp"
 #include "evolution/procedure.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 

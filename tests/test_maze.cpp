@@ -1,4 +1,5 @@
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
 
 #include "test_util.hpp"
@@ -22,7 +23,7 @@ json minimal() {
 std::string message_of(const json& j) {
   try {
     mazes::parse_maze(j, "m.json");
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     return e.what();
   }
   return "(accepted)";
@@ -136,7 +137,7 @@ TEST(Maze, MalformedJsonNamesFileAndPosition) {
   try {
     mazes::load_maze(path);
     FAIL() << "accepted malformed JSON";
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
     EXPECT_NE(msg.find("malformed JSON"), std::string::npos) << msg;
@@ -147,14 +148,14 @@ TEST(Maze, MalformedJsonNamesFileAndPosition) {
 TEST(Maze, OverflowingNumberIsRejected) {
   const std::string path = ::testing::TempDir() + "overflow_maze.json";
   std::ofstream(path) << R"({"name": "x", "size": [1e999, 60], "segments": [], "targets": [[5,5]], "starts": []})";
-  EXPECT_THROW(mazes::load_maze(path), mazes::InputError);
+  EXPECT_THROW(mazes::load_maze(path), io::InputError);
 }
 
 TEST(Maze, MissingFileNamesIt) {
   try {
     mazes::load_maze("/nonexistent/maze.json");
     FAIL();
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/maze.json: cannot open"), std::string::npos) << e.what();
   }
 }
@@ -163,5 +164,5 @@ TEST(Maze, ClearanceFollowsTheRobotRadius) {
   json j = minimal();
   j["starts"][0]["x"] = 4.0;  // 4 cm from the left border
   EXPECT_NO_THROW(mazes::parse_maze(j, "m.json", 2.75));
-  EXPECT_THROW(mazes::parse_maze(j, "m.json", 4.5), mazes::InputError);
+  EXPECT_THROW(mazes::parse_maze(j, "m.json", 4.5), io::InputError);
 }

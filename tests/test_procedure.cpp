@@ -2,7 +2,8 @@
 // reproducibility across thread counts.
 #include "controllers/layout.hpp"
 #include "evolution/procedure.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -233,7 +234,7 @@ TEST(Procedure, SameSeedSameBytesAtOneAndTwoThreads) {
 TEST(Procedure, RejectsBadConfigs) {
   auto c = small("ffnc", Mode::moop, 1, 1);
   c.groups = 7;  // 12 / 7 < 2 per group
-  EXPECT_THROW(Evolution{c}, mazes::InputError);
+  EXPECT_THROW(Evolution{c}, io::InputError);
   c = small("som", Mode::moop, 1, 1);
   EXPECT_THROW(Evolution{c}, std::invalid_argument);
 }

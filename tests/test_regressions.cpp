@@ -2,7 +2,8 @@
 // each loader must accept them or reject them with InputError; nothing else may escape.
 #include "evolution/config.hpp"
 #include "evolution/genome.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
 
 #include "test_util.hpp"
@@ -24,7 +25,7 @@ int check_folder(const std::string& dir, F&& load) {
     ++n;
     try {
       load(e.path().string());
-    } catch (const mazes::InputError&) {
+    } catch (const io::InputError&) {
     } catch (const std::exception& ex) {
       ADD_FAILURE() << e.path() << ": " << ex.what();
     }
@@ -35,7 +36,7 @@ int check_folder(const std::string& dir, F&& load) {
 void load_maze(const std::string& p) { mazes::load_maze(p); }
 void load_genome(const std::string& p) { evolution::load_genome(p); }
 void load_config(const std::string& p) {
-  auto j = mazes::read_json_file(p);
+  auto j = io::read_json_file(p);
   if (j.is_object() && !j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = evonav::testing::source("mazes/training.json");
   evolution::config_from_json(j, p);
 }

@@ -1,5 +1,6 @@
 // The OSMesa renderer: PNG size and decoding, where walls, start and end markers land, determinism, one context.
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 #include "render/figure.hpp"
 #include "render/png.hpp"
 
@@ -148,6 +149,6 @@ TEST(Render, ScaleChangesTheImageSize) {
 
 TEST(Render, UnwritablePathLeavesNothing) {
   const auto maze = testing_maze();
-  EXPECT_THROW(render::render_maze(maze, {}, "/nonexistent/dir/m.png"), mazes::InputError);
+  EXPECT_THROW(render::render_maze(maze, {}, "/nonexistent/dir/m.png"), io::InputError);
   EXPECT_FALSE(fs::exists("/nonexistent/dir/m.png"));
 }

@@ -1,5 +1,6 @@
 #include "engine/robot.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -61,7 +62,7 @@ TEST(RobotSpec, RejectsBadValuesNamingTheField) {
     try {
       engine::parse_robot_spec(j, "r.json");
       ADD_FAILURE() << "accepted " << j.dump();
-    } catch (const mazes::InputError& e) {
+    } catch (const io::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
     }
   }

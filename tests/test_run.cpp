@@ -1,7 +1,8 @@
 // Run folders: the files of DESIGN.md, stop and resume to byte-identical files, refusing to overwrite.
 #include "evolution/evaluate.hpp"
 #include "evolution/run.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include "test_util.hpp"
 
@@ -136,12 +137,12 @@ TEST(Run, RefusesToOverwriteOrToResumeNothing) {
   try {
     start_run(d, small());
     FAIL();
-  } catch (const mazes::InputError& e) {
+  } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("already holds a run"), std::string::npos) << e.what();
   }
   const auto file = ::testing::TempDir() + "evonav_run_is_a_file";
   std::ofstream(file) << "x";
-  EXPECT_THROW(start_run(file, small()), mazes::InputError);
-  EXPECT_THROW(resume_run(fresh_dir("empty")), mazes::InputError);
+  EXPECT_THROW(start_run(file, small()), io::InputError);
+  EXPECT_THROW(resume_run(fresh_dir("empty")), io::InputError);
   EXPECT_TRUE(resume_run(d));  // a complete run: nothing to do
 }

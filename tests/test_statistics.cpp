@@ -1,11 +1,11 @@
 // Statistics against values worked out by hand and published examples.
-#include "evolution/statistics.hpp"
+#include "evolution/study/statistics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace evonav::evolution;
+using namespace evonav::study;
 
 TEST(Statistics, QuantilesInterpolateLinearly) {
   const std::vector<double> v = {7, 1, 3, 5};  // sorted 1 3 5 7

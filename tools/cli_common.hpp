@@ -3,7 +3,9 @@
 
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
 #include "mazes/maze.hpp"
 
 #include <CLI/CLI.hpp>
@@ -17,8 +19,9 @@
 
 namespace evonav::tools {
 
-using mazes::InputError;
-using mazes::write_file_atomic;
+using io::InputError;
+using io::write_file_atomic;
+using io::number;
 
 // What a subcommand runs after parsing; returns the exit code.
 using Runner = std::function<int()>;
@@ -49,8 +52,6 @@ std::pair<int, int> parse_generations(const std::string& text);
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
 std::string clock_text(double seconds);
 
-// Full-precision decimal text of a double (shortest form that reads back to the same value).
-std::string exact(double v);
 
 // A bundled maze ("training", "testing"): mazes/NAME.json if it exists here, else the one in the source tree.
 std::string default_maze(const std::string& name);

@@ -95,12 +95,12 @@ void add_drive_command(CLI::App& app, Runner& run) {
       std::string csv = classes ? "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event,class\n"
                                 : "step,x,y,heading_deg,wl,wr,f1_term,f2_term,event\n";
       for (const auto& r : result.trajectory) {
-        csv += fmt::format("{},{},{},{},{},{},{},{},{}", r.step, exact(r.pose.x), exact(r.pose.y),
-                           exact(r.pose.heading * 180.0 / std::numbers::pi), exact(r.wheel_left),
-                           exact(r.wheel_right), exact(r.f1_term), exact(r.f2_term), events(r));
+        csv += fmt::format("{},{},{},{},{},{},{},{},{}", r.step, number(r.pose.x), number(r.pose.y),
+                           number(r.pose.heading * 180.0 / std::numbers::pi), number(r.wheel_left),
+                           number(r.wheel_right), number(r.f1_term), number(r.f2_term), events(r));
         csv += classes ? fmt::format(",{}\n", r.controller_class) : "\n";
       }
-      csv += fmt::format("# F1={} F2={} steps={} end={} touched={}\n", exact(result.f1), exact(result.f2),
+      csv += fmt::format("# F1={} F2={} steps={} end={} touched={}\n", number(result.f1), number(result.f2),
                          result.steps, engine::to_string(result.end), result.touched.size());
       if (args->out.empty()) {
         std::cout << csv;

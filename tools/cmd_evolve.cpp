@@ -53,7 +53,7 @@ void add_evolve_command(CLI::App& app, Runner& run) {
         nlohmann::json j = nlohmann::json::object();
         std::string source = "command line";
         if (!a->config.empty()) {
-          j = mazes::read_json_file(a->config);
+          j = io::read_json_file(a->config);
           source = a->config;
         }
         if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));

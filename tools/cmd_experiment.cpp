@@ -1,7 +1,8 @@
 // `evonav experiment`: the whole study in one command (runs, analyses, figures, report.md).
 #include "evolution/evaluate.hpp"
-#include "evolution/experiment.hpp"
-#include "evolution/report.hpp"
+#include "evolution/study/analysis.hpp"
+#include "evolution/study/figure_plan.hpp"
+#include "evolution/study/report.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 namespace {
 
 
-void draw_path_figures(const evolution::ExperimentConfig& c, const evolution::ExperimentResults& r, const std::string& out,
-                       std::vector<evolution::ReportFigure>& figures) {
+void draw_path_figures(const study::ExperimentConfig& c, const study::ExperimentResults& r, const std::string& out,
+                       std::vector<study::ReportFigure>& figures) {
   for (const auto& pf : r.path_figures) {
     const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
     const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
@@ -55,87 +56,22 @@ void draw_path_figures(const evolution::ExperimentConfig& c, const evolution::Ex
   }
 }
 
-void draw_charts(const evolution::ExperimentConfig& c, const std::string& out, bool gnuplot,
-                 std::vector<evolution::ReportFigure>& figures) {
+void draw_charts(const study::ExperimentConfig& c, const std::string& out, bool gnuplot,
+                 std::vector<study::ReportFigure>& figures) {
   const fs::path dir = fs::path(out) / "figures";
   fs::create_directories(dir);
-  const std::map<std::string, std::string> colour = {{"cpnc", "#1f77b4"}, {"ffnc", "#d62728"}, {"pretrained", "#1f77b4"},
-                                                     {"random", "#2ca02c"}};
-  const auto col = [&](const std::string& k) { return colour.count(k) ? colour.at(k) : std::string("#555555"); };
-  std::vector<std::pair<render::ChartSpec, std::string>> charts;  // spec, caption
-  const auto boxes = [&](const std::string& file, const std::string& title, const std::string& ylabel, evolution::Mode m,
-                         const std::string& metric) {
-    render::ChartSpec s;
-    s.kind = render::ChartKind::boxes;
-    s.title = title;
-    s.xlabel = "generation";
-    s.ylabel = ylabel;
-    s.png = file;
-    for (const auto& k : c.controllers) {
-      const std::string base = fmt::format("../series/box_{}-{}_{}", k, evolution::to_string(m), metric);
-      s.series.push_back({base + ".csv", k, col(k), base + "_outliers.csv"});
-    }
-    charts.push_back({s, title});
-  };
-  boxes("fig06-soop-f1-best-f1.png", "Figure 6: SOOP-F1, best F1 over runs", "best F1", evolution::Mode::soop_f1, "best_f1");
-  boxes("fig07-soop-f2-best-f2.png", "Figure 7: SOOP-F2, best F2 over runs", "best F2", evolution::Mode::soop_f2, "best_f2");
-  boxes("fig13-moop-s-measure.png", "Figure 13: MOOP, S-measure over runs", "S-measure", evolution::Mode::moop, "s_measure");
-  for (const auto& k : c.controllers) {
-    render::ChartSpec s;
-    s.kind = render::ChartKind::scatter;
-    s.title = fmt::format("Figure 12: {} MOOP, final fronts of every run and the combined front", k);
-    s.xlabel = "F1";
-    s.ylabel = "F2";
-    s.png = fmt::format("fig12-{}-moop-fronts.png", k);
-    s.series.push_back({fmt::format("../series/fronts_{}-moop.csv", k), "run fronts (colour = run)", col(k), ""});
-    s.series.push_back({fmt::format("../series/combined_front_{}-moop.csv", k), "combined front", "#000000", ""});
-    charts.push_back({s, s.title});
-  }
-  {
-    render::ChartSpec s;  // class usage: controllers by classes used, per case with classes
-    s.kind = render::ChartKind::lines;
-    s.title = "Clustering: controllers by Kohonen classes used (>= 5% of the steps), scored training episodes";
-    s.xlabel = "classes used";
-    s.ylabel = "controllers";
-    s.png = "clustering-class-usage.png";
-    s.unit_y = false;
-    const std::map<std::string, std::string> mode_colour = {{"soop-f1", "#2ca02c"}, {"soop-f2", "#ff7f0e"}, {"moop", "#1f77b4"}};
-    for (const auto& k : c.controllers) {
-      for (const auto m : c.modes) {
-        const std::string name = k + "-" + evolution::to_string(m);
-        if (!fs::exists(fs::path(out) / "series" / ("class_usage_" + name + ".csv"))) continue;
-        s.series.push_back({fmt::format("../series/class_usage_{}.csv:2", name), name,
-                            mode_colour.at(evolution::to_string(m)), ""});
-      }
-    }
-    if (!s.series.empty()) charts.push_back({s, s.title});
-  }
-  if (c.adaptation_runs > 0) {
-    for (const auto m : c.adaptation_modes) {
-      const std::string mode = evolution::to_string(m);
-      render::ChartSpec s;
-      s.kind = render::ChartKind::boxes;
-      s.title = fmt::format("Figures 17/18: adaptation in the testing maze ({}), best F1 over runs", mode);
-      s.xlabel = "generation";
-      s.ylabel = "best F1";
-      s.png = fmt::format("fig17-18-adapt-{}-best-f1.png", mode);
-      for (const char* init : {"pretrained", "random"}) {
-        const std::string base = fmt::format("../series/adapt_{}-{}_best_f1", mode, init);
-        s.series.push_back({base + ".csv", init, col(init), base + "_outliers.csv"});
-      }
-      charts.push_back({s, s.title});
-      render::ChartSpec l;
-      l.kind = render::ChartKind::lines;
-      l.title = fmt::format("Figure 19: adaptation ({}), fraction of the population reaching the target (median)", mode);
-      l.xlabel = "generation";
-      l.ylabel = "fraction reaching the target";
-      l.png = fmt::format("fig19-adapt-{}-reach.png", mode);
-      l.series.push_back({fmt::format("../series/adapt_{}_reach.csv:2", mode), "pre-trained", col("pretrained"), ""});
-      l.series.push_back({fmt::format("../series/adapt_{}_reach.csv:3", mode), "random", col("random"), ""});
-      charts.push_back({l, l.title});
-    }
-  }
-  for (const auto& [spec, caption] : charts) {
+  const auto has_series = [&](const std::string& name) { return fs::exists(fs::path(out) / "series" / name); };
+  for (const auto& plan : study::chart_plan(c, has_series)) {
+    render::ChartSpec spec;
+    spec.kind = plan.kind == study::ChartKind::boxes     ? render::ChartKind::boxes
+                : plan.kind == study::ChartKind::scatter ? render::ChartKind::scatter
+                                                         : render::ChartKind::lines;
+    spec.title = plan.title;
+    spec.xlabel = plan.xlabel;
+    spec.ylabel = plan.ylabel;
+    spec.png = plan.png;
+    spec.unit_y = plan.unit_y;
+    for (const auto& s : plan.series) spec.series.push_back({s.csv, s.label, s.colour, s.outliers});
     const auto script = (dir / (spec.png.substr(0, spec.png.size() - 4) + ".gp")).string();
     render::write_chart_script(spec, script);
     bool drawn = false;
@@ -143,7 +79,7 @@ void draw_charts(const evolution::ExperimentConfig& c, const std::string& out, b
       drawn = render::run_gnuplot(script);
       if (!drawn) fs::remove(dir / spec.png);
     }
-    figures.push_back({"figures/" + spec.png, caption, drawn});
+    figures.push_back({"figures/" + spec.png, plan.title, drawn});
   }
 }
 
@@ -172,12 +108,12 @@ void add_experiment_command(CLI::App& app, Runner& run) {
     run = [a, seed] {
       const auto t0 = std::chrono::steady_clock::now();
       const auto threads = limit_threads(a->threads);
-      auto c = evolution::experiment_preset(a->preset);
+      auto c = study::experiment_preset(a->preset);
       c.run.maze_file = default_maze("training");
       c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
       c.testing_maze_file = default_maze("testing");
       c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
-      if (!a->config.empty()) c = evolution::experiment_from_json(mazes::read_json_file(a->config), a->config, c);
+      if (!a->config.empty()) c = study::experiment_from_json(io::read_json_file(a->config), a->config, c);
       if (a->runs != 0) {
         if (a->runs < 1 || a->runs > 10000) throw InputError(fmt::format("--runs {}: allowed 1..10000", a->runs));
         c.runs = a->runs;
@@ -193,10 +129,10 @@ void add_experiment_command(CLI::App& app, Runner& run) {
       const bool tty = ::isatty(2) != 0 && !a->quiet;
       std::mutex mu;
       auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-      evolution::ExperimentHooks hooks;
+      study::ExperimentHooks hooks;
       hooks.should_stop = [] { return stop_signal() != 0; };
       int first_done = -1;
-      hooks.on_progress = [&](const evolution::ExperimentProgress& p) {
+      hooks.on_progress = [&](const study::ExperimentProgress& p) {
         if (!tty) return;
         std::lock_guard lock(mu);
         const auto now = std::chrono::steady_clock::now();
@@ -212,7 +148,7 @@ void add_experiment_command(CLI::App& app, Runner& run) {
                   << std::flush;
       };
       install_stop_signals();
-      const bool complete = evolution::run_experiment(c, a->out, hooks);
+      const bool complete = study::run_experiment(c, a->out, hooks);
       if (tty) std::cerr << "\n";
       if (!complete) {
         const int sig = stop_signal();
@@ -222,8 +158,8 @@ void add_experiment_command(CLI::App& app, Runner& run) {
         return 128 + (sig != 0 ? sig : SIGINT);
       }
       if (!a->quiet) std::cerr << "evonav experiment: runs complete; analysing...\n";
-      const auto results = evolution::analyse_experiment(c, a->out);
-      evolution::ReportExtras extras;
+      const auto results = study::analyse_experiment(c, a->out);
+      study::ReportExtras extras;
       extras.threads = a->threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : a->threads;
       extras.command = fmt::format("evonav experiment --preset {} --out {}", a->preset, a->out);
       if (!a->no_figures) {
@@ -234,7 +170,7 @@ void add_experiment_command(CLI::App& app, Runner& run) {
       }
       extras.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const auto report = (fs::path(a->out) / "report.md").string();
-      mazes::write_file_atomic(report, evolution::report_markdown(c, results, extras));
+      io::write_file_atomic(report, study::report_markdown(c, results, extras));
       if (!a->quiet) {
         std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
       }

@@ -1,8 +1,9 @@
-// Shared by the libFuzzer targets: a loader must accept the input or reject it with mazes::InputError;
+// Shared by the libFuzzer targets: a loader must accept the input or reject it with io::InputError;
 // any other exception or a crash is a bug.
 #pragma once
 
-#include "mazes/io.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +23,7 @@ int fuzz_json(const std::uint8_t* data, std::size_t size, F&& load) {
   }
   try {
     load(j);
-  } catch (const evonav::mazes::InputError&) {
+  } catch (const evonav::io::InputError&) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "loader threw a non-InputError exception: %s\n", e.what());
     std::abort();

@@ -2,12 +2,12 @@
 // generalisation table, the adaptation summary, every figure, and the wall time.
 #pragma once
 
-#include "evolution/experiment.hpp"
+#include "evolution/study/analysis.hpp"
 
 #include <string>
 #include <vector>
 
-namespace evonav::evolution {
+namespace evonav::study {
 
 struct ReportFigure {
   std::string file;     // relative to report.md
@@ -25,4 +25,4 @@ struct ReportExtras {
 
 std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& extras);
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study

@@ -1,30 +1,10 @@
-#include "mazes/io.hpp"
+#include "io/json_fields.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
-#include <unistd.h>
-#include <fstream>
-#include <sstream>
 
-namespace evonav::mazes {
-
-nlohmann::json read_json_file(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open file for reading", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-    std::string what = e.what();
-    const auto at = what.find("parse error");
-    throw InputError(fmt::format("{}: malformed JSON: {}", path, at == std::string::npos ? what : what.substr(at)));
-  }
-}
+namespace evonav::io {
 
 std::string type_name(const nlohmann::json& value) { return value.type_name(); }
 
@@ -127,28 +107,4 @@ void JsonFields::only(std::initializer_list<const char*> known) const {
   }
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, expected a file path", path));
-  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(fmt::format("{}: cannot write (folder missing or not writable)", path));
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(fmt::format("{}: write failed", path));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(fmt::format("{}: cannot rename temporary file into place", path));
-  }
-}
-
-}  // namespace evonav::mazes
+}  // namespace evonav::io

@@ -1,27 +1,21 @@
-// File input/output shared by every layer: reading hand-edited JSON with messages that name the file, the
-// field and what is allowed ("FILE: FIELD: reason"), and atomic writes (no partial output on failure).
+// Reading hand-edited JSON with messages that name the file, the field and what is allowed
+// ("FILE: FIELD: reason"). Every layer that reads a file uses it; InputError is the project's bad-input error.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
-namespace evonav::mazes {
+namespace evonav::io {
 
 // Bad user input (file, field or value). The CLI reports what() and exits with code 2.
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// Reads and parses a JSON file; throws InputError naming the file for a missing file or malformed JSON.
-nlohmann::json read_json_file(const std::string& path);
-
-// Writes `content` to `path` atomically (temporary file in the same folder, then rename). Throws InputError
-// naming the path if it cannot be written.
-void write_file_atomic(const std::string& path, const std::string& content);
 
 // A view of one JSON object inside a file, with typed, range-checked accessors.
 class JsonFields {
@@ -65,4 +59,4 @@ double finite_number(const nlohmann::json& value, const std::string& what);
 // The JSON type name for messages ("string", "array", ...).
 std::string type_name(const nlohmann::json& value);
 
-}  // namespace evonav::mazes
+}  // namespace evonav::io

@@ -1,11 +1,11 @@
-#include "evolution/statistics.hpp"
+#include "evolution/study/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-namespace evonav::evolution {
+namespace evonav::study {
 
 double quantile(std::vector<double> v, double p) {
   if (v.empty()) throw std::invalid_argument("quantile of an empty sample");
@@ -115,4 +115,4 @@ RankSum wilcoxon_rank_sum(const std::vector<double>& x, const std::vector<double
   return res;
 }
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-namespace evonav::evolution {
+namespace evonav::study {
 
 // Quantile p in [0, 1] by linear interpolation between order statistics (R's type 7, the common default).
 double quantile(std::vector<double> v, double p);
@@ -29,4 +29,4 @@ struct RankSum {
 };
 RankSum wilcoxon_rank_sum(const std::vector<double>& x, const std::vector<double>& y, int exact_limit = 49);
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study

@@ -1,4 +1,4 @@
-#include "evolution/report.hpp"
+#include "evolution/study/report.hpp"
 
 #include "controllers/kind.hpp"
 
@@ -7,7 +7,9 @@
 
 #include <cmath>
 
-namespace evonav::evolution {
+namespace evonav::study {
+
+using namespace evolution;
 
 namespace {
 
@@ -31,18 +33,9 @@ struct PaperRow {
   const char* p;
 };
 
-}  // namespace
-
-std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& x) {
-  const auto& run = c.run;
+std::string setup_section(const ExperimentConfig& c) {
   std::string md;
-  md += "# evonav experiment report\n\n";
-  md += fmt::format("Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
-                    "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
-                    "threads.\n\n",
-                    EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
-  if (!x.command.empty()) md += fmt::format("Command: `{}`\n\n", x.command);
-
+  const auto& run = c.run;
   md += "## Setup\n\n| parameter | value |\n|---|---|\n";
   const auto row = [&](const std::string& k, const std::string& v) { md += fmt::format("| {} | {} |\n", k, v); };
   row("cases", fmt::format("{} x {}", fmt::join(c.controllers, ", "), [&] {
@@ -91,6 +84,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
                                                 : "skipped");
   row("versions", fmt::format("evonav {}, Box2D {}, compiler {}", EVONAV_VERSION, engine::box2d_version(), __VERSION__));
 
+  return md;
+}
+
+std::string table1_section(const ExperimentResults& r) {
+  std::string md;
   md += "\n## Table 1: final generation, over runs (median [25%, 75%])\n\n";
   md += "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) |\n";
   md += "|---|---|---|---|---|---|---|\n";
@@ -107,6 +105,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   }
   md += "\nEvery value per run is in `tables/table1.csv`; the tests in `tables/wilcoxon.csv`.\n";
 
+  return md;
+}
+
+std::string generalisation_section(const ExperimentResults& r) {
+  std::string md;
   md += "\n## Generalisation test (testing maze, start (5, 55) facing right, target (80, 10))\n\n";
   md += "| case | tested | reached the target | median steps to the target | paper |\n|---|---|---|---|---|\n";
   for (const auto& [name, tr] : r.reached) {
@@ -133,6 +136,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   if (listed == 0) md += "- none\n";
   md += "\nEvery tested controller: `tables/generalisation.csv`.\n";
 
+  return md;
+}
+
+std::string clustering_section(const ExperimentResults& r) {
+  std::string md;
   if (!r.clustering.empty()) {
     md += "\n## Clustering (the Kohonen layer of the tested controllers, in their scored training episodes)\n\n";
     md += "| case | controllers | classes used | classes used (>= 5% of the steps) | dead prototypes | top-class share | "
@@ -147,6 +155,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
           "classes used: `series/class_usage_CASE.csv`.\n";
   }
 
+  return md;
+}
+
+std::string adaptation_section(const ExperimentResults& r) {
+  std::string md;
   if (!r.adaptation_final_reach.empty()) {
     md += "\n## Adaptation study (CPNC evolved in the testing maze)\n\n";
     md += "| mode | initial population | reached fraction, generation 1 | reached fraction, last generation |\n|---|---|---|---|\n";
@@ -159,6 +172,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
           "Paper (4.4): the pre-trained populations reach the target almost from the start; the random ones far less.\n";
   }
 
+  return md;
+}
+
+std::string figures_section(const ReportExtras& x) {
+  std::string md;
   md += "\n## Figures\n\n";
   if (x.gnuplot_missing) {
     md += "gnuplot was not found, so the charts were not drawn. Their scripts and data are in `figures/` and `series/`: "
@@ -172,6 +190,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
     }
   }
 
+  return md;
+}
+
+std::string differences_section(const ExperimentResults& r) {
+  std::string md;
   md += "## Where our numbers differ from the paper\n\n";
   md += "The mazes are reconstructions (A18) and SPEC.md fixes what the paper leaves open, so exact agreement is not "
         "expected; the comparisons above show the differences as they are. ";
@@ -191,4 +214,25 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   return md;
 }
 
-}  // namespace evonav::evolution
+}  // namespace
+
+std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& x) {
+  std::string md;
+  md += "# evonav experiment report\n\n";
+  md += fmt::format("Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
+                    "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
+                    "threads.\n\n",
+                    EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+  if (!x.command.empty()) md += fmt::format("Command: `{}`\n\n", x.command);
+
+  md += setup_section(c);
+  md += table1_section(r);
+  md += generalisation_section(r);
+  md += clustering_section(r);
+  md += adaptation_section(r);
+  md += figures_section(x);
+  md += differences_section(r);
+  return md;
+}
+
+}  // namespace evonav::study

@@ -1,0 +1,295 @@
+#include "evolution/study/experiment.hpp"
+
+#include "evolution/evaluate.hpp"
+#include "evolution/nsga2.hpp"
+#include "evolution/run.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace evonav::study {
+
+using namespace evolution;
+
+namespace fs = std::filesystem;
+using io::InputError;
+
+std::string run_dir(const std::string& out, const std::string& group, int i) {
+  return (fs::path(out) / group / fmt::format("run-{:02}", i)).string();
+}
+
+ExperimentConfig experiment_preset(const std::string& name) {
+  ExperimentConfig c;
+  c.preset = name;
+  if (name == "paper") return c;
+  if (name == "quick") {
+    c.runs = 4;
+    c.run.generations_phase1 = 10;
+    c.run.generations_phase2 = 40;
+    c.adaptation_runs = 2;
+    return c;
+  }
+  if (name == "tiny") {
+    c.runs = 2;
+    c.run.population = 8;
+    c.run.groups = 2;
+    c.run.generations_phase1 = 2;
+    c.run.generations_phase2 = 3;
+    c.run.max_steps = 40;
+    c.test_steps = 100;
+    c.adaptation_runs = 1;
+    return c;
+  }
+  throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny)", name));
+}
+
+nlohmann::json to_json(const ExperimentConfig& c) {
+  nlohmann::json j;
+  j["preset"] = c.preset;
+  j["runs"] = c.runs;
+  j["controllers"] = c.controllers;
+  std::vector<std::string> modes, amodes;
+  for (Mode m : c.modes) modes.push_back(to_string(m));
+  for (Mode m : c.adaptation_modes) amodes.push_back(to_string(m));
+  j["modes"] = modes;
+  j["seed"] = c.seed;
+  j["run"] = to_json(c.run);
+  j["testing_maze_file"] = c.testing_maze_file;
+  if (!c.testing_maze.name.empty()) j["testing_maze"] = mazes::to_json(c.testing_maze);
+  j["test_steps"] = c.test_steps;
+  j["test_learn"] = to_string(c.test_learn);
+  j["adaptation_runs"] = c.adaptation_runs;
+  j["adaptation_controller"] = c.adaptation_controller;
+  j["adaptation_modes"] = amodes;
+  return j;
+}
+
+ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
+  const io::JsonFields f(j, file);
+  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "test_steps", "test_learn",
+          "adaptation_runs", "adaptation_controller", "adaptation_modes", "comment"});
+  c.preset = f.string_or("preset", c.preset);
+  c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
+  const auto strings = [&](const char* key) {
+    std::vector<std::string> out;
+    const auto& v = f.require(key);
+    if (!v.is_array()) f.fail(key, "expected an array of strings");
+    for (const auto& e : v) {
+      if (!e.is_string()) f.fail(key, "expected an array of strings");
+      out.push_back(e.get<std::string>());
+    }
+    return out;
+  };
+  const auto modes = [&](const char* key) {
+    std::vector<Mode> out;
+    for (const auto& s : strings(key)) {
+      try {
+        out.push_back(mode_from_string(s));
+      } catch (const std::invalid_argument& e) {
+        f.fail(key, e.what());
+      }
+    }
+    return out;
+  };
+  if (f.has("controllers")) c.controllers = strings("controllers");
+  if (f.has("modes")) c.modes = modes("modes");
+  if (f.has("adaptation_modes")) c.adaptation_modes = modes("adaptation_modes");
+  c.seed = f.unsigned_or("seed", c.seed);
+  if (f.has("run")) {
+    nlohmann::json merged = to_json(c.run);
+    merged.erase("maze");
+    merged.update(f.require("run"));
+    c.run = config_from_json(merged, file + ": run");
+  }
+  c.testing_maze_file = f.string_or("testing_maze_file", c.testing_maze_file);
+  if (f.has("testing_maze")) {
+    c.testing_maze = mazes::parse_maze(f.require("testing_maze"), file + ": testing_maze", c.run.robot.radius);
+  } else if (c.testing_maze.name.empty() || f.has("testing_maze_file")) {
+    c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
+  }
+  c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
+  try {
+    c.test_learn = test_learn_from_string(f.string_or("test_learn", to_string(c.test_learn)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("test_learn", e.what());
+  }
+  c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
+  c.adaptation_controller = f.string_or("adaptation_controller", c.adaptation_controller);
+  for (const auto& k : c.controllers) {
+    if (!controllers::KindRegistry::instance().find(k)) f.fail("controllers", fmt::format("unknown controller kind '{}'", k));
+  }
+  return c;
+}
+
+std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& out) {
+  std::vector<RunRef> refs;
+  for (const auto& k : c.controllers) {
+    for (Mode m : c.modes) {
+      const std::string name = case_name(k, m);
+      for (int i = 1; i <= c.runs; ++i) {
+        RunRef r{name, i, run_dir((fs::path(out) / "runs").string(), name, i), c.run};
+        r.config.controller = k;
+        r.config.mode = m;
+        r.config.seed = stream_seed(c.seed, name, static_cast<std::uint64_t>(i));
+        r.config.name = fmt::format("{}/run-{:02}", name, i);
+        refs.push_back(std::move(r));
+      }
+    }
+  }
+  return refs;
+}
+
+namespace {
+
+// The pre-trained initial population of the adaptation study: the pooled final populations of a training case,
+// cut down (or filled up) to one population by NSGA-II survival on that case's selection objectives (SPEC 7).
+std::vector<std::vector<double>> pretrained(const ExperimentConfig& c, const std::string& out, Mode m) {
+  std::vector<Genome> pool;
+  for (int i = 1; i <= c.runs; ++i) {
+    for (auto& g : read_genomes(run_dir((fs::path(out) / "runs").string(), case_name(c.adaptation_controller, m), i) +
+                                "/population.json")) {
+      pool.push_back(std::move(g));
+    }
+  }
+  std::vector<Objs> objs;
+  for (const auto& g : pool) {
+    objs.push_back(selection_objectives(m, g.objectives->f1, g.objectives->f2));
+  }
+  const int n = std::min<int>(c.run.population, static_cast<int>(pool.size()));
+  std::vector<std::vector<double>> genes;
+  for (int i : survive(objs, n).index) genes.push_back(pool[i].genes);
+  for (std::size_t i = 0; genes.size() < static_cast<std::size_t>(c.run.population); ++i) genes.push_back(genes[i]);
+  return genes;
+}
+
+std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string& out) {
+  std::vector<RunRef> refs;
+  if (c.adaptation_runs == 0) return refs;
+  for (Mode m : c.adaptation_modes) {
+    const auto init = pretrained(c, out, m);
+    for (const char* which : {"pretrained", "random"}) {
+      const std::string name = fmt::format("{}-{}", to_string(m), which);
+      for (int i = 1; i <= c.adaptation_runs; ++i) {
+        RunRef r{name, i, run_dir((fs::path(out) / "adaptation").string(), name, i), c.run};
+        r.config.controller = c.adaptation_controller;
+        r.config.mode = m;
+        r.config.maze = c.testing_maze;
+        r.config.maze_file = c.testing_maze_file;
+        r.config.seed = stream_seed(c.seed, "adapt-" + name, static_cast<std::uint64_t>(i));
+        r.config.name = fmt::format("adaptation/{}/run-{:02}", name, i);
+        if (std::string(which) == "pretrained") r.config.initial = init;
+        refs.push_back(std::move(r));
+      }
+    }
+  }
+  return refs;
+}
+
+bool run_all(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
+  std::atomic<int> done{0};
+  std::atomic<bool> stopped{false};
+  std::mutex mu;
+  std::set<std::string> running;
+  const auto report = [&] {
+    if (!hooks.on_progress) return;
+    ExperimentProgress p;
+    p.done = done.load();
+    p.total = static_cast<int>(refs.size());
+    p.stage = stage;
+    p.running.assign(running.begin(), running.end());
+    hooks.on_progress(p);
+  };
+  tbb::parallel_for(std::size_t{0}, refs.size(), std::size_t{1}, [&](std::size_t i) {
+    const auto& r = refs[i];
+    if (stopped || (hooks.should_stop && hooks.should_stop())) {
+      stopped = true;
+      return;
+    }
+    const std::string label = fmt::format("{} #{}", r.case_name, r.index);
+    {
+      std::lock_guard lock(mu);
+      running.insert(label);
+    }
+    RunHooks rh;
+    rh.should_stop = hooks.should_stop;
+    rh.on_generation = [&](const Evolution&, const Summary&) {
+      std::lock_guard lock(mu);
+      report();
+    };
+    bool complete = true;
+    if (!run_complete(r.dir)) complete = has_run(r.dir) ? resume_run(r.dir, rh) : start_run(r.dir, r.config, rh);
+    std::lock_guard lock(mu);
+    running.erase(label);
+    if (complete) {
+      ++done;
+    } else {
+      stopped = true;
+    }
+    report();
+  });
+  return !stopped;
+}
+
+}  // namespace
+
+bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks) {
+  if (fs::exists(out) && !fs::is_directory(out)) throw InputError(fmt::format("{}: exists and is not a folder", out));
+  fs::create_directories(out);
+  const auto path = (fs::path(out) / "experiment.json").string();
+  const std::string text = to_json(c).dump(2) + "\n";
+  if (fs::exists(path)) {
+    // Read through the parser, so a file of an earlier version (without the fields added since) compares equal
+    // when it holds the same settings.
+    const ExperimentConfig stored = experiment_from_json(io::read_json_file(path), path, ExperimentConfig{});
+    if (to_json(stored) != nlohmann::json::parse(text)) {
+      throw InputError(fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
+                                   "or choose another --out",
+                                   out));
+    }
+  } else {
+    io::write_file_atomic(path, text);
+  }
+  if (!run_all(training_runs(c, out), "training", hooks)) return false;
+  return run_all(adaptation_runs(c, out), "adaptation", hooks);
+}
+
+std::map<std::string, std::vector<double>> read_summary(const std::string& dir) {
+  std::istringstream in(io::read_text_file((fs::path(dir) / "summary.csv").string()));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) names.push_back(h);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string v; std::getline(ls, v, ',') && k < names.size(); ++k) {
+      cols[names[k]].push_back(v.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(v));  // empty: n/a
+    }
+  }
+  return cols;
+}
+
+std::vector<Genome> read_genomes(const std::string& file) {
+  const auto j = io::read_json_file(file);
+  std::vector<Genome> out;
+  for (const auto& g : j.at("individuals")) out.push_back(genome_from_json(g, file));
+  return out;
+}
+
+}  // namespace evonav::study

@@ -1,0 +1,79 @@
+// The whole study of the paper (SPEC 7): six training cases x R runs, Table 1 with Wilcoxon tests, the combined
+// fronts, the generalisation test in the testing maze, and the adaptation study. Runs are independent run folders
+// (evolution/run.hpp) executed in parallel; a finished run is never redone and an interrupted one is resumed, so
+// re-running an experiment on its folder continues it.
+//
+//   OUT/experiment.json                 the experiment config
+//   OUT/runs/CASE/run-NN/               training runs (CASE = cpnc-soop-f1, ...)
+//   OUT/adaptation/MODE-INIT/run-NN/    adaptation runs in the testing maze (INIT = pretrained | random)
+//   OUT/tables/*.csv, OUT/series/*.csv  every table and plotted series
+//   OUT/genomes/                        every controller the report names
+#pragma once
+
+#include "evolution/config.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace evonav::study {
+
+struct ExperimentConfig {
+  std::string preset = "paper";
+  int runs = 30;
+  std::vector<std::string> controllers = {"cpnc", "ffnc"};
+  std::vector<evolution::Mode> modes = {evolution::Mode::soop_f1, evolution::Mode::soop_f2, evolution::Mode::moop};
+  std::uint64_t seed = 1;             // base seed; run i of a case gets stream_seed(seed, case, i)
+  evolution::EvolutionConfig run;                // template of every training run (maze = training)
+  std::string testing_maze_file = "mazes/testing.json";
+  mazes::Maze testing_maze;
+  int test_steps = 500;               // A7: budget of the test-maze evaluation
+  evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
+  int adaptation_runs = 10;           // per (mode, initial population); 0 skips the adaptation study
+  std::string adaptation_controller = "cpnc";
+  std::vector<evolution::Mode> adaptation_modes = {evolution::Mode::soop_f2, evolution::Mode::moop};
+};
+
+// "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests). Throws InputError otherwise.
+ExperimentConfig experiment_preset(const std::string& name);
+nlohmann::json to_json(const ExperimentConfig& c);
+// Fields present in `j` override `base`.
+ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig base);
+
+struct RunRef {
+  std::string case_name;
+  int index = 0;
+  std::string dir;
+  evolution::EvolutionConfig config;
+};
+
+// The training runs of an experiment (the adaptation runs need the training results and come after them).
+std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& out);
+
+struct ExperimentProgress {
+  int done = 0, total = 0;
+  std::string stage;  // "training" or "adaptation"
+  std::vector<std::string> running;
+};
+
+struct ExperimentHooks {
+  std::function<void(const ExperimentProgress&)> on_progress;  // after every generation of any run
+  std::function<bool()> should_stop;
+};
+
+// Runs (or continues) every run of the experiment in `out`; returns false if should_stop ended it early.
+bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks = {});
+// The run folder of run i (1-based) of `group` (runs/CASE or adaptation/MODE-INIT) under `out`.
+std::string run_dir(const std::string& out, const std::string& group, int i);
+
+// The summary.csv of a run as columns (header name -> values by generation).
+std::map<std::string, std::vector<double>> read_summary(const std::string& run_dir);
+// The genomes of a run's front.json / population.json.
+std::vector<evolution::Genome> read_genomes(const std::string& file);
+
+}  // namespace evonav::study
