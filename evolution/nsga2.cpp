@@ -182,49 +182,44 @@ Nsga2Result nsga2(const Problem& problem, const Nsga2Options& o) {
   if (o.population < 2) throw std::invalid_argument("nsga2: population must be >= 2");
   if (nv == 0 || problem.hi.size() != problem.lo.size()) throw std::invalid_argument("nsga2: bad bounds");
   const double pm = o.mutation_probability < 0 ? 1.0 / nv : o.mutation_probability;
+  struct Member {
+    std::vector<double> x;
+    Objs f;
+  };
   Rng init = stream(o.seed, "initial");
-  std::vector<std::vector<double>> pop(o.population, std::vector<double>(nv));
-  std::vector<Objs> f(o.population, Objs(problem.objectives));
-  for (int i = 0; i < o.population; ++i) {
-    for (int v = 0; v < nv; ++v) pop[i][v] = init.uniform(problem.lo[v], problem.hi[v]);
-    problem.evaluate(pop[i], f[i]);
+  std::vector<Member> pop(o.population, Member{std::vector<double>(nv), Objs(problem.objectives)});
+  for (auto& m : pop) {
+    for (int v = 0; v < nv; ++v) m.x[v] = init.uniform(problem.lo[v], problem.hi[v]);
+    problem.evaluate(m.x, m.f);
   }
-  std::vector<int> rank;
-  std::vector<double> crowd;
-  rank_and_crowding(f, rank, crowd);
   for (int g = 1; g <= o.generations; ++g) {
-    Rng sel = stream(o.seed, "tournament", g), cx = stream(o.seed, "crossover", g), mut = stream(o.seed, "mutation", g);
-    std::vector<std::vector<double>> kids;
-    while (static_cast<int>(kids.size()) < o.population) {
-      auto c1 = pop[tournament(rank, crowd, sel)];
-      auto c2 = pop[tournament(rank, crowd, sel)];
+    std::vector<Rng> sel = {stream(o.seed, "tournament", g)};
+    Rng cx = stream(o.seed, "crossover", g), mut = stream(o.seed, "mutation", g);
+    GenerationHooks<Member> hooks;
+    hooks.objectives = [](const Member& m) { return m.f; };
+    hooks.vary = [&](const Member&, const Member&, Member& c1, Member& c2, int) {
       if (cx.uniform() < o.crossover_probability) {
-        for (int v = 0; v < nv; ++v) sbx_pair(c1[v], c2[v], problem.lo[v], problem.hi[v], o.eta_c, cx);
+        for (int v = 0; v < nv; ++v) sbx_pair(c1.x[v], c2.x[v], problem.lo[v], problem.hi[v], o.eta_c, cx);
       }
       for (auto* c : {&c1, &c2}) {
         for (int v = 0; v < nv; ++v) {
-          if (mut.uniform() < pm) (*c)[v] = polynomial_mutation((*c)[v], problem.lo[v], problem.hi[v], o.eta_m, mut);
+          if (mut.uniform() < pm) c->x[v] = polynomial_mutation(c->x[v], problem.lo[v], problem.hi[v], o.eta_m, mut);
         }
       }
-      kids.push_back(std::move(c1));
-      if (static_cast<int>(kids.size()) < o.population) kids.push_back(std::move(c2));  // odd: drop one child
-    }
-    std::vector<std::vector<double>> all = pop;
-    std::vector<Objs> fall = f;
-    for (auto& k : kids) {
-      Objs fk(problem.objectives);
-      problem.evaluate(k, fk);
-      all.push_back(std::move(k));
-      fall.push_back(std::move(fk));
-    }
-    const auto s = survive(fall, o.population);
-    for (int i = 0; i < o.population; ++i) {
-      pop[i] = all[s.index[i]];
-      f[i] = fall[s.index[i]];
-    }
-    rank_and_crowding(f, rank, crowd);
+    };
+    hooks.evaluate = [&](std::vector<std::vector<Member>>& kids) {
+      for (auto& k : kids[0]) problem.evaluate(k.x, k.f);
+    };
+    next_generation(pop, {{0, o.population}}, sel, hooks);
   }
-  return {pop, f, rank};
+  Nsga2Result r;
+  for (auto& m : pop) {
+    r.x.push_back(std::move(m.x));
+    r.f.push_back(std::move(m.f));
+  }
+  std::vector<double> crowd;
+  rank_and_crowding(r.f, r.rank, crowd);
+  return r;
 }
 
 }  // namespace evonav::evolution

@@ -24,6 +24,7 @@ std::vector<double> crowding_distance(const std::vector<Objs>& objs, const std::
 // Binary tournament: two distinct random members; lower rank wins, then larger crowding, then a fair coin.
 int tournament(const std::vector<int>& rank, const std::vector<double>& crowding, Rng& rng);
 
+
 // Elitist survival: the indices of the best `n` of `objs` by rank, the last front cut by crowding distance
 // (larger first, ties by index), with each survivor's rank and crowding in the merged set. The next tournament
 // uses rank and crowding recomputed over the survivors (rank_and_crowding), so that a population alone,
@@ -53,6 +54,70 @@ double polynomial_mutation(double x, double lo, double hi, double eta, Rng& rng)
 double hypervolume_max2d(std::vector<std::pair<double, double>> points, std::pair<double, double> ref = {0.0, 0.0});
 // The same for minimisation (ZDT convention), e.g. reference (1.1, 1.1).
 double hypervolume_min2d(std::vector<std::pair<double, double>> points, std::pair<double, double> ref);
+
+// One NSGA-II generation, the loop that both nsga2() below and the paper's procedure (procedure.hpp) run. For each
+// group [begin, end) of `population`: binary tournaments on the members (rank and crowding over the group, stream
+// `tournament_rngs[g]`), each pair of parents varied into two children that enter as copies of their parents (an odd
+// count drops the last child); then the caller evaluates every group's offspring in one batch; then each group
+// keeps the best of members + offspring (survive()). The population becomes the survivors, group after group.
+template <class T>
+struct GenerationHooks {
+  std::function<Objs(const T&)> objectives;                                 // minimised
+  std::function<void(const T& p1, const T& p2, T& c1, T& c2, int group)> vary;
+  std::function<void(std::vector<std::vector<T>>& offspring)> evaluate;    // every group's offspring at once
+};
+
+// What happened in one group: members then offspring, each one's rank among them and whether it survived.
+template <class T>
+struct GroupOutcome {
+  std::vector<T> merged;
+  std::vector<int> rank;
+  std::vector<char> survived;
+};
+
+template <class T>
+std::vector<GroupOutcome<T>> next_generation(std::vector<T>& population, const std::vector<std::pair<int, int>>& groups,
+                                             std::vector<Rng>& tournament_rngs, const GenerationHooks<T>& hooks) {
+  std::vector<std::vector<T>> kids(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto [begin, end] = groups[g];
+    std::vector<Objs> objs;
+    for (int i = begin; i < end; ++i) objs.push_back(hooks.objectives(population[i]));
+    std::vector<int> rank;
+    std::vector<double> crowd;
+    rank_and_crowding(objs, rank, crowd);
+    const int n = end - begin;
+    while (static_cast<int>(kids[g].size()) < n) {
+      const T& p1 = population[begin + tournament(rank, crowd, tournament_rngs[g])];
+      const T& p2 = population[begin + tournament(rank, crowd, tournament_rngs[g])];
+      T c1 = p1, c2 = p2;
+      hooks.vary(p1, p2, c1, c2, static_cast<int>(g));
+      kids[g].push_back(std::move(c1));
+      if (static_cast<int>(kids[g].size()) < n) kids[g].push_back(std::move(c2));  // an odd count drops one child
+    }
+  }
+  hooks.evaluate(kids);
+  std::vector<GroupOutcome<T>> outcome(groups.size());
+  std::vector<T> next;
+  next.reserve(population.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    auto& o = outcome[g];
+    o.merged.assign(population.begin() + groups[g].first, population.begin() + groups[g].second);
+    const int members = static_cast<int>(o.merged.size());
+    o.merged.insert(o.merged.end(), kids[g].begin(), kids[g].end());
+    std::vector<Objs> objs;
+    for (const auto& m : o.merged) objs.push_back(hooks.objectives(m));
+    non_dominated_sort(objs, &o.rank);
+    const auto s = survive(objs, members);
+    o.survived.assign(o.merged.size(), 0);
+    for (int i : s.index) {
+      o.survived[static_cast<std::size_t>(i)] = 1;
+      next.push_back(o.merged[static_cast<std::size_t>(i)]);
+    }
+  }
+  population = std::move(next);
+  return outcome;
+}
 
 // A generic NSGA-II for box-bounded real problems with any number of objectives (minimised).
 struct Problem {

@@ -114,18 +114,8 @@ void Evolution::apply(Individual& ind, const Evaluation& e) const {
   ind.learning_steps = e.learning_steps;
 }
 
-std::vector<Individual> Evolution::offspring(const std::vector<Individual>& members, int generation, int group) const {
-  const int phase = phase_of(generation);
-  const auto g = static_cast<std::uint64_t>(generation), grp = static_cast<std::uint64_t>(group);
-  Rng sel = stream(config_.seed, "tournament", g, grp);
-  Rng cx = stream(config_.seed, "crossover", g, grp);
-  Rng mut = stream(config_.seed, "mutation", g, grp);
-  std::vector<Objs> objs;
-  for (const auto& m : members) objs.push_back(selection_objectives(m));
-  std::vector<int> rank;
-  std::vector<double> crowd;
-  rank_and_crowding(objs, rank, crowd);
-
+void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase,
+                     Rng& cx, Rng& mut) const {
   const auto bounds = kind_->bounds(config_.params);
   const auto mask = kind_->mutable_genes(config_.params, phase);
   const auto mutable_count = std::count(mask.begin(), mask.end(), true);
@@ -133,30 +123,19 @@ std::vector<Individual> Evolution::offspring(const std::vector<Individual>& memb
                                                        : 1.0 / static_cast<double>(std::max<long>(1, mutable_count));
   const double pc = phase == 1 ? config_.crossover_phase1 : config_.crossover_phase2;
   Ops ops(cx, config_.eta_c);
-
-  std::vector<Individual> kids;
-  const int n = static_cast<int>(members.size());
-  while (static_cast<int>(kids.size()) < n) {
-    const Individual& p1 = members[tournament(rank, crowd, sel)];
-    const Individual& p2 = members[tournament(rank, crowd, sel)];
-    Individual c1 = p1, c2 = p2;
-    controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
-    if (!kind_->crossover(config_.params, call, ops) && cx.uniform() < pc) {
-      for (std::size_t i = 0; i < bounds.size(); ++i) sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
-    }
-    for (Individual* c : {&c1, &c2}) {
-      for (std::size_t i = 0; i < bounds.size(); ++i) {
-        if (mask[i] && mut.uniform() < pm) {
-          c->genes[i] = polynomial_mutation(c->genes[i], bounds[i].lo, bounds[i].hi, config_.eta_m, mut);
-        }
-      }
-      c->f1 = c->f2 = 0.0;
-      c->touches = 0;
-    }
-    kids.push_back(std::move(c1));  // child k inherits the start point of parent k (A15)
-    if (static_cast<int>(kids.size()) < n) kids.push_back(std::move(c2));  // an odd count drops one child
+  controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
+  if (!kind_->crossover(config_.params, call, ops) && cx.uniform() < pc) {
+    for (std::size_t i = 0; i < bounds.size(); ++i) sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
   }
-  return kids;
+  for (Individual* c : {&c1, &c2}) {
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      if (mask[i] && mut.uniform() < pm) {
+        c->genes[i] = polynomial_mutation(c->genes[i], bounds[i].lo, bounds[i].hi, config_.eta_m, mut);
+      }
+    }
+    c->f1 = c->f2 = 0.0;
+    c->touches = 0;
+  }
 }
 
 GenerationRecord Evolution::step() {
@@ -176,45 +155,45 @@ GenerationRecord Evolution::step() {
     state_.evaluations += static_cast<long long>(pop.size());
   }
 
+  // The shared NSGA-II generation (nsga2.hpp): streams per generation and group (SPEC 8).
   const auto gs = groups(phase);
-  std::vector<std::vector<Individual>> kids(gs.size());
-  std::vector<Individual> all_kids;
+  const auto gen = static_cast<std::uint64_t>(generation);
+  std::vector<Rng> sel, cx, mut;
   for (std::size_t g = 0; g < gs.size(); ++g) {
-    const std::vector<Individual> members(pop.begin() + gs[g].first, pop.begin() + gs[g].second);
-    kids[g] = offspring(members, generation, static_cast<int>(g));
-    for (auto& k : kids[g]) k.id = state_.next_id++;
+    sel.push_back(stream(config_.seed, "tournament", gen, g));
+    cx.push_back(stream(config_.seed, "crossover", gen, g));
+    mut.push_back(stream(config_.seed, "mutation", gen, g));
   }
-  std::vector<EvalRequest> reqs;
-  for (const auto& ks : kids) {
-    for (const auto& k : ks) reqs.push_back(request_for(k));
-  }
-  const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
-  state_.evaluations += static_cast<long long>(res.size());
-  std::size_t r = 0;
-  for (auto& ks : kids) {
-    for (auto& k : ks) apply(k, res[r++]);
-  }
-
-  std::vector<Individual> next;
-  next.reserve(pop.size());
-  for (std::size_t g = 0; g < gs.size(); ++g) {
-    std::vector<Individual> merged(pop.begin() + gs[g].first, pop.begin() + gs[g].second);
-    const std::size_t members = merged.size();
-    merged.insert(merged.end(), kids[g].begin(), kids[g].end());
-    std::vector<Objs> objs;
-    for (const auto& m : merged) objs.push_back(selection_objectives(m));
-    std::vector<int> rank;
-    non_dominated_sort(objs, &rank);
-    const auto s = survive(objs, static_cast<int>(members));
-    std::vector<char> survived(merged.size(), 0);
-    for (int i : s.index) survived[i] = 1;
-    for (std::size_t i = 0; i < merged.size(); ++i) {
-      const bool evaluated = i >= members || member_evaluated[gs[g].first + i];
-      if (evaluated) rec.rows.push_back({merged[i].id, merged[i].start, merged[i].f1, merged[i].f2, rank[i], survived[i] != 0});
+  GenerationHooks<Individual> hooks;
+  hooks.objectives = [this](const Individual& ind) { return selection_objectives(ind); };
+  hooks.vary = [&](const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int g) {
+    vary(p1, p2, c1, c2, phase, cx[g], mut[g]);  // child k inherits the start point of parent k (A15)
+  };
+  hooks.evaluate = [&](std::vector<std::vector<Individual>>& kids) {
+    std::vector<EvalRequest> reqs;
+    for (auto& ks : kids) {
+      for (auto& k : ks) k.id = state_.next_id++;
     }
-    for (int i : s.index) next.push_back(std::move(merged[i]));
+    for (const auto& ks : kids) {
+      for (const auto& k : ks) reqs.push_back(request_for(k));
+    }
+    const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
+    state_.evaluations += static_cast<long long>(res.size());
+    std::size_t r = 0;
+    for (auto& ks : kids) {
+      for (auto& k : ks) apply(k, res[r++]);
+    }
+  };
+  const auto outcome = next_generation(pop, gs, sel, hooks);
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    const auto& o = outcome[g];
+    const std::size_t members = static_cast<std::size_t>(gs[g].second - gs[g].first);
+    for (std::size_t i = 0; i < o.merged.size(); ++i) {
+      const bool evaluated = i >= members || member_evaluated[static_cast<std::size_t>(gs[g].first) + i];
+      const auto& m = o.merged[i];
+      if (evaluated) rec.rows.push_back({m.id, m.start, m.f1, m.f2, o.rank[i], o.survived[i] != 0});
+    }
   }
-  pop = std::move(next);
   state_.generation = generation;
   rec.summary = summarise(generation);
   return rec;

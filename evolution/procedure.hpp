@@ -1,9 +1,9 @@
 // The paper's evolutionary procedure (SPEC 6, paper 3.5 and Figure 4) for any controller kind.
 //
-// Generation g = 1 .. P1 + P2. At g = 1 the random population is evaluated. Every generation then makes one
-// offspring per member by binary tournament, crossover (the kind's hook or plain gene-wise SBX) and polynomial
-// mutation of the kind's mutable genes, evaluates the offspring, and keeps the best of members + offspring
-// (NSGA-II survival on the selection objectives). In phase 1 (g <= P1) each group does this on its own, from its
+// Generation g = 1 .. P1 + P2. At g = 1 the random population is evaluated. Every generation then runs NSGA-II's
+// next_generation (nsga2.hpp, the loop the ZDT tests exercise too): one offspring per member by binary tournament,
+// crossover (the kind's hook or plain gene-wise SBX) and polynomial mutation of the kind's mutable genes, the
+// offspring evaluated, and the best of members + offspring kept (survival on the selection objectives). In phase 1 (g <= P1) each group does this on its own, from its
 // own start point; in phase 2 the groups are one population and an offspring inherits the start point of its
 // parent (child k from parent k, A15). Selection objectives: moop (F1, F2); soop-f1 (F1, 0); soop-f2 (0, F2).
 //
@@ -96,7 +96,9 @@ class Evolution {
   std::vector<double> selection_objectives(const Individual& ind) const;
   EvalRequest request_for(const Individual& ind) const;
   void apply(Individual& ind, const Evaluation& e) const;
-  std::vector<Individual> offspring(const std::vector<Individual>& members, int generation, int group) const;
+  // Crossover (the kind's hook or plain gene-wise SBX) and mutation of the kind's mutable genes.
+  void vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
+            Rng& mut) const;
   Summary summarise(int generation) const;
 
   EvolutionConfig config_;
