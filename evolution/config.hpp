@@ -1,13 +1,11 @@
-// Every number and switch of an evolution run (SPEC 6), with the paper's defaults. JSON in config files and in
-// RUN/config.json; `evonav config defaults` prints the defaults.
+// Every number and switch of an evolution run (SPEC 6), with the paper's defaults. Its JSON form (config files,
+// RUN/config.json, `evonav config defaults`) is in config_file.hpp.
 #pragma once
 
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
 #include "mazes/maze.hpp"
-
-#include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
 #include <string>
@@ -59,12 +57,6 @@ std::string case_name(const std::string& controller, Mode m);
 std::vector<double> selection_objectives(Mode m, double f1, double f2);
 Mode mode_from_string(const std::string& s);  // throws std::invalid_argument listing the allowed modes
 
-// The whole config as JSON (the maze embedded under "maze").
-nlohmann::json to_json(const EvolutionConfig& c);
-// Applies the fields present in `j` on top of `base`; validates everything. `file` names the source in messages.
-// A "maze" object is used as is; otherwise "maze_file" is loaded.
-EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);
-EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file);  // on top of the defaults
 // Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
 double estimated_steps(const EvolutionConfig& c);
 // Resource guards: a run above this many control steps (days of CPU) or this much memory is refused up front.

@@ -1,15 +1,9 @@
 // A genome: a controller kind, its parameters and its genes, plus (when known) its objectives and origin.
-// Saved as JSON:
-//   {"kind": "cpnc", "params": {"neurons": 9, "winner": "euclidean", "alpha0": 0.5, "tau": 50, "lamarckian": true},
-//    "slope": 1.7, "genes": [...163 numbers...], "objectives": {"f1": .., "f2": ..},
-//    "origin": {"run": "..", "case": "..", "generation": .., "seed": .., "start": ..}}
-// "slope" repeats the last gene for readers; on load it must agree with it.
+// Its file format is in genome_file.hpp.
 #pragma once
 
 #include "controllers/kind.hpp"
 #include "evolution/random.hpp"
-
-#include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -48,16 +42,5 @@ Genome random_genome(const std::string& kind, const controllers::ControllerParam
 
 // Checks kind, parameters, gene count, finiteness and bounds; throws io::InputError starting with `where`.
 void validate(const Genome& g, const std::string& where);
-
-nlohmann::json to_json(const Genome& g);
-nlohmann::json params_to_json(const controllers::ControllerParams& p);
-// `file` names the source in messages.
-Genome genome_from_json(const nlohmann::json& j, const std::string& file);
-controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
-                                               const std::string& where);
-Genome load_genome(const std::string& path);
-// The file text save_genome writes: one field per line, kind first, genes last.
-std::string genome_text(const Genome& g);
-void save_genome(const std::string& path, const Genome& g);
 
 }  // namespace evonav::evolution

@@ -6,7 +6,6 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <limits>
@@ -282,57 +281,6 @@ Genome Evolution::genome_of(const Individual& ind) const {
   g.origin = Origin{config_.name, config_.case_name(), state_.generation, config_.seed, ind.start};
   g.learning_steps = ind.learning_steps;
   return g;
-}
-
-nlohmann::json to_json(const EvolutionState& s) {
-  nlohmann::json j;
-  j["generation"] = s.generation;
-  j["next_id"] = s.next_id;
-  j["evaluations"] = s.evaluations;
-  j["population"] = nlohmann::json::array();
-  for (const auto& ind : s.population) {
-    j["population"].push_back({{"id", ind.id},
-                               {"start", ind.start},
-                               {"f1", ind.f1},
-                               {"f2", ind.f2},
-                               {"touches", ind.touches},
-                               {"genes", ind.genes}});
-    auto& p = j["population"].back();
-    if (ind.clustering.valid) {
-      p["clustering"] = {ind.clustering.used, ind.clustering.used_5pct, ind.clustering.dead, ind.clustering.top_share,
-                         ind.clustering.quantisation_error};
-    }
-    if (ind.learning_steps > 0) p["learning_steps"] = ind.learning_steps;
-  }
-  return j;
-}
-
-EvolutionState state_from_json(const nlohmann::json& j, const std::string& file) {
-  try {
-    EvolutionState s;
-    s.generation = j.at("generation").get<int>();
-    s.next_id = j.at("next_id").get<std::uint64_t>();
-    s.evaluations = j.at("evaluations").get<long long>();
-    for (const auto& p : j.at("population")) {
-      Individual ind;
-      ind.id = p.at("id").get<std::uint64_t>();
-      ind.start = p.at("start").get<int>();
-      ind.f1 = p.at("f1").get<double>();
-      ind.f2 = p.at("f2").get<double>();
-      ind.touches = p.at("touches").get<int>();
-      ind.genes = p.at("genes").get<std::vector<double>>();
-      if (p.contains("clustering")) {  // absent in checkpoints of versions before the clustering diagnostics
-        const auto c = p.at("clustering").get<std::vector<double>>();
-        if (c.size() != 5) throw io::InputError(fmt::format("{}: population[].clustering: expected 5 numbers", file));
-        ind.clustering = {true, c[0], c[1], c[2], c[3], c[4]};
-      }
-      ind.learning_steps = p.value("learning_steps", 0LL);
-      s.population.push_back(std::move(ind));
-    }
-    return s;
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(fmt::format("{}: not a valid checkpoint ({})", file, e.what()));
-  }
 }
 
 }  // namespace evonav::evolution

@@ -15,8 +15,6 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 
-#include <nlohmann/json_fwd.hpp>
-
 #include <cstdint>
 #include <vector>
 
@@ -110,7 +108,5 @@ class Evolution {
 // Medians of the members' clustering figures (invalid if no member has classes).
 Clustering median_clustering(const std::vector<Individual>& members);
 
-nlohmann::json to_json(const EvolutionState& s);
-EvolutionState state_from_json(const nlohmann::json& j, const std::string& file);
 
 }  // namespace evonav::evolution

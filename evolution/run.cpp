@@ -1,5 +1,9 @@
 #include "evolution/run.hpp"
 
+#include "evolution/checkpoint.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
+
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"

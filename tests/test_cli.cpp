@@ -2,7 +2,7 @@
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 
 #include "test_util.hpp"
 

@@ -1,7 +1,7 @@
 // Evaluation (paper 3.5): clustering figures of the scored episode, the A23 lifetime learning counter, and the
 // A26 test learning.
 #include "evolution/evaluate.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

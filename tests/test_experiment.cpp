@@ -1,6 +1,8 @@
 // The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
 #include "evolution/study/analysis.hpp"
 #include "evolution/nsga2.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

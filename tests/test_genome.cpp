@@ -1,5 +1,5 @@
 // Genome files: random genomes, JSON round trip, and every load error.
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 

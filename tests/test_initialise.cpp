@@ -2,6 +2,8 @@
 #include "engine/sensors.hpp"
 #include "engine/world.hpp"
 #include "evolution/initialise.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

@@ -1,6 +1,9 @@
 // The paper's procedure: group separation, start inheritance, elitism, evaluation (Interact #a/#b),
 // reproducibility across thread counts.
 #include "controllers/layout.hpp"
+#include "evolution/checkpoint.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

@@ -1,7 +1,7 @@
 // Inputs kept from fuzzing and from bugs (tests/regressions/TARGET/*) and the fuzz corpus (tools/fuzz/corpus):
 // each loader must accept them or reject them with InputError; nothing else may escape.
-#include "evolution/config.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"

@@ -1,5 +1,5 @@
 // `evonav render` and `evonav maze render` end to end, with DISPLAY unset.
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "render/png.hpp"
 
 #include "test_util.hpp"

@@ -1,5 +1,7 @@
 // Run folders: the files of DESIGN.md, stop and resume to byte-identical files, refusing to overwrite.
 #include "evolution/evaluate.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

@@ -2,7 +2,7 @@
 #include "controllers/controller.hpp"
 #include "engine/episode.hpp"
 #include "engine/world.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>

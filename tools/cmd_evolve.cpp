@@ -1,5 +1,7 @@
 // `evonav evolve`: one evolution run into a run folder, with progress, checkpoints, clean interruption and
 // --resume. `evonav config defaults`: the full default config as JSON.
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "tools/cli_common.hpp"
 

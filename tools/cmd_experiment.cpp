@@ -1,5 +1,6 @@
 // `evonav experiment`: the whole study in one command (runs, analyses, figures, report.md).
 #include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/study/analysis.hpp"
 #include "evolution/study/figure_plan.hpp"
 #include "evolution/study/report.hpp"

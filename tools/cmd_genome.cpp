@@ -1,6 +1,6 @@
 // `evonav genome random|eval|inspect`: make a random genome file; run a controller on one input vector; show
 // what a CPNC's Kohonen layer does in one episode.
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/inspect.hpp"
 #include "tools/cli_common.hpp"
 

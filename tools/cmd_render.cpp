@@ -2,7 +2,7 @@
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "evolution/evaluate.hpp"
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 

@@ -1,6 +1,7 @@
 #include "evolution/study/analysis.hpp"
 
 #include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/study/figure_plan.hpp"
 #include "io/files.hpp"

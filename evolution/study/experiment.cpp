@@ -1,5 +1,8 @@
 #include "evolution/study/experiment.hpp"
 
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
+
 #include "evolution/evaluate.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/run.hpp"
@@ -67,7 +70,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   for (Mode m : c.adaptation_modes) amodes.push_back(to_string(m));
   j["modes"] = modes;
   j["seed"] = c.seed;
-  j["run"] = to_json(c.run);
+  j["run"] = evolution::to_json(c.run);
   j["testing_maze_file"] = c.testing_maze_file;
   if (!c.testing_maze.name.empty()) j["testing_maze"] = mazes::to_json(c.testing_maze);
   j["test_steps"] = c.test_steps;
@@ -110,10 +113,10 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   if (f.has("adaptation_modes")) c.adaptation_modes = modes("adaptation_modes");
   c.seed = f.unsigned_or("seed", c.seed);
   if (f.has("run")) {
-    nlohmann::json merged = to_json(c.run);
+    nlohmann::json merged = evolution::to_json(c.run);
     merged.erase("maze");
     merged.update(f.require("run"));
-    c.run = config_from_json(merged, file + ": run");
+    c.run = evolution::config_from_json(merged, file + ": run");
   }
   c.testing_maze_file = f.string_or("testing_maze_file", c.testing_maze_file);
   if (f.has("testing_maze")) {

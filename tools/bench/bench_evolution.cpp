@@ -1,5 +1,7 @@
 // Speed of evolution: one evaluation, one generation, and one full run of the paper's procedure.
 // Run: build/tools/bench/bench_evolution --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 
 #include <benchmark/benchmark.h>

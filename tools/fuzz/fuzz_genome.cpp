@@ -1,4 +1,4 @@
-#include "evolution/genome.hpp"
+#include "evolution/genome_file.hpp"
 #include "tools/fuzz/fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

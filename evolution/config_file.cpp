@@ -1,0 +1,119 @@
+#include "evolution/config_file.hpp"
+
+#include "evolution/genome_file.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace evonav::evolution {
+
+using io::InputError;
+using io::JsonFields;
+
+nlohmann::json to_json(const EvolutionConfig& c) {
+  nlohmann::json j;
+  j["controller"] = c.controller;
+  j["mode"] = to_string(c.mode);
+  j["params"] = params_to_json(c.params);
+  j["population"] = c.population;
+  j["groups"] = c.groups;
+  j["generations_phase1"] = c.generations_phase1;
+  j["generations_phase2"] = c.generations_phase2;
+  j["crossover_phase1"] = c.crossover_phase1;
+  j["crossover_phase2"] = c.crossover_phase2;
+  j["eta_c"] = c.eta_c;
+  j["eta_m"] = c.eta_m;
+  j["mutation_probability"] = c.mutation_probability;
+  j["max_steps"] = c.max_steps;
+  j["target_score"] = c.target_score;
+  j["starts"] = c.starts == StartAssignment::inherit ? "inherit" : "all";
+  j["reevaluate_survivors"] = c.reevaluate_survivors;
+  j["on_contact"] = engine::to_string(c.on_contact);
+  j["seed"] = c.seed;
+  j["name"] = c.name;
+  j["maze_file"] = c.maze_file;
+  if (!c.maze.name.empty()) j["maze"] = mazes::to_json(c.maze);
+  j["robot"] = engine::to_json(c.robot);
+  if (!c.initial.empty()) j["initial"] = c.initial;
+  return j;
+}
+
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig c) {
+  const JsonFields f(j, file);
+  f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
+          "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
+          "target_score", "starts", "reevaluate_survivors", "on_contact", "seed", "name", "maze_file", "maze", "robot", "version",
+          "initial", "comment"});
+  c.controller = f.string_or("controller", c.controller);
+  if (f.has("mode")) {
+    try {
+      c.mode = mode_from_string(f.string("mode"));
+    } catch (const std::invalid_argument& e) {
+      f.fail("mode", e.what());
+    }
+  }
+  if (f.has("params")) {
+    // Start from the current params so a partial "params" object overrides only what it names.
+    nlohmann::json merged = params_to_json(c.params);
+    merged.update(f.require("params"));
+    c.params = params_from_json(merged, file, "params");
+  }
+  c.population = static_cast<int>(f.integer_or("population", c.population, 2, 100000));
+  c.groups = static_cast<int>(f.integer_or("groups", c.groups, 1, 1000));
+  c.generations_phase1 = static_cast<int>(f.integer_or("generations_phase1", c.generations_phase1, 0, 1000000));
+  c.generations_phase2 = static_cast<int>(f.integer_or("generations_phase2", c.generations_phase2, 0, 1000000));
+  c.crossover_phase1 = f.number_or("crossover_phase1", c.crossover_phase1, 0.0, 1.0);
+  c.crossover_phase2 = f.number_or("crossover_phase2", c.crossover_phase2, 0.0, 1.0);
+  c.eta_c = f.number_or("eta_c", c.eta_c, 0.0, 1000.0);
+  c.eta_m = f.number_or("eta_m", c.eta_m, 0.0, 1000.0);
+  c.mutation_probability = f.number_or("mutation_probability", c.mutation_probability, 0.0, 1.0);
+  c.max_steps = static_cast<int>(f.integer_or("max_steps", c.max_steps, 1, 1000000));
+  c.target_score = f.number_or("target_score", c.target_score, 0.0, 1e9);
+  if (f.has("starts")) {
+    const auto s = f.string("starts");
+    if (s != "inherit" && s != "all") f.fail("starts", fmt::format("'{}' is unknown (allowed: inherit, all)", s));
+    c.starts = s == "inherit" ? StartAssignment::inherit : StartAssignment::all;
+  }
+  c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
+  try {
+    c.on_contact = engine::on_contact_from_string(f.string_or("on_contact", engine::to_string(c.on_contact)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("on_contact", e.what());
+  }
+  c.seed = f.unsigned_or("seed", c.seed);
+  c.name = f.string_or("name", c.name);
+  if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
+  if (f.has("maze")) {
+    c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
+    c.maze_file = f.string_or("maze_file", c.maze_file);
+  } else if (f.has("maze_file") || c.maze.name.empty()) {
+    c.maze_file = f.string_or("maze_file", c.maze_file);
+    c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
+  }
+  if (f.has("initial")) {
+    const auto& init = f.require("initial");
+    if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");
+    c.initial.clear();
+    for (std::size_t i = 0; i < init.size(); ++i) {
+      if (!init[i].is_array()) f.fail("initial", fmt::format("member {} is not an array of genes", i));
+      std::vector<double> genes;
+      for (std::size_t k = 0; k < init[i].size(); ++k) {
+        genes.push_back(io::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
+      }
+      c.initial.push_back(std::move(genes));
+    }
+  }
+  validate(c, file);
+  return c;
+}
+
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file) {
+  const EvolutionConfig defaults;
+  return config_from_json(j, file, defaults);
+}
+
+}  // namespace evonav::evolution

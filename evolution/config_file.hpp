@@ -1,0 +1,18 @@
+// Config files (JSON): every field of EvolutionConfig, the maze embedded under "maze", the robot spec under "robot".
+#pragma once
+
+#include "evolution/config.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace evonav::evolution {
+
+// The whole config as JSON (the maze embedded under "maze").
+nlohmann::json to_json(const EvolutionConfig& c);
+// Applies the fields present in `j` on top of `base`; validates everything. `file` names the source in messages.
+// A "maze" object is used as is; otherwise "maze_file" is loaded.
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);
+EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file);  // on top of the defaults
+}  // namespace evonav::evolution

@@ -1,0 +1,164 @@
+#include "evolution/genome_file.hpp"
+
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace evonav::evolution {
+
+using io::InputError;
+using io::JsonFields;
+
+nlohmann::json params_to_json(const controllers::ControllerParams& p) {
+  nlohmann::json j = {{"neurons", p.neurons},
+                      {"winner", controllers::to_string(p.winner)},
+                      {"alpha0", p.alpha0},
+                      {"tau", p.tau},
+                      {"lamarckian", p.lamarckian},
+                      {"kohonen_crossover", controllers::to_string(p.kohonen_crossover)},
+                      {"kohonen_init", controllers::to_string(p.kohonen_init)},
+                      {"kohonen_init_eps", p.kohonen_init_eps},
+                      {"normalise", controllers::to_string(p.normalise)},
+                      {"conscience_c", p.conscience_c},
+                      {"conscience_beta", p.conscience_beta},
+                      {"alpha_schedule", controllers::to_string(p.alpha_schedule)},
+                      {"kohonen_mutation", p.kohonen_mutation ? "on" : "off"},
+                      {"neighbourhood", controllers::to_string(p.neighbourhood)},
+                      {"neighbourhood_sigma0", p.neighbourhood_sigma0}};
+  for (const auto& [k, v] : p.extra) j["extra"][k] = v;
+  return j;
+}
+
+nlohmann::json to_json(const Genome& g) {
+  nlohmann::json j;
+  j["kind"] = g.kind;
+  j["params"] = params_to_json(g.params);
+  if (!g.genes.empty()) j["slope"] = g.genes.back();
+  j["genes"] = g.genes;
+  if (g.objectives) j["objectives"] = {{"f1", g.objectives->f1}, {"f2", g.objectives->f2}};
+  if (g.learning_steps > 0) j["learning_steps"] = g.learning_steps;
+  if (g.origin) {
+    j["origin"] = {{"run", g.origin->run},
+                   {"case", g.origin->case_name},
+                   {"generation", g.origin->generation},
+                   {"seed", g.origin->seed},
+                   {"start", g.origin->start}};
+  }
+  return j;
+}
+
+controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
+                                               const std::string& where) {
+  const JsonFields f(j, file, where);
+  f.only({"neurons", "winner", "alpha0", "tau", "lamarckian", "kohonen_crossover", "kohonen_init", "kohonen_init_eps",
+          "normalise", "conscience_c", "conscience_beta", "alpha_schedule", "kohonen_mutation", "neighbourhood",
+          "neighbourhood_sigma0", "extra"});
+  controllers::ControllerParams p;
+  p.neurons = static_cast<int>(f.integer_or("neurons", p.neurons, 1, 1000));
+  const std::string winner = f.string_or("winner", controllers::to_string(p.winner));
+  try {
+    p.winner = controllers::winner_rule_from_string(winner);
+  } catch (const std::invalid_argument& e) {
+    f.fail("winner", e.what());
+  }
+  p.alpha0 = f.number_or("alpha0", p.alpha0, 0.0, 1.0);
+  p.tau = f.number_or("tau", p.tau, 1e-9, 1e12);
+  p.lamarckian = f.boolean_or("lamarckian", p.lamarckian);
+  try {
+    p.kohonen_crossover = controllers::kohonen_crossover_from_string(
+        f.string_or("kohonen_crossover", controllers::to_string(p.kohonen_crossover)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("kohonen_crossover", e.what());
+  }
+  // A string switch: the field's value through `parse`, with the message naming the field.
+  const auto choice = [&](const char* key, auto current, auto parse) {
+    try {
+      return parse(f.string_or(key, controllers::to_string(current)));
+    } catch (const std::invalid_argument& e) {
+      f.fail(key, e.what());
+    }
+  };
+  p.kohonen_init = choice("kohonen_init", p.kohonen_init, controllers::kohonen_init_from_string);
+  p.kohonen_init_eps = f.number_or("kohonen_init_eps", p.kohonen_init_eps, 1e-9, 1.0);
+  p.normalise = choice("normalise", p.normalise, controllers::normalise_from_string);
+  p.conscience_c = f.number_or("conscience_c", p.conscience_c, 0.0, 1e6);
+  p.conscience_beta = f.number_or("conscience_beta", p.conscience_beta, 0.0, 1.0);
+  p.alpha_schedule = choice("alpha_schedule", p.alpha_schedule, controllers::alpha_schedule_from_string);
+  const std::string mutation = f.string_or("kohonen_mutation", p.kohonen_mutation ? "on" : "off");
+  if (mutation != "on" && mutation != "off") {
+    f.fail("kohonen_mutation", fmt::format("'{}' is unknown (allowed: off, on)", mutation));
+  }
+  p.kohonen_mutation = mutation == "on";
+  p.neighbourhood = choice("neighbourhood", p.neighbourhood, controllers::neighbourhood_from_string);
+  p.neighbourhood_sigma0 = f.number_or("neighbourhood_sigma0", p.neighbourhood_sigma0, 1e-9, 1e6);
+  if (f.has("extra")) {
+    const JsonFields e = f.object("extra");
+    for (const auto& [k, v] : e.json().items()) p.extra[k] = io::finite_number(v, e.field(k));
+  }
+  return p;
+}
+
+Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
+  const JsonFields f(j, file);
+  f.only({"kind", "params", "slope", "genes", "objectives", "origin", "learning_steps"});
+  Genome g;
+  g.kind = f.string("kind");
+  if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
+  const auto& genes = f.require("genes");
+  if (!genes.is_array()) f.fail("genes", fmt::format("expected an array of numbers, got {}", io::type_name(genes)));
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    g.genes.push_back(io::finite_number(genes[i], fmt::format("{}: genes[{}]", file, i)));
+  }
+  validate(g, file);
+  if (f.has("slope")) {
+    const double s = f.number("slope", -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+    if (s != g.genes.back()) {
+      f.fail("slope", fmt::format("{} differs from the last gene genes[{}] = {} (the slope is that gene; edit it there)",
+                                  s, g.genes.size() - 1, g.genes.back()));
+    }
+  }
+  g.learning_steps = f.integer_or("learning_steps", 0, 0, std::numeric_limits<int>::max());
+  if (f.has("objectives")) {
+    const JsonFields o = f.object("objectives");
+    o.only({"f1", "f2"});
+    const double big = std::numeric_limits<double>::max();
+    g.objectives = Objectives{o.number("f1", -big, big), o.number("f2", -big, big)};
+  }
+  if (f.has("origin")) {
+    const JsonFields o = f.object("origin");
+    o.only({"run", "case", "generation", "seed", "start"});
+    Origin origin;
+    origin.run = o.string_or("run", "");
+    origin.case_name = o.string_or("case", "");
+    origin.generation = static_cast<int>(o.integer_or("generation", -1, -1, 1'000'000'000));
+    origin.seed = o.unsigned_or("seed", 0);
+    origin.start = static_cast<int>(o.integer_or("start", -1, -1, 1'000'000));
+    g.origin = origin;
+  }
+  return g;
+}
+
+Genome load_genome(const std::string& path) { return genome_from_json(io::read_json_file(path), path); }
+
+std::string genome_text(const Genome& g) {
+  // One field per line in a fixed, readable order; each value compact.
+  const nlohmann::json j = to_json(g);
+  std::string out = "{\n";
+  bool first = true;
+  for (const char* key : {"kind", "params", "slope", "objectives", "origin", "learning_steps", "genes"}) {
+    if (!j.contains(key)) continue;
+    out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
+    first = false;
+  }
+  return out + "\n}\n";
+}
+
+void save_genome(const std::string& path, const Genome& g) { io::write_file_atomic(path, genome_text(g)); }
+
+}  // namespace evonav::evolution

@@ -1,0 +1,29 @@
+// Genome files (JSON):
+//   {"kind": "cpnc", "params": {"neurons": 9, "winner": "euclidean", "alpha0": 0.5, "tau": 50, "lamarckian": true,
+//    ...}, "slope": 1.7, "objectives": {"f1": .., "f2": ..},
+//    "origin": {"run": "..", "case": "..", "generation": .., "seed": .., "start": ..}, "learning_steps": ..,
+//    "genes": [...163 numbers...]}
+// "slope" repeats the last gene for readers; on load it must agree with it. Absent params keep their defaults, so
+// files of earlier versions load.
+#pragma once
+
+#include "evolution/genome.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace evonav::evolution {
+
+nlohmann::json to_json(const Genome& g);
+nlohmann::json params_to_json(const controllers::ControllerParams& p);
+// `file` names the source in messages.
+Genome genome_from_json(const nlohmann::json& j, const std::string& file);
+controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
+                                               const std::string& where);
+Genome load_genome(const std::string& path);
+// The file text save_genome writes: one field per line, kind first, genes last.
+std::string genome_text(const Genome& g);
+void save_genome(const std::string& path, const Genome& g);
+
+}  // namespace evonav::evolution
