@@ -56,12 +56,30 @@ std::string clock_text(double seconds);
 // A bundled maze ("training", "testing"): mazes/NAME.json if it exists here, else the one in the source tree.
 std::string default_maze(const std::string& name);
 
+// Binds a parsed subcommand to its work: after parsing, `runner` becomes check(args) then run(args). Every
+// subcommand is an Args struct, a check(const Args&) that throws InputError for bad input before anything is
+// written, and a run(const Args&) returning the exit code.
+template <class Args>
+void bind(CLI::App* cmd, Runner& runner, std::shared_ptr<Args> args, void (*check)(const Args&),
+          int (*run)(const Args&)) {
+  cmd->callback([&runner, args, check, run] {
+    runner = [args, check, run] {
+      check(*args);
+      return run(*args);
+    };
+  });
+}
+
 // Registration of each subcommand (one file each).
 void add_sense_command(CLI::App& app, Runner& run);
 void add_drive_command(CLI::App& app, Runner& run);
-void add_genome_command(CLI::App& app, Runner& run);
+void add_genome_random_command(CLI::App& genome, Runner& run);
+void add_genome_eval_command(CLI::App& genome, Runner& run);
+void add_genome_inspect_command(CLI::App& genome, Runner& run);
 void add_evolve_command(CLI::App& app, Runner& run);
+void add_config_defaults_command(CLI::App& config, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
+void add_maze_render_command(CLI::App& maze, Runner& run);
 void add_experiment_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

@@ -1,5 +1,5 @@
 // `evonav evolve`: one evolution run into a run folder, with progress, checkpoints, clean interruption and
-// --resume. `evonav config defaults`: the full default config as JSON.
+// --resume.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
@@ -13,23 +13,106 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <unistd.h>
 
 namespace evonav::tools {
 
-void add_evolve_command(CLI::App& app, Runner& run) {
-  struct Args {
-    std::string controller, mode, out, generations, config, maze, resume;
-    std::uint64_t seed = 1;
-    int threads = 0;
-    bool quiet = false;
+namespace {
+
+struct Args {
+  std::string controller, mode, out, generations, config, maze, resume;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void check(const Args& a) {
+  const bool resuming = !a.resume.empty();
+  if (resuming && (!a.out.empty() || !a.config.empty() || !a.controller.empty() || !a.mode.empty() ||
+                   !a.generations.empty() || !a.maze.empty() || a.seed.has_value())) {
+    throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
+  }
+  if (!resuming && a.out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
+  if (!a.generations.empty()) parse_generations(a.generations);
+}
+
+int run(const Args& a) {
+  const auto threads = limit_threads(a.threads);
+  const bool resuming = !a.resume.empty();
+  evolution::EvolutionConfig config;
+  std::string dir = resuming ? a.resume : a.out;
+  if (resuming) {
+    if (!evolution::has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
+    config = evolution::load_run_config(dir);
+  } else {
+    nlohmann::json j = nlohmann::json::object();
+    std::string source = "command line";
+    if (!a.config.empty()) {
+      j = io::read_json_file(a.config);
+      source = a.config;
+    }
+    if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
+    if (!a.controller.empty()) j["controller"] = a.controller;
+    if (!a.mode.empty()) j["mode"] = a.mode;
+    if (a.seed.has_value()) j["seed"] = *a.seed;
+    if (!a.generations.empty()) {
+      const auto [p1, p2] = parse_generations(a.generations);
+      j["generations_phase1"] = p1;
+      j["generations_phase2"] = p2;
+    }
+    if (!a.maze.empty()) {
+      j.erase("maze");
+      j["maze_file"] = a.maze;
+    }
+    if (!j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = default_maze("training");
+    config = evolution::config_from_json(j, source);
+  }
+
+  const bool tty = ::isatty(2) != 0 && !a.quiet;
+  const auto t0 = std::chrono::steady_clock::now();
+  int done_here = 0;
+  evolution::RunHooks hooks;
+  hooks.should_stop = [] { return stop_signal() != 0; };
+  hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
+    ++done_here;
+    if (!tty) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int total = evo.config().generations();
+    const double eta = elapsed / done_here * (total - s.generation);
+    const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
+    std::cerr << fmt::format("\r{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s | ETA {}   ",
+                             evo.config().case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2,
+                             s.s_measure, rate, clock_text(eta))
+              << std::flush;
   };
+  install_stop_signals();
+  const bool complete = resuming ? evolution::resume_run(dir, hooks) : evolution::start_run(dir, config, hooks);
+  if (tty) std::cerr << "\n";
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!complete) {
+    const int sig = stop_signal();
+    std::cerr << fmt::format("evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
+                             "generation.\nResume with: evonav evolve --resume {}\n",
+                             sig == SIGINT ? "SIGINT" : "SIGTERM", dir, dir);
+    return 128 + (sig != 0 ? sig : SIGINT);
+  }
+  if (!a.quiet) {
+    std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
+                             config.case_name(), done_here, elapsed, dir);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("evolve", "Evolve controllers with the paper's procedure into a run folder");
   cmd->add_option("--controller", a->controller, "controller kind: cpnc, ffnc, ... (default cpnc)");
   cmd->add_option("--mode", a->mode, "moop, soop-f1 or soop-f2 (default moop)");
-  auto* seed = cmd->add_option("--seed", a->seed, "run seed (default 1)");
+  cmd->add_option("--seed", a->seed, "run seed (default 1)");
   cmd->add_option("--out", a->out, "run folder to create");
   cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations, e.g. 50+250 (default)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
@@ -37,90 +120,7 @@ void add_evolve_command(CLI::App& app, Runner& run) {
   cmd->add_option("--maze", a->maze, "maze file (default mazes/training.json)");
   cmd->add_option("--resume", a->resume, "continue the interrupted run in this folder");
   cmd->add_flag("--quiet", a->quiet, "no progress line and no final summary");
-  cmd->callback([&run, a, seed] {
-    run = [a, seed] {
-      const auto threads = limit_threads(a->threads);
-      const bool resuming = !a->resume.empty();
-      if (resuming && (!a->out.empty() || !a->config.empty() || !a->controller.empty() || !a->mode.empty() ||
-                       !a->generations.empty() || !a->maze.empty() || seed->count() > 0)) {
-        throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
-      }
-      if (!resuming && a->out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
-      evolution::EvolutionConfig config;
-      std::string dir = resuming ? a->resume : a->out;
-      if (resuming) {
-        if (!evolution::has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
-        config = evolution::load_run_config(dir);
-      } else {
-        nlohmann::json j = nlohmann::json::object();
-        std::string source = "command line";
-        if (!a->config.empty()) {
-          j = io::read_json_file(a->config);
-          source = a->config;
-        }
-        if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
-        if (!a->controller.empty()) j["controller"] = a->controller;
-        if (!a->mode.empty()) j["mode"] = a->mode;
-        if (seed->count() > 0) j["seed"] = a->seed;
-        if (!a->generations.empty()) {
-          const auto [p1, p2] = parse_generations(a->generations);
-          j["generations_phase1"] = p1;
-          j["generations_phase2"] = p2;
-        }
-        if (!a->maze.empty()) {
-          j.erase("maze");
-          j["maze_file"] = a->maze;
-        }
-        if (!j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = default_maze("training");
-        config = evolution::config_from_json(j, source);
-      }
-
-      const bool tty = ::isatty(2) != 0 && !a->quiet;
-      const auto t0 = std::chrono::steady_clock::now();
-      int done_here = 0;
-      evolution::RunHooks hooks;
-      hooks.should_stop = [] { return stop_signal() != 0; };
-      hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
-        ++done_here;
-        if (!tty) return;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const int total = evo.config().generations();
-        const double eta = elapsed / done_here * (total - s.generation);
-        const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
-        std::cerr << fmt::format("\r{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s | ETA {}   ",
-                                 evo.config().case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2,
-                                 s.s_measure, rate, clock_text(eta))
-                  << std::flush;
-      };
-      install_stop_signals();
-      const bool complete = resuming ? evolution::resume_run(dir, hooks) : evolution::start_run(dir, config, hooks);
-      if (tty) std::cerr << "\n";
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!complete) {
-        const int sig = stop_signal();
-        std::cerr << fmt::format("evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
-                                 "generation.\nResume with: evonav evolve --resume {}\n",
-                                 sig == SIGINT ? "SIGINT" : "SIGTERM", dir, dir);
-        return 128 + (sig != 0 ? sig : SIGINT);
-      }
-      if (!a->quiet) {
-        std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
-                                 config.case_name(), done_here, elapsed, dir);
-      }
-      return 0;
-    };
-  });
-
-  auto* cfg = app.add_subcommand("config", "Show configuration");
-  cfg->require_subcommand(1);
-  auto* defaults = cfg->add_subcommand("defaults", "Print the full default evolution config as JSON");
-  defaults->callback([&run] {
-    run = [] {
-      const evolution::EvolutionConfig defaults;
-      std::cout << evolution::to_json(defaults).dump(2) << "\n";
-      return 0;
-    };
-  });
+  bind(cmd, runner, a, check, run);
 }
 
 }  // namespace evonav::tools

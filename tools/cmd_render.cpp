@@ -1,4 +1,4 @@
-// `evonav render`: run episodes of genome files and draw their paths; `evonav maze render`: draw a maze.
+// `evonav render`: run episodes of genome files and draw their paths.
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "evolution/evaluate.hpp"
@@ -22,17 +22,103 @@ std::string describe(const evolution::Genome& g) {
   return g.kind;
 }
 
+struct Args {
+  std::string maze, pose, out, colour = "time", title, robot, test_learn, training_maze;
+  std::vector<std::string> genomes, labels;
+  int start = -1, every = 10;
+  long long steps = 200;
+  double scale = 10.0;
+  bool learn = false, rays = false, until_touch = false;
+};
+
+void check(const Args& a) {
+  if (a.colour != "time" && a.colour != "class") {
+    throw InputError(fmt::format("--colour {}: allowed time, class", a.colour));
+  }
+  if (!(a.scale >= 1.0 && a.scale <= 40.0)) throw InputError(fmt::format("--scale {}: allowed 1..40 px/cm", a.scale));
+  if (a.every < 0 || a.every > 100000) throw InputError(fmt::format("--every {}: allowed 0..100000", a.every));
+  if (a.steps < 1 || a.steps > 1'000'000) throw InputError(fmt::format("--steps {}: allowed 1..1000000", a.steps));
+  if (!a.labels.empty() && a.labels.size() != a.genomes.size()) {
+    throw InputError(fmt::format("--label given {} times for {} --genome files", a.labels.size(), a.genomes.size()));
+  }
+  if (!a.test_learn.empty()) {
+    if (a.learn) throw InputError("give at most one of --learn and --test-learn");
+    try {
+      evolution::test_learn_from_string(a.test_learn);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("--test-learn: {}", e.what()));
+    }
+  }
+}
+
+int run(const Args& a) {
+  const auto robot = load_robot(a.robot);
+  const auto maze = load_maze_for(a.maze, robot);
+  std::optional<evolution::TestLearn> test_learn;
+  if (!a.test_learn.empty()) test_learn = evolution::test_learn_from_string(a.test_learn);
+  const auto training = load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot);
+  std::vector<evolution::Genome> genomes;
+  for (const auto& path : a.genomes) genomes.push_back(evolution::load_genome(path));
+  // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
+  int start_index = a.start;
+  if (a.pose.empty() && start_index < 0) {
+    const auto& o = genomes.front().origin;
+    start_index = o && o->start >= 0 && o->start < static_cast<int>(maze.starts.size()) ? o->start : 0;
+  }
+  const auto start = choose_start(maze, robot, a.pose.empty() ? start_index : -1, a.pose);
+
+  engine::EpisodeOptions options;
+  options.max_steps = static_cast<int>(a.steps);
+  options.stop_on_touch = a.until_touch;
+  options.record = true;
+  const engine::SensorArray sensors(robot);
+  std::vector<render::PathSpec> paths;
+  std::string caption;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const auto& g = genomes[i];
+    render::PathSpec p;
+    p.label = a.labels.empty() ? describe(g) : a.labels[i];
+    if (test_learn) {
+      engine::EpisodeOptions learn;  // an Interact #a of the training episode's length (SPEC 4)
+      p.episode = evolution::test_genome(g, maze, start, options, training, learn, robot, *test_learn);
+    } else {
+      p.episode = evolution::run_genome(g, maze, robot, start, options, a.learn || evolution::scored_after_learning(g));
+    }
+    p.colour = genomes.size() > 1 ? render::PathColour::solid
+                                  : (a.colour == "class" ? render::PathColour::klass : render::PathColour::time);
+    if (a.colour == "class" && p.episode.trajectory.back().controller_class < 0) {
+      throw InputError(fmt::format("--colour class: {} is a {} genome, which has no classes", a.genomes[i], g.kind));
+    }
+    p.dashed = genomes.size() > 1 && i % 2 == 1;
+    if (a.rays) {
+      const auto& t = p.episode.trajectory;
+      for (std::size_t s = 0; s < t.size(); ++s) {
+        if ((a.every > 0 && s % a.every == 0) || s + 1 == t.size()) {
+          for (const auto& r : sensors.ir_rays(t[s].pose)) p.rays.push_back(r);
+        }
+      }
+    }
+    caption += fmt::format("{}{}: F1 {:.3f}  F2 {:.3f}  {} steps  end {}", caption.empty() ? "" : "   |   ", p.label,
+                           p.episode.f1, p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
+    paths.push_back(std::move(p));
+  }
+  render::FigureOptions fo;
+  fo.scale = a.scale;
+  fo.body_every = a.every;
+  fo.robot_radius = robot.radius;
+  fo.title = a.title.empty()
+                 ? fmt::format("{} maze, start ({:g}, {:g}, {:g} deg){}", maze.name, start.x, start.y,
+                               start.heading * 180 / std::numbers::pi, a.learn ? ", after Interact #a" : "")
+                 : a.title;
+  fo.caption = caption;
+  render::render_paths(maze, paths, fo, a.out);
+  std::cerr << fmt::format("evonav render: {} written ({})\n", a.out, caption);
+  return 0;
+}
+
 }  // namespace
 
-void add_render_command(CLI::App& app, Runner& run) {
-  struct Args {
-    std::string maze, pose, out, colour = "time", title, robot, test_learn, training_maze;
-    std::vector<std::string> genomes, labels;
-    int start = -1, every = 10;
-    long long steps = 200;
-    double scale = 10.0;
-    bool learn = false, rays = false, until_touch = false;
-  };
+void add_render_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("render", "Run genomes in a maze and draw their paths as a PNG figure");
   cmd->add_option("--maze", a->maze, "maze file (JSON)")->required();
@@ -57,116 +143,7 @@ void add_render_command(CLI::App& app, Runner& run) {
   cmd->add_option("--title", a->title, "title line above the figure");
   cmd->add_option("--robot", a->robot, "robot spec file (JSON)");
   cmd->add_option("--out", a->out, "PNG file to write")->required();
-  cmd->callback([&run, a] {
-    run = [a] {
-      if (a->colour != "time" && a->colour != "class") {
-        throw InputError(fmt::format("--colour {}: allowed time, class", a->colour));
-      }
-      if (!(a->scale >= 1.0 && a->scale <= 40.0)) throw InputError(fmt::format("--scale {}: allowed 1..40 px/cm", a->scale));
-      if (a->every < 0 || a->every > 100000) throw InputError(fmt::format("--every {}: allowed 0..100000", a->every));
-      if (a->steps < 1 || a->steps > 1'000'000) throw InputError(fmt::format("--steps {}: allowed 1..1000000", a->steps));
-      if (!a->labels.empty() && a->labels.size() != a->genomes.size()) {
-        throw InputError(fmt::format("--label given {} times for {} --genome files", a->labels.size(), a->genomes.size()));
-      }
-      const auto robot = load_robot(a->robot);
-      const auto maze = load_maze_for(a->maze, robot);
-      std::optional<evolution::TestLearn> test_learn;
-      if (!a->test_learn.empty()) {
-        if (a->learn) throw InputError("give at most one of --learn and --test-learn");
-        try {
-          test_learn = evolution::test_learn_from_string(a->test_learn);
-        } catch (const std::invalid_argument& e) {
-          throw InputError(fmt::format("--test-learn: {}", e.what()));
-        }
-      }
-      const auto training = load_maze_for(a->training_maze.empty() ? default_maze("training") : a->training_maze, robot);
-      std::vector<evolution::Genome> genomes;
-      for (const auto& path : a->genomes) genomes.push_back(evolution::load_genome(path));
-      // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
-      int start_index = a->start;
-      if (a->pose.empty() && start_index < 0) {
-        const auto& o = genomes.front().origin;
-        start_index = o && o->start >= 0 && o->start < static_cast<int>(maze.starts.size()) ? o->start : 0;
-      }
-      const auto start = choose_start(maze, robot, a->pose.empty() ? start_index : -1, a->pose);
-
-      engine::EpisodeOptions options;
-      options.max_steps = static_cast<int>(a->steps);
-      options.stop_on_touch = a->until_touch;
-      options.record = true;
-      const engine::SensorArray sensors(robot);
-      std::vector<render::PathSpec> paths;
-      std::string caption;
-      for (std::size_t i = 0; i < genomes.size(); ++i) {
-        const auto& g = genomes[i];
-        render::PathSpec p;
-        p.label = a->labels.empty() ? describe(g) : a->labels[i];
-        if (test_learn) {
-          engine::EpisodeOptions learn;  // an Interact #a of the training episode's length (SPEC 4)
-          p.episode = evolution::test_genome(g, maze, start, options, training, learn, robot, *test_learn);
-        } else {
-          p.episode = evolution::run_genome(g, maze, robot, start, options, a->learn || evolution::scored_after_learning(g));
-        }
-        p.colour = genomes.size() > 1 ? render::PathColour::solid
-                                      : (a->colour == "class" ? render::PathColour::klass : render::PathColour::time);
-        if (a->colour == "class" && p.episode.trajectory.back().controller_class < 0) {
-          throw InputError(fmt::format("--colour class: {} is a {} genome, which has no classes", a->genomes[i], g.kind));
-        }
-        p.dashed = genomes.size() > 1 && i % 2 == 1;
-        if (a->rays) {
-          const auto& t = p.episode.trajectory;
-          for (std::size_t s = 0; s < t.size(); ++s) {
-            if ((a->every > 0 && s % a->every == 0) || s + 1 == t.size()) {
-              for (const auto& r : sensors.ir_rays(t[s].pose)) p.rays.push_back(r);
-            }
-          }
-        }
-        caption += fmt::format("{}{}: F1 {:.3f}  F2 {:.3f}  {} steps  end {}", caption.empty() ? "" : "   |   ", p.label,
-                               p.episode.f1, p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
-        paths.push_back(std::move(p));
-      }
-      render::FigureOptions fo;
-      fo.scale = a->scale;
-      fo.body_every = a->every;
-      fo.robot_radius = robot.radius;
-      fo.title = a->title.empty()
-                     ? fmt::format("{} maze, start ({:g}, {:g}, {:g} deg){}", maze.name, start.x, start.y,
-                                   start.heading * 180 / std::numbers::pi, a->learn ? ", after Interact #a" : "")
-                     : a->title;
-      fo.caption = caption;
-      render::render_paths(maze, paths, fo, a->out);
-      std::cerr << fmt::format("evonav render: {} written ({})\n", a->out, caption);
-      return 0;
-    };
-  });
-
-  struct MazeArgs {
-    std::string file, out, robot;
-    double scale = 10.0;
-  };
-  auto m = std::make_shared<MazeArgs>();
-  auto* maze_cmd = app.add_subcommand("maze", "Maze files");
-  maze_cmd->require_subcommand(1);
-  auto* draw = maze_cmd->add_subcommand("render", "Draw a maze with its targets and start poses");
-  draw->add_option("FILE", m->file, "maze file (JSON)")->required();
-  draw->add_option("--out", m->out, "PNG file to write")->required();
-  draw->add_option("--scale", m->scale, "pixels per cm")->capture_default_str();
-  draw->add_option("--robot", m->robot, "robot spec file (JSON), for the clearance check and the drawn disc");
-  draw->callback([&run, m] {
-    run = [m] {
-      if (!(m->scale >= 1.0 && m->scale <= 40.0)) throw InputError(fmt::format("--scale {}: allowed 1..40 px/cm", m->scale));
-      const auto robot = load_robot(m->robot);
-      const auto maze = load_maze_for(m->file, robot);
-      render::FigureOptions fo;
-      fo.scale = m->scale;
-      fo.robot_radius = robot.radius;
-      fo.title = fmt::format("maze '{}' ({} x {} cm)", maze.name, maze.width, maze.height);
-      fo.caption = m->file;
-      render::render_maze(maze, fo, m->out);
-      std::cerr << fmt::format("evonav maze render: {} written\n", m->out);
-      return 0;
-    };
-  });
+  bind(cmd, runner, a, check, run);
 }
 
 }  // namespace evonav::tools

@@ -1,4 +1,4 @@
-// The `evonav` command line: one subcommand per file (tools/cmd_*.cpp). Exit codes: 0 success,
+// The `evonav` command line: one subcommand per file (tools/cmd_*.cpp; `genome random` is cmd_genome_random.cpp). Exit codes: 0 success,
 // 2 bad input (file, field, option or value), 1 internal error.
 #include "tools/cli_common.hpp"
 
@@ -14,9 +14,19 @@ int main(int argc, char** argv) {
   Runner run;
   add_sense_command(app, run);
   add_drive_command(app, run);
-  add_genome_command(app, run);
+  auto* genome = app.add_subcommand("genome", "Make and inspect genome files");
+  genome->require_subcommand(1);
+  add_genome_random_command(*genome, run);
+  add_genome_eval_command(*genome, run);
+  add_genome_inspect_command(*genome, run);
   add_evolve_command(app, run);
+  auto* config = app.add_subcommand("config", "Show configuration");
+  config->require_subcommand(1);
+  add_config_defaults_command(*config, run);
   add_render_command(app, run);
+  auto* maze = app.add_subcommand("maze", "Maze files");
+  maze->require_subcommand(1);
+  add_maze_render_command(*maze, run);
   add_experiment_command(app, run);
   std::string names;
   bool known = false;
