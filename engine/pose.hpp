@@ -4,6 +4,7 @@
 #include "mazes/geometry.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace evonav::engine {
 
@@ -15,7 +16,7 @@ struct Pose {
 };
 
 // Wraps an angle to [-pi, pi].
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+inline double wrap_angle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // Exact end pose after moving for time t at linear speed v (cm/s) and turn rate omega (rad/s): the arc end.
 // Written as chord length v t sinc(omega t / 2) along the mean heading, which is exact and stable as omega -> 0.

@@ -4,6 +4,8 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+
+#include <cmath>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 
@@ -16,7 +18,7 @@ std::array<SensorPlace, kSensorPlaces> RobotSpec::default_places() {
   constexpr double phi[kSensorPlaces] = {68, 43, 13, -13, -43, -68, -158, 158};
   constexpr double psi[kSensorPlaces] = {90, 45, 10, -10, -45, -90, 180, 180};
   std::array<SensorPlace, kSensorPlaces> out{};
-  for (int k = 0; k < kSensorPlaces; ++k) out[k] = {phi[k] * kDeg, psi[k] * kDeg};
+  for (int k = 0; k < kSensorPlaces; ++k) out[k] = {phi[k], psi[k]};
   return out;
 }
 
@@ -27,6 +29,14 @@ TargetSensing target_sensing_from_string(const std::string& s) {
   if (s == "global_nearest") return TargetSensing::global_nearest;
   throw std::invalid_argument("target_sensing '" + s + "' is unknown (allowed: per_cone, global_nearest)");
 }
+
+namespace {
+
+// Angles are read to a nanodegree, so files of versions that stored degrees converted back from radians
+// (29.999999999999996) read as the degrees they meant (30) and compare equal to today's.
+double degrees(double v) { return std::round(v * 1e9) / 1e9; }
+
+}  // namespace
 
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
@@ -39,10 +49,10 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   s.max_wheel = f.number_or("max_wheel", s.max_wheel, 1e-6, 100.0);
   s.dt = f.number_or("dt", s.dt, 1e-3, 1000.0);
   s.ir_range = f.number_or("ir_range", s.ir_range, 0.01, 1000.0);
-  s.ir_span = f.number_or("ir_span_deg", s.ir_span / RobotSpec::kDeg, 0.0, 180.0) * RobotSpec::kDeg;
+  s.ir_span_deg = degrees(f.number_or("ir_span_deg", s.ir_span_deg, 0.0, 180.0));
   s.ir_rays = static_cast<int>(f.integer_or("ir_rays", s.ir_rays, 1, 64));
   s.target_range = f.number_or("target_range", s.target_range, 0.01, 1.0e5);
-  s.target_span = f.number_or("target_span_deg", s.target_span / RobotSpec::kDeg, 0.0, 360.0) * RobotSpec::kDeg;
+  s.target_span_deg = degrees(f.number_or("target_span_deg", s.target_span_deg, 0.0, 360.0));
   s.target_occlusion = f.boolean_or("target_occlusion", s.target_occlusion);
   try {
     s.target_sensing = target_sensing_from_string(f.string_or("target_sensing", to_string(s.target_sensing)));
@@ -58,7 +68,7 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
     for (int k = 0; k < kSensorPlaces; ++k) {
       const JsonFields p(arr[k], file, fmt::format("sensors[{}]", k));
       p.only({"phi_deg", "psi_deg"});
-      s.places[k] = {p.number("phi_deg", -360, 360) * RobotSpec::kDeg, p.number("psi_deg", -360, 360) * RobotSpec::kDeg};
+      s.places[k] = {degrees(p.number("phi_deg", -360, 360)), degrees(p.number("psi_deg", -360, 360))};
     }
   }
   if (s.max_step_distance() > 1000.0) {
@@ -78,12 +88,12 @@ nlohmann::json to_json(const RobotSpec& s) {
   j["max_wheel"] = s.max_wheel;
   j["dt"] = s.dt;
   j["sensors"] = nlohmann::json::array();
-  for (const auto& p : s.places) j["sensors"].push_back({{"phi_deg", p.phi / RobotSpec::kDeg}, {"psi_deg", p.psi / RobotSpec::kDeg}});
+  for (const auto& p : s.places) j["sensors"].push_back({{"phi_deg", p.phi_deg}, {"psi_deg", p.psi_deg}});
   j["ir_range"] = s.ir_range;
-  j["ir_span_deg"] = s.ir_span / RobotSpec::kDeg;
+  j["ir_span_deg"] = s.ir_span_deg;
   j["ir_rays"] = s.ir_rays;
   j["target_range"] = s.target_range;
-  j["target_span_deg"] = s.target_span / RobotSpec::kDeg;
+  j["target_span_deg"] = s.target_span_deg;
   j["target_occlusion"] = s.target_occlusion;
   j["target_sensing"] = to_string(s.target_sensing);
   j["touch_radius"] = s.touch_radius;

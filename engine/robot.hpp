@@ -1,6 +1,7 @@
 // The robot (SPEC 2, 3): a Khepera-like differential-drive disc with eight sensor places on its rim.
 // Each place holds an IR (obstacle) sensor and a target sensor facing the same way.
-// Lengths in cm, angles in radians (degrees in the JSON file), time in s, wheel speeds in rad/s.
+// Lengths in cm, angles in degrees (as in the JSON file; the engine works in radians), time in s, wheel speeds in
+// rad/s.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -12,9 +13,10 @@ namespace evonav::engine {
 
 inline constexpr int kSensorPlaces = 8;
 
+// Angles are kept in degrees, the unit of files and of the paper; the engine converts them once (SensorArray).
 struct SensorPlace {
-  double phi = 0.0;  // body angle of the sensor's position on the rim, relative to the heading
-  double psi = 0.0;  // body angle the sensor faces, relative to the heading
+  double phi_deg = 0.0;  // body angle of the sensor's position on the rim, relative to the heading
+  double psi_deg = 0.0;  // body angle the sensor faces, relative to the heading
 };
 
 // A28: which targets the target sensors report.
@@ -29,18 +31,17 @@ struct RobotSpec {
   double axle = 5.3;           // wheel separation, A1: Khepera I value (not in the paper)
   double max_wheel = 0.5;      // wheel commands are clamped to [-max_wheel, max_wheel] rad/s
   double dt = 5.0;             // control step; full speed moves wheel_radius * max_wheel * dt = 2.5 cm
-  // A2: Khepera I layout as used by KiKS (SPEC 3 table), degrees converted to radians.
+  // A2: Khepera I layout as used by KiKS (SPEC 3 table).
   std::array<SensorPlace, kSensorPlaces> places = default_places();
   double ir_range = 5.0;       // cm; IR value = 1 - d / ir_range
-  double ir_span = 6.0 * kDeg; // total fan width
+  double ir_span_deg = 6.0;    // total fan width
   int ir_rays = 3;             // A3: rays per IR fan, spread evenly over the span
   double target_range = 100.0; // cm; target value = 1 - d / target_range
-  double target_span = 30.0 * kDeg;
+  double target_span_deg = 30.0;
   bool target_occlusion = false;  // A4 switch: walls hide targets when true
   TargetSensing target_sensing = TargetSensing::per_cone;  // A28 switch
   double touch_radius = 2.75;  // A5, A27: a target is touched within this distance of the centre (default R)
 
-  static constexpr double kDeg = 3.14159265358979323846 / 180.0;
   static std::array<SensorPlace, kSensorPlaces> default_places();
 
   // Farthest a step can move the centre at full speed on both wheels.

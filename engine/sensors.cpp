@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace evonav::engine {
 
 namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 mazes::Vec2 unit(double a) { return {std::cos(a), std::sin(a)}; }
 
@@ -17,14 +20,16 @@ mazes::Vec2 rotate(mazes::Vec2 v, double c, double s) { return {c * v.x - s * v.
 SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   for (int k = 0; k < kSensorPlaces; ++k) {
     Place& p = places_[k];
-    p.rim = unit(spec.places[k].phi);
-    p.facing = unit(spec.places[k].psi);
+    const double phi = spec.places[k].phi_deg * kDeg, psi = spec.places[k].psi_deg * kDeg;
+    const double span = spec.ir_span_deg * kDeg;
+    p.rim = unit(phi);
+    p.facing = unit(psi);
     for (int r = 0; r < spec.ir_rays; ++r) {
-      const double offset = spec.ir_rays == 1 ? 0.0 : -0.5 * spec.ir_span + spec.ir_span * r / (spec.ir_rays - 1);
-      p.rays.push_back(unit(spec.places[k].psi + offset));
+      const double offset = spec.ir_rays == 1 ? 0.0 : -0.5 * span + span * r / (spec.ir_rays - 1);
+      p.rays.push_back(unit(psi + offset));
     }
   }
-  const double c = std::cos(0.5 * spec.target_span);
+  const double c = std::cos(0.5 * spec.target_span_deg * kDeg);
   cos_half_span2_ = c * c;
   wide_span_ = c < 0.0;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <mutex>
 #include <stdexcept>
 
@@ -16,7 +17,7 @@ namespace evonav::render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 std::mutex g_gl;  // OSMesa's single context: one canvas draws at a time
 std::atomic<int> g_creations{0};

@@ -6,13 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 namespace evonav::render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kLeft = 70, kRight = 270, kTop = 60, kBottom = 84;  // margins in pixels
 const Rgb kInk{0.08f, 0.08f, 0.1f}, kGrid{0.9f, 0.9f, 0.9f}, kSolid{0.38f, 0.38f, 0.42f}, kMuted{0.45f, 0.45f, 0.45f};
 const Rgb kTarget{0.85f, 0.33f, 0.1f}, kConsumed{0.62f, 0.62f, 0.62f}, kCollision{0.84f, 0.1f, 0.11f};

@@ -21,14 +21,14 @@ TEST(RobotSpec, DefaultsAreSpec2And3) {
   const double phi[] = {68, 43, 13, -13, -43, -68, -158, 158};
   const double psi[] = {90, 45, 10, -10, -45, -90, 180, 180};
   for (int k = 0; k < 8; ++k) {
-    EXPECT_DOUBLE_EQ(s.places[k].phi, phi[k] * kDeg) << k;
-    EXPECT_DOUBLE_EQ(s.places[k].psi, psi[k] * kDeg) << k;
+    EXPECT_EQ(s.places[k].phi_deg, phi[k]) << k;
+    EXPECT_EQ(s.places[k].psi_deg, psi[k]) << k;
   }
   EXPECT_DOUBLE_EQ(s.ir_range, 5.0);
-  EXPECT_DOUBLE_EQ(s.ir_span, 6 * kDeg);
+  EXPECT_EQ(s.ir_span_deg, 6.0);
   EXPECT_EQ(s.ir_rays, 3);
   EXPECT_DOUBLE_EQ(s.target_range, 100.0);
-  EXPECT_DOUBLE_EQ(s.target_span, 30 * kDeg);
+  EXPECT_EQ(s.target_span_deg, 30.0);
   EXPECT_FALSE(s.target_occlusion);
 }
 
@@ -43,9 +43,21 @@ TEST(RobotSpec, ParseOverridesOnlyGivenFields) {
 TEST(RobotSpec, RoundTrip) {
   engine::RobotSpec s;
   s.radius = 3.0;
-  s.places[2].phi = 11 * kDeg;
+  s.places[2].phi_deg = 11;
   const auto again = engine::parse_robot_spec(engine::to_json(s), "r.json");
   EXPECT_EQ(engine::to_json(again).dump(), engine::to_json(s).dump());
+}
+
+TEST(RobotSpec, AnglesAreWrittenInTheDegreesTheUserGave) {
+  // Kept in degrees and converted only inside the engine: 30 prints as 30, not 29.999999999999996.
+  const auto j = engine::to_json(engine::RobotSpec{});
+  EXPECT_EQ(j["target_span_deg"].dump(), "30.0");
+  EXPECT_EQ(j["ir_span_deg"].dump(), "6.0");
+  EXPECT_EQ(j["sensors"][0]["phi_deg"].dump(), "68.0");
+  EXPECT_EQ(j["sensors"][6]["phi_deg"].dump(), "-158.0");
+  // Files of earlier versions stored degrees converted back from radians; they read as the degrees meant.
+  const auto old = engine::parse_robot_spec(json{{"target_span_deg", 29.999999999999996}}, "r.json");
+  EXPECT_EQ(old.target_span_deg, 30.0);
 }
 
 TEST(RobotSpec, RejectsBadValuesNamingTheField) {
