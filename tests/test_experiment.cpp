@@ -19,6 +19,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -218,4 +219,59 @@ TEST(Experiment, SigintStopsCleanlyAndTheSameCommandContinues) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(fs::path(d) / "report.md"));
   fs::remove_all(d);
+}
+
+TEST(Experiment, EveryCsvHeaderIsTheOneTheReadmeDocuments) {
+  // The README's schema table (between the csv-schemas markers): file pattern -> header.
+  const std::string readme = slurp(evonav::testing::source("README.md"));
+  const auto begin = readme.find("<!-- csv-schemas -->"), end = readme.find("<!-- /csv-schemas -->");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  std::vector<std::pair<std::regex, std::string>> schema;
+  std::vector<std::string> patterns;
+  std::istringstream rows(readme.substr(begin, end - begin));
+  const std::regex row(R"(^\| `([^`]+)` \| `([^`]+)` \|)");
+  for (std::string line; std::getline(rows, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, row)) continue;
+    std::string re = std::regex_replace(m[1].str(), std::regex(R"(\.)"), R"(\.)");
+    re = std::regex_replace(re, std::regex("MODE-INIT"), "(moop|soop-f1|soop-f2)-(pretrained|random)");
+    re = std::regex_replace(re, std::regex("CASE"), "[a-z]+-(moop|soop-f1|soop-f2)");
+    re = std::regex_replace(re, std::regex("METRIC"), "(best_f1|best_f2|s_measure)");
+    re = std::regex_replace(re, std::regex("MODE"), "(moop|soop-f1|soop-f2)");
+    schema.push_back({std::regex(re), m[2].str()});
+    patterns.push_back(m[1].str());
+  }
+  ASSERT_GE(schema.size(), 15u);
+  const fs::path d = experiment_dir();
+  std::vector<int> matched(schema.size(), 0);
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(d)) {
+    const auto rel = fs::relative(e.path(), d).generic_string();
+    if (e.path().extension() != ".csv" || rel.rfind("runs/", 0) == 0 || rel.rfind("adaptation/", 0) == 0) continue;
+    ++files;
+    int hits = 0;
+    for (std::size_t i = 0; i < schema.size(); ++i) {
+      if (!std::regex_match(rel, schema[i].first)) continue;
+      ++hits;
+      ++matched[i];
+      const std::string text = slurp(e.path().string());
+      EXPECT_EQ(text.substr(0, text.find('\n')), schema[i].second) << rel;
+    }
+    EXPECT_EQ(hits, 1) << rel << " matches " << hits << " rows of the README's schema table";
+  }
+  EXPECT_GT(files, 20);
+  for (std::size_t i = 0; i < schema.size(); ++i) EXPECT_GT(matched[i], 0) << "no file for " << patterns[i];
+}
+
+TEST(Experiment, RunsIndexNamesEveryRunWithItsSeed) {
+  const fs::path d = experiment_dir();
+  const auto rows = csv(d / "runs.csv");
+  const auto c = tiny_config();
+  ASSERT_EQ(rows.size(), training_runs(c, d.string()).size() + 4u * c.adaptation_runs);
+  for (const auto& r : rows) {
+    ASSERT_EQ(r.size(), 5u);
+    const auto config = io::read_json_file((d / r[4] / "config.json").string());
+    EXPECT_EQ(std::to_string(config["seed"].get<std::uint64_t>()), r[3]) << r[4];
+  }
 }

@@ -249,6 +249,28 @@ bool run_all(const std::vector<RunRef>& refs, const std::string& stage, const Ex
 
 }  // namespace
 
+// OUT/runs.csv: every run of the experiment with its seed and folder, for joining the per-run files.
+std::string runs_index(const ExperimentConfig& c, const std::string& out) {
+  std::string csv = "stage,case,run,seed,dir\n";
+  for (const auto& r : training_runs(c, out)) {
+    csv += fmt::format("training,{},{},{},{}\n", r.case_name, r.index, r.config.seed,
+                       fs::relative(r.dir, out).generic_string());
+  }
+  if (c.adaptation_runs > 0) {
+    for (Mode m : c.adaptation_modes) {
+      for (const char* which : {"pretrained", "random"}) {
+        const std::string name = fmt::format("{}-{}", to_string(m), which);
+        for (int i = 1; i <= c.adaptation_runs; ++i) {
+          csv += fmt::format("adaptation,{},{},{},{}\n", name, i,
+                             stream_seed(c.seed, "adapt-" + name, static_cast<std::uint64_t>(i)),
+                             fs::relative(run_dir((fs::path(out) / "adaptation").string(), name, i), out).generic_string());
+        }
+      }
+    }
+  }
+  return csv;
+}
+
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks) {
   if (fs::exists(out) && !fs::is_directory(out)) throw InputError(fmt::format("{}: exists and is not a folder", out));
   fs::create_directories(out);
@@ -266,6 +288,7 @@ bool run_experiment(const ExperimentConfig& c, const std::string& out, const Exp
   } else {
     io::write_file_atomic(path, text);
   }
+  io::write_file_atomic((fs::path(out) / "runs.csv").string(), runs_index(c, out));
   if (!run_all(training_runs(c, out), "training", hooks)) return false;
   return run_all(adaptation_runs(c, out), "adaptation", hooks);
 }

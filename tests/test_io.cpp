@@ -1,0 +1,72 @@
+// The ground floor: JSON fields that name the file and field, atomic writes with the OS reason, the one number
+// formatter.
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <string>
+
+using namespace evonav;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Io, JsonFieldsNameFileFieldAndValue) {
+  const auto j = nlohmann::json::parse(R"({"n": 12, "x": "a", "sub": {"k": 1.5}})");
+  const io::JsonFields f(j, "f.json");
+  EXPECT_EQ(f.integer("n", 0, 20), 12);
+  EXPECT_EQ(message([&] { f.integer("n", 0, 10); }), "f.json: n: 12 is out of range, allowed [0, 10]");
+  EXPECT_EQ(message([&] { f.number("x", 0, 1); }), "f.json: x: expected a number, got string");
+  EXPECT_EQ(message([&] { f.require("y"); }), "f.json: y: missing field");
+  EXPECT_EQ(message([&] { f.object("sub").number("k", 0, 1); }), "f.json: sub.k: 1.5 is out of range, allowed [0, 1]");
+  EXPECT_EQ(message([&] { f.only({"n", "x"}); }), "f.json: sub: unknown field (allowed: n, x)");
+}
+
+TEST(Io, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("io_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto file = (dir / "a.txt").string();
+  io::write_file_atomic(file, "first");
+  io::write_file_atomic(file, "second", io::Durability::no_fsync);
+  EXPECT_EQ(io::read_text_file(file), "second");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) entries += e.is_regular_file();
+  EXPECT_EQ(entries, 1);  // no temporary file left behind
+  io::append_file(file, "+more");
+  EXPECT_EQ(io::read_text_file(file), "second+more");
+  // The OS reason is in the message.
+  EXPECT_EQ(message([&] { io::write_file_atomic((dir / "missing" / "b.txt").string(), "x"); }),
+            (dir / "missing" / "b.txt").string() + ": cannot write (No such file or directory)");
+  EXPECT_EQ(message([&] { io::read_text_file((dir / "none").string()); }),
+            (dir / "none").string() + ": cannot open file for reading");
+  EXPECT_EQ(message([&] { io::read_json_file(dir.string()); }), dir.string() + ": is a folder, expected a JSON file");
+  fs::remove_all(dir);
+}
+
+TEST(Io, NumbersAreTheShortestTextThatReadsBack) {
+  EXPECT_EQ(io::number(0.1), "0.1");
+  EXPECT_EQ(io::number(30.0), "30");
+  EXPECT_EQ(io::number(-2.5e-7), "-2.5e-07");
+  for (const double v : {1.0 / 3.0, 29.999999999999996, std::numeric_limits<double>::max(), 5e-324}) {
+    EXPECT_EQ(std::strtod(io::number(v).c_str(), nullptr), v) << io::number(v);
+  }
+}

@@ -1,0 +1,70 @@
+// report.md from hand-made results: Table 1 beside the paper, the generalisation counts, the clustering section
+// only when there is clustering, and figures that could not be drawn.
+#include "evolution/study/report.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace evonav;
+using namespace evonav::study;
+
+namespace {
+
+ExperimentResults results() {
+  ExperimentResults r;
+  CaseTable t;
+  t.metric = "s_measure";
+  t.values["cpnc"] = {1.0, 2.0, 3.0};
+  t.values["ffnc"] = {0.5, 0.5, 1.5};
+  t.test = wilcoxon_rank_sum(t.values["cpnc"], t.values["ffnc"]);
+  r.table1[evolution::Mode::moop] = t;
+  TestedController a;
+  a.case_name = "cpnc-moop";
+  a.run = 3;
+  a.source = "front";
+  a.genome_file = "genomes/cpnc-moop/combined-front-000.json";
+  a.reached = true;
+  a.steps = 140;
+  a.path_length = 210.5;
+  r.tested = {a};
+  r.reached["cpnc-moop"] = {4, 1};
+  return r;
+}
+
+}  // namespace
+
+TEST(Report, Table1RowsShowMedianAndQuartilesBesideThePaper) {
+  const auto md = report_markdown(experiment_preset("tiny"), results(), {});
+  // Medians and R type-7 quartiles by hand: CPNC 2 [1.5, 2.5], FFNC 0.5 [0.5, 1].
+  EXPECT_NE(md.find("| S-measure, MOOP | 2.000 [1.500, 2.500] | 1.55 [0.95, 1.7] | 0.500 [0.500, 1.000] | 1.3 [0.85, 1.4] |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| cpnc-moop | 4 (combined front) | 1 | 140.000 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- cpnc-moop run 3 (front): 140 steps, path 210.5 cm"), std::string::npos) << md;
+  EXPECT_NE(md.find("In the testing maze 1 CPNC and 0 FFNC controllers reached the target"), std::string::npos);
+}
+
+TEST(Report, ClusteringSectionOnlyWithClustering) {
+  auto r = results();
+  EXPECT_EQ(report_markdown(experiment_preset("tiny"), r, {}).find("## Clustering"), std::string::npos);
+  CaseClustering k;
+  k.controllers = 4;
+  k.used = 6;
+  k.used_5pct = 5;
+  k.dead = 1.5;
+  k.top_share = 0.25;
+  k.quantisation_error = 0.125;
+  k.test_used_5pct = 2;
+  r.clustering["cpnc-moop"] = k;
+  const auto md = report_markdown(experiment_preset("tiny"), r, {});
+  EXPECT_NE(md.find("| cpnc-moop | 4 | 6.000 | 5.000 | 1.500 | 0.250 | 0.125 | 2.000 |"), std::string::npos) << md;
+}
+
+TEST(Report, FiguresNotDrawnAreNamedWithTheirScript) {
+  ReportExtras x;
+  x.gnuplot_missing = true;
+  x.figures = {{"figures/fig13-moop-s-measure.png", "Figure 13", false}, {"figures/fig09a.png", "Figure 9a", true}};
+  const auto md = report_markdown(experiment_preset("tiny"), results(), x);
+  EXPECT_NE(md.find("gnuplot was not found"), std::string::npos);
+  EXPECT_NE(md.find("**Figure 13**: not drawn (script `figures/fig13-moop-s-measure.gp`)"), std::string::npos) << md;
+  EXPECT_NE(md.find("![Figure 9a](figures/fig09a.png)"), std::string::npos);
+}
