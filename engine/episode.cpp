@@ -49,7 +49,7 @@ ClusterStats cluster_stats(const EpisodeResult& r) {
 
 EpisodeResult run_episode(World& world, const Pose& start, controllers::Controller& controller,
                           const EpisodeOptions& options) {
-  if (options.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
+  if (options.max_steps < 1) throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
   const RobotSpec& spec = world.spec();
   const SensorArray sensors(spec);
   TargetField targets(world.maze().targets, spec.touch_radius);  // A5, A27

@@ -69,9 +69,11 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
                                controllers::Inputs& x) const {
   const double range2 = spec_.target_range * spec_.target_range;
   const auto& tp = targets.positions();
-  // A28 global_nearest: only the remaining target nearest to the centre can be sensed (ties to the lowest index).
-  int only = -1;
+  // A28 global_nearest: only the remaining target nearest to the centre can be sensed (ties to the lowest index),
+  // so the cones look at the index range [first, last) of that one target.
+  int first = 0, last = targets.size();
   if (spec_.target_sensing == TargetSensing::global_nearest) {
+    int only = -1;
     const mazes::Vec2 centre = world.pose().position();
     double nearest2 = std::numeric_limits<double>::infinity();
     for (int i = 0; i < targets.size(); ++i) {
@@ -81,13 +83,15 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
         only = i;
       }
     }
+    first = only < 0 ? 0 : only;
+    last = only < 0 ? 0 : only + 1;
   }
   for (int k = 0; k < kSensorPlaces; ++k) {
     const mazes::Vec2 origin = f.origin[k];
     const mazes::Vec2 facing = rotate(places_[k].facing, f.c, f.s);
     double best2 = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < targets.size(); ++i) {
-      if (!targets.present(i) || (only >= 0 && i != only)) continue;
+    for (int i = first; i < last; ++i) {
+      if (!targets.present(i)) continue;
       const mazes::Vec2 u = tp[i] - origin;
       const double d2 = mazes::dot(u, u);
       if (d2 > range2 || d2 >= best2) continue;

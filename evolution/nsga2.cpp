@@ -93,7 +93,8 @@ void rank_and_crowding(const std::vector<Objs>& objs, std::vector<int>& rank, st
 }
 
 Survivors survive(const std::vector<Objs>& objs, int n) {
-  if (n > static_cast<int>(objs.size())) throw std::invalid_argument("survive: more survivors than candidates");
+  if (n > static_cast<int>(objs.size())) throw std::invalid_argument("survive: " + std::to_string(n) + " survivors asked of " + std::to_string(objs.size()) +
+                                " candidates");
   Survivors s;
   std::vector<int> rank;
   const auto fronts = non_dominated_sort(objs, &rank);
@@ -179,8 +180,9 @@ double hypervolume_min2d(std::vector<std::pair<double, double>> pts, std::pair<d
 
 Nsga2Result nsga2(const Problem& problem, const Nsga2Options& o) {
   const int nv = static_cast<int>(problem.lo.size());
-  if (o.population < 2) throw std::invalid_argument("nsga2: population must be >= 2");
-  if (nv == 0 || problem.hi.size() != problem.lo.size()) throw std::invalid_argument("nsga2: bad bounds");
+  if (o.population < 2) throw std::invalid_argument("nsga2: population = " + std::to_string(o.population) + " must be >= 2");
+  if (nv == 0 || problem.hi.size() != problem.lo.size()) throw std::invalid_argument("nsga2: " + std::to_string(problem.lo.size()) + " lower and " +
+                                std::to_string(problem.hi.size()) + " upper bounds (need the same count, at least 1)");
   const double pm = o.mutation_probability < 0 ? 1.0 / nv : o.mutation_probability;
   struct Member {
     std::vector<double> x;

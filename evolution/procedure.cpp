@@ -69,7 +69,10 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
                                         state_.population.size(), config_.population));
   }
   for (const auto& ind : state_.population) {
-    if (ind.genes.size() != genes) throw io::InputError("checkpoint: a member has the wrong gene count");
+    if (ind.genes.size() != genes) {
+      throw io::InputError(fmt::format("checkpoint: member {} has {} genes, the config's kind needs {}", ind.id,
+                                       ind.genes.size(), genes));
+    }
   }
 }
 
