@@ -148,3 +148,36 @@ TEST(Run, RefusesToOverwriteOrToResumeNothing) {
   EXPECT_THROW(resume_run(fresh_dir("empty")), io::InputError);
   EXPECT_TRUE(resume_run(d));  // a complete run: nothing to do
 }
+
+TEST(Run, DamagedCheckpointFieldsAreNamed) {
+  const auto d = fresh_dir("damaged_checkpoint");
+  RunHooks stop_at_2;
+  stop_at_2.should_stop = [n = 0]() mutable { return ++n >= 2; };
+  EXPECT_FALSE(start_run(d, small(), stop_at_2));
+  const auto path = (fs::path(d) / "checkpoint.json").string();
+  const auto good = io::read_json_file(path);
+  const auto resume_error = [&](const nlohmann::json& cp) {
+    io::write_file_atomic(path, cp.dump());
+    try {
+      resume_run(d);
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto cp = good;
+  cp["population"][3]["f1"] = "fast";
+  EXPECT_EQ(resume_error(cp), path + ": population[3].f1: expected a number, got string");
+  cp = good;
+  cp["population"][0].erase("genes");
+  EXPECT_EQ(resume_error(cp), path + ": population[0].genes: missing field");
+  cp = good;
+  cp["population"][1]["clustering"] = {1, 2};
+  EXPECT_EQ(resume_error(cp), path + ": population[1].clustering: expected 5 numbers, got 2");
+  cp = good;
+  cp.erase("evaluations");
+  EXPECT_EQ(resume_error(cp), path + ": evaluations: missing field");
+  // The intact checkpoint still resumes.
+  io::write_file_atomic(path, good.dump());
+  EXPECT_TRUE(resume_run(d));
+}
