@@ -47,13 +47,76 @@ ClusterStats cluster_stats(const EpisodeResult& r) {
   return c;
 }
 
+struct EpisodeStepper::Parts {
+  SensorArray sensors;
+  TargetField targets;
+  double speed_scale;
+};
+
+EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
+    : world_(world),
+      options_(options),
+      parts_(std::make_unique<Parts>(Parts{SensorArray(world.spec()), TargetField(world.maze().targets, world.spec().touch_radius),
+                                           1.0 / (2.0 * world.spec().max_wheel)})) {  // A5, A27
+  if (options.max_steps < 1) throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
+}
+
+EpisodeStepper::~EpisodeStepper() = default;
+
+const TargetField& EpisodeStepper::targets() const { return parts_->targets; }
+
+void EpisodeStepper::reset(const Pose& start) {
+  world_.place(start);
+  parts_->targets.reset();
+  steps_ = 0;
+  done_ = false;
+}
+
+const controllers::Inputs& EpisodeStepper::sense() {
+  parts_->sensors.read(world_, parts_->targets, x_);
+  return x_;
+}
+
+EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_right) {
+  const RobotSpec& spec = world_.spec();
+  Step s;
+  s.wheel_left = std::clamp(wheel_left, -spec.max_wheel, spec.max_wheel);
+  s.wheel_right = std::clamp(wheel_right, -spec.max_wheel, spec.max_wheel);
+  const double wl = s.wheel_left, wr = s.wheel_right;
+  const Pose before = world_.pose();
+  s.collided = world_.step(wl, wr);
+  ++steps_;
+  if (s.collided) {
+    if (options_.on_contact == OnContact::stop) {  // A29: stay, count the step, go on
+      world_.put_back(before);
+    } else {
+      s.moved = mazes::distance(before.position(), world_.pose().position());
+      s.end = EndReason::collision;
+      s.done = done_ = true;
+      return s;
+    }
+  } else {
+    auto& targets = parts_->targets;
+    const double scale = parts_->speed_scale;
+    s.moved = std::abs(spec.wheel_radius * (wl + wr) / 2.0) * spec.dt;
+    const double ir_max = *std::max_element(x_.begin(), x_.begin() + kSensorPlaces);
+    s.f1_term = std::abs(wl + wr) * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - ir_max);
+    s.touched = targets.update(world_.pose().position());
+    s.f2_term = s.touched > 0 ? options_.target_score : 1.0 / (1.0 + targets.nearest_distance(world_.pose().position()));
+    if (s.touched > 0 && options_.stop_on_touch) {
+      s.end = EndReason::reached;
+      s.done = done_ = true;
+      return s;
+    }
+  }
+  if (steps_ >= options_.max_steps) s.done = done_ = true;  // end = budget
+  return s;
+}
+
 EpisodeResult run_episode(World& world, const Pose& start, controllers::Controller& controller,
                           const EpisodeOptions& options) {
-  if (options.max_steps < 1) throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
-  const RobotSpec& spec = world.spec();
-  const SensorArray sensors(spec);
-  TargetField targets(world.maze().targets, spec.touch_radius);  // A5, A27
-  world.place(start);
+  EpisodeStepper stepper(world, options);
+  stepper.reset(start);
   controller.begin_episode(options.learn);
 
   EpisodeResult result;
@@ -64,13 +127,12 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     first.pose = result.start;
     result.trajectory.push_back(first);
   }
-  const double speed_scale = 1.0 / (2.0 * spec.max_wheel);
   double f1_sum = 0.0, f2_sum = 0.0, distance_sum = 0.0;
   const int classes = controller.classes();
   result.class_steps.assign(static_cast<std::size_t>(classes), 0);
-  controllers::Inputs x{};
-  for (int j = 0; j < options.max_steps; ++j) {
-    sensors.read(world, targets, x);
+  while (!stepper.done()) {
+    const int j = stepper.steps();
+    const controllers::Inputs& x = stepper.sense();
     const controllers::Wheels w = controller.act(x);
     if (classes > 0) {
       const int c = controller.last_class();
@@ -78,56 +140,34 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
       distance_sum += controller.last_distance();
     }
     if (options.learn) controller.learn(x, options.learn_step_offset + j);
-    const double wl = std::clamp(w.left, -spec.max_wheel, spec.max_wheel);
-    const double wr = std::clamp(w.right, -spec.max_wheel, spec.max_wheel);
-    const Pose before = world.pose();
-    const bool collided = world.step(wl, wr);
-    result.steps = j + 1;
-    // The step's record, only when recording (the loop is the hottest path of the project).
-    const auto record = [&]() -> StepRecord& {
+    const auto s = stepper.advance(w.left, w.right);
+    result.steps = stepper.steps();
+    result.contacts += s.collided ? 1 : 0;
+    result.path_length += s.moved;
+    f1_sum += s.f1_term;
+    f2_sum += s.f2_term;
+    if (s.touched > 0) {
+      if (result.first_touch_step < 0) result.first_touch_step = result.steps;
+      const auto& t = stepper.targets().touched();
+      result.touched.insert(result.touched.end(), t.begin(), t.end());
+    }
+    if (options.record) {  // only when recording: the loop is the hottest path of the project
       StepRecord& rec = result.trajectory.emplace_back();
-      rec.step = j + 1;
+      rec.step = result.steps;
       rec.pose = world.pose();
-      rec.wheel_left = wl;
-      rec.wheel_right = wr;
+      rec.wheel_left = s.wheel_left;
+      rec.wheel_right = s.wheel_right;
       rec.controller_class = controller.last_class();
       rec.inputs = x;
-      return rec;
-    };
-    if (collided) {
-      ++result.contacts;
-      if (options.on_contact == OnContact::stop) {  // A29: stay, count the step, go on
-        world.put_back(before);
-        if (options.record) record().collided = true;
-        continue;
+      rec.collided = s.collided;
+      rec.f1_term = s.f1_term;
+      rec.f2_term = s.f2_term;
+      if (!s.collided) {
+        rec.touched = stepper.targets().touched();
+        rec.reappeared = stepper.targets().reappeared();
       }
-      result.end = EndReason::collision;
-      result.path_length += mazes::distance(before.position(), world.pose().position());
-      if (options.record) record().collided = true;
-      break;
     }
-    result.path_length += std::abs(spec.wheel_radius * (wl + wr) / 2.0) * spec.dt;
-    const double ir_max = *std::max_element(x.begin(), x.begin() + kSensorPlaces);
-    const double f1 = std::abs(wl + wr) * speed_scale * (1.0 - std::sqrt(std::abs(wl - wr) * speed_scale)) * (1.0 - ir_max);
-    const int touched = targets.update(world.pose().position());
-    const double f2 = touched > 0 ? options.target_score : 1.0 / (1.0 + targets.nearest_distance(world.pose().position()));
-    f1_sum += f1;
-    f2_sum += f2;
-    if (touched > 0) {
-      if (result.first_touch_step < 0) result.first_touch_step = j + 1;
-      result.touched.insert(result.touched.end(), targets.touched().begin(), targets.touched().end());
-    }
-    if (options.record) {
-      StepRecord& rec = record();
-      rec.f1_term = f1;
-      rec.f2_term = f2;
-      rec.touched = targets.touched();
-      rec.reappeared = targets.reappeared();
-    }
-    if (touched > 0 && options.stop_on_touch) {
-      result.end = EndReason::reached;
-      break;
-    }
+    if (s.done) result.end = s.end;
   }
   if (classes > 0 && result.steps > 0) result.quantisation_error = distance_sum / result.steps;
   result.f1 = f1_sum / options.max_steps;

@@ -18,12 +18,14 @@
 #include "engine/robot.hpp"
 #include "mazes/maze.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace evonav::engine {
 
 class World;
+class TargetField;
 
 enum class OnContact { end, stop };
 std::string to_string(OnContact v);
@@ -82,6 +84,42 @@ struct ClusterStats {
   double quantisation_error = 0.0;
 };
 ClusterStats cluster_stats(const EpisodeResult& r);
+
+// One episode step by step, for callers that choose the wheels themselves (the Python MazeEnv): the sensing,
+// motion, contact rule and scoring of run_episode, which is built on it.
+class EpisodeStepper {
+ public:
+  EpisodeStepper(World& world, const EpisodeOptions& options);
+  ~EpisodeStepper();
+  // Places the robot at `start` with every target present. Throws std::invalid_argument for a start touching a wall.
+  void reset(const Pose& start);
+  // The 16 sensor values at the current pose; the next advance() scores I from them.
+  const controllers::Inputs& sense();
+  struct Step {
+    double wheel_left = 0.0, wheel_right = 0.0;  // clamped
+    double f1_term = 0.0, f2_term = 0.0;
+    bool collided = false;
+    int touched = 0;          // targets touched by this step
+    double moved = 0.0;       // cm travelled by the centre
+    bool done = false;        // the episode ended with this step
+    EndReason end = EndReason::budget;
+  };
+  // Moves for one control step with these wheel commands (clamped to the robot's range).
+  Step advance(double wheel_left, double wheel_right);
+  int steps() const { return steps_; }
+  bool done() const { return done_; }
+  const TargetField& targets() const;
+  const World& world() const { return world_; }
+
+ private:
+  World& world_;
+  EpisodeOptions options_;
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  controllers::Inputs x_{};
+  int steps_ = 0;
+  bool done_ = false;
+};
 
 // Runs one episode in `world` (whose robot is re-placed at `start`). Throws std::invalid_argument for a start
 // pose that touches a wall.
