@@ -47,3 +47,17 @@ add_dependencies(test_experiment evonav)
 evonav_test(test_bad_input cli evonav_mazes)
 add_dependencies(test_bad_input evonav)
 evonav_test(test_regressions evolution evonav_evolution)
+
+# The Python module: pytest with Debian's interpreter (python3-pytest), and each example on a small budget.
+if(TARGET evonav_python)
+  set(EVONAV_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "EVONAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                    "EVONAV_BINARY=$<TARGET_FILE:evonav>" "MPLBACKEND=Agg")
+  add_test(NAME python.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python.example_es_ffnc COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/es_ffnc.py --iterations 10)
+  add_test(NAME python.example_plot_trajectory
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/plot_trajectory.py --out ${CMAKE_CURRENT_BINARY_DIR}/example_path.png)
+  add_test(NAME python.example_random_env COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/random_env.py --episodes 2)
+  foreach(t python.pytest python.example_es_ffnc python.example_plot_trajectory python.example_random_env)
+    set_tests_properties(${t} PROPERTIES ENVIRONMENT "${EVONAV_PY_ENV}" LABELS python)
+  endforeach()
+endif()

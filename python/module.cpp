@@ -1,0 +1,454 @@
+// The Python module `evonav`: mazes, robot sensing, genome files, controllers, episodes, batch evaluation and a
+// Gymnasium-style environment, over the library layers (a front end beside tools/, no model logic here).
+// Numbers cross as numpy arrays; every call that runs episodes releases the GIL. Bad input raises ValueError
+// (io::InputError and std::invalid_argument) with the library's message, which names the file, field or value.
+#include "controllers/kind.hpp"
+#include "engine/episode.hpp"
+#include "engine/sensors.hpp"
+#include "engine/targets.hpp"
+#include "engine/world.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "mazes/maze.hpp"
+
+#include <nlohmann/json.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <numbers>
+#include <optional>
+
+namespace py = pybind11;
+using namespace evonav;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A Python dict/list/str/number as JSON (through the json module: the exact text Python would write).
+nlohmann::json to_json_value(const py::object& o) {
+  const auto text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
+  return nlohmann::json::parse(text);
+}
+
+py::object from_json_value(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+py::array_t<double> matrix(const std::vector<std::vector<double>>& rows, std::size_t cols) {
+  py::array_t<double> a({rows.size(), cols});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t k = 0; k < cols; ++k) m(i, k) = rows[i][k];
+  }
+  return a;
+}
+
+py::array_t<double> vector_array(const double* begin, std::size_t n) {
+  py::array_t<double> a(n);
+  std::copy(begin, begin + n, a.mutable_data());
+  return a;
+}
+
+engine::RobotSpec robot_from(const py::object& spec) {
+  if (spec.is_none()) return {};
+  if (py::isinstance<py::str>(spec)) return engine::load_robot_spec(spec.cast<std::string>());
+  return engine::parse_robot_spec(to_json_value(spec), "robot spec");
+}
+
+engine::Pose pose_from(const py::sequence& p) {
+  if (p.size() != 3) throw std::invalid_argument(fmt::format("pose: expected (x, y, heading_deg), got {} values", p.size()));
+  return {p[0].cast<double>(), p[1].cast<double>(), p[2].cast<double>() * kDeg};
+}
+
+controllers::Inputs inputs_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 1 || a.shape(0) != controllers::kInputs) {
+    throw std::invalid_argument(fmt::format("inputs: expected 16 values, got shape ({})", a.ndim() == 1 ? a.shape(0) : -1));
+  }
+  controllers::Inputs x{};
+  std::copy(a.data(), a.data() + controllers::kInputs, x.begin());
+  return x;
+}
+
+struct Robot {
+  engine::RobotSpec spec;
+};
+
+struct Genome {
+  evolution::Genome g;
+};
+
+struct Controller {
+  std::unique_ptr<controllers::Controller> c;
+};
+
+// The start pose: a start index of the maze, or an explicit pose (x, y, heading_deg).
+engine::Pose start_of(const mazes::Maze& maze, int start, const py::object& pose) {
+  if (!pose.is_none()) return pose_from(pose.cast<py::sequence>());
+  if (start < 0 || start >= static_cast<int>(maze.starts.size())) {
+    throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze.name, maze.starts.size() - 1));
+  }
+  return evolution::start_pose(maze, start);
+}
+
+engine::EpisodeOptions options_from(int steps, const py::object& options) {
+  engine::EpisodeOptions o;
+  o.max_steps = steps;
+  if (!options.is_none()) {
+    const auto j = to_json_value(options);
+    const io::JsonFields f(j, "options");
+    f.only({"stop_on_touch", "target_score", "on_contact"});
+    o.stop_on_touch = f.boolean_or("stop_on_touch", false);
+    o.target_score = f.number_or("target_score", o.target_score, 0.0, 1e9);
+    try {
+      o.on_contact = engine::on_contact_from_string(f.string_or("on_contact", "end"));
+    } catch (const std::invalid_argument& e) {
+      f.fail("on_contact", e.what());
+    }
+  }
+  if (steps < 1) throw std::invalid_argument(fmt::format("steps = {} must be >= 1", steps));
+  return o;
+}
+
+std::string events(const engine::StepRecord& r) {
+  std::string e;
+  const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
+  for (int t : r.touched) add(fmt::format("touch:{}", t));
+  if (r.reappeared) add("reappear");
+  if (r.collided) add("collision");
+  return e;
+}
+
+// The trajectory as a numpy record array (step, x, y, heading (deg), wl, wr, f1_term, f2_term, event, class).
+py::object trajectory_array(const std::vector<engine::StepRecord>& t) {
+  const std::size_t n = t.size();
+  py::array_t<long long> step(n), cls(n);
+  py::array_t<double> x(n), y(n), h(n), wl(n), wr(n), f1(n), f2(n);
+  py::list ev;
+  for (std::size_t i = 0; i < n; ++i) {
+    step.mutable_data()[i] = t[i].step;
+    x.mutable_data()[i] = t[i].pose.x;
+    y.mutable_data()[i] = t[i].pose.y;
+    h.mutable_data()[i] = t[i].pose.heading * 180.0 / std::numbers::pi;
+    wl.mutable_data()[i] = t[i].wheel_left;
+    wr.mutable_data()[i] = t[i].wheel_right;
+    f1.mutable_data()[i] = t[i].f1_term;
+    f2.mutable_data()[i] = t[i].f2_term;
+    cls.mutable_data()[i] = t[i].controller_class;
+    ev.append(events(t[i]));
+  }
+  auto np = py::module_::import("numpy");
+  py::list cols;
+  for (const py::object& c : {py::object(step), py::object(x), py::object(y), py::object(h), py::object(wl),
+                              py::object(wr), py::object(f1), py::object(f2), np.attr("array")(ev, "U64"),
+                              py::object(cls)}) {
+    cols.append(c);
+  }
+  return np.attr("rec").attr("fromarrays")(cols, py::arg("names") = "step,x,y,heading,wl,wr,f1_term,f2_term,event,class");
+}
+
+struct EpisodeResult {
+  engine::EpisodeResult r;
+};
+
+// A Gymnasium-style environment (without depending on gymnasium): observation = the 16 sensor values, action =
+// the two wheel speeds, reward = the step's F1 or F2 term / max_steps (so an episode's rewards sum to F1 or F2).
+class MazeEnv {
+ public:
+  MazeEnv(mazes::Maze maze, engine::RobotSpec robot, int start, int max_steps, const std::string& reward)
+      : maze_(std::move(maze)), robot_(robot), start_(start), max_steps_(max_steps), f2_(reward == "f2") {
+    if (reward != "f1" && reward != "f2") throw std::invalid_argument("reward '" + reward + "' is unknown (allowed: f1, f2)");
+    if (max_steps < 1) throw std::invalid_argument(fmt::format("max_steps = {} must be >= 1", max_steps));
+    if (start < 0 || start >= static_cast<int>(maze_.starts.size())) {
+      throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze_.name, maze_.starts.size() - 1));
+    }
+    world_ = std::make_unique<engine::World>(maze_, robot_);
+    engine::EpisodeOptions o;
+    o.max_steps = max_steps_;
+    stepper_ = std::make_unique<engine::EpisodeStepper>(*world_, o);
+  }
+  py::tuple reset(const py::object& /*seed*/, const py::object& options) {
+    engine::Pose p = evolution::start_pose(maze_, start_);
+    if (!options.is_none() && options.contains("pose")) p = pose_from(options["pose"].cast<py::sequence>());
+    stepper_->reset(p);
+    const auto& x = stepper_->sense();
+    return py::make_tuple(vector_array(x.data(), x.size()), info());
+  }
+  py::tuple step(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
+    if (action.ndim() != 1 || action.shape(0) != 2) throw std::invalid_argument("action: expected 2 wheel speeds");
+    if (stepper_->done()) throw std::runtime_error("step() after the episode ended: call reset()");
+    const auto s = stepper_->advance(action.data()[0], action.data()[1]);
+    const double reward = (f2_ ? s.f2_term : s.f1_term) / max_steps_;
+    const bool terminated = s.done && s.end == engine::EndReason::collision;
+    const bool truncated = s.done && !terminated;
+    const auto& x = stepper_->sense();
+    py::dict i = info();
+    i["collided"] = s.collided;
+    i["touched"] = s.touched;
+    i["f1_term"] = s.f1_term;
+    i["f2_term"] = s.f2_term;
+    return py::make_tuple(vector_array(x.data(), x.size()), reward, terminated, truncated, i);
+  }
+  py::dict observation_space() const {
+    py::dict d;
+    d["shape"] = py::make_tuple(controllers::kInputs);
+    d["low"] = 0.0;
+    d["high"] = 1.0;
+    d["dtype"] = "float64";
+    return d;
+  }
+  py::dict action_space() const {
+    py::dict d;
+    d["shape"] = py::make_tuple(2);
+    d["low"] = -robot_.max_wheel;
+    d["high"] = robot_.max_wheel;
+    d["dtype"] = "float64";
+    return d;
+  }
+
+ private:
+  py::dict info() const {
+    py::dict d;
+    const auto& p = world_->pose();
+    d["pose"] = py::make_tuple(p.x, p.y, p.heading * 180.0 / std::numbers::pi);
+    d["step"] = stepper_->steps();
+    return d;
+  }
+  mazes::Maze maze_;
+  engine::RobotSpec robot_;
+  int start_, max_steps_;
+  bool f2_;
+  std::unique_ptr<engine::World> world_;
+  std::unique_ptr<engine::EpisodeStepper> stepper_;
+};
+
+mazes::Maze maze_arg(const py::object& m, const engine::RobotSpec& robot) {
+  if (py::isinstance<py::str>(m)) return mazes::load_maze(m.cast<std::string>(), robot.radius);
+  return m.cast<mazes::Maze>();
+}
+
+}  // namespace
+
+PYBIND11_MODULE(evonav, m) {
+  m.doc() = "evonav: Khepera-like robots in Box2D mazes, counter-propagation and feed-forward neuro-controllers";
+  m.attr("__version__") = EVONAV_VERSION;
+  py::register_exception<io::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  engine::init_box2d();
+
+  py::class_<mazes::Maze>(m, "Maze", "A maze: arena, walls, obstacles, targets and start poses (cm, degrees)")
+      .def_static("load", [](const std::string& path) { return mazes::load_maze(path); }, py::arg("path"))
+      .def_static("from_json", [](const std::string& text) {
+        nlohmann::json j;
+        try {
+          j = nlohmann::json::parse(text);
+        } catch (const nlohmann::json::exception& e) {
+          throw io::InputError(std::string("maze JSON: malformed: ") + e.what());
+        }
+        return mazes::parse_maze(j, "maze JSON");
+      }, py::arg("text"))
+      .def_readonly("name", &mazes::Maze::name)
+      .def_readonly("width", &mazes::Maze::width)
+      .def_readonly("height", &mazes::Maze::height)
+      .def_property_readonly("segments", [](const mazes::Maze& z) {
+        std::vector<std::vector<double>> r;
+        for (const auto& s : z.segments) r.push_back({s.a.x, s.a.y, s.b.x, s.b.y});
+        return matrix(r, 4);
+      })
+      .def_property_readonly("boxes", [](const mazes::Maze& z) {
+        std::vector<std::vector<double>> r;
+        for (const auto& b : z.boxes) r.push_back({b.lo.x, b.lo.y, b.hi.x, b.hi.y});
+        return matrix(r, 4);
+      })
+      .def_property_readonly("circles", [](const mazes::Maze& z) {
+        std::vector<std::vector<double>> r;
+        for (const auto& c : z.circles) r.push_back({c.centre.x, c.centre.y, c.radius});
+        return matrix(r, 3);
+      })
+      .def_property_readonly("targets", [](const mazes::Maze& z) {
+        std::vector<std::vector<double>> r;
+        for (const auto& t : z.targets) r.push_back({t.x, t.y});
+        return matrix(r, 2);
+      })
+      .def_property_readonly("starts", [](const mazes::Maze& z) {
+        std::vector<std::vector<double>> r;
+        for (const auto& s : z.starts) r.push_back({s.position.x, s.position.y, s.heading * 180.0 / std::numbers::pi});
+        return matrix(r, 3);
+      })
+      .def("to_json", [](const mazes::Maze& z) { return mazes::to_json(z).dump(); });
+
+  py::class_<Robot>(m, "Robot", "A robot spec (SPEC 2-3); default: the Khepera of the paper")
+      .def(py::init([](const py::object& spec) { return Robot{robot_from(spec)}; }), py::arg("spec") = py::none())
+      .def_property_readonly("spec", [](const Robot& r) { return from_json_value(engine::to_json(r.spec)); })
+      .def("sense", [](const Robot& r, const mazes::Maze& maze, const py::sequence& pose, const std::vector<int>& consumed) {
+        const engine::Pose p = pose_from(pose);
+        engine::World world(maze, r.spec);
+        world.place(p);
+        engine::TargetField targets(maze.targets, r.spec.touch_radius);
+        for (int i : consumed) {
+          if (i < 0 || i >= targets.size()) {
+            throw std::invalid_argument(fmt::format("consumed: target {} does not exist (maze '{}' has targets 0..{})", i,
+                                                    maze.name, targets.size() - 1));
+          }
+          targets.consume(i);
+        }
+        controllers::Inputs x{};
+        engine::SensorArray(r.spec).read(world, targets, x);
+        py::dict d;
+        d["ir"] = vector_array(x.data(), engine::kSensorPlaces);
+        d["target"] = vector_array(x.data() + engine::kSensorPlaces, engine::kSensorPlaces);
+        return d;
+      }, py::arg("maze"), py::arg("pose"), py::arg("consumed") = std::vector<int>{});
+
+  py::class_<Controller>(m, "Controller", "A controller built from a genome")
+      .def("act", [](Controller& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& inputs) {
+        const auto w = c.c->act(inputs_from(inputs));
+        py::dict d;
+        const double wheels[2] = {w.left, w.right};
+        d["wheels"] = vector_array(wheels, 2);
+        d["winner"] = c.c->last_class() >= 0 ? py::object(py::int_(c.c->last_class())) : py::object(py::none());
+        return d;
+      }, py::arg("inputs"))
+      .def("learn", [](Controller& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& inputs, int step) {
+        c.c->learn(inputs_from(inputs), step);
+      }, py::arg("inputs"), py::arg("step"));
+
+  py::class_<Genome>(m, "Genome", "A genome file: controller kind, parameters, genes, objectives, origin")
+      .def_static("load", [](const std::string& path) { return Genome{evolution::load_genome(path)}; }, py::arg("path"))
+      .def_static("random", [](const std::string& kind, std::uint64_t seed, int neurons) {
+        controllers::ControllerParams p;
+        p.neurons = neurons;
+        auto rng = evolution::stream(seed, "genome-random");  // the stream of `evonav genome random`
+        return Genome{evolution::random_genome(kind, p, rng)};
+      }, py::arg("kind"), py::arg("seed"), py::arg("neurons") = 9)
+      .def("save", [](const Genome& g, const std::string& path) { evolution::save_genome(path, g.g); }, py::arg("path"))
+      .def_property("genes", [](const Genome& g) { return vector_array(g.g.genes.data(), g.g.genes.size()); },
+                    [](Genome& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+                      evolution::Genome next = g.g;
+                      next.genes.assign(a.data(), a.data() + a.size());
+                      evolution::validate(next, "genes");
+                      g.g = std::move(next);
+                    })
+      .def_property_readonly("kind", [](const Genome& g) { return g.g.kind; })
+      .def_property_readonly("params", [](const Genome& g) { return from_json_value(evolution::params_to_json(g.g.params)); })
+      .def_property_readonly("objectives", [](const Genome& g) -> py::object {
+        if (!g.g.objectives) return py::none();
+        return py::make_tuple(g.g.objectives->f1, g.g.objectives->f2);
+      })
+      .def_property_readonly("origin", [](const Genome& g) -> py::object {
+        if (!g.g.origin) return py::none();
+        py::dict d;
+        d["run"] = g.g.origin->run;
+        d["case"] = g.g.origin->case_name;
+        d["generation"] = g.g.origin->generation;
+        d["seed"] = g.g.origin->seed;
+        d["start"] = g.g.origin->start;
+        return d;
+      })
+      .def("controller", [](const Genome& g) { return Controller{g.g.kind_ref().build(g.g.genes, g.g.params)}; })
+      .def("to_json", [](const Genome& g) { return evolution::genome_text(g.g); });
+
+  py::class_<EpisodeResult>(m, "EpisodeResult", "One episode: F1, F2, end reason, touched targets, trajectory")
+      .def_property_readonly("f1", [](const EpisodeResult& e) { return e.r.f1; })
+      .def_property_readonly("f2", [](const EpisodeResult& e) { return e.r.f2; })
+      .def_property_readonly("steps", [](const EpisodeResult& e) { return e.r.steps; })
+      .def_property_readonly("end", [](const EpisodeResult& e) { return engine::to_string(e.r.end); })
+      .def_property_readonly("touched", [](const EpisodeResult& e) { return e.r.touched; })
+      .def_property_readonly("first_touch_step", [](const EpisodeResult& e) { return e.r.first_touch_step; })
+      .def_property_readonly("path_length", [](const EpisodeResult& e) { return e.r.path_length; })
+      .def_property_readonly("class_steps", [](const EpisodeResult& e) { return e.r.class_steps; })
+      .def_property_readonly("trajectory", [](const EpisodeResult& e) { return trajectory_array(e.r.trajectory); });
+
+  m.def("run_episode", [](const py::object& maze_obj, const Genome& genome, int start, const py::object& pose, int steps,
+                          bool learn, const py::object& robot, const py::object& options) {
+    const Robot r{robot_from(robot)};
+    const auto maze = maze_arg(maze_obj, r.spec);
+    const auto p = start_of(maze, start, pose);
+    auto o = options_from(steps, options);
+    o.record = true;
+    o.learn = learn;
+    if (genome.g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {
+      o.learn_step_offset = static_cast<int>(std::min<long long>(genome.g.learning_steps, 1'000'000'000));
+    }
+    EpisodeResult out;
+    {
+      py::gil_scoped_release release;
+      auto c = genome.g.kind_ref().build(genome.g.genes, genome.g.params);
+      out.r = engine::run_episode(maze, r.spec, p, *c, o);
+    }
+    return out;
+  }, py::arg("maze"), py::arg("genome"), py::arg("start") = 0, py::arg("pose") = py::none(), py::arg("steps") = 200,
+     py::arg("learn") = false, py::arg("robot") = py::none(), py::arg("options") = py::none(),
+     "One episode of the genome's controller, as `evonav drive --genome` (learn=True runs it as Interact #a)");
+
+  m.def("evaluate", [](const std::vector<Genome>& genomes, const py::object& maze_obj, const std::vector<int>& starts,
+                       int steps, bool learn, int threads, const py::object& robot) {
+    const Robot r{robot_from(robot)};
+    const auto maze = maze_arg(maze_obj, r.spec);
+    if (starts.empty()) throw std::invalid_argument("starts: give at least one start index");
+    for (int s : starts) start_of(maze, s, py::none());
+    if (threads < 0 || threads > 1024) throw std::invalid_argument(fmt::format("threads = {}: allowed 0..1024", threads));
+    const auto o = options_from(steps, py::none());
+    py::array_t<double> out({genomes.size(), std::size_t{2}});
+    std::vector<double> f(genomes.size() * 2);
+    {
+      py::gil_scoped_release release;
+      const evolution::Evaluator ev(maze, r.spec, o);
+      tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
+      arena.execute([&] {
+        tbb::parallel_for(std::size_t{0}, genomes.size(), [&](std::size_t i) {
+          const auto& g = genomes[i].g;
+          const auto& kind = g.kind_ref();
+          double f1 = 0, f2 = 0;
+          if (learn && kind.learns()) {  // Interact #a then #b from each start, as in evolution
+            const auto e = ev.evaluate(kind, g.params, {g.genes, starts, starts.front()});
+            f1 = e.f1;
+            f2 = e.f2;
+          } else {
+            engine::World world(maze, r.spec);
+            for (int s : starts) {
+              auto c = kind.build(g.genes, g.params);
+              const auto res = engine::run_episode(world, evolution::start_pose(maze, s), *c, o);
+              f1 += res.f1;
+              f2 += res.f2;
+            }
+            f1 /= static_cast<double>(starts.size());
+            f2 /= static_cast<double>(starts.size());
+          }
+          f[2 * i] = f1;
+          f[2 * i + 1] = f2;
+        });
+      });
+    }
+    std::copy(f.begin(), f.end(), out.mutable_data());
+    return out;
+  }, py::arg("genomes"), py::arg("maze"), py::arg("starts") = std::vector<int>{0}, py::arg("steps") = 200,
+     py::arg("learn") = true, py::arg("threads") = 0, py::arg("robot") = py::none(),
+     "F1, F2 of each genome as an (n, 2) array: the mean over `starts`; learn=True runs Interact #a then #b for "
+     "learning kinds, as evolution does. The same bytes at any thread count.");
+
+  py::class_<MazeEnv>(m, "MazeEnv", "A Gymnasium-style environment: reset() -> (obs, info), step(action) -> "
+                                    "(obs, reward, terminated, truncated, info)")
+      .def(py::init([](const py::object& maze_obj, const py::object& robot, int start, int max_steps, const std::string& reward) {
+        const auto spec = robot_from(robot);
+        return std::make_unique<MazeEnv>(maze_arg(maze_obj, spec), spec, start, max_steps, reward);
+      }), py::arg("maze"), py::arg("robot") = py::none(), py::arg("start") = 0, py::arg("max_steps") = 200,
+          py::arg("reward") = "f2")
+      .def("reset", &MazeEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
+      .def("step", &MazeEnv::step, py::arg("action"))
+      .def_property_readonly("observation_space", &MazeEnv::observation_space)
+      .def_property_readonly("action_space", &MazeEnv::action_space);
+}

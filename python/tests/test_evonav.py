@@ -1,0 +1,178 @@
+"""The Python module against the command line and the C++ library (run by ctest with Debian's python3 -m pytest)."""
+import gc
+import json
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import evonav
+
+SRC = os.environ.get("EVONAV_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BIN = os.environ.get("EVONAV_BINARY", os.path.join(SRC, "build", "tools", "evonav"))
+TRAINING = os.path.join(SRC, "mazes", "training.json")
+TESTING = os.path.join(SRC, "mazes", "testing.json")
+
+
+def cli(*args):
+    r = subprocess.run([BIN, *args], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+def test_maze_arrays():
+    m = evonav.Maze.load(TRAINING)
+    assert m.name == "training"
+    assert m.targets.shape == (13, 2)
+    assert tuple(m.targets[0]) == (90.0, 6.0)
+    assert m.starts.shape == (4, 3)
+    assert tuple(m.starts[1]) == (95.0, 45.0, 180.0)
+    assert m.segments.shape[1] == 4
+    t = evonav.Maze.load(TESTING)
+    assert t.boxes.shape == (1, 4) and tuple(t.boxes[0]) == (55.0, 25.0, 80.0, 50.0)
+    assert t.circles.shape == (1, 3) and tuple(t.circles[0]) == (45.0, 22.0, 7.0)
+    again = evonav.Maze.from_json(m.to_json())
+    assert np.array_equal(again.segments, m.segments)
+
+
+def test_sense_equals_the_cli_bit_for_bit():
+    m = evonav.Maze.load(TRAINING)
+    got = evonav.Robot().sense(m, (60, 30, -90), consumed=(2, 6))
+    want = json.loads(cli("sense", "--maze", TRAINING, "--pose", "60,30,-90", "--consumed", "2,6"))
+    assert got["ir"].tolist() == want["ir"]
+    assert got["target"].tolist() == want["target"]
+
+
+def test_run_episode_equals_drive_bit_for_bit(tmp_path):
+    path = str(tmp_path / "g.json")
+    cli("genome", "random", "--kind", "cpnc", "--seed", "5", "--out", path)
+    g = evonav.Genome.load(path)
+    for learn in (False, True):
+        e = evonav.run_episode(TRAINING, g, start=1, steps=200, learn=learn)
+        args = ["drive", "--maze", TRAINING, "--start", "1", "--genome", path] + (["--learn"] if learn else [])
+        lines = [l for l in cli(*args).splitlines() if l]
+        rows = [l.split(",") for l in lines[1:-1]]
+        t = e.trajectory
+        assert len(t) == len(rows)
+        for r, row in zip(t, rows):
+            assert int(row[0]) == r["step"]
+            assert float(row[1]) == r["x"] and float(row[2]) == r["y"] and float(row[3]) == r["heading"]
+            assert float(row[6]) == r["f1_term"] and float(row[7]) == r["f2_term"]
+            assert row[8] == r["event"] and int(row[9]) == r["class"]
+        summary = dict(kv.split("=") for kv in lines[-1][2:].split())
+        assert float(summary["F1"]) == e.f1 and float(summary["F2"]) == e.f2
+        assert int(summary["steps"]) == e.steps and summary["end"] == e.end
+
+
+def test_genome_round_trip_and_controller(tmp_path):
+    g = evonav.Genome.random("cpnc", 3)
+    assert g.kind == "cpnc" and g.genes.shape == (163,) and g.params["winner"] == "euclidean"
+    p = str(tmp_path / "g.json")
+    g.save(p)
+    assert np.array_equal(evonav.Genome.load(p).genes, g.genes)
+    x = np.zeros(16)
+    out = g.controller().act(x)
+    want = json.loads(cli("genome", "eval", "--genome", p, "--input", ",".join(["0"] * 16)))
+    assert out["wheels"].tolist() == want["wheels"] and out["winner"] == want["winner"]
+    f = evonav.Genome.random("ffnc", 3)
+    assert f.controller().act(x)["winner"] is None
+
+
+def test_evaluate_equals_episodes_and_is_the_same_at_any_thread_count():
+    m = evonav.Maze.load(TRAINING)
+    genomes = [evonav.Genome.random(k, s) for k in ("cpnc", "ffnc") for s in range(6)]
+    one = evonav.evaluate(genomes, m, starts=[0, 2], steps=120, learn=True, threads=1)
+    two = evonav.evaluate(genomes, m, starts=[0, 2], steps=120, learn=True, threads=2)
+    assert one.shape == (12, 2)
+    assert one.tobytes() == two.tobytes()
+    frozen = evonav.evaluate(genomes, m, starts=[3], steps=120, learn=False, threads=2)
+    for g, (f1, f2) in zip(genomes, frozen):
+        e = evonav.run_episode(m, g, start=3, steps=120)
+        assert (f1, f2) == (e.f1, e.f2)
+    # learn=True for a CPNC is Interact #a then #b (the frozen episode after a learning one): it changes some
+    # CPNC scores; an FFNC does not learn, so its scores stay.
+    learnt = evonav.evaluate(genomes, m, starts=[3], steps=120, learn=True)
+    assert any(tuple(learnt[i]) != tuple(frozen[i]) for i in range(6))
+    assert learnt[6:].tobytes() == frozen[6:].tobytes()
+
+
+def test_bad_input_raises_value_error_naming_the_field(tmp_path):
+    bad = json.loads(open(TRAINING).read())
+    bad["targets"][0] = [45, 20]  # on the wall (45, 11)-(45, 33)
+    with pytest.raises(ValueError, match=r"targets\[0\]"):
+        evonav.Maze.from_json(json.dumps(bad))
+    with pytest.raises(ValueError, match="cannot open"):
+        evonav.Maze.load(str(tmp_path / "none.json"))
+    with pytest.raises(ValueError, match="unknown controller kind 'som'"):
+        evonav.Genome.random("som", 1)
+    with pytest.raises(ValueError, match="starts 0..3"):
+        evonav.run_episode(TRAINING, evonav.Genome.random("cpnc", 1), start=7)
+    with pytest.raises(ValueError, match="radius: -1 is out of range"):
+        evonav.Robot({"radius": -1})
+    g = evonav.Genome.random("cpnc", 1)
+    with pytest.raises(ValueError, match=r"genes\[0\]: 2 is outside the bounds"):
+        genes = g.genes
+        genes[0] = 2.0
+        g.genes = genes
+    with pytest.raises(ValueError, match="reward 'f3'"):
+        evonav.MazeEnv(TRAINING, reward="f3")
+
+
+def test_evaluate_releases_the_gil():
+    # While one thread is inside evaluate(), another Python thread must run: it bumps a counter, and the evaluating
+    # thread reads the counter before and after its call. With the GIL held, no increment could happen in between.
+    m = evonav.Maze.load(TRAINING)
+    genomes = [evonav.Genome.random("cpnc", s) for s in range(300)]
+    counter = [0]
+    done = threading.Event()
+    seen = {}
+
+    def bump():
+        while not done.is_set():
+            counter[0] += 1
+
+    def work():
+        seen["before"] = counter[0]
+        evonav.evaluate(genomes, m, starts=[0, 1, 2, 3], steps=200, learn=True, threads=1)
+        seen["after"] = counter[0]
+
+    t = threading.Thread(target=bump)
+    t.start()
+    w = threading.Thread(target=work)
+    w.start()
+    w.join()
+    done.set()
+    t.join()
+    assert seen["after"] - seen["before"] > 1000
+
+
+def test_trajectory_outlives_its_episode():
+    e = evonav.run_episode(TRAINING, evonav.Genome.random("cpnc", 2), start=0, steps=50)
+    t = e.trajectory
+    x = t["x"].copy()
+    del e
+    gc.collect()
+    assert np.array_equal(t["x"], x)
+    assert t.dtype.names == ("step", "x", "y", "heading", "wl", "wr", "f1_term", "f2_term", "event", "class")
+
+
+def test_maze_env_rewards_sum_to_the_episode_score():
+    env = evonav.MazeEnv(TRAINING, start=2, max_steps=60, reward="f2")
+    assert env.observation_space["shape"] == (16,)
+    assert env.action_space["low"] == -0.5 and env.action_space["high"] == 0.5
+    obs, info = env.reset()
+    assert obs.shape == (16,) and info["pose"] == (15.0, 5.0, 0.0)
+    total, steps, terminated, truncated = 0.0, 0, False, False
+    while not (terminated or truncated):
+        obs, reward, terminated, truncated, info = env.step(np.array([0.5, 0.45]))
+        total += reward
+        steps += 1
+    lines = [l for l in cli("drive", "--maze", TRAINING, "--start", "2", "--wheels", "0.5,0.45", "--steps", "60").splitlines() if l]
+    summary = dict(kv.split("=") for kv in lines[-1][2:].split())
+    assert steps == int(summary["steps"])
+    assert total == pytest.approx(float(summary["F2"]), rel=1e-12)
+    assert terminated == (summary["end"] == "collision")
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(np.array([0.0, 0.0]))
