@@ -150,7 +150,13 @@ void World::place(const Pose& pose) {
                                             pose.x, pose.y, c < 0 ? "inside" : "against", c, spec_.radius));
   }
   // A fresh body each time: no contacts or impulses survive from an earlier episode.
-  if (robot_ != nullptr) world_->DestroyBody(robot_);
+  if (robot_ != nullptr) {
+    world_->DestroyBody(robot_);
+    // Box2D 2.4 only marks a destroyed proxy null in its move buffer and keeps the entry until the next Step, so an
+    // episode that never steps Box2D (no collision) would leave one entry more each time: Step(0) empties the
+    // buffer (no bodies move, nothing is solved), which keeps the per-episode cost flat.
+    world_->Step(0.0f, 1, 1);
+  }
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_units(pose.position());

@@ -1,6 +1,7 @@
 // Speed of one control step (physics + 16 sensors) in the training maze, with its breakdown.
 // Run: build/tools/bench/bench_engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "controllers/controller.hpp"
+#include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
@@ -95,6 +96,22 @@ void BM_WorldBuild(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WorldBuild);
+
+// Per-episode fixed cost after many collision-free episodes in one world (issue 12: Box2D's move buffer used to
+// grow by one entry per episode that ended without a physics step). Arg = episodes run before the timed ones; a
+// flat cost shows as the same time per episode for every Arg.
+void BM_EpisodeAfterManyFreeEpisodes(benchmark::State& state) {
+  const auto maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");
+  const engine::RobotSpec spec;
+  engine::World world(maze, spec);
+  controllers::ConstantController still(0.0, 0.0);
+  engine::EpisodeOptions o;
+  o.max_steps = 1;
+  const engine::Pose start{maze.starts[0].position.x, maze.starts[0].position.y, maze.starts[0].heading};
+  for (long i = 0; i < state.range(0); ++i) engine::run_episode(world, start, still, o);
+  for (auto _ : state) benchmark::DoNotOptimize(engine::run_episode(world, start, still, o).f2);
+}
+BENCHMARK(BM_EpisodeAfterManyFreeEpisodes)->Arg(0)->Arg(10000)->Arg(100000)->Iterations(2000);
 
 }  // namespace
 
