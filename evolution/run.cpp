@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
 
 namespace evonav::evolution {
@@ -92,13 +93,19 @@ void write_final(const std::string& dir, const Evolution& evo) {
 bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
   const std::string gen_csv = path_in(dir, "generations.csv"), sum_csv = path_in(dir, "summary.csv");
   const bool clustering_columns = has_clustering_columns(sum_csv);
+  using clock = std::chrono::steady_clock;
+  auto last = clock::now();
   while (!evo.done()) {
     const auto rec = evo.step();
     io::append_file(gen_csv, rows_text(evo.generation(), rec));
     io::append_file(sum_csv, summary_text(rec.summary, clustering_columns));
-    write_checkpoint(dir, evo, false);
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
-    if (!evo.done() && hooks.should_stop && hooks.should_stop()) return false;
+    const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();
+    if (stop || std::chrono::duration<double>(clock::now() - last).count() >= hooks.checkpoint_seconds) {
+      if (!evo.done()) write_checkpoint(dir, evo, false);  // the last generation's is the final one below
+      last = clock::now();
+    }
+    if (stop) return false;
   }
   write_final(dir, evo);
   write_checkpoint(dir, evo, true);

@@ -11,9 +11,10 @@
 //                         empty for kinds without classes; absent in folders of versions before them)
 //   RUN/population.json   final population (genome files with objectives and origin)
 //   RUN/front.json        final (F1, F2) first front; RUN/best_f1.json, RUN/best_f2.json the best members
-//   RUN/checkpoint.json   state after the last finished generation, and the CSV lengths that go with it
-// CSV rows are appended per generation; the checkpoint (written atomically after them) records how long the CSVs
-// were, and a resume cuts them back to that length, so nothing half-written survives an interruption.
+//   RUN/checkpoint.json   state after a finished generation, and the CSV lengths that go with it
+// CSV rows are appended per generation; the checkpoint (written atomically after them, every few seconds, see
+// RunHooks::checkpoint_seconds) records how long the CSVs were, and a resume cuts them back to that length and
+// replays the generations after it deterministically, so nothing half-written survives an interruption.
 #pragma once
 
 #include "evolution/config.hpp"
@@ -25,10 +26,15 @@
 namespace evonav::evolution {
 
 struct RunHooks {
-  // Called after every finished (and checkpointed) generation.
+  // Called after every finished generation.
   std::function<void(const Evolution&, const Summary&)> on_generation;
-  // Polled after every generation; true stops the run there (its checkpoint is kept).
+  // Polled after every generation (after on_generation); true stops the run there, with a checkpoint of that
+  // generation.
   std::function<bool()> should_stop;
+  // A checkpoint is written after the first generation that ends at least this long after the previous one (and
+  // always at a stop and at the end). A kill loses at most these seconds of work: the resume cuts the CSVs back to
+  // the checkpoint and replays the generations after it, which gives the same bytes. 0 checkpoints every generation.
+  double checkpoint_seconds = 5.0;
 };
 
 // Starts a new run in `dir` (created if missing; refused if it already holds a run or is a file).

@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRunArgs = "evolve --controller ffnc --mode moop --seed 3 --generations 10+40 --quiet";
+// Checkpoints after every generation, so that the tests can time their kills by the checkpoint's generation.
+const std::string kRunArgs =
+    "evolve --controller ffnc --mode moop --seed 3 --generations 10+40 --quiet --checkpoint-every 0";
 
 std::string fresh(const std::string& name) {
   const auto d = ::testing::TempDir() + "evonav_cli_" + name;
@@ -77,6 +79,27 @@ TEST(EvolveCli, SigkillAtSeveralMomentsThenResumeMatchesAnUninterruptedRun) {
     for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref) / f)) << f << " after kill at " << at;
   }
   EXPECT_GE(killed, 3) << "the runs finished before they could be killed";
+}
+
+TEST(EvolveCli, SigkillWithSparseCheckpointsReplaysToTheSameBytes) {
+  // Checkpoints every 20 ms: a kill lands some generations after the last checkpoint, and the resume cuts the CSVs
+  // back to it and replays the generations in between.
+  const std::string sparse = "evolve --controller cpnc --mode moop --seed 3 --generations 10+40 --quiet --checkpoint-every 0.02";
+  const auto ref2 = fresh("ref_sparse2");
+  ASSERT_EQ(run_evonav(sparse + " --out " + ref2).exit_code, 0);
+  const auto d = fresh("sparse");
+  const pid_t pid = spawn(sparse + " --out " + d);
+  if (wait_for_generation(pid, d, 5)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+  const int checkpointed = checkpoint_generation(d);
+  const auto r = run_evonav("evolve --resume " + d + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref2) / f)) << f << " (killed after "
+                                                                                            << checkpointed << ")";
 }
 
 TEST(EvolveCli, SigintAndSigtermStopCleanlyAndSayHowToResume) {

@@ -25,6 +25,7 @@ struct Args {
   std::string controller, mode, out, generations, config, maze, resume;
   std::optional<std::uint64_t> seed;
   int threads = 0;
+  double checkpoint_every = 5.0;
   bool quiet = false;
 };
 
@@ -36,6 +37,9 @@ void check(const Args& a) {
   }
   if (!resuming && a.out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
   if (!a.generations.empty()) parse_generations(a.generations);
+  if (!(a.checkpoint_every >= 0.0 && a.checkpoint_every <= 86400.0)) {
+    throw InputError(fmt::format("--checkpoint-every {}: allowed 0..86400 seconds", a.checkpoint_every));
+  }
 }
 
 int run(const Args& a) {
@@ -75,6 +79,7 @@ int run(const Args& a) {
   int done_here = 0;
   evolution::RunHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
+  hooks.checkpoint_seconds = a.checkpoint_every;
   hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
     ++done_here;
     if (!tty) return;
@@ -119,6 +124,10 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
   cmd->add_option("--maze", a->maze, "maze file (default mazes/training.json)");
   cmd->add_option("--resume", a->resume, "continue the interrupted run in this folder");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every,
+                  "seconds between checkpoints (0: every generation); a kill loses at most this much work, which "
+                  "the resume replays to the same bytes")
+      ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line and no final summary");
   bind(cmd, runner, a, check, run);
 }
