@@ -21,6 +21,9 @@ b2Vec2 to_units(mazes::Vec2 p) {
 constexpr double kMaxSubstepTranslation = 0.95 * b2_maxTranslation;  // units
 constexpr double kMaxSubstepRotation = 0.95 * b2_maxRotation;        // rad
 
+// The kinds of maze element a wall fixture stands for (in its user data, with the element's index).
+constexpr std::uintptr_t kSegmentFixture = 1, kBoxFixture = 2, kCircleFixture = 3;
+
 class CollectNearby final : public b2QueryCallback {
  public:
   CollectNearby(std::vector<b2Fixture*>& out, const b2Body* skip) : out_(out), skip_(skip) {}
@@ -115,14 +118,22 @@ World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec
   b2FixtureDef fd;
   fd.friction = 0.0f;
   fd.restitution = 0.0f;
-  for (const auto& s : maze_.all_segments()) {
+  // Each wall fixture carries which maze element it is (kind, index), for the clearance check through the tree.
+  const auto all = maze_.all_segments();
+  segments_ = all;
+  std::size_t index = 0;
+  const auto tag = [&](std::uintptr_t kind) { fd.userData.pointer = (kind << 32) | (index++ + 1); };
+  for (const auto& s : all) {
+    tag(kSegmentFixture);
     b2EdgeShape e;
     e.SetTwoSided(to_units(s.a), to_units(s.b));
     e.m_radius = 0.0f;  // exact geometry: no skin around walls
     fd.shape = &e;
     walls_->CreateFixture(&fd);
   }
+  index = 0;
   for (const auto& b : maze_.boxes) {
+    tag(kBoxFixture);
     b2PolygonShape p;
     const b2Vec2 lo = to_units(b.lo), hi = to_units(b.hi);
     const b2Vec2 corners[4] = {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}};
@@ -131,7 +142,9 @@ World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec
     fd.shape = &p;
     walls_->CreateFixture(&fd);
   }
+  index = 0;
   for (const auto& c : maze_.circles) {
+    tag(kCircleFixture);
     b2CircleShape cs;
     cs.m_p = to_units(c.centre);
     cs.m_radius = static_cast<float>(c.radius / kCmPerUnit);
@@ -142,8 +155,33 @@ World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec
 
 World::~World() = default;
 
+double World::clearance_within(mazes::Vec2 p, double reach) const {
+  // The border: distance to the nearest side, negative outside the arena (as mazes::clearance).
+  double d = std::min({p.x, maze_.width - p.x, p.y, maze_.height - p.y});
+  // Every element within `reach` of p has its (fat) AABB in the query box, so the minimum over the candidates is
+  // the clearance whenever that is <= reach, and above reach otherwise: the check costs O(log walls).
+  std::vector<b2Fixture*> near;
+  CollectNearby collect(near, robot_);
+  const double r = reach + 1e-3;
+  b2AABB box;
+  box.lowerBound = to_units({p.x - r, p.y - r});
+  box.upperBound = to_units({p.x + r, p.y + r});
+  world_->QueryAABB(&collect, box);
+  for (b2Fixture* f : near) {
+    const std::uintptr_t t = f->GetUserData().pointer;
+    const std::size_t i = (t & 0xffffffffu) - 1;
+    switch (t >> 32) {
+      case kSegmentFixture: d = std::min(d, mazes::distance_to_segment(p, segments_[i])); break;
+      case kBoxFixture: d = std::min(d, mazes::signed_distance_to_box(p, maze_.boxes[i])); break;
+      case kCircleFixture: d = std::min(d, mazes::signed_distance_to_circle(p, maze_.circles[i])); break;
+      default: break;
+    }
+  }
+  return d;
+}
+
 void World::place(const Pose& pose) {
-  const double c = mazes::clearance(maze_, pose.position());
+  const double c = clearance_within(pose.position(), spec_.radius);
   if (c <= spec_.radius) {
     throw std::invalid_argument(fmt::format("pose ({}, {}) puts the robot disc {} a wall or obstacle (clearance {:.4g} "
                                             "cm, needs > {} cm)",

@@ -66,6 +66,8 @@ class World {
 
  private:
   void refresh_nearby();
+  // mazes::clearance(maze, p) when it is <= reach (through Box2D's tree, not every wall), some value > reach otherwise.
+  double clearance_within(mazes::Vec2 p, double reach) const;
   bool sweep_collides(const Pose& from, double v, double omega, double t) const;
 
   mazes::Maze maze_;
@@ -74,7 +76,8 @@ class World {
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;
-  std::vector<b2Fixture*> nearby_;  // wall fixtures within reach of the sensors and of the next step
+  std::vector<b2Fixture*> nearby_;
+  std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order  // wall fixtures within reach of the sensors and of the next step
 };
 
 }  // namespace evonav::engine

@@ -3,6 +3,7 @@
 
 #include "test_util.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,4 +202,33 @@ TEST(World, RayFractionAgainstAKnownWall) {
   EXPECT_NEAR(w.ray_fraction({60, 80}, {110, 80}), 0.8, 1e-6);
   EXPECT_NEAR(w.ray_fraction({110, 80}, {60, 80}), 0.2, 1e-6);  // two-sided
   EXPECT_EQ(w.ray_fraction({60, 80}, {90, 80}), 1.0);
+}
+
+TEST(World, PlaceRefusesExactlyThePosesWithinRadiusOfAWall) {
+  // The clearance check goes through Box2D's tree; it must refuse the same poses as the exhaustive
+  // mazes::clearance, and report the same clearance, in every bundled maze, including near walls.
+  for (const char* name : {"mazes/training.json", "mazes/testing.json"}) {
+    const auto maze = mazes::load_maze(evonav::testing::source(name));
+    engine::World w(maze, {});
+    std::uint64_t state = 12345;
+    const auto next = [&] {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<double>(state >> 11) / 9007199254740992.0;
+    };
+    int refused = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Pose p{next() * maze.width, next() * maze.height, 0.0};
+      const double c = mazes::clearance(maze, p.position());
+      bool threw = false;
+      try {
+        w.place(p);
+      } catch (const std::invalid_argument& e) {
+        threw = true;
+        EXPECT_NE(std::string(e.what()).find(fmt::format("clearance {:.4g} cm", c)), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(threw, c <= 2.75) << name << " at (" << p.x << ", " << p.y << "), clearance " << c;
+      refused += threw;
+    }
+    EXPECT_GT(refused, 100) << name;  // the sample does reach the walls
+  }
 }

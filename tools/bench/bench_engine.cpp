@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace {
 
@@ -112,6 +113,33 @@ void BM_EpisodeAfterManyFreeEpisodes(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(engine::run_episode(world, start, still, o).f2);
 }
 BENCHMARK(BM_EpisodeAfterManyFreeEpisodes)->Arg(0)->Arg(10000)->Arg(100000)->Iterations(2000);
+
+// A 1-step episode in a maze of Arg short walls (a 1000 x 1000 cm arena with a clear centre): the start's clearance
+// check and the per-step queries go through Box2D's tree, so the cost grows slowly with the walls.
+void BM_OneStepEpisodeByWalls(benchmark::State& state) {
+  mazes::Maze maze;
+  maze.name = "many";
+  maze.width = maze.height = 1000.0;
+  std::uint64_t seed = 7;
+  const auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  while (static_cast<long>(maze.segments.size()) < state.range(0)) {
+    const mazes::Vec2 a{10 + 980 * next(), 10 + 980 * next()};
+    if (std::hypot(a.x - 500, a.y - 500) < 50) continue;
+    maze.segments.push_back({a, {a.x + 3, a.y + 1}});
+  }
+  maze.targets = {{990, 990}};
+  maze.starts = {{{500, 500}, 0.0}};
+  const engine::RobotSpec spec;
+  engine::World world(maze, spec);
+  controllers::ConstantController c(0.5, 0.5);
+  engine::EpisodeOptions o;
+  o.max_steps = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(engine::run_episode(world, {500, 500, 0}, c, o).f2);
+}
+BENCHMARK(BM_OneStepEpisodeByWalls)->Arg(10)->Arg(1000)->Arg(10000);
 
 }  // namespace
 
