@@ -261,8 +261,12 @@ class CpncKind final : public ControllerKind {
   }
   void check(const ControllerParams& p) const override {
     ControllerKind::check(p);
-    if (!(p.alpha0 >= 0.0 && p.alpha0 <= 1.0)) throw std::invalid_argument("alpha0 = " + std::to_string(p.alpha0) + " must be in [0, 1]");
-    if (!(p.tau > 0.0 && std::isfinite(p.tau))) throw std::invalid_argument("tau = " + std::to_string(p.tau) + " must be a finite number > 0");
+    if (!(p.alpha0 >= 0.0 && p.alpha0 <= 1.0)) {
+      throw std::invalid_argument("alpha0 = " + std::to_string(p.alpha0) + " must be in [0, 1]");
+    }
+    if (!(p.tau > 0.0 && std::isfinite(p.tau))) {
+      throw std::invalid_argument("tau = " + std::to_string(p.tau) + " must be a finite number > 0");
+    }
     const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
     if (!in(p.kohonen_init_eps, 1e-9, 1.0)) {
       throw std::invalid_argument("kohonen_init_eps = " + std::to_string(p.kohonen_init_eps) + " must be in (0, 1]");

@@ -6,8 +6,10 @@ namespace evonav::controllers {
 
 Ffnc::Ffnc(std::span<const double> genes, const ControllerParams& params) {
   const Layout l{params.neurons};
-  if (static_cast<int>(genes.size()) != l.count()) throw std::invalid_argument("ffnc: " + std::to_string(genes.size()) + " genes, but " + std::to_string(l.neurons) +
+  if (static_cast<int>(genes.size()) != l.count()) {
+    throw std::invalid_argument("ffnc: " + std::to_string(genes.size()) + " genes, but " + std::to_string(l.neurons) +
                                 " neurons need " + std::to_string(l.count()));
+  }
   u_.resize(l.neurons, kInputs);
   v_.resize(2, l.neurons);
   for (int j = 0; j < l.neurons; ++j) {

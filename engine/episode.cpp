@@ -27,6 +27,15 @@ OnContact on_contact_from_string(const std::string& s) {
   throw std::invalid_argument("on_contact '" + s + "' is unknown (allowed: end, stop)");
 }
 
+std::string event_text(const StepRecord& r) {
+  std::string e;
+  const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
+  for (int t : r.touched) add("touch:" + std::to_string(t));
+  if (r.reappeared) add("reappear");
+  if (r.collided) add("collision");
+  return e;
+}
+
 ClusterStats cluster_stats(const EpisodeResult& r) {
   ClusterStats c;
   if (r.class_steps.empty()) return c;

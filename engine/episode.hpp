@@ -57,6 +57,10 @@ struct StepRecord {
   bool collided = false;
 };
 
+// The events of a step as text, `|`-joined: `touch:I` for each target touched, `reappear`, `collision` (empty if
+// none); the `event` column of `evonav drive` and of Python trajectories.
+std::string event_text(const StepRecord& r);
+
 struct EpisodeResult {
   double f1 = 0.0;
   double f2 = 0.0;

@@ -117,15 +117,6 @@ engine::EpisodeOptions options_from(int steps, const py::object& options) {
   return o;
 }
 
-std::string events(const engine::StepRecord& r) {
-  std::string e;
-  const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
-  for (int t : r.touched) add(fmt::format("touch:{}", t));
-  if (r.reappeared) add("reappear");
-  if (r.collided) add("collision");
-  return e;
-}
-
 // The trajectory as a numpy record array (step, x, y, heading (deg), wl, wr, f1_term, f2_term, event, class).
 py::object trajectory_array(const std::vector<engine::StepRecord>& t) {
   const std::size_t n = t.size();
@@ -142,7 +133,7 @@ py::object trajectory_array(const std::vector<engine::StepRecord>& t) {
     f1.mutable_data()[i] = t[i].f1_term;
     f2.mutable_data()[i] = t[i].f2_term;
     cls.mutable_data()[i] = t[i].controller_class;
-    ev.append(events(t[i]));
+    ev.append(engine::event_text(t[i]));
   }
   auto np = py::module_::import("numpy");
   py::list cols;

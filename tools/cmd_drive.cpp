@@ -16,15 +16,6 @@ namespace evonav::tools {
 
 namespace {
 
-std::string events(const engine::StepRecord& r) {
-  std::string e;
-  const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
-  for (int t : r.touched) add(fmt::format("touch:{}", t));
-  if (r.reappeared) add("reappear");
-  if (r.collided) add("collision");
-  return e;
-}
-
 struct Args {
   std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact = "end";
   int start = -1;
@@ -79,7 +70,7 @@ int run(const Args& a) {
   for (const auto& r : result.trajectory) {
     csv += fmt::format("{},{},{},{},{},{},{},{},{}", r.step, number(r.pose.x), number(r.pose.y),
                        number(r.pose.heading * 180.0 / std::numbers::pi), number(r.wheel_left), number(r.wheel_right),
-                       number(r.f1_term), number(r.f2_term), events(r));
+                       number(r.f1_term), number(r.f2_term), engine::event_text(r));
     csv += classes ? fmt::format(",{}\n", r.controller_class) : "\n";
   }
   csv += fmt::format("# F1={} F2={} steps={} end={} touched={}\n", number(result.f1), number(result.f2), result.steps,
