@@ -7,6 +7,7 @@
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/renderer.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -59,7 +60,7 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
     fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
                              p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
     fs::create_directories(fs::path(out) / "figures");
-    render::render_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
+    draw_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
     figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
   }
 }

@@ -1,6 +1,7 @@
 // `evonav maze render`: draw a maze with its targets and start poses.
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/renderer.hpp"
 
 #include <fmt/format.h>
 
@@ -28,7 +29,7 @@ int run(const Args& a) {
   fo.robot_radius = robot.radius;
   fo.title = fmt::format("maze '{}' ({} x {} cm)", maze.name, maze.width, maze.height);
   fo.caption = a.file;
-  render::render_maze(maze, fo, a.out);
+  draw_maze(maze, fo, a.out);
   std::cerr << fmt::format("evonav maze render: {} written\n", a.out);
   return 0;
 }

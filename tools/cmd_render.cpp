@@ -5,6 +5,7 @@
 #include "evolution/genome_file.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/renderer.hpp"
 
 #include <fmt/format.h>
 
@@ -111,7 +112,7 @@ int run(const Args& a) {
                                start.heading * 180 / std::numbers::pi, a.learn ? ", after Interact #a" : "")
                  : a.title;
   fo.caption = caption;
-  render::render_paths(maze, paths, fo, a.out);
+  draw_paths(maze, paths, fo, a.out);
   std::cerr << fmt::format("evonav render: {} written ({})\n", a.out, caption);
   return 0;
 }

@@ -1,0 +1,11 @@
+#include "render/plugin.hpp"
+
+void evonav_render_paths(const evonav::mazes::Maze& maze, const std::vector<evonav::render::PathSpec>& paths,
+                         const evonav::render::FigureOptions& options, const std::string& png_path) {
+  evonav::render::render_paths(maze, paths, options, png_path);
+}
+
+void evonav_render_maze(const evonav::mazes::Maze& maze, const evonav::render::FigureOptions& options,
+                        const std::string& png_path) {
+  evonav::render::render_maze(maze, options, png_path);
+}
