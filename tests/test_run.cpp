@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -180,4 +181,35 @@ TEST(Run, DamagedCheckpointFieldsAreNamed) {
   // The intact checkpoint still resumes.
   io::write_file_atomic(path, good.dump());
   EXPECT_TRUE(resume_run(d));
+}
+
+TEST(Run, FolderOfAnEarlierVersionResumesInItsOwnFormat) {
+  // A run folder written before the clustering columns: ten-column summary.csv, checkpoint members without
+  // clustering figures. It resumes, and its new rows keep the ten columns of its header.
+  const auto d = fresh_dir("v1_folder");
+  RunHooks stop_at_2;
+  stop_at_2.checkpoint_seconds = 0;
+  stop_at_2.should_stop = [n = 0]() mutable { return ++n >= 2; };
+  EXPECT_FALSE(start_run(d, small(), stop_at_2));
+  const auto summary = (fs::path(d) / "summary.csv").string();
+  std::istringstream in(slurp(summary));
+  std::string v1;
+  for (std::string line; std::getline(in, line);) {
+    std::size_t cut = 0;
+    for (int commas = 0; cut < line.size() && commas < 10; ++cut) commas += line[cut] == ',';
+    v1 += (cut < line.size() ? line.substr(0, cut - 1) : line) + "\n";
+  }
+  io::write_file_atomic(summary, v1);
+  const auto cp_path = (fs::path(d) / "checkpoint.json").string();
+  auto cp = io::read_json_file(cp_path);
+  cp["files"]["summary.csv"] = v1.size();
+  for (auto& m : cp["population"]) m.erase("clustering");
+  io::write_file_atomic(cp_path, cp.dump());
+  ASSERT_TRUE(resume_run(d));
+  std::istringstream out(slurp(summary));
+  int rows = 0;
+  for (std::string line; std::getline(out, line); ++rows) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 9) << line;
+  }
+  EXPECT_EQ(rows, 1 + small().generations());
 }
