@@ -53,7 +53,7 @@ double Cpnc::distance2(const Inputs& v, int j) const {
   return d;
 }
 
-int Cpnc::plain_winner(const Inputs& x) const {
+int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
   int best = 0;
   double best_score = 0.0;
   for (int j = 0; j < layout_.neurons; ++j) {
@@ -69,6 +69,8 @@ int Cpnc::plain_winner(const Inputs& x) const {
       best_score = score;
     }
   }
+  // The Euclidean score is the winner's squared distance already; the dot rule's is not.
+  if (distance2_out) *distance2_out = params_.winner != WinnerRule::dot ? best_score : distance2(x, best);
   return best;
 }
 
@@ -81,8 +83,10 @@ int Cpnc::winner(const Inputs& x) const {
 Wheels Cpnc::act(const Inputs& x) {
   bool zero = false;
   const Inputs v = seen(x, zero);
+  double d2 = 0.0;  // the winner's squared distance from the input (its quantisation error, squared)
   if (zero) {
     winner_ = zero_winner_;
+    d2 = distance2(v, winner_);
   } else if (params_.winner == WinnerRule::conscience && learning_) {
     // A22: DeSieno's conscience. The frequencies follow the plain winner; the biased winner learns and acts.
     const int n = layout_.neurons;
@@ -102,12 +106,17 @@ Wheels Cpnc::act(const Inputs& x) {
     }
     for (int j = 0; j < n; ++j) frequency_[j] += params_.conscience_beta * ((j == plain ? 1.0 : 0.0) - frequency_[j]);
     winner_ = biased;
+    d2 = distance2(v, winner_);
   } else {
-    winner_ = plain_winner(v);
+    winner_ = plain_winner(v, &d2);
   }
-  distance_ = std::sqrt(distance2(v, winner_));
+  distance_ = std::sqrt(d2);
+  return wheels_of(winner_);
+}
+
+Wheels Cpnc::wheels_of(int j) const {
   const double s = genes_[layout_.slope()];
-  return {sigmoid(s * genes_[layout_.second(winner_, 0)]) - 0.5, sigmoid(s * genes_[layout_.second(winner_, 1)]) - 0.5};
+  return {sigmoid(s * genes_[layout_.second(j, 0)]) - 0.5, sigmoid(s * genes_[layout_.second(j, 1)]) - 0.5};
 }
 
 double Cpnc::rate(int step) const { return params_.alpha0 * std::exp(-step / params_.tau); }

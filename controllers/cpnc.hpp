@@ -49,7 +49,9 @@ class Cpnc final : public Controller {
   // The input as the first layer sees it (unit length with normalise = unit); `zero` tells a zero input there.
   Inputs seen(const Inputs& x, bool& zero) const;
   double distance2(const Inputs& v, int j) const;
-  int plain_winner(const Inputs& v) const;
+  // The winner without conscience; with `distance2_out`, also its squared distance from v.
+  int plain_winner(const Inputs& v, double* distance2_out = nullptr) const;
+  Wheels wheels_of(int neuron) const;
 
   Layout layout_;
   ControllerParams params_;

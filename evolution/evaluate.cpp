@@ -68,7 +68,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   for (const int s : request.starts) {
     auto controller = kind.build(request.genes, params);
     const engine::Pose start = start_pose(maze_, s);
-    if (kind.learns()) {
+    if (kind.learns() && request.learn) {
       engine::EpisodeOptions learn = options_;
       learn.learn = true;
       learn.learn_step_offset = learning_offset(params, request.learning_steps);

@@ -46,6 +46,7 @@ struct EvalRequest {
   std::vector<int> starts;
   int own_start = 0;
   long long learning_steps = 0;    // A23 lifetime: learning steps the genome has lived through
+  bool learn = true;               // false: the frozen episode only, without the Interact #a before it
 };
 
 class Evaluator {

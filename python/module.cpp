@@ -400,27 +400,14 @@ PYBIND11_MODULE(evonav, m) {
       const evolution::Evaluator ev(maze, r.spec, o);
       tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
       arena.execute([&] {
+        // learn=True: Interact #a then #b from each start, as in evolution; learn=False: the frozen episodes only.
         tbb::parallel_for(std::size_t{0}, genomes.size(), [&](std::size_t i) {
           const auto& g = genomes[i].g;
-          const auto& kind = g.kind_ref();
-          double f1 = 0, f2 = 0;
-          if (learn && kind.learns()) {  // Interact #a then #b from each start, as in evolution
-            const auto e = ev.evaluate(kind, g.params, {g.genes, starts, starts.front()});
-            f1 = e.f1;
-            f2 = e.f2;
-          } else {
-            engine::World world(maze, r.spec);
-            for (int s : starts) {
-              auto c = kind.build(g.genes, g.params);
-              const auto res = engine::run_episode(world, evolution::start_pose(maze, s), *c, o);
-              f1 += res.f1;
-              f2 += res.f2;
-            }
-            f1 /= static_cast<double>(starts.size());
-            f2 /= static_cast<double>(starts.size());
-          }
-          f[2 * i] = f1;
-          f[2 * i + 1] = f2;
+          evolution::EvalRequest req{g.genes, starts, starts.front()};
+          req.learn = learn;
+          const auto e = ev.evaluate(g.kind_ref(), g.params, req);
+          f[2 * i] = e.f1;
+          f[2 * i + 1] = e.f2;
         });
       });
     }

@@ -57,7 +57,10 @@ int run(const Args& a) {
   const auto maze = load_maze_for(a.maze, robot);
   std::optional<evolution::TestLearn> test_learn;
   if (!a.test_learn.empty()) test_learn = evolution::test_learn_from_string(a.test_learn);
-  const auto training = load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot);
+  // The training maze is read only when the test's learning happens there.
+  const auto training = test_learn == evolution::TestLearn::training
+                            ? load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot)
+                            : maze;
   std::vector<evolution::Genome> genomes;
   for (const auto& path : a.genomes) genomes.push_back(evolution::load_genome(path));
   // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.

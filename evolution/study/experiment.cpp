@@ -179,6 +179,11 @@ std::vector<std::vector<double>> pretrained(const ExperimentConfig& c, const std
   return genes;
 }
 
+// The seed of adaptation run i of `name` (MODE-INIT); runs.csv lists it before the runs exist.
+std::uint64_t adaptation_seed(const ExperimentConfig& c, const std::string& name, int i) {
+  return stream_seed(c.seed, "adapt-" + name, static_cast<std::uint64_t>(i));
+}
+
 std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string& out) {
   std::vector<RunRef> refs;
   if (c.adaptation_runs == 0) return refs;
@@ -192,7 +197,7 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
         r.config.mode = m;
         r.config.maze = c.testing_maze;
         r.config.maze_file = c.testing_maze_file;
-        r.config.seed = stream_seed(c.seed, "adapt-" + name, static_cast<std::uint64_t>(i));
+        r.config.seed = adaptation_seed(c, name, i);
         r.config.name = fmt::format("adaptation/{}/run-{:02}", name, i);
         if (std::string(which) == "pretrained") r.config.initial = init;
         refs.push_back(std::move(r));
@@ -261,8 +266,7 @@ std::string runs_index(const ExperimentConfig& c, const std::string& out) {
       for (const char* which : {"pretrained", "random"}) {
         const std::string name = fmt::format("{}-{}", to_string(m), which);
         for (int i = 1; i <= c.adaptation_runs; ++i) {
-          csv += fmt::format("adaptation,{},{},{},{}\n", name, i,
-                             stream_seed(c.seed, "adapt-" + name, static_cast<std::uint64_t>(i)),
+          csv += fmt::format("adaptation,{},{},{},{}\n", name, i, adaptation_seed(c, name, i),
                              fs::relative(run_dir((fs::path(out) / "adaptation").string(), name, i), out).generic_string());
         }
       }
