@@ -41,6 +41,12 @@ class FfncKind final : public ControllerKind {
   std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
     return std::make_unique<Ffnc>(genes, p);
   }
+  ControllerParams used_params(const ControllerParams& p) const override {
+    ControllerParams used;  // the hidden layer's size and any extension parameters; the Kohonen ones are unused
+    used.neurons = p.neurons;
+    used.extra = p.extra;
+    return used;
+  }
 };
 
 }  // namespace

@@ -94,6 +94,9 @@ class ControllerKind {
   virtual bool crossover(const ControllerParams&, CrossoverCall&, CrossoverOps&) const { return false; }
   // Checks the parameters; throws std::invalid_argument naming the offending one.
   virtual void check(const ControllerParams& p) const;
+  // The parameters with every one this kind ignores at its default, so that two runs of the kind that differ only
+  // in ignored parameters (an FFNC run of a CPNC-only switch) have equal configs (default: all are used).
+  virtual ControllerParams used_params(const ControllerParams& p) const { return p; }
 };
 
 // Kinds by name. The built-in `cpnc` and `ffnc` are always present.

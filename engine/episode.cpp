@@ -27,6 +27,14 @@ OnContact on_contact_from_string(const std::string& s) {
   throw std::invalid_argument("on_contact '" + s + "' is unknown (allowed: end, stop)");
 }
 
+std::string to_string(F1Speed v) { return v == F1Speed::abs ? "abs" : "forward"; }
+
+F1Speed f1_speed_from_string(const std::string& s) {
+  if (s == "abs") return F1Speed::abs;
+  if (s == "forward") return F1Speed::forward;
+  throw std::invalid_argument("f1_speed '" + s + "' is unknown (allowed: abs, forward)");
+}
+
 std::string event_text(const StepRecord& r) {
   std::string e;
   const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
@@ -77,6 +85,7 @@ const TargetField& EpisodeStepper::targets() const { return parts_->targets; }
 void EpisodeStepper::reset(const Pose& start) {
   world_.place(start);
   parts_->targets.reset();
+  wheel_left_ = wheel_right_ = 0.0;
   steps_ = 0;
   done_ = false;
 }
@@ -91,13 +100,21 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
   Step s;
   s.wheel_left = std::clamp(wheel_left, -spec.max_wheel, spec.max_wheel);
   s.wheel_right = std::clamp(wheel_right, -spec.max_wheel, spec.max_wheel);
+  if (spec.motor == MotorModel::ramp) {  // A30: each wheel moves towards its command by at most max_change
+    const double m = spec.motor_max_change;
+    s.wheel_left = wheel_left_ + std::clamp(s.wheel_left - wheel_left_, -m, m);
+    s.wheel_right = wheel_right_ + std::clamp(s.wheel_right - wheel_right_, -m, m);
+  }
   const double wl = s.wheel_left, wr = s.wheel_right;
   const Pose before = world_.pose();
   s.collided = world_.step(wl, wr);
   ++steps_;
+  wheel_left_ = wl;
+  wheel_right_ = wr;
   if (s.collided) {
     if (options_.on_contact == OnContact::stop) {  // A29: stay, count the step, go on
       world_.put_back(before);
+      wheel_left_ = wheel_right_ = 0.0;  // blocked: the wheels stand
     } else {
       s.moved = mazes::distance(before.position(), world_.pose().position());
       s.end = EndReason::collision;
@@ -109,7 +126,8 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     const double scale = parts_->speed_scale;
     s.moved = std::abs(spec.wheel_radius * (wl + wr) / 2.0) * spec.dt;
     const double ir_max = *std::max_element(x_.begin(), x_.begin() + kSensorPlaces);
-    s.f1_term = std::abs(wl + wr) * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - ir_max);
+    const double v = options_.f1_speed == F1Speed::abs ? std::abs(wl + wr) : std::max(0.0, wl + wr);
+    s.f1_term = v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - ir_max);
     s.touched = targets.update(world_.pose().position());
     s.f2_term = s.touched > 0 ? options_.target_score : 1.0 / (1.0 + targets.nearest_distance(world_.pose().position()));
     if (s.touched > 0 && options_.stop_on_touch) {

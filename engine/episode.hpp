@@ -32,6 +32,14 @@ std::string to_string(OnContact v);
 // "end" or "stop"; throws std::invalid_argument otherwise.
 OnContact on_contact_from_string(const std::string& s);
 
+// F1's speed term V (paper 3.4: "the sum of the wheel speeds (forward or backward)").
+enum class F1Speed {
+  abs,      // |wL + wR| (the paper's words; SPEC 4)
+  forward,  // max(0, wL + wR): a labelled deviation that does not reward reversing
+};
+std::string to_string(F1Speed v);
+F1Speed f1_speed_from_string(const std::string& s);  // throws std::invalid_argument naming the allowed values
+
 struct EpisodeOptions {
   int max_steps = 200;
   bool learn = false;           // Interact #a: call the controller's learning hook every step
@@ -40,6 +48,7 @@ struct EpisodeOptions {
   double target_score = 50.0;   // H
   OnContact on_contact = OnContact::end;  // A29 switch
   int learn_step_offset = 0;    // A23 lifetime: learning step j of this episode is step offset + j of the life
+  F1Speed f1_speed = F1Speed::abs;
 };
 
 enum class EndReason { budget, collision, reached };
@@ -48,7 +57,7 @@ std::string to_string(EndReason reason);
 struct StepRecord {
   int step = 0;        // 0 is the start pose; step j is the pose after the j-th move
   Pose pose;
-  double wheel_left = 0.0, wheel_right = 0.0;  // clamped commands of this step
+  double wheel_left = 0.0, wheel_right = 0.0;  // wheel speeds of this step (the clamped commands when instant)
   double f1_term = 0.0, f2_term = 0.0;
   int controller_class = -1;                   // e.g. the winning Kohonen neuron
   controllers::Inputs inputs{};                // sensor values read before this step's move
@@ -100,7 +109,7 @@ class EpisodeStepper {
   // The 16 sensor values at the current pose; the next advance() scores I from them.
   const controllers::Inputs& sense();
   struct Step {
-    double wheel_left = 0.0, wheel_right = 0.0;  // clamped
+    double wheel_left = 0.0, wheel_right = 0.0;  // the wheel speeds of this step: clamped commands (A30 instant) or ramped
     double f1_term = 0.0, f2_term = 0.0;
     bool collided = false;
     int touched = 0;          // targets touched by this step
@@ -121,6 +130,7 @@ class EpisodeStepper {
   struct Parts;
   std::unique_ptr<Parts> parts_;
   controllers::Inputs x_{};
+  double wheel_left_ = 0.0, wheel_right_ = 0.0;  // A30 ramp: the speeds of the last step (0 at rest)
   int steps_ = 0;
   bool done_ = false;
 };

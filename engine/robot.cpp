@@ -30,6 +30,14 @@ TargetSensing target_sensing_from_string(const std::string& s) {
   throw std::invalid_argument("target_sensing '" + s + "' is unknown (allowed: per_cone, global_nearest)");
 }
 
+std::string to_string(MotorModel v) { return v == MotorModel::instant ? "instant" : "ramp"; }
+
+MotorModel motor_model_from_string(const std::string& s) {
+  if (s == "instant") return MotorModel::instant;
+  if (s == "ramp") return MotorModel::ramp;
+  throw std::invalid_argument("motor '" + s + "' is unknown (allowed: instant, ramp)");
+}
+
 namespace {
 
 // Angles are read to a nanodegree, so files of versions that stored degrees converted back from radians
@@ -41,7 +49,7 @@ double degrees(double v) { return std::round(v * 1e9) / 1e9; }
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
   f.only({"radius", "wheel_radius", "axle", "max_wheel", "dt", "sensors", "ir_range", "ir_span_deg", "ir_rays",
-          "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "comment"});
+          "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "motor", "motor_max_change", "comment"});
   RobotSpec s;
   s.radius = f.number_or("radius", s.radius, 0.1, 100.0);
   s.wheel_radius = f.number_or("wheel_radius", s.wheel_radius, 0.01, 100.0);
@@ -60,6 +68,12 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
     f.fail("target_sensing", e.what());
   }
   s.touch_radius = f.number_or("touch_radius", s.radius, 0.0, 1000.0);  // A27: default R of this spec
+  try {
+    s.motor = motor_model_from_string(f.string_or("motor", to_string(s.motor)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("motor", e.what());
+  }
+  s.motor_max_change = f.number_or("motor_max_change", s.motor_max_change, 1e-6, 1000.0);
   if (f.has("sensors")) {
     const auto& arr = f.require("sensors");
     if (!arr.is_array() || arr.size() != kSensorPlaces) {
@@ -97,6 +111,11 @@ nlohmann::json to_json(const RobotSpec& s) {
   j["target_occlusion"] = s.target_occlusion;
   j["target_sensing"] = to_string(s.target_sensing);
   j["touch_radius"] = s.touch_radius;
+  // A30 fields only off the default, so the files (and config hashes) of the instant motor keep their bytes.
+  if (s.motor != MotorModel::instant) {
+    j["motor"] = to_string(s.motor);
+    j["motor_max_change"] = s.motor_max_change;
+  }
   return j;
 }
 

@@ -25,6 +25,12 @@ enum class TargetSensing {
   global_nearest,  // only the nearest remaining target overall (from the centre), in whichever cones hold it
 };
 
+// A30: how the wheels follow their commands.
+enum class MotorModel {
+  instant,  // each step's commands are the wheel speeds of that step (SPEC 2)
+  ramp,     // bounded acceleration: a wheel's speed changes by at most motor_max_change per step (from rest)
+};
+
 struct RobotSpec {
   double radius = 2.75;        // body disc (Khepera: 5.5 cm diameter)
   double wheel_radius = 1.0;
@@ -41,6 +47,8 @@ struct RobotSpec {
   bool target_occlusion = false;  // A4 switch: walls hide targets when true
   TargetSensing target_sensing = TargetSensing::per_cone;  // A28 switch
   double touch_radius = 2.75;  // A5, A27: a target is touched within this distance of the centre (default R)
+  MotorModel motor = MotorModel::instant;  // A30 switch
+  double motor_max_change = 0.25;          // rad/s per control step (ramp): full forward to full reverse in 4 steps
 
   static std::array<SensorPlace, kSensorPlaces> default_places();
 
@@ -49,6 +57,9 @@ struct RobotSpec {
 };
 
 std::string to_string(TargetSensing v);
+std::string to_string(MotorModel v);
+// "instant" or "ramp"; throws std::invalid_argument otherwise.
+MotorModel motor_model_from_string(const std::string& s);
 // "per_cone" or "global_nearest"; throws std::invalid_argument otherwise.
 TargetSensing target_sensing_from_string(const std::string& s);
 

@@ -47,6 +47,7 @@ engine::EpisodeOptions EvolutionConfig::episode_options() const {
   o.max_steps = max_steps;
   o.target_score = target_score;
   o.on_contact = on_contact;
+  o.f1_speed = f1_speed;
   return o;
 }
 

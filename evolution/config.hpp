@@ -35,6 +35,7 @@ struct EvolutionConfig {
   StartAssignment starts = StartAssignment::inherit;  // A15 switch
   bool reevaluate_survivors = false;    // A19 switch
   engine::OnContact on_contact = engine::OnContact::end;  // A29 switch
+  engine::F1Speed f1_speed = engine::F1Speed::abs;        // labelled deviation: abs is the paper's F1
   std::uint64_t seed = 1;
   std::string name = "run";             // label written into the origin of saved genomes
   std::string maze_file = "mazes/training.json";

@@ -33,6 +33,8 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["starts"] = c.starts == StartAssignment::inherit ? "inherit" : "all";
   j["reevaluate_survivors"] = c.reevaluate_survivors;
   j["on_contact"] = engine::to_string(c.on_contact);
+  // Written only off the paper's F1, so the files (and config hashes) of the paper's F1 keep their bytes.
+  if (c.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(c.f1_speed);
   j["seed"] = c.seed;
   j["name"] = c.name;
   j["maze_file"] = c.maze_file;
@@ -46,7 +48,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   const JsonFields f(j, file);
   f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
           "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
-          "target_score", "starts", "reevaluate_survivors", "on_contact", "seed", "name", "maze_file", "maze", "robot", "version",
+          "target_score", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze", "robot", "version",
           "initial", "comment"});
   c.controller = f.string_or("controller", c.controller);
   if (f.has("mode")) {
@@ -84,6 +86,11 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   } catch (const std::invalid_argument& e) {
     f.fail("on_contact", e.what());
   }
+  try {
+    c.f1_speed = engine::f1_speed_from_string(f.string_or("f1_speed", engine::to_string(c.f1_speed)));
+  } catch (const std::invalid_argument& e) {
+    f.fail("f1_speed", e.what());
+  }
   c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
@@ -114,6 +121,36 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file) {
   const EvolutionConfig defaults;
   return config_from_json(j, file, defaults);
+}
+
+std::string config_hash(const EvolutionConfig& c) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : to_json(c).dump()) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+Environment environment_of(const EvolutionConfig& c) {
+  Environment e;
+  e.robot = c.robot;
+  e.on_contact = c.on_contact;
+  e.f1_speed = c.f1_speed;
+  e.max_steps = c.max_steps;
+  e.target_score = c.target_score;
+  e.training_maze = c.maze_file;
+  e.config_hash = config_hash(c);
+  return e;
+}
+
+engine::EpisodeOptions episode_options(const Environment& e) {
+  engine::EpisodeOptions o;
+  o.max_steps = e.max_steps;
+  o.target_score = e.target_score;
+  o.on_contact = e.on_contact;
+  o.f1_speed = e.f1_speed;
+  return o;
 }
 
 }  // namespace evonav::evolution

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "evolution/config.hpp"
+#include "evolution/genome.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -15,4 +16,11 @@ nlohmann::json to_json(const EvolutionConfig& c);
 // A "maze" object is used as is; otherwise "maze_file" is loaded.
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file);  // on top of the defaults
+// 16 hex digits of FNV-1a over the config's JSON text: equal configs (seed included) have equal hashes. Studies cache
+// runs by it, and genome files name their run's config by it.
+std::string config_hash(const EvolutionConfig& c);
+// The environment a run's genomes are evolved in (robot, episode readings, maze file, config hash).
+Environment environment_of(const EvolutionConfig& c);
+// The training episode options of a genome's environment (max_steps, H, on_contact, f1_speed).
+engine::EpisodeOptions episode_options(const Environment& e);
 }  // namespace evonav::evolution

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "controllers/kind.hpp"
+#include "engine/episode.hpp"
+#include "engine/robot.hpp"
 #include "evolution/random.hpp"
 
 #include <cstdint>
@@ -25,6 +27,19 @@ struct Origin {
   int start = -1;  // index of the start point the genome was evaluated from
 };
 
+// The robot and the episode readings a genome was evolved under, so that `test`, `drive` and `render` run it in the
+// world it learnt (a genome evolved with walls occluding targets is tested with occlusion). Saved genome files
+// carry it; the members of population.json and front.json take it from their run's config.json.
+struct Environment {
+  engine::RobotSpec robot;
+  engine::OnContact on_contact = engine::OnContact::end;
+  engine::F1Speed f1_speed = engine::F1Speed::abs;
+  int max_steps = 200;
+  double target_score = 50.0;
+  std::string training_maze;  // the run's maze_file
+  std::string config_hash;    // config_hash() of the run's config
+};
+
 struct Genome {
   std::string kind;
   controllers::ControllerParams params;
@@ -33,6 +48,7 @@ struct Genome {
   std::optional<Origin> origin;
   // A23 lifetime: Kohonen learning steps the genome has already lived through (0 for a new genome).
   long long learning_steps = 0;
+  std::optional<Environment> environment;
 
   const controllers::ControllerKind& kind_ref() const;
 };

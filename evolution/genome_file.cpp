@@ -50,6 +50,16 @@ nlohmann::json to_json(const Genome& g) {
                    {"seed", g.origin->seed},
                    {"start", g.origin->start}};
   }
+  if (g.environment) {
+    const auto& e = *g.environment;
+    j["environment"] = {{"robot", engine::to_json(e.robot)},
+                        {"on_contact", engine::to_string(e.on_contact)},
+                        {"f1_speed", engine::to_string(e.f1_speed)},
+                        {"max_steps", e.max_steps},
+                        {"target_score", e.target_score},
+                        {"training_maze", e.training_maze},
+                        {"config_hash", e.config_hash}};
+  }
   return j;
 }
 
@@ -106,7 +116,7 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
 
 Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
-  f.only({"kind", "params", "slope", "genes", "objectives", "origin", "learning_steps"});
+  f.only({"kind", "params", "slope", "genes", "objectives", "origin", "learning_steps", "environment"});
   Genome g;
   g.kind = f.string("kind");
   if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
@@ -141,6 +151,27 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
     origin.start = static_cast<int>(o.integer_or("start", -1, -1, 1'000'000));
     g.origin = origin;
   }
+  if (f.has("environment")) {
+    const JsonFields o = f.object("environment");
+    o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "training_maze", "config_hash"});
+    Environment e;
+    if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
+    try {
+      e.on_contact = engine::on_contact_from_string(o.string_or("on_contact", "end"));
+    } catch (const std::invalid_argument& ex) {
+      o.fail("on_contact", ex.what());
+    }
+    try {
+      e.f1_speed = engine::f1_speed_from_string(o.string_or("f1_speed", "abs"));
+    } catch (const std::invalid_argument& ex) {
+      o.fail("f1_speed", ex.what());
+    }
+    e.max_steps = static_cast<int>(o.integer_or("max_steps", e.max_steps, 1, 1000000));
+    e.target_score = o.number_or("target_score", e.target_score, 0.0, 1e9);
+    e.training_maze = o.string_or("training_maze", "");
+    e.config_hash = o.string_or("config_hash", "");
+    g.environment = e;
+  }
   return g;
 }
 
@@ -151,7 +182,7 @@ std::string genome_text(const Genome& g) {
   const nlohmann::json j = to_json(g);
   std::string out = "{\n";
   bool first = true;
-  for (const char* key : {"kind", "params", "slope", "objectives", "origin", "learning_steps", "genes"}) {
+  for (const char* key : {"kind", "params", "slope", "objectives", "origin", "learning_steps", "environment", "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

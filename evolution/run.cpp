@@ -86,8 +86,12 @@ void write_final(const std::string& dir, const Evolution& evo) {
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
   io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
-  save_genome(path_in(dir, "best_f1.json"), evo.genome_of(evo.population()[evo.best(false)]));
-  save_genome(path_in(dir, "best_f2.json"), evo.genome_of(evo.population()[evo.best(true)]));
+  // Standalone genome files carry the run's environment (population.json and front.json have config.json beside them).
+  for (const bool f2 : {false, true}) {
+    auto g = evo.genome_of(evo.population()[evo.best(f2)]);
+    g.environment = environment_of(evo.config());
+    save_genome(path_in(dir, f2 ? "best_f2.json" : "best_f1.json"), g);
+  }
 }
 
 bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
@@ -97,7 +101,7 @@ bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
   auto last = clock::now();
   while (!evo.done()) {
     const auto rec = evo.step();
-    io::append_file(gen_csv, rows_text(evo.generation(), rec));
+    if (hooks.log_evaluations) io::append_file(gen_csv, rows_text(evo.generation(), rec));
     io::append_file(sum_csv, summary_text(rec.summary, clustering_columns));
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
     const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();

@@ -35,6 +35,8 @@ struct RunHooks {
   // always at a stop and at the end). A kill loses at most these seconds of work: the resume cuts the CSVs back to
   // the checkpoint and replays the generations after it, which gives the same bytes. 0 checkpoints every generation.
   double checkpoint_seconds = 5.0;
+  // false (a study's `log: summary`): generations.csv keeps its header only, without a row per evaluation.
+  bool log_evaluations = true;
 };
 
 // Starts a new run in `dir` (created if missing; refused if it already holds a run or is a file).

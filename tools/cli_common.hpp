@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,21 @@ std::unique_ptr<tbb::global_control> limit_threads(int threads);
 // "P1+P2" -> phase-1 and phase-2 generations.
 std::pair<int, int> parse_generations(const std::string& text);
 
+// One progress line on a terminal, rewritten in place and cleared to its end.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool tty) : tty_(tty) {}
+  void show(const std::string& text) {
+    if (tty_) std::cerr << "\r" << text << "\x1b[K" << std::flush;
+  }
+  void done() {
+    if (tty_) std::cerr << "\n";
+  }
+
+ private:
+  bool tty_;
+};
+
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
 std::string clock_text(double seconds);
 
@@ -81,5 +97,7 @@ void add_config_defaults_command(CLI::App& config, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
 void add_maze_render_command(CLI::App& maze, Runner& run);
 void add_experiment_command(CLI::App& app, Runner& run);
+void add_test_command(CLI::App& app, Runner& run);
+void add_study_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

@@ -7,6 +7,7 @@
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/experiment_common.hpp"
 #include "tools/renderer.hpp"
 
 #include <fmt/format.h>
@@ -31,75 +32,11 @@ namespace fs = std::filesystem;
 namespace {
 
 
-// `each(i, n)` is called before item i of n (progress, and a chance to stop).
-using Each = std::function<void(std::size_t, std::size_t)>;
-
-void draw_path_figures(const study::ExperimentConfig& c, const study::ExperimentResults& r, const std::string& out,
-                       std::vector<study::ReportFigure>& figures, const Each& each) {
-  for (std::size_t i = 0; i < r.path_figures.size(); ++i) {
-    each(i, r.path_figures.size());
-    const auto& pf = r.path_figures[i];
-    const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
-    const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
-    engine::EpisodeOptions o = c.run.episode_options();
-    o.record = true;
-    o.max_steps = pf.testing ? c.test_steps : c.run.max_steps;
-    o.stop_on_touch = pf.testing;
-    const auto start = evolution::start_pose(maze, pf.start);
-    render::PathSpec p;
-    p.label = g.origin ? g.origin->run : g.kind;
-    // Training figures replay the scored episode; the test is the generalisation test's episode (A26).
-    p.episode = pf.testing ? evolution::test_genome(g, maze, start, o, c.run.maze, c.run.episode_options(), c.run.robot,
-                                                    c.test_learn)
-                           : evolution::run_genome(g, maze, c.run.robot, start, o, evolution::scored_after_learning(g));
-    p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
-    if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0) p.colour = render::PathColour::time;
-    render::FigureOptions fo;
-    fo.robot_radius = c.run.robot.radius;
-    fo.title = pf.title;
-    fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
-                             p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
-    fs::create_directories(fs::path(out) / "figures");
-    draw_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
-    figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
-  }
-}
-
-void draw_charts(const study::ExperimentConfig& c, const std::string& out, bool gnuplot,
-                 std::vector<study::ReportFigure>& figures, const Each& each) {
-  const fs::path dir = fs::path(out) / "figures";
-  fs::create_directories(dir);
-  const auto has_series = [&](const std::string& name) { return fs::exists(fs::path(out) / "series" / name); };
-  const auto plans = study::chart_plan(c, has_series);
-  for (std::size_t i = 0; i < plans.size(); ++i) {
-    each(i, plans.size());
-    const auto& plan = plans[i];
-    render::ChartSpec spec;
-    spec.kind = plan.kind == study::ChartKind::boxes     ? render::ChartKind::boxes
-                : plan.kind == study::ChartKind::scatter ? render::ChartKind::scatter
-                                                         : render::ChartKind::lines;
-    spec.title = plan.title;
-    spec.xlabel = plan.xlabel;
-    spec.ylabel = plan.ylabel;
-    spec.png = plan.png;
-    spec.unit_y = plan.unit_y;
-    for (const auto& s : plan.series) spec.series.push_back({s.csv, s.label, s.colour, s.outliers});
-    const auto script = (dir / (spec.png.substr(0, spec.png.size() - 4) + ".gp")).string();
-    render::write_chart_script(spec, script);
-    bool drawn = false;
-    if (gnuplot) {
-      drawn = render::run_gnuplot(script);
-      if (!drawn) fs::remove(dir / spec.png);
-    }
-    figures.push_back({"figures/" + spec.png, plan.title, drawn});
-  }
-}
-
 struct Args {
   std::string preset = "paper", out, config, generations;
   int runs = 0, adaptation_runs = -1, threads = 0;
   std::optional<std::uint64_t> seed;
-  bool quiet = false, no_figures = false;
+  bool quiet = false, no_figures = false, no_suite = false;
 };
 
 void check(const Args& a) {
@@ -112,11 +49,7 @@ void check(const Args& a) {
 }
 
 study::ExperimentConfig experiment_config(const Args& a) {
-  auto c = study::experiment_preset(a.preset);
-  c.run.maze_file = default_maze("training");
-  c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
-  c.testing_maze_file = default_maze("testing");
-  c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
+  auto c = bundled_experiment(a.preset, !a.no_suite);
   if (!a.config.empty()) c = study::experiment_from_json(io::read_json_file(a.config), a.config, c);
   if (a.runs != 0) c.runs = a.runs;
   if (!a.generations.empty()) std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a.generations);
@@ -125,21 +58,6 @@ study::ExperimentConfig experiment_config(const Args& a) {
   evolution::validate(c.run, "experiment run template");
   return c;
 }
-
-// One progress line on a terminal, rewritten in place and cleared to its end.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool tty) : tty_(tty) {}
-  void show(const std::string& text) {
-    if (tty_) std::cerr << "\r" << text << "\x1b[K" << std::flush;
-  }
-  void done() {
-    if (tty_) std::cerr << "\n";
-  }
-
- private:
-  bool tty_;
-};
 
 int interrupted(const char* what) {
   const int sig = stop_signal();
@@ -231,6 +149,7 @@ void add_experiment_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--config", a->config, "JSON overriding any experiment field (see experiment.json of a run)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_flag("--no-figures", a->no_figures, "skip path figures and charts (tables and report only)");
+  cmd->add_flag("--no-suite", a->no_suite, "test the controllers in the testing maze only, not in the generalisation suite (mazes/suite)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   bind(cmd, runner, a, check, run);
 }

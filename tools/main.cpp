@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   maze->require_subcommand(1);
   add_maze_render_command(*maze, run);
   add_experiment_command(app, run);
+  add_test_command(app, run);
+  add_study_command(app, run);
   std::string names;
   bool known = false;
   for (const auto* sub : app.get_subcommands({})) {

@@ -1,6 +1,7 @@
 #include "evolution/study/analysis.hpp"
 
 #include "evolution/evaluate.hpp"
+#include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/study/figure_plan.hpp"
@@ -128,6 +129,7 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
       for (const auto& r : refs) {
         if (r.case_name != name) continue;
         for (auto& g : read_genomes(r.dir + "/front.json")) {
+          g.environment = environment_of(r.config);
           fronts += fmt::format("{},{},{}\n", r.index, number(g.objectives->f1), number(g.objectives->f2));
           pool.push_back({std::move(g), r.index});
         }
@@ -152,17 +154,27 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
 }
 
 std::vector<TestedController> generalisation_test(const ExperimentConfig& c, const std::string& out,
-                                                  const std::vector<Candidate>& candidates) {
-  // SPEC 4: from the testing maze's start, test_steps, success = touch; learning before it as A26 says.
-  engine::EpisodeOptions test = c.run.episode_options();
-  test.max_steps = c.test_steps;
-  test.stop_on_touch = true;
+                                                  const std::vector<Candidate>& candidates,
+                                                  std::vector<ReachRow>* maze_reach) {
+  // SPEC 4: from the testing maze's start, test_steps, success = touch; learning before it as A26 says. The suite's
+  // mazes are tested the same way, from each of their starts (tables/suite.csv).
+  std::vector<TrialGenome> genomes;
+  for (const auto& cand : candidates) genomes.push_back({cand.genome_file, cand.genome});
+  std::vector<TrialMaze> mazes{{c.testing_maze_file, c.testing_maze, {0}, std::nullopt}};
+  for (std::size_t i = 0; i < c.suite.size(); ++i) mazes.push_back({c.suite_files[i], c.suite[i], {}, std::nullopt});
+  TrialOptions options;
+  options.steps = c.test_steps;
+  options.learn = c.test_learn;
+  options.training_maze = c.run.maze;
+  const auto trials = run_trials(genomes, mazes, options);
+  const auto rows = reach_summary(genomes, mazes, trials);
+  write((fs::path(out) / "tables" / "suite.csv").string(), reach_csv(rows));
+  if (maze_reach) *maze_reach = rows;
   std::vector<TestedController> tested(candidates.size());
   tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
     const auto& cand = candidates[i];
     const auto& g = cand.genome;
-    const auto e = test_genome(g, c.testing_maze, start_pose(c.testing_maze, 0), test, c.run.maze,
-                               c.run.episode_options(), c.run.robot, c.test_learn);
+    const auto& e = trials[i * (trials.size() / candidates.size())].episode;  // the testing maze comes first
     // The scored training episode, replayed, for its clustering figures.
     const int own = g.origin && g.origin->start >= 0 ? g.origin->start : 0;
     const auto scored = run_genome(g, c.run.maze, c.run.robot, start_pose(c.run.maze, own), c.run.episode_options(),
@@ -336,7 +348,7 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
   step("combined fronts");
   const auto candidates = collect_candidates(c, out);
   step("generalisation test");
-  res.tested = generalisation_test(c, out, candidates);
+  res.tested = generalisation_test(c, out, candidates, &res.maze_reach);
   for (const auto& t : res.tested) {
     auto& [n, reached] = res.reached[t.case_name];
     ++n;

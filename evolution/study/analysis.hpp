@@ -6,6 +6,8 @@
 #include "engine/episode.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/study/experiment.hpp"
+#include "evolution/study/interrupted.hpp"
+#include "evolution/study/trials.hpp"
 #include "evolution/study/statistics.hpp"
 
 #include <functional>
@@ -61,6 +63,7 @@ struct ExperimentResults {
   std::map<std::string, double> adaptation_final_reach;  // "moop-pretrained" -> median reached fraction at the end
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;
+  std::vector<ReachRow> maze_reach;  // reach per case and maze: the testing maze and the suite (tables/suite.csv)
 };
 
 // A controller that goes to the testing maze, with where it came from.
@@ -80,8 +83,10 @@ std::map<evolution::Mode, CaseTable> analyse_table1(const ExperimentConfig& c, c
 // Combined fronts (moop) and the best of each soop run, saved under OUT/genomes: the controllers to test.
 std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::string& out);
 // The generalisation test (SPEC 4, A26) of every candidate, with its clustering figures; writes the tables.
+// `maze_reach` (optional) receives the reach per case and maze.
 std::vector<TestedController> generalisation_test(const ExperimentConfig& c, const std::string& out,
-                                                  const std::vector<Candidate>& candidates);
+                                                  const std::vector<Candidate>& candidates,
+                                                  std::vector<ReachRow>* maze_reach = nullptr);
 // Medians of the clustering of the tested controllers per case; writes the tables and the class-usage series.
 std::map<std::string, CaseClustering> analyse_clustering(const std::vector<TestedController>& tested,
                                                          const std::string& out);
@@ -94,9 +99,6 @@ void analyse_adaptation(const ExperimentConfig& c, const std::string& out, Exper
 
 // All of the above, in order; `progress` (optional) hears each step's name before it starts, and `should_stop`
 // (optional) is polled between steps: true throws Interrupted.
-struct Interrupted : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::string& out,
                                      const AnalysisProgress& progress = {},
                                      const std::function<bool()>& should_stop = {});

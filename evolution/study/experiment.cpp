@@ -73,6 +73,11 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   j["run"] = evolution::to_json(c.run);
   j["testing_maze_file"] = c.testing_maze_file;
   if (!c.testing_maze.name.empty()) j["testing_maze"] = mazes::to_json(c.testing_maze);
+  if (!c.suite_files.empty()) {
+    j["suite_files"] = c.suite_files;
+    j["suite"] = nlohmann::json::array();
+    for (const auto& m : c.suite) j["suite"].push_back(mazes::to_json(m));
+  }
   j["test_steps"] = c.test_steps;
   j["test_learn"] = to_string(c.test_learn);
   j["adaptation_runs"] = c.adaptation_runs;
@@ -83,7 +88,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
 
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const io::JsonFields f(j, file);
-  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "test_steps", "test_learn",
+  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files", "suite", "test_steps", "test_learn",
           "adaptation_runs", "adaptation_controller", "adaptation_modes", "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
@@ -124,6 +129,21 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   } else if (c.testing_maze.name.empty() || f.has("testing_maze_file")) {
     c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   }
+  if (f.has("suite_files")) {
+    c.suite_files = strings("suite_files");
+    c.suite.clear();
+    if (f.has("suite")) {
+      const auto& arr = f.require("suite");
+      if (!arr.is_array() || arr.size() != c.suite_files.size()) {
+        f.fail("suite", fmt::format("expected an array of {} mazes, one per suite_files entry", c.suite_files.size()));
+      }
+      for (std::size_t i = 0; i < arr.size(); ++i) {
+        c.suite.push_back(mazes::parse_maze(arr[i], fmt::format("{}: suite[{}]", file, i), c.run.robot.radius));
+      }
+    } else {
+      for (const auto& m : c.suite_files) c.suite.push_back(mazes::load_maze(m, c.run.robot.radius));
+    }
+  }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   try {
     c.test_learn = test_learn_from_string(f.string_or("test_learn", to_string(c.test_learn)));
@@ -146,6 +166,7 @@ std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& 
       for (int i = 1; i <= c.runs; ++i) {
         RunRef r{name, i, run_dir((fs::path(out) / "runs").string(), name, i), c.run};
         r.config.controller = k;
+        if (const auto* kind = controllers::KindRegistry::instance().find(k)) r.config.params = kind->used_params(c.run.params);
         r.config.mode = m;
         r.config.seed = stream_seed(c.seed, name, static_cast<std::uint64_t>(i));
         r.config.name = fmt::format("{}/run-{:02}", name, i);
@@ -207,7 +228,9 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
   return refs;
 }
 
-bool run_all(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
+}  // namespace
+
+bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
   std::atomic<int> done{0};
   std::atomic<bool> stopped{false};
   std::mutex mu;
@@ -234,6 +257,7 @@ bool run_all(const std::vector<RunRef>& refs, const std::string& stage, const Ex
     }
     RunHooks rh;
     rh.should_stop = hooks.should_stop;
+    rh.log_evaluations = hooks.log_evaluations;
     rh.on_generation = [&](const Evolution&, const Summary&) {
       std::lock_guard lock(mu);
       report();
@@ -251,8 +275,6 @@ bool run_all(const std::vector<RunRef>& refs, const std::string& stage, const Ex
   });
   return !stopped;
 }
-
-}  // namespace
 
 // OUT/runs.csv: every run of the experiment with its seed and folder, for joining the per-run files.
 std::string runs_index(const ExperimentConfig& c, const std::string& out) {
@@ -293,8 +315,8 @@ bool run_experiment(const ExperimentConfig& c, const std::string& out, const Exp
     io::write_file_atomic(path, text);
   }
   io::write_file_atomic((fs::path(out) / "runs.csv").string(), runs_index(c, out));
-  if (!run_all(training_runs(c, out), "training", hooks)) return false;
-  return run_all(adaptation_runs(c, out), "adaptation", hooks);
+  if (!run_runs(training_runs(c, out), "training", hooks)) return false;
+  return run_runs(adaptation_runs(c, out), "adaptation", hooks);
 }
 
 std::map<std::string, std::vector<double>> read_summary(const std::string& dir) {

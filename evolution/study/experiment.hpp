@@ -23,6 +23,10 @@
 
 namespace evonav::study {
 
+// The bundled generalisation suite: mazes/suite/NAME.json for each name (mazes/README.md describes them).
+inline const std::vector<std::string> kSuiteMazes = {"testing-corridor15", "testing-mirrored", "l-corridor", "zigzag",
+                                                     "cross", "doorway-room", "open-wall"};
+
 struct ExperimentConfig {
   std::string preset = "paper";
   int runs = 30;
@@ -32,6 +36,9 @@ struct ExperimentConfig {
   evolution::EvolutionConfig run;                // template of every training run (maze = training)
   std::string testing_maze_file = "mazes/testing.json";
   mazes::Maze testing_maze;
+  // The generalisation suite (issue 16): more mazes the tested controllers meet, reported beside the testing maze.
+  std::vector<std::string> suite_files;  // empty: no suite
+  std::vector<mazes::Maze> suite;         // loaded from suite_files (and embedded in experiment.json)
   int test_steps = 500;               // A7: budget of the test-maze evaluation
   evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
   int adaptation_runs = 10;           // per (mode, initial population); 0 skips the adaptation study
@@ -64,7 +71,13 @@ struct ExperimentProgress {
 struct ExperimentHooks {
   std::function<void(const ExperimentProgress&)> on_progress;  // after every generation of any run
   std::function<bool()> should_stop;
+  bool log_evaluations = true;  // RunHooks::log_evaluations of every run
 };
+
+// Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.
+bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks);
+// OUT/runs.csv of an experiment: every run with its seed and folder.
+std::string runs_index(const ExperimentConfig& c, const std::string& out);
 
 // Runs (or continues) every run of the experiment in `out`; returns false if should_stop ended it early.
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks = {});

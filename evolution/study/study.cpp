@@ -1,0 +1,365 @@
+#include "evolution/study/study.hpp"
+
+#include "evolution/config_file.hpp"
+#include "evolution/run.hpp"
+#include "evolution/study/report.hpp"
+#include "evolution/study/statistics.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <set>
+
+namespace evonav::study {
+
+namespace fs = std::filesystem;
+using evolution::Mode;
+using io::InputError;
+using io::JsonFields;
+using io::number;
+
+namespace {
+
+// Seconds of CPU per control step of a whole run (evaluation, NSGA-II, files), measured on the paper preset here;
+// only the first ETA and --dry-run use it.
+constexpr double kSecondsPerStep = 0.45e-6;
+
+std::string variant_dir(const std::string& dir, const std::string& label) {
+  return (fs::path(dir) / "variants" / label).string();
+}
+
+std::string run_store(const std::string& dir, const evolution::EvolutionConfig& c) {
+  return (fs::path(dir) / "runs" / evolution::config_hash(c)).string();
+}
+
+bool label_ok(const std::string& s) {
+  return !s.empty() && s.size() <= 64 && s.front() != '.' &&
+         std::all_of(s.begin(), s.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.'; });
+}
+
+}  // namespace
+
+StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
+                    const std::function<ExperimentConfig(const std::string& preset)>& base) {
+  const JsonFields f(j, file);
+  f.only({"name", "preset", "runs", "seed", "adaptation", "figures", "log", "alpha", "reach_share", "base", "variants",
+          "comment"});
+  StudyPlan p;
+  p.name = f.string_or("name", p.name);
+  const std::string preset = f.string_or("preset", "paper");
+  p.runs = static_cast<int>(f.integer_or("runs", p.runs, 1, 10000));
+  p.seed = f.unsigned_or("seed", p.seed);
+  p.adaptation = f.boolean_or("adaptation", p.adaptation);
+  p.figures = f.boolean_or("figures", p.figures);
+  p.log = f.string_or("log", p.log);
+  if (p.log != "summary" && p.log != "full") f.fail("log", fmt::format("'{}' is unknown (allowed: summary, full)", p.log));
+  p.rules.alpha = f.number_or("alpha", p.rules.alpha, 1e-9, 0.5);
+  p.rules.reach_share = f.number_or("reach_share", p.rules.reach_share, 0.0, 1.0);
+  nlohmann::json common = nlohmann::json::object();
+  if (f.has("base")) common = f.object("base").json();
+  const auto& vs = f.require("variants");
+  if (!vs.is_array() || vs.empty()) f.fail("variants", "expected a non-empty array of {\"label\", \"override\"} objects");
+  const ExperimentConfig preset_config = base(preset);
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    const JsonFields v(vs[i], file, fmt::format("variants[{}]", i));
+    v.only({"label", "override", "training_maze", "testing_maze", "comment"});
+    StudyVariant sv;
+    sv.label = v.string("label");
+    if (!label_ok(sv.label)) {
+      v.fail("label", fmt::format("'{}' is not a folder name (allowed: letters, digits, '-', '_', '.'; at most 64)", sv.label));
+    }
+    if (!labels.insert(sv.label).second) v.fail("label", fmt::format("'{}' names two variants", sv.label));
+    nlohmann::json patch = common;
+    if (v.has("override")) {
+      const auto& o = v.object("override").json();
+      for (const char* key : {"runs", "seed", "adaptation_runs"}) {
+        if (o.contains(key)) v.fail("override", fmt::format("'{}' is the plan's to set (plan fields runs, seed, adaptation)", key));
+      }
+      patch.merge_patch(o);
+    }
+    if (v.has("training_maze")) {
+      patch["run"]["maze_file"] = v.string("training_maze");
+      patch["run"].erase("maze");
+    }
+    if (v.has("testing_maze")) {
+      patch["testing_maze_file"] = v.string("testing_maze");
+      patch.erase("testing_maze");
+    }
+    sv.override = patch;
+    sv.config = experiment_from_json(patch, fmt::format("{}: variants[{}] ({})", file, i, sv.label), preset_config);
+    sv.config.runs = p.runs;
+    sv.config.seed = p.seed;
+    if (!p.adaptation) sv.config.adaptation_runs = 0;
+    evolution::validate(sv.config.run, fmt::format("{}: variants[{}] ({}): run", file, i, sv.label));
+    p.variants.push_back(std::move(sv));
+  }
+  return p;
+}
+
+nlohmann::json to_json(const StudyPlan& p) {
+  nlohmann::json j;
+  j["name"] = p.name;
+  j["runs"] = p.runs;
+  j["seed"] = p.seed;
+  j["adaptation"] = p.adaptation;
+  j["figures"] = p.figures;
+  j["log"] = p.log;
+  j["alpha"] = p.rules.alpha;
+  j["reach_share"] = p.rules.reach_share;
+  j["variants"] = nlohmann::json::array();
+  for (const auto& v : p.variants) j["variants"].push_back({{"label", v.label}, {"override", v.override}});
+  return j;
+}
+
+std::vector<RunRef> study_runs(const StudyPlan& p, const std::string& dir) {
+  std::vector<RunRef> refs;
+  std::set<std::string> seen;
+  for (const auto& v : p.variants) {
+    for (auto r : training_runs(v.config, variant_dir(dir, v.label))) {
+      r.dir = run_store(dir, r.config);
+      if (seen.insert(r.dir).second) refs.push_back(std::move(r));
+    }
+  }
+  return refs;
+}
+
+StudyEstimate estimate_study(const StudyPlan& p, const std::string& dir) {
+  StudyEstimate e;
+  for (const auto& v : p.variants) e.runs += static_cast<int>(v.config.controllers.size() * v.config.modes.size()) * v.config.runs;
+  const auto refs = study_runs(p, dir);
+  e.distinct = static_cast<int>(refs.size());
+  for (const auto& r : refs) {
+    if (evolution::run_complete(r.dir)) {
+      ++e.done;
+      continue;
+    }
+    e.cpu_seconds += evolution::estimated_steps(r.config) * kSecondsPerStep;
+    const auto* kind = controllers::KindRegistry::instance().find(r.config.controller);
+    const double genes = kind ? kind->gene_count(r.config.params) : 200;
+    // population.json, front.json and checkpoint.json hold the population (about 20 bytes a gene), summary.csv a
+    // line per generation; generations.csv a line per evaluation with log = full.
+    e.bytes += 3.0 * r.config.population * (genes * 20.0 + 600.0) + 250.0 * r.config.generations() +
+               (p.log == "full" ? 60.0 * r.config.population * r.config.generations() : 0.0);
+  }
+  return e;
+}
+
+bool run_study(const StudyPlan& p, const std::string& dir, const ExperimentHooks& hooks) {
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("{}: exists and is not a folder", dir));
+  fs::create_directories(fs::path(dir) / "runs");
+  io::write_file_atomic((fs::path(dir) / "plan.json").string(), to_json(p).dump(2) + "\n");
+  ExperimentHooks h = hooks;
+  h.log_evaluations = p.log == "full";
+  if (!run_runs(study_runs(p, dir), "training", h)) return false;
+  for (const auto& v : p.variants) {
+    const auto vdir = variant_dir(dir, v.label);
+    for (const auto& r : training_runs(v.config, vdir)) {
+      const fs::path link(r.dir);
+      const fs::path target = fs::relative(run_store(dir, r.config), link.parent_path());
+      fs::create_directories(link.parent_path());
+      if (fs::is_symlink(link)) {
+        if (fs::read_symlink(link) == target) continue;
+        throw InputError(fmt::format("{}: links to {}, but the plan's variant '{}' needs {}; the variant's settings "
+                                     "changed: choose another label or remove {}",
+                                     r.dir, fs::read_symlink(link).string(), v.label, target.string(), vdir));
+      }
+      if (fs::exists(link)) throw InputError(fmt::format("{}: exists and is not a link into {}/runs", r.dir, dir));
+      fs::create_directory_symlink(target, link);
+    }
+    // The variant's own experiment: its training runs are complete (linked), so this writes experiment.json and
+    // runs.csv and runs its adaptation study, if any.
+    if (!run_experiment(v.config, vdir, h)) return false;
+  }
+  return true;
+}
+
+double rank_biserial(const RankSum& t, std::size_t nx, std::size_t ny) {
+  if (nx == 0 || ny == 0) return 0.0;
+  return 2.0 * t.w / (static_cast<double>(nx) * static_cast<double>(ny)) - 1.0;
+}
+
+std::vector<double> holm(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> adj(m);
+  double running = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - k) * p[order[k]]));
+    adj[order[k]] = running;
+  }
+  return adj;
+}
+
+namespace {
+
+MetricRow metric_row(const CaseTable& t) {
+  MetricRow r;
+  const auto get = [&](const char* k) { return t.values.count(k) ? t.values.at(k) : std::vector<double>{}; };
+  const auto c = get("cpnc"), f = get("ffnc");
+  if (!c.empty()) r.cpnc_median = median(c), r.cpnc_q1 = quantile(c, 0.25), r.cpnc_q3 = quantile(c, 0.75);
+  if (!f.empty()) r.ffnc_median = median(f), r.ffnc_q1 = quantile(f, 0.25), r.ffnc_q3 = quantile(f, 0.75);
+  r.p = t.test.p;
+  r.rank_biserial = rank_biserial(t.test, c.size(), f.size());
+  return r;
+}
+
+std::pair<int, int> pooled(const std::map<std::string, std::pair<int, int>>& m, const std::string& kind) {
+  std::pair<int, int> out{0, 0};
+  for (const char* mode : {"moop", "soop-f2"}) {
+    const auto it = m.find(kind + "-" + mode);
+    if (it == m.end()) continue;
+    out.first += it->second.first;
+    out.second += it->second.second;
+  }
+  return out;
+}
+
+double share(std::pair<int, int> nr) { return nr.first > 0 ? static_cast<double>(nr.second) / nr.first : 0.0; }
+
+}  // namespace
+
+std::vector<VariantResult> analyse_study(const StudyPlan& p, const std::string& dir, const AnalysisProgress& progress,
+                                         const std::function<bool()>& should_stop, const VariantHook& on_variant) {
+  std::vector<VariantResult> rows;
+  for (std::size_t i = 0; i < p.variants.size(); ++i) {
+    const auto& v = p.variants[i];
+    const auto vdir = variant_dir(dir, v.label);
+    const auto step = [&](const std::string& what) {
+      if (progress) progress(fmt::format("variant {}/{} {}: {}", i + 1, p.variants.size(), v.label, what));
+    };
+    const auto res = analyse_experiment(v.config, vdir, step, should_stop);
+    ReportExtras extras;
+    extras.command = fmt::format("evonav study (variant {})", v.label);
+    if (on_variant) on_variant(v, vdir, res, extras);
+    io::write_file_atomic((fs::path(vdir) / "report.md").string(), report_markdown(v.config, res, extras));
+    VariantResult r;
+    r.label = v.label;
+    if (res.table1.count(Mode::moop)) r.s = metric_row(res.table1.at(Mode::moop));
+    if (res.table1.count(Mode::soop_f1)) r.f1 = metric_row(res.table1.at(Mode::soop_f1));
+    if (res.table1.count(Mode::soop_f2)) r.f2 = metric_row(res.table1.at(Mode::soop_f2));
+    if (res.clustering.count("cpnc-moop")) {
+      r.classes_5pct = res.clustering.at("cpnc-moop").used_5pct;
+      r.dead = res.clustering.at("cpnc-moop").dead;
+    }
+    r.reach = res.reached;
+    for (const auto& row : res.maze_reach) {
+      if (row.maze == v.config.testing_maze_file) continue;
+      auto& [n, k] = r.suite[row.case_name];
+      n += row.trials;
+      k += row.reached;
+    }
+    rows.push_back(std::move(r));
+  }
+  // Holm across the variants, one family per finding.
+  for (auto member : {&VariantResult::s, &VariantResult::f1, &VariantResult::f2}) {
+    std::vector<double> ps;
+    for (const auto& r : rows) ps.push_back((r.*member).p);
+    const auto adj = holm(ps);
+    for (std::size_t i = 0; i < rows.size(); ++i) (rows[i].*member).p_holm = adj[i];
+  }
+  for (auto& r : rows) {
+    auto& v = r.verdicts;
+    v.f1_equal = r.f1.p >= p.rules.alpha;
+    v.f2 = r.f2.cpnc_median > r.f2.ffnc_median && r.f2.p_holm < p.rules.alpha;
+    v.s = r.s.cpnc_median > r.s.ffnc_median;
+    const auto c = pooled(r.reach, "cpnc"), f = pooled(r.reach, "ffnc");
+    v.reach = c.first > 0 && share(c) >= p.rules.reach_share && share(c) > share(f);
+    v.ffnc = r.reach.count("ffnc-moop") && r.reach.at("ffnc-moop").second == 0;
+  }
+  if (should_stop && should_stop()) throw Interrupted("study analysis");
+  io::write_file_atomic((fs::path(dir) / "study.csv").string(), study_csv(rows));
+  io::write_file_atomic((fs::path(dir) / "study.md").string(), study_markdown(p, rows));
+  return rows;
+}
+
+namespace {
+
+const std::vector<std::string> kCases = {"cpnc-moop", "cpnc-soop-f1", "cpnc-soop-f2",
+                                         "ffnc-moop", "ffnc-soop-f1", "ffnc-soop-f2"};
+
+std::string counts(const std::map<std::string, std::pair<int, int>>& m, const std::string& name) {
+  const auto it = m.find(name);
+  return it == m.end() ? "" : fmt::format("{}/{}", it->second.second, it->second.first);
+}
+
+}  // namespace
+
+std::string study_csv(const std::vector<VariantResult>& rows) {
+  std::string csv = "variant";
+  for (const char* m : {"s", "f1", "f2"}) {
+    csv += fmt::format(",{0}_cpnc_median,{0}_cpnc_q1,{0}_cpnc_q3,{0}_ffnc_median,{0}_ffnc_q1,{0}_ffnc_q3,{0}_p,"
+                       "{0}_rank_biserial,{0}_p_holm",
+                       m);
+  }
+  csv += ",cpnc_moop_classes_5pct,cpnc_moop_dead";
+  for (const auto& c : kCases) csv += ",reach_" + c;
+  for (const auto& c : kCases) csv += ",suite_" + c;
+  csv += ",verdict_f1_equal,verdict_f2,verdict_s,verdict_reach,verdict_ffnc,verdicts_passed\n";
+  for (const auto& r : rows) {
+    csv += r.label;
+    for (const MetricRow* m : {&r.s, &r.f1, &r.f2}) {
+      csv += fmt::format(",{},{},{},{},{},{},{},{},{}", number(m->cpnc_median), number(m->cpnc_q1), number(m->cpnc_q3),
+                         number(m->ffnc_median), number(m->ffnc_q1), number(m->ffnc_q3), number(m->p),
+                         number(m->rank_biserial), number(m->p_holm));
+    }
+    csv += fmt::format(",{},{}", number(r.classes_5pct), number(r.dead));
+    for (const auto& c : kCases) csv += "," + counts(r.reach, c);
+    for (const auto& c : kCases) csv += "," + counts(r.suite, c);
+    const auto& v = r.verdicts;
+    csv += fmt::format(",{},{},{},{},{},{}\n", int(v.f1_equal), int(v.f2), int(v.s), int(v.reach), int(v.ffnc), v.passed());
+  }
+  return csv;
+}
+
+std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>& rows) {
+  const auto cell = [](const MetricRow& m) {
+    return fmt::format("{:.3f} [{:.3f}, {:.3f}] / {:.3f} [{:.3f}, {:.3f}]", m.cpnc_median, m.cpnc_q1, m.cpnc_q3,
+                       m.ffnc_median, m.ffnc_q1, m.ffnc_q3);
+  };
+  const auto test = [](const MetricRow& m) {
+    return fmt::format("p {:.3g} (Holm {:.3g}), r {:+.2f}", m.p, m.p_holm, m.rank_biserial);
+  };
+  const auto yes = [](bool b) { return b ? "yes" : "no"; };
+  std::string md = fmt::format("# Study '{}'\n\n{} variants, {} runs per case, seed {}. Medians [IQR] CPNC / FFNC; "
+                               "Wilcoxon rank-sum p, Holm-corrected across the variants, and the rank-biserial r "
+                               "(positive: CPNC higher). Verdicts as defined in docs/reproduction/PLAN.md (alpha {}, "
+                               "reach share {}).\n\n",
+                               p.name, rows.size(), p.runs, p.seed, p.rules.alpha, p.rules.reach_share);
+  md += "## Training (Table 1)\n\n| variant | S (MOOP) | test | best F1 (SOOP-F1) | test | best F2 (SOOP-F2) | test | "
+        "classes at 5% / dead (CPNC MOOP) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} / {} |\n", r.label, cell(r.s), test(r.s), cell(r.f1),
+                      test(r.f1), cell(r.f2), test(r.f2), r.classes_5pct, r.dead);
+  }
+  md += "\n## Generalisation: reached / tested\n\nTesting maze per case, then the suite's mazes pooled (trials from "
+        "every start).\n\n| variant |";
+  for (const auto& c : kCases) md += " " + c + " |";
+  for (const auto& c : kCases) md += " suite " + c + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < 2 * kCases.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& r : rows) {
+    md += "| " + r.label + " |";
+    for (const auto& c : kCases) md += " " + counts(r.reach, c) + " |";
+    for (const auto& c : kCases) md += " " + counts(r.suite, c) + " |";
+    md += "\n";
+  }
+  md += "\n## Verdicts\n\n| variant | F1 equal | F2 higher | S higher | reach | FFNC none | passed |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    const auto& v = r.verdicts;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {}/5 |\n", r.label, yes(v.f1_equal), yes(v.f2), yes(v.s),
+                      yes(v.reach), yes(v.ffnc), v.passed());
+  }
+  md += "\nEvery variant's own report: `variants/LABEL/report.md`; the numbers above: `study.csv`.\n";
+  return md;
+}
+
+}  // namespace evonav::study

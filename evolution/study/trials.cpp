@@ -1,0 +1,214 @@
+#include "evolution/study/trials.hpp"
+
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+
+namespace evonav::study {
+
+namespace fs = std::filesystem;
+using evolution::Environment;
+using io::InputError;
+using io::number;
+
+Environment trial_environment(const evolution::Genome& g, const TrialOptions& options) {
+  Environment e = options.environment ? *options.environment : (g.environment ? *g.environment : Environment{});
+  if (options.robot) e.robot = *options.robot;
+  return e;
+}
+
+namespace {
+
+struct Job {
+  std::size_t genome, maze;
+  int start = -1;  // index, or -1 for the maze's pose
+};
+
+std::string case_of(const evolution::Genome& g) {
+  return g.origin && !g.origin->case_name.empty() ? g.origin->case_name : g.kind;
+}
+
+}  // namespace
+
+std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                              const TrialOptions& options) {
+  std::vector<Job> jobs;
+  for (std::size_t gi = 0; gi < genomes.size(); ++gi) {
+    for (std::size_t mi = 0; mi < mazes.size(); ++mi) {
+      const auto& m = mazes[mi];
+      if (m.pose) {
+        jobs.push_back({gi, mi, -1});
+        continue;
+      }
+      std::vector<int> starts = m.starts;
+      if (starts.empty()) {
+        for (int s = 0; s < static_cast<int>(m.maze.starts.size()); ++s) starts.push_back(s);
+      }
+      for (int s : starts) {
+        if (s < 0 || s >= static_cast<int>(m.maze.starts.size())) {
+          throw InputError(fmt::format("{}: start {} does not exist (the maze has {} starts)", m.file, s,
+                                       m.maze.starts.size()));
+        }
+        jobs.push_back({gi, mi, s});
+      }
+    }
+  }
+  // The training mazes TestLearn::training needs, read once per file.
+  std::map<std::string, mazes::Maze> training;
+  if (options.learn == evolution::TestLearn::training && !options.training_maze) {
+    for (const auto& tg : genomes) {
+      const auto e = trial_environment(tg.genome, options);
+      if (e.training_maze.empty()) {
+        throw InputError(fmt::format("{}: names no training maze for --learn training (give --training-maze)", tg.file));
+      }
+      if (!training.count(e.training_maze)) training.emplace(e.training_maze, mazes::load_maze(e.training_maze, e.robot.radius));
+    }
+  }
+  std::vector<Trial> trials(jobs.size());
+  std::atomic<int> done{0};
+  std::atomic<bool> stopped{false};
+  std::mutex mu;
+  tbb::parallel_for(std::size_t{0}, jobs.size(), std::size_t{1}, [&](std::size_t i) {
+    if (stopped || (options.should_stop && options.should_stop())) {
+      stopped = true;
+      return;
+    }
+    const Job& job = jobs[i];
+    const auto& g = genomes[job.genome].genome;
+    const auto& m = mazes[job.maze];
+    const Environment env = trial_environment(g, options);
+    engine::EpisodeOptions test = evolution::episode_options(env);
+    const engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
+    test.max_steps = options.steps;
+    test.stop_on_touch = true;
+    test.record = options.record;
+    const engine::Pose start = m.pose ? *m.pose : evolution::start_pose(m.maze, job.start);
+    const mazes::Maze& train = options.training_maze ? *options.training_maze
+                               : options.learn == evolution::TestLearn::training ? training.at(env.training_maze)
+                                                                                 : m.maze;
+    Trial& t = trials[i];
+    t.genome = job.genome;
+    t.maze = job.maze;
+    t.start = job.start >= 0 ? std::to_string(job.start)
+                             : fmt::format("{},{},{}", number(start.x), number(start.y),
+                                           number(start.heading * 180.0 / std::numbers::pi));
+    t.episode = evolution::test_genome(g, m.maze, start, test, train, learn, env.robot, options.learn);
+    const int n = ++done;
+    if (options.on_progress) {
+      std::lock_guard lock(mu);
+      options.on_progress(n, static_cast<int>(jobs.size()));
+    }
+  });
+  if (stopped) throw Interrupted("test interrupted");
+  return trials;
+}
+
+std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: no such file or folder", path));
+  std::vector<std::string> files;
+  if (!fs::is_directory(path)) {
+    files.push_back(path);
+  } else if (fs::exists(fs::path(path) / "experiment.json")) {
+    // An experiment folder: the controllers its report names (its generalisation table).
+    const auto table = (fs::path(path) / "tables" / "generalisation.csv").string();
+    std::istringstream in(io::read_text_file(table));
+    std::string line;
+    std::getline(in, line);
+    if (line.rfind("case,run,source,genome,", 0) != 0) {
+      throw InputError(fmt::format("{}: not a generalisation table (header '{}')", table, line));
+    }
+    for (int row = 2; std::getline(in, line); ++row) {
+      std::stringstream ls(line);
+      std::string cell;
+      for (int k = 0; k < 4 && std::getline(ls, cell, ','); ++k) {
+      }
+      if (cell.empty()) throw InputError(fmt::format("{}:{}: no genome file in the row", table, row));
+      files.push_back((fs::path(path) / cell).string());
+    }
+  } else {
+    for (const auto& e : fs::recursive_directory_iterator(path)) {
+      if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(fmt::format("{}: the folder holds no genome files (*.json)", path));
+  }
+  std::vector<TrialGenome> out;
+  for (const auto& f : files) out.push_back({f, evolution::load_genome(f)});
+  return out;
+}
+
+std::pair<double, double> wilson_interval(int k, int n, double z) {
+  if (n <= 0) return {0.0, 0.0};
+  const double p = static_cast<double>(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                       const std::vector<Trial>& trials) {
+  std::string csv = "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length\n";
+  for (const auto& t : trials) {
+    const auto& g = genomes[t.genome].genome;
+    const auto c = engine::cluster_stats(t.episode);
+    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}\n", genomes[t.genome].file, g.kind, case_of(g),
+                       g.origin ? g.origin->run : "", g.origin ? std::to_string(g.origin->seed) : "",
+                       mazes[t.maze].file, t.start, engine::to_string(t.episode.end), t.episode.steps,
+                       t.episode.first_touch_step, number(t.episode.f1), number(t.episode.f2),
+                       c.valid ? std::to_string(c.used) : "", number(t.episode.path_length));
+  }
+  return csv;
+}
+
+std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                                    const std::vector<Trial>& trials) {
+  std::map<std::pair<std::string, std::size_t>, std::pair<int, int>> counts;
+  for (const auto& t : trials) {
+    auto& [n, r] = counts[{case_of(genomes[t.genome].genome), t.maze}];
+    ++n;
+    r += t.reached() ? 1 : 0;
+  }
+  std::vector<ReachRow> rows;
+  for (const auto& [key, nr] : counts) {
+    ReachRow row{key.first, mazes[key.second].file, nr.first, nr.second};
+    std::tie(row.low, row.high) = wilson_interval(nr.second, nr.first);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string reach_csv(const std::vector<ReachRow>& rows) {
+  std::string csv = "case,maze,trials,reached,share,wilson_low,wilson_high\n";
+  for (const auto& r : rows) {
+    csv += fmt::format("{},{},{},{},{},{},{}\n", r.case_name, r.maze, r.trials, r.reached,
+                       number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
+  }
+  return csv;
+}
+
+std::string reach_markdown(const std::vector<ReachRow>& rows) {
+  std::string md = "| case | maze | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
+  for (const auto& r : rows) {
+    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.maze, r.trials, r.reached,
+                      r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
+  }
+  return md;
+}
+
+}  // namespace evonav::study

@@ -1,0 +1,84 @@
+// The generalisation test as trials (issue 16): every genome x maze x start, each genome run under the robot and
+// episode readings it was evolved with (its genome file's environment) unless overridden, frozen or after the
+// learning A26 asks for. `evonav test` and the experiment's own generalisation test both run through here.
+//
+//   trials.csv   one row per trial (genome, kind, case, run, seed, maze, start, end, steps, first touch, F1, F2,
+//                classes used, path length)
+//   summary.csv  the reach share per case and maze with its 95% Wilson interval; summary.md the same as a table
+#pragma once
+
+#include "engine/episode.hpp"
+#include "engine/robot.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome.hpp"
+#include "evolution/study/interrupted.hpp"
+#include "mazes/maze.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace evonav::study {
+
+struct TrialGenome {
+  std::string file;  // as named in trials.csv
+  evolution::Genome genome;
+};
+
+struct TrialMaze {
+  std::string file;  // as named in trials.csv
+  mazes::Maze maze;
+  std::vector<int> starts;           // start indices to test from (empty: every start of the maze)
+  std::optional<engine::Pose> pose;  // instead of the starts
+};
+
+struct TrialOptions {
+  int steps = 500;                                   // SPEC 4: the test's step budget
+  evolution::TestLearn learn = evolution::TestLearn::none;
+  std::optional<engine::RobotSpec> robot;            // overrides every genome's own robot
+  std::optional<evolution::Environment> environment; // overrides every genome's own environment (robot included)
+  // The training maze of TestLearn::training; when absent, each genome's environment names its file.
+  std::optional<mazes::Maze> training_maze;
+  bool record = false;                               // keep trajectories (for figures)
+  std::function<bool()> should_stop;                 // polled between trials; true throws Interrupted
+  std::function<void(int done, int total)> on_progress;
+};
+
+struct Trial {
+  std::size_t genome = 0, maze = 0;  // indices into the inputs
+  std::string start;                 // "0", "1", ... or "x,y,heading_deg"
+  engine::EpisodeResult episode;
+  bool reached() const { return episode.end == engine::EndReason::reached; }
+};
+
+// The environment `g` is tested in: `options.environment`, else its own, else the defaults; `options.robot`
+// replaces the robot of either.
+evolution::Environment trial_environment(const evolution::Genome& g, const TrialOptions& options);
+
+// Every genome x maze x start, in parallel; results in that order (independent of the thread count).
+std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                              const TrialOptions& options);
+
+// The genome files PATH names: a genome file, a folder of them (searched recursively, sorted), or an experiment
+// folder (the controllers of its tables/generalisation.csv). Throws io::InputError naming the path.
+std::vector<TrialGenome> collect_trial_genomes(const std::string& path);
+
+// 95% Wilson score interval of k successes in n trials (0, 0 for n = 0).
+std::pair<double, double> wilson_interval(int k, int n, double z = 1.959963984540054);
+
+std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                       const std::vector<Trial>& trials);
+
+// Reach per (case, maze): a genome's case is its origin's case name, or its kind when it has none.
+struct ReachRow {
+  std::string case_name, maze;
+  int trials = 0, reached = 0;
+  double low = 0, high = 0;  // Wilson interval of reached / trials
+};
+std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                                    const std::vector<Trial>& trials);
+std::string reach_csv(const std::vector<ReachRow>& rows);
+std::string reach_markdown(const std::vector<ReachRow>& rows);
+
+}  // namespace evonav::study

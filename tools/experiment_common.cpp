@@ -1,0 +1,95 @@
+#include "tools/experiment_common.hpp"
+
+#include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
+#include "evolution/study/figure_plan.hpp"
+#include "render/charts.hpp"
+#include "render/figure.hpp"
+#include "tools/cli_common.hpp"
+#include "tools/renderer.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace evonav::tools {
+
+namespace fs = std::filesystem;
+
+study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite) {
+  auto c = study::experiment_preset(preset);
+  c.run.maze_file = default_maze("training");
+  c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
+  c.testing_maze_file = default_maze("testing");
+  c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
+  if (suite) {
+    for (const auto& name : study::kSuiteMazes) {
+      c.suite_files.push_back(default_maze("suite/" + name));
+      c.suite.push_back(mazes::load_maze(c.suite_files.back(), c.run.robot.radius));
+    }
+  }
+  return c;
+}
+
+void draw_path_figures(const study::ExperimentConfig& c, const study::ExperimentResults& r, const std::string& out,
+                       std::vector<study::ReportFigure>& figures, const Each& each) {
+  for (std::size_t i = 0; i < r.path_figures.size(); ++i) {
+    each(i, r.path_figures.size());
+    const auto& pf = r.path_figures[i];
+    const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
+    const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
+    engine::EpisodeOptions o = c.run.episode_options();
+    o.record = true;
+    o.max_steps = pf.testing ? c.test_steps : c.run.max_steps;
+    o.stop_on_touch = pf.testing;
+    const auto start = evolution::start_pose(maze, pf.start);
+    render::PathSpec p;
+    p.label = g.origin ? g.origin->run : g.kind;
+    // Training figures replay the scored episode; the test is the generalisation test's episode (A26).
+    p.episode = pf.testing ? evolution::test_genome(g, maze, start, o, c.run.maze, c.run.episode_options(), c.run.robot,
+                                                    c.test_learn)
+                           : evolution::run_genome(g, maze, c.run.robot, start, o, evolution::scored_after_learning(g));
+    p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
+    if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0) p.colour = render::PathColour::time;
+    render::FigureOptions fo;
+    fo.robot_radius = c.run.robot.radius;
+    fo.title = pf.title;
+    fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
+                             p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
+    fs::create_directories(fs::path(out) / "figures");
+    draw_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
+    figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
+  }
+}
+
+void draw_charts(const study::ExperimentConfig& c, const std::string& out, bool gnuplot,
+                 std::vector<study::ReportFigure>& figures, const Each& each) {
+  const fs::path dir = fs::path(out) / "figures";
+  fs::create_directories(dir);
+  const auto has_series = [&](const std::string& name) { return fs::exists(fs::path(out) / "series" / name); };
+  const auto plans = study::chart_plan(c, has_series);
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    each(i, plans.size());
+    const auto& plan = plans[i];
+    render::ChartSpec spec;
+    spec.kind = plan.kind == study::ChartKind::boxes     ? render::ChartKind::boxes
+                : plan.kind == study::ChartKind::scatter ? render::ChartKind::scatter
+                                                         : render::ChartKind::lines;
+    spec.title = plan.title;
+    spec.xlabel = plan.xlabel;
+    spec.ylabel = plan.ylabel;
+    spec.png = plan.png;
+    spec.unit_y = plan.unit_y;
+    for (const auto& s : plan.series) spec.series.push_back({s.csv, s.label, s.colour, s.outliers});
+    const auto script = (dir / (spec.png.substr(0, spec.png.size() - 4) + ".gp")).string();
+    render::write_chart_script(spec, script);
+    bool drawn = false;
+    if (gnuplot) {
+      drawn = render::run_gnuplot(script);
+      if (!drawn) fs::remove(dir / spec.png);
+    }
+    figures.push_back({"figures/" + spec.png, plan.title, drawn});
+  }
+}
+
+}  // namespace evonav::tools
