@@ -64,6 +64,34 @@ TEST(Config, JsonRoundTripKeepsEverySwitch) {
   EXPECT_EQ(partial.params.neighbourhood, controllers::Neighbourhood::ring);
 }
 
+TEST(Config, F1SpeedIsWrittenOnlyOffThePapersF1) {
+  auto c = with_maze();
+  EXPECT_FALSE(to_json(c).contains("f1_speed"));
+  c.f1_speed = engine::F1Speed::forward;
+  const auto back = config_from_json(to_json(c), "c.json");
+  EXPECT_EQ(back.f1_speed, engine::F1Speed::forward);
+  EXPECT_EQ(back.episode_options().f1_speed, engine::F1Speed::forward);
+}
+
+TEST(Config, HashIsEqualForEqualConfigsOnly) {
+  const auto a = with_maze();
+  auto b = config_from_json(to_json(a), "c.json");
+  EXPECT_EQ(config_hash(a), config_hash(b));
+  EXPECT_EQ(config_hash(a).size(), 16u);
+  b.seed += 1;
+  EXPECT_NE(config_hash(a), config_hash(b));
+  // The environment of a run names its hash and carries its robot and episode readings.
+  auto c = with_maze();
+  c.robot.target_occlusion = true;
+  c.on_contact = engine::OnContact::stop;
+  const auto e = environment_of(c);
+  EXPECT_TRUE(e.robot.target_occlusion);
+  EXPECT_EQ(e.on_contact, engine::OnContact::stop);
+  EXPECT_EQ(e.config_hash, config_hash(c));
+  EXPECT_EQ(episode_options(e).on_contact, engine::OnContact::stop);
+  EXPECT_EQ(episode_options(e).max_steps, c.max_steps);
+}
+
 TEST(Config, CaseNamesAndSelectionObjectives) {
   EXPECT_EQ(case_name("cpnc", Mode::soop_f1), "cpnc-soop-f1");
   auto c = with_maze();

@@ -297,3 +297,53 @@ TEST(Episode, LearningStepsCarryTheLifetimeOffset) {
   engine::run_episode(maze, {}, {20, 50, 0}, c, o);
   EXPECT_EQ(c.learn_steps, (std::vector<int>{200, 201, 202, 203, 204}));
 }
+
+TEST(Episode, RampMotorApproachesTheCommandByTheBoundEachStep) {
+  // A30 ramp, bound 0.2 rad/s per step: from rest, full forward reaches 0.5 at step 3 (0.2, 0.4, 0.5); the reverse
+  // command then needs 5 steps (0.3, 0.1, -0.1, -0.3, -0.5). The centre moves wheel_radius * w * dt per step.
+  auto spec = engine::RobotSpec{};
+  spec.motor = engine::MotorModel::ramp;
+  spec.motor_max_change = 0.2;
+  const auto maze = arena(400, 100);
+  std::vector<controllers::Wheels> script(3, {0.5, 0.5});
+  script.resize(8, {-0.5, -0.5});
+  Scripted c(script);
+  engine::EpisodeOptions o;
+  o.max_steps = 8;
+  o.record = true;
+  const auto r = engine::run_episode(maze, spec, {200, 50, 0}, c, o);
+  const double expected[] = {0.2, 0.4, 0.5, 0.3, 0.1, -0.1, -0.3, -0.5};
+  double x = 200;
+  for (int j = 1; j <= 8; ++j) {
+    EXPECT_NEAR(r.trajectory[j].wheel_left, expected[j - 1], 1e-12) << "step " << j;
+    EXPECT_NEAR(r.trajectory[j].wheel_right, expected[j - 1], 1e-12) << "step " << j;
+    x += spec.wheel_radius * expected[j - 1] * spec.dt;
+    EXPECT_NEAR(r.trajectory[j].pose.x, x, 1e-6) << "step " << j;
+  }
+}
+
+TEST(Episode, InstantMotorFollowsEveryCommandAtOnce) {
+  const auto maze = arena(400, 100);
+  Scripted c({{0.5, 0.5}, {-0.5, -0.5}});
+  engine::EpisodeOptions o;
+  o.max_steps = 2;
+  o.record = true;
+  const auto r = engine::run_episode(maze, {}, {200, 50, 0}, c, o);
+  EXPECT_EQ(r.trajectory[1].wheel_left, 0.5);
+  EXPECT_EQ(r.trajectory[2].wheel_left, -0.5);
+  EXPECT_NEAR(r.trajectory[2].pose.x, 200.0, 1e-6);  // shuttled back to the start
+}
+
+TEST(Episode, ForwardF1SpeedScoresReversingNothing) {
+  // Far from walls (I = 0) and straight (dv = 0): f1 = |wL + wR| / (2 max_wheel) = 1 per step with abs; with
+  // forward, the backward steps score 0. Two forward and two backward steps of 4: F1 = 4/4 and 2/4.
+  const auto maze = arena(400, 100);
+  const std::vector<controllers::Wheels> script = {{0.5, 0.5}, {-0.5, -0.5}, {0.5, 0.5}, {-0.5, -0.5}};
+  engine::EpisodeOptions o;
+  o.max_steps = 4;
+  Scripted a(script), b(script);
+  EXPECT_NEAR(engine::run_episode(maze, {}, {200, 50, 0}, a, o).f1, 1.0, 1e-12);
+  o.f1_speed = engine::F1Speed::forward;
+  EXPECT_NEAR(engine::run_episode(maze, {}, {200, 50, 0}, b, o).f1, 0.5, 1e-12);
+  EXPECT_THROW(engine::f1_speed_from_string("backward"), std::invalid_argument);
+}

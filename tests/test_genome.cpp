@@ -159,6 +159,34 @@ TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
   }
 }
 
+TEST(Genome, EnvironmentRoundTripsAndIsChecked) {
+  auto g = sample();
+  evolution::Environment e;
+  e.robot.target_occlusion = true;
+  e.robot.motor = engine::MotorModel::ramp;
+  e.on_contact = engine::OnContact::stop;
+  e.f1_speed = engine::F1Speed::forward;
+  e.max_steps = 150;
+  e.training_maze = "mazes/training.json";
+  e.config_hash = "0123456789abcdef";
+  g.environment = e;
+  const auto back = evolution::genome_from_json(json::parse(evolution::genome_text(g)), "g.json");
+  ASSERT_TRUE(back.environment.has_value());
+  EXPECT_TRUE(back.environment->robot.target_occlusion);
+  EXPECT_EQ(back.environment->robot.motor, engine::MotorModel::ramp);
+  EXPECT_EQ(back.environment->on_contact, engine::OnContact::stop);
+  EXPECT_EQ(back.environment->f1_speed, engine::F1Speed::forward);
+  EXPECT_EQ(back.environment->max_steps, 150);
+  EXPECT_EQ(back.environment->config_hash, "0123456789abcdef");
+  EXPECT_EQ(evolution::genome_text(back), evolution::genome_text(g));
+  auto j = json::parse(evolution::genome_text(g));
+  j["environment"]["on_contact"] = "bounce";
+  EXPECT_NE(load_error(j).find("g.json: environment.on_contact"), std::string::npos) << load_error(j);
+  j["environment"].erase("on_contact");
+  j["environment"]["robot"]["radius"] = -1;
+  EXPECT_NE(load_error(j).find("environment.robot: radius"), std::string::npos) << load_error(j);
+}
+
 TEST(Genome, FilesOfEarlierVersionsStillLoad) {
   // A committed genome of docs/experiment, written before the clustering switches: the defaults fill in.
   const auto g = evolution::load_genome(evonav::testing::source("docs/experiment/genomes/cpnc-moop/combined-front-000.json"));

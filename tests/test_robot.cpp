@@ -48,6 +48,17 @@ TEST(RobotSpec, RoundTrip) {
   EXPECT_EQ(engine::to_json(again).dump(), engine::to_json(s).dump());
 }
 
+TEST(RobotSpec, MotorModelIsWrittenOnlyOffTheDefault) {
+  // A30: the instant motor's files keep their bytes (no motor fields); a ramp round-trips with its bound.
+  EXPECT_FALSE(engine::to_json(engine::RobotSpec{}).contains("motor"));
+  const auto s = engine::parse_robot_spec(json{{"motor", "ramp"}, {"motor_max_change", 0.1}}, "r.json");
+  EXPECT_EQ(s.motor, engine::MotorModel::ramp);
+  EXPECT_EQ(s.motor_max_change, 0.1);
+  const auto again = engine::parse_robot_spec(engine::to_json(s), "r.json");
+  EXPECT_EQ(again.motor, engine::MotorModel::ramp);
+  EXPECT_EQ(again.motor_max_change, 0.1);
+}
+
 TEST(RobotSpec, AnglesAreWrittenInTheDegreesTheUserGave) {
   // Kept in degrees and converted only inside the engine: 30 prints as 30, not 29.999999999999996.
   const auto j = engine::to_json(engine::RobotSpec{});
@@ -69,6 +80,8 @@ TEST(RobotSpec, RejectsBadValuesNamingTheField) {
       {json{{"sensors", json::array()}}, "r.json: sensors: expected an array of 8"},
       {json{{"target_occlusion", 1}}, "r.json: target_occlusion: expected true or false"},
       {json{{"radus", 2}}, "r.json: radus: unknown field"},
+      {json{{"motor", "lag"}}, "r.json: motor: motor 'lag' is unknown (allowed: instant, ramp)"},
+      {json{{"motor_max_change", 0}}, "r.json: motor_max_change: 0 is out of range"},
   };
   for (const auto& [j, expect] : cases) {
     try {

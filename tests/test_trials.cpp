@@ -1,0 +1,153 @@
+// `evonav test` and the trials behind it: hand-made genomes with outcomes computed from the geometry, the
+// environment a genome carries, the Wilson interval, and the files written.
+#include "controllers/layout.hpp"
+#include "evolution/genome_file.hpp"
+#include "evolution/study/trials.hpp"
+#include "io/files.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace evonav;
+using evonav::testing::run_evonav;
+using evonav::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+// An FFNC whose first layer is 0: every hidden unit is sigmoid(0) = 0.5 whatever it senses, so both wheels get
+// sigmoid(s * 0.5 * 9) - 0.5 at every step, straight ahead.
+evolution::Genome constant_forward() {
+  evolution::Genome g;
+  g.kind = "ffnc";
+  const controllers::Layout l{9};
+  g.genes.assign(l.count(), 0.0);
+  for (int j = 0; j < 9; ++j) g.genes[l.second(j, 0)] = g.genes[l.second(j, 1)] = 1.0;
+  g.genes[l.slope()] = 5.0;
+  g.origin = evolution::Origin{"hand/run-01", "ffnc-hand", 0, 7, 0};
+  return g;
+}
+
+double forward_step_cm(const engine::RobotSpec& r) {
+  const double w = controllers::sigmoid(5.0 * 0.5 * 9.0) - 0.5;
+  return r.wheel_radius * w * r.dt;
+}
+
+mazes::Maze corridor(bool wall) {
+  // 100 x 40, start (10, 20) facing +x, target (50, 20); optionally a wall across at x = 30.
+  auto m = evonav::testing::arena(100, 40, wall ? std::vector<mazes::Segment>{{{30, 0}, {30, 40}}} : std::vector<mazes::Segment>{},
+                                  {{50, 20}});
+  m.name = wall ? "blocked" : "open";
+  m.starts = {{{10, 20}, 0.0}};
+  return m;
+}
+
+std::string dir(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_trials_" + name + "_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Trials, ConstantControllerReachesATargetStraightAhead) {
+  const engine::RobotSpec robot;
+  // Reached when the centre is within the touch radius R of (50, 20): the first step n with 10 + n d >= 50 - R.
+  const int expected = static_cast<int>(std::ceil((50.0 - robot.touch_radius - 10.0) / forward_step_cm(robot)));
+  const auto trials = study::run_trials({{"g.json", constant_forward()}}, {{"open.json", corridor(false), {}, {}}}, {});
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_TRUE(trials[0].reached());
+  EXPECT_EQ(trials[0].episode.steps, expected);
+  EXPECT_EQ(trials[0].episode.first_touch_step, expected);
+}
+
+TEST(Trials, ConstantControllerCollidesWithAWallAcrossItsWay) {
+  const engine::RobotSpec robot;
+  // The body (radius R) meets the wall at x = 30 on the first step n with 10 + n d + R > 30.
+  const int expected = static_cast<int>(std::floor((30.0 - robot.radius - 10.0) / forward_step_cm(robot))) + 1;
+  const auto trials = study::run_trials({{"g.json", constant_forward()}}, {{"blocked.json", corridor(true), {}, {}}}, {});
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].episode.end, engine::EndReason::collision);
+  EXPECT_EQ(trials[0].episode.steps, expected);
+  EXPECT_EQ(trials[0].episode.first_touch_step, -1);
+}
+
+TEST(Trials, EachGenomeRunsUnderItsOwnEnvironment) {
+  // With on_contact = stop recorded in the genome, the blocked robot stays at the wall for the whole budget.
+  auto g = constant_forward();
+  evolution::Environment e;
+  e.on_contact = engine::OnContact::stop;
+  g.environment = e;
+  study::TrialOptions o;
+  o.steps = 40;
+  auto t = study::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
+  EXPECT_EQ(t[0].episode.end, engine::EndReason::budget);
+  EXPECT_EQ(t[0].episode.steps, 40);
+  // An override replaces it.
+  o.environment = evolution::Environment{};
+  t = study::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
+  EXPECT_EQ(t[0].episode.end, engine::EndReason::collision);
+}
+
+TEST(Trials, WilsonIntervalMatchesTheFormula) {
+  // 0 of 10: [0, z^2 / (n + z^2)]; 5 of 10: the textbook [0.2366, 0.7634].
+  const double z = 1.959963984540054;
+  auto [lo, hi] = study::wilson_interval(0, 10);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, z * z / (10 + z * z), 1e-12);
+  std::tie(lo, hi) = study::wilson_interval(5, 10);
+  EXPECT_NEAR(lo, 0.2366, 1e-4);
+  EXPECT_NEAR(hi, 0.7634, 1e-4);
+  std::tie(lo, hi) = study::wilson_interval(0, 0);
+  EXPECT_EQ(hi, 0.0);
+}
+
+TEST(Trials, CommandWritesOneRowPerTrialAndTheReachSummary) {
+  const auto d = dir("cli");
+  evolution::save_genome(d + "/fwd.json", constant_forward());
+  io::write_file_atomic(d + "/open.json", mazes::to_json(corridor(false)).dump());
+  io::write_file_atomic(d + "/blocked.json", mazes::to_json(corridor(true)).dump());
+  const auto r = run_evonav(fmt::format("test --genomes {0}/fwd.json --maze {0}/open.json --maze {0}/blocked.json "
+                                        "--threads 2 --out {0}/out",
+                                        d));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto trials = slurp(d + "/out/trials.csv");
+  EXPECT_EQ(trials.substr(0, trials.find('\n')),
+            "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length");
+  EXPECT_NE(trials.find(fmt::format("{0}/fwd.json,ffnc,ffnc-hand,hand/run-01,7,{0}/open.json,\"0\",reached,", d)),
+            std::string::npos) << trials;
+  EXPECT_NE(trials.find(fmt::format("{0}/blocked.json,\"0\",collision,", d)), std::string::npos) << trials;
+  const auto summary = slurp(d + "/out/summary.csv");
+  EXPECT_NE(summary.find(fmt::format("ffnc-hand,{}/open.json,1,1,1,", d)), std::string::npos) << summary;
+  EXPECT_NE(summary.find(fmt::format("ffnc-hand,{}/blocked.json,1,0,0,0,", d)), std::string::npos) << summary;
+  EXPECT_NE(slurp(d + "/out/summary.md").find("| ffnc-hand |"), std::string::npos);
+  // The same trials at 1 thread give the same bytes.
+  ASSERT_EQ(run_evonav(fmt::format("test --genomes {0} --maze {0}/open.json --maze {0}/blocked.json --threads 1 "
+                                   "--out {0}/one", d)).exit_code, 2);  // the folder holds maze files, not genomes
+  ASSERT_EQ(run_evonav(fmt::format("test --genomes {0}/fwd.json --maze {0}/open.json --maze {0}/blocked.json "
+                                   "--threads 1 --out {0}/one", d)).exit_code, 0);
+  EXPECT_EQ(slurp(d + "/one/trials.csv"), trials);
+}
+
+TEST(Trials, CommandRefusesBadInputWithoutOutput) {
+  const auto d = dir("bad");
+  evolution::save_genome(d + "/fwd.json", constant_forward());
+  const std::string maze = evonav::testing::source("mazes/testing.json");
+  for (const auto& args : {fmt::format("test --genomes {0}/missing.json --maze {1} --out {0}/o", d, maze),
+                           fmt::format("test --genomes {0}/fwd.json --maze {0}/nomaze.json --out {0}/o", d),
+                           fmt::format("test --genomes {0}/fwd.json --maze {1} --learn sometimes --out {0}/o", d, maze),
+                           fmt::format("test --genomes {0}/fwd.json --maze {1} --start 3 --out {0}/o", d, maze),
+                           fmt::format("test --genomes {0}/fwd.json --maze {1} --start 0 --pose 5,55,0 --out {0}/o", d, maze)}) {
+    const auto r = run_evonav(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_FALSE(r.err.empty());
+    EXPECT_FALSE(fs::exists(d + "/o")) << args;
+  }
+}
