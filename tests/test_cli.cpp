@@ -254,3 +254,24 @@ TEST(Cli, GenomeInspectCountsTheWinnersOfTheDriveEpisode) {
   EXPECT_NE(t.out.find(fmt::format("classes used {}", used)), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("dead"), std::string::npos);
 }
+
+TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
+  // A genome evolved with a 40 cm touch radius drives under it unless --robot says otherwise: from start 2 (15, 5)
+  // target 9 (51, 15) is 37.4 cm away, so after one step (at most 2.5 cm) it is within 40 cm and touched; with the
+  // default R = 2.75 it cannot be.
+  const std::string g = ::testing::TempDir() + "env_genome.json";
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out " + g).exit_code, 0);
+  auto genome = evolution::load_genome(g);
+  evolution::Environment e;
+  e.robot.touch_radius = 40.0;
+  genome.environment = e;
+  evolution::save_genome(g, genome);
+  const auto own = run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g);
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_NE(own.out.find("touch:9"), std::string::npos) << own.out;
+  const std::string robot = ::testing::TempDir() + "env_robot.json";
+  std::ofstream(robot) << "{}";
+  const auto given = run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g + " --robot " + robot);
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_EQ(given.out.find("touch:"), std::string::npos) << given.out;
+}

@@ -12,6 +12,7 @@
 
 #include <tbb/global_control.h>
 
+#include <chrono>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -50,19 +51,31 @@ std::unique_ptr<tbb::global_control> limit_threads(int threads);
 // "P1+P2" -> phase-1 and phase-2 generations.
 std::pair<int, int> parse_generations(const std::string& text);
 
-// One progress line on a terminal, rewritten in place and cleared to its end.
+// One progress line: on a terminal rewritten in place and cleared to its end; into a file or pipe (a log), a plain
+// line at most every 30 seconds; nothing when quiet.
 class ProgressLine {
  public:
-  explicit ProgressLine(bool tty) : tty_(tty) {}
+  ProgressLine(bool tty, bool quiet) : tty_(tty), quiet_(quiet) {}
   void show(const std::string& text) {
-    if (tty_) std::cerr << "\r" << text << "\x1b[K" << std::flush;
+    if (quiet_) return;
+    if (tty_) {
+      std::cerr << "\r" << text << "\x1b[K" << std::flush;
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (printed_ && now - last_ < std::chrono::seconds(30)) return;
+    printed_ = true;
+    last_ = now;
+    std::cerr << text << "\n" << std::flush;
   }
   void done() {
-    if (tty_) std::cerr << "\n";
+    if (tty_ && !quiet_) std::cerr << "\n";
   }
 
  private:
-  bool tty_;
+  bool tty_, quiet_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point last_;
 };
 
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.

@@ -2,6 +2,7 @@
 #include "controllers/controller.hpp"
 #include "engine/episode.hpp"
 #include "engine/world.hpp"
+#include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "tools/cli_common.hpp"
 
@@ -17,7 +18,7 @@ namespace evonav::tools {
 namespace {
 
 struct Args {
-  std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact = "end";
+  std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact;
   int start = -1;
   long long steps = 200;
   bool learn = false;
@@ -28,20 +29,21 @@ void check(const Args& a) {
   if (!a.save_learnt.empty() && !a.learn) throw InputError("--save-learnt needs --learn");
   if (a.steps < 1 || a.steps > 10'000'000) throw InputError(fmt::format("--steps {}: allowed 1..10000000", a.steps));
   try {
-    engine::on_contact_from_string(a.on_contact);
+    if (!a.on_contact.empty()) engine::on_contact_from_string(a.on_contact);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--on-contact: {}", e.what()));
   }
 }
 
 int run(const Args& a) {
-  const auto robot = load_robot(a.robot);
+  evolution::Genome g;
+  if (!a.genome.empty()) g = evolution::load_genome(a.genome);
+  // A genome drives under the robot and episode readings it was evolved with, unless --robot / --on-contact say.
+  const auto robot = a.robot.empty() && g.environment ? g.environment->robot : load_robot(a.robot);
   const auto maze = load_maze_for(a.maze, robot);
   const auto start = choose_start(maze, robot, a.start, a.pose);
   std::unique_ptr<controllers::Controller> controller;
-  evolution::Genome g;
   if (!a.genome.empty()) {
-    g = evolution::load_genome(a.genome);
     controller = g.kind_ref().build(g.genes, g.params);
   } else {
     const auto w = parse_numbers(a.wheels, "--wheels (WL,WR)", 2);
@@ -53,11 +55,11 @@ int run(const Args& a) {
     }
     controller = std::make_unique<controllers::ConstantController>(w[0], w[1]);
   }
-  engine::EpisodeOptions options;
+  engine::EpisodeOptions options = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
   options.max_steps = static_cast<int>(a.steps);
   options.record = true;
   options.learn = a.learn;
-  options.on_contact = engine::on_contact_from_string(a.on_contact);
+  if (!a.on_contact.empty()) options.on_contact = engine::on_contact_from_string(a.on_contact);
   if (g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {  // A23: the life's step count
     options.learn_step_offset = static_cast<int>(std::min<long long>(g.learning_steps, 1'000'000'000));
   }
@@ -111,7 +113,7 @@ void add_drive_command(CLI::App& app, Runner& runner) {
                   "with --learn: write the genome with the learnt first layer (Lamarckian write-back, A12)");
   cmd->add_option("--steps", a->steps, "step budget (max_steps)")->capture_default_str();
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
-  cmd->add_option("--on-contact", a->on_contact, "end (SPEC 2) or stop: a blocked step stays in place (A29)")
+  cmd->add_option("--on-contact", a->on_contact, "end (SPEC 2) or stop: a blocked step stays in place (A29); default: the genome's own, else end")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "write the CSV to this file instead of standard output");
   bind(cmd, runner, a, check, run);

@@ -2,6 +2,7 @@
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "evolution/evaluate.hpp"
+#include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
@@ -53,7 +54,14 @@ void check(const Args& a) {
 }
 
 int run(const Args& a) {
-  const auto robot = load_robot(a.robot);
+  std::vector<evolution::Genome> genomes;
+  for (const auto& path : a.genomes) genomes.push_back(evolution::load_genome(path));
+  // Each genome runs under the robot and episode readings it was evolved with, unless --robot says otherwise.
+  const auto given = load_robot(a.robot);
+  const auto robot_of = [&](const evolution::Genome& g) {
+    return a.robot.empty() && g.environment ? g.environment->robot : given;
+  };
+  const auto robot = robot_of(genomes.front());
   const auto maze = load_maze_for(a.maze, robot);
   std::optional<evolution::TestLearn> test_learn;
   if (!a.test_learn.empty()) test_learn = evolution::test_learn_from_string(a.test_learn);
@@ -61,8 +69,6 @@ int run(const Args& a) {
   const auto training = test_learn == evolution::TestLearn::training
                             ? load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot)
                             : maze;
-  std::vector<evolution::Genome> genomes;
-  for (const auto& path : a.genomes) genomes.push_back(evolution::load_genome(path));
   // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
   int start_index = a.start;
   if (a.pose.empty() && start_index < 0) {
@@ -71,22 +77,24 @@ int run(const Args& a) {
   }
   const auto start = choose_start(maze, robot, a.pose.empty() ? start_index : -1, a.pose);
 
-  engine::EpisodeOptions options;
-  options.max_steps = static_cast<int>(a.steps);
-  options.stop_on_touch = a.until_touch;
-  options.record = true;
-  const engine::SensorArray sensors(robot);
   std::vector<render::PathSpec> paths;
   std::string caption;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     const auto& g = genomes[i];
+    const auto grobot = robot_of(g);
+    engine::EpisodeOptions options = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
+    options.max_steps = static_cast<int>(a.steps);
+    options.stop_on_touch = a.until_touch;
+    options.record = true;
+    const engine::SensorArray sensors(grobot);
     render::PathSpec p;
     p.label = a.labels.empty() ? describe(g) : a.labels[i];
     if (test_learn) {
-      engine::EpisodeOptions learn;  // an Interact #a of the training episode's length (SPEC 4)
-      p.episode = evolution::test_genome(g, maze, start, options, training, learn, robot, *test_learn);
+      // An Interact #a of the training episode's length and rules (SPEC 4).
+      const auto learn = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
+      p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
     } else {
-      p.episode = evolution::run_genome(g, maze, robot, start, options, a.learn || evolution::scored_after_learning(g));
+      p.episode = evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));
     }
     p.colour = genomes.size() > 1 ? render::PathColour::solid
                                   : (a.colour == "class" ? render::PathColour::klass : render::PathColour::time);
@@ -145,7 +153,7 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--every", a->every, "draw the robot body every K steps (0: only at the end)")->capture_default_str();
   cmd->add_option("--scale", a->scale, "pixels per cm")->capture_default_str();
   cmd->add_option("--title", a->title, "title line above the figure");
-  cmd->add_option("--robot", a->robot, "robot spec file (JSON)");
+  cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: the robot each genome was evolved with");
   cmd->add_option("--out", a->out, "PNG file to write")->required();
   bind(cmd, runner, a, check, run);
 }

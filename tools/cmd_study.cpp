@@ -61,7 +61,7 @@ int run(const Args& a) {
     return 0;
   }
   if (!a.quiet) std::cerr << summary << "\n";
-  ProgressLine line(::isatty(2) != 0 && !a.quiet);
+  ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   int first_done = -1;

@@ -77,7 +77,7 @@ int run(const Args& a) {
     }
     mazes.push_back(std::move(m));
   }
-  ProgressLine line(::isatty(2) != 0 && !a.quiet);
+  ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
   options.should_stop = [] { return stop_signal() != 0; };
   options.on_progress = [&](int done, int total) {

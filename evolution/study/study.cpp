@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 namespace evonav::study {
 
@@ -357,6 +358,27 @@ std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>&
     const auto& v = r.verdicts;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {}/5 |\n", r.label, yes(v.f1_equal), yes(v.f2), yes(v.s),
                       yes(v.reach), yes(v.ffnc), v.passed());
+  }
+  // The ranking rule of docs/reproduction/PLAN.md: verdicts passed, then the pooled CPNC reach share in the testing
+  // maze, then the pooled CPNC reach share over the suite.
+  std::vector<const VariantResult*> order;
+  for (const auto& r : rows) order.push_back(&r);
+  const auto key = [](const VariantResult* r) {
+    return std::make_tuple(r->verdicts.passed(), share(pooled(r->reach, "cpnc")), share(pooled(r->suite, "cpnc")));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return key(a) > key(b); });
+  md += "\n## Ranking\n\nBy verdicts passed, then the CPNC reach share (MOOP front + SOOP-F2 bests, pooled) in the "
+        "testing maze, then the same share over the suite (PLAN.md's rule for choosing the next round).\n\n"
+        "| rank | variant | passed | CPNC reach, testing | FFNC reach, testing | CPNC reach, suite | FFNC reach, suite |\n"
+        "|---|---|---|---|---|---|---|\n";
+  const auto pct = [](std::pair<int, int> nr) {
+    return fmt::format("{}/{} ({:.1f}%)", nr.second, nr.first, 100.0 * share(nr));
+  };
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto* r = order[i];
+    md += fmt::format("| {} | {} | {}/5 | {} | {} | {} | {} |\n", i + 1, r->label, r->verdicts.passed(),
+                      pct(pooled(r->reach, "cpnc")), pct(pooled(r->reach, "ffnc")), pct(pooled(r->suite, "cpnc")),
+                      pct(pooled(r->suite, "ffnc")));
   }
   md += "\nEvery variant's own report: `variants/LABEL/report.md`; the numbers above: `study.csv`.\n";
   return md;
