@@ -26,9 +26,11 @@ using io::number;
 
 namespace {
 
-// Seconds of CPU per control step of a whole run (evaluation, NSGA-II, files), measured on the paper preset here;
-// only the first ETA and --dry-run use it.
-constexpr double kSecondsPerStep = 0.45e-6;
+// Seconds of CPU per estimated control step of a whole run (evaluation, NSGA-II, files); only --dry-run and the
+// first summary line use it. A lone paper-preset run measures 0.43e-6 here, but round 1 of the reproduction study
+// (1,200 runs of 30 readings, two at a time on 2 cores) took 0.85e-6 per estimated step: longer episodes (touch
+// radius, on_contact stop) and two runs sharing the memory bus.
+constexpr double kSecondsPerStep = 0.85e-6;
 
 std::string variant_dir(const std::string& dir, const std::string& label) {
   return (fs::path(dir) / "variants" / label).string();
