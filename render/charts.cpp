@@ -5,8 +5,16 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
+#include <vector>
+
+extern char** environ;
 
 namespace evonav::render {
 
@@ -15,7 +23,8 @@ namespace fs = std::filesystem;
 void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   std::string s;
   s += "set terminal pngcairo size 1000,560 font 'sans,11' noenhanced\n";
-  s += fmt::format("set output '{}'\n", spec.png);
+  // run_gnuplot sets `out` to a temporary name and renames it on success; run by hand, the script writes the PNG.
+  s += fmt::format("if (!exists('out')) out = '{}'\nset output out\n", spec.png);
   s += "set datafile separator ','\n";
   s += fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\n", spec.title, spec.xlabel, spec.ylabel);
   s += "set grid lc rgb '#dddddd'\nset key outside right top\nset border lw 1.2\n";
@@ -68,12 +77,55 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   io::write_file_atomic(script_path, s);
 }
 
-bool gnuplot_available() { return std::system("gnuplot -e \"set terminal pngcairo\" >/dev/null 2>&1") == 0; }
+namespace {
+
+// Runs `argv` (searched on PATH) in `dir` without a shell, its output to /dev/null, and waits for it. Returns its
+// exit code, or -1 if it could not start, or 128 + the signal that killed it.
+int run_program(const std::vector<std::string>& argv, const std::string& dir) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+bool gnuplot_available() { return run_program({"gnuplot", "-e", "set terminal pngcairo"}, "") == 0; }
 
 bool run_gnuplot(const std::string& script_path) {
+  // No shell: an argument vector, in the script's folder; the PNG is written under a temporary name and renamed
+  // into place only when gnuplot exits 0 (a failed or killed gnuplot leaves no PNG).
   const fs::path p(script_path);
-  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}' >/dev/null 2>&1", p.parent_path().string(), p.filename().string());
-  return std::system(cmd.c_str()) == 0;
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  const std::string script = io::read_text_file(script_path);
+  const auto at = script.find("out = '");
+  if (at == std::string::npos) return false;
+  const std::string png = script.substr(at + 7, script.find('\'', at + 7) - at - 7);
+  const std::string tmp = png + ".tmp-" + std::to_string(::getpid());
+  const int rc = run_program({"gnuplot", "-e", "out='" + tmp + "'", p.filename().string()}, dir.string());
+  std::error_code ec;
+  if (rc != 0) {
+    fs::remove(dir / tmp, ec);
+    return false;
+  }
+  fs::rename(dir / tmp, dir / png, ec);
+  if (ec) fs::remove(dir / tmp, ec);
+  return !ec;
 }
 
 }  // namespace evonav::render

@@ -64,13 +64,13 @@ int run(const Args& a) {
   ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  int first_done = -1;
+  // Runs complete before this process started are skipped at once; the ETA counts only the runs made here.
+  const int first_done = est.done;
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
   hooks.on_progress = [&](const study::ExperimentProgress& p) {
     std::lock_guard lock(mu);
     const auto now = std::chrono::steady_clock::now();
-    if (first_done < 0) first_done = p.done;
     if (now - last < std::chrono::milliseconds(500) && p.done != p.total) return;
     last = now;
     const double elapsed = std::chrono::duration<double>(now - t0).count();
