@@ -119,7 +119,8 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
       if (m != Mode::moop) {
         for (const auto& r : refs) {
           if (r.case_name != name) continue;
-          const auto g = load_genome(r.dir + (m == Mode::soop_f1 ? "/best_f1.json" : "/best_f2.json"));
+          auto g = load_genome(r.dir + (m == Mode::soop_f1 ? "/best_f1.json" : "/best_f2.json"));
+          if (!g.environment) g.environment = environment_of(r.config);  // run folders of earlier versions
           candidates.push_back({g, name, r.index, "best", save(out, fmt::format("genomes/{}/best-run-{:02}.json", name, r.index), g)});
         }
         continue;
