@@ -24,17 +24,29 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
-  const std::string text = read_text_file(path);
+nlohmann::json parse_json(const std::string& text, const std::string& what) {
+  // Deeper values are refused while parsing (the callback sees each value's depth), so no later dump() or
+  // destructor recurses through 10^5 levels.
+  struct TooDeep {};
+  const nlohmann::json::parser_callback_t depth_cap = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+    if (depth >= kMaxJsonDepth) throw TooDeep{};  // depth counts from 0 at the outermost value
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, depth_cap);
+  } catch (const TooDeep&) {
+    throw InputError(fmt::format("{}: JSON nested deeper than {} levels (evonav files need a handful)", what, kMaxJsonDepth));
   } catch (const nlohmann::json::exception& e) {
     // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-    std::string what = e.what();
-    const auto at = what.find("parse error");
-    throw InputError(fmt::format("{}: malformed JSON: {}", path, at == std::string::npos ? what : what.substr(at)));
+    std::string message = e.what();
+    const auto at = message.find("parse error");
+    throw InputError(fmt::format("{}: malformed JSON: {}", what, at == std::string::npos ? message : message.substr(at)));
   }
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
+  return parse_json(read_text_file(path), path);
 }
 
 void write_file_atomic(const std::string& path, const std::string& content, Durability d) {

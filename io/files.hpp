@@ -12,6 +12,10 @@ namespace evonav::io {
 std::string read_text_file(const std::string& path);
 // Reads and parses a JSON file; throws InputError naming the file for a missing file or malformed JSON.
 nlohmann::json read_json_file(const std::string& path);
+// Parses JSON text; `what` names it in messages. Malformed text or nesting deeper than kMaxJsonDepth levels throws
+// InputError.
+inline constexpr int kMaxJsonDepth = 512;
+nlohmann::json parse_json(const std::string& text, const std::string& what);
 
 // Whether a write waits for the data to reach the disk (fsync) before the rename. Final files do; frequent
 // checkpoints may not (the rename stays atomic either way: a crash of the process never leaves a torn file).

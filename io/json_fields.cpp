@@ -8,6 +8,14 @@ namespace evonav::io {
 
 std::string type_name(const nlohmann::json& value) { return value.type_name(); }
 
+std::string preview(const nlohmann::json& value) {
+  // Scalars as written; arrays and objects by type, with at most 80 characters of their text.
+  if (!value.is_structured()) return value.dump();
+  std::string text = value.dump();
+  if (text.size() > 80) text = text.substr(0, 80) + "...";
+  return fmt::format("{} {}", value.type_name(), text);
+}
+
 double finite_number(const nlohmann::json& value, const std::string& what) {
   if (!value.is_number()) throw InputError(fmt::format("{}: expected a number, got {}", what, type_name(value)));
   const double v = value.get<double>();
@@ -51,10 +59,10 @@ double JsonFields::number_or(const std::string& key, double fallback, double lo,
 
 long long JsonFields::integer(const std::string& key, long long lo, long long hi) const {
   const auto& v = require(key);
-  if (!v.is_number_integer()) fail(key, fmt::format("expected an integer, got {}", v.dump()));
+  if (!v.is_number_integer()) fail(key, fmt::format("expected an integer, got {}", preview(v)));
   // Unsigned values above the signed range come back negative from get<long long>(); treat as huge.
   if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
-    fail(key, fmt::format("{} is out of range, allowed [{}, {}]", v.dump(), lo, hi));
+    fail(key, fmt::format("{} is out of range, allowed [{}, {}]", preview(v), lo, hi));
   }
   const long long i = v.get<long long>();
   if (i < lo || i > hi) fail(key, fmt::format("{} is out of range, allowed [{}, {}]", i, lo, hi));
@@ -69,7 +77,7 @@ std::uint64_t JsonFields::unsigned_or(const std::string& key, std::uint64_t fall
   if (!has(key)) return fallback;
   const auto& v = object_.at(key);
   if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0)) {
-    fail(key, fmt::format("expected a non-negative integer, got {}", v.dump()));
+    fail(key, fmt::format("expected a non-negative integer, got {}", preview(v)));
   }
   return v.get<std::uint64_t>();
 }
@@ -77,7 +85,7 @@ std::uint64_t JsonFields::unsigned_or(const std::string& key, std::uint64_t fall
 bool JsonFields::boolean_or(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const auto& v = object_.at(key);
-  if (!v.is_boolean()) fail(key, fmt::format("expected true or false, got {}", v.dump()));
+  if (!v.is_boolean()) fail(key, fmt::format("expected true or false, got {}", preview(v)));
   return v.get<bool>();
 }
 

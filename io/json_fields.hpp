@@ -58,5 +58,7 @@ class JsonFields {
 double finite_number(const nlohmann::json& value, const std::string& what);
 // The JSON type name for messages ("string", "array", ...).
 std::string type_name(const nlohmann::json& value);
+// A value for messages: a scalar as written, an array or object as its type and its first 80 characters.
+std::string preview(const nlohmann::json& value);
 
 }  // namespace evonav::io

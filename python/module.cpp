@@ -37,7 +37,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // A Python dict/list/str/number as JSON (through the json module: the exact text Python would write).
 nlohmann::json to_json_value(const py::object& o) {
   const auto text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
-  return nlohmann::json::parse(text);
+  return io::parse_json(text, "Python value");
 }
 
 py::object from_json_value(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
@@ -243,13 +243,7 @@ PYBIND11_MODULE(evonav, m) {
   py::class_<mazes::Maze>(m, "Maze", "A maze: arena, walls, obstacles, targets and start poses (cm, degrees)")
       .def_static("load", [](const std::string& path) { return mazes::load_maze(path); }, py::arg("path"))
       .def_static("from_json", [](const std::string& text) {
-        nlohmann::json j;
-        try {
-          j = nlohmann::json::parse(text);
-        } catch (const nlohmann::json::exception& e) {
-          throw io::InputError(std::string("maze JSON: malformed: ") + e.what());
-        }
-        return mazes::parse_maze(j, "maze JSON");
+        return mazes::parse_maze(io::parse_json(text, "maze JSON"), "maze JSON");
       }, py::arg("text"))
       .def_readonly("name", &mazes::Maze::name)
       .def_readonly("width", &mazes::Maze::width)

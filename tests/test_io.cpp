@@ -40,6 +40,27 @@ TEST(Io, JsonFieldsNameFileFieldAndValue) {
   EXPECT_EQ(message([&] { f.only({"n", "x"}); }), "f.json: sub: unknown field (allowed: n, x)");
 }
 
+TEST(Io, DeepJsonIsRefusedAtTheNestingLimit) {
+  const auto nested = [](int depth) { return std::string(depth, '[') + std::string(depth, ']'); };
+  // 512 levels parse; 513 and 100,000 are refused with the limit named, without recursing.
+  EXPECT_NO_THROW(io::parse_json(nested(io::kMaxJsonDepth), "d.json"));
+  EXPECT_EQ(message([&] { io::parse_json(nested(io::kMaxJsonDepth + 1), "d.json"); }),
+            "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
+  EXPECT_EQ(message([&] { io::parse_json("{\"seed\": " + nested(100000) + "}", "d.json"); }),
+            "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
+  EXPECT_EQ(message([&] { io::parse_json("{\"a\": 1,, }", "m.json"); }).rfind("m.json: malformed JSON: parse error", 0), 0u);
+}
+
+TEST(Io, MessagesShowAtMost80CharactersOfAValue) {
+  nlohmann::json j;
+  j["n"] = nlohmann::json::array();
+  for (int i = 0; i < 1000; ++i) j["n"].push_back(i);
+  const io::JsonFields f(j, "f.json");
+  const auto m = message([&] { f.integer("n", 0, 10); });
+  EXPECT_EQ(m, "f.json: n: expected an integer, got array " + j["n"].dump().substr(0, 80) + "...");
+  EXPECT_EQ(io::preview(nlohmann::json(true)), "true");
+}
+
 TEST(Io, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("io_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
