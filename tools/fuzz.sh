@@ -15,7 +15,7 @@ for t in maze genome config; do
   work=build-fuzz/corpus-$t
   mkdir -p "$work"
   echo "fuzz: $t for ${seconds}s"
-  build-fuzz/tools/fuzz/fuzz_$t "$work" tools/fuzz/corpus/$t -max_total_time="$seconds" -max_len=4096 \
+  build-fuzz/tools/fuzz/fuzz_$t "$work" tools/fuzz/corpus/$t -max_total_time="$seconds" -max_len=16384 \
       -artifact_prefix=build-fuzz/crashes/$t- -print_final_stats=1 2>&1 | grep -E "stat::number_of_executed_units|ERROR|crash-" || true
 done
 ls build-fuzz/crashes
