@@ -1,5 +1,4 @@
 // `evonav study`: every variant of a plan (issue 16), with shared runs, progress and ETA, resumable; study.md.
-#include "evolution/run.hpp"
 #include "evolution/study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
@@ -15,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 namespace evonav::tools {
 
