@@ -123,14 +123,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   return config_from_json(j, file, defaults);
 }
 
-std::string config_hash(const EvolutionConfig& c) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : to_json(c).dump()) {
-    h ^= ch;
-    h *= 0x100000001b3ULL;
-  }
-  return fmt::format("{:016x}", h);
-}
+std::string config_hash(const EvolutionConfig& c) { return fmt::format("{:016x}", fnv1a(to_json(c).dump())); }
 
 Environment environment_of(const EvolutionConfig& c) {
   Environment e;

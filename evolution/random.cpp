@@ -43,9 +43,14 @@ std::uint64_t Rng::below(std::uint64_t n) {
   return r % n;
 }
 
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return h;
+}
+
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, std::uint64_t a, std::uint64_t b) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a of the stream name
-  for (const char c : name) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  const std::uint64_t h = fnv1a(name);
   std::uint64_t x = run_seed;
   std::uint64_t out = splitmix64(x) ^ h;
   x = out;

@@ -24,6 +24,8 @@ class Rng {
 
 // The seed of stream `name` with indices (a, b) of a run with seed `run_seed`.
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, std::uint64_t a = 0, std::uint64_t b = 0);
+// 64-bit FNV-1a of a text (stream names, config hashes).
+std::uint64_t fnv1a(std::string_view text);
 inline Rng stream(std::uint64_t run_seed, std::string_view name, std::uint64_t a = 0, std::uint64_t b = 0) {
   return Rng(stream_seed(run_seed, name, a, b));
 }

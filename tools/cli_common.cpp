@@ -117,6 +117,10 @@ void install_stop_signals() {
 
 int stop_signal() { return g_signal; }
 
+std::string stop_signal_name() { return stop_signal() == SIGTERM ? "SIGTERM" : "SIGINT"; }
+
+int stop_exit_code() { return 128 + (stop_signal() != 0 ? stop_signal() : SIGINT); }
+
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
   if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
   const int n = threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;

@@ -46,6 +46,9 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
 // SIGINT/SIGTERM set a flag that long commands poll between generations; stop_signal() is it (0 = none).
 void install_stop_signals();
 int stop_signal();
+// "SIGTERM" or "SIGINT" for the signal that stopped the command, and its exit code 128 + signal (130 if none).
+std::string stop_signal_name();
+int stop_exit_code();
 // Limits oneTBB to `threads` workers (0 = all cores) for the lifetime of the returned object.
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
 // "P1+P2" -> phase-1 and phase-2 generations.

@@ -15,7 +15,6 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <functional>
@@ -60,11 +59,10 @@ study::ExperimentConfig experiment_config(const Args& a) {
 }
 
 int interrupted(const char* what) {
-  const int sig = stop_signal();
   std::cerr << fmt::format("evonav experiment: {} interrupted by {}; every finished run is kept. Run the same command "
                            "(same --out) to finish.\n",
-                           what, sig == SIGTERM ? "SIGTERM" : "SIGINT");
-  return 128 + (sig != 0 ? sig : SIGINT);
+                           what, stop_signal_name());
+  return stop_exit_code();
 }
 
 int run(const Args& a) {

@@ -9,7 +9,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -34,11 +33,10 @@ void check(const Args& a) {
 }
 
 int interrupted(const char* what) {
-  const int sig = stop_signal();
   std::cerr << fmt::format("evonav study: {} interrupted by {}; every finished run is kept. Run the same command "
                            "(same --plan, same --out) to finish.\n",
-                           what, sig == SIGTERM ? "SIGTERM" : "SIGINT");
-  return 128 + (sig != 0 ? sig : SIGINT);
+                           what, stop_signal_name());
+  return stop_exit_code();
 }
 
 int run(const Args& a) {

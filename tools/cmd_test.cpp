@@ -11,7 +11,6 @@
 
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -87,9 +86,8 @@ int run(const Args& a) {
     trials = study::run_trials(genomes, mazes, options);
   } catch (const study::Interrupted&) {
     line.done();
-    const int sig = stop_signal();
     std::cerr << "evonav test: interrupted; nothing was written. Run the same command to test again.\n";
-    return 128 + (sig != 0 ? sig : SIGINT);
+    return stop_exit_code();
   }
   line.done();
   fs::create_directories(a.out);
@@ -99,7 +97,7 @@ int run(const Args& a) {
     for (std::size_t i = 0; i < trials.size(); ++i) {
       if (stop_signal() != 0) {
         std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
-        return 128 + stop_signal();
+        return stop_exit_code();
       }
       const auto& t = trials[i];
       const auto& g = genomes[t.genome];
