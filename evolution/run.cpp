@@ -4,15 +4,20 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 
+#include "io/csv.hpp"
 #include "io/files.hpp"
+#include "io/lock.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
+#include "io/sha256.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 
 namespace evonav::evolution {
 
@@ -70,15 +75,45 @@ std::string genomes_text(const Evolution& evo, const std::vector<int>& members) 
   return out + "]}\n";
 }
 
-void write_checkpoint(const std::string& dir, const Evolution& evo, bool complete) {
+// The two CSV files a run appends to, hashed as they grow (the checkpoint and the manifest record their digests
+// without reading them again).
+struct Logs {
+  io::Sha256 generations, summary;
+};
+
+nlohmann::json file_record(std::uintmax_t size, const std::string& sha256) {
+  return {{"size", size}, {"sha256", sha256}};
+}
+
+void write_checkpoint(const std::string& dir, const Evolution& evo, const Logs& logs, bool complete) {
   nlohmann::json j = to_json(evo.state());
   j["complete"] = complete;
-  j["files"] = {{"generations.csv", fs::file_size(path_in(dir, "generations.csv"))},
-                {"summary.csv", fs::file_size(path_in(dir, "summary.csv"))}};
+  j["files"] = {{"generations.csv", file_record(logs.generations.size(), logs.generations.hex())},
+                {"summary.csv", file_record(logs.summary.size(), logs.summary.hex())}};
   // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run, issue 12); the rename keeps them
   // atomic against a killed process, and the final one (complete) is synced.
   io::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n",
                         complete ? io::Durability::fsync : io::Durability::no_fsync);
+}
+
+// The files of a finished run, all listed in its manifest.json (size and SHA-256 of each).
+const std::vector<std::string> kFinishedFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
+                                                 "front.json",  "best_f1.json",    "best_f2.json"};
+
+void write_manifest(const std::string& dir, const Logs& logs) {
+  nlohmann::json files = nlohmann::json::object();
+  for (const auto& name : kFinishedFiles) {
+    if (name == "generations.csv" || name == "summary.csv") {
+      const auto& h = name == "summary.csv" ? logs.summary : logs.generations;
+      files[name] = file_record(h.size(), h.hex());
+    } else {
+      const std::string text = io::read_text_file(path_in(dir, name.c_str()));
+      files[name] = file_record(text.size(), io::sha256_hex(text));
+    }
+  }
+  nlohmann::json manifest;
+  manifest["files"] = files;
+  io::write_file_atomic(path_in(dir, "manifest.json"), manifest.dump(1) + "\n");
 }
 
 void write_final(const std::string& dir, const Evolution& evo) {
@@ -94,29 +129,138 @@ void write_final(const std::string& dir, const Evolution& evo) {
   }
 }
 
-bool run_loop(const std::string& dir, Evolution& evo, const RunHooks& hooks) {
+bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks& hooks) {
   const std::string gen_csv = path_in(dir, "generations.csv"), sum_csv = path_in(dir, "summary.csv");
   const bool clustering_columns = has_clustering_columns(sum_csv);
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
   while (!evo.done()) {
     const auto rec = evo.step();
-    if (hooks.log_evaluations) io::append_file(gen_csv, rows_text(evo.generation(), rec));
-    io::append_file(sum_csv, summary_text(rec.summary, clustering_columns));
+    if (hooks.log_evaluations) {
+      const std::string rows = rows_text(evo.generation(), rec);
+      io::append_file(gen_csv, rows);
+      logs.generations.update(rows);
+    }
+    const std::string row = summary_text(rec.summary, clustering_columns);
+    io::append_file(sum_csv, row);
+    logs.summary.update(row);
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
     const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();
     if (stop || std::chrono::duration<double>(clock::now() - last).count() >= hooks.checkpoint_seconds) {
-      if (!evo.done()) write_checkpoint(dir, evo, false);  // the last generation's is the final one below
+      if (!evo.done()) write_checkpoint(dir, evo, logs, false);  // the last generation's is the final one below
       last = clock::now();
     }
     if (stop) return false;
   }
   write_final(dir, evo);
-  write_checkpoint(dir, evo, true);
+  write_manifest(dir, logs);  // before the checkpoint that says complete, which it backs
+  write_checkpoint(dir, evo, logs, true);
   return true;
 }
 
 nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_file(path_in(dir, "checkpoint.json")); }
+
+[[noreturn]] void damaged(const std::string& path, const std::string& what) {
+  throw InputError(fmt::format("{}: {}; remove the run folder to recompute it", path, what));
+}
+
+struct FileRecord {
+  std::uintmax_t size = 0;
+  std::string sha256;  // empty in checkpoints of versions before issue 13, which record sizes only
+};
+
+FileRecord record_of(const io::JsonFields& files, const std::string& name) {
+  const auto& v = files.require(name);
+  if (v.is_number_unsigned()) return {v.get<std::uintmax_t>(), ""};
+  const io::JsonFields r = files.object(name);
+  FileRecord out{static_cast<std::uintmax_t>(r.integer("size", 0, std::numeric_limits<long long>::max())),
+                 r.string("sha256")};
+  if (out.sha256.size() != 64) r.fail("sha256", "expected 64 hex digits");
+  return out;
+}
+
+int data_rows(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1; }
+
+// A finished run: every file its complete flag implies, checked against the manifest.
+void verify_finished(const std::string& dir, const EvolutionConfig& config, const nlohmann::json& checkpoint) {
+  const auto cp_path = path_in(dir, "checkpoint.json");
+  const io::JsonFields cp(checkpoint, cp_path);
+  if (cp.integer("generation", 0, std::numeric_limits<int>::max()) != config.generations()) {
+    cp.fail("generation", fmt::format("{}, but the run is marked complete and has {} generations",
+                                      cp.integer("generation", 0, std::numeric_limits<int>::max()), config.generations()));
+  }
+  const auto manifest_path = path_in(dir, "manifest.json");
+  if (!fs::exists(manifest_path)) {
+    // A run finished by a version before manifests: its files must be there and its summary whole.
+    for (const auto& name : kFinishedFiles) {
+      if (!fs::exists(path_in(dir, name.c_str()))) damaged(path_in(dir, name.c_str()), "missing, but the run is marked complete");
+    }
+    const auto summary = io::read_csv(path_in(dir, "summary.csv"));
+    if (static_cast<int>(summary.rows()) != config.generations()) {
+      damaged(path_in(dir, "summary.csv"), fmt::format("holds {} generation rows, the run has {}", summary.rows(), config.generations()));
+    }
+    return;
+  }
+  const auto manifest_json = io::read_json_file(manifest_path);
+  const io::JsonFields manifest(manifest_json, manifest_path);
+  const io::JsonFields files = manifest.object("files");
+  for (const auto& name : kFinishedFiles) {
+    const auto want = record_of(files, name);
+    const auto path = path_in(dir, name.c_str());
+    if (!fs::exists(path)) damaged(path, "missing (the run's manifest lists it)");
+    const std::string text = io::read_text_file(path);
+    if (text.size() != want.size) {
+      damaged(path, fmt::format("does not match the run's manifest (size {}, expected {})", text.size(), want.size));
+    }
+    if (io::sha256_hex(text) != want.sha256) {
+      damaged(path, fmt::format("does not match the run's manifest (size {} as expected, but other content)", text.size()));
+    }
+  }
+}
+
+// An unfinished run: cuts its CSV files back to the checkpoint, after checking that the part the checkpoint covers
+// is intact, and returns their hash states.
+Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int generation) {
+  const auto cp_path = path_in(dir, "checkpoint.json");
+  const io::JsonFields cp(checkpoint, cp_path);
+  const io::JsonFields files = cp.object("files");
+  Logs logs;
+  std::vector<std::pair<std::string, std::uintmax_t>> cuts;
+  for (const std::string name : {"generations.csv", "summary.csv"}) {
+    const auto want = record_of(files, name);
+    const auto path = path_in(dir, name.c_str());
+    if (!fs::exists(path)) damaged(path, "missing (the run's checkpoint needs it)");
+    std::string text = io::read_text_file(path);
+    if (text.size() < want.size) {
+      damaged(path, fmt::format("shorter than its checkpoint says (size {}, expected at least {})", text.size(), want.size));
+    }
+    text.resize(want.size);  // rows of a generation that did not reach its checkpoint are dropped
+    if (!want.sha256.empty() && io::sha256_hex(text) != want.sha256) {
+      damaged(path, "does not match its checkpoint (the rows the checkpoint covers were changed)");
+    }
+    if (name == "summary.csv" && data_rows(text) != generation) {
+      damaged(path, fmt::format("holds {} generation rows where its checkpoint says {}", data_rows(text), generation));
+    }
+    (name == "summary.csv" ? logs.summary : logs.generations).update(text);
+    cuts.emplace_back(path, want.size);
+  }
+  for (const auto& [path, size] : cuts) fs::resize_file(path, size);
+  return logs;
+}
+
+// The CSV files of a run with their headers only.
+Logs fresh_logs(const std::string& dir) {
+  Logs logs;
+  logs.generations.update(kGenerationsHeader);
+  logs.summary.update(kSummaryHeader);
+  io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
+  io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+  return logs;
+}
+
+void note_takeover(const io::FolderLock& lock, const RunHooks& hooks) {
+  if (!lock.note().empty() && hooks.on_note) hooks.on_note(lock.note());
+}
 
 }  // namespace
 
@@ -133,45 +277,46 @@ EvolutionConfig load_run_config(const std::string& dir) {
 }
 
 bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks) {
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("{}: exists and is not a folder", dir));
+  const io::FolderLock lock(dir);
+  note_takeover(lock, hooks);
   if (has_run(dir)) {
     throw InputError(fmt::format("{}: already holds a run (continue it with --resume {}, or choose another --out)", dir, dir));
   }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the run folder ({})", dir, ec.message()));
   validate(config, "config");
   Evolution evo(config);
   nlohmann::json cj = to_json(config);
   cj["version"] = EVONAV_VERSION;
-  io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
-  io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+  Logs logs = fresh_logs(dir);
   io::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
-  return run_loop(dir, evo, hooks);
+  return run_loop(dir, evo, logs, hooks);
 }
 
 bool resume_run(const std::string& dir, const RunHooks& hooks) {
   if (!has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
+  const io::FolderLock lock(dir);
+  note_takeover(lock, hooks);
   const EvolutionConfig config = load_run_config(dir);
   if (!fs::exists(path_in(dir, "checkpoint.json"))) {
     // Interrupted before the first generation finished: start over in place.
-    io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
-    io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+    Logs logs = fresh_logs(dir);
     Evolution evo(config);
-    return run_loop(dir, evo, hooks);
+    return run_loop(dir, evo, logs, hooks);
   }
+  const auto cp_path = path_in(dir, "checkpoint.json");
   const auto cp = read_checkpoint(dir);
-  if (cp.value("complete", false)) return true;
-  for (const char* name : {"generations.csv", "summary.csv"}) {
-    const auto want = cp.at("files").at(name).get<std::uintmax_t>();
-    const auto path = path_in(dir, name);
-    if (!fs::exists(path) || fs::file_size(path) < want) {
-      throw InputError(fmt::format("{}: shorter than its checkpoint says; the run folder is damaged", path));
-    }
-    fs::resize_file(path, want);  // drop rows of a generation that did not reach its checkpoint
+  const io::JsonFields cpf(cp, cp_path);
+  if (cpf.boolean_or("complete", false)) {
+    verify_finished(dir, config, cp);
+    return true;
   }
-  Evolution evo(config, state_from_json(cp, path_in(dir, "checkpoint.json")));
-  return run_loop(dir, evo, hooks);
+  auto state = state_from_json(cp, cp_path);
+  if (state.generation < 1 || state.generation >= config.generations()) {
+    cpf.fail("generation", fmt::format("{} is outside 1..{} (the run has {} generations and is not complete)",
+                                       state.generation, config.generations() - 1, config.generations()));
+  }
+  Logs logs = restore_logs(dir, cp, state.generation);
+  Evolution evo(config, std::move(state));
+  return run_loop(dir, evo, logs, hooks);
 }
 
 }  // namespace evonav::evolution

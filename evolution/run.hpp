@@ -11,10 +11,16 @@
 //                         empty for kinds without classes; absent in folders of versions before them)
 //   RUN/population.json   final population (genome files with objectives and origin)
 //   RUN/front.json        final (F1, F2) first front; RUN/best_f1.json, RUN/best_f2.json the best members
-//   RUN/checkpoint.json   state after a finished generation, and the CSV lengths that go with it
+//   RUN/checkpoint.json   state after a finished generation, and the CSV lengths and SHA-256 that go with it
+//   RUN/manifest.json     size and SHA-256 of every file above but the checkpoint, written when the run finishes
+//   RUN/.lock             while a process runs it (io::FolderLock): a second one is refused
 // CSV rows are appended per generation; the checkpoint (written atomically after them, every few seconds, see
 // RunHooks::checkpoint_seconds) records how long the CSVs were, and a resume cuts them back to that length and
 // replays the generations after it deterministically, so nothing half-written survives an interruption.
+// Nothing in a folder is trusted unchecked (issue 13): a resume checks the checkpoint's fields (generation in
+// range, population size, gene counts) and that the CSV rows it covers still hash as it recorded; a finished run is
+// checked against its manifest. A mismatch throws io::InputError naming the file, with "remove the run folder to
+// recompute it".
 #pragma once
 
 #include "evolution/config.hpp"
@@ -37,12 +43,15 @@ struct RunHooks {
   double checkpoint_seconds = 5.0;
   // false (a study's `log: summary`): generations.csv keeps its header only, without a row per evaluation.
   bool log_evaluations = true;
+  // Told "took over RUN/.lock left by pid N, which has ended" when a killed process had held the run folder.
+  std::function<void(const std::string&)> on_note;
 };
 
 // Starts a new run in `dir` (created if missing; refused if it already holds a run or is a file).
 // Returns true when the run completed, false when should_stop ended it early.
 bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks = {});
-// Continues the run in `dir` from its checkpoint (a completed run returns true at once).
+// Continues the run in `dir` from its checkpoint (a completed run is verified against its manifest and returns
+// true). Both take the folder's lock; a folder held by another process throws io::InputError naming its pid.
 bool resume_run(const std::string& dir, const RunHooks& hooks = {});
 // Whether `dir` holds a run, and whether it is complete.
 bool has_run(const std::string& dir);

@@ -89,6 +89,22 @@ void write_file_atomic(const std::string& path, const std::string& content, Dura
   }
 }
 
+bool make_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(path, ec)) && !fs::exists(path, ec)) {
+    throw InputError(fmt::format("{}: is a symbolic link to a missing target ({})", path,
+                                 fs::read_symlink(path, ec).string()));
+  }
+  if (fs::exists(path, ec)) {
+    if (!fs::is_directory(path, ec)) throw InputError(fmt::format("{}: exists and is not a folder", path));
+    return false;
+  }
+  fs::create_directories(path, ec);
+  if (ec) throw InputError(fmt::format("{}: cannot create the folder ({})", path, ec.message()));
+  return true;
+}
+
 void append_file(const std::string& path, const std::string& text) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(fmt::format("{}: cannot write ({})", path, std::strerror(errno)));

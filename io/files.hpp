@@ -24,6 +24,11 @@ enum class Durability { fsync, no_fsync };
 // Writes `content` to `path` atomically. Throws InputError naming the path and the OS reason if it cannot.
 void write_file_atomic(const std::string& path, const std::string& content, Durability d = Durability::fsync);
 
+// Creates the folder `path` and its parents if missing; true if it created `path`. Throws InputError naming the
+// path and the reason: a symbolic link to a missing target, a file in the way, or the OS reason (read-only file
+// system, no space, permission).
+bool make_folder(const std::string& path);
+
 // Appends `text` to the file at `path` (created if missing); throws InputError naming the path and the OS reason.
 // Used for the per-generation CSV rows of a run, whose checkpoint records the length that goes with it.
 void append_file(const std::string& path, const std::string& text);

@@ -75,7 +75,7 @@ std::vector<Bad> cases() {
       {"config_negative_groups", "evolve --out {OUT} --config " + file("c6.json", R"({"groups": -2})"), "c6.json: groups: -2 is out of range"},
       {"drive_steps_huge", "drive --maze " + T + " --start 0 --wheels 0.5,0.5 --steps 1000000000000 --out {OUT}", "--steps"},
       {"evolve_out_is_file", "evolve --generations 1+1 --out " + file("afile", "x"), "exists and is not a folder"},
-      {"evolve_out_unwritable", "evolve --generations 1+1 --out /proc/evonav/run", "cannot create the run folder"},
+      {"evolve_out_unwritable", "evolve --generations 1+1 --out /proc/evonav/run", "/proc/evonav/run: cannot create the folder (No such file or directory)"},
       {"evolve_threads", "evolve --threads 5000 --out {OUT}", "--threads 5000"},
       {"render_out_unwritable", "render --maze " + T + " --genome " + file("g5.json", genome_cpnc2("[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]")) + " --out /nonexistent/x.png", "cannot write"},
       {"render_missing_genome", "render --maze " + T + " --genome " + kDir + "none.json --out {OUT}", "none.json: cannot open"},

@@ -5,9 +5,12 @@
 #include "evolution/run.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/lock.hpp"
+#include "io/sha256.hpp"
 
 #include "test_util.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -15,6 +18,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 using namespace evonav;
@@ -45,7 +49,8 @@ std::string fresh_dir(const std::string& name) {
 
 
 const std::vector<std::string> kFiles = {"config.json",  "generations.csv", "summary.csv", "population.json",
-                                         "front.json",   "best_f1.json",    "best_f2.json", "checkpoint.json"};
+                                         "front.json",   "best_f1.json",    "best_f2.json", "checkpoint.json",
+                                         "manifest.json"};
 
 void expect_same_files(const std::string& a, const std::string& b) {
   for (const auto& f : kFiles) {
@@ -212,4 +217,131 @@ TEST(Run, FolderOfAnEarlierVersionResumesInItsOwnFormat) {
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), 9) << line;
   }
   EXPECT_EQ(rows, 1 + small().generations());
+}
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A run stopped after its 3rd generation with a checkpoint of it.
+std::string stopped_run(const std::string& name) {
+  const auto d = fresh_dir(name);
+  RunHooks stop_at_3;
+  stop_at_3.checkpoint_seconds = 0;
+  stop_at_3.should_stop = [n = 0]() mutable { return ++n >= 3; };
+  EXPECT_FALSE(start_run(d, small(), stop_at_3));
+  return d;
+}
+
+}  // namespace
+
+TEST(Run, AFinishedRunHasAManifestOfEveryFile) {
+  const auto d = fresh_dir("manifest");
+  ASSERT_TRUE(start_run(d, small()));
+  const auto m = io::read_json_file(d + "/manifest.json");
+  ASSERT_EQ(m["files"].size(), 7u);
+  for (const auto& [name, record] : m["files"].items()) {
+    const std::string text = slurp(fs::path(d) / name);
+    EXPECT_EQ(record["size"].get<std::size_t>(), text.size()) << name;
+    EXPECT_EQ(record["sha256"].get<std::string>(), io::sha256_hex(text)) << name;
+  }
+  EXPECT_FALSE(fs::exists(d + "/.lock"));  // released with the run
+}
+
+TEST(Run, AnEditedCheckpointIsRefusedNamingItsField) {
+  const auto d = stopped_run("edited_checkpoint");
+  const auto path = d + "/checkpoint.json";
+  const auto good = io::read_json_file(path);
+  const auto resume_error = [&](const nlohmann::json& cp) {
+    io::write_file_atomic(path, cp.dump());
+    return error_of([&] { resume_run(d); });
+  };
+  auto cp = good;
+  cp["generation"] = -5;
+  EXPECT_EQ(resume_error(cp), path + ": generation: -5 is out of range, allowed [0, 2147483647]");
+  cp["generation"] = 1000;
+  EXPECT_EQ(resume_error(cp), path + ": generation: 1000 is outside 1..7 (the run has 8 generations and is not complete)");
+  cp = good;
+  cp.erase("files");
+  EXPECT_EQ(resume_error(cp), path + ": files: missing field");
+  cp = good;
+  cp["files"]["summary.csv"]["sha256"] = "abc";
+  EXPECT_EQ(resume_error(cp), path + ": files.summary.csv.sha256: expected 64 hex digits");
+  cp = good;
+  cp["population"].erase(0);
+  EXPECT_EQ(resume_error(cp), "checkpoint: population has 7 members, the config says 8");
+  cp = good;
+  cp["complete"] = true;  // taken at its word, a run without population.json would feed a wrong table
+  EXPECT_EQ(resume_error(cp), path + ": generation: 3, but the run is marked complete and has 8 generations");
+  cp["generation"] = 8;
+  EXPECT_EQ(resume_error(cp), d + "/population.json: missing, but the run is marked complete; remove the run folder to "
+                                  "recompute it");
+  io::write_file_atomic(path, good.dump());
+  EXPECT_TRUE(resume_run(d));
+}
+
+TEST(Run, ChangedRowsBeforeTheCheckpointAreNoticed) {
+  const auto d = stopped_run("garbled_prefix");
+  const auto summary = d + "/summary.csv";
+  std::string text = slurp(summary);
+  const auto at = text.find('\n') + 3;  // inside the first data row
+  text[at] = text[at] == '7' ? '8' : '7';  // same length, other digit
+  io::write_file_atomic(summary, text);
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            summary + ": does not match its checkpoint (the rows the checkpoint covers were changed); remove the run "
+                      "folder to recompute it");
+  const auto d2 = stopped_run("short_csv");
+  const auto gens = d2 + "/generations.csv";
+  const auto size = fs::file_size(gens);
+  fs::resize_file(gens, size - 10);
+  EXPECT_EQ(error_of([&] { resume_run(d2); }),
+            fmt::format("{}: shorter than its checkpoint says (size {}, expected at least {}); remove the run folder to "
+                        "recompute it", gens, size - 10, size));
+}
+
+TEST(Run, AFinishedRunIsCheckedAgainstItsManifest) {
+  const auto d = fresh_dir("checked");
+  ASSERT_TRUE(start_run(d, small()));
+  const auto summary = d + "/summary.csv";
+  const std::string good = slurp(summary);
+  io::write_file_atomic(summary, good.substr(0, good.size() - 60));
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            fmt::format("{}: does not match the run's manifest (size {}, expected {}); remove the run folder to "
+                        "recompute it", summary, good.size() - 60, good.size()));
+  std::string garbled = good;
+  garbled[garbled.size() / 2] = garbled[garbled.size() / 2] == '1' ? '2' : '1';
+  io::write_file_atomic(summary, garbled);
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            fmt::format("{}: does not match the run's manifest (size {} as expected, but other content); remove the run "
+                        "folder to recompute it", summary, good.size()));
+  io::write_file_atomic(summary, good);
+  fs::remove(d + "/front.json");
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            d + "/front.json: missing (the run's manifest lists it); remove the run folder to recompute it");
+}
+
+TEST(Run, AFolderHeldByAnotherProcessIsRefused) {
+  const auto d = stopped_run("held");
+  const io::FolderLock other(d);  // as another evonav would hold it
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            fmt::format("{}: in use by another evonav process (pid {}); wait for it to end or stop it, then run the "
+                        "command again", d, ::getpid()));
+}
+
+TEST(Run, ALockLeftByAKilledProcessIsTakenOverWithANote) {
+  const auto d = stopped_run("stale_lock");
+  std::ofstream(d + "/.lock") << "999999999\n";  // no such pid
+  std::string note;
+  RunHooks hooks;
+  hooks.on_note = [&](const std::string& n) { note = n; };
+  EXPECT_TRUE(resume_run(d, hooks));
+  EXPECT_EQ(note, "took over " + d + "/.lock left by pid 999999999, which has ended");
+  EXPECT_FALSE(fs::exists(d + "/.lock"));
 }

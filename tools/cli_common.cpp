@@ -121,6 +121,12 @@ std::string stop_signal_name() { return stop_signal() == SIGTERM ? "SIGTERM" : "
 
 int stop_exit_code() { return 128 + (stop_signal() != 0 ? stop_signal() : SIGINT); }
 
+std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command) {
+  auto lock = std::make_unique<io::FolderLock>(out);
+  if (!lock->note().empty()) std::cerr << fmt::format("evonav {}: {}\n", command, lock->note());
+  return lock;
+}
+
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
   if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
   const int n = threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;

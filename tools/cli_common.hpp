@@ -5,6 +5,7 @@
 #include "engine/robot.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/lock.hpp"
 #include "io/number.hpp"
 #include "mazes/maze.hpp"
 
@@ -49,6 +50,9 @@ int stop_signal();
 // "SIGTERM" or "SIGINT" for the signal that stopped the command, and its exit code 128 + signal (130 if none).
 std::string stop_signal_name();
 int stop_exit_code();
+// Locks the output folder of a command (OUT/.lock, io::FolderLock; a second process on it exits 2 naming the
+// holder's pid) and prints the note "evonav COMMAND: took over ..." when a killed process had left the lock.
+std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command);
 // Limits oneTBB to `threads` workers (0 = all cores) for the lifetime of the returned object.
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
 // "P1+P2" -> phase-1 and phase-2 generations.

@@ -80,6 +80,7 @@ int run(const Args& a) {
   evolution::RunHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
   hooks.checkpoint_seconds = a.checkpoint_every;
+  hooks.on_note = [](const std::string& note) { std::cerr << "evonav evolve: " << note << "\n"; };
   hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
     ++done_here;
     if (!tty) return;

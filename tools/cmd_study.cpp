@@ -58,6 +58,7 @@ int run(const Args& a) {
     }
     return 0;
   }
+  const auto lock = lock_out(a.out, "study");
   if (!a.quiet) std::cerr << summary << "\n";
   ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;

@@ -75,6 +75,7 @@ int run(const Args& a) {
     }
     mazes.push_back(std::move(m));
   }
+  const auto lock = lock_out(a.out, "test");  // removes OUT again if it made it and nothing was written
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
   options.should_stop = [] { return stop_signal() != 0; };

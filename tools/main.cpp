@@ -1,9 +1,11 @@
 // The `evonav` command line: one subcommand per file (tools/cmd_*.cpp; `genome random` is cmd_genome_random.cpp). Exit codes: 0 success,
-// 2 bad input (file, field, option or value), 1 internal error.
+// 2 bad input (file, field, option or value) or a file system that refuses (read-only, full, a dangling link),
+// 1 internal error, 128 + signal when stopped by SIGINT/SIGTERM.
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -59,6 +61,10 @@ int main(int argc, char** argv) {
     return run ? run() : 2;
   } catch (const InputError& e) {
     std::cerr << "evonav: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The environment refused (read-only, no space, permission): name the path and the OS reason.
+    std::cerr << "evonav: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "evonav: internal error: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/run.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
@@ -262,8 +263,8 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
       std::lock_guard lock(mu);
       report();
     };
-    bool complete = true;
-    if (!run_complete(r.dir)) complete = has_run(r.dir) ? resume_run(r.dir, rh) : start_run(r.dir, r.config, rh);
+    // A finished run is verified against its manifest before it is used (resume_run returns true at once then).
+    const bool complete = has_run(r.dir) ? resume_run(r.dir, rh) : start_run(r.dir, r.config, rh);
     std::lock_guard lock(mu);
     running.erase(label);
     if (complete) {
@@ -320,19 +321,11 @@ bool run_experiment(const ExperimentConfig& c, const std::string& out, const Exp
 }
 
 std::map<std::string, std::vector<double>> read_summary(const std::string& dir) {
-  std::istringstream in(io::read_text_file((fs::path(dir) / "summary.csv").string()));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) names.push_back(h);
+  const auto table = io::read_csv((fs::path(dir) / "summary.csv").string());
   std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t k = 0;
-    for (std::string v; std::getline(ls, v, ',') && k < names.size(); ++k) {
-      cols[names[k]].push_back(v.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(v));  // empty: n/a
-    }
+  for (std::size_t k = 0; k < table.header().size(); ++k) {
+    auto& col = cols[table.header()[k]];
+    for (std::size_t r = 0; r < table.rows(); ++r) col.push_back(table.number(r, k));  // empty: n/a (NaN)
   }
   return cols;
 }

@@ -2,6 +2,7 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
@@ -127,19 +128,13 @@ std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
   } else if (fs::exists(fs::path(path) / "experiment.json")) {
     // An experiment folder: the controllers its report names (its generalisation table).
     const auto table = (fs::path(path) / "tables" / "generalisation.csv").string();
-    std::istringstream in(io::read_text_file(table));
-    std::string line;
-    std::getline(in, line);
-    if (line.rfind("case,run,source,genome,", 0) != 0) {
-      throw InputError(fmt::format("{}: not a generalisation table (header '{}')", table, line));
+    const auto csv = io::read_csv(table);
+    if (csv.header().size() < 4 || csv.header()[3] != "genome") {
+      throw InputError(fmt::format("{}:1: not a generalisation table (its fourth column is not 'genome')", table));
     }
-    for (int row = 2; std::getline(in, line); ++row) {
-      std::stringstream ls(line);
-      std::string cell;
-      for (int k = 0; k < 4 && std::getline(ls, cell, ','); ++k) {
-      }
-      if (cell.empty()) throw InputError(fmt::format("{}:{}: no genome file in the row", table, row));
-      files.push_back((fs::path(path) / cell).string());
+    for (std::size_t r = 0; r < csv.rows(); ++r) {
+      if (csv.cell(r, 3).empty()) throw InputError(fmt::format("{}: no genome file in the row", csv.where(r, 3)));
+      files.push_back((fs::path(path) / csv.cell(r, 3)).string());
     }
   } else {
     for (const auto& e : fs::recursive_directory_iterator(path)) {

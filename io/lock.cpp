@@ -1,0 +1,79 @@
+#include "io/lock.hpp"
+
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace evonav::io {
+
+namespace {
+
+std::string read_fd(int fd) {
+  std::string text;
+  char buf[64];
+  ssize_t n;
+  while ((n = ::pread(fd, buf, sizeof buf, static_cast<off_t>(text.size()))) > 0) text.append(buf, static_cast<std::size_t>(n));
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+FolderLock::FolderLock(const std::string& folder)
+    : folder_(folder), path_((std::filesystem::path(folder) / ".lock").string()) {
+  created_ = make_folder(folder);
+  const auto fail = [&](const std::string& what) {
+    const int err = errno;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    std::error_code ec;
+    if (created_) std::filesystem::remove(folder_, ec);
+    throw InputError(fmt::format("{}: {} ({})", path_, what, std::strerror(err)));
+  };
+  for (;;) {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) fail("cannot create the lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EWOULDBLOCK) fail("cannot lock");
+      const std::string holder = read_fd(fd_);
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(fmt::format("{}: in use by another evonav process ({}); wait for it to end or stop it, then "
+                                   "run the command again",
+                                   folder_, holder.empty() ? "its pid is not written yet" : "pid " + holder));
+    }
+    // The file may have been removed by its previous holder between open and flock: lock the file at the path.
+    struct stat held {}, now {};
+    if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
+        held.st_dev == now.st_dev) {
+      break;
+    }
+    ::close(fd_);
+  }
+  const std::string previous = read_fd(fd_);
+  if (!previous.empty()) note_ = fmt::format("took over {} left by pid {}, which has ended", path_, previous);
+  const std::string pid = fmt::format("{}\n", ::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    ::unlink(path_.c_str());
+    fail("cannot write the lock file");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // while still holding it (see the inode check above)
+  ::close(fd_);
+  std::error_code ec;
+  if (created_ && std::filesystem::is_empty(folder_, ec)) std::filesystem::remove(folder_, ec);
+}
+
+}  // namespace evonav::io

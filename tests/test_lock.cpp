@@ -1,0 +1,94 @@
+// Folder locks: a second holder is refused naming the first one's pid, a lock left by a dead process is taken
+// over with a note, and releasing leaves the folder as it was.
+#include "io/lock.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace evonav;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fresh(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_lock_" + name + std::to_string(::getpid());
+  fs::remove_all(d);
+  return d;
+}
+
+// The pid of a process that has ended.
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+}  // namespace
+
+TEST(Lock, ASecondHolderIsRefusedNamingTheFirst) {
+  const auto d = fresh("second");
+  {
+    const io::FolderLock first(d);
+    EXPECT_TRUE(first.note().empty());
+    EXPECT_TRUE(fs::exists(d + "/.lock"));
+    try {
+      const io::FolderLock second(d);  // another open file description: flock refuses it as it would another process
+      FAIL() << "the second lock was granted";
+    } catch (const io::InputError& e) {
+      EXPECT_EQ(std::string(e.what()), d + ": in use by another evonav process (pid " + std::to_string(::getpid()) +
+                                           "); wait for it to end or stop it, then run the command again");
+    }
+  }
+  EXPECT_FALSE(fs::exists(d));  // made by the lock, and left empty: removed with it
+  fs::create_directories(d);
+  std::ofstream(d + "/kept") << "x";
+  { const io::FolderLock again(d); }
+  EXPECT_TRUE(fs::exists(d + "/kept"));
+  EXPECT_FALSE(fs::exists(d + "/.lock"));
+}
+
+TEST(Lock, ALockLeftByADeadProcessIsTakenOverWithANote) {
+  const auto d = fresh("stale");
+  fs::create_directories(d);
+  const pid_t gone = dead_pid();
+  std::ofstream(d + "/.lock") << gone << "\n";
+  const io::FolderLock lock(d);
+  EXPECT_EQ(lock.note(), "took over " + d + "/.lock left by pid " + std::to_string(gone) + ", which has ended");
+  std::ifstream in(d + "/.lock");
+  pid_t now = 0;
+  in >> now;
+  EXPECT_EQ(now, ::getpid());
+}
+
+TEST(Lock, FolderProblemsNameTheReason) {
+  const auto d = fresh("dangling");
+  fs::create_directories(d);
+  fs::create_symlink(d + "/missing-target", d + "/out");
+  try {
+    const io::FolderLock lock(d + "/out");
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), d + "/out: is a symbolic link to a missing target (" + d + "/missing-target)");
+  }
+  std::ofstream(d + "/file") << "x";
+  try {
+    const io::FolderLock lock(d + "/file");
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), d + "/file: exists and is not a folder");
+  }
+  try {
+    const io::FolderLock lock(d + "/file/sub");
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), d + "/file/sub: cannot create the folder (Not a directory)");
+  }
+}
