@@ -66,8 +66,8 @@ inline CommandResult run_evonav(const std::string& args, const std::string& env 
   return r;
 }
 
-// Starts the evonav binary with `args` (split on spaces) in the background, stderr to /dev/null; returns its pid.
-inline pid_t spawn(const std::string& args) {
+// Starts the evonav binary with `args` (split on spaces) in the background, stderr to `err_path`; returns its pid.
+inline pid_t spawn(const std::string& args, const std::string& err_path = "/dev/null") {
   std::vector<std::string> parts = {EVONAV_BINARY};
   std::istringstream in(args);
   for (std::string w; in >> w;) parts.push_back(w);
@@ -76,7 +76,7 @@ inline pid_t spawn(const std::string& args) {
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
