@@ -61,7 +61,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   if (f.has("params")) {
     // Start from the current params so a partial "params" object overrides only what it names.
     nlohmann::json merged = params_to_json(c.params);
-    merged.update(f.require("params"));
+    merged.update(f.object("params").json());  // object() refuses a non-object, naming the field
     c.params = params_from_json(merged, file, "params");
   }
   c.population = static_cast<int>(f.integer_or("population", c.population, 2, 100000));

@@ -1,5 +1,7 @@
 #include "tools/cli_common.hpp"
 
+#include "tools/cluster.hpp"
+
 #include <fmt/format.h>
 
 #include <charconv>
@@ -129,7 +131,7 @@ std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::stri
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
   if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
-  const int n = threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : threads;
+  const int n = threads == 0 ? default_threads() : threads;
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
 }
 

@@ -7,6 +7,7 @@
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/cluster.hpp"
 #include "tools/experiment_common.hpp"
 #include "tools/renderer.hpp"
 
@@ -75,6 +76,7 @@ int run(const Args& a) {
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
+  spread_over_cluster(hooks, a.threads);  // under mpirun
   // The ETA of a stage counts only that stage's runs, from when this process first saw it.
   std::string stage;
   int stage_first_done = 0;

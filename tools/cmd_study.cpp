@@ -2,6 +2,7 @@
 #include "evolution/study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/cluster.hpp"
 #include "tools/experiment_common.hpp"
 
 #include <fmt/format.h>
@@ -67,6 +68,7 @@ int run(const Args& a) {
   const int first_done = est.done;
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
+  spread_over_cluster(hooks, a.threads);  // under mpirun
   hooks.on_progress = [&](const study::ExperimentProgress& p) {
     std::lock_guard lock(mu);
     const auto now = std::chrono::steady_clock::now();

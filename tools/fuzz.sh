@@ -9,9 +9,9 @@ seconds=${1:-60}
 command -v clang++ >/dev/null || { echo "fuzz: needs clang++ (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DEVONAV_FUZZ=ON \
       -DEVONAV_BUILD_TESTS=OFF -DEVONAV_BUILD_BENCH=OFF -DEVONAV_SANITIZE=ON >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_maze fuzz_genome fuzz_config
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_maze fuzz_genome fuzz_config fuzz_checkpoint fuzz_csv
 mkdir -p build-fuzz/crashes
-for t in maze genome config; do
+for t in maze genome config checkpoint csv; do
   work=build-fuzz/corpus-$t
   mkdir -p "$work"
   echo "fuzz: $t for ${seconds}s"

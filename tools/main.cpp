@@ -2,13 +2,16 @@
 // 2 bad input (file, field, option or value) or a file system that refuses (read-only, full, a dangling link),
 // 1 internal error, 128 + signal when stopped by SIGINT/SIGTERM.
 #include "tools/cli_common.hpp"
+#include "tools/cluster.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   using namespace evonav::tools;
   CLI::App app{"evonav: evolve and test neuro-controllers for a Khepera-like robot in Box2D mazes"};
   app.set_version_flag("--version", std::string("evonav ") + EVONAV_VERSION);
@@ -42,6 +45,11 @@ int main(int argc, char** argv) {
     std::cerr << "evonav: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
     return 2;
   }
+  if (cluster() && (argc < 2 || (std::string(argv[1]) != "experiment" && std::string(argv[1]) != "study"))) {
+    std::cerr << "evonav: under mpirun only 'experiment' and 'study' spread their work over the processes; run '"
+              << (argc > 1 ? argv[1] : "evonav") << "' without mpirun\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -70,4 +78,14 @@ int main(int argc, char** argv) {
     std::cerr << "evonav: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun every rank but 0 serves runs and ends here (tools/cluster.hpp).
+  if (const auto code = evonav::tools::start_cluster(argc, argv)) return *code;
+  const int code = run_command(argc, argv);
+  evonav::tools::end_cluster();
+  return code;
 }

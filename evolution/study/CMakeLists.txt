@@ -1,4 +1,14 @@
-add_library(evonav_study statistics.cpp experiment.cpp trials.cpp analysis.cpp study.cpp figure_plan.cpp report.cpp)
+add_library(evonav_study statistics.cpp experiment.cpp trials.cpp analysis.cpp study.cpp figure_plan.cpp report.cpp cluster.cpp)
 target_include_directories(evonav_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evonav_study PUBLIC evonav_evolution evonav_io TBB::tbb
                                    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+# The MPI part (issue 14): a shared library the command line opens only under mpirun (mpi_plugin.hpp).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(evonav_mpi SHARED mpi_plugin.cpp)
+  target_include_directories(evonav_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(evonav_mpi PRIVATE MPI::MPI_CXX)
+else()
+  message(STATUS "MPI not found: evonav runs on one machine only (apt-get install libopenmpi-dev openmpi-bin)")
+endif()

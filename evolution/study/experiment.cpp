@@ -121,7 +121,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   if (f.has("run")) {
     nlohmann::json merged = evolution::to_json(c.run);
     merged.erase("maze");
-    merged.update(f.require("run"));
+    merged.update(f.object("run").json());
     c.run = evolution::config_from_json(merged, file + ": run");
   }
   c.testing_maze_file = f.string_or("testing_maze_file", c.testing_maze_file);
@@ -231,7 +231,16 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
 
 }  // namespace
 
+bool run_one(const RunRef& r, const RunHooks& hooks) {
+  return has_run(r.dir) ? resume_run(r.dir, hooks) : start_run(r.dir, r.config, hooks);
+}
+
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
+  if (hooks.run_units) {
+    ExperimentHooks local = hooks;
+    local.run_units = nullptr;
+    return hooks.run_units(refs, stage, local);
+  }
   std::atomic<int> done{0};
   std::atomic<bool> stopped{false};
   std::mutex mu;
@@ -263,8 +272,7 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
       std::lock_guard lock(mu);
       report();
     };
-    // A finished run is verified against its manifest before it is used (resume_run returns true at once then).
-    const bool complete = has_run(r.dir) ? resume_run(r.dir, rh) : start_run(r.dir, r.config, rh);
+    const bool complete = run_one(r, rh);
     std::lock_guard lock(mu);
     running.erase(label);
     if (complete) {

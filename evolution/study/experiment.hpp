@@ -13,6 +13,7 @@
 #include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
+#include "evolution/run.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -72,12 +73,18 @@ struct ExperimentHooks {
   std::function<void(const ExperimentProgress&)> on_progress;  // after every generation of any run
   std::function<bool()> should_stop;
   bool log_evaluations = true;  // RunHooks::log_evaluations of every run
+  // Another scheduler for the runs (study/cluster.hpp: across the processes of an MPI job); empty: this process's
+  // threads. It gets these hooks without itself.
+  std::function<bool(const std::vector<RunRef>&, const std::string& stage, const ExperimentHooks&)> run_units;
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.
+// A finished run is verified against its manifest (evolution::resume_run).
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks);
 // OUT/runs.csv of an experiment: every run with its seed and folder.
 std::string runs_index(const ExperimentConfig& c, const std::string& out);
+// One run: started, or continued (verified if finished) when `dir` holds it; true when it is complete.
+bool run_one(const RunRef& r, const evolution::RunHooks& hooks);
 
 // Runs (or continues) every run of the experiment in `out`; returns false if should_stop ended it early.
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks = {});

@@ -17,9 +17,10 @@ template <typename F>
 int fuzz_json(const std::uint8_t* data, std::size_t size, F&& load) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(std::string(reinterpret_cast<const char*>(data), size));
-  } catch (const nlohmann::json::exception&) {
-    return 0;  // not JSON: read_json_file reports these as InputError
+    // The loaders' own parser (read_json_file), with its nesting limit.
+    j = evonav::io::parse_json(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+  } catch (const evonav::io::InputError&) {
+    return 0;  // not JSON, or nested too deep: reported as InputError
   }
   try {
     load(j);
