@@ -76,7 +76,7 @@ std::string compute_unit(const Transport& t, const std::string& message, const s
   files.erase("@unit");
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                     threads_of_rank(head.at("threads").get<int>(), t.ranks_on_node()));
-  const auto dir = fs::temp_directory_path() / fmt::format("evonav-unit-{}", ::getpid());
+  const auto dir = fs::temp_directory_path() / fmt::format("evonav-unit-{}-rank{}", ::getpid(), t.rank());
   fs::remove_all(dir);
   fs::create_directories(dir);
   nlohmann::json answer;
@@ -239,33 +239,39 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
       }
     }
   };
-  for (int w = 1; w < t.size(); ++w) hand_out(w);
-  while (true) {
-    if (failed) break;  // the job is ended by the caller (an MPI job aborts); units out there are lost, as by a kill
-    if (out.empty()) {
-      std::lock_guard lock(mu);
-      if (queue.empty() || stopped || !error.empty()) break;
+  try {
+    for (int w = 1; w < t.size(); ++w) hand_out(w);
+    while (true) {
+      if (failed) break;  // the job is ended by the caller (an MPI job aborts); units out there are lost, as by a kill
+      if (out.empty()) {
+        std::lock_guard lock(mu);
+        if (queue.empty() || stopped || !error.empty()) break;
+      }
+      const auto m = t.receive(false);
+      if (!m) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        continue;
+      }
+      if (m->tag != kResult || !out.count(m->from)) continue;
+      const auto i = out[m->from].first;
+      try {
+        const auto r = read_result(m->bytes);
+        if (!r.error.empty()) throw InputError(r.error);
+        write_files(refs[i].dir, r.files);
+        out.erase(m->from);
+        finish(i, r.complete);
+      } catch (const std::exception& e) {
+        out.erase(m->from);
+        std::lock_guard lock(mu);
+        error = fmt::format("{} (computed by rank {})", e.what(), m->from);
+        failed = true;
+      }
+      hand_out(m->from);
     }
-    const auto m = t.receive(false);
-    if (!m) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      continue;
-    }
-    if (m->tag != kResult || !out.count(m->from)) continue;
-    const auto i = out[m->from].first;
-    try {
-      const auto r = read_result(m->bytes);
-      if (!r.error.empty()) throw InputError(r.error);
-      write_files(refs[i].dir, r.files);
-      out.erase(m->from);
-      finish(i, r.complete);
-    } catch (const std::exception& e) {
-      out.erase(m->from);
-      std::lock_guard lock(mu);
-      error = fmt::format("{} (computed by rank {})", e.what(), m->from);
-      failed = true;
-    }
-    hand_out(m->from);
+  } catch (...) {
+    failed = true;  // a transport error: the local run stops too before the error goes on
+    local.join();
+    throw;
   }
   local.join();
   if (!error.empty()) throw InputError(error);

@@ -1,0 +1,307 @@
+// The scheduler across processes (issue 14). In process: the packing of run folders, and a job of threads that
+// talk through an in-memory transport, whose run folders equal those of the local scheduler. Through mpirun (when
+// OpenMPI and libevonav_mpi.so are there, as the set-up script makes sure): a job of 3 processes writes the same
+// experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of
+// another build is refused.
+#include "evolution/study/cluster.hpp"
+#include "evolution/study/experiment.hpp"
+#include "io/json_fields.hpp"
+#include "mazes/maze.hpp"
+
+#include "test_util.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace evonav;
+using evonav::testing::run_evonav;
+using evonav::testing::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Ranks as threads: one queue of messages per rank.
+class Mailboxes {
+ public:
+  explicit Mailboxes(int n) : boxes_(n) {}
+  void post(int to, study::Message m) {
+    {
+      std::lock_guard lock(mu_);
+      boxes_[to].push_back(std::move(m));
+    }
+    cv_.notify_all();
+  }
+  std::optional<study::Message> take(int rank, bool wait) {
+    std::unique_lock lock(mu_);
+    if (wait) cv_.wait(lock, [&] { return !boxes_[rank].empty(); });
+    if (boxes_[rank].empty()) return std::nullopt;
+    auto m = std::move(boxes_[rank].front());
+    boxes_[rank].pop_front();
+    return m;
+  }
+  int size() const { return static_cast<int>(boxes_.size()); }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::vector<std::deque<study::Message>> boxes_;
+};
+
+class ThreadTransport final : public study::Transport {
+ public:
+  ThreadTransport(Mailboxes& m, int rank) : m_(m), rank_(rank) {}
+  int rank() const override { return rank_; }
+  int size() const override { return m_.size(); }
+  int ranks_on_node() const override { return m_.size(); }
+  void send(int to, int tag, const std::string& bytes) override { m_.post(to, {rank_, tag, bytes}); }
+  std::optional<study::Message> receive(bool wait) override { return m_.take(rank_, wait); }
+
+ private:
+  Mailboxes& m_;
+  int rank_;
+};
+
+std::string fresh(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_cluster_" + name + "_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  return d;
+}
+
+// Every file under `dir` (relative path -> bytes); report.md without its wall-time and command lines.
+std::map<std::string, std::string> tree(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = fs::relative(e.path(), dir).string();
+    std::string text = slurp(e.path().string());
+    if (rel == "report.md") {
+      text = std::regex_replace(text, std::regex("wall time [0-9.]+ s"), "wall time");
+      text = std::regex_replace(text, std::regex("Command: `[^`]*`"), "Command");
+    }
+    files[rel] = text;
+  }
+  return files;
+}
+
+void expect_same_tree(const std::string& a, const std::string& b) {
+  const auto ta = tree(a), tb = tree(b);
+  EXPECT_EQ(ta.size(), tb.size());
+  for (const auto& [rel, text] : ta) {
+    const auto it = tb.find(rel);
+    if (it == tb.end()) {
+      ADD_FAILURE() << rel << " is missing in " << b;
+    } else {
+      EXPECT_TRUE(it->second == text) << rel << " differs";
+    }
+  }
+}
+
+bool mpi_available() {
+  return std::system("command -v mpirun >/dev/null 2>&1") == 0 &&
+         fs::exists(fs::path(EVONAV_BINARY).parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so");
+}
+
+const std::string kMpirun = "mpirun --allow-run-as-root --oversubscribe --mca btl self,vader";
+
+std::string mpirun(int n) { return fmt::format("{} -np {}", kMpirun, n); }
+
+// The reference: the tiny experiment in one plain process.
+const std::string& reference() {
+  static const std::string d = [] {
+    const auto dir = fresh("reference");
+    const auto r = run_evonav("experiment --preset tiny --generations 10+600 --no-figures --quiet --out " + dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return dir;
+  }();
+  return d;
+}
+
+const std::string kJob = "experiment --preset tiny --generations 10+600 --no-figures --quiet --out ";
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Runs `mpirun -np n evonav args` in the background (stderr to err); returns mpirun's pid.
+pid_t spawn_mpirun(int n, const std::string& args, const std::string& err) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd = fmt::format("exec {} {} {} 2>{}", mpirun(n), EVONAV_BINARY, args, err);
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// The pid of rank `rank` of a running job whose command line holds `marker`, or 0.
+pid_t rank_pid(const std::string& marker, int rank) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string env = slurp((e.path() / "environ").string());
+    const std::string cmd = slurp((e.path() / "cmdline").string());
+    if (cmd.find(marker) == std::string::npos || cmd.rfind("mpirun", 0) == 0) continue;
+    if (env.find(fmt::format("OMPI_COMM_WORLD_RANK={}", rank) + '\0') != std::string::npos) {
+      return static_cast<pid_t>(std::stoi(e.path().filename().string()));
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST(Cluster, FoldersPackAndUnpack) {
+  const std::map<std::string, std::string> files = {{"a.csv", "x,y\n1,2\n"}, {"empty", ""}, {"bytes", std::string("\0\n7\n", 4)}};
+  EXPECT_EQ(study::unpack_files(study::pack_files(files)), files);
+  EXPECT_THROW(study::unpack_files("a.csv\n99\nshort"), io::InputError);
+  EXPECT_THROW(study::unpack_files("a.csv\nx\n"), io::InputError);
+}
+
+TEST(Cluster, AJobOfThreadsWritesTheRunFoldersOfTheLocalScheduler) {
+  auto c = study::experiment_preset("tiny");
+  c.run.maze_file = evonav::testing::source("mazes/training.json");
+  c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
+  const auto local = fresh("local"), job = fresh("job");
+  ASSERT_TRUE(study::run_runs(study::training_runs(c, local), "training", {}));
+  Mailboxes boxes(3);
+  std::vector<std::thread> workers;
+  for (int r = 1; r < 3; ++r) {
+    workers.emplace_back([&boxes, r] {
+      ThreadTransport t(boxes, r);
+      EXPECT_EQ(study::serve_units(t, "build A", [] { return false; }), 0);
+    });
+  }
+  ThreadTransport t0(boxes, 0);
+  study::greet_workers(t0, "build A");
+  int progress = 0;
+  study::ExperimentHooks hooks;
+  hooks.on_progress = [&](const study::ExperimentProgress& p) {
+    progress = std::max(progress, p.done);
+    EXPECT_EQ(p.total, 12);
+  };
+  bool complete = false;
+  try {
+    complete = study::run_runs_on_cluster(t0, study::training_runs(c, job), "training", hooks, 1);
+    // A second pass finds every run finished (and verifies it) without sending anything.
+    complete = complete && study::run_runs_on_cluster(t0, study::training_runs(c, job), "training", {}, 1);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+  }
+  EXPECT_TRUE(complete);
+  study::dismiss_workers(t0);
+  for (auto& w : workers) w.join();
+  EXPECT_EQ(progress, 12);
+  expect_same_tree(local, job);
+}
+
+TEST(Cluster, ARankOfAnotherBuildIsRefused) {
+  Mailboxes boxes(2);
+  std::thread worker([&boxes] {
+    ThreadTransport t(boxes, 1);
+    EXPECT_EQ(study::serve_units(t, "build B", [] { return false; }), 2);
+  });
+  ThreadTransport t0(boxes, 0);
+  try {
+    study::greet_workers(t0, "build A");
+    ADD_FAILURE() << "the other build was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "rank 1 runs another evonav build (build B) than rank 0 (build A); byte-identical "
+                                     "results need the same binary and maths library on every node");
+  }
+  worker.join();
+}
+
+TEST(Cluster, ThreadsOfARankShareItsMachine) {
+  EXPECT_EQ(study::threads_of_rank(3, 2), 3);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(study::threads_of_rank(0, 1), cores);
+  EXPECT_EQ(study::threads_of_rank(0, 1000), 1);
+}
+
+TEST(ClusterMpi, ThreeProcessesWriteTheFolderOfOne) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so (apt-get install libopenmpi-dev openmpi-bin)";
+  for (const int n : {1, 3}) {
+    const auto d = fresh(fmt::format("np{}", n));
+    const auto r = run_evonav(kJob + d, mpirun(n));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_same_tree(reference(), d);
+    fs::remove_all(d);
+  }
+}
+
+TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  const auto d = fresh("stopped"), err = d + ".err";
+  const pid_t job = spawn_mpirun(3, kJob + d, err);
+  for (int i = 0; i < 30000 && !fs::exists(d + "/runs/cpnc-soop-f1/run-01/checkpoint.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(job, SIGTERM);
+  const int code = wait_exit(job);
+  if (code == 0) GTEST_SKIP() << "the job finished before the signal";
+  EXPECT_NE(slurp(err).find("runs interrupted by SIGTERM"), std::string::npos) << slurp(err);
+  const auto r = run_evonav(kJob + d, mpirun(2));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_tree(reference(), d);
+  fs::remove_all(d);
+  fs::remove(err);
+}
+
+TEST(ClusterMpi, AKilledWorkerEndsTheJobAndTheNextLaunchCompletes) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  const auto d = fresh("killed"), err = d + ".err";
+  const pid_t job = spawn_mpirun(3, kJob + d, err);
+  pid_t worker = 0;
+  for (int i = 0; i < 30000 && (worker = rank_pid(d, 1)) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_NE(worker, 0);
+  for (int i = 0; i < 30000 && !fs::exists(d + "/runs.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(worker, SIGKILL);
+  const int code = wait_exit(job);
+  if (code == 0) GTEST_SKIP() << "the job finished before the kill";
+  const auto r = run_evonav(kJob + d, mpirun(3));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_tree(reference(), d);
+  fs::remove_all(d);
+  fs::remove(err);
+}
+
+TEST(ClusterMpi, ARankRunningAnotherBinaryIsRefused) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  const auto d = fresh("mismatch");
+  fs::create_directories(d);
+  const auto other = d + "/evonav-other";
+  fs::copy_file(EVONAV_BINARY, other);
+  std::ofstream(other, std::ios::app) << "another build";  // an ELF binary ignores trailing bytes: it still runs
+  fs::permissions(other, fs::perms::owner_all);
+  // The copy finds the MPI library through the environment (it is not in the build tree).
+  const auto library = fs::path(EVONAV_BINARY).parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so";
+  const std::string cmd = fmt::format("EVONAV_MPI_LIBRARY={} {} -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out : -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out",
+                                      library.string(), kMpirun, EVONAV_BINARY, kJob, d, other, kJob, d);
+  const int status = std::system((cmd + " 2>" + d + "/err.txt").c_str());
+  EXPECT_NE(status, 0);
+  const std::string err = slurp(d + "/err.txt");
+  EXPECT_NE(err.find("evonav: rank 1 runs another evonav build"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+  fs::remove_all(d);
+}
+
+TEST(ClusterMpi, OtherCommandsRunWithoutMpirunOnly) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  const auto r = run_evonav("sense --maze " + evonav::testing::source("mazes/testing.json") + " --start 0", mpirun(2));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("under mpirun only 'experiment' and 'study' spread their work"), std::string::npos) << r.err;
+}
