@@ -50,17 +50,39 @@ nlohmann::json to_json(const Genome& g) {
                    {"seed", g.origin->seed},
                    {"start", g.origin->start}};
   }
-  if (g.environment) {
-    const auto& e = *g.environment;
-    j["environment"] = {{"robot", engine::to_json(e.robot)},
-                        {"on_contact", engine::to_string(e.on_contact)},
-                        {"f1_speed", engine::to_string(e.f1_speed)},
-                        {"max_steps", e.max_steps},
-                        {"target_score", e.target_score},
-                        {"training_maze", e.training_maze},
-                        {"config_hash", e.config_hash}};
-  }
+  if (g.environment) j["environment"] = to_json(*g.environment);
   return j;
+}
+
+nlohmann::json to_json(const Environment& e) {
+  return {{"robot", engine::to_json(e.robot)},
+          {"on_contact", engine::to_string(e.on_contact)},
+          {"f1_speed", engine::to_string(e.f1_speed)},
+          {"max_steps", e.max_steps},
+          {"target_score", e.target_score},
+          {"training_maze", e.training_maze},
+          {"config_hash", e.config_hash}};
+}
+
+Environment environment_from_json(const io::JsonFields& o, const std::string& file) {
+  o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "training_maze", "config_hash"});
+  Environment e;
+  if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
+  try {
+    e.on_contact = engine::on_contact_from_string(o.string_or("on_contact", "end"));
+  } catch (const std::invalid_argument& ex) {
+    o.fail("on_contact", ex.what());
+  }
+  try {
+    e.f1_speed = engine::f1_speed_from_string(o.string_or("f1_speed", "abs"));
+  } catch (const std::invalid_argument& ex) {
+    o.fail("f1_speed", ex.what());
+  }
+  e.max_steps = static_cast<int>(o.integer_or("max_steps", e.max_steps, 1, 1000000));
+  e.target_score = o.number_or("target_score", e.target_score, 0.0, 1e9);
+  e.training_maze = o.string_or("training_maze", "");
+  e.config_hash = o.string_or("config_hash", "");
+  return e;
 }
 
 controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
@@ -151,27 +173,7 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
     origin.start = static_cast<int>(o.integer_or("start", -1, -1, 1'000'000));
     g.origin = origin;
   }
-  if (f.has("environment")) {
-    const JsonFields o = f.object("environment");
-    o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "training_maze", "config_hash"});
-    Environment e;
-    if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
-    try {
-      e.on_contact = engine::on_contact_from_string(o.string_or("on_contact", "end"));
-    } catch (const std::invalid_argument& ex) {
-      o.fail("on_contact", ex.what());
-    }
-    try {
-      e.f1_speed = engine::f1_speed_from_string(o.string_or("f1_speed", "abs"));
-    } catch (const std::invalid_argument& ex) {
-      o.fail("f1_speed", ex.what());
-    }
-    e.max_steps = static_cast<int>(o.integer_or("max_steps", e.max_steps, 1, 1000000));
-    e.target_score = o.number_or("target_score", e.target_score, 0.0, 1e9);
-    e.training_maze = o.string_or("training_maze", "");
-    e.config_hash = o.string_or("config_hash", "");
-    g.environment = e;
-  }
+  if (f.has("environment")) g.environment = environment_from_json(f.object("environment"), file);
   return g;
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "evolution/genome.hpp"
+#include "io/json_fields.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -22,6 +23,9 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file);
 controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
                                                const std::string& where);
 Genome load_genome(const std::string& path);
+// A genome file's "environment" object.
+nlohmann::json to_json(const Environment& e);
+Environment environment_from_json(const io::JsonFields& o, const std::string& file);
 // The file text save_genome writes: one field per line, kind first, genes last.
 std::string genome_text(const Genome& g);
 void save_genome(const std::string& path, const Genome& g);

@@ -241,6 +241,21 @@ TEST(ClusterMpi, ThreeProcessesWriteTheFolderOfOne) {
   }
 }
 
+TEST(ClusterMpi, TestTrialsInBlocksEqualThoseOfOneProcess) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  const std::string args = fmt::format("test --genomes {} --maze {} {} --quiet --out ", reference(),
+                                       evonav::testing::source("mazes/testing.json"),
+                                       evonav::testing::source("mazes/suite/l-corridor.json"));
+  const auto one = fresh("test1"), three = fresh("test3");
+  ASSERT_EQ(run_evonav(args + one).exit_code, 0);
+  const auto r = run_evonav(args + three, mpirun(3));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_tree(one, three);
+  EXPECT_GT(tree(one).at("trials.csv").size(), 1000u);
+  fs::remove_all(one);
+  fs::remove_all(three);
+}
+
 TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
   if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
   const auto d = fresh("stopped"), err = d + ".err";
@@ -303,5 +318,5 @@ TEST(ClusterMpi, OtherCommandsRunWithoutMpirunOnly) {
   if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
   const auto r = run_evonav("sense --maze " + evonav::testing::source("mazes/testing.json") + " --start 0", mpirun(2));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("under mpirun only 'experiment' and 'study' spread their work"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("under mpirun only 'experiment', 'study' and 'test' spread their work"), std::string::npos) << r.err;
 }

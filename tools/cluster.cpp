@@ -176,6 +176,21 @@ void spread_over_cluster(study::ExperimentHooks& hooks, int threads) {
   };
 }
 
+void spread_over_cluster(study::TrialOptions& options, int threads) {
+  if (!g_job) return;
+  options.run_units = [threads](const std::vector<study::TrialGenome>& genomes, const std::vector<study::TrialMaze>& mazes,
+                                const study::TrialOptions& o, std::size_t total) {
+    try {
+      return study::run_trials_on_cluster(*g_job, genomes, mazes, o, total, threads);
+    } catch (const study::Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "evonav: " << e.what() << "\n";
+      abort_cluster(2);
+    }
+  };
+}
+
 int default_threads() { return study::threads_of_rank(0, g_job ? g_job->ranks_on_node() : 1); }
 
 }  // namespace evonav::tools

@@ -5,6 +5,7 @@
 #include "evolution/study/trials.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/cluster.hpp"
 #include "tools/renderer.hpp"
 
 #include <fmt/format.h>
@@ -79,6 +80,7 @@ int run(const Args& a) {
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
   options.should_stop = [] { return stop_signal() != 0; };
+  spread_over_cluster(options, a.threads);  // under mpirun
   options.on_progress = [&](int done, int total) {
     if (done % 16 == 0 || done == total) line.show(fmt::format("[test] trials {}/{}", done, total));
   };

@@ -45,8 +45,9 @@ int run_command(int argc, char** argv) {
     std::cerr << "evonav: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
     return 2;
   }
-  if (cluster() && (argc < 2 || (std::string(argv[1]) != "experiment" && std::string(argv[1]) != "study"))) {
-    std::cerr << "evonav: under mpirun only 'experiment' and 'study' spread their work over the processes; run '"
+  const std::string command = argc > 1 ? argv[1] : "";
+  if (cluster() && command != "experiment" && command != "study" && command != "test") {
+    std::cerr << "evonav: under mpirun only 'experiment', 'study' and 'test' spread their work over the processes; run '"
               << (argc > 1 ? argv[1] : "evonav") << "' without mpirun\n";
     return 2;
   }

@@ -8,7 +8,8 @@ pkgs=(build-essential cmake pkg-config git
       libbox2d-dev libeigen3-dev libosmesa6-dev libpng-dev
       libgtest-dev libgmock-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev libstb-dev
       libbenchmark-dev gnuplot-nox
-      pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
+      pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+      libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -1,6 +1,7 @@
 #include "evolution/study/cluster.hpp"
 
 #include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/lock.hpp"
@@ -29,7 +30,117 @@ using io::InputError;
 
 namespace {
 
-enum Tag : int { kHello = 1, kReady = 2, kMismatch = 3, kUnit = 4, kResult = 5, kQuit = 6, kBye = 7 };
+enum Tag : int {
+  kHello = 1, kReady = 2, kMismatch = 3, kUnit = 4, kResult = 5, kQuit = 6, kBye = 7,
+  kTrialJob = 8, kTrialBlock = 9, kTrialResult = 10
+};
+
+// ---- test trials as JSON (doubles print as the shortest text that reads back, so they travel exactly) ----
+
+nlohmann::json pose_json(const engine::Pose& p) { return {p.x, p.y, p.heading}; }
+engine::Pose pose_of(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+
+nlohmann::json episode_json(const engine::EpisodeResult& e) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : e.trajectory) {
+    steps.push_back({s.step, pose_json(s.pose), s.wheel_left, s.wheel_right, s.f1_term, s.f2_term, s.controller_class,
+                     s.inputs, s.touched, s.reappeared, s.collided});
+  }
+  return {{"f1", e.f1}, {"f2", e.f2}, {"steps", e.steps}, {"end", static_cast<int>(e.end)}, {"touched", e.touched},
+          {"first_touch_step", e.first_touch_step}, {"path_length", e.path_length}, {"start", pose_json(e.start)},
+          {"final_pose", pose_json(e.final_pose)}, {"contacts", e.contacts}, {"class_steps", e.class_steps},
+          {"quantisation_error", e.quantisation_error}, {"trajectory", steps}};
+}
+
+engine::EpisodeResult episode_of(const nlohmann::json& j) {
+  engine::EpisodeResult e;
+  e.f1 = j.at("f1").get<double>();
+  e.f2 = j.at("f2").get<double>();
+  e.steps = j.at("steps").get<int>();
+  e.end = static_cast<engine::EndReason>(j.at("end").get<int>());
+  e.touched = j.at("touched").get<std::vector<int>>();
+  e.first_touch_step = j.at("first_touch_step").get<int>();
+  e.path_length = j.at("path_length").get<double>();
+  e.start = pose_of(j.at("start"));
+  e.final_pose = pose_of(j.at("final_pose"));
+  e.contacts = j.at("contacts").get<int>();
+  e.class_steps = j.at("class_steps").get<std::vector<int>>();
+  e.quantisation_error = j.at("quantisation_error").get<double>();
+  for (const auto& s : j.at("trajectory")) {
+    engine::StepRecord r;
+    r.step = s.at(0).get<int>();
+    r.pose = pose_of(s.at(1));
+    r.wheel_left = s.at(2).get<double>();
+    r.wheel_right = s.at(3).get<double>();
+    r.f1_term = s.at(4).get<double>();
+    r.f2_term = s.at(5).get<double>();
+    r.controller_class = s.at(6).get<int>();
+    r.inputs = s.at(7).get<controllers::Inputs>();
+    r.touched = s.at(8).get<std::vector<int>>();
+    r.reappeared = s.at(9).get<bool>();
+    r.collided = s.at(10).get<bool>();
+    e.trajectory.push_back(std::move(r));
+  }
+  return e;
+}
+
+std::string trial_job_message(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                              const TrialOptions& o, int threads) {
+  nlohmann::json j;
+  for (const auto& g : genomes) j["genomes"].push_back({{"file", g.file}, {"genome", evolution::to_json(g.genome)}});
+  for (const auto& m : mazes) {
+    nlohmann::json mj = {{"file", m.file}, {"maze", mazes::to_json(m.maze)}, {"starts", m.starts}};
+    if (m.pose) mj["pose"] = pose_json(*m.pose);
+    j["mazes"].push_back(mj);
+  }
+  j["steps"] = o.steps;
+  j["learn"] = evolution::to_string(o.learn);
+  if (o.robot) j["robot"] = engine::to_json(*o.robot);
+  if (o.environment) j["environment"] = evolution::to_json(*o.environment);
+  if (o.training_maze) j["training_maze"] = mazes::to_json(*o.training_maze);
+  j["record"] = o.record;
+  j["threads"] = threads;
+  return j.dump();
+}
+
+struct TrialJob {
+  std::vector<TrialGenome> genomes;
+  std::vector<TrialMaze> mazes;
+  TrialOptions options;
+  int threads = 0;
+};
+
+TrialJob trial_job_of(const std::string& message) {
+  const auto j = io::parse_json(message, "trial job");
+  TrialJob job;
+  for (const auto& g : j.at("genomes")) {
+    job.genomes.push_back({g.at("file").get<std::string>(), evolution::genome_from_json(g.at("genome"), "trial job")});
+  }
+  for (const auto& m : j.at("mazes")) {
+    TrialMaze tm{m.at("file").get<std::string>(), mazes::parse_maze(m.at("maze"), "trial job", 0.0),
+                 m.at("starts").get<std::vector<int>>(), std::nullopt};
+    if (m.contains("pose")) tm.pose = pose_of(m.at("pose"));
+    job.mazes.push_back(std::move(tm));
+  }
+  job.options.steps = j.at("steps").get<int>();
+  job.options.learn = evolution::test_learn_from_string(j.at("learn").get<std::string>());
+  if (j.contains("robot")) job.options.robot = engine::parse_robot_spec(j.at("robot"), "trial job");
+  if (j.contains("environment")) {
+    job.options.environment = evolution::environment_from_json(io::JsonFields(j.at("environment"), "trial job"), "trial job");
+  }
+  if (j.contains("training_maze")) job.options.training_maze = mazes::parse_maze(j.at("training_maze"), "trial job", 0.0);
+  job.options.record = j.at("record").get<bool>();
+  job.threads = j.at("threads").get<int>();
+  return job;
+}
+
+std::string trials_message(std::size_t first, const std::vector<Trial>& trials) {
+  nlohmann::json j = {{"first", first}, {"trials", nlohmann::json::array()}};
+  for (const auto& t : trials) {
+    j["trials"].push_back({{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}});
+  }
+  return j.dump();
+}
 
 // The files of a run folder (its lock excluded).
 std::map<std::string, std::string> folder_files(const std::string& dir) {
@@ -278,6 +389,104 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
   return !stopped;
 }
 
+std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGenome>& genomes,
+                                         const std::vector<TrialMaze>& mazes, const TrialOptions& options,
+                                         std::size_t total, int threads) {
+  // Blocks small enough to balance the load (about 8 per process), large enough to keep messages few.
+  const std::size_t block = std::max<std::size_t>(1, total / (8 * static_cast<std::size_t>(t.size())));
+  std::mutex mu;
+  std::vector<Trial> trials(total);
+  std::size_t next_first = 0;
+  int done = 0;
+  bool stopped = false;
+  std::string error;
+  std::atomic<bool> failed{false};
+  const auto should_stop = [&] { return options.should_stop && options.should_stop(); };
+  const auto next = [&]() -> std::optional<std::pair<std::size_t, std::size_t>> {
+    std::lock_guard lock(mu);
+    if (should_stop()) stopped = true;
+    if (stopped || failed || next_first >= total) return std::nullopt;
+    const std::size_t first = next_first, count = std::min(block, total - next_first);
+    next_first += count;
+    return std::make_pair(first, count);
+  };
+  const auto store = [&](std::size_t first, std::vector<Trial> got) {
+    std::lock_guard lock(mu);
+    for (std::size_t k = 0; k < got.size(); ++k) trials[first + k] = std::move(got[k]);
+    done += static_cast<int>(got.size());
+    if (options.on_progress) options.on_progress(done, static_cast<int>(total));
+  };
+  std::thread local([&] {
+    while (const auto b = next()) {
+      TrialOptions o = options;
+      o.first = b->first;
+      o.count = b->second;
+      o.on_progress = nullptr;
+      o.should_stop = [&] { return failed || should_stop(); };
+      try {
+        store(b->first, run_trials(genomes, mazes, o));
+      } catch (const Interrupted&) {
+        std::lock_guard lock(mu);
+        stopped = true;
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mu);
+        error = e.what();
+        failed = true;
+      }
+    }
+  });
+  std::set<int> busy;
+  const auto hand_out = [&](int worker) {
+    if (const auto b = next()) {
+      t.send(worker, kTrialBlock, nlohmann::json{{"first", b->first}, {"count", b->second}}.dump());
+      busy.insert(worker);
+    }
+  };
+  try {
+    const std::string job = trial_job_message(genomes, mazes, options, threads);
+    for (int w = 1; w < t.size(); ++w) {
+      t.send(w, kTrialJob, job);
+      hand_out(w);
+    }
+    while (!busy.empty() && !failed) {
+      const auto m = t.receive(false);
+      if (!m) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        continue;
+      }
+      if (m->tag != kTrialResult) continue;
+      busy.erase(m->from);
+      const auto j = io::parse_json(m->bytes, "trial result");
+      if (j.contains("error")) {
+        std::lock_guard lock(mu);
+        error = fmt::format("{} (rank {})", j.at("error").get<std::string>(), m->from);
+        failed = true;
+        break;
+      }
+      if (j.contains("stopped")) {
+        std::lock_guard lock(mu);
+        stopped = true;
+      } else {
+        std::vector<Trial> got;
+        for (const auto& tj : j.at("trials")) {
+          got.push_back({tj.at("genome").get<std::size_t>(), tj.at("maze").get<std::size_t>(),
+                         tj.at("start").get<std::string>(), episode_of(tj.at("episode"))});
+        }
+        store(j.at("first").get<std::size_t>(), std::move(got));
+      }
+      hand_out(m->from);
+    }
+  } catch (...) {
+    failed = true;
+    local.join();
+    throw;
+  }
+  local.join();
+  if (!error.empty()) throw InputError(error);
+  if (stopped) throw Interrupted("test interrupted");
+  return trials;
+}
+
 void dismiss_workers(Transport& t) {
   for (int r = 1; r < t.size(); ++r) t.send(r, kQuit, "");
   for (int left = t.size() - 1; left > 0;) {
@@ -288,9 +497,31 @@ void dismiss_workers(Transport& t) {
 
 int serve_units(Transport& t, const std::string& identity, const std::function<bool()>& should_stop) {
   int code = 0;
+  std::optional<TrialJob> trial_job;
   while (true) {
     const auto m = t.receive(true);
     if (m->tag == kQuit) break;
+    if (m->tag == kTrialJob) {
+      trial_job = trial_job_of(m->bytes);
+    } else if (m->tag == kTrialBlock) {
+      const auto b = io::parse_json(m->bytes, "trial block");
+      nlohmann::json answer;
+      try {
+        TrialOptions o = trial_job->options;
+        o.first = b.at("first").get<std::size_t>();
+        o.count = b.at("count").get<std::size_t>();
+        o.should_stop = should_stop;
+        const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                          threads_of_rank(trial_job->threads, t.ranks_on_node()));
+        t.send(0, kTrialResult, trials_message(o.first, run_trials(trial_job->genomes, trial_job->mazes, o)));
+        continue;
+      } catch (const Interrupted&) {
+        answer["stopped"] = true;
+      } catch (const InputError& e) {
+        answer["error"] = e.what();
+      }
+      t.send(0, kTrialResult, answer.dump());
+    }
     if (m->tag == kHello) {
       if (m->bytes != identity) {
         std::cerr << fmt::format("evonav (rank {}): this build ({}) is not rank 0's ({}); stopping\n", t.rank(), identity,

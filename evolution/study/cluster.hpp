@@ -1,13 +1,15 @@
 // The work-unit scheduler across the processes of an MPI job (issue 14), behind the same interface as the local one
 // (ExperimentHooks::run_units). Rank 0 schedules and writes every output file; every other rank takes one unit at a
-// time, computes it in a private temporary folder and sends back what it produced. A unit is one evolution run: the
-// files of its folder go out (to continue an interrupted run) and come back. No shared filesystem is needed.
+// time, computes it in a private temporary folder and sends back what it produced. A unit is one evolution run (the
+// files of its folder go out, to continue an interrupted run, and come back) or a block of test trials (the
+// genomes and mazes go out once, the episodes come back). No shared filesystem is needed.
 //
 // The messages travel through a Transport, which the command line gets from the MPI library (tools/cluster.cpp);
 // nothing here depends on MPI.
 #pragma once
 
 #include "evolution/study/experiment.hpp"
+#include "evolution/study/trials.hpp"
 
 #include <functional>
 #include <map>
@@ -47,6 +49,12 @@ void greet_workers(Transport& t, const std::string& identity);
 // io::InputError, and units still out are lost (the caller ends the job).
 bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const std::string& stage,
                          const ExperimentHooks& hooks, int threads);
+// Rank 0: the trials of evonav test over the job, in blocks (rank 0 runs blocks too); the same contract as
+// run_trials (`total` trials; Interrupted when should_stop ends it). The inputs travel with the job, so no rank
+// reads a file, except the training mazes of --learn training without --training-maze.
+std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGenome>& genomes,
+                                         const std::vector<TrialMaze>& mazes, const TrialOptions& options,
+                                         std::size_t total, int threads);
 // Rank 0, at the end: tells every other rank to stop serving, and waits until each has.
 void dismiss_workers(Transport& t);
 

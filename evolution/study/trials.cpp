@@ -69,6 +69,18 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
       }
     }
   }
+  if (options.run_units) {
+    TrialOptions here = options;
+    here.run_units = nullptr;
+    return options.run_units(genomes, mazes, here, jobs.size());
+  }
+  if (options.count != static_cast<std::size_t>(-1)) {
+    if (options.first > jobs.size() || options.count > jobs.size() - options.first) {
+      throw InputError(fmt::format("trials {}..{} asked of {}", options.first, options.first + options.count, jobs.size()));
+    }
+    jobs = std::vector<Job>(jobs.begin() + static_cast<std::ptrdiff_t>(options.first),
+                            jobs.begin() + static_cast<std::ptrdiff_t>(options.first + options.count));
+  }
   // The training mazes TestLearn::training needs, read once per file.
   std::map<std::string, mazes::Maze> training;
   if (options.learn == evolution::TestLearn::training && !options.training_maze) {

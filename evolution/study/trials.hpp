@@ -33,6 +33,13 @@ struct TrialMaze {
   std::optional<engine::Pose> pose;  // instead of the starts
 };
 
+struct Trial {
+  std::size_t genome = 0, maze = 0;  // indices into the inputs
+  std::string start;                 // "0", "1", ... or "x,y,heading_deg"
+  engine::EpisodeResult episode;
+  bool reached() const { return episode.end == engine::EndReason::reached; }
+};
+
 struct TrialOptions {
   int steps = 500;                                   // SPEC 4: the test's step budget
   evolution::TestLearn learn = evolution::TestLearn::none;
@@ -43,20 +50,22 @@ struct TrialOptions {
   bool record = false;                               // keep trajectories (for figures)
   std::function<bool()> should_stop;                 // polled between trials; true throws Interrupted
   std::function<void(int done, int total)> on_progress;
+  // Only the trials first .. first + count - 1 of the full list (a block of a job spread over processes).
+  std::size_t first = 0, count = static_cast<std::size_t>(-1);
+  // Another scheduler for the trials (study/cluster.hpp), given every input, these options without itself, and
+  // the number of trials; empty: this process's threads.
+  std::function<std::vector<Trial>(const std::vector<TrialGenome>&, const std::vector<TrialMaze>&,
+                                          const TrialOptions&, std::size_t total)>
+      run_units;
 };
 
-struct Trial {
-  std::size_t genome = 0, maze = 0;  // indices into the inputs
-  std::string start;                 // "0", "1", ... or "x,y,heading_deg"
-  engine::EpisodeResult episode;
-  bool reached() const { return episode.end == engine::EndReason::reached; }
-};
 
 // The environment `g` is tested in: `options.environment`, else its own, else the defaults; `options.robot`
 // replaces the robot of either.
 evolution::Environment trial_environment(const evolution::Genome& g, const TrialOptions& options);
 
-// Every genome x maze x start, in parallel; results in that order (independent of the thread count).
+// Every genome x maze x start, in parallel; results in that order (independent of the thread count). Bad start
+// indices throw io::InputError before any trial runs.
 std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                               const TrialOptions& options);
 
