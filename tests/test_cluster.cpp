@@ -21,6 +21,7 @@
 #include <fstream>
 #include <mutex>
 #include <regex>
+#include <sched.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -226,8 +227,24 @@ TEST(Cluster, ARankOfAnotherBuildIsRefused) {
 TEST(Cluster, ThreadsOfARankShareItsMachine) {
   EXPECT_EQ(study::threads_of_rank(3, 2), 3);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  EXPECT_EQ(study::threads_of_rank(0, 1), cores);
-  EXPECT_EQ(study::threads_of_rank(0, 1000), 1);
+  cpu_set_t all, one;
+  ASSERT_EQ(::sched_getaffinity(0, sizeof all, &all), 0);
+  if (CPU_COUNT(&all) == cores) {
+    EXPECT_EQ(study::threads_of_rank(0, 1), cores);
+    EXPECT_EQ(study::threads_of_rank(0, 1000), 1);
+  }
+  // Bound to one core (as mpirun binds a rank), a rank takes that core only.
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &all)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  }
+  ASSERT_EQ(::sched_setaffinity(0, sizeof one, &one), 0);
+  const int bound = study::threads_of_rank(0, 1);
+  ASSERT_EQ(::sched_setaffinity(0, sizeof all, &all), 0);
+  EXPECT_EQ(bound, cores > 1 ? 1 : cores);
 }
 
 TEST(ClusterMpi, ThreeProcessesWriteTheFolderOfOne) {

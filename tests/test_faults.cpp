@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -172,6 +173,22 @@ TEST(Faults, AReadOnlyFolderIsNamedWithTheOsReason) {
   expect("evolve --generations 1+1 --out " + d + "/run", fmt::format("evonav: {}/run: cannot create the folder ({})", d, reason));
   fs::permissions(d, fs::perms::owner_all);
   EXPECT_TRUE(fs::is_empty(d));
+  fs::remove_all(d);
+}
+
+TEST(Faults, AFullDiskIsNamedAndLeavesNoTemporaryFile) {
+  // A 100 KB file system of its own (tmpfs in a private mount namespace) fills up during the first runs.
+  if (std::system("unshare -rm true >/dev/null 2>&1") != 0) GTEST_SKIP() << "no unshare: cannot make a small file system";
+  const auto d = fresh("full");
+  fs::create_directories(d);
+  // Inside the namespace, after evonav: exit 99 if any temporary file (.NAME.tmpPID) or lock was left in it.
+  const auto r = run_evonav(kTiny + d + "/x", fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {0} || exit 98; "
+                                                           "\"$0\" \"$@\"; code=$?; "
+                                                           "find {0} -name \".*.tmp*\" -o -name .lock | grep -q . && exit 99; "
+                                                           "exit $code' ", d));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("write failed (No space left on device)"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   fs::remove_all(d);
 }
 

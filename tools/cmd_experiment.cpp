@@ -123,6 +123,8 @@ int run(const Args& a) {
         if (should_stop()) throw study::Interrupted("figures");
         step(fmt::format("chart {}/{}", i + 1, n));
       });
+      // A Ctrl-C to the process group also kills a gnuplot in flight: that chart failed, and the command stops.
+      if (should_stop()) throw study::Interrupted("figures");
     }
   } catch (const study::Interrupted&) {
     line.done();

@@ -100,6 +100,7 @@ int run(const Args& a) {
       draw_charts(v.config, vdir, gnuplot, extras.figures, [&](std::size_t, std::size_t) {
         if (should_stop()) throw study::Interrupted("figures");
       });
+      if (should_stop()) throw study::Interrupted("figures");  // a gnuplot killed by the same Ctrl-C failed
     };
   }
   try {

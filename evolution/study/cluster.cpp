@@ -21,6 +21,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <sched.h>
 #include <unistd.h>
 
 namespace evonav::study {
@@ -249,6 +250,12 @@ std::map<std::string, std::string> unpack_files(const std::string& bytes) {
 int threads_of_rank(int threads, int ranks_on_node) {
   if (threads > 0) return threads;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // A launcher that binds the process (mpirun binds each rank to a core when it starts at most 2) has chosen
+  // its cores already.
+  cpu_set_t allowed;
+  if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_COUNT(&allowed) < cores) {
+    return std::max(1, CPU_COUNT(&allowed));
+  }
   return std::max(1, cores / std::max(1, ranks_on_node));
 }
 

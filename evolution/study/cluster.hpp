@@ -62,7 +62,8 @@ void dismiss_workers(Transport& t);
 // from rank 0's (it says so on stderr).
 int serve_units(Transport& t, const std::string& identity, const std::function<bool()>& should_stop);
 
-// The worker threads of a rank for --threads `threads`: itself if positive, else its share of the machine's cores.
+// The worker threads of a rank for --threads `threads`: itself if positive, else the cores the launcher bound the
+// process to, else its share of the machine's cores.
 int threads_of_rank(int threads, int ranks_on_node);
 
 }  // namespace evonav::study
