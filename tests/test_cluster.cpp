@@ -331,6 +331,22 @@ TEST(ClusterMpi, ARankRunningAnotherBinaryIsRefused) {
   fs::remove_all(d);
 }
 
+TEST(ClusterMpi, WithoutItsMpiLibraryEvonavSaysSoUnderMpirun) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  // A copy of the binary away from the build tree finds no libevonav_mpi.so, as a build without MPI has none.
+  const auto d = fresh("nompi");
+  fs::create_directories(d);
+  fs::copy_file(EVONAV_BINARY, d + "/evonav");
+  const int status = std::system(fmt::format("{} -np 2 {}/evonav {}{}/out 2>{}/err.txt", kMpirun, d, kJob, d, d).c_str());
+  EXPECT_NE(status, 0);
+  const std::string err = slurp(d + "/err.txt");
+  EXPECT_NE(err.find("evonav: started by mpirun with 2 processes, but this evonav was built without MPI"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+  // Without mpirun the same binary runs as ever.
+  EXPECT_EQ(std::system(fmt::format("{}/evonav --version >/dev/null", d).c_str()), 0);
+  fs::remove_all(d);
+}
+
 TEST(ClusterMpi, OtherCommandsRunWithoutMpirunOnly) {
   if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
   const auto r = run_evonav("sense --maze " + evonav::testing::source("mazes/testing.json") + " --start 0", mpirun(2));
