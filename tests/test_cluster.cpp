@@ -14,7 +14,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <deque>
 #include <filesystem>
@@ -38,15 +37,11 @@ class Mailboxes {
  public:
   explicit Mailboxes(int n) : boxes_(n) {}
   void post(int to, study::Message m) {
-    {
-      std::lock_guard lock(mu_);
-      boxes_[to].push_back(std::move(m));
-    }
-    cv_.notify_all();
+    std::lock_guard lock(mu_);
+    boxes_[to].push_back(std::move(m));
   }
-  std::optional<study::Message> take(int rank, bool wait) {
-    std::unique_lock lock(mu_);
-    if (wait) cv_.wait(lock, [&] { return !boxes_[rank].empty(); });
+  std::optional<study::Message> take(int rank) {
+    std::lock_guard lock(mu_);
     if (boxes_[rank].empty()) return std::nullopt;
     auto m = std::move(boxes_[rank].front());
     boxes_[rank].pop_front();
@@ -56,7 +51,6 @@ class Mailboxes {
 
  private:
   std::mutex mu_;
-  std::condition_variable cv_;
   std::vector<std::deque<study::Message>> boxes_;
 };
 
@@ -67,7 +61,7 @@ class ThreadTransport final : public study::Transport {
   int size() const override { return m_.size(); }
   int ranks_on_node() const override { return m_.size(); }
   void send(int to, int tag, const std::string& bytes) override { m_.post(to, {rank_, tag, bytes}); }
-  std::optional<study::Message> receive(bool wait) override { return m_.take(rank_, wait); }
+  std::optional<study::Message> receive() override { return m_.take(rank_); }
 
  private:
   Mailboxes& m_;

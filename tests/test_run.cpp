@@ -345,3 +345,16 @@ TEST(Run, ALockLeftByAKilledProcessIsTakenOverWithANote) {
   EXPECT_EQ(note, "took over " + d + "/.lock left by pid 999999999, which has ended");
   EXPECT_FALSE(fs::exists(d + "/.lock"));
 }
+
+TEST(Run, AFinishedRunOfAnEarlierVersionIsCheckedForItsFilesAndRows) {
+  // Folders finished before manifests: no manifest.json, a checkpoint with file sizes only.
+  const auto d = fresh_dir("legacy_finished");
+  ASSERT_TRUE(start_run(d, small()));
+  fs::remove(d + "/manifest.json");
+  EXPECT_TRUE(resume_run(d));
+  const auto summary = d + "/summary.csv";
+  const std::string good = slurp(summary);
+  io::write_file_atomic(summary, good.substr(0, good.rfind('\n', good.size() - 2) + 1));  // the last row cut off
+  EXPECT_EQ(error_of([&] { resume_run(d); }),
+            summary + ": holds 7 generation rows, the run has 8; remove the run folder to recompute it");
+}

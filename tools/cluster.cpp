@@ -61,10 +61,10 @@ class MpiTransport final : public study::Transport {
       throw std::runtime_error(fmt::format("MPI: sending {} bytes to rank {} failed", bytes.size(), to));
     }
   }
-  std::optional<study::Message> receive(bool wait) override {
+  std::optional<study::Message> receive() override {
     study::Message m;
     long long size = 0;
-    if (!probe_fn_(wait ? 1 : 0, &m.from, &m.tag, &size)) return std::nullopt;
+    if (!probe_fn_(&m.from, &m.tag, &size)) return std::nullopt;
     m.bytes.resize(static_cast<std::size_t>(size));
     if (recv_fn_(m.from, m.tag, m.bytes.data(), size) != 0) throw std::runtime_error("MPI: receiving failed");
     return m;

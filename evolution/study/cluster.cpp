@@ -143,6 +143,20 @@ std::string trials_message(std::size_t first, const std::vector<Trial>& trials) 
   return j.dump();
 }
 
+// A message that has arrived, or nullopt after a 2 ms nap.
+std::optional<Message> poll(Transport& t) {
+  auto m = t.receive();
+  if (!m) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return m;
+}
+
+// The next message for this process.
+Message next_message(Transport& t) {
+  while (true) {
+    if (auto m = poll(t)) return std::move(*m);
+  }
+}
+
 // The files of a run folder (its lock excluded).
 std::map<std::string, std::string> folder_files(const std::string& dir) {
   std::map<std::string, std::string> files;
@@ -263,11 +277,11 @@ void greet_workers(Transport& t, const std::string& identity) {
   for (int r = 1; r < t.size(); ++r) t.send(r, kHello, identity);
   std::string mismatch;
   for (int answers = 1; answers < t.size(); ++answers) {
-    const auto m = t.receive(true);
-    if (m->tag == kMismatch && mismatch.empty()) {
+    const auto m = next_message(t);
+    if (m.tag == kMismatch && mismatch.empty()) {
       mismatch = fmt::format("rank {} runs another evonav build ({}) than rank 0 ({}); byte-identical results need the "
                              "same binary and maths library on every node",
-                             m->from, m->bytes, identity);
+                             m.from, m.bytes, identity);
     }
   }
   if (!mismatch.empty()) {
@@ -365,26 +379,24 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
         std::lock_guard lock(mu);
         if (queue.empty() || stopped || !error.empty()) break;
       }
-      const auto m = t.receive(false);
-      if (!m) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        continue;
-      }
-      if (m->tag != kResult || !out.count(m->from)) continue;
-      const auto i = out[m->from].first;
+      const auto got = poll(t);  // not next_message: a failure of the local run must end the wait
+      if (!got) continue;
+      const Message& m = *got;
+      if (m.tag != kResult || !out.count(m.from)) continue;
+      const auto i = out[m.from].first;
       try {
-        const auto r = read_result(m->bytes);
+        const auto r = read_result(m.bytes);
         if (!r.error.empty()) throw InputError(r.error);
         write_files(refs[i].dir, r.files);
-        out.erase(m->from);
+        out.erase(m.from);
         finish(i, r.complete);
       } catch (const std::exception& e) {
-        out.erase(m->from);
+        out.erase(m.from);
         std::lock_guard lock(mu);
-        error = fmt::format("{} (computed by rank {})", e.what(), m->from);
+        error = fmt::format("{} (computed by rank {})", e.what(), m.from);
         failed = true;
       }
-      hand_out(m->from);
+      hand_out(m.from);
     }
   } catch (...) {
     failed = true;  // a transport error: the local run stops too before the error goes on
@@ -456,17 +468,15 @@ std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGe
       hand_out(w);
     }
     while (!busy.empty() && !failed) {
-      const auto m = t.receive(false);
-      if (!m) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        continue;
-      }
-      if (m->tag != kTrialResult) continue;
-      busy.erase(m->from);
-      const auto j = io::parse_json(m->bytes, "trial result");
+      const auto got = poll(t);
+      if (!got) continue;
+      const Message& m = *got;
+      if (m.tag != kTrialResult) continue;
+      busy.erase(m.from);
+      const auto j = io::parse_json(m.bytes, "trial result");
       if (j.contains("error")) {
         std::lock_guard lock(mu);
-        error = fmt::format("{} (rank {})", j.at("error").get<std::string>(), m->from);
+        error = fmt::format("{} (rank {})", j.at("error").get<std::string>(), m.from);
         failed = true;
         break;
       }
@@ -481,7 +491,7 @@ std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGe
         }
         store(j.at("first").get<std::size_t>(), std::move(got));
       }
-      hand_out(m->from);
+      hand_out(m.from);
     }
   } catch (...) {
     failed = true;
@@ -497,8 +507,8 @@ std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGe
 void dismiss_workers(Transport& t) {
   for (int r = 1; r < t.size(); ++r) t.send(r, kQuit, "");
   for (int left = t.size() - 1; left > 0;) {
-    const auto m = t.receive(true);
-    left -= m->tag == kBye;
+    const auto m = next_message(t);
+    left -= m.tag == kBye;
   }
 }
 
@@ -506,12 +516,12 @@ int serve_units(Transport& t, const std::string& identity, const std::function<b
   int code = 0;
   std::optional<TrialJob> trial_job;
   while (true) {
-    const auto m = t.receive(true);
-    if (m->tag == kQuit) break;
-    if (m->tag == kTrialJob) {
-      trial_job = trial_job_of(m->bytes);
-    } else if (m->tag == kTrialBlock) {
-      const auto b = io::parse_json(m->bytes, "trial block");
+    const auto m = next_message(t);
+    if (m.tag == kQuit) break;
+    if (m.tag == kTrialJob) {
+      trial_job = trial_job_of(m.bytes);
+    } else if (m.tag == kTrialBlock) {
+      const auto b = io::parse_json(m.bytes, "trial block");
       nlohmann::json answer;
       try {
         TrialOptions o = trial_job->options;
@@ -529,17 +539,17 @@ int serve_units(Transport& t, const std::string& identity, const std::function<b
       }
       t.send(0, kTrialResult, answer.dump());
     }
-    if (m->tag == kHello) {
-      if (m->bytes != identity) {
+    if (m.tag == kHello) {
+      if (m.bytes != identity) {
         std::cerr << fmt::format("evonav (rank {}): this build ({}) is not rank 0's ({}); stopping\n", t.rank(), identity,
-                                 m->bytes);
+                                 m.bytes);
         t.send(0, kMismatch, identity);
         code = 2;
       } else {
         t.send(0, kReady, "");
       }
-    } else if (m->tag == kUnit) {
-      t.send(0, kResult, compute_unit(t, m->bytes, should_stop));
+    } else if (m.tag == kUnit) {
+      t.send(0, kResult, compute_unit(t, m.bytes, should_stop));
     }
   }
   t.send(0, kBye, "");

@@ -32,8 +32,9 @@ class Transport {
   virtual int size() const = 0;
   virtual int ranks_on_node() const = 0;  // of the job, on this rank's machine
   virtual void send(int to, int tag, const std::string& bytes) = 0;
-  // The next message for this process: one that has arrived (wait = false; none: nullopt), or the next one to come.
-  virtual std::optional<Message> receive(bool wait) = 0;
+  // A message for this process that has arrived, or nullopt. (The scheduler polls with short sleeps: a blocking
+  // MPI receive spins, and would take a core from rank 0's analysis while the workers wait.)
+  virtual std::optional<Message> receive() = 0;
 };
 
 // Files of a folder as one byte string and back ("NAME\nSIZE\nBYTES" each). unpack_files throws io::InputError for

@@ -37,14 +37,10 @@ int evonav_mpi_send(int to, int tag, const char* data, long long size) {
   return MPI_Send(data, static_cast<int>(size), MPI_BYTE, to, tag, MPI_COMM_WORLD) == MPI_SUCCESS ? 0 : 1;
 }
 
-int evonav_mpi_probe(int wait, int* from, int* tag, long long* size) {
+int evonav_mpi_probe(int* from, int* tag, long long* size) {
   MPI_Status st;
-  int flag = 1;
-  if (wait) {
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
-  } else {
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-  }
+  int flag = 0;
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
   if (!flag) return 0;
   int count = 0;
   MPI_Get_count(&st, MPI_BYTE, &count);

@@ -15,8 +15,8 @@ int evonav_mpi_size();
 int evonav_mpi_local_size();
 // 0 on success.
 int evonav_mpi_send(int to, int tag, const char* data, long long size);
-// Whether a message is waiting (1) or not (0), with its sender, tag and size; wait != 0 blocks until one is.
-int evonav_mpi_probe(int wait, int* from, int* tag, long long* size);
+// Whether a message is waiting (1) or not (0), with its sender, tag and size (MPI_Iprobe: never blocks).
+int evonav_mpi_probe(int* from, int* tag, long long* size);
 // Receives the message that probe announced. 0 on success.
 int evonav_mpi_recv(int from, int tag, char* data, long long size);
 void evonav_mpi_finalize();
