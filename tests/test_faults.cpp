@@ -154,12 +154,14 @@ TEST(Faults, AReadOnlyFolderIsNamedWithTheOsReason) {
   const auto d = fresh("readonly");
   fs::create_directories(d);
   std::string wrap;
-  if (std::system("unshare -rm true >/dev/null 2>&1") == 0) {
+  if (std::system(fmt::format("unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0}' >/dev/null 2>&1", d)
+                      .c_str()) == 0) {
     wrap = fmt::format("unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0} && exec \"$0\" \"$@\"' ", d);
   } else if (::geteuid() != 0) {
     fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
   } else {
-    GTEST_SKIP() << "running as root without unshare: no way to make a read-only folder here";
+    GTEST_SKIP() << "running as root without a private mount namespace (unshare -rm, mount): no way to make a "
+                    "read-only folder here";
   }
   const auto expect = [&](const std::string& args, const std::string& message) {
     // run_evonav puts the binary after `wrap`; unshare runs it as $0.
@@ -178,9 +180,11 @@ TEST(Faults, AReadOnlyFolderIsNamedWithTheOsReason) {
 
 TEST(Faults, AFullDiskIsNamedAndLeavesNoTemporaryFile) {
   // A 100 KB file system of its own (tmpfs in a private mount namespace) fills up during the first runs.
-  if (std::system("unshare -rm true >/dev/null 2>&1") != 0) GTEST_SKIP() << "no unshare: cannot make a small file system";
   const auto d = fresh("full");
   fs::create_directories(d);
+  if (std::system(fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {}' >/dev/null 2>&1", d).c_str()) != 0) {
+    GTEST_SKIP() << "no private mount namespace here (unshare -rm, mount): cannot make a small file system";
+  }
   // Inside the namespace, after evonav: exit 99 if any temporary file (.NAME.tmpPID) or lock was left in it.
   const auto r = run_evonav(kTiny + d + "/x", fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {0} || exit 98; "
                                                            "\"$0\" \"$@\"; code=$?; "
