@@ -21,9 +21,10 @@ namespace evonav::tools {
 
 namespace {
 
-// The size of the job from the launcher's environment (OpenMPI, MPICH/Hydra, Slurm's PMI); 1 without one.
+// The size of the job from the launcher's environment (OpenMPI's mpirun, MPICH/Hydra and PMI, Slurm's srun); 1
+// without one.
 int job_size_from_environment() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_STEP_NUM_TASKS"}) {
     if (const char* v = std::getenv(name)) return std::max(1, std::atoi(v));
   }
   return 1;
@@ -132,6 +133,14 @@ std::optional<int> start_cluster(int& argc, char**& argv) {
     return 2;
   }
   g_job->start();
+  if (g_job->size() != job_size_from_environment()) {
+    // e.g. srun with an MPI built without Slurm's PMI: every process would be a rank 0 of its own.
+    std::cerr << fmt::format("evonav: the launcher started {} processes, but MPI sees a job of {}; launch with mpirun, "
+                             "or give srun the --mpi type your MPI library supports\n",
+                             job_size_from_environment(), g_job->size());
+    g_job->finalize();
+    return 2;
+  }
   const std::string identity = build_identity();
   if (g_job->rank() != 0) {
     install_stop_signals();  // mpirun passes SIGINT/SIGTERM on: a unit in progress stops and its part comes back
