@@ -77,22 +77,21 @@ int run(const Args& a) {
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
   spread_over_cluster(hooks, a.threads);  // under mpirun
-  // The ETA of a stage counts only that stage's runs, from when this process first saw it.
+  // The ETA of a stage counts only the runs this process computed in it (not those finished before, which are only
+  // verified), from when it first reported on the stage.
   std::string stage;
-  int stage_first_done = 0;
   auto stage_t0 = t0;
   hooks.on_progress = [&](const study::ExperimentProgress& p) {
     std::lock_guard lock(mu);
     const auto now = std::chrono::steady_clock::now();
     if (p.stage != stage) {
       stage = p.stage;
-      stage_first_done = p.done;
       stage_t0 = now;
     }
     if (now - last < std::chrono::milliseconds(200) && p.done != p.total) return;
     last = now;
     const double elapsed = std::chrono::duration<double>(now - stage_t0).count();
-    const int here = p.done - stage_first_done;
+    const int here = p.done - p.finished_before;
     const std::string eta = here > 0 ? clock_text(elapsed / here * (p.total - p.done)) : "?";
     std::string running;
     for (std::size_t i = 0; i < p.running.size() && i < 3; ++i) running += (i ? ", " : "") + p.running[i];

@@ -295,7 +295,7 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
   std::mutex mu;  // guards everything below that the local thread shares with the scheduling loop
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < refs.size(); ++i) queue.push_back(i);
-  int done = 0;
+  int done = 0, finished_before = 0;
   bool stopped = false;
   std::atomic<bool> failed{false};  // an error anywhere stops the local run too
   std::string error;
@@ -305,6 +305,7 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
     if (!hooks.on_progress) return;
     ExperimentProgress p;
     p.done = done;
+    p.finished_before = finished_before;
     p.total = static_cast<int>(refs.size());
     p.stage = stage;
     p.running.assign(running.begin(), running.end());
@@ -321,11 +322,12 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
     running.insert(label(i));
     return i;
   };
-  const auto finish = [&](std::size_t i, bool complete) {
+  const auto finish = [&](std::size_t i, bool complete, bool before) {
     std::lock_guard lock(mu);
     running.erase(label(i));
     if (complete) {
       ++done;
+      finished_before += before;
     } else {
       stopped = true;
     }
@@ -342,7 +344,8 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
           std::lock_guard lock(mu);
           report();
         };
-        finish(*i, run_one(refs[*i], rh));
+        const bool before = evolution::run_complete(refs[*i].dir);
+        finish(*i, run_one(refs[*i], rh), before);
       } catch (const std::exception& e) {
         std::lock_guard lock(mu);
         error = e.what();
@@ -358,7 +361,7 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
         auto lock = std::make_unique<io::FolderLock>(refs[*i].dir);
         if (evolution::run_complete(refs[*i].dir)) {  // finished before: verified here, nothing to send
           lock.reset();
-          finish(*i, run_one(refs[*i], {}));
+          finish(*i, run_one(refs[*i], {}), true);
           continue;
         }
         t.send(worker, kUnit, unit_message(refs[*i], hooks.log_evaluations, threads));
@@ -389,7 +392,7 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
         if (!r.error.empty()) throw InputError(r.error);
         write_files(refs[i].dir, r.files);
         out.erase(m.from);
-        finish(i, r.complete);
+        finish(i, r.complete, false);
       } catch (const std::exception& e) {
         out.erase(m.from);
         std::lock_guard lock(mu);

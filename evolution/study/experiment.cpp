@@ -241,7 +241,7 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
     local.run_units = nullptr;
     return hooks.run_units(refs, stage, local);
   }
-  std::atomic<int> done{0};
+  std::atomic<int> done{0}, finished_before{0};
   std::atomic<bool> stopped{false};
   std::mutex mu;
   std::set<std::string> running;
@@ -249,6 +249,7 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
     if (!hooks.on_progress) return;
     ExperimentProgress p;
     p.done = done.load();
+    p.finished_before = finished_before.load();
     p.total = static_cast<int>(refs.size());
     p.stage = stage;
     p.running.assign(running.begin(), running.end());
@@ -272,11 +273,13 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
       std::lock_guard lock(mu);
       report();
     };
+    const bool before = run_complete(r.dir);
     const bool complete = run_one(r, rh);
     std::lock_guard lock(mu);
     running.erase(label);
     if (complete) {
       ++done;
+      finished_before += before;
     } else {
       stopped = true;
     }

@@ -65,6 +65,7 @@ std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& 
 
 struct ExperimentProgress {
   int done = 0, total = 0;
+  int finished_before = 0;  // of `done`: runs that were complete before (verified, not computed), for ETAs
   std::string stage;  // "training" or "adaptation"
   std::vector<std::string> running;
 };
