@@ -185,9 +185,10 @@ int data_rows(const std::string& text) { return static_cast<int>(std::count(text
 void verify_finished(const std::string& dir, const EvolutionConfig& config, const nlohmann::json& checkpoint) {
   const auto cp_path = path_in(dir, "checkpoint.json");
   const io::JsonFields cp(checkpoint, cp_path);
-  if (cp.integer("generation", 0, std::numeric_limits<int>::max()) != config.generations()) {
-    cp.fail("generation", fmt::format("{}, but the run is marked complete and has {} generations",
-                                      cp.integer("generation", 0, std::numeric_limits<int>::max()), config.generations()));
+  const long long generation = cp.integer("generation", 0, std::numeric_limits<int>::max());
+  if (generation != config.generations()) {
+    cp.fail("generation", fmt::format("{}, but the run is marked complete and has {} generations", generation,
+                                      config.generations()));
   }
   const auto manifest_path = path_in(dir, "manifest.json");
   if (!fs::exists(manifest_path)) {

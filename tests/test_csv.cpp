@@ -2,26 +2,15 @@
 #include "io/csv.hpp"
 #include "io/json_fields.hpp"
 
+#include "test_util.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <string>
 
 using evonav::io::CsvTable;
-
-namespace {
-
-std::string message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const evonav::io::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-}  // namespace
+using evonav::testing::input_error;
 
 TEST(Csv, CellsAndNumbersByColumn) {
   const CsvTable t("generation,best_f1,note\n1,0.25,a\n2,,b\n3,nan,c\n4,-inf,d\n", "S.csv");
@@ -38,12 +27,12 @@ TEST(Csv, CellsAndNumbersByColumn) {
 }
 
 TEST(Csv, DamageIsNamedByFileLineAndColumn) {
-  EXPECT_EQ(message([] { CsvTable("a,b\n1,2x\n", "S.csv").number(0, 1); }),
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2x\n", "S.csv").number(0, 1); }),
             "S.csv:2:3: b: '2x' is not a number; the file is damaged");
-  EXPECT_EQ(message([] { CsvTable("a,b\n1,2\n3\n", "S.csv"); }), "S.csv:3:2: 1 cells, the header has 2; the file is damaged");
-  EXPECT_EQ(message([] { CsvTable("a,b\n1,2\n3,", "S.csv"); }),
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2\n3\n", "S.csv"); }), "S.csv:3:2: 1 cells, the header has 2; the file is damaged");
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2\n3,", "S.csv"); }),
             "S.csv:3: the last line is cut short (no newline at its end); the file is damaged");
-  EXPECT_EQ(message([] { CsvTable("", "S.csv"); }), "S.csv:1:1: empty file, expected a header line");
-  EXPECT_EQ(message([] { CsvTable("a,b\n", "S.csv").column("c"); }), "S.csv:1: no column 'c' (header: a,b)");
-  EXPECT_EQ(message([] { evonav::io::read_csv("/nonexistent/S.csv"); }), "/nonexistent/S.csv: cannot open file for reading");
+  EXPECT_EQ(input_error([] { CsvTable("", "S.csv"); }), "S.csv:1:1: empty file, expected a header line");
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n", "S.csv").column("c"); }), "S.csv:1: no column 'c' (header: a,b)");
+  EXPECT_EQ(input_error([] { evonav::io::read_csv("/nonexistent/S.csv"); }), "/nonexistent/S.csv: cannot open file for reading");
 }

@@ -4,6 +4,8 @@
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
 
+#include "test_util.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -14,41 +16,29 @@
 #include <string>
 
 using namespace evonav;
+using evonav::testing::input_error;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const io::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
 
 TEST(Io, JsonFieldsNameFileFieldAndValue) {
   const auto j = nlohmann::json::parse(R"({"n": 12, "x": "a", "sub": {"k": 1.5}})");
   const io::JsonFields f(j, "f.json");
   EXPECT_EQ(f.integer("n", 0, 20), 12);
-  EXPECT_EQ(message([&] { f.integer("n", 0, 10); }), "f.json: n: 12 is out of range, allowed [0, 10]");
-  EXPECT_EQ(message([&] { f.number("x", 0, 1); }), "f.json: x: expected a number, got string");
-  EXPECT_EQ(message([&] { f.require("y"); }), "f.json: y: missing field");
-  EXPECT_EQ(message([&] { f.object("sub").number("k", 0, 1); }), "f.json: sub.k: 1.5 is out of range, allowed [0, 1]");
-  EXPECT_EQ(message([&] { f.only({"n", "x"}); }), "f.json: sub: unknown field (allowed: n, x)");
+  EXPECT_EQ(input_error([&] { f.integer("n", 0, 10); }), "f.json: n: 12 is out of range, allowed [0, 10]");
+  EXPECT_EQ(input_error([&] { f.number("x", 0, 1); }), "f.json: x: expected a number, got string");
+  EXPECT_EQ(input_error([&] { f.require("y"); }), "f.json: y: missing field");
+  EXPECT_EQ(input_error([&] { f.object("sub").number("k", 0, 1); }), "f.json: sub.k: 1.5 is out of range, allowed [0, 1]");
+  EXPECT_EQ(input_error([&] { f.only({"n", "x"}); }), "f.json: sub: unknown field (allowed: n, x)");
 }
 
 TEST(Io, DeepJsonIsRefusedAtTheNestingLimit) {
   const auto nested = [](int depth) { return std::string(depth, '[') + std::string(depth, ']'); };
   // 512 levels parse; 513 and 100,000 are refused with the limit named, without recursing.
   EXPECT_NO_THROW(io::parse_json(nested(io::kMaxJsonDepth), "d.json"));
-  EXPECT_EQ(message([&] { io::parse_json(nested(io::kMaxJsonDepth + 1), "d.json"); }),
+  EXPECT_EQ(input_error([&] { io::parse_json(nested(io::kMaxJsonDepth + 1), "d.json"); }),
             "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
-  EXPECT_EQ(message([&] { io::parse_json("{\"seed\": " + nested(100000) + "}", "d.json"); }),
+  EXPECT_EQ(input_error([&] { io::parse_json("{\"seed\": " + nested(100000) + "}", "d.json"); }),
             "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
-  EXPECT_EQ(message([&] { io::parse_json("{\"a\": 1,, }", "m.json"); }).rfind("m.json: malformed JSON: parse error", 0), 0u);
+  EXPECT_EQ(input_error([&] { io::parse_json("{\"a\": 1,, }", "m.json"); }).rfind("m.json: malformed JSON: parse error", 0), 0u);
 }
 
 TEST(Io, MessagesShowAtMost80CharactersOfAValue) {
@@ -56,7 +46,7 @@ TEST(Io, MessagesShowAtMost80CharactersOfAValue) {
   j["n"] = nlohmann::json::array();
   for (int i = 0; i < 1000; ++i) j["n"].push_back(i);
   const io::JsonFields f(j, "f.json");
-  const auto m = message([&] { f.integer("n", 0, 10); });
+  const auto m = input_error([&] { f.integer("n", 0, 10); });
   EXPECT_EQ(m, "f.json: n: expected an integer, got array " + j["n"].dump().substr(0, 80) + "...");
   EXPECT_EQ(io::preview(nlohmann::json(true)), "true");
 }
@@ -75,11 +65,11 @@ TEST(Io, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
   io::append_file(file, "+more");
   EXPECT_EQ(io::read_text_file(file), "second+more");
   // The OS reason is in the message.
-  EXPECT_EQ(message([&] { io::write_file_atomic((dir / "missing" / "b.txt").string(), "x"); }),
+  EXPECT_EQ(input_error([&] { io::write_file_atomic((dir / "missing" / "b.txt").string(), "x"); }),
             (dir / "missing" / "b.txt").string() + ": cannot write (No such file or directory)");
-  EXPECT_EQ(message([&] { io::read_text_file((dir / "none").string()); }),
+  EXPECT_EQ(input_error([&] { io::read_text_file((dir / "none").string()); }),
             (dir / "none").string() + ": cannot open file for reading");
-  EXPECT_EQ(message([&] { io::read_json_file(dir.string()); }), dir.string() + ": is a folder, expected a JSON file");
+  EXPECT_EQ(input_error([&] { io::read_json_file(dir.string()); }), dir.string() + ": is a folder, expected a JSON file");
   fs::remove_all(dir);
 }
 

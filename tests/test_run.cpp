@@ -24,6 +24,7 @@
 using namespace evonav;
 using namespace evonav::evolution;
 namespace fs = std::filesystem;
+using evonav::testing::input_error;
 using evonav::testing::slurp;
 
 namespace {
@@ -221,15 +222,6 @@ TEST(Run, FolderOfAnEarlierVersionResumesInItsOwnFormat) {
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const io::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 // A run stopped after its 3rd generation with a checkpoint of it.
 std::string stopped_run(const std::string& name) {
   const auto d = fresh_dir(name);
@@ -261,7 +253,7 @@ TEST(Run, AnEditedCheckpointIsRefusedNamingItsField) {
   const auto good = io::read_json_file(path);
   const auto resume_error = [&](const nlohmann::json& cp) {
     io::write_file_atomic(path, cp.dump());
-    return error_of([&] { resume_run(d); });
+    return input_error([&] { resume_run(d); });
   };
   auto cp = good;
   cp["generation"] = -5;
@@ -294,14 +286,14 @@ TEST(Run, ChangedRowsBeforeTheCheckpointAreNoticed) {
   const auto at = text.find('\n') + 3;  // inside the first data row
   text[at] = text[at] == '7' ? '8' : '7';  // same length, other digit
   io::write_file_atomic(summary, text);
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             summary + ": does not match its checkpoint (the rows the checkpoint covers were changed); remove the run "
                       "folder to recompute it");
   const auto d2 = stopped_run("short_csv");
   const auto gens = d2 + "/generations.csv";
   const auto size = fs::file_size(gens);
   fs::resize_file(gens, size - 10);
-  EXPECT_EQ(error_of([&] { resume_run(d2); }),
+  EXPECT_EQ(input_error([&] { resume_run(d2); }),
             fmt::format("{}: shorter than its checkpoint says (size {}, expected at least {}); remove the run folder to "
                         "recompute it", gens, size - 10, size));
 }
@@ -312,25 +304,25 @@ TEST(Run, AFinishedRunIsCheckedAgainstItsManifest) {
   const auto summary = d + "/summary.csv";
   const std::string good = slurp(summary);
   io::write_file_atomic(summary, good.substr(0, good.size() - 60));
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             fmt::format("{}: does not match the run's manifest (size {}, expected {}); remove the run folder to "
                         "recompute it", summary, good.size() - 60, good.size()));
   std::string garbled = good;
   garbled[garbled.size() / 2] = garbled[garbled.size() / 2] == '1' ? '2' : '1';
   io::write_file_atomic(summary, garbled);
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             fmt::format("{}: does not match the run's manifest (size {} as expected, but other content); remove the run "
                         "folder to recompute it", summary, good.size()));
   io::write_file_atomic(summary, good);
   fs::remove(d + "/front.json");
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             d + "/front.json: missing (the run's manifest lists it); remove the run folder to recompute it");
 }
 
 TEST(Run, AFolderHeldByAnotherProcessIsRefused) {
   const auto d = stopped_run("held");
   const io::FolderLock other(d);  // as another evonav would hold it
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             fmt::format("{}: in use by another evonav process (pid {}); wait for it to end or stop it, then run the "
                         "command again", d, ::getpid()));
 }
@@ -355,6 +347,6 @@ TEST(Run, AFinishedRunOfAnEarlierVersionIsCheckedForItsFilesAndRows) {
   const auto summary = d + "/summary.csv";
   const std::string good = slurp(summary);
   io::write_file_atomic(summary, good.substr(0, good.rfind('\n', good.size() - 2) + 1));  // the last row cut off
-  EXPECT_EQ(error_of([&] { resume_run(d); }),
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
             summary + ": holds 7 generation rows, the run has 8; remove the run folder to recompute it");
 }

@@ -1,6 +1,7 @@
 // Small helpers shared by the tests: building mazes in code, degrees, running the CLI.
 #pragma once
 
+#include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 extern char** environ;
@@ -38,6 +40,16 @@ inline mazes::Maze arena(double w, double h, std::vector<mazes::Segment> segment
   m.targets = targets.empty() ? std::vector<mazes::Vec2>{{w - 5, h - 5}} : std::move(targets);
   m.starts = {{{w / 2, h / 2}, 0.0}};
   return m;
+}
+
+// The message of the io::InputError that f throws, or "no error".
+inline std::string input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 struct CommandResult {

@@ -295,22 +295,10 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
   std::mutex mu;  // guards everything below that the local thread shares with the scheduling loop
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < refs.size(); ++i) queue.push_back(i);
-  int done = 0, finished_before = 0;
   bool stopped = false;
   std::atomic<bool> failed{false};  // an error anywhere stops the local run too
   std::string error;
-  std::set<std::string> running;
-  const auto label = [&](std::size_t i) { return fmt::format("{} #{}", refs[i].case_name, refs[i].index); };
-  const auto report = [&] {  // with mu held
-    if (!hooks.on_progress) return;
-    ExperimentProgress p;
-    p.done = done;
-    p.finished_before = finished_before;
-    p.total = static_cast<int>(refs.size());
-    p.stage = stage;
-    p.running.assign(running.begin(), running.end());
-    hooks.on_progress(p);
-  };
+  RunTally tally(hooks, stage, static_cast<int>(refs.size()));
   const auto should_stop = [&] { return hooks.should_stop && hooks.should_stop(); };
   // The next unit to hand out, or none (queue empty, stopped, or failed).
   const auto next = [&]() -> std::optional<std::size_t> {
@@ -319,19 +307,13 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
     if (stopped || !error.empty() || queue.empty()) return std::nullopt;
     const auto i = queue.front();
     queue.pop_front();
-    running.insert(label(i));
+    tally.started(refs[i]);
     return i;
   };
   const auto finish = [&](std::size_t i, bool complete, bool before) {
     std::lock_guard lock(mu);
-    running.erase(label(i));
-    if (complete) {
-      ++done;
-      finished_before += before;
-    } else {
-      stopped = true;
-    }
-    report();
+    if (!complete) stopped = true;
+    tally.finished(refs[i], complete, before);
   };
   // Rank 0 computes too, one unit at a time, in its own folders.
   std::thread local([&] {
@@ -342,7 +324,7 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
         rh.log_evaluations = hooks.log_evaluations;
         rh.on_generation = [&](const evolution::Evolution&, const evolution::Summary&) {
           std::lock_guard lock(mu);
-          report();
+          tally.report();
         };
         const bool before = evolution::run_complete(refs[*i].dir);
         finish(*i, run_one(refs[*i], rh), before);

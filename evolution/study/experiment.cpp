@@ -231,6 +231,34 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
 
 }  // namespace
 
+namespace {
+
+std::string run_label(const RunRef& r) { return fmt::format("{} #{}", r.case_name, r.index); }
+
+}  // namespace
+
+void RunTally::started(const RunRef& r) { running_.insert(run_label(r)); }
+
+void RunTally::finished(const RunRef& r, bool complete, bool before) {
+  running_.erase(run_label(r));
+  if (complete) {
+    ++done_;
+    finished_before_ += before;
+  }
+  report();
+}
+
+void RunTally::report() const {
+  if (!hooks_.on_progress) return;
+  ExperimentProgress p;
+  p.done = done_;
+  p.finished_before = finished_before_;
+  p.total = total_;
+  p.stage = stage_;
+  p.running.assign(running_.begin(), running_.end());
+  hooks_.on_progress(p);
+}
+
 bool run_one(const RunRef& r, const RunHooks& hooks) {
   return has_run(r.dir) ? resume_run(r.dir, hooks) : start_run(r.dir, r.config, hooks);
 }
@@ -241,49 +269,31 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
     local.run_units = nullptr;
     return hooks.run_units(refs, stage, local);
   }
-  std::atomic<int> done{0}, finished_before{0};
   std::atomic<bool> stopped{false};
   std::mutex mu;
-  std::set<std::string> running;
-  const auto report = [&] {
-    if (!hooks.on_progress) return;
-    ExperimentProgress p;
-    p.done = done.load();
-    p.finished_before = finished_before.load();
-    p.total = static_cast<int>(refs.size());
-    p.stage = stage;
-    p.running.assign(running.begin(), running.end());
-    hooks.on_progress(p);
-  };
+  RunTally tally(hooks, stage, static_cast<int>(refs.size()));
   tbb::parallel_for(std::size_t{0}, refs.size(), std::size_t{1}, [&](std::size_t i) {
     const auto& r = refs[i];
     if (stopped || (hooks.should_stop && hooks.should_stop())) {
       stopped = true;
       return;
     }
-    const std::string label = fmt::format("{} #{}", r.case_name, r.index);
     {
       std::lock_guard lock(mu);
-      running.insert(label);
+      tally.started(r);
     }
     RunHooks rh;
     rh.should_stop = hooks.should_stop;
     rh.log_evaluations = hooks.log_evaluations;
     rh.on_generation = [&](const Evolution&, const Summary&) {
       std::lock_guard lock(mu);
-      report();
+      tally.report();
     };
     const bool before = run_complete(r.dir);
     const bool complete = run_one(r, rh);
+    if (!complete) stopped = true;
     std::lock_guard lock(mu);
-    running.erase(label);
-    if (complete) {
-      ++done;
-      finished_before += before;
-    } else {
-      stopped = true;
-    }
-    report();
+    tally.finished(r, complete, before);
   });
   return !stopped;
 }
@@ -310,8 +320,7 @@ std::string runs_index(const ExperimentConfig& c, const std::string& out) {
 }
 
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks) {
-  if (fs::exists(out) && !fs::is_directory(out)) throw InputError(fmt::format("{}: exists and is not a folder", out));
-  fs::create_directories(out);
+  io::make_folder(out);
   const auto path = (fs::path(out) / "experiment.json").string();
   const std::string text = to_json(c).dump(2) + "\n";
   if (fs::exists(path)) {

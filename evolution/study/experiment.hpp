@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,25 @@ struct ExperimentHooks {
   // Another scheduler for the runs (study/cluster.hpp: across the processes of an MPI job); empty: this process's
   // threads. It gets these hooks without itself.
   std::function<bool(const std::vector<RunRef>&, const std::string& stage, const ExperimentHooks&)> run_units;
+};
+
+// The progress of one stage's runs, as both schedulers (this process's threads, the cluster's) report it. Not
+// thread-safe: the scheduler calls it under its own lock.
+class RunTally {
+ public:
+  RunTally(const ExperimentHooks& hooks, std::string stage, int total)
+      : hooks_(hooks), stage_(std::move(stage)), total_(total) {}
+  void started(const RunRef& r);
+  // A run ended, complete or stopped early; `before`: it was complete before (only verified). Reports.
+  void finished(const RunRef& r, bool complete, bool before);
+  // Calls hooks.on_progress, if any.
+  void report() const;
+
+ private:
+  const ExperimentHooks& hooks_;
+  std::string stage_;
+  int total_ = 0, done_ = 0, finished_before_ = 0;
+  std::set<std::string> running_;
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.

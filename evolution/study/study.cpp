@@ -154,8 +154,8 @@ StudyEstimate estimate_study(const StudyPlan& p, const std::string& dir) {
 }
 
 bool run_study(const StudyPlan& p, const std::string& dir, const ExperimentHooks& hooks) {
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw InputError(fmt::format("{}: exists and is not a folder", dir));
-  fs::create_directories(fs::path(dir) / "runs");
+  io::make_folder(dir);
+  io::make_folder((fs::path(dir) / "runs").string());
   io::write_file_atomic((fs::path(dir) / "plan.json").string(), to_json(p).dump(2) + "\n");
   ExperimentHooks h = hooks;
   h.log_evaluations = p.log == "full";
