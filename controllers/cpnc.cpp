@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace evonav::controllers {
@@ -25,6 +26,12 @@ Cpnc::Cpnc(std::span<const double> genes, const ControllerParams& params)
       const double n = std::sqrt(n2);
       for (int i = 0; i < kInputs; ++i) w[i] /= n;
     }
+  }
+  padded_ = (layout_.neurons + kLanes - 1) / kLanes * kLanes;
+  prototypes_.assign(static_cast<std::size_t>(kInputs) * padded_, 0.0);
+  for (int j = 0; j < layout_.neurons; ++j) {
+    copy_prototype(j);
+    wheels_.push_back(wheels_of(j));
   }
 }
 
@@ -54,24 +61,39 @@ double Cpnc::distance2(const Inputs& v, int j) const {
 }
 
 int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
+  // Two neurons at a time over the input-major copy of the first layer. Each lane sums its neuron's terms in the
+  // input order of distance2(), without fused multiply-add (-ffp-contract=off), so every score is the scalar sum to
+  // the bit; the scan below keeps the lowest index on ties.
   int best = 0;
   double best_score = 0.0;
-  for (int j = 0; j < layout_.neurons; ++j) {
-    const double* w = genes_.data() + layout_.first(j, 0);
-    double score = 0.0;
-    if (params_.winner != WinnerRule::dot) {
-      for (int i = 0; i < kInputs; ++i) score += (x[i] - w[i]) * (x[i] - w[i]);
-    } else {
-      for (int i = 0; i < kInputs; ++i) score -= x[i] * w[i];  // A10 switch: largest dot product wins
+  const bool dot = params_.winner == WinnerRule::dot;
+  for (int c = 0; c < padded_; c += kLanes) {
+    Lanes score = {0.0, 0.0};
+    for (int i = 0; i < kInputs; ++i) {
+      Lanes w;
+      std::memcpy(&w, prototypes_.data() + i * padded_ + c, sizeof w);
+      if (!dot) {
+        const Lanes d = x[i] - w;
+        score += d * d;
+      } else {
+        score -= x[i] * w;  // A10 switch: largest dot product wins
+      }
     }
-    if (j == 0 || score < best_score) {  // strict: ties go to the lowest index
-      best = j;
-      best_score = score;
+    for (int l = 0; l < kLanes && c + l < layout_.neurons; ++l) {
+      if (c + l == 0 || score[l] < best_score) {  // strict: ties go to the lowest index
+        best = c + l;
+        best_score = score[l];
+      }
     }
   }
   // The Euclidean score is the winner's squared distance already; the dot rule's is not.
-  if (distance2_out) *distance2_out = params_.winner != WinnerRule::dot ? best_score : distance2(x, best);
+  if (distance2_out) *distance2_out = !dot ? best_score : distance2(x, best);
   return best;
+}
+
+void Cpnc::copy_prototype(int j) {
+  const double* w = genes_.data() + layout_.first(j, 0);
+  for (int i = 0; i < kInputs; ++i) prototypes_[i * padded_ + j] = w[i];
 }
 
 int Cpnc::winner(const Inputs& x) const {
@@ -111,7 +133,7 @@ Wheels Cpnc::act(const Inputs& x) {
     winner_ = plain_winner(v, &d2);
   }
   distance_ = std::sqrt(d2);
-  return wheels_of(winner_);
+  return wheels_[winner_];
 }
 
 Wheels Cpnc::wheels_of(int j) const {
@@ -163,6 +185,7 @@ void Cpnc::learn(const Inputs& x, int step) {
       const double n = std::sqrt(n2);
       for (int i = 0; i < kInputs; ++i) w[i] /= n;
     }
+    copy_prototype(j);
   }
 }
 

@@ -52,10 +52,19 @@ class Cpnc final : public Controller {
   // The winner without conscience; with `distance2_out`, also its squared distance from v.
   int plain_winner(const Inputs& v, double* distance2_out = nullptr) const;
   Wheels wheels_of(int neuron) const;
+  // Copies W_j into prototypes_ (after it changed).
+  void copy_prototype(int j);
+
+  using Lanes = double __attribute__((vector_size(16)));  // two neurons: one SSE2 register
+  static constexpr int kLanes = 2;
 
   Layout layout_;
   ControllerParams params_;
   std::vector<double> genes_;
+  // The first layer again, input-major and padded to whole lanes: prototypes_[i * padded_ + j] = W_j[i].
+  std::vector<double> prototypes_;
+  int padded_ = 0;
+  std::vector<Wheels> wheels_;  // each neuron's wheel speeds (the second layer does not learn)
   std::vector<double> frequency_;
   bool learning_ = false;
   int zero_winner_ = 0;

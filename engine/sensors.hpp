@@ -16,6 +16,7 @@
 #include "engine/world.hpp"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace evonav::engine {
@@ -47,11 +48,30 @@ class SensorArray {
   Frame frame(const Pose& pose) const;
   void read_ir(const World& world, const Frame& f, controllers::Inputs& x) const;
   void read_targets(const World& world, const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
+  // Whether a target at u (proj = u . facing, d2 = |u|^2) is inside a cone (the angle between u and the facing is
+  // <= span / 2, tested without atan2); a target at the sensor itself counts as seen. No branches on the outcome.
+  bool in_cone(double proj, double d2) const {
+    const bool ahead = proj >= 0.0;
+    const bool inside = wide_span_ ? (ahead | (proj * proj <= cos_half_span2_ * d2))
+                                   : (ahead & (proj * proj >= cos_half_span2_ * d2));
+    return inside | (d2 == 0.0);
+  }
+  // The cones (bit k: place k) that can see a target at body-frame offset (bx, by) from the centre, d2 = its
+  // squared distance: every cone near the robot, else those whose cone, widened by the largest angle between the
+  // target's bearing from the centre and from the sensor (asin(R / distance)) and a margin, meets its octant.
+  unsigned candidate_cones(double bx, double by, double d2) const {
+    const int octant = 4 * (by < 0.0) + 2 * (bx < 0.0) + (std::abs(by) > std::abs(bx));
+    const unsigned far = cones_[d2 >= far2_][octant];
+    return d2 < near2_ ? kAllCones : far;
+  }
 
   RobotSpec spec_;
   std::array<Place, kSensorPlaces> places_;
   double cos_half_span2_;  // cos^2 of half the target span
   bool wide_span_;         // target span > 180 degrees: the dot-product test needs the sign branch
+  static constexpr unsigned kAllCones = (1u << kSensorPlaces) - 1;
+  double near2_ = 0.0, far2_ = 0.0;  // (4 R)^2 and (10 R)^2: the bands of candidate_cones
+  std::array<std::array<unsigned, 8>, 2> cones_{};  // [band: 4 R .. 10 R, beyond][octant] -> candidate cones
 };
 
 }  // namespace evonav::engine

@@ -225,7 +225,7 @@ void World::refresh_nearby() {
   world_->QueryAABB(&collect, box);
 }
 
-bool World::sweep_collides(const Pose& from, double v, double omega, double t) const {
+bool World::sweep_collides(const Pose& from, double v, double omega, double t, Pose* end, double* end_time) {
   if (nearby_.empty()) return false;
   // Chords of the arc, few enough to be cheap, many enough that each strays less than kArcTolerance.
   const double turn = std::abs(omega * t);
@@ -233,8 +233,11 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t) c
   if (turn > 0.0 && v != 0.0) {
     const double rho = std::abs(v / omega);
     if (rho > kArcTolerance) {
-      const double max_piece = 2.0 * std::acos(1.0 - kArcTolerance / rho);
-      pieces = std::max(1, static_cast<int>(std::ceil(turn / max_piece)));
+      if (rho != piece_rho_) {  // the wheels often repeat a command (a CPNC has one per class): reuse the acos
+        piece_rho_ = rho;
+        max_piece_ = 2.0 * std::acos(1.0 - kArcTolerance / rho);
+      }
+      pieces = std::max(1, static_cast<int>(std::ceil(turn / max_piece_)));
     }
   }
   const float disc = static_cast<float>(spec_.radius / kCmPerUnit);
@@ -265,6 +268,8 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t) c
     }
     a = b;
   }
+  *end = a;  // arc_pose(from, v, omega, *end_time): the arc's end, if *end_time is t
+  *end_time = t * pieces / pieces;
   return false;
 }
 
@@ -286,10 +291,14 @@ bool World::step(double wheel_left, double wheel_right) {
                                  static_cast<int>(std::ceil(std::abs(omega) * spec_.dt / kMaxSubstepRotation))});
   const double h = spec_.dt / substeps;
   const Pose start = pose_;
+  Pose swept_end;
+  double swept_time = -1.0;
   for (int i = 1; i <= substeps; ++i) {
-    const Pose from = arc_pose(start, v, omega, h * (i - 1));
+    // (At time 0 the arc is at its start: the same position, and a heading that can differ only in the sign of a
+    // zero, which no later position depends on.)
+    const Pose from = i == 1 ? start : arc_pose(start, v, omega, h * (i - 1));
     // Free space: the exact arc, nothing for Box2D to resolve (its body is brought along when it matters).
-    if (!sweep_collides(from, v, omega, h)) continue;
+    if (!sweep_collides(from, v, omega, h, &swept_end, &swept_time)) continue;
     // A contact in this substep: Box2D's body starts where the robot is and is driven toward the arc point;
     // its continuous (TOI) solver stops it at the wall.
     const Pose to = arc_pose(start, v, omega, h * i);
@@ -307,12 +316,51 @@ bool World::step(double wheel_left, double wheel_right) {
     refresh_nearby();
     return true;
   }
-  pose_ = arc_pose(start, v, omega, spec_.dt);
+  // One substep swept from the start to time dt has computed this very arc_pose already (the common case).
+  pose_ = substeps == 1 && swept_time == spec_.dt ? swept_end : arc_pose(start, v, omega, spec_.dt);
   refresh_nearby();
   return false;
 }
 
 double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const { return ray_over(nearby_, a, b); }
+
+double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
+                                std::span<const mazes::Vec2> directions) const {
+  if (nearby_.empty()) return 1.0;  // nothing in reach: ray_over gives 1 for every ray
+  const auto end = [&](mazes::Vec2 d) { return a + length * mazes::Vec2{c * d.x - s * d.y, s * d.x + c * d.y}; };
+  constexpr std::size_t kMaxRays = 16;
+  if (directions.size() > kMaxRays) {
+    double nearest = 1.0;
+    for (const auto& d : directions) nearest = std::min(nearest, ray_over(nearby_, a, end(d)));
+    return nearest;
+  }
+  // The fan's box is the union of its rays' boxes as ray_over makes them (subtracting or adding the margin is
+  // monotonic, so the union of the boxes is the box of the end points): a fixture that misses it misses every ray.
+  b2RayCastInput in[kMaxRays];
+  const b2Vec2 from = to_units(a);
+  b2AABB fan{from, from};
+  for (std::size_t r = 0; r < directions.size(); ++r) {
+    in[r].p1 = from;
+    in[r].p2 = to_units(end(directions[r]));
+    in[r].maxFraction = 1.0f;
+    fan.lowerBound = b2Min(fan.lowerBound, in[r].p2);
+    fan.upperBound = b2Max(fan.upperBound, in[r].p2);
+  }
+  constexpr float kMargin = 1e-4f;
+  fan.lowerBound -= b2Vec2(kMargin, kMargin);
+  fan.upperBound += b2Vec2(kMargin, kMargin);
+  float best = 1.0f;
+  for (const b2Fixture* f : nearby_) {
+    const b2AABB& aabb = f->GetAABB(0);
+    if (!overlaps(fan, aabb)) continue;
+    for (std::size_t r = 0; r < directions.size(); ++r) {
+      if (!overlaps(box_of(in[r].p1, in[r].p2, kMargin), aabb)) continue;
+      b2RayCastOutput out;
+      if (f->RayCast(&out, in[r], 0) && out.fraction < best) best = out.fraction;
+    }
+  }
+  return best;
+}
 
 double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
   NearestHit hit(robot_);

@@ -19,6 +19,7 @@
 #include "mazes/maze.hpp"
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,11 @@ class World {
   // Fraction in [0, 1] along the ray a -> b (cm) of the nearest wall or obstacle hit; 1 if none.
   // Only fixtures near the robot are considered: use for rays starting within ir_range of the rim.
   double near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
+  // The smallest near_ray_fraction(a, a + length * (c d.x - s d.y, s d.x + c d.y)) over the directions d of a
+  // fan of rays from a (d rotated by the angle of cos c, sin s), to the bit: a fixture is tested against each ray
+  // only if it is near the fan's bounding box, so a fan with nothing in reach costs one test.
+  double near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
+                           std::span<const mazes::Vec2> directions) const;
   // The same over every fixture of the maze (used for target occlusion, A4).
   double ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
 
@@ -68,7 +74,9 @@ class World {
   void refresh_nearby();
   // mazes::clearance(maze, p) when it is <= reach (through Box2D's tree, not every wall), some value > reach otherwise.
   double clearance_within(mazes::Vec2 p, double reach) const;
-  bool sweep_collides(const Pose& from, double v, double omega, double t) const;
+  // Whether the disc collides moving along the arc from `from` for time t. When it does not and it computed chords,
+  // *end is the last chord's end, arc_pose(from, v, omega, *end_time); *end_time is left alone otherwise.
+  bool sweep_collides(const Pose& from, double v, double omega, double t, Pose* end, double* end_time);
 
   mazes::Maze maze_;
   RobotSpec spec_;
@@ -76,8 +84,10 @@ class World {
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;
-  std::vector<b2Fixture*> nearby_;
-  std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order  // wall fixtures within reach of the sensors and of the next step
+  std::vector<b2Fixture*> nearby_;        // wall fixtures within reach of the sensors and of the next step
+  std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order
+  // sweep_collides' last turn radius and the longest chord angle it allows (a cache of one acos).
+  double piece_rho_ = -1.0, max_piece_ = 0.0;
 };
 
 }  // namespace evonav::engine

@@ -340,3 +340,50 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
   EXPECT_DOUBLE_EQ(c.last_distance(), std::sqrt(d2));
   EXPECT_EQ(c.classes(), 2);
 }
+
+// The winner search runs four neurons at a time over a copy of the first layer (issue 12). Against the definition,
+// summed here one neuron at a time in input order: the same winner and the same distance to the bit, for layers of
+// 1 to 13 neurons (whole and partial lanes), both winner rules, and after learning has moved prototypes (the copy
+// must follow).
+TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
+  evonav::evolution::Rng rng(12);
+  for (int neurons : {1, 3, 4, 5, 8, 9, 13}) {
+    for (WinnerRule rule : {WinnerRule::euclidean, WinnerRule::dot}) {
+      ControllerParams p = n(neurons);
+      p.winner = rule;
+      std::vector<double> genes(Layout{neurons}.count());
+      for (double& g : genes) g = rng.uniform();
+      Cpnc c(genes, p);
+      for (int step = 0; step < 200; ++step) {
+        Inputs x;
+        for (double& v : x) v = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
+        if (step % 17 == 0) x = filled(0.5);  // one more case of equal terms
+        const auto& w = c.genes();
+        int best = 0;
+        double best_score = 0.0;
+        for (int j = 0; j < neurons; ++j) {
+          double score = 0.0;
+          for (int i = 0; i < kInputs; ++i) {
+            const double wi = w[Layout{neurons}.first(j, i)];
+            if (rule == WinnerRule::euclidean) score += (x[i] - wi) * (x[i] - wi);
+            else score -= x[i] * wi;
+          }
+          if (j == 0 || score < best_score) {
+            best = j;
+            best_score = score;
+          }
+        }
+        double d2 = 0.0;
+        for (int i = 0; i < kInputs; ++i) {
+          const double e = x[i] - w[Layout{neurons}.first(best, i)];
+          d2 += e * e;
+        }
+        EXPECT_EQ(c.winner(x), best) << neurons << " neurons, step " << step;
+        c.act(x);
+        ASSERT_EQ(c.last_class(), best) << neurons << " neurons, step " << step;
+        EXPECT_EQ(c.last_distance(), std::sqrt(d2)) << neurons << " neurons, step " << step;
+        c.learn(x, step);  // moves prototype `best`: the next search must see it
+      }
+    }
+  }
+}

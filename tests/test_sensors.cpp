@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
 
 using namespace evonav;
 using engine::Pose;
@@ -197,5 +201,122 @@ TEST(Sensors, RobotSpecReadsTheNewReadings) {
                                          "per_cone, global_nearest)"),
               std::string::npos)
         << e.what();
+  }
+}
+
+namespace {
+
+// A small deterministic generator of doubles in [0, 1) (SplitMix64).
+struct Uniform {
+  std::uint64_t state;
+  double uniform() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) / 9007199254740992.0;
+  }
+};
+
+// SPEC 3's target reading written out one target at a time, with the engine's operations in the engine's order:
+// the reference for the four-targets-at-a-time loop (issue 12), which must give the same values to the bit.
+controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& pose, const engine::RobotSpec& spec,
+                                          const std::vector<int>& consumed) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  const double c = std::cos(pose.heading), s = std::sin(pose.heading);
+  const auto rotate = [&](mazes::Vec2 v) { return mazes::Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
+  const double half = std::cos(0.5 * spec.target_span_deg * deg);
+  const double half2 = half * half;
+  controllers::Inputs x{};
+  for (int k = 0; k < 8; ++k) {
+    const double phi = spec.places[k].phi_deg * deg, psi = spec.places[k].psi_deg * deg;
+    const mazes::Vec2 origin = pose.position() + spec.radius * rotate({std::cos(phi), std::sin(phi)});
+    const mazes::Vec2 facing = rotate({std::cos(psi), std::sin(psi)});
+    double best2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < static_cast<int>(maze.targets.size()); ++i) {
+      if (std::find(consumed.begin(), consumed.end(), i) != consumed.end()) continue;
+      const mazes::Vec2 u = maze.targets[i] - origin;
+      const double d2 = u.x * u.x + u.y * u.y, proj = u.x * facing.x + u.y * facing.y;
+      const bool cone = half < 0.0 ? (proj >= 0.0 || proj * proj <= half2 * d2) : (proj >= 0.0 && proj * proj >= half2 * d2);
+      if (d2 <= spec.target_range * spec.target_range && (cone || d2 == 0.0)) best2 = std::min(best2, d2);
+    }
+    x[8 + k] = std::isinf(best2) ? 0.0 : 1.0 - std::sqrt(best2) / spec.target_range;
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
+  Uniform rng{3};
+  // 1..13 targets fill whole and partial lanes; 300 targets take the one-at-a-time loop of large mazes.
+  for (int targets : {1, 3, 4, 5, 13, 300}) {
+    for (double span : {30.0, 250.0}) {  // a cone narrower and one wider than 180 degrees
+      engine::RobotSpec spec;
+      spec.target_span_deg = span;
+      for (int trial = 0; trial < 40; ++trial) {
+        const Pose pose{20 + 260 * rng.uniform(), 20 + 260 * rng.uniform(), -3.1 + 6.2 * rng.uniform()};
+        std::vector<mazes::Vec2> at;
+        for (int i = 0; i < targets; ++i) {
+          // Half of them near the robot, so that many are in range and some in more than one cone.
+          const double r = i % 2 ? 150 * rng.uniform() : 10 + 40 * rng.uniform(), a = 6.3 * rng.uniform();
+          at.push_back({std::clamp(pose.x + r * std::cos(a), 1.0, 299.0), std::clamp(pose.y + r * std::sin(a), 1.0, 299.0)});
+        }
+        if (trial == 0) {  // a target exactly at sensor 2's origin (distance 0: seen)
+          const double c = std::cos(pose.heading), s = std::sin(pose.heading), phi = 13 * kDeg;
+          at[0] = pose.position() + R * mazes::Vec2{c * std::cos(phi) - s * std::sin(phi), s * std::cos(phi) + c * std::sin(phi)};
+        }
+        std::vector<int> consumed;
+        for (int i = trial == 0 ? 1 : 0; i + 1 < targets; ++i) {  // never the last (all gone), nor trial 0's first
+          if (rng.uniform() < 0.3) consumed.push_back(i);
+        }
+        const auto maze = arena(300, 300, {}, at);
+        const auto got = read(maze, pose, spec, consumed);
+        const auto want = targets_by_definition(maze, pose, spec, consumed);
+        for (int k = 8; k < 16; ++k) {
+          EXPECT_EQ(got[k], want[k]) << targets << " targets, span " << span << ", trial " << trial << ", input " << k;
+        }
+        if (trial == 0) {
+          EXPECT_EQ(got[8 + 2], 1.0) << targets << " targets, span " << span;
+        }
+      }
+    }
+  }
+}
+
+TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {
+  // Walls, a box and a disc around the robot's area; every IR value against the smallest near_ray_fraction of its
+  // fan's rays (the fan's shared bounding box only skips work, issue 12). 3 rays, and 21 (more than one batch).
+  const auto maze = arena(60, 60, {{{20, 10}, {20, 45}}, {{25, 48}, {50, 30}}}, {{55, 55}}, {{{35, 12}, {42, 20}}},
+                          {{{30, 30}, 2.0}});
+  Uniform rng{5};
+  for (int rays : {3, 21}) {
+    engine::RobotSpec spec;
+    spec.ir_rays = rays;
+    spec.ir_span_deg = rays == 3 ? 6.0 : 40.0;
+    engine::World w(maze, spec);
+    const engine::SensorArray sensors(spec);
+    engine::TargetField t(maze.targets, spec.radius);
+    int seen = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+      const Pose pose{4 + 52 * rng.uniform(), 4 + 52 * rng.uniform(), -3.1 + 6.2 * rng.uniform()};
+      try {
+        w.place(pose);
+      } catch (const std::invalid_argument&) {
+        continue;  // against a wall
+      }
+      controllers::Inputs x{};
+      sensors.read(w, t, x);
+      const auto ends = sensors.ir_rays(pose);
+      for (int k = 0; k < 8; ++k) {
+        double nearest = 1.0;
+        for (int r = 0; r < rays; ++r) {
+          const auto& ray = ends[k * rays + r];
+          nearest = std::min(nearest, w.near_ray_fraction(ray[0], ray[1]));
+        }
+        EXPECT_EQ(x[k], 1.0 - nearest) << rays << " rays, trial " << trial << ", sensor " << k;
+        seen += x[k] > 0.0;
+      }
+    }
+    EXPECT_GT(seen, 100) << "the poses should see walls often";
   }
 }
