@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace evonav::controllers {
@@ -64,9 +65,9 @@ int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
   // Two neurons at a time over the input-major copy of the first layer. Each lane sums its neuron's terms in the
   // input order of distance2(), without fused multiply-add (-ffp-contract=off), so every score is the scalar sum to
   // the bit; the scan below keeps the lowest index on ties.
+  const bool dot = params_.winner == WinnerRule::dot;
   int best = 0;
   double best_score = 0.0;
-  const bool dot = params_.winner == WinnerRule::dot;
   for (int c = 0; c < padded_; c += kLanes) {
     Lanes score = {0.0, 0.0};
     for (int i = 0; i < kInputs; ++i) {
@@ -92,8 +93,15 @@ int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
 }
 
 void Cpnc::copy_prototype(int j) {
+  // For the Euclidean rule a subnormal weight is copied as 0. Learning drives unused weights to subnormals, and
+  // arithmetic on them is slow on x86 (a microcode assist per operation). Every term (x - w)^2 stays the same to the
+  // bit: if |x| >= 2^-968, x - w is x, because |w| < 2^-1022 is less than half of x's ulp; otherwise both x - w and
+  // x - 0 are below 2^-967 and both squares round to +0. (The dot rule's x w would not: it keeps the weights.)
+  const bool flush = params_.winner != WinnerRule::dot;
   const double* w = genes_.data() + layout_.first(j, 0);
-  for (int i = 0; i < kInputs; ++i) prototypes_[i * padded_ + j] = w[i];
+  for (int i = 0; i < kInputs; ++i) {
+    prototypes_[i * padded_ + j] = flush && std::abs(w[i]) < std::numeric_limits<double>::min() ? 0.0 : w[i];
+  }
 }
 
 int Cpnc::winner(const Inputs& x) const {

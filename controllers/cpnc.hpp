@@ -61,7 +61,8 @@ class Cpnc final : public Controller {
   Layout layout_;
   ControllerParams params_;
   std::vector<double> genes_;
-  // The first layer again, input-major and padded to whole lanes: prototypes_[i * padded_ + j] = W_j[i].
+  // The first layer again, input-major and padded to whole lanes: prototypes_[i * padded_ + j] = W_j[i] (a
+  // subnormal W_j[i] as 0 for the Euclidean rule; see copy_prototype()).
   std::vector<double> prototypes_;
   int padded_ = 0;
   std::vector<Wheels> wheels_;  // each neuron's wheel speeds (the second layer does not learn)

@@ -241,6 +241,18 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t, P
     }
   }
   const float disc = static_cast<float>(spec_.radius / kCmPerUnit);
+  // Every chord end lies on the arc, within |v| t of the start, so every chord's swept box below lies in this box:
+  // only the fixtures that meet it can collide (most steps near a wall meet none and skip the chords).
+  const double reach = (std::abs(v) * t + spec_.radius) / kCmPerUnit + 1e-3;
+  const b2Vec2 centre = to_units(from.position());
+  b2AABB all;
+  all.lowerBound = {static_cast<float>(centre.x - reach), static_cast<float>(centre.y - reach)};
+  all.upperBound = {static_cast<float>(centre.x + reach), static_cast<float>(centre.y + reach)};
+  swept_near_.clear();
+  for (const b2Fixture* f : nearby_) {
+    if (overlaps(all, f->GetAABB(0))) swept_near_.push_back(f);
+  }
+  if (swept_near_.empty()) return false;
   b2DistanceProxy chord;
   chord.m_count = 2;
   chord.m_radius = 0.0f;
@@ -257,7 +269,7 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t, P
     in.proxyB.m_buffer[1] = to_units(b.position());
     in.proxyB.m_vertices = in.proxyB.m_buffer;
     const b2AABB swept = box_of(in.proxyB.m_buffer[0], in.proxyB.m_buffer[1], disc + 1e-4f);
-    for (const b2Fixture* f : nearby_) {
+    for (const b2Fixture* f : swept_near_) {
       if (!overlaps(swept, f->GetAABB(0))) continue;  // cheap rejection before the exact distance
       in.proxyA.Set(f->GetShape(), 0);
       b2SimplexCache cache;

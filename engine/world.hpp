@@ -85,6 +85,7 @@ class World {
   b2Body* robot_ = nullptr;
   Pose pose_;
   std::vector<b2Fixture*> nearby_;        // wall fixtures within reach of the sensors and of the next step
+  std::vector<const b2Fixture*> swept_near_;  // sweep_collides' fixtures near the swept arc (kept for its capacity)
   std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order
   // sweep_collides' last turn radius and the longest chord angle it allows (a cache of one acos).
   double piece_rho_ = -1.0, max_piece_ = 0.0;

@@ -341,10 +341,11 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
   EXPECT_EQ(c.classes(), 2);
 }
 
-// The winner search runs four neurons at a time over a copy of the first layer (issue 12). Against the definition,
-// summed here one neuron at a time in input order: the same winner and the same distance to the bit, for layers of
-// 1 to 13 neurons (whole and partial lanes), both winner rules, and after learning has moved prototypes (the copy
-// must follow).
+// The winner search runs two neurons at a time over a copy of the first layer, in which the Euclidean rule holds
+// subnormal weights as 0 (issue 12). Against the definition, summed here one neuron at a time in input order over
+// the stored layer: the same winner and the same distance to the bit, for layers of 1 to 13 neurons (whole and
+// partial lanes), both winner rules, prototypes with subnormal weights, inputs of 0, ordinary inputs and inputs so
+// small that a subnormal weight changes x - w, and after learning has moved prototypes (the copy must follow).
 TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
   evonav::evolution::Rng rng(12);
   for (int neurons : {1, 3, 4, 5, 8, 9, 13}) {
@@ -352,12 +353,14 @@ TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
       ControllerParams p = n(neurons);
       p.winner = rule;
       std::vector<double> genes(Layout{neurons}.count());
-      for (double& g : genes) g = rng.uniform();
+      const double subnormals[] = {5e-324, 3e-310, 2.2e-308};
+      for (double& g : genes) g = rng.uniform() < 0.15 ? subnormals[static_cast<int>(rng.uniform() * 3)] : rng.uniform();
       Cpnc c(genes, p);
       for (int step = 0; step < 200; ++step) {
         Inputs x;
         for (double& v : x) v = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
         if (step % 17 == 0) x = filled(0.5);  // one more case of equal terms
+        if (step % 13 == 0) x[step % 16] = step % 2 ? 1e-310 : 4e-295;  // x - w != x for a subnormal w
         const auto& w = c.genes();
         int best = 0;
         double best_score = 0.0;
