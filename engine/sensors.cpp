@@ -38,15 +38,22 @@ SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   // bearing from the centre; 1 degree more covers the rounding of the octant tests many times over.
   near2_ = (4 * spec.radius) * (4 * spec.radius);
   far2_ = (10 * spec.radius) * (10 * spec.radius);
-  const double margin = 1.0;
-  const double widen[2] = {std::asin(0.25) / kDeg, std::asin(0.1) / kDeg};
+  // (The constructor runs for every episode: no library calls in the loops over octants.)
+  static const double widen[2] = {std::asin(0.25) / kDeg, std::asin(0.1) / kDeg};
+  constexpr double margin = 1.0;
+  std::array<double, kSensorPlaces> axis;  // each cone's axis in [0, 360) degrees
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    const double a = std::fmod(spec.places[k].psi_deg, 360.0);
+    axis[k] = a < 0.0 ? a + 360.0 : a;
+  }
   for (int band = 0; band < 2; ++band) {
+    const double half = 0.5 * spec.target_span_deg + widen[band] + margin;
     for (int o = 0; o < 8; ++o) {
       unsigned mask = 0;
       for (int k = 0; k < kSensorPlaces; ++k) {
-        const double half = 0.5 * spec.target_span_deg + widen[band] + margin;
         // Circular distance from the cone's axis to the octant [45 o, 45 o + 45].
-        const double a = std::fmod(std::fmod(spec.places[k].psi_deg - 45.0 * o, 360.0) + 360.0, 360.0);
+        double a = axis[k] - 45.0 * o;
+        if (a < 0.0) a += 360.0;
         const double gap = a <= 45.0 ? 0.0 : std::min(a - 45.0, 360.0 - a);
         if (half >= 180.0 || gap <= half) mask |= 1u << k;
       }

@@ -338,7 +338,14 @@ double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const { return ray
 
 double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
                                 std::span<const mazes::Vec2> directions) const {
-  if (nearby_.empty()) return 1.0;  // nothing in reach: ray_over gives 1 for every ray
+  // Every ray of the fan (and its box) lies within length of a: with no fixture near that square, ray_over gives 1
+  // for every ray, and the ends need not be computed.
+  const b2Vec2 from = to_units(a);
+  const float reach = static_cast<float>(length / kCmPerUnit) + 1e-3f;
+  const b2AABB square{{from.x - reach, from.y - reach}, {from.x + reach, from.y + reach}};
+  if (std::none_of(nearby_.begin(), nearby_.end(), [&](const b2Fixture* f) { return overlaps(square, f->GetAABB(0)); })) {
+    return 1.0;
+  }
   const auto end = [&](mazes::Vec2 d) { return a + length * mazes::Vec2{c * d.x - s * d.y, s * d.x + c * d.y}; };
   constexpr std::size_t kMaxRays = 16;
   if (directions.size() > kMaxRays) {
@@ -349,7 +356,6 @@ double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length
   // The fan's box is the union of its rays' boxes as ray_over makes them (subtracting or adding the margin is
   // monotonic, so the union of the boxes is the box of the end points): a fixture that misses it misses every ray.
   b2RayCastInput in[kMaxRays];
-  const b2Vec2 from = to_units(a);
   b2AABB fan{from, from};
   for (std::size_t r = 0; r < directions.size(); ++r) {
     in[r].p1 = from;
