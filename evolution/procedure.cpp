@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <numeric>
 
 namespace evonav::evolution {
@@ -94,6 +95,48 @@ Objs Evolution::selection_objectives(const Individual& ind) const {
   return evolution::selection_objectives(config_.mode, ind.f1, ind.f2);
 }
 
+std::string Evolution::memo_key(const EvalRequest& r) {
+  std::string key(reinterpret_cast<const char*>(r.genes.data()), r.genes.size_bytes());
+  key += fmt::format("|{}|{}|{}|", r.own_start, r.learning_steps, r.learn ? 1 : 0);
+  for (int s : r.starts) key += fmt::format("{},", s);
+  return key;
+}
+
+std::vector<Evaluation> Evolution::evaluate(const std::vector<EvalRequest>& requests) {
+  // An evaluation is a pure function of its request (the same bytes on any thread, in any order), so a request met
+  // before - a child that neither crossover nor mutation changed, a clone of a member - takes the stored result
+  // instead of running its episodes again (issue 12: about a sixth of an FFNC run's evaluations).
+  std::vector<Evaluation> out(requests.size());
+  std::vector<std::string> keys(requests.size());
+  std::vector<EvalRequest> todo;
+  std::map<std::string, std::size_t> first;  // key -> index in todo
+  std::vector<std::size_t> slot(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    keys[i] = memo_key(requests[i]);
+    if (memo_.count(keys[i])) continue;
+    const auto [it, fresh] = first.emplace(keys[i], todo.size());
+    if (fresh) todo.push_back(requests[i]);
+    slot[i] = it->second;
+  }
+  const auto done = evaluator_.evaluate_all(*kind_, config_.params, todo);
+  computed_ += static_cast<long long>(todo.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const auto m = memo_.find(keys[i]);
+    out[i] = m != memo_.end() ? m->second : done[slot[i]];
+  }
+  for (std::size_t i = 0; i < requests.size(); ++i) memo_.emplace(keys[i], out[i]);
+  return out;
+}
+
+void Evolution::forget_all_but_members() {
+  std::map<std::string, Evaluation> kept;
+  for (const auto& ind : state_.population) {
+    const auto key = memo_key(request_for(ind));
+    if (const auto m = memo_.find(key); m != memo_.end()) kept.emplace(key, std::move(m->second));
+  }
+  memo_ = std::move(kept);
+}
+
 EvalRequest Evolution::request_for(const Individual& ind) const {
   EvalRequest r;
   r.genes = ind.genes;
@@ -151,7 +194,7 @@ GenerationRecord Evolution::step() {
   if (generation == 1 || config_.reevaluate_survivors) {
     std::vector<EvalRequest> reqs;
     for (const auto& ind : pop) reqs.push_back(request_for(ind));
-    const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
+    const auto res = evaluate(reqs);
     for (std::size_t i = 0; i < pop.size(); ++i) apply(pop[i], res[i]);
     std::fill(member_evaluated.begin(), member_evaluated.end(), 1);
     state_.evaluations += static_cast<long long>(pop.size());
@@ -179,7 +222,7 @@ GenerationRecord Evolution::step() {
     for (const auto& ks : kids) {
       for (const auto& k : ks) reqs.push_back(request_for(k));
     }
-    const auto res = evaluator_.evaluate_all(*kind_, config_.params, reqs);
+    const auto res = evaluate(reqs);
     state_.evaluations += static_cast<long long>(res.size());
     std::size_t r = 0;
     for (auto& ks : kids) {
@@ -197,6 +240,7 @@ GenerationRecord Evolution::step() {
     }
   }
   state_.generation = generation;
+  forget_all_but_members();
   rec.summary = summarise(generation);
   return rec;
 }

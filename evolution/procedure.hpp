@@ -16,6 +16,7 @@
 #include "evolution/genome.hpp"
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace evonav::evolution {
@@ -80,6 +81,8 @@ class Evolution {
   const EvolutionConfig& config() const { return config_; }
   const EvolutionState& state() const { return state_; }
   const std::vector<Individual>& population() const { return state_.population; }
+  // Evaluations this object ran (the rest of state().evaluations reused a stored result of the same request).
+  long long computed_evaluations() const { return computed_; }
   // Indices of the (F1, F2) non-dominated members, in population order.
   std::vector<int> first_front() const;
   // The member with the largest F1 (or F2); ties to the lowest index.
@@ -93,6 +96,11 @@ class Evolution {
  private:
   std::vector<double> selection_objectives(const Individual& ind) const;
   EvalRequest request_for(const Individual& ind) const;
+  // The evaluations of `requests`, in order: stored results for requests met before, the rest in parallel.
+  std::vector<Evaluation> evaluate(const std::vector<EvalRequest>& requests);
+  static std::string memo_key(const EvalRequest& r);
+  // Keeps the stored results of the population's own requests only (the parents of the next children).
+  void forget_all_but_members();
   void apply(Individual& ind, const Evaluation& e) const;
   // Crossover (the kind's hook or plain gene-wise SBX) and mutation of the kind's mutable genes.
   void vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
@@ -103,6 +111,8 @@ class Evolution {
   const controllers::ControllerKind* kind_;
   Evaluator evaluator_;
   EvolutionState state_;
+  std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
+  long long computed_ = 0;
 };
 
 // Medians of the members' clustering figures (invalid if no member has classes).

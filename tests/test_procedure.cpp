@@ -210,6 +210,31 @@ TEST(Procedure, CountsEvaluationsAndGenerations) {
   EXPECT_EQ(e.state().evaluations, 12 + 5 * 12);  // the random population, then one offspring per member
 }
 
+TEST(Procedure, RepeatedRequestsTakeTheResultOfAFreshEvaluation) {
+  // Children that neither crossover nor mutation changed repeat their parent's request: the run reuses the stored
+  // result (issue 12). After every generation each member's objectives must equal a fresh evaluation's to the bit.
+  for (const std::string kind : {"ffnc", "cpnc"}) {
+    auto c = small(kind, Mode::moop, 5, 25);
+    Evolution e(c);
+    Evaluator fresh(c.maze, c.robot, c.episode_options());
+    while (!e.done()) {
+      e.step();
+      for (const auto& m : e.population()) {
+        if (kind == "cpnc") continue;  // Lamarckian: a member's genes are the learnt ones, not its request's
+        const auto r = fresh.evaluate(controllers::KindRegistry::instance().get(kind), c.params,
+                                      {m.genes, {m.start}, m.start, m.learning_steps});
+        ASSERT_EQ(r.f1, m.f1) << kind << " generation " << e.generation() << " member " << m.id;
+        ASSERT_EQ(r.f2, m.f2) << kind << " generation " << e.generation() << " member " << m.id;
+      }
+    }
+    EXPECT_EQ(e.state().evaluations, 12 + 30 * 12);
+    if (kind == "ffnc") {
+      EXPECT_LT(e.computed_evaluations(), e.state().evaluations) << "no child repeated its parent's request";
+    }
+    EXPECT_GT(e.computed_evaluations(), 12) << kind;
+  }
+}
+
 namespace {
 
 std::string run_bytes(const EvolutionConfig& c, int threads) {

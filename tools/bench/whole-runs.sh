@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Whole-process timings of issue 12's goals, for one or more evonav binaries, as interleaved repeats (so that a
+# change of the shared machine's load hits every binary alike):
+#   evolve-1t / evolve-2t   a full CPNC MOOP run (300 generations, 56 individuals) at 1 and 2 threads (goal 4)
+#   adapt-1t                a CPNC MOOP run in the testing maze from a fixed pretrained population (goal 5's step)
+#   sense                   `evonav sense` at the training maze's start (start-up, goal 3)
+#   paper                   the whole `paper` preset: 180 + 40 runs, analyses, figures (goal 6; with --paper only)
+# Appends one row per timing to tools/bench/results/whole-runs-MACHINE.csv: job, binary label, commit, repeat,
+# wall seconds, and the 1-minute load average before the timing.
+# Usage: tools/bench/whole-runs.sh [--paper] [--repeats N] [--machine NAME] LABEL=PATH/TO/evonav ...
+#   e.g. tools/bench/whole-runs.sh --repeats 5 before=/tmp/old/tools/evonav after=build/tools/evonav
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+repeats=3
+machine=cpp-2core
+paper=0
+bins=()
+while [ $# -gt 0 ]; do
+  case $1 in
+    --paper) paper=1 ;;
+    --repeats) repeats=$2; shift ;;
+    --machine) machine=$2; shift ;;
+    *=*) bins+=("$1") ;;
+    *) echo "whole-runs.sh: unknown argument '$1' (allowed: --paper, --repeats N, --machine NAME, LABEL=BINARY)" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ ${#bins[@]} -gt 0 ] || { echo "whole-runs.sh: name at least one LABEL=BINARY" >&2; exit 2; }
+for b in "${bins[@]}"; do
+  [ -x "${b#*=}" ] || { echo "whole-runs.sh: ${b#*=}: not an executable" >&2; exit 2; }
+done
+out=tools/bench/results/whole-runs-$machine.csv
+[ -f "$out" ] || echo "job,binary,commit,repeat,seconds,load1" > "$out"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# The adaptation job's initial population: the final population of one short training run (same for every binary).
+"${bins[0]#*=}" evolve --threads 0 --generations 10+20 --seed 5 --quiet --out "$work/pre" >/dev/null
+python3 - "$work/pre/population.json" > "$work/adapt.json" <<'PY'
+import json, sys
+pop = json.load(open(sys.argv[1]))
+genes = [m["genes"] for m in pop["individuals"]]
+print(json.dumps({"maze_file": "mazes/testing.json", "initial": genes, "seed": 9}))
+PY
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+jobs=(evolve-1t evolve-2t adapt-1t sense)
+[ "$paper" = 1 ] && jobs+=(paper)
+for r in $(seq "$repeats"); do
+  for job in "${jobs[@]}"; do
+    for b in "${bins[@]}"; do
+      label=${b%%=*}
+      bin=${b#*=}
+      rm -rf "$work/out"
+      case $job in
+        evolve-1t) args=(evolve --threads 1 --quiet --out "$work/out") ;;
+        evolve-2t) args=(evolve --threads 2 --quiet --out "$work/out") ;;
+        adapt-1t) args=(evolve --threads 1 --quiet --config "$work/adapt.json" --out "$work/out") ;;
+        sense) args=(sense --maze mazes/training.json --pose 10,10,0) ;;
+        paper) args=(experiment --preset paper --quiet --out "$work/out") ;;
+      esac
+      load=$(cut -d' ' -f1 /proc/loadavg)
+      t0=$(date +%s.%N)
+      "$bin" "${args[@]}" >/dev/null
+      t1=$(date +%s.%N)
+      echo "$job,$label,$commit,$r,$(echo "$t1 - $t0" | bc),$load" | tee -a "$out"
+    done
+  done
+done
+echo "appended to $out" >&2
