@@ -1,10 +1,14 @@
 #include "engine/sensors.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 namespace evonav::engine {
 
@@ -34,19 +38,19 @@ SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   const double c = std::cos(0.5 * spec.target_span_deg * kDeg);
   cos_half_span2_ = c * c;
   wide_span_ = c < 0.0;
-  // A target at distance D >= 4 R from the centre is seen from any place on the rim within asin(R / D) of its
+  // A target at distance D >= 2 R from the centre is seen from any place on the rim within asin(R / D) of its
   // bearing from the centre; 1 degree more covers the rounding of the octant tests many times over.
-  near2_ = (4 * spec.radius) * (4 * spec.radius);
-  far2_ = (10 * spec.radius) * (10 * spec.radius);
   // (The constructor runs for every episode: no library calls in the loops over octants.)
-  static const double widen[2] = {std::asin(0.25) / kDeg, std::asin(0.1) / kDeg};
+  static const std::array<double, 3> widen = {std::asin(1 / kBands[0]) / kDeg, std::asin(1 / kBands[1]) / kDeg,
+                                              std::asin(1 / kBands[2]) / kDeg};
+  for (int b = 0; b < 3; ++b) band2_[b] = (kBands[b] * spec.radius) * (kBands[b] * spec.radius);
   constexpr double margin = 1.0;
   std::array<double, kSensorPlaces> axis;  // each cone's axis in [0, 360) degrees
   for (int k = 0; k < kSensorPlaces; ++k) {
     const double a = std::fmod(spec.places[k].psi_deg, 360.0);
     axis[k] = a < 0.0 ? a + 360.0 : a;
   }
-  for (int band = 0; band < 2; ++band) {
+  for (int band = 0; band < 3; ++band) {
     const double half = 0.5 * spec.target_span_deg + widen[band] + margin;
     for (int o = 0; o < 8; ++o) {
       unsigned mask = 0;
@@ -94,6 +98,11 @@ void SensorArray::read_ir(const World& world, const Frame& f, controllers::Input
 
 void SensorArray::read_targets(const World& world, const TargetField& targets, const Frame& f,
                                controllers::Inputs& x) const {
+  // The vector scan pays for its set-up from a few targets on (the testing maze has one).
+  if (spec_.target_sensing == TargetSensing::per_cone && !spec_.target_occlusion && targets.size() > 4) {
+    read_targets_by_lanes(targets, f, x);
+    return;
+  }
   const double range2 = spec_.target_range * spec_.target_range;
   const auto& tp = targets.positions();
   const mazes::Vec2 centre = world.pose().position();
@@ -140,6 +149,132 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
   }
   for (int k = 0; k < kSensorPlaces; ++k) {
     x[kSensorPlaces + k] = std::isinf(best2[k]) ? 0.0 : 1.0 - std::sqrt(best2[k]) / spec_.target_range;
+  }
+}
+
+namespace {
+
+// The default reading (per cone, no occlusion): every present target against all cones, kWidth cones per vector and
+// without branches on the outcome. The same operations per (target, cone) as SensorArray::read_targets (no fused
+// multiply-add, -ffp-contract=off) and a minimum does not depend on the order, so the values are the same to the bit
+// at every width. Writes best2[k], the squared distance of cone k's nearest seen target (infinity: none).
+// Vectors of kWidth doubles, and of the comparisons' all-ones or all-zeros lanes. (GCC drops vector_size with a
+// size that depends on a template parameter, hence one specialisation per width.)
+template <int kWidth>
+struct Vectors;
+template <>
+struct Vectors<2> {
+  using Lanes = double __attribute__((vector_size(16)));
+  using Bits = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct Vectors<4> {
+  using Lanes = double __attribute__((vector_size(32)));
+  using Bits = std::int64_t __attribute__((vector_size(32)));
+};
+
+template <int kWidth, bool kWide>
+[[gnu::always_inline]] inline void scan_cones(const TargetLanes& in, double* best2) {
+  using Lanes = typename Vectors<kWidth>::Lanes;
+  using Bits = typename Vectors<kWidth>::Bits;
+  static_assert(sizeof(Lanes) == 8 * kWidth);
+  constexpr int kGroups = kSensorPlaces / kWidth;
+  Lanes ox[kGroups], oy[kGroups], fx[kGroups], fy[kGroups], best[kGroups];
+  for (int g = 0; g < kGroups; ++g) {
+    std::memcpy(&ox[g], in.ox + g * kWidth, sizeof(Lanes));
+    std::memcpy(&oy[g], in.oy + g * kWidth, sizeof(Lanes));
+    std::memcpy(&fx[g], in.fx + g * kWidth, sizeof(Lanes));
+    std::memcpy(&fy[g], in.fy + g * kWidth, sizeof(Lanes));
+    best[g] = ox[g] * 0.0 + std::numeric_limits<double>::infinity();
+  }
+  for (int i = 0; i < in.count; ++i) {
+    const double tx = in.targets[i].x, ty = in.targets[i].y;
+    for (int g = 0; g < kGroups; ++g) {
+      const Lanes ux = tx - ox[g], uy = ty - oy[g];
+      const Lanes d2 = ux * ux + uy * uy;
+      const Lanes proj = ux * fx[g] + uy * fy[g];
+      const Bits ahead = proj >= 0.0;
+      const Bits cone = kWide ? (ahead | Bits(proj * proj <= in.cos_half_span2 * d2))
+                              : (ahead & Bits(proj * proj >= in.cos_half_span2 * d2));
+      const Bits take = (cone | Bits(d2 == 0.0)) & Bits(d2 <= in.range2) & Bits(d2 < best[g]);
+      best[g] = (Lanes)(((Bits)d2 & take) | ((Bits)best[g] & ~take));  // same-size vector casts keep the bits
+    }
+  }
+  std::memcpy(best2, best, sizeof best);
+}
+
+template <int kWidth>
+[[gnu::always_inline]] inline void scan_cones(const TargetLanes& in, double* best2) {
+  if (in.wide) scan_cones<kWidth, true>(in, best2);
+  else scan_cones<kWidth, false>(in, best2);
+}
+
+void scan_cones_sse2(const TargetLanes& in, double* best2) { scan_cones<2>(in, best2); }
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void scan_cones_avx2(const TargetLanes& in, double* best2) { scan_cones<4>(in, best2); }
+#endif
+
+}  // namespace
+
+namespace {
+
+bool has_avx2() {
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+// Four lanes where the processor has AVX2, else two (SSE2, every x86-64); the results do not depend on the choice.
+// (Eight lanes with AVX-512 measured slower here: an FFNC run took 2.3 s against 1.7 s with AVX2 and 2.0 s with SSE2.)
+std::atomic<int> vector_width_{has_avx2() ? 4 : 2};
+
+}  // namespace
+
+int SensorArray::vector_width() { return vector_width_.load(std::memory_order_relaxed); }
+
+bool SensorArray::set_vector_width(int lanes) {
+  if (lanes != 2 && !(lanes == 4 && has_avx2())) return false;
+  vector_width_.store(lanes, std::memory_order_relaxed);
+  return true;
+}
+
+void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame& f, controllers::Inputs& x) const {
+#if defined(__x86_64__)
+  const auto scan = vector_width() == 4 ? scan_cones_avx2 : scan_cones_sse2;
+#else
+  const auto scan = scan_cones_sse2;
+#endif
+  TargetLanes in;
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    const mazes::Vec2 facing = rotate(places_[k].facing, f.c, f.s);
+    in.ox[k] = f.origin[k].x;
+    in.oy[k] = f.origin[k].y;
+    in.fx[k] = facing.x;
+    in.fy[k] = facing.y;
+  }
+  in.range2 = spec_.target_range * spec_.target_range;
+  in.cos_half_span2 = cos_half_span2_;
+  in.wide = wide_span_;
+  const auto& tp = targets.positions();
+  std::array<mazes::Vec2, 64> present;
+  double best2[kSensorPlaces];
+  std::array<double, kSensorPlaces> nearest;
+  nearest.fill(std::numeric_limits<double>::infinity());
+  // The present targets, 64 at a time.
+  for (int first = 0; first < targets.size(); first += static_cast<int>(present.size())) {
+    in.count = 0;
+    for (int i = first; i < std::min(targets.size(), first + static_cast<int>(present.size())); ++i) {
+      if (targets.present(i)) present[in.count++] = tp[i];
+    }
+    in.targets = present.data();
+    scan(in, best2);
+    for (int k = 0; k < kSensorPlaces; ++k) nearest[k] = std::min(nearest[k], best2[k]);
+  }
+  for (int k = 0; k < kSensorPlaces; ++k) {
+    x[kSensorPlaces + k] = std::isinf(nearest[k]) ? 0.0 : 1.0 - std::sqrt(nearest[k]) / spec_.target_range;
   }
 }
 

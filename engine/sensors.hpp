@@ -21,6 +21,16 @@
 
 namespace evonav::engine {
 
+// The inputs of SensorArray's vector scan of the target cones (sensors.cpp).
+struct TargetLanes {
+  alignas(64) double ox[kSensorPlaces], oy[kSensorPlaces];  // the places' origins, world frame
+  alignas(64) double fx[kSensorPlaces], fy[kSensorPlaces];  // their facings
+  const mazes::Vec2* targets = nullptr;                  // the present ones
+  int count = 0;
+  double range2 = 0.0, cos_half_span2 = 0.0;
+  bool wide = false;
+};
+
 class SensorArray {
  public:
   explicit SensorArray(const RobotSpec& spec);
@@ -30,6 +40,12 @@ class SensorArray {
   // The two halves of read(): x[0..7] and x[8..15].
   void read_ir(const World& world, controllers::Inputs& x) const;
   void read_targets(const World& world, const TargetField& targets, controllers::Inputs& x) const;
+
+  // Doubles per vector in the scan of the target cones: 4 where the processor has AVX2, else 2 (SSE2). The readings
+  // are the same at either width; set_vector_width(2) forces SSE2 (tests, benchmarks); false if `lanes` is not
+  // available here (the width stays).
+  static int vector_width();
+  static bool set_vector_width(int lanes);
 
   // IR rays at `pose` as (origin, end) pairs in cm, sensor-major: for drawing the fans.
   std::vector<std::array<mazes::Vec2, 2>> ir_rays(const Pose& pose) const;
@@ -48,6 +64,8 @@ class SensorArray {
   Frame frame(const Pose& pose) const;
   void read_ir(const World& world, const Frame& f, controllers::Inputs& x) const;
   void read_targets(const World& world, const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
+  // The default reading (per cone, no occlusion) with every cone at once in vector registers (bit-identical).
+  void read_targets_by_lanes(const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
   // Whether a target at u (proj = u . facing, d2 = |u|^2) is inside a cone (the angle between u and the facing is
   // <= span / 2, tested without atan2); a target at the sensor itself counts as seen. No branches on the outcome.
   bool in_cone(double proj, double d2) const {
@@ -61,8 +79,8 @@ class SensorArray {
   // target's bearing from the centre and from the sensor (asin(R / distance)) and a margin, meets its octant.
   unsigned candidate_cones(double bx, double by, double d2) const {
     const int octant = 4 * (by < 0.0) + 2 * (bx < 0.0) + (std::abs(by) > std::abs(bx));
-    const unsigned far = cones_[d2 >= far2_][octant];
-    return d2 < near2_ ? kAllCones : far;
+    const unsigned far = cones_[(d2 >= band2_[1]) + (d2 >= band2_[2])][octant];
+    return d2 < band2_[0] ? kAllCones : far;
   }
 
   RobotSpec spec_;
@@ -70,8 +88,10 @@ class SensorArray {
   double cos_half_span2_;  // cos^2 of half the target span
   bool wide_span_;         // target span > 180 degrees: the dot-product test needs the sign branch
   static constexpr unsigned kAllCones = (1u << kSensorPlaces) - 1;
-  double near2_ = 0.0, far2_ = 0.0;  // (4 R)^2 and (10 R)^2: the bands of candidate_cones
-  std::array<std::array<unsigned, 8>, 2> cones_{};  // [band: 4 R .. 10 R, beyond][octant] -> candidate cones
+  // The bands of candidate_cones: distances from the centre of 2 R, 4 R and 10 R, squared (every cone below 2 R).
+  static constexpr std::array<double, 3> kBands = {2.0, 4.0, 10.0};
+  std::array<double, 3> band2_{};
+  std::array<std::array<unsigned, 8>, 3> cones_{};  // [band: 2 R .. 4 R, 4 R .. 10 R, beyond][octant] -> cones
 };
 
 }  // namespace evonav::engine

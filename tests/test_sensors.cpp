@@ -236,7 +236,8 @@ controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& p
       if (std::find(consumed.begin(), consumed.end(), i) != consumed.end()) continue;
       const mazes::Vec2 u = maze.targets[i] - origin;
       const double d2 = u.x * u.x + u.y * u.y, proj = u.x * facing.x + u.y * facing.y;
-      const bool cone = half < 0.0 ? (proj >= 0.0 || proj * proj <= half2 * d2) : (proj >= 0.0 && proj * proj >= half2 * d2);
+      const bool cone =
+          half < 0.0 ? (proj >= 0.0 || proj * proj <= half2 * d2) : (proj >= 0.0 && proj * proj >= half2 * d2);
       if (d2 <= spec.target_range * spec.target_range && (cone || d2 == 0.0)) best2 = std::min(best2, d2);
     }
     x[8 + k] = std::isinf(best2) ? 0.0 : 1.0 - std::sqrt(best2) / spec.target_range;
@@ -247,40 +248,60 @@ controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& p
 }  // namespace
 
 TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
-  Uniform rng{3};
-  // 1..13 targets fill whole and partial lanes; 300 targets take the one-at-a-time loop of large mazes.
-  for (int targets : {1, 3, 4, 5, 13, 300}) {
-    for (double span : {30.0, 250.0}) {  // a cone narrower and one wider than 180 degrees
-      engine::RobotSpec spec;
-      spec.target_span_deg = span;
-      for (int trial = 0; trial < 40; ++trial) {
-        const Pose pose{20 + 260 * rng.uniform(), 20 + 260 * rng.uniform(), -3.1 + 6.2 * rng.uniform()};
-        std::vector<mazes::Vec2> at;
-        for (int i = 0; i < targets; ++i) {
-          // Half of them near the robot, so that many are in range and some in more than one cone.
-          const double r = i % 2 ? 150 * rng.uniform() : 10 + 40 * rng.uniform(), a = 6.3 * rng.uniform();
-          at.push_back({std::clamp(pose.x + r * std::cos(a), 1.0, 299.0), std::clamp(pose.y + r * std::sin(a), 1.0, 299.0)});
-        }
-        if (trial == 0) {  // a target exactly at sensor 2's origin (distance 0: seen)
-          const double c = std::cos(pose.heading), s = std::sin(pose.heading), phi = 13 * kDeg;
-          at[0] = pose.position() + R * mazes::Vec2{c * std::cos(phi) - s * std::sin(phi), s * std::cos(phi) + c * std::sin(phi)};
-        }
-        std::vector<int> consumed;
-        for (int i = trial == 0 ? 1 : 0; i + 1 < targets; ++i) {  // never the last (all gone), nor trial 0's first
-          if (rng.uniform() < 0.3) consumed.push_back(i);
-        }
-        const auto maze = arena(300, 300, {}, at);
-        const auto got = read(maze, pose, spec, consumed);
-        const auto want = targets_by_definition(maze, pose, spec, consumed);
-        for (int k = 8; k < 16; ++k) {
-          EXPECT_EQ(got[k], want[k]) << targets << " targets, span " << span << ", trial " << trial << ", input " << k;
-        }
-        if (trial == 0) {
-          EXPECT_EQ(got[8 + 2], 1.0) << targets << " targets, span " << span;
+  // At every vector width this processor has (the default per-cone reading scans all cones at once, issue 12), and
+  // through the one-cone-at-a-time loop of the other readings (global_nearest with a single target is per_cone).
+  const int native = engine::SensorArray::vector_width();
+  for (int width : {2, 4}) {
+    if (!engine::SensorArray::set_vector_width(width)) {
+      EXPECT_EQ(width, 4) << "SSE2 is always there";
+      continue;
+    }
+    Uniform rng{3};
+    // 1..4 targets (the loop of the other readings), 5 and 13 (the vector scan), 300 (which it takes 64 at a time).
+    for (int targets : {1, 3, 4, 5, 6, 13, 300}) {
+      for (double span : {30.0, 250.0}) {  // a cone narrower and one wider than 180 degrees
+        engine::RobotSpec spec;
+        spec.target_span_deg = span;
+        for (int trial = 0; trial < 200; ++trial) {
+          const Pose pose{20 + 260 * rng.uniform(), 20 + 260 * rng.uniform(), -3.1 + 6.2 * rng.uniform()};
+          std::vector<mazes::Vec2> at;
+          for (int i = 0; i < targets; ++i) {
+            // Half of them near the robot, so that many are in range and some in more than one cone.
+            const double r = i % 2 ? 150 * rng.uniform() : 3 + 47 * rng.uniform(), a = 6.3 * rng.uniform();
+            at.push_back(
+                {std::clamp(pose.x + r * std::cos(a), 1.0, 299.0), std::clamp(pose.y + r * std::sin(a), 1.0, 299.0)});
+          }
+          if (trial == 0) {  // a target exactly at sensor 2's origin (distance 0: seen)
+            const double c = std::cos(pose.heading), s = std::sin(pose.heading), phi = 13 * kDeg;
+            at[0] = pose.position() +
+                    R * mazes::Vec2{c * std::cos(phi) - s * std::sin(phi), s * std::cos(phi) + c * std::sin(phi)};
+          }
+          std::vector<int> consumed;
+          for (int i = trial == 0 ? 1 : 0; i + 1 < targets; ++i) {  // never the last (all gone), nor trial 0's first
+            if (rng.uniform() < 0.3) consumed.push_back(i);
+          }
+          const auto maze = arena(300, 300, {}, at);
+          const auto got = read(maze, pose, spec, consumed);
+          const auto want = targets_by_definition(maze, pose, spec, consumed);
+          for (int k = 8; k < 16; ++k) {
+            EXPECT_EQ(got[k], want[k]) << targets << " targets, span " << span << ", trial " << trial << ", input "
+                                       << k;
+          }
+          if (targets == 1) {  // the loop of the other readings
+            engine::RobotSpec one = spec;
+            one.target_sensing = engine::TargetSensing::global_nearest;
+            const auto scalar = read(maze, pose, one, consumed);
+            for (int k = 8; k < 16; ++k) EXPECT_EQ(scalar[k], want[k]) << "span " << span << ", trial " << trial;
+          }
+          if (trial == 0) {
+            EXPECT_EQ(got[8 + 2], 1.0) << targets << " targets, span " << span;
+          }
         }
       }
     }
   }
+  EXPECT_TRUE(engine::SensorArray::set_vector_width(native));
+  EXPECT_FALSE(engine::SensorArray::set_vector_width(3));
 }
 
 TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {
