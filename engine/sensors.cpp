@@ -1,5 +1,7 @@
 #include "engine/sensors.hpp"
 
+#include "controllers/lanes.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -158,25 +160,10 @@ namespace {
 // without branches on the outcome. The same operations per (target, cone) as SensorArray::read_targets (no fused
 // multiply-add, -ffp-contract=off) and a minimum does not depend on the order, so the values are the same to the bit
 // at every width. Writes best2[k], the squared distance of cone k's nearest seen target (infinity: none).
-// Vectors of kWidth doubles, and of the comparisons' all-ones or all-zeros lanes. (GCC drops vector_size with a
-// size that depends on a template parameter, hence one specialisation per width.)
-template <int kWidth>
-struct Vectors;
-template <>
-struct Vectors<2> {
-  using Lanes = double __attribute__((vector_size(16)));
-  using Bits = std::int64_t __attribute__((vector_size(16)));
-};
-template <>
-struct Vectors<4> {
-  using Lanes = double __attribute__((vector_size(32)));
-  using Bits = std::int64_t __attribute__((vector_size(32)));
-};
-
 template <int kWidth, bool kWide>
 [[gnu::always_inline]] inline void scan_cones(const TargetLanes& in, double* best2) {
-  using Lanes = typename Vectors<kWidth>::Lanes;
-  using Bits = typename Vectors<kWidth>::Bits;
+  using Lanes = typename controllers::Vectors<kWidth>::Lanes;
+  using Bits = typename controllers::Vectors<kWidth>::Bits;
   static_assert(sizeof(Lanes) == 8 * kWidth);
   constexpr int kGroups = kSensorPlaces / kWidth;
   Lanes ox[kGroups], oy[kGroups], fx[kGroups], fy[kGroups], best[kGroups];
@@ -214,29 +201,16 @@ void scan_cones_sse2(const TargetLanes& in, double* best2) { scan_cones<2>(in, b
 [[gnu::target("avx2")]] void scan_cones_avx2(const TargetLanes& in, double* best2) { scan_cones<4>(in, best2); }
 #endif
 
-}  // namespace
-
-namespace {
-
-bool has_avx2() {
-#if defined(__x86_64__)
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
 // Four lanes where the processor has AVX2, else two (SSE2, every x86-64); the results do not depend on the choice.
 // (Eight lanes with AVX-512 measured slower here: an FFNC run took 2.3 s against 1.7 s with AVX2 and 2.0 s with SSE2.)
-std::atomic<int> vector_width_{has_avx2() ? 4 : 2};
+std::atomic<int> vector_width_{controllers::has_avx2() ? 4 : 2};
 
 }  // namespace
 
 int SensorArray::vector_width() { return vector_width_.load(std::memory_order_relaxed); }
 
 bool SensorArray::set_vector_width(int lanes) {
-  if (lanes != 2 && !(lanes == 4 && has_avx2())) return false;
+  if (lanes != 2 && !(lanes == 4 && controllers::has_avx2())) return false;
   vector_width_.store(lanes, std::memory_order_relaxed);
   return true;
 }

@@ -1,5 +1,7 @@
 #include "engine/world.hpp"
 
+#include "engine/sensors.hpp"
+
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 #include <fmt/format.h>
@@ -107,7 +109,8 @@ std::string box2d_version() {
   return fmt::format("{}.{}.{}", b2_version.major, b2_version.minor, b2_version.revision);
 }
 
-World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec_(spec) {
+World::World(const mazes::Maze& maze, const RobotSpec& spec)
+    : maze_(maze), spec_(spec), sensors_(std::make_unique<SensorArray>(spec)) {
   init_box2d();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);

@@ -29,6 +29,8 @@ class b2Fixture;
 
 namespace evonav::engine {
 
+class SensorArray;
+
 inline constexpr double kCmPerUnit = 2.0;      // Box2D length unit in cm
 inline constexpr double kArcTolerance = 1e-3;  // cm: how far the checked chords may stray from the arc
 
@@ -59,6 +61,9 @@ class World {
   // Returns true if the step collided; then pose() is where Box2D stopped the robot.
   bool step(double wheel_left, double wheel_right);
 
+  // The robot's sensors (SPEC 3, engine/sensors.hpp) for this world's robot spec, made once with the world.
+  const SensorArray& sensors() const { return *sensors_; }
+
   // Fraction in [0, 1] along the ray a -> b (cm) of the nearest wall or obstacle hit; 1 if none.
   // Only fixtures near the robot are considered: use for rays starting within ir_range of the rim.
   double near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
@@ -81,6 +86,7 @@ class World {
   mazes::Maze maze_;
   RobotSpec spec_;
   std::unique_ptr<b2World> world_;
+  std::unique_ptr<SensorArray> sensors_;
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;

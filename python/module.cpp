@@ -291,7 +291,7 @@ PYBIND11_MODULE(evonav, m) {
           targets.consume(i);
         }
         controllers::Inputs x{};
-        engine::SensorArray(r.spec).read(world, targets, x);
+        world.sensors().read(world, targets, x);
         py::dict d;
         d["ir"] = vector_array(x.data(), engine::kSensorPlaces);
         d["target"] = vector_array(x.data() + engine::kSensorPlaces, engine::kSensorPlaces);

@@ -40,7 +40,7 @@ int run(const Args& a) {
   engine::World world(maze, robot);
   world.place(pose);
   controllers::Inputs x{};
-  engine::SensorArray(robot).read(world, targets, x);
+  world.sensors().read(world, targets, x);
   nlohmann::json out;
   out["ir"] = std::vector<double>(x.begin(), x.begin() + engine::kSensorPlaces);
   out["target"] = std::vector<double>(x.begin() + engine::kSensorPlaces, x.end());
