@@ -232,23 +232,12 @@ void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame&
   in.range2 = spec_.target_range * spec_.target_range;
   in.cos_half_span2 = cos_half_span2_;
   in.wide = wide_span_;
-  const auto& tp = targets.positions();
-  std::array<mazes::Vec2, 64> present;
+  in.targets = targets.present_positions().data();
+  in.count = static_cast<int>(targets.present_positions().size());
   double best2[kSensorPlaces];
-  std::array<double, kSensorPlaces> nearest;
-  nearest.fill(std::numeric_limits<double>::infinity());
-  // The present targets, 64 at a time.
-  for (int first = 0; first < targets.size(); first += static_cast<int>(present.size())) {
-    in.count = 0;
-    for (int i = first; i < std::min(targets.size(), first + static_cast<int>(present.size())); ++i) {
-      if (targets.present(i)) present[in.count++] = tp[i];
-    }
-    in.targets = present.data();
-    scan(in, best2);
-    for (int k = 0; k < kSensorPlaces; ++k) nearest[k] = std::min(nearest[k], best2[k]);
-  }
+  scan(in, best2);
   for (int k = 0; k < kSensorPlaces; ++k) {
-    x[kSensorPlaces + k] = std::isinf(nearest[k]) ? 0.0 : 1.0 - std::sqrt(nearest[k]) / spec_.target_range;
+    x[kSensorPlaces + k] = std::isinf(best2[k]) ? 0.0 : 1.0 - std::sqrt(best2[k]) / spec_.target_range;
   }
 }
 

@@ -18,6 +18,14 @@ void TargetField::reset() {
   remaining_ = size();
   touched_.clear();
   reappeared_ = false;
+  list_present();
+}
+
+void TargetField::list_present() {
+  present_positions_.clear();
+  for (int i = 0; i < size(); ++i) {
+    if (present_[i]) present_positions_.push_back(positions_[i]);
+  }
 }
 
 void TargetField::consume(int index) {
@@ -27,6 +35,7 @@ void TargetField::consume(int index) {
     --remaining_;
   }
   if (remaining_ == 0) throw std::invalid_argument("cannot consume every target: they reappear at once");
+  list_present();
 }
 
 int TargetField::update(mazes::Vec2 c) {
@@ -55,14 +64,14 @@ int TargetField::update(mazes::Vec2 c) {
       armed_[i] = mazes::dot(d, d) > radius2_ ? 1 : 0;
     }
   }
+  if (!touched_.empty() || reappeared_) list_present();
   return static_cast<int>(touched_.size());
 }
 
 double TargetField::nearest_distance(mazes::Vec2 p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < size(); ++i) {
-    if (!present_[i]) continue;
-    const mazes::Vec2 d = positions_[i] - p;
+  for (const mazes::Vec2& t : present_positions_) {
+    const mazes::Vec2 d = t - p;
     best = std::min(best, mazes::dot(d, d));
   }
   return std::sqrt(best);

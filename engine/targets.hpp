@@ -29,6 +29,8 @@ class TargetField {
   double nearest_distance(mazes::Vec2 p) const;
 
   const std::vector<mazes::Vec2>& positions() const { return positions_; }
+  // The positions of the present targets, in index order (kept as targets are consumed and reappear).
+  const std::vector<mazes::Vec2>& present_positions() const { return present_positions_; }
   bool present(int i) const { return present_[i] != 0; }
   int size() const { return static_cast<int>(positions_.size()); }
 
@@ -37,6 +39,8 @@ class TargetField {
   double radius2_;
   std::vector<char> present_;
   std::vector<char> armed_;
+  std::vector<mazes::Vec2> present_positions_;
+  void list_present();
   int remaining_ = 0;
   std::vector<int> touched_;
   bool reappeared_ = false;
