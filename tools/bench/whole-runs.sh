@@ -7,21 +7,27 @@
 #   paper                   the whole `paper` preset: 180 + 40 runs, analyses, figures (goal 6; with --paper only)
 # Appends one row per timing to tools/bench/results/whole-runs-MACHINE.csv: job, binary label, commit, repeat,
 # wall seconds, and the 1-minute load average before the timing.
-# Usage: tools/bench/whole-runs.sh [--paper] [--repeats N] [--machine NAME] LABEL=PATH/TO/evonav ...
+# Usage: tools/bench/whole-runs.sh [--paper | --only JOB,...] [--repeats N] [--machine NAME] [--keep DIR]
+#                                  LABEL=PATH/TO/evonav ...
+#   --keep DIR keeps each binary's last paper experiment in DIR/LABEL (to compare the folders byte for byte).
 #   e.g. tools/bench/whole-runs.sh --repeats 5 before=/tmp/old/tools/evonav after=build/tools/evonav
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 repeats=3
 machine=cpp-2core
 paper=0
+only=
+keep=
 bins=()
 while [ $# -gt 0 ]; do
   case $1 in
     --paper) paper=1 ;;
+    --only) only=$2; shift ;;
+    --keep) keep=$2; shift ;;
     --repeats) repeats=$2; shift ;;
     --machine) machine=$2; shift ;;
     *=*) bins+=("$1") ;;
-    *) echo "whole-runs.sh: unknown argument '$1' (allowed: --paper, --repeats N, --machine NAME, LABEL=BINARY)" >&2; exit 2 ;;
+    *) echo "whole-runs.sh: unknown argument '$1' (allowed: --paper, --only JOB,..., --repeats N, --machine NAME, --keep DIR, LABEL=BINARY)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -44,6 +50,12 @@ PY
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 jobs=(evolve-1t evolve-2t adapt-1t sense)
 [ "$paper" = 1 ] && jobs+=(paper)
+if [ -n "$only" ]; then
+  IFS=, read -r -a jobs <<< "$only"
+  for j in "${jobs[@]}"; do
+    case $j in evolve-1t|evolve-2t|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
+  done
+fi
 for r in $(seq "$repeats"); do
   for job in "${jobs[@]}"; do
     for b in "${bins[@]}"; do
@@ -55,7 +67,10 @@ for r in $(seq "$repeats"); do
         evolve-2t) args=(evolve --threads 2 --quiet --out "$work/out") ;;
         adapt-1t) args=(evolve --threads 1 --quiet --config "$work/adapt.json" --out "$work/out") ;;
         sense) args=(sense --maze mazes/training.json --pose 10,10,0) ;;
-        paper) args=(experiment --preset paper --quiet --out "$work/out") ;;
+        paper)
+          dest=$work/out
+          if [ -n "$keep" ]; then dest=$keep/$label; rm -rf "$dest"; mkdir -p "$keep"; fi
+          args=(experiment --preset paper --quiet --out "$dest") ;;
       esac
       load=$(cut -d' ' -f1 /proc/loadavg)
       t0=$(date +%s.%N)
