@@ -96,9 +96,16 @@ Objs Evolution::selection_objectives(const Individual& ind) const {
 }
 
 std::string Evolution::memo_key(const EvalRequest& r) {
-  std::string key(reinterpret_cast<const char*>(r.genes.data()), r.genes.size_bytes());
-  key += fmt::format("|{}|{}|{}|", r.own_start, r.learning_steps, r.learn ? 1 : 0);
-  for (int s : r.starts) key += fmt::format("{},", s);
+  // The request's bytes: genes, own start, learning steps, learn flag, starts (each of fixed size, so no two
+  // requests share a key).
+  const auto bytes = [](std::string& k, const auto& v) { k.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  std::string key;
+  key.reserve(r.genes.size_bytes() + 16 + 4 * r.starts.size());
+  key.append(reinterpret_cast<const char*>(r.genes.data()), r.genes.size_bytes());
+  bytes(key, r.own_start);
+  bytes(key, r.learning_steps);
+  bytes(key, static_cast<char>(r.learn));
+  for (int s : r.starts) bytes(key, s);
   return key;
 }
 
