@@ -42,7 +42,6 @@ SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   wide_span_ = c < 0.0;
   // A target at distance D >= 2 R from the centre is seen from any place on the rim within asin(R / D) of its
   // bearing from the centre; 1 degree more covers the rounding of the octant tests many times over.
-  // (The constructor runs for every episode: no library calls in the loops over octants.)
   static const std::array<double, 3> widen = {std::asin(1 / kBands[0]) / kDeg, std::asin(1 / kBands[1]) / kDeg,
                                               std::asin(1 / kBands[2]) / kDeg};
   for (int b = 0; b < 3; ++b) band2_[b] = (kBands[b] * spec.radius) * (kBands[b] * spec.radius);
@@ -155,6 +154,16 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
 }
 
 namespace {
+
+// The inputs of the vector scan of the target cones.
+struct TargetLanes {
+  alignas(64) double ox[kSensorPlaces], oy[kSensorPlaces];  // the places' origins, world frame
+  alignas(64) double fx[kSensorPlaces], fy[kSensorPlaces];  // their facings
+  const mazes::Vec2* targets = nullptr;                  // the present ones
+  int count = 0;
+  double range2 = 0.0, cos_half_span2 = 0.0;
+  bool wide = false;
+};
 
 // The default reading (per cone, no occlusion): every present target against all cones, kWidth cones per vector and
 // without branches on the outcome. The same operations per (target, cone) as SensorArray::read_targets (no fused

@@ -21,16 +21,6 @@
 
 namespace evonav::engine {
 
-// The inputs of SensorArray's vector scan of the target cones (sensors.cpp).
-struct TargetLanes {
-  alignas(64) double ox[kSensorPlaces], oy[kSensorPlaces];  // the places' origins, world frame
-  alignas(64) double fx[kSensorPlaces], fy[kSensorPlaces];  // their facings
-  const mazes::Vec2* targets = nullptr;                  // the present ones
-  int count = 0;
-  double range2 = 0.0, cos_half_span2 = 0.0;
-  bool wide = false;
-};
-
 class SensorArray {
  public:
   explicit SensorArray(const RobotSpec& spec);
