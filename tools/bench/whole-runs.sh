@@ -32,9 +32,18 @@ while [ $# -gt 0 ]; do
   shift
 done
 [ ${#bins[@]} -gt 0 ] || { echo "whole-runs.sh: name at least one LABEL=BINARY" >&2; exit 2; }
+[[ "$repeats" =~ ^[1-9][0-9]*$ ]] || { echo "whole-runs.sh: --repeats $repeats: expected a whole number >= 1" >&2; exit 2; }
 for b in "${bins[@]}"; do
   [ -x "${b#*=}" ] || { echo "whole-runs.sh: ${b#*=}: not an executable" >&2; exit 2; }
 done
+jobs=(evolve-1t evolve-2t adapt-1t sense)
+[ "$paper" = 1 ] && jobs+=(paper)
+if [ -n "$only" ]; then
+  IFS=, read -r -a jobs <<< "$only"
+  for j in "${jobs[@]}"; do
+    case $j in evolve-1t|evolve-2t|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
+  done
+fi
 out=tools/bench/results/whole-runs-$machine.csv
 [ -f "$out" ] || echo "job,binary,commit,repeat,seconds,load1" > "$out"
 work=$(mktemp -d)
@@ -48,14 +57,6 @@ genes = [m["genes"] for m in pop["individuals"]]
 print(json.dumps({"maze_file": "mazes/testing.json", "initial": genes, "seed": 9}))
 PY
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-jobs=(evolve-1t evolve-2t adapt-1t sense)
-[ "$paper" = 1 ] && jobs+=(paper)
-if [ -n "$only" ]; then
-  IFS=, read -r -a jobs <<< "$only"
-  for j in "${jobs[@]}"; do
-    case $j in evolve-1t|evolve-2t|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
-  done
-fi
 for r in $(seq "$repeats"); do
   for job in "${jobs[@]}"; do
     for b in "${bins[@]}"; do
