@@ -16,6 +16,7 @@
 #pragma once
 
 #include "controllers/kind.hpp"
+#include "controllers/lanes.hpp"
 #include "controllers/layout.hpp"
 
 #include <vector>
@@ -55,7 +56,7 @@ class Cpnc final : public Controller {
   // Copies W_j into prototypes_ (after it changed).
   void copy_prototype(int j);
 
-  using Lanes = double __attribute__((vector_size(16)));  // two neurons: one SSE2 register
+  using Lanes = Vectors<2>::Lanes;  // two neurons: one SSE2 register
   static constexpr int kLanes = 2;
 
   Layout layout_;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <cmath>
@@ -40,33 +39,6 @@ SensorArray::SensorArray(const RobotSpec& spec) : spec_(spec) {
   const double c = std::cos(0.5 * spec.target_span_deg * kDeg);
   cos_half_span2_ = c * c;
   wide_span_ = c < 0.0;
-  // A target at distance D >= 2 R from the centre is seen from any place on the rim within asin(R / D) of its
-  // bearing from the centre; 1 degree more covers the rounding of the octant tests many times over.
-  static const std::array<double, 3> widen = {std::asin(1 / kBands[0]) / kDeg, std::asin(1 / kBands[1]) / kDeg,
-                                              std::asin(1 / kBands[2]) / kDeg};
-  for (int b = 0; b < 3; ++b) band2_[b] = (kBands[b] * spec.radius) * (kBands[b] * spec.radius);
-  constexpr double margin = 1.0;
-  std::array<double, kSensorPlaces> axis;  // each cone's axis in [0, 360) degrees
-  for (int k = 0; k < kSensorPlaces; ++k) {
-    const double a = std::fmod(spec.places[k].psi_deg, 360.0);
-    axis[k] = a < 0.0 ? a + 360.0 : a;
-  }
-  for (int band = 0; band < 3; ++band) {
-    const double half = 0.5 * spec.target_span_deg + widen[band] + margin;
-    for (int o = 0; o < 8; ++o) {
-      unsigned mask = 0;
-      for (int k = 0; k < kSensorPlaces; ++k) {
-        // Circular distance from the cone's axis to the octant [45 o, 45 o + 45].
-        double a = axis[k] - 45.0 * o;
-        if (a < 0.0) a += 360.0;
-        const double gap = a <= 45.0 ? 0.0 : std::min(a - 45.0, 360.0 - a);
-        if (half >= 180.0 || gap <= half) mask |= 1u << k;
-      }
-      // candidate_cones' index of the octant: 4 (by < 0) + 2 (bx < 0) + (|by| > |bx|).
-      static constexpr int kIndex[8] = {0, 1, 3, 2, 6, 7, 5, 4};
-      cones_[band][kIndex[o]] = mask;
-    }
-  }
 }
 
 SensorArray::Frame SensorArray::frame(const Pose& pose) const {
@@ -99,19 +71,19 @@ void SensorArray::read_ir(const World& world, const Frame& f, controllers::Input
 
 void SensorArray::read_targets(const World& world, const TargetField& targets, const Frame& f,
                                controllers::Inputs& x) const {
-  // The vector scan pays for its set-up from a few targets on (the testing maze has one).
-  if (spec_.target_sensing == TargetSensing::per_cone && !spec_.target_occlusion && targets.size() > 4) {
+  if (spec_.target_sensing == TargetSensing::per_cone && !spec_.target_occlusion) {
     read_targets_by_lanes(targets, f, x);
     return;
   }
+  // The other readings, one cone and one target at a time, with the scan's operations.
   const double range2 = spec_.target_range * spec_.target_range;
   const auto& tp = targets.positions();
-  const mazes::Vec2 centre = world.pose().position();
   // A28 global_nearest: only the remaining target nearest to the centre can be sensed (ties to the lowest index),
   // so the cones look at the index range [first, last) of that one target.
   int first = 0, last = targets.size();
   if (spec_.target_sensing == TargetSensing::global_nearest) {
     int only = -1;
+    const mazes::Vec2 centre = world.pose().position();
     double nearest2 = std::numeric_limits<double>::infinity();
     for (int i = 0; i < targets.size(); ++i) {
       const mazes::Vec2 u = tp[i] - centre;
@@ -123,34 +95,29 @@ void SensorArray::read_targets(const World& world, const TargetField& targets, c
     first = only < 0 ? 0 : only;
     last = only < 0 ? 0 : only + 1;
   }
-  std::array<mazes::Vec2, kSensorPlaces> facing;
-  std::array<double, kSensorPlaces> best2;
   for (int k = 0; k < kSensorPlaces; ++k) {
-    facing[k] = rotate(places_[k].facing, f.c, f.s);
-    best2[k] = std::numeric_limits<double>::infinity();
-  }
-  const double inf = std::numeric_limits<double>::infinity();
-  for (int i = first; i < last; ++i) {
-    if (!targets.present(i)) continue;
-    // The cones that can hold the target, from its octant around the heading (issue 12): the rest are not tested.
-    const mazes::Vec2 w = tp[i] - centre;
-    unsigned cones = candidate_cones(f.c * w.x + f.s * w.y, f.c * w.y - f.s * w.x, mazes::dot(w, w));
-    while (cones != 0) {
-      const int k = std::countr_zero(cones);
-      cones &= cones - 1;
-      const mazes::Vec2 u = tp[i] - f.origin[k];
+    const mazes::Vec2 origin = f.origin[k];
+    const mazes::Vec2 facing = rotate(places_[k].facing, f.c, f.s);
+    double best2 = std::numeric_limits<double>::infinity();
+    for (int i = first; i < last; ++i) {
+      if (!targets.present(i)) continue;
+      const mazes::Vec2 u = tp[i] - origin;
       const double d2 = mazes::dot(u, u);
-      // Without branches on the (unpredictable) outcome: & and | evaluate both sides.
-      bool seen = (d2 <= range2) & in_cone(mazes::dot(u, facing[k]), d2);
-      if (spec_.target_occlusion && seen && d2 < best2[k]) {
-        seen = world.ray_fraction(f.origin[k], tp[i]) >= 1.0;  // A4 switch
-      }
-      best2[k] = std::min(best2[k], seen ? d2 : inf);
+      if (d2 > range2 || d2 >= best2) continue;
+      // Inside the cone: angle(u, facing) <= span / 2, tested without atan2.
+      const double proj = mazes::dot(u, facing);
+      const bool in_cone = wide_span_ ? (proj >= 0.0 || proj * proj <= cos_half_span2_ * d2)
+                                      : (proj >= 0.0 && proj * proj >= cos_half_span2_ * d2);
+      if (!in_cone && d2 > 0.0) continue;
+      if (spec_.target_occlusion && world.ray_fraction(origin, tp[i]) < 1.0) continue;  // A4 switch
+      best2 = d2;
     }
+    x[kSensorPlaces + k] = target_value(best2);
   }
-  for (int k = 0; k < kSensorPlaces; ++k) {
-    x[kSensorPlaces + k] = std::isinf(best2[k]) ? 0.0 : 1.0 - std::sqrt(best2[k]) / spec_.target_range;
-  }
+}
+
+double SensorArray::target_value(double best2) const {
+  return std::isinf(best2) ? 0.0 : 1.0 - std::sqrt(best2) / spec_.target_range;
 }
 
 namespace {
@@ -166,7 +133,7 @@ struct TargetLanes {
 };
 
 // The default reading (per cone, no occlusion): every present target against all cones, kWidth cones per vector and
-// without branches on the outcome. The same operations per (target, cone) as SensorArray::read_targets (no fused
+// without branches on the outcome. The same operations per (target, cone) as SensorArray::read_targets' loop (no fused
 // multiply-add, -ffp-contract=off) and a minimum does not depend on the order, so the values are the same to the bit
 // at every width. Writes best2[k], the squared distance of cone k's nearest seen target (infinity: none).
 template <int kWidth, bool kWide>
@@ -245,9 +212,7 @@ void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame&
   in.count = static_cast<int>(targets.present_positions().size());
   double best2[kSensorPlaces];
   scan(in, best2);
-  for (int k = 0; k < kSensorPlaces; ++k) {
-    x[kSensorPlaces + k] = std::isinf(best2[k]) ? 0.0 : 1.0 - std::sqrt(best2[k]) / spec_.target_range;
-  }
+  for (int k = 0; k < kSensorPlaces; ++k) x[kSensorPlaces + k] = target_value(best2[k]);
 }
 
 std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) const {

@@ -16,7 +16,6 @@
 #include "engine/world.hpp"
 
 #include <array>
-#include <cmath>
 #include <vector>
 
 namespace evonav::engine {
@@ -56,32 +55,13 @@ class SensorArray {
   void read_targets(const World& world, const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
   // The default reading (per cone, no occlusion) with every cone at once in vector registers (bit-identical).
   void read_targets_by_lanes(const TargetField& targets, const Frame& f, controllers::Inputs& x) const;
-  // Whether a target at u (proj = u . facing, d2 = |u|^2) is inside a cone (the angle between u and the facing is
-  // <= span / 2, tested without atan2); a target at the sensor itself counts as seen. No branches on the outcome.
-  bool in_cone(double proj, double d2) const {
-    const bool ahead = proj >= 0.0;
-    const bool inside = wide_span_ ? (ahead | (proj * proj <= cos_half_span2_ * d2))
-                                   : (ahead & (proj * proj >= cos_half_span2_ * d2));
-    return inside | (d2 == 0.0);
-  }
-  // The cones (bit k: place k) that can see a target at body-frame offset (bx, by) from the centre, d2 = its
-  // squared distance: every cone near the robot, else those whose cone, widened by the largest angle between the
-  // target's bearing from the centre and from the sensor (asin(R / distance)) and a margin, meets its octant.
-  unsigned candidate_cones(double bx, double by, double d2) const {
-    const int octant = 4 * (by < 0.0) + 2 * (bx < 0.0) + (std::abs(by) > std::abs(bx));
-    const unsigned far = cones_[(d2 >= band2_[1]) + (d2 >= band2_[2])][octant];
-    return d2 < band2_[0] ? kAllCones : far;
-  }
+  // A target sensor's value for its nearest seen target at squared distance best2 (infinity: none seen, 0).
+  double target_value(double best2) const;
 
   RobotSpec spec_;
   std::array<Place, kSensorPlaces> places_;
   double cos_half_span2_;  // cos^2 of half the target span
   bool wide_span_;         // target span > 180 degrees: the dot-product test needs the sign branch
-  static constexpr unsigned kAllCones = (1u << kSensorPlaces) - 1;
-  // The bands of candidate_cones: distances from the centre of 2 R, 4 R and 10 R, squared (every cone below 2 R).
-  static constexpr std::array<double, 3> kBands = {2.0, 4.0, 10.0};
-  std::array<double, 3> band2_{};
-  std::array<std::array<unsigned, 8>, 3> cones_{};  // [band: 2 R .. 4 R, 4 R .. 10 R, beyond][octant] -> cones
 };
 
 }  // namespace evonav::engine

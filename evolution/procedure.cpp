@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <set>
 #include <numeric>
 
 namespace evonav::evolution {
@@ -113,25 +114,24 @@ std::vector<Evaluation> Evolution::evaluate(const std::vector<EvalRequest>& requ
   // An evaluation is a pure function of its request (the same bytes on any thread, in any order), so a request met
   // before - a child that neither crossover nor mutation changed, a clone of a member - takes the stored result
   // instead of running its episodes again (issue 12: about a sixth of an FFNC run's evaluations).
-  std::vector<Evaluation> out(requests.size());
+  // The requests not met before, each once; then every request reads its result from the store.
   std::vector<std::string> keys(requests.size());
   std::vector<EvalRequest> todo;
-  std::map<std::string, std::size_t> first;  // key -> index in todo
-  std::vector<std::size_t> slot(requests.size());
+  std::vector<std::string> todo_keys;
+  std::set<std::string> asked;
   for (std::size_t i = 0; i < requests.size(); ++i) {
     keys[i] = memo_key(requests[i]);
-    if (memo_.count(keys[i])) continue;
-    const auto [it, fresh] = first.emplace(keys[i], todo.size());
-    if (fresh) todo.push_back(requests[i]);
-    slot[i] = it->second;
+    if (memo_.count(keys[i]) == 0 && asked.insert(keys[i]).second) {
+      todo.push_back(requests[i]);
+      todo_keys.push_back(keys[i]);
+    }
   }
-  const auto done = evaluator_.evaluate_all(*kind_, config_.params, todo);
+  auto done = evaluator_.evaluate_all(*kind_, config_.params, todo);
   computed_ += static_cast<long long>(todo.size());
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    const auto m = memo_.find(keys[i]);
-    out[i] = m != memo_.end() ? m->second : done[slot[i]];
-  }
-  for (std::size_t i = 0; i < requests.size(); ++i) memo_.emplace(keys[i], out[i]);
+  for (std::size_t t = 0; t < todo.size(); ++t) memo_.emplace(std::move(todo_keys[t]), std::move(done[t]));
+  std::vector<Evaluation> out;
+  out.reserve(requests.size());
+  for (const auto& key : keys) out.push_back(memo_.at(key));
   return out;
 }
 

@@ -257,7 +257,7 @@ TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
       continue;
     }
     Uniform rng{3};
-    // 1..4 targets (the loop of the other readings), 5, 6, 13 and 300 (the vector scan).
+    // 1 to 300 targets: whole and partial vectors.
     for (int targets : {1, 3, 4, 5, 6, 13, 300}) {
       for (double span : {30.0, 250.0}) {  // a cone narrower and one wider than 180 degrees
         engine::RobotSpec spec;
