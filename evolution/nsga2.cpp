@@ -17,8 +17,60 @@ bool dominates(const Objs& a, const Objs& b) {
   return better;
 }
 
+namespace {
+
+// The fronts of a rank vector, each in ascending index order (as the general sort below builds them).
+std::vector<std::vector<int>> fronts_of(const std::vector<int>& rank) {
+  std::vector<std::vector<int>> fronts;
+  for (int p = 0; p < static_cast<int>(rank.size()); ++p) {
+    if (rank[p] >= static_cast<int>(fronts.size())) fronts.resize(static_cast<std::size_t>(rank[p]) + 1);
+    fronts[static_cast<std::size_t>(rank[p])].push_back(p);
+  }
+  return fronts;
+}
+
+// Two objectives without NaN: a sweep in (first, second) order, O(n log n + n * fronts) instead of n^2 dominance
+// tests. Every point before p in that order is no worse in the first objective, so a different one dominates p
+// iff it is no worse in the second. The smallest second objective of each front so far never decreases from one
+// front to the next (each member of front k + 1 has a dominator in front k), so p belongs to the first front
+// whose smallest second objective exceeds p's. Equal points are one step: they do not dominate each other.
+std::vector<int> ranks_two_objectives(const std::vector<Objs>& objs) {
+  const int n = static_cast<int>(objs.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const auto less = [&](int a, int b) {
+    return objs[a][0] != objs[b][0] ? objs[a][0] < objs[b][0] : objs[a][1] < objs[b][1];
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> rank(n, 0);
+  std::vector<double> lowest;  // per front so far: its smallest second objective
+  for (int i = 0; i < n;) {
+    const double second = objs[order[i]][1];
+    const int k = static_cast<int>(std::upper_bound(lowest.begin(), lowest.end(), second) - lowest.begin());
+    if (k == static_cast<int>(lowest.size())) lowest.push_back(second);
+    lowest[k] = std::min(lowest[k], second);
+    int j = i;
+    for (; j < n && !less(order[i], order[j]); ++j) rank[order[j]] = k;  // order[i] and its equals
+    i = j;
+  }
+  return rank;
+}
+
+bool two_objectives_without_nan(const std::vector<Objs>& objs) {
+  return std::all_of(objs.begin(), objs.end(),
+                     [](const Objs& o) { return o.size() == 2 && !std::isnan(o[0]) && !std::isnan(o[1]); });
+}
+
+}  // namespace
+
 std::vector<std::vector<int>> non_dominated_sort(const std::vector<Objs>& objs, std::vector<int>* rank_out) {
   const int n = static_cast<int>(objs.size());
+  if (n > 0 && two_objectives_without_nan(objs)) {
+    auto rank = ranks_two_objectives(objs);
+    auto fronts = fronts_of(rank);
+    if (rank_out) *rank_out = std::move(rank);
+    return fronts;
+  }
   std::vector<std::vector<int>> dominated(n);
   std::vector<int> count(n, 0), rank(n, 0);
   std::vector<std::vector<int>> fronts(1);

@@ -1,5 +1,6 @@
 // NSGA-II: sorting and crowding on hand-made sets, tournament, survival, and ZDT1-3 hypervolumes.
 #include "evolution/nsga2.hpp"
+#include "evolution/random.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,58 @@ TEST(Nsga2, DuplicatesShareAFront) {
   const std::vector<Objs> pts = {{1, 1}, {1, 1}, {2, 2}};
   const auto fronts = non_dominated_sort(pts);
   EXPECT_EQ(fronts[0], (std::vector<int>{0, 1}));
+}
+
+// The fronts by their definition: front k holds the points that no other remaining point dominates once fronts
+// 0..k-1 are removed; each front in ascending index order.
+std::vector<std::vector<int>> fronts_by_peeling(const std::vector<Objs>& pts) {
+  std::vector<std::vector<int>> fronts;
+  std::vector<char> left(pts.size(), 1);
+  for (std::size_t removed = 0; removed < pts.size();) {
+    std::vector<int> front;
+    for (std::size_t p = 0; p < pts.size(); ++p) {
+      bool dominated = false;
+      for (std::size_t q = 0; q < pts.size() && !dominated; ++q) dominated = left[q] && dominates(pts[q], pts[p]);
+      if (left[p] && !dominated) front.push_back(static_cast<int>(p));
+    }
+    for (int p : front) left[static_cast<std::size_t>(p)] = 0;
+    removed += front.size();
+    fronts.push_back(std::move(front));
+  }
+  return fronts;
+}
+
+TEST(Nsga2, SortEqualsTheDefinitionWithTiesAndEqualPoints) {
+  // Two objectives take the sweep, three the pairwise sort; both against peeling. Values from a small grid give
+  // ties in one objective, equal points and +-0.
+  Rng rng = stream(5, "sort-test");
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(60));
+    const int m = trial % 4 == 3 ? 3 : 2;
+    const double grid = trial % 2 == 0 ? 4.0 : 1000.0;
+    std::vector<Objs> pts(static_cast<std::size_t>(n), Objs(static_cast<std::size_t>(m)));
+    for (auto& p : pts) {
+      for (auto& v : p) v = std::floor(rng.uniform() * grid) - (rng.coin() ? 0.0 : grid / 2);
+    }
+    if (trial % 5 == 0) pts[0][0] = -0.0 * pts[0][0];
+    std::vector<int> rank;
+    const auto fronts = non_dominated_sort(pts, &rank);
+    const auto expected = fronts_by_peeling(pts);
+    ASSERT_EQ(fronts, expected) << "trial " << trial;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      for (int p : expected[k]) EXPECT_EQ(rank[static_cast<std::size_t>(p)], static_cast<int>(k));
+    }
+  }
+}
+
+TEST(Nsga2, SortLeavesNanToThePairwiseRule) {
+  // A NaN compares false both ways, so dominates() counts it as no worse than anything: (NaN, 1) dominates (0, 2)
+  // through the second objective, and (0, 2) dominates (NaN, 3). The sweep would misplace such points, so sets with
+  // a NaN take the pairwise sort.
+  const double nan = std::nan("");
+  const std::vector<Objs> pts = {{nan, 3}, {0, 2}, {nan, 1}};
+  EXPECT_EQ(non_dominated_sort(pts), fronts_by_peeling(pts));
+  EXPECT_EQ(non_dominated_sort(pts), (std::vector<std::vector<int>>{{2}, {1}, {0}}));
 }
 
 TEST(Nsga2, CrowdingDistanceByHand) {
