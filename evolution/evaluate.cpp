@@ -7,8 +7,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
+#include <deque>
 #include <stdexcept>
 
 namespace evonav::evolution {
@@ -112,6 +114,49 @@ std::vector<Evaluation> Evaluator::evaluate_all(const controllers::ControllerKin
                       for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = evaluate(kind, params, requests[i]);
                     },
                     tbb::simple_partitioner());
+  return out;
+}
+
+struct EvaluationBatch::Tasks {
+  Tasks(const Evaluator& e, const controllers::ControllerKind& k, const controllers::ControllerParams& p)
+      : evaluator(e), kind(k), params(p) {}
+  const Evaluator& evaluator;
+  const controllers::ControllerKind& kind;
+  const controllers::ControllerParams& params;
+  // Deques: an element keeps its address while later ones are added and evaluated.
+  std::deque<std::vector<double>> genes;
+  std::deque<EvalRequest> requests;
+  std::deque<Evaluation> results;
+  tbb::task_group group;
+};
+
+EvaluationBatch::EvaluationBatch(const Evaluator& evaluator, const controllers::ControllerKind& kind,
+                                 const controllers::ControllerParams& params)
+    : tasks_(std::make_unique<Tasks>(evaluator, kind, params)) {}
+
+EvaluationBatch::~EvaluationBatch() {
+  try {
+    tasks_->group.wait();
+  } catch (...) {  // finish() was not reached (an error elsewhere): the evaluations' own errors are moot
+  }
+}
+
+void EvaluationBatch::add(const EvalRequest& request) {
+  auto& t = *tasks_;
+  const auto& genes = t.genes.emplace_back(request.genes.begin(), request.genes.end());
+  EvalRequest& r = t.requests.emplace_back(request);
+  r.genes = genes;
+  Evaluation& out = t.results.emplace_back();
+  t.group.run([&t, &r, &out] { out = t.evaluator.evaluate(t.kind, t.params, r); });
+}
+
+std::vector<Evaluation> EvaluationBatch::finish() {
+  auto& t = *tasks_;
+  t.group.wait();
+  std::vector<Evaluation> out(std::make_move_iterator(t.results.begin()), std::make_move_iterator(t.results.end()));
+  t.genes.clear();
+  t.requests.clear();
+  t.results.clear();
   return out;
 }
 

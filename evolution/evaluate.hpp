@@ -74,6 +74,25 @@ class Evaluator {
   std::unique_ptr<Worlds> worlds_;
 };
 
+// Evaluations started one at a time: each runs on a worker thread while the caller goes on preparing the next
+// requests (the procedure varies the next children meanwhile), so that work overlaps the evaluations. The results
+// are those of Evaluator::evaluate, in the order the requests were added, at any thread count.
+class EvaluationBatch {
+ public:
+  EvaluationBatch(const Evaluator& evaluator, const controllers::ControllerKind& kind,
+                  const controllers::ControllerParams& params);
+  ~EvaluationBatch();  // waits for the evaluations started
+  EvaluationBatch(const EvaluationBatch&) = delete;
+  EvaluationBatch& operator=(const EvaluationBatch&) = delete;
+
+  void add(const EvalRequest& request);  // starts it; the batch keeps its own copy of the genes
+  std::vector<Evaluation> finish();      // waits; the results in the order of add (rethrows an evaluation's error)
+
+ private:
+  struct Tasks;
+  std::unique_ptr<Tasks> tasks_;
+};
+
 engine::Pose start_pose(const mazes::Maze& maze, int start);
 
 struct Genome;

@@ -64,6 +64,8 @@ template <class T>
 struct GenerationHooks {
   std::function<Objs(const T&)> objectives;                                 // minimised
   std::function<void(const T& p1, const T& p2, T& c1, T& c2, int group)> vary;
+  // Optional: each child as it joins the offspring, in order (e.g. to start its evaluation early).
+  std::function<void(T& child, int group)> offspring;
   std::function<void(std::vector<std::vector<T>>& offspring)> evaluate;    // every group's offspring at once
 };
 
@@ -92,8 +94,11 @@ std::vector<GroupOutcome<T>> next_generation(std::vector<T>& population, const s
       const T& p2 = population[begin + tournament(rank, crowd, tournament_rngs[g])];
       T c1 = p1, c2 = p2;
       hooks.vary(p1, p2, c1, c2, static_cast<int>(g));
-      kids[g].push_back(std::move(c1));
-      if (static_cast<int>(kids[g].size()) < n) kids[g].push_back(std::move(c2));  // an odd count drops one child
+      for (T* c : {&c1, &c2}) {
+        if (static_cast<int>(kids[g].size()) == n) break;  // an odd count drops the second child
+        kids[g].push_back(std::move(*c));
+        if (hooks.offspring) hooks.offspring(kids[g].back(), static_cast<int>(g));
+      }
     }
   }
   hooks.evaluate(kids);

@@ -110,29 +110,40 @@ std::string Evolution::memo_key(const EvalRequest& r) {
   return key;
 }
 
-std::vector<Evaluation> Evolution::evaluate(const std::vector<EvalRequest>& requests) {
-  // An evaluation is a pure function of its request (the same bytes on any thread, in any order), so a request met
-  // before - a child that neither crossover nor mutation changed, a clone of a member - takes the stored result
-  // instead of running its episodes again (issue 12: about a sixth of an FFNC run's evaluations).
-  // The requests not met before, each once; then every request reads its result from the store.
-  std::vector<std::string> keys(requests.size());
-  std::vector<EvalRequest> todo;
-  std::vector<std::string> todo_keys;
+// An evaluation is a pure function of its request (the same bytes on any thread, in any order), so a request met
+// before - a child that neither crossover nor mutation changed, a clone of a member - takes the stored result
+// instead of running its episodes again (issue 12: about a sixth of an FFNC run's evaluations).
+struct Evolution::Pending {
+  explicit Pending(const Evolution& e) : batch(e.evaluator_, *e.kind_, e.config_.params) {}
+  EvaluationBatch batch;
+  std::vector<std::string> keys;     // of every request, in order
+  std::vector<std::string> started;  // of the requests evaluated, in order
   std::set<std::string> asked;
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    keys[i] = memo_key(requests[i]);
-    if (memo_.count(keys[i]) == 0 && asked.insert(keys[i]).second) {
-      todo.push_back(requests[i]);
-      todo_keys.push_back(keys[i]);
-    }
+};
+
+void Evolution::start(Pending& p, const EvalRequest& request) const {
+  auto key = memo_key(request);
+  if (memo_.count(key) == 0 && p.asked.insert(key).second) {
+    p.batch.add(request);
+    p.started.push_back(key);
   }
-  auto done = evaluator_.evaluate_all(*kind_, config_.params, todo);
-  computed_ += static_cast<long long>(todo.size());
-  for (std::size_t t = 0; t < todo.size(); ++t) memo_.emplace(std::move(todo_keys[t]), std::move(done[t]));
+  p.keys.push_back(std::move(key));
+}
+
+std::vector<Evaluation> Evolution::finish(Pending& p) {
+  auto done = p.batch.finish();
+  computed_ += static_cast<long long>(done.size());
+  for (std::size_t t = 0; t < done.size(); ++t) memo_.emplace(std::move(p.started[t]), std::move(done[t]));
   std::vector<Evaluation> out;
-  out.reserve(requests.size());
-  for (const auto& key : keys) out.push_back(memo_.at(key));
+  out.reserve(p.keys.size());
+  for (const auto& key : p.keys) out.push_back(memo_.at(key));
   return out;
+}
+
+std::vector<Evaluation> Evolution::evaluate(const std::vector<EvalRequest>& requests) {
+  Pending p(*this);
+  for (const auto& r : requests) start(p, r);
+  return finish(p);
 }
 
 void Evolution::forget_all_but_members() {
@@ -221,15 +232,14 @@ GenerationRecord Evolution::step() {
   hooks.vary = [&](const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int g) {
     vary(p1, p2, c1, c2, phase, cx[g], mut[g]);  // child k inherits the start point of parent k (A15)
   };
+  // Each child's evaluation starts as soon as it is varied, so the variation of the next children overlaps it.
+  Pending offspring(*this);
+  hooks.offspring = [&](Individual& k, int) {
+    k.id = state_.next_id++;
+    start(offspring, request_for(k));
+  };
   hooks.evaluate = [&](std::vector<std::vector<Individual>>& kids) {
-    std::vector<EvalRequest> reqs;
-    for (auto& ks : kids) {
-      for (auto& k : ks) k.id = state_.next_id++;
-    }
-    for (const auto& ks : kids) {
-      for (const auto& k : ks) reqs.push_back(request_for(k));
-    }
-    const auto res = evaluate(reqs);
+    const auto res = finish(offspring);
     state_.evaluations += static_cast<long long>(res.size());
     std::size_t r = 0;
     for (auto& ks : kids) {

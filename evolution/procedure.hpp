@@ -96,7 +96,12 @@ class Evolution {
  private:
   std::vector<double> selection_objectives(const Individual& ind) const;
   EvalRequest request_for(const Individual& ind) const;
-  // The evaluations of `requests`, in order: stored results for requests met before, the rest in parallel.
+  // Evaluations in flight: a request met before takes its stored result, the others start on a worker thread as
+  // they are added, while the caller goes on (start); finish waits and returns every result, in order.
+  struct Pending;
+  void start(Pending& pending, const EvalRequest& request) const;
+  std::vector<Evaluation> finish(Pending& pending);
+  // The evaluations of `requests`, in order (start each, then finish).
   std::vector<Evaluation> evaluate(const std::vector<EvalRequest>& requests);
   static std::string memo_key(const EvalRequest& r);
   // Keeps the stored results of the population's own requests only (the parents of the next children).

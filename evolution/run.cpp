@@ -75,21 +75,46 @@ std::string genomes_text(const Evolution& evo, const std::vector<int>& members) 
   return out + "]}\n";
 }
 
-// The two CSV files a run appends to, hashed as they grow (the checkpoint and the manifest record their digests
-// without reading them again).
+// A CSV file a run appends to, hashed as it grows (the checkpoint and the manifest record its digest without
+// reading it again). Rows wait in memory until the next checkpoint or 1 MiB, so that a generation costs no file
+// operation (issue 12: 1.6% of a run, on the serial path). A kill loses only rows after the last checkpoint, which
+// a resume cuts off and replays anyway.
+struct Log {
+  std::string path;
+  io::Sha256 hash;
+  std::string pending;
+
+  void append(const std::string& rows) {
+    hash.update(rows);
+    pending += rows;
+    if (pending.size() >= (1u << 20)) flush();
+  }
+  void flush() {
+    if (pending.empty()) return;
+    io::append_file(path, pending);
+    pending.clear();
+  }
+};
+
 struct Logs {
-  io::Sha256 generations, summary;
+  Log generations, summary;
+  void flush() {
+    generations.flush();
+    summary.flush();
+  }
 };
 
 nlohmann::json file_record(std::uintmax_t size, const std::string& sha256) {
   return {{"size", size}, {"sha256", sha256}};
 }
 
-void write_checkpoint(const std::string& dir, const Evolution& evo, const Logs& logs, bool complete) {
+// The checkpoint, after the rows it covers are in their files.
+void write_checkpoint(const std::string& dir, const Evolution& evo, Logs& logs, bool complete) {
+  logs.flush();
   nlohmann::json j = to_json(evo.state());
   j["complete"] = complete;
-  j["files"] = {{"generations.csv", file_record(logs.generations.size(), logs.generations.hex())},
-                {"summary.csv", file_record(logs.summary.size(), logs.summary.hex())}};
+  j["files"] = {{"generations.csv", file_record(logs.generations.hash.size(), logs.generations.hash.hex())},
+                {"summary.csv", file_record(logs.summary.hash.size(), logs.summary.hash.hex())}};
   // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run, issue 12); the rename keeps them
   // atomic against a killed process, and the final one (complete) is synced.
   io::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n",
@@ -100,11 +125,12 @@ void write_checkpoint(const std::string& dir, const Evolution& evo, const Logs& 
 const std::vector<std::string> kFinishedFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
                                                  "front.json",  "best_f1.json",    "best_f2.json"};
 
-void write_manifest(const std::string& dir, const Logs& logs) {
+void write_manifest(const std::string& dir, Logs& logs) {
+  logs.flush();
   nlohmann::json files = nlohmann::json::object();
   for (const auto& name : kFinishedFiles) {
     if (name == "generations.csv" || name == "summary.csv") {
-      const auto& h = name == "summary.csv" ? logs.summary : logs.generations;
+      const auto& h = (name == "summary.csv" ? logs.summary : logs.generations).hash;
       files[name] = file_record(h.size(), h.hex());
     } else {
       const std::string text = io::read_text_file(path_in(dir, name.c_str()));
@@ -130,20 +156,13 @@ void write_final(const std::string& dir, const Evolution& evo) {
 }
 
 bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks& hooks) {
-  const std::string gen_csv = path_in(dir, "generations.csv"), sum_csv = path_in(dir, "summary.csv");
-  const bool clustering_columns = has_clustering_columns(sum_csv);
+  const bool clustering_columns = has_clustering_columns(logs.summary.path);
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
   while (!evo.done()) {
     const auto rec = evo.step();
-    if (hooks.log_evaluations) {
-      const std::string rows = rows_text(evo.generation(), rec);
-      io::append_file(gen_csv, rows);
-      logs.generations.update(rows);
-    }
-    const std::string row = summary_text(rec.summary, clustering_columns);
-    io::append_file(sum_csv, row);
-    logs.summary.update(row);
+    if (hooks.log_evaluations) logs.generations.append(rows_text(evo.generation(), rec));
+    logs.summary.append(summary_text(rec.summary, clustering_columns));
     if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
     const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();
     if (stop || std::chrono::duration<double>(clock::now() - last).count() >= hooks.checkpoint_seconds) {
@@ -225,7 +244,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
   const auto cp_path = path_in(dir, "checkpoint.json");
   const io::JsonFields cp(checkpoint, cp_path);
   const io::JsonFields files = cp.object("files");
-  Logs logs;
+  Logs logs{{path_in(dir, "generations.csv")}, {path_in(dir, "summary.csv")}};
   std::vector<std::pair<std::string, std::uintmax_t>> cuts;
   for (const std::string name : {"generations.csv", "summary.csv"}) {
     const auto want = record_of(files, name);
@@ -242,7 +261,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
     if (name == "summary.csv" && data_rows(text) != generation) {
       damaged(path, fmt::format("holds {} generation rows where its checkpoint says {}", data_rows(text), generation));
     }
-    (name == "summary.csv" ? logs.summary : logs.generations).update(text);
+    (name == "summary.csv" ? logs.summary : logs.generations).hash.update(text);
     cuts.emplace_back(path, want.size);
   }
   for (const auto& [path, size] : cuts) fs::resize_file(path, size);
@@ -251,11 +270,12 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
 
 // The CSV files of a run with their headers only.
 Logs fresh_logs(const std::string& dir) {
-  Logs logs;
-  logs.generations.update(kGenerationsHeader);
-  logs.summary.update(kSummaryHeader);
-  io::write_file_atomic(path_in(dir, "generations.csv"), kGenerationsHeader);
-  io::write_file_atomic(path_in(dir, "summary.csv"), kSummaryHeader);
+  Logs logs{{path_in(dir, "generations.csv")}, {path_in(dir, "summary.csv")}};
+  for (Log* log : {&logs.generations, &logs.summary}) {
+    const char* header = log == &logs.summary ? kSummaryHeader : kGenerationsHeader;
+    log->hash.update(header);
+    io::write_file_atomic(log->path, header);
+  }
   return logs;
 }
 

@@ -9,6 +9,7 @@
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 using namespace evonav;
 using namespace evonav::evolution;
@@ -133,4 +134,51 @@ TEST(Evaluate, OffspringInheritTheLearningCounterOfTheirParent) {
   }
   EXPECT_GT(most, 30);  // more than one episode's worth: a counter inherited and carried on
   EXPECT_EQ(e.genome_of(e.population()[0]).learning_steps, e.population()[0].learning_steps);
+}
+
+TEST(Evaluate, BatchGivesTheResultsOfSingleEvaluationsInOrderAtAnyThreadCount) {
+  engine::EpisodeOptions o;
+  o.max_steps = 60;
+  const Evaluator ev(maze("training"), {}, o);
+  auto rng = stream(8, "batch");
+  std::vector<Genome> genomes;
+  for (int i = 0; i < 12; ++i) genomes.push_back(random_genome("cpnc", {}, rng));
+  genomes.push_back(genomes[3]);  // the same request twice
+  const auto& kind = genomes[0].kind_ref();
+  const auto params = genomes[0].params;
+  std::vector<Evaluation> expected;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    expected.push_back(ev.evaluate(kind, params, {genomes[i].genes, {static_cast<int>(i % 4)}, static_cast<int>(i % 4)}));
+  }
+  for (const std::size_t threads : {1u, 2u}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    EvaluationBatch batch(ev, kind, params);
+    for (int round = 0; round < 2; ++round) {  // a batch serves again after finish
+      for (std::size_t i = 0; i < genomes.size(); ++i) {
+        std::vector<double> genes = genomes[i].genes;
+        batch.add({genes, {static_cast<int>(i % 4)}, static_cast<int>(i % 4)});
+        std::fill(genes.begin(), genes.end(), 0.5);  // the batch evaluates its own copy
+      }
+      const auto got = batch.finish();
+      ASSERT_EQ(got.size(), expected.size());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].f1, expected[i].f1) << threads << " threads, request " << i;
+        EXPECT_EQ(got[i].f2, expected[i].f2) << threads << " threads, request " << i;
+        EXPECT_EQ(got[i].genes, expected[i].genes) << threads << " threads, request " << i;
+        EXPECT_EQ(got[i].touches, expected[i].touches);
+        EXPECT_EQ(got[i].learning_steps, expected[i].learning_steps);
+      }
+    }
+  }
+}
+
+TEST(Evaluate, BatchRethrowsAnEvaluationsError) {
+  const Evaluator ev(maze("training"), {}, {});
+  auto rng = stream(9, "batch");
+  const auto g = random_genome("cpnc", {}, rng);
+  const std::vector<double> short_genes(g.genes.begin(), g.genes.begin() + 3);
+  EvaluationBatch batch(ev, g.kind_ref(), g.params);
+  batch.add({g.genes, {0}, 0});
+  batch.add({short_genes, {0}, 0});
+  EXPECT_THROW(batch.finish(), std::invalid_argument);
 }
