@@ -5,6 +5,7 @@
 #include "evolution/random.hpp"
 
 #include <functional>
+#include <iterator>
 #include <vector>
 
 namespace evonav::evolution {
@@ -67,19 +68,14 @@ struct GenerationHooks {
   // Optional: each child as it joins the offspring, in order (e.g. to start its evaluation early).
   std::function<void(T& child, int group)> offspring;
   std::function<void(std::vector<std::vector<T>>& offspring)> evaluate;    // every group's offspring at once
-};
-
-// What happened in one group: members then offspring, each one's rank among them and whether it survived.
-template <class T>
-struct GroupOutcome {
-  std::vector<T> merged;
-  std::vector<int> rank;
-  std::vector<char> survived;
+  // Optional: what happened in each group, before the survivors move into the population: every one of its members
+  // and then its offspring (index counts both), with its rank among them and whether it survived.
+  std::function<void(const T& m, int group, int index, int rank, bool survived)> outcome;
 };
 
 template <class T>
-std::vector<GroupOutcome<T>> next_generation(std::vector<T>& population, const std::vector<std::pair<int, int>>& groups,
-                                             std::vector<Rng>& tournament_rngs, const GenerationHooks<T>& hooks) {
+void next_generation(std::vector<T>& population, const std::vector<std::pair<int, int>>& groups,
+                     std::vector<Rng>& tournament_rngs, const GenerationHooks<T>& hooks) {
   std::vector<std::vector<T>> kids(groups.size());
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto [begin, end] = groups[g];
@@ -102,26 +98,29 @@ std::vector<GroupOutcome<T>> next_generation(std::vector<T>& population, const s
     }
   }
   hooks.evaluate(kids);
-  std::vector<GroupOutcome<T>> outcome(groups.size());
   std::vector<T> next;
   next.reserve(population.size());
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    auto& o = outcome[g];
-    o.merged.assign(population.begin() + groups[g].first, population.begin() + groups[g].second);
-    const int members = static_cast<int>(o.merged.size());
-    o.merged.insert(o.merged.end(), kids[g].begin(), kids[g].end());
+    // Members then offspring, moved (the population is rebuilt from the survivors below).
+    std::vector<T> merged(std::make_move_iterator(population.begin() + groups[g].first),
+                          std::make_move_iterator(population.begin() + groups[g].second));
+    const int members = static_cast<int>(merged.size());
+    std::move(kids[g].begin(), kids[g].end(), std::back_inserter(merged));
     std::vector<Objs> objs;
-    for (const auto& m : o.merged) objs.push_back(hooks.objectives(m));
-    non_dominated_sort(objs, &o.rank);
+    for (const auto& m : merged) objs.push_back(hooks.objectives(m));
     const auto s = survive(objs, members);
-    o.survived.assign(o.merged.size(), 0);
-    for (int i : s.index) {
-      o.survived[static_cast<std::size_t>(i)] = 1;
-      next.push_back(o.merged[static_cast<std::size_t>(i)]);
+    std::vector<char> survived(merged.size(), 0);
+    for (int i : s.index) survived[static_cast<std::size_t>(i)] = 1;
+    if (hooks.outcome) {
+      std::vector<int> rank;
+      non_dominated_sort(objs, &rank);
+      for (std::size_t i = 0; i < merged.size(); ++i) {
+        hooks.outcome(merged[i], static_cast<int>(g), static_cast<int>(i), rank[i], survived[i] != 0);
+      }
     }
+    for (int i : s.index) next.push_back(std::move(merged[static_cast<std::size_t>(i)]));
   }
   population = std::move(next);
-  return outcome;
 }
 
 // A generic NSGA-II for box-bounded real problems with any number of objectives (minimised).

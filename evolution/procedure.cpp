@@ -147,10 +147,9 @@ std::vector<Evaluation> Evolution::evaluate(const std::vector<EvalRequest>& requ
 }
 
 void Evolution::forget_all_but_members() {
-  std::map<std::string, Evaluation> kept;
+  std::map<std::string, Evaluation> kept;  // the entries move over whole, key and result
   for (const auto& ind : state_.population) {
-    const auto key = memo_key(request_for(ind));
-    if (const auto m = memo_.find(key); m != memo_.end()) kept.emplace(key, std::move(m->second));
+    if (auto node = memo_.extract(memo_key(request_for(ind)))) kept.insert(std::move(node));
   }
   memo_ = std::move(kept);
 }
@@ -168,11 +167,11 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
   return r;
 }
 
-void Evolution::apply(Individual& ind, const Evaluation& e) const {
+void Evolution::apply(Individual& ind, Evaluation&& e) const {
   ind.f1 = e.f1;
   ind.f2 = e.f2;
   ind.touches = e.touches;
-  ind.genes = e.genes;
+  ind.genes = std::move(e.genes);
   ind.clustering = e.clustering;
   ind.learning_steps = e.learning_steps;
 }
@@ -212,8 +211,8 @@ GenerationRecord Evolution::step() {
   if (generation == 1 || config_.reevaluate_survivors) {
     std::vector<EvalRequest> reqs;
     for (const auto& ind : pop) reqs.push_back(request_for(ind));
-    const auto res = evaluate(reqs);
-    for (std::size_t i = 0; i < pop.size(); ++i) apply(pop[i], res[i]);
+    auto res = evaluate(reqs);
+    for (std::size_t i = 0; i < pop.size(); ++i) apply(pop[i], std::move(res[i]));
     std::fill(member_evaluated.begin(), member_evaluated.end(), 1);
     state_.evaluations += static_cast<long long>(pop.size());
   }
@@ -239,23 +238,19 @@ GenerationRecord Evolution::step() {
     start(offspring, request_for(k));
   };
   hooks.evaluate = [&](std::vector<std::vector<Individual>>& kids) {
-    const auto res = finish(offspring);
+    auto res = finish(offspring);
     state_.evaluations += static_cast<long long>(res.size());
     std::size_t r = 0;
     for (auto& ks : kids) {
-      for (auto& k : ks) apply(k, res[r++]);
+      for (auto& k : ks) apply(k, std::move(res[r++]));
     }
   };
-  const auto outcome = next_generation(pop, gs, sel, hooks);
-  for (std::size_t g = 0; g < gs.size(); ++g) {
-    const auto& o = outcome[g];
-    const std::size_t members = static_cast<std::size_t>(gs[g].second - gs[g].first);
-    for (std::size_t i = 0; i < o.merged.size(); ++i) {
-      const bool evaluated = i >= members || member_evaluated[static_cast<std::size_t>(gs[g].first) + i];
-      const auto& m = o.merged[i];
-      if (evaluated) rec.rows.push_back({m.id, m.start, m.f1, m.f2, o.rank[i], o.survived[i] != 0});
-    }
-  }
+  hooks.outcome = [&](const Individual& m, int g, int i, int rank, bool survived) {
+    const auto [begin, end] = gs[static_cast<std::size_t>(g)];
+    const bool evaluated = i >= end - begin || member_evaluated[static_cast<std::size_t>(begin + i)];
+    if (evaluated) rec.rows.push_back({m.id, m.start, m.f1, m.f2, rank, survived});
+  };
+  next_generation(pop, gs, sel, hooks);
   state_.generation = generation;
   forget_all_but_members();
   rec.summary = summarise(generation);

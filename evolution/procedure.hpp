@@ -106,7 +106,7 @@ class Evolution {
   static std::string memo_key(const EvalRequest& r);
   // Keeps the stored results of the population's own requests only (the parents of the next children).
   void forget_all_but_members();
-  void apply(Individual& ind, const Evaluation& e) const;
+  void apply(Individual& ind, Evaluation&& e) const;
   // Crossover (the kind's hook or plain gene-wise SBX) and mutation of the kind's mutable genes.
   void vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
             Rng& mut) const;

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -155,22 +156,43 @@ void write_final(const std::string& dir, const Evolution& evo) {
   }
 }
 
+// A task group that waits for its tasks when it goes out of scope (after an error elsewhere, whose report wins).
+struct Background {
+  tbb::task_group group;
+  ~Background() {
+    try {
+      group.wait();
+    } catch (...) {
+    }
+  }
+};
+
 bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks& hooks) {
   const bool clustering_columns = has_clustering_columns(logs.summary.path);
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
+  // A generation's rows are formatted and hashed on a worker thread while the next generation is bred, which is
+  // serial work (issue 12); the logs are complete again after each wait.
+  Background logging;
   while (!evo.done()) {
-    const auto rec = evo.step();
-    if (hooks.log_evaluations) logs.generations.append(rows_text(evo.generation(), rec));
-    logs.summary.append(summary_text(rec.summary, clustering_columns));
-    if (hooks.on_generation) hooks.on_generation(evo, rec.summary);
+    auto rec = evo.step();
+    const Summary summary = rec.summary;
+    logging.group.wait();
+    logging.group.run([&logs, log_rows = hooks.log_evaluations, clustering_columns, generation = evo.generation(),
+                       rec = std::move(rec)] {
+      if (log_rows) logs.generations.append(rows_text(generation, rec));
+      logs.summary.append(summary_text(rec.summary, clustering_columns));
+    });
+    if (hooks.on_generation) hooks.on_generation(evo, summary);
     const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();
     if (stop || std::chrono::duration<double>(clock::now() - last).count() >= hooks.checkpoint_seconds) {
+      logging.group.wait();
       if (!evo.done()) write_checkpoint(dir, evo, logs, false);  // the last generation's is the final one below
       last = clock::now();
     }
     if (stop) return false;
   }
+  logging.group.wait();
   write_final(dir, evo);
   write_manifest(dir, logs);  // before the checkpoint that says complete, which it backs
   write_checkpoint(dir, evo, logs, true);
