@@ -232,3 +232,84 @@ TEST(World, PlaceRefusesExactlyThePosesWithinRadiusOfAWall) {
     EXPECT_GT(refused, 100) << name;  // the sample does reach the walls
   }
 }
+
+TEST(World, NearRaysEqualBox2DsOwnRayCastToTheBit) {
+  // near_ray_fraction casts segments and boxes with its own copy of Box2D's float operations; ray_fraction is
+  // Box2D's b2World::RayCast through its tree. IR-length rays from the robot's rim near walls, boxes and a disc -
+  // in random directions, aimed exactly at vertices and corners (and beyond them), and along walls and box sides -
+  // must give the same fraction to the bit.
+  const auto maze = arena(200, 150,
+                          {{{30, 30}, {90, 42}}, {{120, 20}, {120, 80}}, {{40, 110}, {100, 110}},
+                           {{150, 100}, {180, 140}}, {{60, 70}, {61, 71}}},
+                          {}, {{{70, 50}, {85, 62}}, {{140, 30}, {160, 45}}, {{20, 80}, {32, 95}}},
+                          {{{100, 90}, 6}});
+  engine::World w(maze, {});
+  const engine::RobotSpec spec;
+  std::vector<mazes::Vec2> aims;  // every vertex and corner, and the disc's centre
+  for (const auto& s : maze.all_segments()) aims.insert(aims.end(), {s.a, s.b, 0.5 * (s.a + s.b)});
+  for (const auto& b : maze.boxes) aims.insert(aims.end(), {b.lo, b.hi, {b.lo.x, b.hi.y}, {b.hi.x, b.lo.y}});
+  aims.push_back(maze.circles[0].centre);
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {  // SplitMix64, top 53 bits
+    state += 0x9e3779b97f4a7c15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  const auto pick = [&] { return aims[static_cast<std::size_t>(uniform() * static_cast<double>(aims.size()))]; };
+  const auto unit = [](double angle) { return mazes::Vec2{std::cos(angle), std::sin(angle)}; };
+  int rays = 0, hits = 0;
+  for (int pose = 0; pose < 6000; ++pose) {
+    // Within a few cm of a vertex, a corner, a wall's middle or the disc, the rays mostly toward it.
+    const mazes::Vec2 aim = pick();
+    const double away = 2 * std::numbers::pi * uniform();
+    const mazes::Vec2 c = aim + (3 + 4 * uniform()) * unit(away);
+    if (mazes::clearance(maze, c) <= spec.radius + 1e-9) continue;
+    w.place({c.x, c.y, 0});
+    for (int k = 0; k < 8; ++k) {
+      const mazes::Vec2 a = c + spec.radius * unit(2 * std::numbers::pi * uniform());
+      mazes::Vec2 b = a + spec.ir_range * unit(away + std::numbers::pi + 2.5 * (uniform() - 0.5));
+      if (k % 4 == 3) b = a + spec.ir_range * unit(2 * std::numbers::pi * uniform());
+      if (k % 4 == 1) {  // at a vertex or corner, or half as far again
+        const mazes::Vec2 v = pick();
+        const double d = std::hypot(v.x - a.x, v.y - a.y);
+        if (d > spec.ir_range / 1.5) continue;
+        b = k % 8 == 1 ? v : a + 1.5 * (v - a);
+      } else if (k % 4 == 2) {  // in a wall's or a side's direction
+        b = uniform() < 0.5 ? mazes::Vec2{a.x + (uniform() < 0.5 ? -1 : 1) * spec.ir_range, a.y}
+                            : mazes::Vec2{a.x, a.y + (uniform() < 0.5 ? -1 : 1) * spec.ir_range};
+      }
+      const double near = w.near_ray_fraction(a, b), box2d = w.ray_fraction(a, b);
+      ASSERT_EQ(near, box2d) << fmt::format("ray ({}, {}) -> ({}, {}) from pose ({}, {})", a.x, a.y, b.x, b.y, c.x, c.y);
+      ++rays;
+      hits += box2d < 1.0;
+    }
+  }
+  EXPECT_GT(rays, 15000);
+  EXPECT_GT(hits, 2000);  // the test sees hits, not only misses
+}
+
+TEST(World, RaysAlongAWallAndThroughItsEndsEqualBox2D) {
+  // A horizontal wall y = 50 from x = 40 to 80 and a box [100, 110] x [20, 30]: rays in the wall's line from
+  // both sides, rays ending exactly on its ends, a ray grazing an end, and rays through and onto a box corner.
+  const auto maze = arena(150, 100, {{{40, 50}, {80, 50}}}, {}, {{{100, 20}, {110, 30}}});
+  engine::World w(maze, {});
+  struct Case {
+    Pose robot;
+    mazes::Vec2 a, b;
+  };
+  const std::vector<Case> cases = {
+      {{36, 50, 0}, {38.75, 50}, {43.75, 50}},  {{84, 50, 0}, {81.25, 50}, {76.25, 50}},
+      {{42, 54, 0}, {42, 51.25}, {40, 50}},     {{78, 54, 0}, {78, 51.25}, {80, 50}},
+      {{42, 54, 0}, {42, 51.25}, {38, 48.75}},  {{36, 53, 0}, {38.75, 53}, {40, 50}},
+      {{96, 16, 0}, {97.9445, 17.9445}, {101.5, 21.5}}, {{96, 16, 0}, {97.9445, 17.9445}, {100, 20}},
+      {{96, 34, 0}, {98.75, 34}, {100, 30}},    {{60, 54, 0}, {60, 51.25}, {60, 46.25}}};
+  for (const auto& [robot, a, b] : cases) {
+    w.place(robot);
+    EXPECT_EQ(w.near_ray_fraction(a, b), w.ray_fraction(a, b)) << fmt::format("({}, {}) -> ({}, {})", a.x, a.y, b.x, b.y);
+  }
+  w.place({60, 54, 0});
+  EXPECT_EQ(w.near_ray_fraction({60, 51.25}, {60, 46.25}), w.ray_fraction({60, 51.25}, {60, 46.25}));
+  EXPECT_LT(w.ray_fraction({60, 51.25}, {60, 46.25}), 1.0);  // that one hits, at 1.25 of 5 cm
+}

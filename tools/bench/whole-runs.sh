@@ -2,6 +2,10 @@
 # Whole-process timings of issue 12's goals, for one or more evonav binaries, as interleaved repeats (so that a
 # change of the shared machine's load hits every binary alike):
 #   evolve-1t / evolve-2t   a full CPNC MOOP run (300 generations, 56 individuals) at 1 and 2 threads (goal 4)
+#   scaling                 the same run at 1 thread pinned to CPU 0, pinned to CPU 1, and at 2 threads, one after
+#                           the other (rows scaling-cpu0, scaling-cpu1, scaling-2t): the two cores of a shared
+#                           virtual machine often run at different speeds for minutes, so a 2-thread time is only
+#                           comparable with 1-thread times on both cores of the same round (tools/bench/scaling.py)
 #   adapt-1t                a CPNC MOOP run in the testing maze from a fixed pretrained population (goal 5's step)
 #   sense                   `evonav sense` at the training maze's start (start-up, goal 3)
 #   paper                   the whole `paper` preset: 180 + 40 runs, analyses, figures (goal 6; with --paper only)
@@ -41,7 +45,7 @@ jobs=(evolve-1t evolve-2t adapt-1t sense)
 if [ -n "$only" ]; then
   IFS=, read -r -a jobs <<< "$only"
   for j in "${jobs[@]}"; do
-    case $j in evolve-1t|evolve-2t|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
+    case $j in evolve-1t|evolve-2t|scaling|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, scaling, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
   done
 fi
 out=tools/bench/results/whole-runs-$machine.csv
@@ -62,22 +66,31 @@ for r in $(seq "$repeats"); do
     for b in "${bins[@]}"; do
       label=${b%%=*}
       bin=${b#*=}
-      rm -rf "$work/out"
       case $job in
-        evolve-1t) args=(evolve --threads 1 --quiet --out "$work/out") ;;
-        evolve-2t) args=(evolve --threads 2 --quiet --out "$work/out") ;;
-        adapt-1t) args=(evolve --threads 1 --quiet --config "$work/adapt.json" --out "$work/out") ;;
-        sense) args=(sense --maze mazes/training.json --pose 10,10,0) ;;
-        paper)
-          dest=$work/out
-          if [ -n "$keep" ]; then dest=$keep/$label; rm -rf "$dest"; mkdir -p "$keep"; fi
-          args=(experiment --preset paper --quiet --out "$dest") ;;
+        scaling) parts=(scaling-cpu0 scaling-cpu1 scaling-2t) ;;
+        *) parts=("$job") ;;
       esac
-      load=$(cut -d' ' -f1 /proc/loadavg)
-      t0=$(date +%s.%N)
-      "$bin" "${args[@]}" >/dev/null
-      t1=$(date +%s.%N)
-      echo "$job,$label,$commit,$r,$(echo "$t1 - $t0" | bc),$load" | tee -a "$out"
+      for part in "${parts[@]}"; do
+        rm -rf "$work/out"
+        pin=()
+        case $part in
+          evolve-1t) args=(evolve --threads 1 --quiet --out "$work/out") ;;
+          evolve-2t|scaling-2t) args=(evolve --threads 2 --quiet --out "$work/out") ;;
+          scaling-cpu0) pin=(taskset -c 0); args=(evolve --threads 1 --quiet --out "$work/out") ;;
+          scaling-cpu1) pin=(taskset -c 1); args=(evolve --threads 1 --quiet --out "$work/out") ;;
+          adapt-1t) args=(evolve --threads 1 --quiet --config "$work/adapt.json" --out "$work/out") ;;
+          sense) args=(sense --maze mazes/training.json --pose 10,10,0) ;;
+          paper)
+            dest=$work/out
+            if [ -n "$keep" ]; then dest=$keep/$label; rm -rf "$dest"; mkdir -p "$keep"; fi
+            args=(experiment --preset paper --quiet --out "$dest") ;;
+        esac
+        load=$(cut -d' ' -f1 /proc/loadavg)
+        t0=$(date +%s.%N)
+        "${pin[@]}" "$bin" "${args[@]}" >/dev/null
+        t1=$(date +%s.%N)
+        echo "$part,$label,$commit,$r,$(echo "$t1 - $t0" | bc),$load" | tee -a "$out"
+      done
     done
   done
 done
