@@ -296,7 +296,8 @@ Logs fresh_logs(const std::string& dir) {
   for (Log* log : {&logs.generations, &logs.summary}) {
     const char* header = log == &logs.summary ? kSummaryHeader : kGenerationsHeader;
     log->hash.update(header);
-    io::write_file_atomic(log->path, header);
+    // No fsync: until the first checkpoint, a resume starts over and writes the headers again.
+    io::write_file_atomic(log->path, header, io::Durability::no_fsync);
   }
   return logs;
 }
