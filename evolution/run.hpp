@@ -1,5 +1,5 @@
 // A run folder (DESIGN "Output layout of a run"): an evolution that writes its records as it goes, checkpoints
-// after every generation and can be resumed to end with files byte-identical to an uninterrupted run.
+// every few seconds and can be resumed to end with files byte-identical to an uninterrupted run.
 //
 //   RUN/config.json       every parameter and switch, the seed, the maze, the program version
 //   RUN/generations.csv   generation,individual,group,f1,f2,rank,survived   one row per evaluation
@@ -14,8 +14,8 @@
 //   RUN/checkpoint.json   state after a finished generation, and the CSV lengths and SHA-256 that go with it
 //   RUN/manifest.json     size and SHA-256 of every file above but the checkpoint, written when the run finishes
 //   RUN/.lock             while a process runs it (io::FolderLock): a second one is refused
-// CSV rows are appended per generation; the checkpoint (written atomically after them, every few seconds, see
-// RunHooks::checkpoint_seconds) records how long the CSVs were, and a resume cuts them back to that length and
+// CSV rows are kept in memory and appended at each checkpoint (and every 1 MiB); the checkpoint (written atomically
+// after them, every few seconds, see RunHooks::checkpoint_seconds) records how long the CSVs were, and a resume cuts them back to that length and
 // replays the generations after it deterministically, so nothing half-written survives an interruption.
 // Nothing in a folder is trusted unchecked (issue 13): a resume checks the checkpoint's fields (generation in
 // range, population size, gene counts) and that the CSV rows it covers still hash as it recorded; a finished run is
