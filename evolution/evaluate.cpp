@@ -4,9 +4,6 @@
 #include "evolution/genome_file.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -101,20 +98,6 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   }
   e.touches = touches / static_cast<int>(request.starts.size());
   return e;
-}
-
-std::vector<Evaluation> Evaluator::evaluate_all(const controllers::ControllerKind& kind,
-                                                const controllers::ControllerParams& params,
-                                                const std::vector<EvalRequest>& requests) const {
-  std::vector<Evaluation> out(requests.size());
-  // One request per task: evaluations differ a lot in length (most end early at a wall), and with a few dozen per
-  // batch, coarse chunks leave a thread idle at the end of every generation.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, requests.size(), 1),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = evaluate(kind, params, requests[i]);
-                    },
-                    tbb::simple_partitioner());
-  return out;
 }
 
 struct EvaluationBatch::Tasks {

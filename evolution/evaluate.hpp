@@ -1,7 +1,7 @@
 // Evaluating genomes in a maze (paper 3.5): a learning kind runs Interact #a (learning on) and then Interact #b
 // (frozen) from the same start; F1 and F2 come from #b. Other kinds run #b only. Evaluation uses no randomness,
-// so batches run in parallel (oneTBB) with results independent of the thread count. Each thread keeps its own
-// Box2D world of the maze.
+// so batches run in parallel (oneTBB, EvaluationBatch below) with results independent of the thread count. Each
+// thread keeps its own Box2D world of the maze.
 #pragma once
 
 #include "controllers/kind.hpp"
@@ -56,11 +56,6 @@ class Evaluator {
 
   Evaluation evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                       const EvalRequest& request) const;
-  // All requests, in parallel; results in request order.
-  std::vector<Evaluation> evaluate_all(const controllers::ControllerKind& kind,
-                                       const controllers::ControllerParams& params,
-                                       const std::vector<EvalRequest>& requests) const;
-
 
   const mazes::Maze& maze() const { return maze_; }
   const engine::EpisodeOptions& options() const { return options_; }

@@ -81,6 +81,7 @@ std::string genomes_text(const Evolution& evo, const std::vector<int>& members) 
 // operation (issue 12: 1.6% of a run, on the serial path). A kill loses only rows after the last checkpoint, which
 // a resume cuts off and replays anyway.
 struct Log {
+  explicit Log(std::string file) : path(std::move(file)) {}
   std::string path;
   io::Sha256 hash;
   std::string pending;
@@ -266,7 +267,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
   const auto cp_path = path_in(dir, "checkpoint.json");
   const io::JsonFields cp(checkpoint, cp_path);
   const io::JsonFields files = cp.object("files");
-  Logs logs{{path_in(dir, "generations.csv")}, {path_in(dir, "summary.csv")}};
+  Logs logs{Log(path_in(dir, "generations.csv")), Log(path_in(dir, "summary.csv"))};
   std::vector<std::pair<std::string, std::uintmax_t>> cuts;
   for (const std::string name : {"generations.csv", "summary.csv"}) {
     const auto want = record_of(files, name);
@@ -292,7 +293,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
 
 // The CSV files of a run with their headers only.
 Logs fresh_logs(const std::string& dir) {
-  Logs logs{{path_in(dir, "generations.csv")}, {path_in(dir, "summary.csv")}};
+  Logs logs{Log(path_in(dir, "generations.csv")), Log(path_in(dir, "summary.csv"))};
   for (Log* log : {&logs.generations, &logs.summary}) {
     const char* header = log == &logs.summary ? kSummaryHeader : kGenerationsHeader;
     log->hash.update(header);
