@@ -201,7 +201,7 @@ float World::nearest_of_rays(const b2RayCastInput* in, int count) const {
   return best;
 }
 
-double World::ray_over_nearby(mazes::Vec2 a, mazes::Vec2 b) const {
+double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
   b2RayCastInput in;
   in.p1 = to_units(a);
   in.p2 = to_units(b);
@@ -366,7 +366,7 @@ void World::refresh_nearby() {
 }
 
 bool World::sweep_collides(const Pose& from, double v, double omega, double t, Pose* end, double* end_time) {
-  if (nearby_.empty()) return false;
+  if (nearby_shapes_.empty()) return false;
   // Chords of the arc, few enough to be cheap, many enough that each strays less than kArcTolerance.
   const double turn = std::abs(omega * t);
   int pieces = 1;
@@ -389,8 +389,8 @@ bool World::sweep_collides(const Pose& from, double v, double omega, double t, P
   all.lowerBound = {static_cast<float>(centre.x - reach), static_cast<float>(centre.y - reach)};
   all.upperBound = {static_cast<float>(centre.x + reach), static_cast<float>(centre.y + reach)};
   swept_near_.clear();
-  for (const b2Fixture* f : nearby_) {
-    if (overlaps(all, f->GetAABB(0))) swept_near_.push_back(f);
+  for (const RayShape* s : nearby_shapes_) {
+    if (overlaps(all, s->aabb)) swept_near_.push_back(s->fixture);
   }
   if (swept_near_.empty()) return false;
   b2DistanceProxy chord;
@@ -474,8 +474,6 @@ bool World::step(double wheel_left, double wheel_right) {
   return false;
 }
 
-double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const { return ray_over_nearby(a, b); }
-
 double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
                                 std::span<const mazes::Vec2> directions) const {
   // Every ray of the fan (and its box) lies within length of a: with no fixture near that square, each ray gives 1,
@@ -491,7 +489,7 @@ double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length
   constexpr std::size_t kMaxRays = RayFan::kMaxRays;
   if (directions.size() > kMaxRays) {
     double nearest = 1.0;
-    for (const auto& d : directions) nearest = std::min(nearest, ray_over_nearby(a, end(d)));
+    for (const auto& d : directions) nearest = std::min(nearest, near_ray_fraction(a, end(d)));
     return nearest;
   }
   b2RayCastInput in[kMaxRays];

@@ -91,13 +91,12 @@ class World {
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;
-  std::vector<b2Fixture*> nearby_;        // wall fixtures within reach of the sensors and of the next step
+  std::vector<b2Fixture*> nearby_;        // refresh_nearby's query result (kept for its capacity)
   struct RayShape;                        // a wall fixture prepared for ray casts (world.cpp)
   std::vector<RayShape> ray_shapes_;      // one per wall fixture, in fixture order (segments, boxes, circles)
-  std::vector<const RayShape*> nearby_shapes_;  // those of nearby_, in its order
+  std::vector<const RayShape*> nearby_shapes_;  // the wall fixtures within reach of the sensors and the next step
   struct RayFan;                          // up to 16 rays from one point (world.cpp)
   float nearest_of_rays(const b2RayCastInput* in, int count) const;
-  double ray_over_nearby(mazes::Vec2 a, mazes::Vec2 b) const;
   std::vector<const b2Fixture*> swept_near_;  // sweep_collides' fixtures near the swept arc (kept for its capacity)
   std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order
   // sweep_collides' last turn radius and the longest chord angle it allows (a cache of one acos).
