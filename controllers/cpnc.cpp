@@ -28,7 +28,7 @@ Cpnc::Cpnc(std::span<const double> genes, const ControllerParams& params)
       for (int i = 0; i < kInputs; ++i) w[i] /= n;
     }
   }
-  padded_ = (layout_.neurons + kLanes - 1) / kLanes * kLanes;
+  padded_ = (layout_.neurons + kBlock - 1) / kBlock * kBlock;
   prototypes_.assign(static_cast<std::size_t>(kInputs) * padded_, 0.0);
   for (int j = 0; j < layout_.neurons; ++j) {
     copy_prototype(j);
@@ -61,32 +61,70 @@ double Cpnc::distance2(const Inputs& v, int j) const {
   return d;
 }
 
-int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
-  // Two neurons at a time over the input-major copy of the first layer. Each lane sums its neuron's terms in the
-  // input order of distance2(), without fused multiply-add (-ffp-contract=off), so every score is the scalar sum to
-  // the bit; the scan below keeps the lowest index on ties.
-  const bool dot = params_.winner == WinnerRule::dot;
+namespace {
+
+// The winner search over the input-major copy of the first layer, kBlock neurons at a time in vectors of kWidth
+// (three vectors per block measured fastest at both widths: BM_CpncAct).
+// Each lane sums its neuron's terms in the input order of Cpnc::distance2(), without fused multiply-add
+// (-ffp-contract=off), so every score is the scalar sum to the bit at any width; the scan keeps the lowest index on
+// ties. A block's sums are independent chains, interleaved so that the adds' latency overlaps (one chain of 16 adds
+// per vector, one after the other, was the bound). Returns the winner and its score in `best_score`.
+template <int kWidth, int kBlock>
+[[gnu::always_inline]] inline int scan_prototypes(const double* prototypes, int padded, int neurons, const Inputs& x,
+                                                  bool dot, double& best_score) {
+  using Lanes = typename Vectors<kWidth>::Lanes;
+  static_assert(Cpnc::kBlock % kBlock == 0);
+  constexpr int kGroups = kBlock / kWidth;
   int best = 0;
-  double best_score = 0.0;
-  for (int c = 0; c < padded_; c += kLanes) {
-    Lanes score = {0.0, 0.0};
+  best_score = 0.0;
+  for (int c = 0; c < neurons; c += kBlock) {
+    Lanes score[kGroups] = {};
     for (int i = 0; i < kInputs; ++i) {
-      Lanes w;
-      std::memcpy(&w, prototypes_.data() + i * padded_ + c, sizeof w);
-      if (!dot) {
-        const Lanes d = x[i] - w;
-        score += d * d;
-      } else {
-        score -= x[i] * w;  // A10 switch: largest dot product wins
+      const double* row = prototypes + i * padded + c;
+      for (int g = 0; g < kGroups; ++g) {
+        Lanes w;
+        std::memcpy(&w, row + g * kWidth, sizeof w);
+        if (!dot) {
+          const Lanes d = x[i] - w;
+          score[g] += d * d;
+        } else {
+          score[g] -= x[i] * w;  // A10 switch: largest dot product wins
+        }
       }
     }
-    for (int l = 0; l < kLanes && c + l < layout_.neurons; ++l) {
-      if (c + l == 0 || score[l] < best_score) {  // strict: ties go to the lowest index
+    for (int l = 0; l < kBlock && c + l < neurons; ++l) {
+      const double s = score[l / kWidth][l % kWidth];
+      if (c + l == 0 || s < best_score) {  // strict: ties go to the lowest index
         best = c + l;
-        best_score = score[l];
+        best_score = s;
       }
     }
   }
+  return best;
+}
+
+int scan_prototypes_sse2(const double* p, int padded, int neurons, const Inputs& x, bool dot, double& best_score) {
+  return scan_prototypes<2, 6>(p, padded, neurons, x, dot, best_score);
+}
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] int scan_prototypes_avx2(const double* p, int padded, int neurons, const Inputs& x, bool dot,
+                                                 double& best_score) {
+  return scan_prototypes<4, 12>(p, padded, neurons, x, dot, best_score);
+}
+#endif
+
+}  // namespace
+
+int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
+  // Four neurons per vector where the processor has AVX2, else two (controllers/lanes.hpp); the same bits either way.
+#if defined(__x86_64__)
+  const auto scan = vector_width() == 4 ? scan_prototypes_avx2 : scan_prototypes_sse2;
+#else
+  const auto scan = scan_prototypes_sse2;
+#endif
+  const bool dot = params_.winner == WinnerRule::dot;
+  double best_score = 0.0;
+  const int best = scan(prototypes_.data(), padded_, layout_.neurons, x, dot, best_score);
   // The Euclidean score is the winner's squared distance already; the dot rule's is not.
   if (distance2_out) *distance2_out = !dot ? best_score : distance2(x, best);
   return best;

@@ -46,6 +46,9 @@ class Cpnc final : public Controller {
   // The conscience's running win frequencies p_j (empty unless winner = conscience).
   const std::vector<double>& frequencies() const { return frequency_; }
 
+  // prototypes_ is padded to a multiple of kBlock neurons: whole blocks of the winner search at either width.
+  static constexpr int kBlock = 12;
+
  private:
   // The input as the first layer sees it (unit length with normalise = unit); `zero` tells a zero input there.
   Inputs seen(const Inputs& x, bool& zero) const;
@@ -56,8 +59,6 @@ class Cpnc final : public Controller {
   // Copies W_j into prototypes_ (after it changed).
   void copy_prototype(int j);
 
-  using Lanes = Vectors<2>::Lanes;  // two neurons: one SSE2 register
-  static constexpr int kLanes = 2;
 
   Layout layout_;
   ControllerParams params_;

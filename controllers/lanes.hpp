@@ -25,4 +25,10 @@ struct Vectors<4> {  // AVX2
 // Whether code compiled with [[gnu::target("avx2")]] can run here (false off x86-64).
 bool has_avx2();
 
+// Doubles per vector in the vector loops (the CPNC winner search, the scan of the target cones): 4 where the
+// processor has AVX2, else 2 (SSE2). The results are the same at either width; set_vector_width(2) forces SSE2
+// (tests, benchmarks) and returns false if `lanes` is not available here (the width stays). Process-wide.
+int vector_width();
+bool set_vector_width(int lanes);
+
 }  // namespace evonav::controllers

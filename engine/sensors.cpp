@@ -3,7 +3,6 @@
 #include "controllers/lanes.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <cmath>
@@ -177,23 +176,11 @@ void scan_cones_sse2(const TargetLanes& in, double* best2) { scan_cones<2>(in, b
 [[gnu::target("avx2")]] void scan_cones_avx2(const TargetLanes& in, double* best2) { scan_cones<4>(in, best2); }
 #endif
 
-// Four lanes where the processor has AVX2, else two (SSE2, every x86-64); the results do not depend on the choice.
-// (Eight lanes with AVX-512 measured slower here: an FFNC run took 2.3 s against 1.7 s with AVX2 and 2.0 s with SSE2.)
-std::atomic<int> vector_width_{controllers::has_avx2() ? 4 : 2};
-
 }  // namespace
-
-int SensorArray::vector_width() { return vector_width_.load(std::memory_order_relaxed); }
-
-bool SensorArray::set_vector_width(int lanes) {
-  if (lanes != 2 && !(lanes == 4 && controllers::has_avx2())) return false;
-  vector_width_.store(lanes, std::memory_order_relaxed);
-  return true;
-}
 
 void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame& f, controllers::Inputs& x) const {
 #if defined(__x86_64__)
-  const auto scan = vector_width() == 4 ? scan_cones_avx2 : scan_cones_sse2;
+  const auto scan = controllers::vector_width() == 4 ? scan_cones_avx2 : scan_cones_sse2;
 #else
   const auto scan = scan_cones_sse2;
 #endif

@@ -30,12 +30,6 @@ class SensorArray {
   void read_ir(const World& world, controllers::Inputs& x) const;
   void read_targets(const World& world, const TargetField& targets, controllers::Inputs& x) const;
 
-  // Doubles per vector in the scan of the target cones: 4 where the processor has AVX2, else 2 (SSE2). The readings
-  // are the same at either width; set_vector_width(2) forces SSE2 (tests, benchmarks); false if `lanes` is not
-  // available here (the width stays).
-  static int vector_width();
-  static bool set_vector_width(int lanes);
-
   // IR rays at `pose` as (origin, end) pairs in cm, sensor-major: for drawing the fans.
   std::vector<std::array<mazes::Vec2, 2>> ir_rays(const Pose& pose) const;
 

@@ -1,5 +1,6 @@
 // CPNC forward pass, winner rule, learning and write-back against hand computations (SPEC 5).
 #include "controllers/cpnc.hpp"
+#include "controllers/lanes.hpp"
 
 #include "evolution/random.hpp"
 
@@ -341,52 +342,61 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
   EXPECT_EQ(c.classes(), 2);
 }
 
-// The winner search runs two neurons at a time over a copy of the first layer, in which the Euclidean rule holds
-// subnormal weights as 0 (issue 12). Against the definition, summed here one neuron at a time in input order over
+// The winner search runs two or four neurons at a time (SSE2, AVX2) over a copy of the first layer, in which the
+// Euclidean rule holds subnormal weights as 0 (issue 12). At every vector width this processor has, against the definition, summed here one neuron at a time in input order over
 // the stored layer: the same winner and the same distance to the bit, for layers of 1 to 13 neurons (whole and
 // partial lanes), both winner rules, prototypes with subnormal weights, inputs of 0, ordinary inputs and inputs so
 // small that a subnormal weight changes x - w, and after learning has moved prototypes (the copy must follow).
 TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
-  evonav::evolution::Rng rng(12);
-  for (int neurons : {1, 3, 4, 5, 8, 9, 13}) {
-    for (WinnerRule rule : {WinnerRule::euclidean, WinnerRule::dot}) {
-      ControllerParams p = n(neurons);
-      p.winner = rule;
-      std::vector<double> genes(Layout{neurons}.count());
-      const double subnormals[] = {5e-324, 3e-310, 2.2e-308};
-      for (double& g : genes) g = rng.uniform() < 0.15 ? subnormals[static_cast<int>(rng.uniform() * 3)] : rng.uniform();
-      Cpnc c(genes, p);
-      for (int step = 0; step < 200; ++step) {
-        Inputs x;
-        for (double& v : x) v = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
-        if (step % 17 == 0) x = filled(0.5);  // one more case of equal terms
-        if (step % 13 == 0) x[step % 16] = step % 2 ? 1e-310 : 4e-295;  // x - w != x for a subnormal w
-        const auto& w = c.genes();
-        int best = 0;
-        double best_score = 0.0;
-        for (int j = 0; j < neurons; ++j) {
-          double score = 0.0;
+  const int native = vector_width();
+  for (int width : {2, 4}) {
+    if (!set_vector_width(width)) {
+      EXPECT_EQ(width, 4) << "SSE2 is always there";
+      continue;
+    }
+    evonav::evolution::Rng rng(12);
+    for (int neurons : {1, 3, 4, 5, 8, 9, 13}) {
+      for (WinnerRule rule : {WinnerRule::euclidean, WinnerRule::dot}) {
+        ControllerParams p = n(neurons);
+        p.winner = rule;
+        std::vector<double> genes(Layout{neurons}.count());
+        const double subnormals[] = {5e-324, 3e-310, 2.2e-308};
+        for (double& g : genes) g = rng.uniform() < 0.15 ? subnormals[static_cast<int>(rng.uniform() * 3)] : rng.uniform();
+        Cpnc c(genes, p);
+        for (int step = 0; step < 200; ++step) {
+          Inputs x;
+          for (double& v : x) v = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
+          if (step % 17 == 0) x = filled(0.5);  // one more case of equal terms
+          if (step % 13 == 0) x[step % 16] = step % 2 ? 1e-310 : 4e-295;  // x - w != x for a subnormal w
+          const auto& w = c.genes();
+          int best = 0;
+          double best_score = 0.0;
+          for (int j = 0; j < neurons; ++j) {
+            double score = 0.0;
+            for (int i = 0; i < kInputs; ++i) {
+              const double wi = w[Layout{neurons}.first(j, i)];
+              if (rule == WinnerRule::euclidean) score += (x[i] - wi) * (x[i] - wi);
+              else score -= x[i] * wi;
+            }
+            if (j == 0 || score < best_score) {
+              best = j;
+              best_score = score;
+            }
+          }
+          double d2 = 0.0;
           for (int i = 0; i < kInputs; ++i) {
-            const double wi = w[Layout{neurons}.first(j, i)];
-            if (rule == WinnerRule::euclidean) score += (x[i] - wi) * (x[i] - wi);
-            else score -= x[i] * wi;
+            const double e = x[i] - w[Layout{neurons}.first(best, i)];
+            d2 += e * e;
           }
-          if (j == 0 || score < best_score) {
-            best = j;
-            best_score = score;
-          }
+          EXPECT_EQ(c.winner(x), best) << neurons << " neurons, width " << width << ", step " << step;
+          c.act(x);
+          ASSERT_EQ(c.last_class(), best) << neurons << " neurons, width " << width << ", step " << step;
+          EXPECT_EQ(c.last_distance(), std::sqrt(d2)) << neurons << " neurons, width " << width << ", step " << step;
+          c.learn(x, step);  // moves prototype `best`: the next search must see it
         }
-        double d2 = 0.0;
-        for (int i = 0; i < kInputs; ++i) {
-          const double e = x[i] - w[Layout{neurons}.first(best, i)];
-          d2 += e * e;
-        }
-        EXPECT_EQ(c.winner(x), best) << neurons << " neurons, step " << step;
-        c.act(x);
-        ASSERT_EQ(c.last_class(), best) << neurons << " neurons, step " << step;
-        EXPECT_EQ(c.last_distance(), std::sqrt(d2)) << neurons << " neurons, step " << step;
-        c.learn(x, step);  // moves prototype `best`: the next search must see it
       }
     }
   }
+  EXPECT_TRUE(set_vector_width(native));
+  EXPECT_FALSE(set_vector_width(3));
 }

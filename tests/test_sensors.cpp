@@ -1,4 +1,5 @@
 // Sensors against hand geometry (SPEC 3).
+#include "controllers/lanes.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
@@ -250,9 +251,9 @@ controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& p
 TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
   // At every vector width this processor has (the default per-cone reading scans all cones at once, issue 12), and
   // through the one-cone-at-a-time loop of the other readings (global_nearest with a single target is per_cone).
-  const int native = engine::SensorArray::vector_width();
+  const int native = controllers::vector_width();
   for (int width : {2, 4}) {
-    if (!engine::SensorArray::set_vector_width(width)) {
+    if (!controllers::set_vector_width(width)) {
       EXPECT_EQ(width, 4) << "SSE2 is always there";
       continue;
     }
@@ -300,8 +301,8 @@ TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
       }
     }
   }
-  EXPECT_TRUE(engine::SensorArray::set_vector_width(native));
-  EXPECT_FALSE(engine::SensorArray::set_vector_width(3));
+  EXPECT_TRUE(controllers::set_vector_width(native));
+  EXPECT_FALSE(controllers::set_vector_width(3));
 }
 
 TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {

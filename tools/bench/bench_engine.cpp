@@ -1,6 +1,8 @@
 // Speed of one control step (physics + 16 sensors) in the training maze, with its breakdown.
 // Run: build/tools/bench/bench_engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "controllers/controller.hpp"
+#include "controllers/cpnc.hpp"
+#include "controllers/lanes.hpp"
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
@@ -140,6 +142,36 @@ void BM_OneStepEpisodeByWalls(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(engine::run_episode(world, {500, 500, 0}, c, o).f2);
 }
 BENCHMARK(BM_OneStepEpisodeByWalls)->Arg(10)->Arg(1000)->Arg(10000);
+
+// The CPNC's forward pass (normalisation, winner search over 9 neurons, its distance) at a vector width of Arg doubles
+// (2: SSE2, 4: AVX2 where the processor has it), over 64 fixed random inputs in turn.
+void BM_CpncAct(benchmark::State& state) {
+  const int native = controllers::vector_width();
+  if (!controllers::set_vector_width(static_cast<int>(state.range(0)))) {
+    state.SkipWithError("this processor lacks that vector width");
+    return;
+  }
+  std::uint64_t seed = 11;
+  const auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  controllers::ControllerParams p;
+  std::vector<double> genes(controllers::Layout{p.neurons}.count());
+  for (double& g : genes) g = next();
+  controllers::Cpnc cpnc(genes, p);
+  std::vector<controllers::Inputs> inputs(64);
+  for (auto& x : inputs) {
+    for (double& v : x) v = next() < 0.5 ? 0.0 : next();
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cpnc.act(inputs[k]));
+    k = (k + 1) % inputs.size();
+  }
+  controllers::set_vector_width(native);
+}
+BENCHMARK(BM_CpncAct)->Arg(2)->Arg(4);
 
 }  // namespace
 
