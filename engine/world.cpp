@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cfloat>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -38,6 +40,32 @@ class CollectNearby final : public b2QueryCallback {
   std::vector<b2Fixture*>& out_;
   const b2Body* skip_;
 };
+
+// A wall fixture's place in fixture order (segments with the border, then boxes, then circles), from its tag
+// (kind, index).
+std::size_t wall_index(b2Fixture* f, std::size_t segments, std::size_t boxes) {
+  const std::uintptr_t t = f->GetUserData().pointer;
+  const std::size_t first[] = {0, 0, segments, segments + boxes};
+  return first[t >> 32] + (t & 0xffffffffu) - 1;
+}
+
+// The broad-phase boxes of the walls, read from Box2D's tree: fat[i] is the box b2World::QueryAABB tests for wall i.
+struct FatBoxes {
+  bool QueryCallback(int32 proxy) {
+    b2Fixture* f = static_cast<const b2FixtureProxy*>(broad_phase->GetUserData(proxy))->fixture;
+    if (f->GetBody() != walls) return true;
+    const std::size_t i = wall_index(f, segments, boxes);
+    fat.at(i) = broad_phase->GetFatAABB(proxy);
+    ++found;
+    return true;
+  }
+  const b2BroadPhase* broad_phase = nullptr;
+  const b2Body* walls = nullptr;
+  std::size_t segments = 0, boxes = 0, found = 0;
+  std::vector<b2AABB> fat;
+};
+
+std::atomic<int> nearby_scan_limit_{128};  // BM_OneStepEpisodeByWalls: scanning costs less up to ~150 walls
 
 class NearestHit final : public b2RayCastCallback {
  public:
@@ -106,6 +134,7 @@ struct World::RayShape {
   enum class Kind { edge, polygon, box2d } kind = Kind::box2d;
   const b2Fixture* fixture = nullptr;
   b2AABB aabb{};                 // the fixture's, fixed for a static wall
+  b2AABB fat{};                  // its box in Box2D's tree (aabb widened by b2_aabbExtension), which queries test
   b2Vec2 v1{}, r{}, normal{};    // edge: first vertex, v2 - v1, right-hand unit normal (as b2Vec2::Normalize)
   float rr = 0.0f;               // edge: dot(r, r)
   const b2PolygonShape* polygon = nullptr;
@@ -284,6 +313,26 @@ World::World(const mazes::Maze& maze, const RobotSpec& spec)
   // Box2D lists a body's fixtures newest first.
   for (const b2Fixture* f = walls_->GetFixtureList(); f != nullptr; f = f->GetNext()) ray_shapes_.emplace_back(f);
   std::reverse(ray_shapes_.begin(), ray_shapes_.end());
+  FatBoxes boxes;
+  boxes.broad_phase = &world_->GetContactManager().m_broadPhase;
+  boxes.walls = walls_;
+  boxes.segments = segments_.size();
+  boxes.boxes = maze_.boxes.size();
+  boxes.fat.resize(ray_shapes_.size());
+  boxes.broad_phase->Query(&boxes, b2AABB{{-FLT_MAX, -FLT_MAX}, {FLT_MAX, FLT_MAX}});
+  if (boxes.found != ray_shapes_.size()) throw std::logic_error("world: Box2D's broad phase lacks a wall fixture");
+  for (std::size_t k = 0; k < ray_shapes_.size(); ++k) ray_shapes_[k].fat = boxes.fat[k];
+}
+
+int World::nearby_scan_limit() { return nearby_scan_limit_.load(std::memory_order_relaxed); }
+
+void World::set_nearby_scan_limit(int walls) { nearby_scan_limit_.store(walls, std::memory_order_relaxed); }
+
+std::vector<int> World::nearby_walls() const {
+  std::vector<int> out;
+  for (const RayShape* s : nearby_shapes_) out.push_back(static_cast<int>(s - ray_shapes_.data()));
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 World::~World() = default;
@@ -353,15 +402,21 @@ void World::refresh_nearby() {
   b2AABB box;
   box.lowerBound = {static_cast<float>(c.x - reach), static_cast<float>(c.y - reach)};
   box.upperBound = {static_cast<float>(c.x + reach), static_cast<float>(c.y + reach)};
+  nearby_shapes_.clear();
+  if (static_cast<int>(ray_shapes_.size()) <= nearby_scan_limit()) {
+    // The walls whose box in Box2D's tree meets the query box: what QueryAABB returns (in another order, which no
+    // result depends on: the rays take minima, the sweep asks whether any wall is hit). For a few walls, testing
+    // them all costs less than walking the tree (issue 12: the query was 10% of a CPNC run in the training maze).
+    for (const RayShape& s : ray_shapes_) {
+      if (overlaps(box, s.fat)) nearby_shapes_.push_back(&s);
+    }
+    return;
+  }
   nearby_.clear();
   CollectNearby collect(nearby_, robot_);
   world_->QueryAABB(&collect, box);
-  // A wall fixture's tag (kind, index) gives its place in fixture order: segments, then boxes, then circles.
-  const std::size_t first[] = {0, 0, segments_.size(), segments_.size() + maze_.boxes.size()};
-  nearby_shapes_.clear();
   for (b2Fixture* f : nearby_) {
-    const std::uintptr_t t = f->GetUserData().pointer;
-    nearby_shapes_.push_back(&ray_shapes_[first[t >> 32] + (t & 0xffffffffu) - 1]);
+    nearby_shapes_.push_back(&ray_shapes_[wall_index(f, segments_.size(), maze_.boxes.size())]);
   }
 }
 

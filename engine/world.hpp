@@ -76,6 +76,15 @@ class World {
   // The same over every fixture of the maze (used for target occlusion, A4).
   double ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const;
 
+  // The walls near the robot (within reach of its sensors and its next step), as indices in fixture order
+  // (segments with the border, boxes, circles), ascending: for tests and diagnostics.
+  std::vector<int> nearby_walls() const;
+  // Mazes with at most this many wall fixtures (default 128) find the nearby walls by testing each wall's box in
+  // Box2D's tree; larger ones query the tree. The walls found are the same either way. Process-wide (tests,
+  // benchmarks).
+  static int nearby_scan_limit();
+  static void set_nearby_scan_limit(int walls);
+
  private:
   void refresh_nearby();
   // mazes::clearance(maze, p) when it is <= reach (through Box2D's tree, not every wall), some value > reach otherwise.

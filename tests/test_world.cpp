@@ -233,6 +233,49 @@ TEST(World, PlaceRefusesExactlyThePosesWithinRadiusOfAWall) {
   }
 }
 
+TEST(World, NearbyWallsByScanAreThoseOfBox2DsTreeQuery) {
+  // Small mazes find the walls near the robot by testing each wall's box in Box2D's tree (issue 12); larger ones
+  // query the tree. At random poses in the bundled mazes and in one of segments, boxes and a disc, both must find
+  // the same walls, and a step from there must end at the same pose to the bit.
+  const int limit = engine::World::nearby_scan_limit();
+  const std::vector<mazes::Maze> all = {
+      mazes::load_maze(evonav::testing::source("mazes/training.json")),
+      mazes::load_maze(evonav::testing::source("mazes/testing.json")),
+      arena(200, 150, {{{30, 30}, {90, 42}}, {{120, 20}, {120, 80}}, {{150, 100}, {180, 140}}}, {},
+            {{{70, 50}, {85, 62}}, {{140, 30}, {160, 45}}}, {{{100, 90}, 6}})};
+  std::uint64_t state = 777;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (const auto& maze : all) {
+    engine::World w(maze, {});
+    const std::size_t walls = maze.all_segments().size() + maze.boxes.size() + maze.circles.size();
+    int some = 0;  // poses near some walls but not all
+    for (int i = 0; i < 3000; ++i) {
+      const Pose p{next() * maze.width, next() * maze.height, 6.3 * next()};
+      if (mazes::clearance(maze, p.position()) <= 2.75 + 1e-9) continue;
+      const double left = 2 * next() - 1, right = 2 * next() - 1;
+      engine::World::set_nearby_scan_limit(0);
+      w.place(p);
+      const auto tree = w.nearby_walls();
+      const bool tree_hit = w.step(left, right);
+      const Pose tree_end = w.pose();
+      engine::World::set_nearby_scan_limit(1 << 30);
+      w.place(p);
+      const auto scan = w.nearby_walls();
+      ASSERT_EQ(scan, tree) << maze.name << " at (" << p.x << ", " << p.y << ")";
+      EXPECT_EQ(w.step(left, right), tree_hit);
+      EXPECT_EQ(w.pose().x, tree_end.x);
+      EXPECT_EQ(w.pose().y, tree_end.y);
+      EXPECT_EQ(w.pose().heading, tree_end.heading);
+      some += !tree.empty() && tree.size() < walls;
+    }
+    EXPECT_GT(some, 100) << maze.name;
+  }
+  engine::World::set_nearby_scan_limit(limit);
+}
+
 TEST(World, NearRaysEqualBox2DsOwnRayCastToTheBit) {
   // near_ray_fraction casts segments and boxes with its own copy of Box2D's float operations; ray_fraction is
   // Box2D's b2World::RayCast through its tree. IR-length rays from the robot's rim near walls, boxes and a disc -

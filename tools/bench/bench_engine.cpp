@@ -117,8 +117,12 @@ void BM_EpisodeAfterManyFreeEpisodes(benchmark::State& state) {
 BENCHMARK(BM_EpisodeAfterManyFreeEpisodes)->Arg(0)->Arg(10000)->Arg(100000)->Iterations(2000);
 
 // A 1-step episode in a maze of Arg short walls (a 1000 x 1000 cm arena with a clear centre): the start's clearance
-// check and the per-step queries go through Box2D's tree, so the cost grows slowly with the walls.
+// check and the per-step queries go through Box2D's tree, so the cost grows slowly with the walls. With a second
+// argument of 1, every maze finds the nearby walls by scanning them all (World::set_nearby_scan_limit), for
+// choosing the default limit: where scanning and the tree cost the same.
 void BM_OneStepEpisodeByWalls(benchmark::State& state) {
+  const int limit = engine::World::nearby_scan_limit();
+  engine::World::set_nearby_scan_limit(state.range(1) ? 1 << 30 : 0);
   mazes::Maze maze;
   maze.name = "many";
   maze.width = maze.height = 1000.0;
@@ -140,8 +144,9 @@ void BM_OneStepEpisodeByWalls(benchmark::State& state) {
   engine::EpisodeOptions o;
   o.max_steps = 1;
   for (auto _ : state) benchmark::DoNotOptimize(engine::run_episode(world, {500, 500, 0}, c, o).f2);
+  engine::World::set_nearby_scan_limit(limit);
 }
-BENCHMARK(BM_OneStepEpisodeByWalls)->Arg(10)->Arg(1000)->Arg(10000);
+BENCHMARK(BM_OneStepEpisodeByWalls)->ArgsProduct({{10, 30, 60, 100, 200}, {0, 1}})->ArgsProduct({{1000, 10000}, {0}});
 
 // The CPNC's forward pass (normalisation, winner search over 9 neurons, its distance) at a vector width of Arg doubles
 // (2: SSE2, 4: AVX2 where the processor has it), over 64 fixed random inputs in turn.
