@@ -129,7 +129,7 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     const double v = options_.f1_speed == F1Speed::abs ? std::abs(wl + wr) : std::max(0.0, wl + wr);
     s.f1_term = v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - ir_max);
     s.touched = targets.update(world_.pose().position());
-    s.f2_term = s.touched > 0 ? options_.target_score : 1.0 / (1.0 + targets.nearest_distance(world_.pose().position()));
+    s.f2_term = s.touched > 0 ? options_.target_score : 1.0 / (1.0 + targets.nearest_distance_after_update());
     if (s.touched > 0 && options_.stop_on_touch) {
       s.end = EndReason::reached;
       s.done = done_ = true;

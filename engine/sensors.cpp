@@ -10,6 +10,11 @@
 #include <numbers>
 #include <type_traits>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+
 namespace evonav::engine {
 
 namespace {
@@ -121,13 +126,15 @@ double SensorArray::target_value(double best2) const {
 
 namespace {
 
+constexpr double kNone = std::numeric_limits<double>::infinity();  // no target seen: the squared distance
+
 // The inputs of the vector scan of the target cones.
 struct TargetLanes {
   alignas(64) double ox[kSensorPlaces], oy[kSensorPlaces];  // the places' origins, world frame
   alignas(64) double fx[kSensorPlaces], fy[kSensorPlaces];  // their facings
   const mazes::Vec2* targets = nullptr;                  // the present ones
   int count = 0;
-  double range2 = 0.0, cos_half_span2 = 0.0;
+  double range = 0.0, range2 = 0.0, cos_half_span2 = 0.0;
   bool wide = false;
 };
 
@@ -171,9 +178,29 @@ template <int kWidth>
   else scan_cones<kWidth, false>(in, best2);
 }
 
-void scan_cones_sse2(const TargetLanes& in, double* best2) { scan_cones<2>(in, best2); }
+// The scan, then each cone's reading from its best2 as SensorArray::target_value computes it, in every lane with the
+// same operations (a square root and a division are correctly rounded in any lane): value[k] for cone k.
+void scan_cones_sse2(const TargetLanes& in, double* value) {
+  scan_cones<2>(in, value);
 #if defined(__x86_64__)
-[[gnu::target("avx2")]] void scan_cones_avx2(const TargetLanes& in, double* best2) { scan_cones<4>(in, best2); }
+  for (int k = 0; k < kSensorPlaces; k += 2) {
+    const __m128d b = _mm_loadu_pd(value + k);
+    const __m128d v = _mm_sub_pd(_mm_set1_pd(1.0), _mm_div_pd(_mm_sqrt_pd(b), _mm_set1_pd(in.range)));
+    _mm_storeu_pd(value + k, _mm_andnot_pd(_mm_cmpeq_pd(b, _mm_set1_pd(kNone)), v));  // none seen: +0.0
+  }
+#else
+  for (int k = 0; k < kSensorPlaces; ++k) value[k] = value[k] == kNone ? 0.0 : 1.0 - std::sqrt(value[k]) / in.range;
+#endif
+}
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void scan_cones_avx2(const TargetLanes& in, double* value) {
+  scan_cones<4>(in, value);
+  for (int k = 0; k < kSensorPlaces; k += 4) {
+    const __m256d b = _mm256_loadu_pd(value + k);
+    const __m256d v = _mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_div_pd(_mm256_sqrt_pd(b), _mm256_set1_pd(in.range)));
+    _mm256_storeu_pd(value + k, _mm256_andnot_pd(_mm256_cmp_pd(b, _mm256_set1_pd(kNone), _CMP_EQ_OQ), v));
+  }
+}
 #endif
 
 }  // namespace
@@ -192,14 +219,13 @@ void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame&
     in.fx[k] = facing.x;
     in.fy[k] = facing.y;
   }
+  in.range = spec_.target_range;
   in.range2 = spec_.target_range * spec_.target_range;
   in.cos_half_span2 = cos_half_span2_;
   in.wide = wide_span_;
   in.targets = targets.present_positions().data();
   in.count = static_cast<int>(targets.present_positions().size());
-  double best2[kSensorPlaces];
-  scan(in, best2);
-  for (int k = 0; k < kSensorPlaces; ++k) x[kSensorPlaces + k] = target_value(best2[k]);
+  scan(in, x.data() + kSensorPlaces);
 }
 
 std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) const {

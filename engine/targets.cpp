@@ -1,5 +1,6 @@
 #include "engine/targets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -41,19 +42,21 @@ void TargetField::consume(int index) {
 int TargetField::update(mazes::Vec2 c) {
   touched_.clear();
   reappeared_ = false;
+  nearest2_ = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
     if (!present_[i]) continue;
     const mazes::Vec2 d = positions_[i] - c;
-    const bool near = mazes::dot(d, d) <= radius2_;
+    const double d2 = mazes::dot(d, d);
+    const bool near = d2 <= radius2_;
     if (!armed_[i]) {
       armed_[i] = near ? 0 : 1;  // A6: re-armed once the centre has left the touch radius
-      continue;
-    }
-    if (near) {
+    } else if (near) {
       present_[i] = 0;
       --remaining_;
       touched_.push_back(i);
+      continue;
     }
+    nearest2_ = std::min(nearest2_, d2);  // the operations of nearest_distance(c), over the targets left present
   }
   if (remaining_ == 0) {
     reappeared_ = true;

@@ -6,6 +6,7 @@
 
 #include "mazes/geometry.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace evonav::engine {
@@ -22,6 +23,8 @@ class TargetField {
   // Applies the robot's new centre: arms, touches and consumes; reappears all when none is left.
   // Returns the number of targets touched; their indices are in touched().
   int update(mazes::Vec2 centre);
+  // After an update(centre) that touched none: nearest_distance(centre), computed by that update.
+  double nearest_distance_after_update() const { return std::sqrt(nearest2_); }
   const std::vector<int>& touched() const { return touched_; }
   bool reappeared() const { return reappeared_; }
 
@@ -42,6 +45,7 @@ class TargetField {
   std::vector<mazes::Vec2> present_positions_;
   void list_present();
   int remaining_ = 0;
+  double nearest2_ = 0.0;  // update's squared distance to the nearest target it left present
   std::vector<int> touched_;
   bool reappeared_ = false;
 };

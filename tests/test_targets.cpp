@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+
 using namespace evonav;
 
 TEST(Targets, TouchWithinRadiusConsumes) {
@@ -48,4 +51,34 @@ TEST(Targets, ConsumeRejectsEmptyingTheField) {
   EXPECT_FALSE(t.present(1));
   EXPECT_THROW(t.consume(0), std::invalid_argument);
   EXPECT_THROW(t.consume(7), std::out_of_range);
+}
+
+TEST(Targets, UpdateGivesTheNearestDistanceToTheBit) {
+  // update() computes the distance to the nearest target it leaves present (issue 12: the episode's f2 term reads
+  // it instead of a second pass); after every update that touches none it is nearest_distance() of that centre,
+  // including targets consumed earlier (absent), disarmed ones (present, not touchable) and a reappearance before.
+  engine::TargetField t({{10, 10}, {30, 12}, {18, 40}, {45, 45}}, 2.75);
+  std::uint64_t state = 5;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  mazes::Vec2 c{0, 0};
+  std::size_t goal = 0;
+  int checked = 0, touches = 0;
+  for (int step = 0; step < 20000; ++step) {
+    // A walk toward one target after another (a new one when touched or every 100 steps), with noise.
+    if (step % 100 == 0) goal = static_cast<std::size_t>(next() * 4);
+    const mazes::Vec2 to = t.positions()[goal] - c;
+    c = c + (1.0 / (std::sqrt(mazes::dot(to, to)) + 1.0)) * to + mazes::Vec2{next() - 0.5, next() - 0.5};
+    if (t.update(c) > 0) {
+      ++touches;
+      goal = static_cast<std::size_t>(next() * 4);
+      continue;
+    }
+    ASSERT_EQ(t.nearest_distance_after_update(), t.nearest_distance(c)) << "step " << step;
+    ++checked;
+  }
+  EXPECT_GT(touches, 50);
+  EXPECT_GT(checked, 10000);
 }
