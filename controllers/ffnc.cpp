@@ -12,6 +12,7 @@ Ffnc::Ffnc(std::span<const double> genes, const ControllerParams& params) {
   }
   u_.resize(l.neurons, kInputs);
   v_.resize(2, l.neurons);
+  hidden_.resize(l.neurons);
   for (int j = 0; j < l.neurons; ++j) {
     for (int i = 0; i < kInputs; ++i) u_(j, i) = genes[l.first(j, i)];
     for (int k = 0; k < 2; ++k) v_(k, j) = genes[l.second(j, k)];
@@ -21,8 +22,11 @@ Ffnc::Ffnc(std::span<const double> genes, const ControllerParams& params) {
 
 Wheels Ffnc::act(const Inputs& x) {
   const Eigen::Map<const Eigen::Matrix<double, kInputs, 1>> in(x.data());
-  const Eigen::VectorXd h = (slope_ * (u_ * in)).unaryExpr([](double z) { return sigmoid(z); });
-  const Eigen::Vector2d o = (slope_ * (v_ * h)).unaryExpr([](double z) { return sigmoid(z); });
+  // Into a buffer of the controller's (an episode's steps allocated none): Eigen computes s U x as (s U) x either
+  // way, one matrix-vector product with the factor s, so the values are those of a temporary to the bit.
+  hidden_.noalias() = slope_ * (u_ * in);
+  hidden_ = hidden_.unaryExpr([](double z) { return sigmoid(z); });
+  const Eigen::Vector2d o = (slope_ * (v_ * hidden_)).unaryExpr([](double z) { return sigmoid(z); });
   return {o[0] - 0.5, o[1] - 0.5};
 }
 

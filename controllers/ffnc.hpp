@@ -18,6 +18,7 @@ class Ffnc final : public Controller {
  private:
   Eigen::Matrix<double, Eigen::Dynamic, kInputs, Eigen::RowMajor> u_;
   Eigen::Matrix<double, 2, Eigen::Dynamic> v_;
+  Eigen::VectorXd hidden_;  // act()'s hidden layer
   double slope_;
 };
 

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 using namespace evonav::controllers;
 
@@ -59,4 +61,41 @@ TEST(Ffnc, KindBoundsAndNoLearning) {
   const auto m = kind->mutable_genes(p, 1);
   EXPECT_EQ(std::count(m.begin(), m.end(), true), 163);
   EXPECT_THROW(Ffnc(std::vector<double>(10), p), std::invalid_argument);
+}
+
+TEST(Ffnc, ReusedHiddenBufferGivesTheOneExpressionsBits) {
+  // act() computes the hidden layer into a buffer of the controller's (issue 12: no allocation per step). Over many
+  // calls of one controller, it must give the bits of the expression with its own temporary, written out here with
+  // Eigen as act() had it: sigma(s V sigma(s U x)).
+  std::uint64_t state = 9;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int neurons : {1, 2, 9, 13}) {
+    ControllerParams p;
+    p.neurons = neurons;
+    const Layout l{neurons};
+    std::vector<double> g(l.count());
+    for (double& v : g) v = 2 * next() - 1;
+    g[l.slope()] = 0.5 + 4 * next();
+    Eigen::Matrix<double, Eigen::Dynamic, kInputs, Eigen::RowMajor> u(neurons, kInputs);
+    Eigen::Matrix<double, 2, Eigen::Dynamic> v(2, neurons);
+    for (int j = 0; j < neurons; ++j) {
+      for (int i = 0; i < kInputs; ++i) u(j, i) = g[l.first(j, i)];
+      for (int k = 0; k < 2; ++k) v(k, j) = g[l.second(j, k)];
+    }
+    const double s = g[l.slope()];
+    Ffnc f(g, p);
+    for (int call = 0; call < 300; ++call) {
+      Inputs x;
+      for (double& xi : x) xi = next() < 0.3 ? 0.0 : next();
+      const Eigen::Map<const Eigen::Matrix<double, kInputs, 1>> in(x.data());
+      const Eigen::VectorXd h = (s * (u * in)).unaryExpr([](double z) { return sigmoid(z); });
+      const Eigen::Vector2d o = (s * (v * h)).unaryExpr([](double z) { return sigmoid(z); });
+      const auto w = f.act(x);
+      ASSERT_EQ(w.left, o[0] - 0.5) << neurons << " neurons, call " << call;
+      ASSERT_EQ(w.right, o[1] - 0.5) << neurons << " neurons, call " << call;
+    }
+  }
 }
