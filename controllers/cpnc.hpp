@@ -59,7 +59,6 @@ class Cpnc final : public Controller {
   // Copies W_j into prototypes_ (after it changed).
   void copy_prototype(int j);
 
-
   Layout layout_;
   ControllerParams params_;
   std::vector<double> genes_;

@@ -14,7 +14,6 @@
 #include <immintrin.h>
 #endif
 
-
 namespace evonav::engine {
 
 namespace {
@@ -154,7 +153,7 @@ template <int kWidth, bool kWide>
     std::memcpy(&oy[g], in.oy + g * kWidth, sizeof(Lanes));
     std::memcpy(&fx[g], in.fx + g * kWidth, sizeof(Lanes));
     std::memcpy(&fy[g], in.fy + g * kWidth, sizeof(Lanes));
-    best[g] = ox[g] * 0.0 + std::numeric_limits<double>::infinity();
+    best[g] = ox[g] * 0.0 + kNone;
   }
   for (int i = 0; i < in.count; ++i) {
     const double tx = in.targets[i].x, ty = in.targets[i].y;
