@@ -148,8 +148,8 @@ Survivors survive(const std::vector<Objs>& objs, int n) {
   if (n > static_cast<int>(objs.size())) throw std::invalid_argument("survive: " + std::to_string(n) + " survivors asked of " + std::to_string(objs.size()) +
                                 " candidates");
   Survivors s;
-  std::vector<int> rank;
-  const auto fronts = non_dominated_sort(objs, &rank);
+  const auto fronts = non_dominated_sort(objs, &s.candidate_rank);
+  const auto& rank = s.candidate_rank;
   for (const auto& f : fronts) {
     const auto d = crowding_distance(objs, f);
     std::vector<int> order(f.size());

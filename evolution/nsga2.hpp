@@ -27,13 +27,15 @@ int tournament(const std::vector<int>& rank, const std::vector<double>& crowding
 
 
 // Elitist survival: the indices of the best `n` of `objs` by rank, the last front cut by crowding distance
-// (larger first, ties by index), with each survivor's rank and crowding in the merged set. The next tournament
+// (larger first, ties by index), with each survivor's rank and crowding in the merged set, and every candidate's
+// rank (candidate_rank[i] for objs[i]). The next tournament
 // uses rank and crowding recomputed over the survivors (rank_and_crowding), so that a population alone,
 // as stored in a checkpoint, determines the next generation.
 struct Survivors {
   std::vector<int> index;
   std::vector<int> rank;
   std::vector<double> crowding;
+  std::vector<int> candidate_rank;
 };
 Survivors survive(const std::vector<Objs>& objs, int n);
 
@@ -112,10 +114,8 @@ void next_generation(std::vector<T>& population, const std::vector<std::pair<int
     std::vector<char> survived(merged.size(), 0);
     for (int i : s.index) survived[static_cast<std::size_t>(i)] = 1;
     if (hooks.outcome) {
-      std::vector<int> rank;
-      non_dominated_sort(objs, &rank);
       for (std::size_t i = 0; i < merged.size(); ++i) {
-        hooks.outcome(merged[i], static_cast<int>(g), static_cast<int>(i), rank[i], survived[i] != 0);
+        hooks.outcome(merged[i], static_cast<int>(g), static_cast<int>(i), s.candidate_rank[i], survived[i] != 0);
       }
     }
     for (int i : s.index) next.push_back(std::move(merged[static_cast<std::size_t>(i)]));

@@ -99,6 +99,8 @@ struct Log {
 };
 
 struct Logs {
+  explicit Logs(const std::string& dir)
+      : generations(path_in(dir, "generations.csv")), summary(path_in(dir, "summary.csv")) {}
   Log generations, summary;
   void flush() {
     generations.flush();
@@ -267,7 +269,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
   const auto cp_path = path_in(dir, "checkpoint.json");
   const io::JsonFields cp(checkpoint, cp_path);
   const io::JsonFields files = cp.object("files");
-  Logs logs{Log(path_in(dir, "generations.csv")), Log(path_in(dir, "summary.csv"))};
+  Logs logs(dir);
   std::vector<std::pair<std::string, std::uintmax_t>> cuts;
   for (const std::string name : {"generations.csv", "summary.csv"}) {
     const auto want = record_of(files, name);
@@ -293,7 +295,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
 
 // The CSV files of a run with their headers only.
 Logs fresh_logs(const std::string& dir) {
-  Logs logs{Log(path_in(dir, "generations.csv")), Log(path_in(dir, "summary.csv"))};
+  Logs logs(dir);
   for (Log* log : {&logs.generations, &logs.summary}) {
     const char* header = log == &logs.summary ? kSummaryHeader : kGenerationsHeader;
     log->hash.update(header);
