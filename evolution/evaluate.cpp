@@ -110,7 +110,10 @@ struct EvaluationBatch::Tasks {
   std::deque<std::vector<double>> genes;
   std::deque<EvalRequest> requests;
   std::deque<Evaluation> results;
-  tbb::task_group group;
+  // Isolated: a batch inside one of several parallel runs is not cancelled by an error in another run (a group
+  // bound to the enclosing parallel loop would be, and its unrun evaluations would read as default results).
+  tbb::task_group_context context{tbb::task_group_context::isolated};
+  tbb::task_group group{context};
 };
 
 EvaluationBatch::EvaluationBatch(const Evaluator& evaluator, const controllers::ControllerKind& kind,
@@ -135,7 +138,7 @@ void EvaluationBatch::add(const EvalRequest& request) {
 
 std::vector<Evaluation> EvaluationBatch::finish() {
   auto& t = *tasks_;
-  t.group.wait();
+  if (t.group.wait() == tbb::canceled) throw std::runtime_error("an evaluation batch was cancelled before it finished");
   std::vector<Evaluation> out(std::make_move_iterator(t.results.begin()), std::make_move_iterator(t.results.end()));
   t.genes.clear();
   t.requests.clear();

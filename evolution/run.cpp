@@ -62,7 +62,7 @@ std::string summary_text(const Summary& s, bool clustering_columns) {
 }
 
 bool has_clustering_columns(const std::string& summary_csv) {
-  const std::string text = io::read_text_file(summary_csv);
+  const std::string text = io::read_text_file(summary_csv, io::kAnySize);
   return text.substr(0, text.find('\n') + 1) != kSummaryHeaderV1;
 }
 
@@ -137,7 +137,7 @@ void write_manifest(const std::string& dir, Logs& logs) {
       const auto& h = (name == "summary.csv" ? logs.summary : logs.generations).hash;
       files[name] = file_record(h.size(), h.hex());
     } else {
-      const std::string text = io::read_text_file(path_in(dir, name.c_str()));
+      const std::string text = io::read_text_file(path_in(dir, name.c_str()), io::kAnySize);
       files[name] = file_record(text.size(), io::sha256_hex(text));
     }
   }
@@ -160,8 +160,13 @@ void write_final(const std::string& dir, const Evolution& evo) {
 }
 
 // A task group that waits for its tasks when it goes out of scope (after an error elsewhere, whose report wins).
+// Its context is isolated, so an error in another run beside this one cannot cancel a generation's logging.
 struct Background {
-  tbb::task_group group;
+  tbb::task_group_context context{tbb::task_group_context::isolated};
+  tbb::task_group group{context};
+  void wait() {
+    if (group.wait() == tbb::canceled) throw std::runtime_error("a run's logging task was cancelled");
+  }
   ~Background() {
     try {
       group.wait();
@@ -180,7 +185,7 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
   while (!evo.done()) {
     auto rec = evo.step();
     const Summary summary = rec.summary;
-    logging.group.wait();
+    logging.wait();
     logging.group.run([&logs, log_rows = hooks.log_evaluations, clustering_columns, generation = evo.generation(),
                        rec = std::move(rec)] {
       if (log_rows) logs.generations.append(rows_text(generation, rec));
@@ -189,13 +194,13 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
     if (hooks.on_generation) hooks.on_generation(evo, summary);
     const bool stop = !evo.done() && hooks.should_stop && hooks.should_stop();
     if (stop || std::chrono::duration<double>(clock::now() - last).count() >= hooks.checkpoint_seconds) {
-      logging.group.wait();
+      logging.wait();
       if (!evo.done()) write_checkpoint(dir, evo, logs, false);  // the last generation's is the final one below
       last = clock::now();
     }
     if (stop) return false;
   }
-  logging.group.wait();
+  logging.wait();
   write_final(dir, evo);
   write_manifest(dir, logs);  // before the checkpoint that says complete, which it backs
   write_checkpoint(dir, evo, logs, true);
@@ -236,9 +241,26 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
   }
   const auto manifest_path = path_in(dir, "manifest.json");
   if (!fs::exists(manifest_path)) {
-    // A run finished by a version before manifests: its files must be there and its summary whole.
+    // A run finished by a version before manifests: its files must be there and its summary whole. Its final
+    // checkpoint records the CSV files' sizes, and their SHA-256 since the version that writes manifests: a
+    // removed manifest does not switch verification off.
     for (const auto& name : kFinishedFiles) {
       if (!fs::exists(path_in(dir, name.c_str()))) damaged(path_in(dir, name.c_str()), "missing, but the run is marked complete");
+    }
+    if (cp.has("files")) {
+      const io::JsonFields files = cp.object("files");
+      for (const std::string name : {"generations.csv", "summary.csv"}) {
+        const auto want = record_of(files, name);
+        const auto path = path_in(dir, name.c_str());
+        const std::string text = io::read_text_file(path, io::kAnySize);
+        if (text.size() != want.size || (!want.sha256.empty() && io::sha256_hex(text) != want.sha256)) {
+          damaged(path, fmt::format("does not match the run's final checkpoint (size {}, expected {}{})", text.size(),
+                                    want.size, want.sha256.empty() ? "" : ", and its recorded SHA-256"));
+        }
+      }
+      if (!record_of(files, "summary.csv").sha256.empty()) {
+        damaged(manifest_path, "missing, but the run's checkpoint is of a version that writes one");
+      }
     }
     const auto summary = io::read_csv(path_in(dir, "summary.csv"));
     if (static_cast<int>(summary.rows()) != config.generations()) {
@@ -253,7 +275,7 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
     const auto want = record_of(files, name);
     const auto path = path_in(dir, name.c_str());
     if (!fs::exists(path)) damaged(path, "missing (the run's manifest lists it)");
-    const std::string text = io::read_text_file(path);
+    const std::string text = io::read_text_file(path, io::kAnySize);
     if (text.size() != want.size) {
       damaged(path, fmt::format("does not match the run's manifest (size {}, expected {})", text.size(), want.size));
     }
@@ -275,7 +297,7 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
     const auto want = record_of(files, name);
     const auto path = path_in(dir, name.c_str());
     if (!fs::exists(path)) damaged(path, "missing (the run's checkpoint needs it)");
-    std::string text = io::read_text_file(path);
+    std::string text = io::read_text_file(path, io::kAnySize);
     if (text.size() < want.size) {
       damaged(path, fmt::format("shorter than its checkpoint says (size {}, expected at least {})", text.size(), want.size));
     }
@@ -315,7 +337,8 @@ bool has_run(const std::string& dir) { return fs::exists(path_in(dir, "config.js
 
 bool run_complete(const std::string& dir) {
   if (!fs::exists(path_in(dir, "checkpoint.json"))) return false;
-  return read_checkpoint(dir).value("complete", false);
+  const auto cp = read_checkpoint(dir);
+  return io::JsonFields(cp, path_in(dir, "checkpoint.json")).boolean_or("complete", false);
 }
 
 EvolutionConfig load_run_config(const std::string& dir) {

@@ -89,6 +89,6 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   return v;
 }
 
-CsvTable read_csv(const std::string& path) { return CsvTable(read_text_file(path), path); }
+CsvTable read_csv(const std::string& path) { return CsvTable(read_text_file(path, kAnySize), path); }
 
 }  // namespace evonav::io

@@ -5,23 +5,56 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace evonav::io {
 
-std::string read_text_file(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open file for reading", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
+  if (path.empty()) throw InputError("(an empty path): cannot open it; give a file path");
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    const int err = errno;
+    if (err == EISDIR) throw InputError(fmt::format("{}: is a folder, expected a file", path));
+    throw InputError(fmt::format("{}: cannot open file for reading ({})", path, std::strerror(err)));
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InputError(fmt::format("{}: cannot read ({})", path, std::strerror(errno)));
+  if (S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: is a folder, expected a file", path));
+  if (!S_ISREG(st.st_mode)) {
+    throw InputError(fmt::format("{}: is not a regular file (a device, pipe or socket); evonav reads regular files only", path));
+  }
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    throw InputError(fmt::format("{}: is {} bytes; evonav reads input files of at most {} MiB", path, st.st_size,
+                                 max_bytes >> 20));
+  }
+  std::string text;
+  text.reserve(static_cast<std::size_t>(st.st_size));
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(fmt::format("{}: cannot read ({})", path, std::strerror(errno)));
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > max_bytes) {  // grew while being read
+      throw InputError(fmt::format("{}: is over {} MiB; evonav reads input files of at most {} MiB", path,
+                                   max_bytes >> 20, max_bytes >> 20));
+    }
+  }
+  return text;
 }
 
 nlohmann::json parse_json(const std::string& text, const std::string& what) {
@@ -45,7 +78,9 @@ nlohmann::json parse_json(const std::string& text, const std::string& what) {
 }
 
 nlohmann::json read_json_file(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
+  if (!path.empty() && std::filesystem::is_directory(path)) {
+    throw InputError(fmt::format("{}: is a folder, expected a JSON file", path));
+  }
   return parse_json(read_text_file(path), path);
 }
 
@@ -53,10 +88,17 @@ void write_file_atomic(const std::string& path, const std::string& content, Dura
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, expected a file path", path));
-  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp{}", target.filename().string(), ::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw InputError(fmt::format("{}: cannot write ({})", path, std::strerror(errno)));
+  // A name of this process's own, made exclusively: whatever sits at another name (a file left by a killed
+  // process, or a link planted there) is never written through.
+  static std::atomic<unsigned> serial{0};
+  fs::path tmp;
+  int fd = -1;
+  for (int attempt = 0; fd < 0; ++attempt) {
+    tmp = target.parent_path() / fmt::format(".{}.tmp{}-{}", target.filename().string(), ::getpid(), serial++);
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && (errno != EEXIST || attempt >= 100)) {
+      throw InputError(fmt::format("{}: cannot write ({})", path, std::strerror(errno)));
+    }
   }
   const auto fail = [&](const char* what) {
     const int err = errno;
@@ -105,8 +147,34 @@ bool make_folder(const std::string& path) {
   return true;
 }
 
+void make_own_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(path, ec))) {
+    throw InputError(fmt::format("{}: is a symbolic link (to {}); evonav makes this folder itself and does not write "
+                                 "through links in its output: remove it",
+                                 path, fs::read_symlink(path, ec).string()));
+  }
+  make_folder(path);
+}
+
+std::string first_link_below(const std::string& root, const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path at(root);
+  std::error_code ec;
+  for (const auto& part : fs::path(path).lexically_relative(root)) {
+    if (part == "." || part.empty()) continue;
+    at /= part;
+    if (fs::is_symlink(fs::symlink_status(at, ec))) return at.string();
+  }
+  return "";
+}
+
 void append_file(const std::string& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == ELOOP) {
+    throw InputError(fmt::format("{}: is a symbolic link; evonav writes its own files, not through links", path));
+  }
   if (fd < 0) throw InputError(fmt::format("{}: cannot write ({})", path, std::strerror(errno)));
   std::size_t done = 0;
   while (done < text.size()) {

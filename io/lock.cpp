@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <sys/file.h>
+#include <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -17,13 +18,20 @@ namespace evonav::io {
 
 namespace {
 
-std::string read_fd(int fd) {
-  std::string text;
-  char buf[64];
-  ssize_t n;
-  while ((n = ::pread(fd, buf, sizeof buf, static_cast<off_t>(text.size()))) > 0) text.append(buf, static_cast<std::size_t>(n));
+// The pid a lock file holds: its first few bytes, if they are a number; "" otherwise (a file that is not
+// evonav's is never echoed).
+std::string read_pid(int fd) {
+  char buf[24];
+  const ssize_t n = ::pread(fd, buf, sizeof buf, 0);
+  std::string text(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  if (text.empty() || text.size() > 10 || text.find_first_not_of("0123456789") != std::string::npos) return "";
   return text;
+}
+
+bool process_alive(const std::string& pid) {
+  const long p = std::stol(pid);
+  return p > 0 && p <= 4194304 && (::kill(static_cast<pid_t>(p), 0) == 0 || errno == EPERM);
 }
 
 }  // namespace
@@ -40,11 +48,23 @@ FolderLock::FolderLock(const std::string& folder)
     throw InputError(fmt::format("{}: {} ({})", path_, what, std::strerror(err)));
   };
   for (;;) {
-    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // Never through a link: a planted .lock link would make evonav write its pid into the link's target.
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+    if (fd_ < 0 && errno == ELOOP) {
+      throw InputError(fmt::format("{}: is a symbolic link; evonav's lock files are regular files it makes itself: "
+                                   "remove it",
+                                   path_));
+    }
     if (fd_ < 0) fail("cannot create the lock file");
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(fmt::format("{}: is not a regular file; evonav's lock files are regular files: remove it", path_));
+    }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno != EWOULDBLOCK) fail("cannot lock");
-      const std::string holder = read_fd(fd_);
+      const std::string holder = read_pid(fd_);
       ::close(fd_);
       fd_ = -1;
       throw InputError(fmt::format("{}: in use by another evonav process ({}); wait for it to end or stop it, then "
@@ -59,8 +79,14 @@ FolderLock::FolderLock(const std::string& folder)
     }
     ::close(fd_);
   }
-  const std::string previous = read_fd(fd_);
-  if (!previous.empty()) note_ = fmt::format("took over {} left by pid {}, which has ended", path_, previous);
+  const std::string previous = read_pid(fd_);
+  if (!previous.empty()) {
+    note_ = process_alive(previous)
+                ? fmt::format("took over {} left by pid {}, which is running but does not hold the lock (the file was "
+                              "left behind or copied)",
+                              path_, previous)
+                : fmt::format("took over {} left by pid {}, which has ended", path_, previous);
+  }
   const std::string pid = fmt::format("{}\n", ::getpid());
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
     ::unlink(path_.c_str());

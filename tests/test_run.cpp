@@ -343,10 +343,50 @@ TEST(Run, AFinishedRunOfAnEarlierVersionIsCheckedForItsFilesAndRows) {
   const auto d = fresh_dir("legacy_finished");
   ASSERT_TRUE(start_run(d, small()));
   fs::remove(d + "/manifest.json");
+  auto cp = io::read_json_file(d + "/checkpoint.json");
+  for (auto& [name, record] : cp["files"].items()) record = record["size"];
+  io::write_file_atomic(d + "/checkpoint.json", cp.dump() + "\n");
   EXPECT_TRUE(resume_run(d));
   const auto summary = d + "/summary.csv";
   const std::string good = slurp(summary);
   io::write_file_atomic(summary, good.substr(0, good.rfind('\n', good.size() - 2) + 1));  // the last row cut off
   EXPECT_EQ(input_error([&] { resume_run(d); }),
-            summary + ": holds 7 generation rows, the run has 8; remove the run folder to recompute it");
+            summary + ": does not match the run's final checkpoint (size " + std::to_string(good.rfind('\n', good.size() - 2) + 1) +
+                ", expected " + std::to_string(good.size()) + "); remove the run folder to recompute it");
+}
+
+TEST(Run, ARemovedManifestDoesNotSwitchVerificationOff) {
+  // A folder of this version without its manifest: the final checkpoint's SHA-256s of the CSV files still hold,
+  // and the manifest itself is missed.
+  const auto d = fresh_dir("manifest_removed");
+  ASSERT_TRUE(start_run(d, small()));
+  fs::remove(d + "/manifest.json");
+  const auto summary = d + "/summary.csv";
+  std::string text = slurp(summary);
+  text[text.size() - 3] = text[text.size() - 3] == '1' ? '2' : '1';  // same size, other content
+  io::write_file_atomic(summary, text);
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
+            summary + ": does not match the run's final checkpoint (size " + std::to_string(text.size()) + ", expected " +
+                std::to_string(text.size()) + ", and its recorded SHA-256); remove the run folder to recompute it");
+}
+
+TEST(Run, ARemovedManifestOfAnIntactRunIsNamed) {
+  const auto d = fresh_dir("manifest_removed_intact");
+  ASSERT_TRUE(start_run(d, small()));
+  fs::remove(d + "/manifest.json");
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
+            d + "/manifest.json: missing, but the run's checkpoint is of a version that writes one; remove the run folder "
+                "to recompute it");
+}
+
+TEST(Run, ACompleteFlagOrCheckpointOfTheWrongTypeIsNamed) {
+  const auto d = fresh_dir("complete_type");
+  ASSERT_TRUE(start_run(d, small()));
+  auto cp = io::read_json_file(d + "/checkpoint.json");
+  cp["complete"] = 1;
+  io::write_file_atomic(d + "/checkpoint.json", cp.dump() + "\n");
+  EXPECT_EQ(input_error([&] { run_complete(d); }), d + "/checkpoint.json: complete: expected true or false, got 1");
+  EXPECT_EQ(input_error([&] { resume_run(d); }), d + "/checkpoint.json: complete: expected true or false, got 1");
+  io::write_file_atomic(d + "/checkpoint.json", "[]\n");
+  EXPECT_EQ(input_error([&] { run_complete(d); }), d + "/checkpoint.json: (top level): expected an object, got array");
 }

@@ -112,7 +112,7 @@ void* open_mpi_library() {
 std::string build_identity() {
   std::string binary = "unknown";
   try {
-    binary = io::sha256_hex(io::read_text_file("/proc/self/exe")).substr(0, 16);
+    binary = io::sha256_hex(io::read_text_file("/proc/self/exe", io::kAnySize)).substr(0, 16);
   } catch (const io::InputError&) {
   }
   return fmt::format("evonav {}, binary sha256 {}, glibc {}", EVONAV_VERSION, binary, gnu_get_libc_version());

@@ -56,6 +56,7 @@ study::ExperimentConfig experiment_config(const Args& a) {
   if (a.seed) c.seed = *a.seed;
   if (a.adaptation_runs >= 0) c.adaptation_runs = a.adaptation_runs;
   evolution::validate(c.run, "experiment run template");
+  study::validate(c, a.config.empty() ? "experiment" : a.config);
   return c;
 }
 

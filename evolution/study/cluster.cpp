@@ -163,7 +163,7 @@ std::map<std::string, std::string> folder_files(const std::string& dir) {
   if (!fs::is_directory(dir)) return files;
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto name = e.path().filename().string();
-    if (e.is_regular_file() && name != ".lock") files[name] = io::read_text_file(e.path().string());
+    if (e.is_regular_file() && name != ".lock") files[name] = io::read_text_file(e.path().string(), io::kAnySize);
   }
   return files;
 }
@@ -228,10 +228,13 @@ std::string compute_unit(const Transport& t, const std::string& message, const s
 UnitResult read_result(const std::string& message) {
   UnitResult out;
   out.files = unpack_files(message);
-  const auto head = io::parse_json(out.files.at("@result"), "unit result");
-  out.files.erase("@result");
-  out.complete = head.value("complete", false);
-  out.error = head.value("error", "");
+  const auto found = out.files.find("@result");
+  if (found == out.files.end()) throw InputError("a unit result between the job's processes has no @result part");
+  const auto head = io::parse_json(found->second, "unit result");
+  out.files.erase(found);
+  const io::JsonFields f(head, "unit result");
+  out.complete = f.boolean_or("complete", false);
+  out.error = f.string_or("error", "");
   return out;
 }
 
@@ -506,9 +509,10 @@ int serve_units(Transport& t, const std::string& identity, const std::function<b
     if (m.tag == kTrialJob) {
       trial_job = trial_job_of(m.bytes);
     } else if (m.tag == kTrialBlock) {
-      const auto b = io::parse_json(m.bytes, "trial block");
       nlohmann::json answer;
       try {
+        if (!trial_job) throw InputError(fmt::format("rank {}: a trial block arrived before its trial job", t.rank()));
+        const auto b = io::parse_json(m.bytes, "trial block");
         TrialOptions o = trial_job->options;
         o.first = b.at("first").get<std::size_t>();
         o.count = b.at("count").get<std::size_t>();

@@ -12,11 +12,13 @@
 #include "io/number.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -159,6 +161,46 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   return c;
 }
 
+namespace {
+
+template <class T, class Name>
+void refuse_repeats(const std::vector<T>& values, Name name, const std::string& where, const char* field) {
+  std::set<std::string> seen;
+  for (const auto& v : values) {
+    if (!seen.insert(name(v)).second) {
+      throw InputError(fmt::format("{}: {}: '{}' is listed twice (each may appear once)", where, field, name(v)));
+    }
+  }
+}
+
+}  // namespace
+
+void validate(const ExperimentConfig& c, const std::string& where) {
+  const auto self = [](const std::string& s) { return s; };
+  const auto mode = [](Mode m) { return to_string(m); };
+  if (c.controllers.empty()) throw InputError(fmt::format("{}: controllers: expected at least one controller kind", where));
+  if (c.modes.empty()) throw InputError(fmt::format("{}: modes: expected at least one mode", where));
+  refuse_repeats(c.controllers, self, where, "controllers");
+  refuse_repeats(c.modes, mode, where, "modes");
+  refuse_repeats(c.adaptation_modes, mode, where, "adaptation_modes");
+  if (c.adaptation_runs == 0) return;
+  const auto listed = [&](const std::string& k) {
+    return std::find(c.controllers.begin(), c.controllers.end(), k) != c.controllers.end();
+  };
+  if (!listed(c.adaptation_controller)) {
+    throw InputError(fmt::format("{}: adaptation_controller: '{}' is not among the trained controllers ({}); the "
+                                 "adaptation study starts from its training populations (or set adaptation_runs 0)",
+                                 where, c.adaptation_controller, fmt::join(c.controllers, ", ")));
+  }
+  for (Mode m : c.adaptation_modes) {
+    if (std::find(c.modes.begin(), c.modes.end(), m) == c.modes.end()) {
+      throw InputError(fmt::format("{}: adaptation_modes: '{}' is not among the trained modes; the adaptation study "
+                                   "starts from the training populations of {} (or set adaptation_runs 0)",
+                                   where, to_string(m), case_name(c.adaptation_controller, m)));
+    }
+  }
+}
+
 std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& out) {
   std::vector<RunRef> refs;
   for (const auto& k : c.controllers) {
@@ -263,18 +305,50 @@ bool run_one(const RunRef& r, const RunHooks& hooks) {
   return has_run(r.dir) ? resume_run(r.dir, hooks) : start_run(r.dir, r.config, hooks);
 }
 
+void check_run_folder(const RunRef& r, const std::string& linked_runs) {
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(r.dir, ec))) {
+    const std::string to = fs::read_symlink(r.dir, ec).string();
+    if (linked_runs.empty()) {
+      throw InputError(fmt::format("{}: is a symbolic link (to {}), which evonav does not make here; remove it to "
+                                   "compute the run in its own folder",
+                                   r.dir, to));
+    }
+    const std::string expected = (fs::path(linked_runs) / evolution::config_hash(r.config)).string();
+    if (fs::is_symlink(fs::symlink_status(expected, ec)) || !fs::exists(expected, ec) ||
+        !fs::equivalent(r.dir, expected, ec)) {
+      throw InputError(fmt::format("{}: links to {}, but its run is {}; remove the link to make it again", r.dir, to,
+                                   expected));
+    }
+  }
+  if (!has_run(r.dir)) return;
+  const EvolutionConfig stored = load_run_config(r.dir);
+  const std::string have = evolution::config_hash(stored), want = evolution::config_hash(r.config);
+  if (have != want) {
+    throw InputError(fmt::format("{}: holds a run of seed {} (config hash {}), but {} #{} is the run of seed {} "
+                                 "(config hash {}); remove the folder to compute the run asked for",
+                                 r.dir, stored.seed, have, r.case_name, r.index, r.config.seed, want));
+  }
+}
+
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
+  for (const auto& r : refs) check_run_folder(r, hooks.linked_runs);
   if (hooks.run_units) {
     ExperimentHooks local = hooks;
     local.run_units = nullptr;
     return hooks.run_units(refs, stage, local);
   }
-  std::atomic<bool> stopped{false};
+  // An error in one run stops the others at their next generation (with a checkpoint, not complete) and no new
+  // run starts; the first error is rethrown once every run has stopped. It must not leave the parallel loop as an
+  // exception: TBB would cancel the loop's context, and with it work the other runs are doing.
+  std::atomic<bool> stopped{false}, failed{false};
+  std::exception_ptr error;
   std::mutex mu;
   RunTally tally(hooks, stage, static_cast<int>(refs.size()));
+  const auto should_stop = [&] { return failed || (hooks.should_stop && hooks.should_stop()); };
   tbb::parallel_for(std::size_t{0}, refs.size(), std::size_t{1}, [&](std::size_t i) {
     const auto& r = refs[i];
-    if (stopped || (hooks.should_stop && hooks.should_stop())) {
+    if (stopped || should_stop()) {
       stopped = true;
       return;
     }
@@ -283,18 +357,26 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
       tally.started(r);
     }
     RunHooks rh;
-    rh.should_stop = hooks.should_stop;
+    rh.should_stop = should_stop;
     rh.log_evaluations = hooks.log_evaluations;
     rh.on_generation = [&](const Evolution&, const Summary&) {
       std::lock_guard lock(mu);
       tally.report();
     };
-    const bool before = run_complete(r.dir);
-    const bool complete = run_one(r, rh);
-    if (!complete) stopped = true;
-    std::lock_guard lock(mu);
-    tally.finished(r, complete, before);
+    try {
+      const bool before = run_complete(r.dir);
+      const bool complete = run_one(r, rh);
+      if (!complete) stopped = true;
+      std::lock_guard lock(mu);
+      tally.finished(r, complete, before);
+    } catch (...) {
+      std::lock_guard lock(mu);
+      if (!error) error = std::current_exception();
+      failed = stopped = true;
+      tally.finished(r, false, false);
+    }
   });
+  if (error) std::rethrow_exception(error);
   return !stopped;
 }
 
@@ -319,24 +401,29 @@ std::string runs_index(const ExperimentConfig& c, const std::string& out) {
   return csv;
 }
 
+void check_experiment_folder(const ExperimentConfig& c, const std::string& out) {
+  validate(c, out);
+  const auto path = (fs::path(out) / "experiment.json").string();
+  if (!fs::exists(path)) return;
+  // Read through the parser, so a file of an earlier version (without the fields added since) compares equal
+  // when it holds the same settings.
+  const ExperimentConfig stored = experiment_from_json(io::read_json_file(path), path, ExperimentConfig{});
+  if (to_json(stored) != to_json(c)) {
+    throw InputError(fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
+                                 "or choose another --out",
+                                 out));
+  }
+}
+
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks) {
+  check_experiment_folder(c, out);
+  const auto refs = training_runs(c, out);
+  for (const auto& r : refs) check_run_folder(r, hooks.linked_runs);
   io::make_folder(out);
   const auto path = (fs::path(out) / "experiment.json").string();
-  const std::string text = to_json(c).dump(2) + "\n";
-  if (fs::exists(path)) {
-    // Read through the parser, so a file of an earlier version (without the fields added since) compares equal
-    // when it holds the same settings.
-    const ExperimentConfig stored = experiment_from_json(io::read_json_file(path), path, ExperimentConfig{});
-    if (to_json(stored) != nlohmann::json::parse(text)) {
-      throw InputError(fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
-                                   "or choose another --out",
-                                   out));
-    }
-  } else {
-    io::write_file_atomic(path, text);
-  }
+  if (!fs::exists(path)) io::write_file_atomic(path, to_json(c).dump(2) + "\n");
   io::write_file_atomic((fs::path(out) / "runs.csv").string(), runs_index(c, out));
-  if (!run_runs(training_runs(c, out), "training", hooks)) return false;
+  if (!run_runs(refs, "training", hooks)) return false;
   return run_runs(adaptation_runs(c, out), "adaptation", hooks);
 }
 

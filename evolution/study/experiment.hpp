@@ -53,6 +53,12 @@ ExperimentConfig experiment_preset(const std::string& name);
 nlohmann::json to_json(const ExperimentConfig& c);
 // Fields present in `j` override `base`.
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig base);
+// Throws InputError naming `where` and the field: no controllers or modes, a controller or mode listed twice, or an
+// adaptation study (adaptation_runs > 0) whose controller or modes are not trained. run_experiment calls it before
+// it writes anything.
+void validate(const ExperimentConfig& c, const std::string& where);
+// Throws InputError when `out` holds an experiment.json of other settings than `c` (or `c` is invalid).
+void check_experiment_folder(const ExperimentConfig& c, const std::string& out);
 
 struct RunRef {
   std::string case_name;
@@ -75,6 +81,9 @@ struct ExperimentHooks {
   std::function<void(const ExperimentProgress&)> on_progress;  // after every generation of any run
   std::function<bool()> should_stop;
   bool log_evaluations = true;  // RunHooks::log_evaluations of every run
+  // The folder whose entries a run folder may be a symbolic link to, the entry named by the run's config hash (a
+  // study's variants link their runs into its runs/). Empty: a run folder that is a link is refused.
+  std::string linked_runs;
   // Another scheduler for the runs (study/cluster.hpp: across the processes of an MPI job); empty: this process's
   // threads. It gets these hooks without itself.
   std::function<bool(const std::vector<RunRef>&, const std::string& stage, const ExperimentHooks&)> run_units;
@@ -100,10 +109,15 @@ class RunTally {
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.
-// A finished run is verified against its manifest (evolution::resume_run).
+// A finished run is verified against its manifest (evolution::resume_run). Before any run starts, every existing
+// run folder is checked to hold the run asked for (check_run_folder). An error in one run stops the others at
+// their next generation, with a checkpoint and not complete, and is then rethrown.
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks);
 // OUT/runs.csv of an experiment: every run with its seed and folder.
 std::string runs_index(const ExperimentConfig& c, const std::string& out);
+// Throws InputError unless `r.dir` is missing or holds the run `r` asks for (the same config hash, seed included),
+// and is a folder of its own or a link into `linked_runs` (ExperimentHooks::linked_runs) to the entry of that hash.
+void check_run_folder(const RunRef& r, const std::string& linked_runs);
 // One run: started, or continued (verified if finished) when `dir` holds it; true when it is complete.
 bool run_one(const RunRef& r, const evolution::RunHooks& hooks);
 

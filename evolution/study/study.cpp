@@ -87,6 +87,9 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
       patch.merge_patch(o);
     }
     if (v.has("training_maze")) {
+      if (patch.contains("run") && !patch["run"].is_object()) {
+        v.fail("override", fmt::format("run: expected an object, got {}", io::preview(patch["run"])));
+      }
       patch["run"]["maze_file"] = v.string("training_maze");
       patch["run"].erase("maze");
     }
@@ -99,6 +102,7 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
     sv.config.runs = p.runs;
     sv.config.seed = p.seed;
     if (!p.adaptation) sv.config.adaptation_runs = 0;
+    validate(sv.config, fmt::format("{}: variants[{}] ({})", file, i, sv.label));
     evolution::validate(sv.config.run, fmt::format("{}: variants[{}] ({}): run", file, i, sv.label));
     p.variants.push_back(std::move(sv));
   }
@@ -153,31 +157,61 @@ StudyEstimate estimate_study(const StudyPlan& p, const std::string& dir) {
   return e;
 }
 
+namespace {
+
+// The link a variant's training run folder is (into the study's runs/), relative to the folder it is in.
+fs::path run_link_target(const std::string& dir, const RunRef& r) {
+  return fs::relative(run_store(dir, r.config), fs::path(r.dir).parent_path());
+}
+
+// Throws InputError when the folder of variant `v` holds what another plan made: a run link to another run, a
+// file or folder where the link goes, or an experiment of other settings.
+void check_variant_folder(const StudyVariant& v, const std::string& dir) {
+  const auto vdir = variant_dir(dir, v.label);
+  for (const auto& r : training_runs(v.config, vdir)) {
+    const fs::path link(r.dir);
+    const fs::path target = run_link_target(dir, r);
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(link, ec))) {
+      if (fs::read_symlink(link, ec) == target) continue;
+      throw InputError(fmt::format("{}: links to {}, but the plan's variant '{}' needs {}; the variant's settings "
+                                   "changed: choose another label or remove {}",
+                                   r.dir, fs::read_symlink(link, ec).string(), v.label, target.string(), vdir));
+    }
+    if (fs::exists(fs::symlink_status(link, ec))) {
+      throw InputError(fmt::format("{}: exists and is not a link into {}/runs", r.dir, dir));
+    }
+  }
+  check_experiment_folder(v.config, vdir);
+}
+
+}  // namespace
+
 bool run_study(const StudyPlan& p, const std::string& dir, const ExperimentHooks& hooks) {
+  ExperimentHooks h = hooks;
+  h.log_evaluations = p.log == "full";
+  // Everything the plan finds in an existing study folder is checked before anything is written.
+  const auto runs = study_runs(p, dir);
+  for (const auto& r : runs) check_run_folder(r, "");
+  for (const auto& v : p.variants) check_variant_folder(v, dir);
   io::make_folder(dir);
   io::make_folder((fs::path(dir) / "runs").string());
   io::write_file_atomic((fs::path(dir) / "plan.json").string(), to_json(p).dump(2) + "\n");
-  ExperimentHooks h = hooks;
-  h.log_evaluations = p.log == "full";
-  if (!run_runs(study_runs(p, dir), "training", h)) return false;
+  if (!run_runs(runs, "training", h)) return false;
   for (const auto& v : p.variants) {
     const auto vdir = variant_dir(dir, v.label);
     for (const auto& r : training_runs(v.config, vdir)) {
       const fs::path link(r.dir);
-      const fs::path target = fs::relative(run_store(dir, r.config), link.parent_path());
+      std::error_code ec;
+      if (fs::is_symlink(fs::symlink_status(link, ec))) continue;  // checked above
       fs::create_directories(link.parent_path());
-      if (fs::is_symlink(link)) {
-        if (fs::read_symlink(link) == target) continue;
-        throw InputError(fmt::format("{}: links to {}, but the plan's variant '{}' needs {}; the variant's settings "
-                                     "changed: choose another label or remove {}",
-                                     r.dir, fs::read_symlink(link).string(), v.label, target.string(), vdir));
-      }
-      if (fs::exists(link)) throw InputError(fmt::format("{}: exists and is not a link into {}/runs", r.dir, dir));
-      fs::create_directory_symlink(target, link);
+      fs::create_directory_symlink(run_link_target(dir, r), link);
     }
     // The variant's own experiment: its training runs are complete (linked), so this writes experiment.json and
     // runs.csv and runs its adaptation study, if any.
-    if (!run_experiment(v.config, vdir, h)) return false;
+    ExperimentHooks vh = h;
+    vh.linked_runs = (fs::path(dir) / "runs").string();
+    if (!run_experiment(v.config, vdir, vh)) return false;
   }
   return true;
 }
