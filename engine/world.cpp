@@ -363,6 +363,13 @@ double World::clearance_within(mazes::Vec2 p, double reach) const {
 }
 
 void World::place(const Pose& pose) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading)) {
+    throw std::invalid_argument(fmt::format("pose ({}, {}, {} rad) is not finite", pose.x, pose.y, pose.heading));
+  }
+  if (pose.x < 0.0 || pose.x > maze_.width || pose.y < 0.0 || pose.y > maze_.height) {
+    throw std::invalid_argument(fmt::format("pose ({}, {}) lies outside the maze (x in 0..{}, y in 0..{} cm)", pose.x,
+                                            pose.y, maze_.width, maze_.height));
+  }
   const double c = clearance_within(pose.position(), spec_.radius);
   if (c <= spec_.radius) {
     throw std::invalid_argument(fmt::format("pose ({}, {}) puts the robot disc {} a wall or obstacle (clearance {:.4g} "
@@ -380,7 +387,7 @@ void World::place(const Pose& pose) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_units(pose.position());
-  def.angle = static_cast<float>(pose.heading);
+  def.angle = static_cast<float>(wrap_angle(pose.heading));  // in double first: 1e41 rad is no float
   def.allowSleep = false;
   robot_ = world_->CreateBody(&def);
   b2CircleShape disc;

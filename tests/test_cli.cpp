@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"pose_nan", "sense --maze " + kTraining + " --pose nan,30,0", "not a finite number"},
         BadCall{"pose_inf", "sense --maze " + kTraining + " --pose 50,inf,0", "not a finite number"},
         BadCall{"pose_in_wall", "sense --maze " + kTraining + " --pose 45,20,0", "overlaps or touches"},
-        BadCall{"pose_outside", "sense --maze " + kTraining + " --pose 150,20,0", "lies inside"},
+        BadCall{"pose_outside", "sense --maze " + kTraining + " --pose 150,20,0", "lies outside maze 'training' (allowed: x in 0..100"},
         BadCall{"consumed_bad", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 1,x", "not a non-negative"},
         BadCall{"consumed_range", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 13", "targets 0..12"},
         BadCall{"missing_maze", "sense --maze /nonexistent.json --pose 50,30,0", "/nonexistent.json: cannot open"},

@@ -34,5 +34,5 @@ TEST(Csv, DamageIsNamedByFileLineAndColumn) {
             "S.csv:3: the last line is cut short (no newline at its end); the file is damaged");
   EXPECT_EQ(input_error([] { CsvTable("", "S.csv"); }), "S.csv:1:1: empty file, expected a header line");
   EXPECT_EQ(input_error([] { CsvTable("a,b\n", "S.csv").column("c"); }), "S.csv:1: no column 'c' (header: a,b)");
-  EXPECT_EQ(input_error([] { evonav::io::read_csv("/nonexistent/S.csv"); }), "/nonexistent/S.csv: cannot open file for reading");
+  EXPECT_EQ(input_error([] { evonav::io::read_csv("/nonexistent/S.csv"); }), "/nonexistent/S.csv: cannot open file for reading (No such file or directory)");
 }

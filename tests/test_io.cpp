@@ -68,7 +68,7 @@ TEST(Io, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
   EXPECT_EQ(input_error([&] { io::write_file_atomic((dir / "missing" / "b.txt").string(), "x"); }),
             (dir / "missing" / "b.txt").string() + ": cannot write (No such file or directory)");
   EXPECT_EQ(input_error([&] { io::read_text_file((dir / "none").string()); }),
-            (dir / "none").string() + ": cannot open file for reading");
+            (dir / "none").string() + ": cannot open file for reading (No such file or directory)");
   EXPECT_EQ(input_error([&] { io::read_json_file(dir.string()); }), dir.string() + ": is a folder, expected a JSON file");
   fs::remove_all(dir);
 }

@@ -52,7 +52,12 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
 
 engine::Pose parse_pose(const std::string& text, const std::string& what) {
   const auto v = parse_numbers(text, what + " (X,Y,HEADING_DEG)", 3);
-  return {v[0], v[1], v[2] * std::numbers::pi / 180.0};
+  const double heading = v[2] * std::numbers::pi / 180.0;
+  if (!std::isfinite(heading)) {
+    throw InputError(fmt::format("{} '{}': heading {} degrees is too large (allowed: |heading| < 1e300 degrees)", what,
+                                 text, v[2]));
+  }
+  return {v[0], v[1], heading};
 }
 
 std::vector<int> parse_indices(const std::string& text, const std::string& what) {
@@ -90,6 +95,10 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
     return {s.position.x, s.position.y, s.heading};
   }
   const engine::Pose p = parse_pose(pose_text, "--pose");
+  if (p.x < 0.0 || p.x > maze.width || p.y < 0.0 || p.y > maze.height) {
+    throw InputError(fmt::format("--pose {}: lies outside maze '{}' (allowed: x in 0..{}, y in 0..{} cm)", pose_text,
+                                 maze.name, maze.width, maze.height));
+  }
   const double c = mazes::clearance(maze, p.position());
   if (c <= robot.radius) {
     throw InputError(fmt::format("--pose {}: the robot disc (radius {} cm) {} a wall or obstacle of maze '{}' "

@@ -7,6 +7,7 @@
 #include "tools/cli_common.hpp"
 #include "tools/cluster.hpp"
 #include "tools/renderer.hpp"
+#include "io/files.hpp"
 
 #include <fmt/format.h>
 
@@ -96,7 +97,7 @@ int run(const Args& a) {
   fs::create_directories(a.out);
   const auto rows = study::reach_summary(genomes, mazes, trials);
   if (a.figures) {
-    fs::create_directories(fs::path(a.out) / "figures");
+    io::make_own_folder((fs::path(a.out) / "figures").string());
     for (std::size_t i = 0; i < trials.size(); ++i) {
       if (stop_signal() != 0) {
         std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";

@@ -7,6 +7,7 @@
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/renderer.hpp"
+#include "io/files.hpp"
 
 #include <fmt/format.h>
 
@@ -56,7 +57,7 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
     fo.title = pf.title;
     fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
                              p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
-    fs::create_directories(fs::path(out) / "figures");
+    io::make_own_folder((fs::path(out) / "figures").string());
     draw_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
     figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
   }
@@ -65,7 +66,7 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
 void draw_charts(const study::ExperimentConfig& c, const std::string& out, bool gnuplot,
                  std::vector<study::ReportFigure>& figures, const Each& each) {
   const fs::path dir = fs::path(out) / "figures";
-  fs::create_directories(dir);
+  io::make_own_folder(dir.string());
   const auto has_series = [&](const std::string& name) { return fs::exists(fs::path(out) / "series" / name); };
   const auto plans = study::chart_plan(c, has_series);
   for (std::size_t i = 0; i < plans.size(); ++i) {

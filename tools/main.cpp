@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 namespace {
@@ -62,6 +63,22 @@ int run_command(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "evonav: " << e.what() << "\nRun 'evonav --help' (or 'evonav COMMAND --help') for the options.\n";
     return 2;
+  } catch (const InputError& e) {
+    std::cerr << "evonav: " << e.what() << "\n";
+    return 2;
+  }
+  // An option given an empty value ('--maze ""') is named here, not later as a file without a name.
+  const std::function<void(const CLI::App*)> refuse_empty = [&](const CLI::App* sub) {
+    for (const auto* opt : sub->get_options()) {
+      if (opt->get_type_size() == 0) continue;  // a flag
+      for (const auto& r : opt->results()) {
+        if (r.empty()) throw InputError(fmt::format("{} '': empty; expected: {}", opt->get_name(), opt->get_description()));
+      }
+    }
+    for (const auto* child : sub->get_subcommands()) refuse_empty(child);
+  };
+  try {
+    refuse_empty(&app);
   } catch (const InputError& e) {
     std::cerr << "evonav: " << e.what() << "\n";
     return 2;

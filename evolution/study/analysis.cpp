@@ -26,7 +26,7 @@ namespace {
 const char* metric_of(Mode m) { return m == Mode::soop_f1 ? "best_f1" : (m == Mode::soop_f2 ? "best_f2" : "s_measure"); }
 
 void write(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
+  io::make_own_folder(fs::path(path).parent_path().string());
   io::write_file_atomic(path, text);
 }
 
@@ -35,7 +35,7 @@ void write_series(const std::string& out, const std::string& name, const std::st
 }
 
 std::string save(const std::string& out, const std::string& rel, const Genome& g) {
-  fs::create_directories((fs::path(out) / rel).parent_path());
+  io::make_own_folder((fs::path(out) / rel).parent_path().string());
   save_genome((fs::path(out) / rel).string(), g);
   return rel;
 }

@@ -305,7 +305,12 @@ bool run_one(const RunRef& r, const RunHooks& hooks) {
   return has_run(r.dir) ? resume_run(r.dir, hooks) : start_run(r.dir, r.config, hooks);
 }
 
-void check_run_folder(const RunRef& r, const std::string& linked_runs) {
+void check_run_folder(const RunRef& r, const std::string& linked_runs, const std::string& root) {
+  if (const auto link = io::first_link_below(root, fs::path(r.dir).parent_path().string()); !link.empty()) {
+    throw InputError(fmt::format("{}: is a symbolic link; evonav makes this folder itself and does not write through "
+                                 "links in {}: remove it",
+                                 link, root));
+  }
   std::error_code ec;
   if (fs::is_symlink(fs::symlink_status(r.dir, ec))) {
     const std::string to = fs::read_symlink(r.dir, ec).string();
@@ -332,7 +337,6 @@ void check_run_folder(const RunRef& r, const std::string& linked_runs) {
 }
 
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
-  for (const auto& r : refs) check_run_folder(r, hooks.linked_runs);
   if (hooks.run_units) {
     ExperimentHooks local = hooks;
     local.run_units = nullptr;
@@ -418,13 +422,15 @@ void check_experiment_folder(const ExperimentConfig& c, const std::string& out) 
 bool run_experiment(const ExperimentConfig& c, const std::string& out, const ExperimentHooks& hooks) {
   check_experiment_folder(c, out);
   const auto refs = training_runs(c, out);
-  for (const auto& r : refs) check_run_folder(r, hooks.linked_runs);
+  for (const auto& r : refs) check_run_folder(r, hooks.linked_runs, out);
   io::make_folder(out);
   const auto path = (fs::path(out) / "experiment.json").string();
   if (!fs::exists(path)) io::write_file_atomic(path, to_json(c).dump(2) + "\n");
   io::write_file_atomic((fs::path(out) / "runs.csv").string(), runs_index(c, out));
   if (!run_runs(refs, "training", hooks)) return false;
-  return run_runs(adaptation_runs(c, out), "adaptation", hooks);
+  const auto adaptation = adaptation_runs(c, out);
+  for (const auto& r : adaptation) check_run_folder(r, "", out);
+  return run_runs(adaptation, "adaptation", hooks);
 }
 
 std::map<std::string, std::vector<double>> read_summary(const std::string& dir) {

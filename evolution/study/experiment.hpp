@@ -109,15 +109,16 @@ class RunTally {
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.
-// A finished run is verified against its manifest (evolution::resume_run). Before any run starts, every existing
-// run folder is checked to hold the run asked for (check_run_folder). An error in one run stops the others at
-// their next generation, with a checkpoint and not complete, and is then rethrown.
+// A finished run is verified against its manifest (evolution::resume_run); the callers check the folders first
+// (check_run_folder). An error in one run stops the others at their next generation, with a checkpoint and not
+// complete, and is then rethrown.
 bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks);
 // OUT/runs.csv of an experiment: every run with its seed and folder.
 std::string runs_index(const ExperimentConfig& c, const std::string& out);
 // Throws InputError unless `r.dir` is missing or holds the run `r` asks for (the same config hash, seed included),
 // and is a folder of its own or a link into `linked_runs` (ExperimentHooks::linked_runs) to the entry of that hash.
-void check_run_folder(const RunRef& r, const std::string& linked_runs);
+// No folder between `root` (the experiment or study folder) and `r.dir` may be a link.
+void check_run_folder(const RunRef& r, const std::string& linked_runs, const std::string& root);
 // One run: started, or continued (verified if finished) when `dir` holds it; true when it is complete.
 bool run_one(const RunRef& r, const evolution::RunHooks& hooks);
 

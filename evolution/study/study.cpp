@@ -192,7 +192,7 @@ bool run_study(const StudyPlan& p, const std::string& dir, const ExperimentHooks
   h.log_evaluations = p.log == "full";
   // Everything the plan finds in an existing study folder is checked before anything is written.
   const auto runs = study_runs(p, dir);
-  for (const auto& r : runs) check_run_folder(r, "");
+  for (const auto& r : runs) check_run_folder(r, "", dir);
   for (const auto& v : p.variants) check_variant_folder(v, dir);
   io::make_folder(dir);
   io::make_folder((fs::path(dir) / "runs").string());
