@@ -149,7 +149,8 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
   EpisodeResult result;
   result.start = world.pose();
   if (options.record) {
-    result.trajectory.reserve(options.max_steps + 1);
+    // Reserved for a typical episode, not the budget: a budget of 10^8 steps must not claim gigabytes up front.
+    result.trajectory.reserve(static_cast<std::size_t>(std::min(options.max_steps, 4096)) + 1);
     StepRecord first;
     first.pose = result.start;
     result.trajectory.push_back(first);

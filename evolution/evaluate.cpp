@@ -47,15 +47,10 @@ Clustering clustering_of(const engine::ClusterStats& s) {
   return c;
 }
 
-namespace {
-
-// The step offset of an Interact #a (A23): the life's count with `lifetime`, 0 with `episode`.
 int learning_offset(const controllers::ControllerParams& p, long long lived) {
   if (p.alpha_schedule != controllers::AlphaSchedule::lifetime) return 0;
   return static_cast<int>(std::min<long long>(lived, 1'000'000'000));
 }
-
-}  // namespace
 
 Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                                const EvalRequest& request) const {

@@ -90,6 +90,10 @@ class EvaluationBatch {
 
 engine::Pose start_pose(const mazes::Maze& maze, int start);
 
+// The step offset of an Interact #a (A23): the life's count of learning steps with the `lifetime` schedule (capped at
+// 10^9), 0 with `episode`.
+int learning_offset(const controllers::ControllerParams& p, long long lived);
+
 struct Genome;
 // Whether a genome's recorded objectives came from an episode after learning from its stored genes: true for a
 // learning kind without Lamarckian write-back (A12). A Lamarckian genome already holds the weights learnt in

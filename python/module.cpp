@@ -7,6 +7,7 @@
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
+#include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "io/files.hpp"
@@ -57,15 +58,32 @@ py::array_t<double> vector_array(const double* begin, std::size_t n) {
   return a;
 }
 
-engine::RobotSpec robot_from(const py::object& spec) {
-  if (spec.is_none()) return {};
+struct Robot {
+  engine::RobotSpec spec;
+};
+
+// A robot given as None (`fallback`), an evonav.Robot, a spec file's path or a dict of spec fields.
+engine::RobotSpec robot_from(const py::object& spec, const engine::RobotSpec& fallback = {}) {
+  if (spec.is_none()) return fallback;
+  if (py::isinstance<Robot>(spec)) return spec.cast<const Robot&>().spec;
   if (py::isinstance<py::str>(spec)) return engine::load_robot_spec(spec.cast<std::string>());
   return engine::parse_robot_spec(to_json_value(spec), "robot spec");
 }
 
+// A number that must be finite; `what` names the argument.
+double finite(const py::handle& v, const std::string& what) {
+  const double x = v.cast<double>();
+  if (!std::isfinite(x)) throw std::invalid_argument(fmt::format("{}: {} is not a finite number", what, x));
+  return x;
+}
+
 engine::Pose pose_from(const py::sequence& p) {
   if (p.size() != 3) throw std::invalid_argument(fmt::format("pose: expected (x, y, heading_deg), got {} values", p.size()));
-  return {p[0].cast<double>(), p[1].cast<double>(), p[2].cast<double>() * kDeg};
+  const double x = finite(p[0], "pose x"), y = finite(p[1], "pose y"), h = finite(p[2], "pose heading_deg");
+  if (!std::isfinite(h * kDeg)) {
+    throw std::invalid_argument(fmt::format("pose heading_deg: {} is too large (allowed: |heading| < 1e300 degrees)", h));
+  }
+  return {x, y, h * kDeg};
 }
 
 controllers::Inputs inputs_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
@@ -74,12 +92,23 @@ controllers::Inputs inputs_from(const py::array_t<double, py::array::c_style | p
   }
   controllers::Inputs x{};
   std::copy(a.data(), a.data() + controllers::kInputs, x.begin());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) throw std::invalid_argument(fmt::format("inputs[{}]: {} is not a finite number", i, x[i]));
+  }
   return x;
 }
 
-struct Robot {
-  engine::RobotSpec spec;
-};
+// The episode budget: the CLI's range (drive --steps); None takes `fallback` (a genome's recorded max_steps).
+constexpr int kMaxSteps = 10'000'000;
+int steps_from(const py::object& steps, int fallback) {
+  if (steps.is_none()) return fallback;
+  if (!py::isinstance<py::int_>(steps) || py::isinstance<py::bool_>(steps)) {
+    throw std::invalid_argument(fmt::format("steps: expected an integer, got {}", py::repr(steps).cast<std::string>()));
+  }
+  const auto n = steps.cast<long long>();
+  if (n < 1 || n > kMaxSteps) throw std::invalid_argument(fmt::format("steps = {}: allowed 1..{}", n, kMaxSteps));
+  return static_cast<int>(n);
+}
 
 struct Genome {
   evolution::Genome g;
@@ -98,22 +127,35 @@ engine::Pose start_of(const mazes::Maze& maze, int start, const py::object& pose
   return evolution::start_pose(maze, start);
 }
 
-engine::EpisodeOptions options_from(int steps, const py::object& options) {
-  engine::EpisodeOptions o;
-  o.max_steps = steps;
+// The world a genome runs in, as `evonav drive` and `test` choose it: the robot and episode readings the genome
+// records (its `environment`), unless the caller gives a robot; without a record, SPEC's robot and readings.
+struct Setting {
+  engine::RobotSpec robot;
+  engine::EpisodeOptions options;
+};
+Setting setting_of(const evolution::Genome* g, const py::object& robot) {
+  const auto* env = g && g->environment ? &*g->environment : nullptr;
+  Setting s;
+  s.robot = robot_from(robot, env ? env->robot : engine::RobotSpec{});
+  if (env) s.options = evolution::episode_options(*env);
+  return s;
+}
+
+// `base` with the caller's steps and options (stop_on_touch, target_score, on_contact) over it.
+engine::EpisodeOptions options_from(engine::EpisodeOptions o, const py::object& steps, const py::object& options) {
+  o.max_steps = steps_from(steps, o.max_steps);
   if (!options.is_none()) {
     const auto j = to_json_value(options);
     const io::JsonFields f(j, "options");
     f.only({"stop_on_touch", "target_score", "on_contact"});
-    o.stop_on_touch = f.boolean_or("stop_on_touch", false);
+    o.stop_on_touch = f.boolean_or("stop_on_touch", o.stop_on_touch);
     o.target_score = f.number_or("target_score", o.target_score, 0.0, 1e9);
     try {
-      o.on_contact = engine::on_contact_from_string(f.string_or("on_contact", "end"));
+      o.on_contact = engine::on_contact_from_string(f.string_or("on_contact", engine::to_string(o.on_contact)));
     } catch (const std::invalid_argument& e) {
       f.fail("on_contact", e.what());
     }
   }
-  if (steps < 1) throw std::invalid_argument(fmt::format("steps = {} must be >= 1", steps));
   return o;
 }
 
@@ -151,30 +193,60 @@ struct EpisodeResult {
 
 // A Gymnasium-style environment (without depending on gymnasium): observation = the 16 sensor values, action =
 // the two wheel speeds, reward = the step's F1 or F2 term / max_steps (so an episode's rewards sum to F1 or F2).
+// The episode readings (budget, contact rule, F1 speed, target score) are a genome's recorded ones or SPEC's.
 class MazeEnv {
  public:
-  MazeEnv(mazes::Maze maze, engine::RobotSpec robot, int start, int max_steps, const std::string& reward)
-      : maze_(std::move(maze)), robot_(robot), start_(start), max_steps_(max_steps), f2_(reward == "f2") {
+  MazeEnv(mazes::Maze maze, engine::RobotSpec robot, engine::EpisodeOptions options, int start, const std::string& reward)
+      : maze_(std::move(maze)), robot_(robot), start_(start), max_steps_(options.max_steps), f2_(reward == "f2") {
     if (reward != "f1" && reward != "f2") throw std::invalid_argument("reward '" + reward + "' is unknown (allowed: f1, f2)");
-    if (max_steps < 1) throw std::invalid_argument(fmt::format("max_steps = {} must be >= 1", max_steps));
-    if (start < 0 || start >= static_cast<int>(maze_.starts.size())) {
-      throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze_.name, maze_.starts.size() - 1));
-    }
+    check_start(start);
     world_ = std::make_unique<engine::World>(maze_, robot_);
-    engine::EpisodeOptions o;
-    o.max_steps = max_steps_;
-    stepper_ = std::make_unique<engine::EpisodeStepper>(*world_, o);
+    options.record = false;
+    options.learn = false;
+    stepper_ = std::make_unique<engine::EpisodeStepper>(*world_, options);
   }
-  py::tuple reset(const py::object& /*seed*/, const py::object& options) {
+  py::tuple reset(const py::object& seed, const py::object& options) {
+    // The environment draws no random numbers; a seed is accepted (Gymnasium passes one) if it is one.
+    if (!seed.is_none() && (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed) || seed.cast<py::int_>() < py::int_(0))) {
+      throw std::invalid_argument(fmt::format("seed: expected None or a non-negative integer, got {}",
+                                              py::repr(seed).cast<std::string>()));
+    }
     engine::Pose p = evolution::start_pose(maze_, start_);
-    if (!options.is_none() && options.contains("pose")) p = pose_from(options["pose"].cast<py::sequence>());
+    if (!options.is_none()) {
+      if (!py::isinstance<py::dict>(options)) throw std::invalid_argument("options: expected a dict (keys: pose, start)");
+      const auto d = options.cast<py::dict>();
+      for (const auto& [key, value] : d) {
+        const auto k = py::str(key).cast<std::string>();
+        if (k != "pose" && k != "start") throw std::invalid_argument("options: unknown key '" + k + "' (allowed: pose, start)");
+      }
+      if (d.contains("pose") && d.contains("start")) throw std::invalid_argument("options: give pose or start, not both");
+      if (d.contains("pose")) p = pose_from(d["pose"].cast<py::sequence>());
+      if (d.contains("start")) {
+        if (!py::isinstance<py::int_>(d["start"]) || py::isinstance<py::bool_>(d["start"])) {
+          throw std::invalid_argument("options: start: expected a start index (int)");
+        }
+        const int k = d["start"].cast<int>();
+        check_start(k);
+        p = evolution::start_pose(maze_, k);
+      }
+    }
     stepper_->reset(p);
+    started_ = true;
     const auto& x = stepper_->sense();
     return py::make_tuple(vector_array(x.data(), x.size()), info());
   }
   py::tuple step(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
     if (action.ndim() != 1 || action.shape(0) != 2) throw std::invalid_argument("action: expected 2 wheel speeds");
+    if (!started_) throw std::runtime_error("step() before reset(): call reset() first");
     if (stepper_->done()) throw std::runtime_error("step() after the episode ended: call reset()");
+    for (int i = 0; i < 2; ++i) {
+      const double v = action.data()[i];
+      if (!std::isfinite(v) || std::abs(v) > robot_.max_wheel) {
+        throw std::invalid_argument(fmt::format("action[{}]: {} is out of range, allowed [{}, {}] rad/s (as evonav drive "
+                                                "--wheels)",
+                                                i, v, -robot_.max_wheel, robot_.max_wheel));
+      }
+    }
     const auto s = stepper_->advance(action.data()[0], action.data()[1]);
     const double reward = (f2_ ? s.f2_term : s.f1_term) / max_steps_;
     const bool terminated = s.done && s.end == engine::EndReason::collision;
@@ -187,6 +259,7 @@ class MazeEnv {
     i["f2_term"] = s.f2_term;
     return py::make_tuple(vector_array(x.data(), x.size()), reward, terminated, truncated, i);
   }
+  int max_steps() const { return max_steps_; }
   py::dict observation_space() const {
     py::dict d;
     d["shape"] = py::make_tuple(controllers::kInputs);
@@ -212,10 +285,16 @@ class MazeEnv {
     d["step"] = stepper_->steps();
     return d;
   }
+  void check_start(int start) const {
+    if (start < 0 || start >= static_cast<int>(maze_.starts.size())) {
+      throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze_.name, maze_.starts.size() - 1));
+    }
+  }
   mazes::Maze maze_;
   engine::RobotSpec robot_;
   int start_, max_steps_;
   bool f2_;
+  bool started_ = false;
   std::unique_ptr<engine::World> world_;
   std::unique_ptr<engine::EpisodeStepper> stepper_;
 };
@@ -307,8 +386,9 @@ PYBIND11_MODULE(evonav, m) {
         d["winner"] = c.c->last_class() >= 0 ? py::object(py::int_(c.c->last_class())) : py::object(py::none());
         return d;
       }, py::arg("inputs"))
-      .def("learn", [](Controller& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& inputs, int step) {
-        c.c->learn(inputs_from(inputs), step);
+      .def("learn", [](Controller& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& inputs, long long step) {
+        if (step < 0 || step > 1'000'000'000) throw std::invalid_argument(fmt::format("step = {}: allowed 0..1000000000", step));
+        c.c->learn(inputs_from(inputs), static_cast<int>(step));
       }, py::arg("inputs"), py::arg("step"));
 
   py::class_<Genome>(m, "Genome", "A genome file: controller kind, parameters, genes, objectives, origin")
@@ -320,7 +400,12 @@ PYBIND11_MODULE(evonav, m) {
         return Genome{evolution::random_genome(kind, p, rng)};
       }, py::arg("kind"), py::arg("seed"), py::arg("neurons") = 9)
       .def("save", [](const Genome& g, const std::string& path) { evolution::save_genome(path, g.g); }, py::arg("path"))
-      .def_property("genes", [](const Genome& g) { return vector_array(g.g.genes.data(), g.g.genes.size()); },
+      // A read-only copy: `g.genes[0] = x` raises; set genes whole with `g.genes = array`.
+      .def_property("genes", [](const Genome& g) {
+                      auto a = vector_array(g.g.genes.data(), g.g.genes.size());
+                      py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+                      return a;
+                    },
                     [](Genome& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
                       evolution::Genome next = g.g;
                       next.genes.assign(a.data(), a.data() + a.size());
@@ -357,41 +442,53 @@ PYBIND11_MODULE(evonav, m) {
       .def_property_readonly("class_steps", [](const EpisodeResult& e) { return e.r.class_steps; })
       .def_property_readonly("trajectory", [](const EpisodeResult& e) { return trajectory_array(e.r.trajectory); });
 
-  m.def("run_episode", [](const py::object& maze_obj, const Genome& genome, int start, const py::object& pose, int steps,
-                          bool learn, const py::object& robot, const py::object& options) {
-    const Robot r{robot_from(robot)};
-    const auto maze = maze_arg(maze_obj, r.spec);
+  m.def("run_episode", [](const py::object& maze_obj, const Genome& genome, int start, const py::object& pose,
+                          const py::object& steps, bool learn, const py::object& robot, const py::object& options) {
+    const Setting set = setting_of(&genome.g, robot);
+    const auto maze = maze_arg(maze_obj, set.robot);
     const auto p = start_of(maze, start, pose);
-    auto o = options_from(steps, options);
+    auto o = options_from(set.options, steps, options);
     o.record = true;
     o.learn = learn;
-    if (genome.g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {
-      o.learn_step_offset = static_cast<int>(std::min<long long>(genome.g.learning_steps, 1'000'000'000));
-    }
+    o.learn_step_offset = evolution::learning_offset(genome.g.params, genome.g.learning_steps);
     EpisodeResult out;
     {
       py::gil_scoped_release release;
       auto c = genome.g.kind_ref().build(genome.g.genes, genome.g.params);
-      out.r = engine::run_episode(maze, r.spec, p, *c, o);
+      out.r = engine::run_episode(maze, set.robot, p, *c, o);
     }
     return out;
-  }, py::arg("maze"), py::arg("genome"), py::arg("start") = 0, py::arg("pose") = py::none(), py::arg("steps") = 200,
+  }, py::arg("maze"), py::arg("genome"), py::arg("start") = 0, py::arg("pose") = py::none(), py::arg("steps") = py::none(),
      py::arg("learn") = false, py::arg("robot") = py::none(), py::arg("options") = py::none(),
-     "One episode of the genome's controller, as `evonav drive --genome` (learn=True runs it as Interact #a)");
+     "One episode of the genome's controller, as `evonav drive --genome` (learn=True runs it as Interact #a), under "
+     "the robot and episode readings the genome records unless robot/options say otherwise; steps=None: the "
+     "genome's recorded max_steps (SPEC's 200 without a record)");
 
   m.def("evaluate", [](const std::vector<Genome>& genomes, const py::object& maze_obj, const std::vector<int>& starts,
-                       int steps, bool learn, int threads, const py::object& robot) {
-    const Robot r{robot_from(robot)};
-    const auto maze = maze_arg(maze_obj, r.spec);
+                       const py::object& steps, bool learn, int threads, const py::object& robot) {
+    // One world for the batch: the genomes must record the same robot and readings, unless `robot` is given.
+    const Setting set = setting_of(genomes.empty() ? nullptr : &genomes.front().g, robot);
+    for (std::size_t i = 1; i < genomes.size(); ++i) {
+      const Setting other = setting_of(&genomes[i].g, robot);
+      const auto& a = set.options;
+      const auto& b = other.options;
+      if (engine::to_json(other.robot) != engine::to_json(set.robot) || a.max_steps != b.max_steps ||
+          a.target_score != b.target_score || a.on_contact != b.on_contact || a.f1_speed != b.f1_speed) {
+        throw std::invalid_argument(fmt::format("genomes[{}] records another robot or other episode readings than "
+                                                "genomes[0]; evaluate them in separate calls",
+                                                i));
+      }
+    }
+    const auto maze = maze_arg(maze_obj, set.robot);
     if (starts.empty()) throw std::invalid_argument("starts: give at least one start index");
     for (int s : starts) start_of(maze, s, py::none());
     if (threads < 0 || threads > 1024) throw std::invalid_argument(fmt::format("threads = {}: allowed 0..1024", threads));
-    const auto o = options_from(steps, py::none());
+    const auto o = options_from(set.options, steps, py::none());
     py::array_t<double> out({genomes.size(), std::size_t{2}});
     std::vector<double> f(genomes.size() * 2);
     {
       py::gil_scoped_release release;
-      const evolution::Evaluator ev(maze, r.spec, o);
+      const evolution::Evaluator ev(maze, set.robot, o);
       tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
       arena.execute([&] {
         // learn=True: Interact #a then #b from each start, as in evolution; learn=False: the frozen episodes only.
@@ -399,6 +496,7 @@ PYBIND11_MODULE(evonav, m) {
           const auto& g = genomes[i].g;
           evolution::EvalRequest req{g.genes, starts, starts.front()};
           req.learn = learn;
+          req.learning_steps = g.learning_steps;
           const auto e = ev.evaluate(g.kind_ref(), g.params, req);
           f[2 * i] = e.f1;
           f[2 * i + 1] = e.f2;
@@ -407,20 +505,25 @@ PYBIND11_MODULE(evonav, m) {
     }
     std::copy(f.begin(), f.end(), out.mutable_data());
     return out;
-  }, py::arg("genomes"), py::arg("maze"), py::arg("starts") = std::vector<int>{0}, py::arg("steps") = 200,
+  }, py::arg("genomes"), py::arg("maze"), py::arg("starts") = std::vector<int>{0}, py::arg("steps") = py::none(),
      py::arg("learn") = true, py::arg("threads") = 0, py::arg("robot") = py::none(),
      "F1, F2 of each genome as an (n, 2) array: the mean over `starts`; learn=True runs Interact #a then #b for "
-     "learning kinds, as evolution does. The same bytes at any thread count.");
+     "learning kinds, as evolution does. The genomes' recorded robot and readings apply (they must agree) unless "
+     "robot= is given; steps=None: their recorded max_steps. The same bytes at any thread count.");
 
   py::class_<MazeEnv>(m, "MazeEnv", "A Gymnasium-style environment: reset() -> (obs, info), step(action) -> "
                                     "(obs, reward, terminated, truncated, info)")
-      .def(py::init([](const py::object& maze_obj, const py::object& robot, int start, int max_steps, const std::string& reward) {
-        const auto spec = robot_from(robot);
-        return std::make_unique<MazeEnv>(maze_arg(maze_obj, spec), spec, start, max_steps, reward);
-      }), py::arg("maze"), py::arg("robot") = py::none(), py::arg("start") = 0, py::arg("max_steps") = 200,
-          py::arg("reward") = "f2")
+      .def(py::init([](const py::object& maze_obj, const py::object& robot, int start, const py::object& max_steps,
+                       const std::string& reward, const py::object& genome) {
+        const Genome* g = genome.is_none() ? nullptr : &genome.cast<const Genome&>();
+        const Setting set = setting_of(g ? &g->g : nullptr, robot);
+        const auto o = options_from(set.options, max_steps, py::none());
+        return std::make_unique<MazeEnv>(maze_arg(maze_obj, set.robot), set.robot, o, start, reward);
+      }), py::arg("maze"), py::arg("robot") = py::none(), py::arg("start") = 0, py::arg("max_steps") = py::none(),
+          py::arg("reward") = "f2", py::arg("genome") = py::none())
       .def("reset", &MazeEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
       .def("step", &MazeEnv::step, py::arg("action"))
+      .def_property_readonly("max_steps", &MazeEnv::max_steps)
       .def_property_readonly("observation_space", &MazeEnv::observation_space)
       .def_property_readonly("action_space", &MazeEnv::action_space);
 }

@@ -113,7 +113,7 @@ def test_bad_input_raises_value_error_naming_the_field(tmp_path):
         evonav.Robot({"radius": -1})
     g = evonav.Genome.random("cpnc", 1)
     with pytest.raises(ValueError, match=r"genes\[0\]: 2 is outside the bounds"):
-        genes = g.genes
+        genes = g.genes.copy()  # g.genes is read-only: genes are set whole, and checked
         genes[0] = 2.0
         g.genes = genes
     with pytest.raises(ValueError, match="reward 'f3'"):
@@ -176,3 +176,122 @@ def test_maze_env_rewards_sum_to_the_episode_score():
     assert terminated == (summary["end"] == "collision")
     with pytest.raises(RuntimeError, match="reset"):
         env.step(np.array([0.0, 0.0]))
+
+
+# ---- bad numbers at the boundary: ValueError naming the argument, never a crash ----
+
+@pytest.mark.parametrize("pose", [(60, 30, float("nan")), (float("inf"), 30, 0), (60, float("nan"), 0), (60, 30, -float("inf"))])
+def test_non_finite_poses_raise_value_error(pose):
+    m = evonav.Maze.load(TRAINING)
+    g = evonav.Genome.random("cpnc", 1)
+    with pytest.raises(ValueError, match="pose"):
+        evonav.Robot().sense(m, pose)
+    with pytest.raises(ValueError, match="pose"):
+        evonav.run_episode(m, g, pose=pose, steps=5)
+    env = evonav.MazeEnv(m)
+    with pytest.raises(ValueError, match="pose"):
+        env.reset(options={"pose": pose})
+
+
+def test_a_huge_heading_is_wrapped_and_a_pose_outside_the_maze_is_refused():
+    m = evonav.Maze.load(TRAINING)
+    got = evonav.Robot().sense(m, (60, 30, 1e41))  # wrapped in double: no abort in Box2D
+    assert np.all(np.isfinite(got["ir"])) and np.all(np.isfinite(got["target"]))
+    with pytest.raises(ValueError, match="outside the maze"):
+        evonav.Robot().sense(m, (1e41, 30, 0))
+
+
+def test_maze_env_rules():
+    env = evonav.MazeEnv(TRAINING)
+    with pytest.raises(RuntimeError, match="before reset"):
+        env.step(np.array([0.5, 0.5]))
+    for seed in ("abc", 1.5, -1, [1], True):
+        with pytest.raises(ValueError, match="seed"):
+            env.reset(seed=seed)
+    with pytest.raises(ValueError, match="unknown key 'begin'"):
+        env.reset(options={"begin": 1})
+    obs, info = env.reset(seed=3, options={"start": 1})
+    assert info["pose"] == (95.0, 45.0, 180.0) and info["step"] == 0
+    for action in ([float("nan"), 0.0], [0.0, float("inf")], [100.0, 0.0]):
+        with pytest.raises(ValueError, match=r"action\[\d\].*out of range"):
+            env.step(np.array(action))
+    obs, reward, terminated, truncated, info = env.step(np.array([0.5, 0.5]))
+    assert set(info) == {"pose", "step", "collided", "touched", "f1_term", "f2_term"}
+    assert info["step"] == 1
+
+
+def test_controller_refuses_non_finite_inputs_and_bad_learning_steps():
+    c = evonav.Genome.random("cpnc", 1).controller()
+    x = np.full(16, 0.5)
+    with pytest.raises(ValueError, match=r"inputs\[3\]: nan"):
+        bad = x.copy()
+        bad[3] = np.nan
+        c.act(bad)
+    with pytest.raises(ValueError, match="step = -1000000000: allowed 0..1000000000"):
+        c.learn(x, -10**9)
+    with pytest.raises(ValueError, match=r"inputs\[0\]"):
+        c.learn(np.full(16, np.nan), 0)
+
+
+def test_episode_budget_is_bounded_as_the_cli_bounds_it():
+    g = evonav.Genome.random("ffnc", 1)
+    with pytest.raises(ValueError, match="steps = 100000000: allowed 1..10000000"):
+        evonav.run_episode(TRAINING, g, steps=10**8)
+    with pytest.raises(ValueError, match="steps = 0"):
+        evonav.evaluate([g], TRAINING, steps=0)
+    with pytest.raises(ValueError, match="steps"):
+        evonav.MazeEnv(TRAINING, max_steps=-5)
+
+
+def test_genes_are_set_whole_not_through_the_copy():
+    g = evonav.Genome.random("cpnc", 1)
+    with pytest.raises(ValueError, match="read-only"):
+        g.genes[0] = 0.5
+    genes = g.genes.copy()
+    genes[0] = 0.25
+    g.genes = genes
+    assert g.genes[0] == 0.25
+
+
+# ---- a genome runs under the environment it records, as drive and test run it ----
+
+def genome_with_environment(tmp_path):
+    path = str(tmp_path / "env.json")
+    cli("genome", "random", "--kind", "ffnc", "--seed", "3", "--out", path)
+    j = json.load(open(path))
+    j["environment"] = {"robot": {"radius": 2.5, "max_wheel": 6.0}, "on_contact": "stop", "f1_speed": "forward",
+                        "max_steps": 150, "target_score": 20.0, "training_maze": TRAINING, "config_hash": "0" * 16}
+    json.dump(j, open(path, "w"))
+    return path
+
+
+def drive_result(*args):
+    last = [l for l in cli("drive", *args).splitlines() if l.startswith("# F1=")][0]
+    fields = dict(kv.split("=") for kv in last[2:].split())
+    return float(fields["F1"]), float(fields["F2"]), int(fields["steps"])
+
+
+def test_run_episode_uses_the_genomes_recorded_environment(tmp_path):
+    path = genome_with_environment(tmp_path)
+    g = evonav.Genome.load(path)
+    f1, f2, steps = drive_result("--maze", TRAINING, "--start", "2", "--genome", path, "--steps", "150")
+    e = evonav.run_episode(TRAINING, g, start=2)  # steps=None: the recorded 150
+    assert (e.f1, e.f2, e.steps) == (f1, f2, steps)
+    standard = evonav.run_episode(TRAINING, g, start=2, steps=150, robot=evonav.Robot())  # an evonav.Robot is a robot
+    assert (standard.f1, standard.f2) != (e.f1, e.f2)  # the environment matters for this genome
+    F = evonav.evaluate([g], TRAINING, starts=[2], learn=False)
+    assert tuple(F[0]) == (e.f1, e.f2)
+    env = evonav.MazeEnv(TRAINING, genome=g, start=2)
+    assert env.max_steps == 150
+    assert env.action_space["high"] == 6.0
+
+
+def test_evaluate_refuses_genomes_of_different_environments(tmp_path):
+    g = evonav.Genome.load(genome_with_environment(tmp_path))
+    plain = evonav.Genome.random("ffnc", 3)
+    with pytest.raises(ValueError, match=r"genomes\[1\] records another robot"):
+        evonav.evaluate([g, plain], TRAINING)
+    with pytest.raises(ValueError, match=r"genomes\[1\] records another robot"):
+        evonav.evaluate([g, plain], TRAINING, robot=evonav.Robot())  # the readings still differ
+    F = evonav.evaluate([plain, plain], TRAINING, steps=100, learn=False)
+    assert F.shape == (2, 2)
