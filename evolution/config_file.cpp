@@ -98,7 +98,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
     c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
     c.maze_file = f.string_or("maze_file", c.maze_file);
   } else if (f.has("maze_file") || c.maze.name.empty()) {
-    c.maze_file = f.string_or("maze_file", c.maze_file);
+    c.maze_file = f.path_or("maze_file", c.maze_file);
     c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
   }
   if (f.has("initial")) {

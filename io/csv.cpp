@@ -11,24 +11,15 @@
 
 namespace evonav::io {
 
-namespace {
-
-// The cells of one line and the character column where each starts.
-std::pair<std::vector<std::string>, std::vector<std::size_t>> split_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::vector<std::size_t> at;
-  std::size_t begin = 0;
-  while (true) {
-    const auto comma = line.find(',', begin);
-    cells.push_back(line.substr(begin, comma - begin));
-    at.push_back(begin + 1);
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
+std::string csv_cell(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (const char ch : text) {
+    if (ch == '"') out += '"';
+    out += ch;
   }
-  return {cells, at};
+  return out + "\"";
 }
-
-}  // namespace
 
 CsvTable::CsvTable(const std::string& text, std::string file) : file_(std::move(file)) {
   if (text.empty()) throw InputError(fmt::format("{}:1:1: empty file, expected a header line", file_));
@@ -38,23 +29,64 @@ CsvTable::CsvTable(const std::string& text, std::string file) : file_(std::move(
     throw InputError(fmt::format("{}:{}: the last line is cut short (no newline at its end); the file is damaged",
                                  file_, lines));
   }
-  std::size_t begin = 0, line_no = 0;
-  while (begin < text.size()) {
-    const auto end = text.find('\n', begin);
-    std::string line = text.substr(begin, end - begin);
-    begin = end + 1;
-    ++line_no;
-    auto [cells, at] = split_line(line);
-    if (line_no == 1) {
+  std::size_t pos = 0, line_no = 1, line_start = 0;
+  const auto here = [&] { return fmt::format("{}:{}:{}", file_, line_no, pos - line_start + 1); };
+  bool header = true;
+  while (pos < text.size()) {
+    std::vector<std::string> cells;
+    std::vector<std::size_t> at;
+    const std::size_t first_line = line_no;
+    for (;;) {  // one cell, then the comma or the newline after it
+      at.push_back(pos - line_start + 1);
+      std::string cell;
+      if (text[pos] == '"') {
+        const std::string opened = here();
+        for (++pos;; ++pos) {
+          if (pos >= text.size()) throw InputError(fmt::format("{}: a quoted cell without its closing quote; the file is damaged", opened));
+          const char ch = text[pos];
+          if (ch == '"') {
+            if (pos + 1 < text.size() && text[pos + 1] == '"') {
+              cell += '"';
+              ++pos;
+              continue;
+            }
+            ++pos;
+            break;
+          }
+          if (ch == '\n') {
+            ++line_no;
+            line_start = pos + 1;
+          }
+          cell += ch;
+        }
+        if (text[pos] != ',' && text[pos] != '\n') {
+          throw InputError(fmt::format("{}: text after a closing quote; the file is damaged", here()));
+        }
+      } else {
+        const auto end = text.find_first_of(",\n", pos);
+        cell = text.substr(pos, end - pos);
+        if (const auto quote = cell.find('"'); quote != std::string::npos) {
+          pos += quote;
+          throw InputError(fmt::format("{}: a quote inside an unquoted cell; the file is damaged", here()));
+        }
+        pos = end;
+      }
+      cells.push_back(std::move(cell));
+      if (text[pos++] == '\n') break;
+    }
+    if (header) {
       header_ = std::move(cells);
-      continue;
-    }
-    if (cells.size() != header_.size()) {
+      header = false;
+    } else if (cells.size() != header_.size()) {
       throw InputError(fmt::format("{}:{}:{}: {} cells, the header has {}; the file is damaged", file_, line_no,
-                                   line.size() + 1, cells.size(), header_.size()));
+                                   pos - line_start, cells.size(), header_.size()));
+    } else {
+      cells_.push_back(std::move(cells));
+      columns_.push_back(std::move(at));
+      lines_.push_back(first_line);
     }
-    cells_.push_back(std::move(cells));
-    columns_.push_back(std::move(at));
+    ++line_no;
+    line_start = pos;
   }
 }
 
@@ -75,7 +107,7 @@ std::size_t CsvTable::column(const std::string& name) const {
 }
 
 std::string CsvTable::where(std::size_t row, std::size_t col) const {
-  return fmt::format("{}:{}:{}", file_, row + 2, columns_[row][col]);
+  return fmt::format("{}:{}:{}", file_, lines_[row], columns_[row][col]);
 }
 
 double CsvTable::number(std::size_t row, std::size_t col) const {

@@ -95,6 +95,16 @@ std::string JsonFields::string(const std::string& key) const {
   return v.get<std::string>();
 }
 
+std::string JsonFields::path(const std::string& key) const {
+  std::string p = string(key);
+  if (p.empty()) fail(key, "an empty path (expected a file path)");
+  return p;
+}
+
+std::string JsonFields::path_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? path(key) : fallback;
+}
+
 std::string JsonFields::string_or(const std::string& key, const std::string& fallback) const {
   return has(key) ? string(key) : fallback;
 }

@@ -36,6 +36,9 @@ class JsonFields {
   std::uint64_t unsigned_or(const std::string& key, std::uint64_t fallback) const;
   std::string string(const std::string& key) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
+  // A file path: a string that is not empty.
+  std::string path(const std::string& key) const;
+  std::string path_or(const std::string& key, const std::string& fallback) const;
   // The sub-object `key`, as a JsonFields.
   JsonFields object(const std::string& key) const;
   // Rejects keys not in `known` (catches typos in hand-edited files).

@@ -69,7 +69,7 @@ FolderLock::FolderLock(const std::string& folder)
       fd_ = -1;
       throw InputError(fmt::format("{}: in use by another evonav process ({}); wait for it to end or stop it, then "
                                    "run the command again",
-                                   folder_, holder.empty() ? "its pid is not written yet" : "pid " + holder));
+                                   folder_, holder.empty() ? "its lock file holds no pid yet" : "pid " + holder));
     }
     // The file may have been removed by its previous holder between open and flock: lock the file at the path.
     struct stat held {}, now {};

@@ -11,9 +11,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace evonav;
 using evonav::testing::input_error;
@@ -80,4 +83,48 @@ TEST(Io, NumbersAreTheShortestTextThatReadsBack) {
   for (const double v : {1.0 / 3.0, 29.999999999999996, std::numeric_limits<double>::max(), 5e-324}) {
     EXPECT_EQ(std::strtod(io::number(v).c_str(), nullptr), v) << io::number(v);
   }
+}
+
+TEST(Io, OnlyRegularFilesOfBoundedSizeAreRead) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("io_read_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_EQ(input_error([] { io::read_text_file("/dev/zero"); }),
+            "/dev/zero: is not a regular file (a device, pipe or socket); evonav reads regular files only");
+  EXPECT_EQ(input_error([] { io::read_json_file(""); }), "(an empty path): cannot open it; give a file path");
+  const auto big = (dir / "big.json").string();
+  { std::ofstream(big) << "{}"; }
+  fs::resize_file(big, io::kMaxInputBytes + 1);  // sparse: no disk used
+  EXPECT_EQ(input_error([&] { io::read_json_file(big); }),
+            big + ": is 67108865 bytes; evonav reads input files of at most 64 MiB");
+  EXPECT_EQ(io::read_text_file(big, io::kAnySize).size(), io::kMaxInputBytes + 1);  // CSVs evonav wrote: any size
+  const auto fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_EQ(input_error([&] { io::read_text_file(fifo); }),
+            fifo + ": is not a regular file (a device, pipe or socket); evonav reads regular files only");
+  fs::remove_all(dir);
+}
+
+TEST(Io, WritesNeverFollowALinkEvonavDidNotMake) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("io_links_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  const auto outside = (dir / "outside.txt").string();
+  { std::ofstream(outside) << "precious\n"; }
+  // An appended CSV planted as a link: refused, the target untouched.
+  fs::create_symlink(outside, dir / "out" / "generations.csv");
+  EXPECT_EQ(input_error([&] { io::append_file((dir / "out" / "generations.csv").string(), "row\n"); }),
+            (dir / "out" / "generations.csv").string() + ": is a symbolic link; evonav writes its own files, not through links");
+  // An atomic write replaces a link at its path by the file and leaves the link's target alone.
+  io::write_file_atomic((dir / "out" / "generations.csv").string(), "new\n");
+  EXPECT_FALSE(fs::is_symlink(dir / "out" / "generations.csv"));
+  EXPECT_EQ(evonav::testing::slurp(outside), "precious\n");
+  // A folder evonav makes, planted as a link; and the first link below a root.
+  fs::create_directory_symlink(dir, dir / "out" / "tables");
+  EXPECT_NE(input_error([&] { io::make_own_folder((dir / "out" / "tables").string()); }).find("is a symbolic link"),
+            std::string::npos);
+  EXPECT_EQ(io::first_link_below((dir / "out").string(), (dir / "out" / "tables" / "x").string()),
+            (dir / "out" / "tables").string());
+  EXPECT_EQ(io::first_link_below((dir / "out").string(), (dir / "out" / "none" / "x").string()), "");
+  fs::remove_all(dir);
 }

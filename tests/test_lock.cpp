@@ -4,15 +4,23 @@
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
+#include "test_util.hpp"
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 using namespace evonav;
+using evonav::testing::input_error;
 namespace fs = std::filesystem;
 
 namespace {
@@ -91,4 +99,56 @@ TEST(Lock, FolderProblemsNameTheReason) {
   } catch (const io::InputError& e) {
     EXPECT_EQ(std::string(e.what()), d + "/file/sub: cannot create the folder (Not a directory)");
   }
+}
+
+TEST(Lock, ALockFileThatIsALinkIsRefusedAndItsTargetLeftAlone) {
+  const auto d = fresh("link");
+  fs::create_directories(d);
+  const auto outside = d + "_outside.txt";
+  { std::ofstream(outside) << "precious\n"; }
+  fs::create_symlink(outside, d + "/.lock");
+  EXPECT_EQ(input_error([&] { io::FolderLock lock(d); }),
+            d + "/.lock: is a symbolic link; evonav's lock files are regular files it makes itself: remove it");
+  std::ifstream in(outside);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious\n");
+  // A dangling link creates nothing where it points.
+  fs::remove(d + "/.lock");
+  fs::create_symlink(d + "_missing/none", d + "/.lock");
+  EXPECT_NE(input_error([&] { io::FolderLock lock(d); }).find("is a symbolic link"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d + "_missing"));
+  fs::remove_all(d);
+  fs::remove(outside);
+}
+
+TEST(Lock, TheHoldersPidIsReadAsAPidOnly) {
+  const auto d = fresh("garbage");
+  fs::create_directories(d);
+  // A large lock file with escape sequences, held by another process: the message shows no byte of it.
+  { std::ofstream(d + "/.lock") << std::string(1 << 20, '\x1b'); }
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int fd = ::open((d + "/.lock").c_str(), O_RDWR);
+    ::flock(fd, LOCK_EX);
+    (void)!::write(ready[1], "x", 1);
+    ::sleep(5);
+    ::_exit(0);
+  }
+  char c;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EXPECT_EQ(input_error([&] { io::FolderLock lock(d); }),
+            d + ": in use by another evonav process (its lock file holds no pid yet); wait for it to end or stop it, then "
+                "run the command again");
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  // A live process's pid in a lock it does not hold is not called ended.
+  { std::ofstream(d + "/.lock", std::ios::trunc) << ::getppid() << "\n"; }
+  {
+    const io::FolderLock lock(d);
+    EXPECT_EQ(lock.note(), fmt::format("took over {}/.lock left by pid {}, which is running but does not hold the lock "
+                                       "(the file was left behind or copied)",
+                                       d, ::getppid()));
+  }
+  fs::remove_all(d);
 }

@@ -5,6 +5,7 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/study/figure_plan.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/number.hpp"
 
@@ -198,7 +199,8 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
   std::map<std::string, std::pair<int, int>> reached;
   std::map<std::string, std::vector<double>> steps_to_target;
   for (const auto& t : tested) {
-    gen += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", t.case_name, t.run, t.source, t.genome_file, number(t.f1),
+    gen += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", io::csv_cell(t.case_name), t.run, io::csv_cell(t.source),
+                       io::csv_cell(t.genome_file), number(t.f1),
                        number(t.f2), t.reached ? 1 : 0, t.steps, number(t.path_length), t.end);
     auto& [n, r] = reached[t.case_name];
     ++n;
@@ -211,7 +213,7 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
   std::string gsum = "case,tested,reached,median_steps_to_target\n";
   for (const auto& [name, tr] : reached) {
     const auto& st = steps_to_target[name];
-    gsum += fmt::format("{},{},{},{}\n", name, tr.first, tr.second, st.empty() ? "" : number(median(st)));
+    gsum += fmt::format("{},{},{},{}\n", io::csv_cell(name), tr.first, tr.second, st.empty() ? "" : number(median(st)));
   }
   write((fs::path(out) / "tables" / "generalisation_summary.csv").string(), gsum);
   return tested;
@@ -225,7 +227,8 @@ std::map<std::string, CaseClustering> analyse_clustering(const std::vector<Teste
   for (const auto& t : tested) {
     if (!t.training_clusters.valid) continue;
     const auto& k = t.training_clusters;
-    cl += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", t.case_name, t.run, t.source, t.genome_file, k.classes,
+    cl += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", io::csv_cell(t.case_name), t.run, io::csv_cell(t.source),
+                      io::csv_cell(t.genome_file), k.classes,
                       k.used, k.used_5pct, k.dead, number(k.top_share), number(k.quantisation_error),
                       t.test_clusters.used_5pct);
     by_case[t.case_name].push_back(&t);
@@ -257,7 +260,7 @@ std::map<std::string, CaseClustering> analyse_clustering(const std::vector<Teste
     cc.test_used_5pct = median(test5);
     cc.used_5pct_histogram.assign(static_cast<std::size_t>(classes) + 1, 0);
     for (const auto* t : ts) ++cc.used_5pct_histogram[static_cast<std::size_t>(t->training_clusters.used_5pct)];
-    csum += fmt::format("{},{},{},{},{},{},{},{}\n", name, cc.controllers, number(cc.used), number(cc.used_5pct),
+    csum += fmt::format("{},{},{},{},{},{},{},{}\n", io::csv_cell(name), cc.controllers, number(cc.used), number(cc.used_5pct),
                         number(cc.dead), number(cc.top_share), number(cc.quantisation_error), number(cc.test_used_5pct));
     std::string hist = "classes_used_5pct,controllers\n";
     for (std::size_t n = 0; n < cc.used_5pct_histogram.size(); ++n) hist += fmt::format("{},{}\n", n, cc.used_5pct_histogram[n]);

@@ -126,7 +126,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     merged.update(f.object("run").json());
     c.run = evolution::config_from_json(merged, file + ": run");
   }
-  c.testing_maze_file = f.string_or("testing_maze_file", c.testing_maze_file);
+  c.testing_maze_file = f.has("testing_maze") ? f.string_or("testing_maze_file", c.testing_maze_file)
+                                              : f.path_or("testing_maze_file", c.testing_maze_file);
   if (f.has("testing_maze")) {
     c.testing_maze = mazes::parse_maze(f.require("testing_maze"), file + ": testing_maze", c.run.robot.radius);
   } else if (c.testing_maze.name.empty() || f.has("testing_maze_file")) {
@@ -134,6 +135,9 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   }
   if (f.has("suite_files")) {
     c.suite_files = strings("suite_files");
+    for (std::size_t i = 0; i < c.suite_files.size(); ++i) {
+      if (c.suite_files[i].empty()) f.fail("suite_files", fmt::format("entry {} is an empty path (expected a maze file)", i));
+    }
     c.suite.clear();
     if (f.has("suite")) {
       const auto& arr = f.require("suite");

@@ -90,11 +90,11 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
       if (patch.contains("run") && !patch["run"].is_object()) {
         v.fail("override", fmt::format("run: expected an object, got {}", io::preview(patch["run"])));
       }
-      patch["run"]["maze_file"] = v.string("training_maze");
+      patch["run"]["maze_file"] = v.path("training_maze");
       patch["run"].erase("maze");
     }
     if (v.has("testing_maze")) {
-      patch["testing_maze_file"] = v.string("testing_maze");
+      patch["testing_maze_file"] = v.path("testing_maze");
       patch.erase("testing_maze");
     }
     sv.override = patch;

@@ -174,9 +174,10 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
   for (const auto& t : trials) {
     const auto& g = genomes[t.genome].genome;
     const auto c = engine::cluster_stats(t.episode);
-    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}\n", genomes[t.genome].file, g.kind, case_of(g),
-                       g.origin ? g.origin->run : "", g.origin ? std::to_string(g.origin->seed) : "",
-                       mazes[t.maze].file, t.start, engine::to_string(t.episode.end), t.episode.steps,
+    // The start is always quoted (a pose holds commas); names are quoted when they need it.
+    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}\n", io::csv_cell(genomes[t.genome].file), g.kind,
+                       io::csv_cell(case_of(g)), io::csv_cell(g.origin ? g.origin->run : ""),
+                       g.origin ? std::to_string(g.origin->seed) : "", io::csv_cell(mazes[t.maze].file), t.start, engine::to_string(t.episode.end), t.episode.steps,
                        t.episode.first_touch_step, number(t.episode.f1), number(t.episode.f2),
                        c.valid ? std::to_string(c.used) : "", number(t.episode.path_length));
   }
@@ -203,7 +204,7 @@ std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, con
 std::string reach_csv(const std::vector<ReachRow>& rows) {
   std::string csv = "case,maze,trials,reached,share,wilson_low,wilson_high\n";
   for (const auto& r : rows) {
-    csv += fmt::format("{},{},{},{},{},{},{}\n", r.case_name, r.maze, r.trials, r.reached,
+    csv += fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.maze), r.trials, r.reached,
                        number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
   }
   return csv;
