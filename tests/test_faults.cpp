@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -238,4 +239,204 @@ TEST(Faults, SigtermWhileTheFiguresAreDrawnStopsWithoutAReport) {
   EXPECT_TRUE(fs::exists(d + "/report.md"));
   fs::remove_all(d);
   fs::remove(err);
+}
+
+// ---- an error in one parallel run, run identity, validation before writing, links ----
+
+namespace {
+
+// A small experiment of one case whose runs are long enough to be computing when another run's error is found.
+const std::string kOneCase = "experiment --preset tiny --runs 6 --generations 2+40 --adaptation-runs 0 --no-figures "
+                             "--no-suite --threads 2 --quiet --config ";
+
+std::string one_case_config(const std::string& d) {
+  const auto path = d + "-config.json";
+  io::write_file_atomic(path, R"({"controllers": ["cpnc"], "modes": ["soop-f1"], "run": {"population": 16, "max_steps": 400}})");
+  return path;
+}
+
+bool marked_complete(const std::string& run) {
+  return fs::exists(run + "/checkpoint.json") && slurp(run + "/checkpoint.json").find("\"complete\":true") != std::string::npos;
+}
+
+// The files of a run folder (its lock aside).
+std::map<std::string, std::string> run_files(const std::string& run) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(run)) {
+    if (e.path().filename() != ".lock") files[e.path().filename().string()] = slurp(e.path().string());
+  }
+  return files;
+}
+
+}  // namespace
+
+TEST(Faults, AFailedRunBesideComputingOnesStopsThemUncompletedAndNeverCrashes) {
+  // A damaged finished run is found while others compute. Before, TBB cancelled the other runs' evaluation batches
+  // with the failed loop, and a run read its unrun evaluations as default results: SIGSEGV in the crossover, or a
+  // wrong run marked complete. Now each time: exit 2 naming the damaged run, and every run marked complete is the
+  // uninterrupted one; removing the damaged run as the message says gives the reference table.
+  const auto ref = fresh("parallel_ref");
+  const auto config = one_case_config(ref);
+  ASSERT_EQ(run_evonav(kOneCase + config + " --out " + ref).exit_code, 0);
+  std::map<int, std::map<std::string, std::string>> want;
+  for (int k = 1; k <= 6; ++k) want[k] = run_files(fmt::format("{}/runs/cpnc-soop-f1/run-{:02}", ref, k));
+  const auto table = slurp(ref + "/tables/table1.csv");
+  const auto d = fresh("parallel");
+  unsigned bits = 0x2545F491u;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    fs::remove_all(d);
+    fs::copy(ref, d, fs::copy_options::recursive);
+    const int damaged = attempt % 6 + 1;
+    for (int k = 1; k <= 6; ++k) {
+      bits = bits * 1103515245u + 12345u;
+      if (k != damaged && (bits >> 16) % 3 != 0) fs::remove_all(fmt::format("{}/runs/cpnc-soop-f1/run-{:02}", d, k));
+    }
+    const auto summary = fmt::format("{}/runs/cpnc-soop-f1/run-{:02}/summary.csv", d, damaged);
+    fs::resize_file(summary, fs::file_size(summary) - 30);
+    const auto r = run_evonav(kOneCase + config + " --out " + d);
+    ASSERT_EQ(r.exit_code, 2) << "attempt " << attempt << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("evonav: " + summary + ": does not match the run's manifest", 0), 0u) << r.err;
+    for (int k = 1; k <= 6; ++k) {
+      const auto run = fmt::format("{}/runs/cpnc-soop-f1/run-{:02}", d, k);
+      if (k == damaged || !fs::exists(run) || !marked_complete(run)) continue;
+      EXPECT_TRUE(run_files(run) == want[k]) << "attempt " << attempt << ": " << run << " is complete but differs";
+    }
+    if (attempt % 10 == 0) {
+      fs::remove_all(fs::path(summary).parent_path());
+      const auto again = run_evonav(kOneCase + config + " --out " + d);
+      ASSERT_EQ(again.exit_code, 0) << again.err;
+      EXPECT_EQ(slurp(d + "/tables/table1.csv"), table) << "attempt " << attempt;
+    }
+  }
+  fs::remove_all(d);
+  fs::remove_all(ref);
+  fs::remove(config);
+}
+
+TEST(Faults, ARunFolderReplacedByAnotherRunOrALinkIsRefusedNamingBoth) {
+  const auto d = fresh("identity");
+  ASSERT_EQ(run_evonav(kTiny + d).exit_code, 0);
+  const auto table = slurp(d + "/tables/table1.csv");
+  const auto one = d + "/runs/cpnc-soop-f1/run-01", two = d + "/runs/cpnc-soop-f1/run-02";
+  const auto runs_csv = slurp(d + "/runs.csv");
+  const auto seed_of = [&](int run) {
+    const auto at = runs_csv.find(fmt::format("training,cpnc-soop-f1,{},", run));
+    return runs_csv.substr(at, runs_csv.find('\n', at) - at).substr(std::string("training,cpnc-soop-f1,1,").size());
+  };
+  const std::string seed1 = seed_of(1).substr(0, seed_of(1).find(',')), seed2 = seed_of(2).substr(0, seed_of(2).find(','));
+  // A copy of run 2 where run 1 was.
+  fs::rename(one, d + "/run-01.kept");
+  fs::copy(two, one, fs::copy_options::recursive);
+  auto r = run_evonav(kTiny + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(one + ": holds a run of seed " + seed2), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("but cpnc-soop-f1 #1 is the run of seed " + seed1), std::string::npos) << r.err;
+  // A link to run 2 where run 1 was.
+  fs::remove_all(one);
+  fs::create_directory_symlink("run-02", one);
+  r = run_evonav(kTiny + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "evonav: " + one + ": is a symbolic link (to run-02), which evonav does not make here; remove it to "
+                                      "compute the run in its own folder\n");
+  // A link where evonav makes a case folder.
+  fs::remove(one);
+  fs::rename(d + "/run-01.kept", one);
+  fs::rename(d + "/runs/ffnc-moop", d + "/ffnc-moop.kept");
+  fs::create_directory_symlink(d + "/ffnc-moop.kept", d + "/runs/ffnc-moop");
+  r = run_evonav(kTiny + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(d + "/runs/ffnc-moop: is a symbolic link"), std::string::npos) << r.err;
+  fs::remove(d + "/runs/ffnc-moop");
+  fs::rename(d + "/ffnc-moop.kept", d + "/runs/ffnc-moop");
+  ASSERT_EQ(run_evonav(kTiny + d).exit_code, 0);
+  EXPECT_EQ(slurp(d + "/tables/table1.csv"), table);
+  fs::remove_all(d);
+}
+
+TEST(Faults, AStudyRunReplacedByAnotherIsRefused) {
+  const auto d = fresh("study_identity");
+  const auto plan = d + "-plan.json";
+  io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "adaptation": false,
+    "variants": [{"label": "a", "override": {"controllers": ["ffnc"], "modes": ["soop-f1", "soop-f2"]}}]})");
+  ASSERT_EQ(run_evonav("study --quiet --plan " + plan + " --out " + d).exit_code, 0);
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(d + "/runs")) runs.push_back(e.path());
+  ASSERT_EQ(runs.size(), 2u);
+  fs::remove_all(runs[0]);
+  fs::copy(runs[1], runs[0], fs::copy_options::recursive);
+  const auto r = run_evonav("study --quiet --plan " + plan + " --out " + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(runs[0].string() + ": holds a run of seed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(config hash " + runs[1].filename().string() + ")"), std::string::npos) << r.err;
+  fs::remove_all(d);
+  fs::remove(plan);
+}
+
+TEST(Faults, BadExperimentsAndPlansAreRefusedBeforeAnythingIsWritten) {
+  const auto d = fresh("validate");
+  const auto config = d + "-config.json";
+  const auto refused = [&](const std::string& json, const std::string& expect, const std::string& extra = "") {
+    io::write_file_atomic(config, json);
+    const auto r = run_evonav("experiment --preset tiny --no-figures --quiet --threads 2 " + extra + "--config " + config +
+                              " --out " + d);
+    EXPECT_EQ(r.exit_code, 2) << json << ": " << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d)) << json;
+  };
+  refused(R"({"controllers": ["ffnc", "ffnc"]})", "controllers: 'ffnc' is listed twice");
+  refused(R"({"modes": ["moop", "moop"]})", "modes: 'moop' is listed twice");
+  refused(R"({"controllers": ["ffnc"]})", "adaptation_controller: 'cpnc' is not among the trained controllers (ffnc)");
+  refused(R"({"adaptation_controller": "bogus"})", "adaptation_controller: 'bogus' is not among the trained");
+  refused(R"({"modes": ["soop-f1"]})", "adaptation_modes: 'soop-f2' is not among the trained modes");
+  refused(R"({"controllers": []})", "controllers: expected at least one");
+  // A plan's overrides of the wrong type, beside a training maze.
+  const auto plan = d + "-plan.json";
+  for (const std::string bad : {"5", "[1]", "\"x\"", "true"}) {
+    io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "variants": [{"label": "v", "override": {"run": )" + bad +
+                                    R"(}, "training_maze": ")" + source("mazes/training.json") + R"("}]})");
+    const auto r = run_evonav("study --quiet --plan " + plan + " --out " + d);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("variants[0].override: run: expected an object"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d));
+  }
+  io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "variants": [{"label": "v", "training_maze": ""}]})");
+  auto r = run_evonav("study --quiet --plan " + plan + " --out " + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("variants[0].training_maze: an empty path (expected a file path)"), std::string::npos) << r.err;
+  // A variant changed under an existing study: refused before plan.json is written or a run is computed.
+  io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "adaptation": false,
+    "variants": [{"label": "v", "override": {"controllers": ["ffnc"], "modes": ["soop-f1"]}}]})");
+  ASSERT_EQ(run_evonav("study --quiet --plan " + plan + " --out " + d).exit_code, 0);
+  const auto plan_json = slurp(d + "/plan.json");
+  io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "adaptation": false,
+    "variants": [{"label": "v", "override": {"controllers": ["ffnc"], "modes": ["soop-f1"], "run": {"population": 10}}}]})");
+  r = run_evonav("study --quiet --plan " + plan + " --out " + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("the variant's settings changed"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(d + "/plan.json"), plan_json);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d + "/runs"), fs::directory_iterator{}), 1);
+  fs::remove_all(d);
+  fs::remove(plan);
+  fs::remove(config);
+}
+
+TEST(Faults, ALockLinkOutsideOutIsRefusedAndItsTargetKept) {
+  const auto d = fresh("lock_link");
+  const auto outside = d + "-outside.txt";
+  io::write_file_atomic(outside, "precious\n");
+  fs::create_directories(d);
+  fs::create_symlink(outside, d + "/.lock");
+  const auto r = run_evonav(kTiny + d);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(d + "/.lock: is a symbolic link"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(outside), "precious\n");
+  // A dangling link as a run's lock creates nothing where it points.
+  fs::remove(d + "/.lock");
+  fs::create_directories(d + "/runs/cpnc-soop-f1/run-01");
+  fs::create_symlink(d + "-nowhere", d + "/runs/cpnc-soop-f1/run-01/.lock");
+  const auto again = run_evonav(kTiny + d);
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_FALSE(fs::exists(fs::symlink_status(d + "-nowhere")));
+  fs::remove_all(d);
+  fs::remove(outside);
 }
