@@ -4,6 +4,7 @@
 // experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of
 // another build is refused.
 #include "evolution/study/cluster.hpp"
+#include "evolution/run.hpp"
 #include "evolution/study/experiment.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
@@ -199,6 +200,60 @@ TEST(Cluster, AJobOfThreadsWritesTheRunFoldersOfTheLocalScheduler) {
   for (auto& w : workers) w.join();
   EXPECT_EQ(progress, 12);
   expect_same_tree(local, job);
+}
+
+TEST(Cluster, AFailedUnitStopsTheOthersUncompletedAndIsNamed) {
+  // One finished run damaged, the others to compute: the error is rethrown once the local run has stopped at a
+  // generation boundary, and every run marked complete is the reference's.
+  auto c = study::experiment_preset("tiny");
+  c.run.maze_file = evonav::testing::source("mazes/training.json");
+  c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
+  c.run.generations_phase2 = 300;
+  const auto local = fresh("fail_local"), job = fresh("fail_job");
+  ASSERT_TRUE(study::run_runs(study::training_runs(c, local), "training", {}));
+  fs::copy(local, job, fs::copy_options::recursive);
+  const auto refs = study::training_runs(c, job);
+  for (std::size_t i = 0; i + 1 < refs.size(); ++i) fs::remove_all(refs[i].dir);
+  const auto summary = refs.back().dir + "/summary.csv";
+  fs::resize_file(summary, fs::file_size(summary) - 30);
+  Mailboxes boxes(2);
+  std::thread worker([&boxes] {
+    ThreadTransport t(boxes, 1);
+    EXPECT_EQ(study::serve_units(t, "build A", [] { return false; }), 0);
+  });
+  ThreadTransport t0(boxes, 0);
+  study::greet_workers(t0, "build A");
+  // The damaged run comes first in the queue, so the local run is stopped while it computes.
+  std::vector<study::RunRef> order{refs.back()};
+  order.insert(order.end(), refs.begin(), refs.end() - 1);
+  try {
+    study::run_runs_on_cluster(t0, order, "training", {}, 1);
+    ADD_FAILURE() << "the damaged run was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(summary + ": does not match the run's manifest", 0), 0u) << e.what();
+  }
+  study::dismiss_workers(t0);
+  worker.join();
+  for (std::size_t i = 0; i + 1 < refs.size(); ++i) {
+    if (!evolution::run_complete(refs[i].dir)) continue;
+    expect_same_tree(study::training_runs(c, local)[i].dir, refs[i].dir);
+  }
+}
+
+TEST(Cluster, ATrialBlockBeforeItsJobIsAnErrorNotACrash) {
+  Mailboxes boxes(2);
+  std::thread worker([&boxes] {
+    ThreadTransport t(boxes, 1);
+    study::serve_units(t, "build A", [] { return false; });
+  });
+  ThreadTransport t0(boxes, 0);
+  t0.send(1, 9, R"({"first": 0, "count": 1})");  // a trial block, with no trial job before it
+  std::optional<study::Message> m;
+  while (!(m = t0.receive())) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_EQ(m->tag, 10);
+  EXPECT_NE(m->bytes.find("rank 1: a trial block arrived before its trial job"), std::string::npos) << m->bytes;
+  study::dismiss_workers(t0);
+  worker.join();
 }
 
 TEST(Cluster, ARankOfAnotherBuildIsRefused) {

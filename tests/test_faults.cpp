@@ -2,6 +2,7 @@
 // folder, a lock left by a killed one, run files damaged after the run, a dangling link or a read-only folder as
 // --out, a quote and $(...) in --out, and SIGTERM while the figures are drawn. Each gets exit 2 (or 143) and one
 // message naming the file and what to do; none gives a wrong table.
+#include "io/csv.hpp"
 #include "io/lock.hpp"
 #include "io/files.hpp"
 
@@ -439,4 +440,30 @@ TEST(Faults, ALockLinkOutsideOutIsRefusedAndItsTargetKept) {
   EXPECT_FALSE(fs::exists(fs::symlink_status(d + "-nowhere")));
   fs::remove_all(d);
   fs::remove(outside);
+}
+
+TEST(Faults, NamesWithCommasQuotesAndLineBreaksStayInTheirCsvCells) {
+  const auto d = fresh("csv_names");
+  fs::create_directories(d + "/genomes");
+  const auto genome = d + "/genomes/with,comma.json";
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out '" + genome + "'").exit_code, 0);
+  auto j = evonav::io::read_json_file(genome);
+  j["origin"] = {{"run", "r\"1\""}, {"case", "label, with comma\nand a line break"}, {"seed", 1}};
+  io::write_file_atomic(genome, j.dump());
+  const auto out = d + "/out";
+  const auto r = run_evonav("test --genomes '" + genome + "' --maze " + source("mazes/training.json") + " --steps 20 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto trials = evonav::io::read_csv(out + "/trials.csv");
+  ASSERT_EQ(trials.rows(), 4u);  // the training maze's four starts
+  for (std::size_t i = 0; i < trials.rows(); ++i) {
+    EXPECT_EQ(trials.cell(i, trials.column("genome")), genome);
+    EXPECT_EQ(trials.cell(i, trials.column("case")), "label, with comma\nand a line break");
+    EXPECT_EQ(trials.cell(i, trials.column("run")), "r\"1\"");
+    EXPECT_EQ(trials.cell(i, trials.column("start")), std::to_string(i));
+  }
+  const auto summary = evonav::io::read_csv(out + "/summary.csv");
+  ASSERT_EQ(summary.rows(), 1u);
+  EXPECT_EQ(summary.cell(0, summary.column("case")), "label, with comma\nand a line break");
+  EXPECT_EQ(summary.number(0, summary.column("trials")), 4.0);
+  fs::remove_all(d);
 }
