@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -284,4 +286,15 @@ TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
   const auto given = run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g + " --robot " + robot);
   ASSERT_EQ(given.exit_code, 0) << given.err;
   EXPECT_EQ(given.out.find("touch:"), std::string::npos) << given.out;
+}
+
+TEST(Cli, AHugeHeadingIsWrappedBeforeBox2DSeesIt) {
+  // 1e41 degrees was cast to float unwrapped and aborted in a Box2D assertion; now it is a heading like any other.
+  const auto r = run_evonav("sense --maze " + kTraining + " --pose 60,30,1e41");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("ir").size(), 8u);
+  for (const auto& v : j.at("ir")) EXPECT_TRUE(std::isfinite(v.get<double>()));
+  const auto d = run_evonav("drive --maze " + kTraining + " --pose 60,30,1e41 --wheels 0.3,0.2 --steps 5");
+  EXPECT_EQ(d.exit_code, 0) << d.err;
 }

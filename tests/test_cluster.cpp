@@ -234,10 +234,20 @@ TEST(Cluster, AFailedUnitStopsTheOthersUncompletedAndIsNamed) {
   }
   study::dismiss_workers(t0);
   worker.join();
+  int stopped = 0;
   for (std::size_t i = 0; i + 1 < refs.size(); ++i) {
-    if (!evolution::run_complete(refs[i].dir)) continue;
+    if (!fs::exists(refs[i].dir + "/checkpoint.json")) continue;
+    if (!evolution::run_complete(refs[i].dir)) {
+      ++stopped;  // stopped at a generation with its checkpoint, not complete
+      continue;
+    }
     expect_same_tree(study::training_runs(c, local)[i].dir, refs[i].dir);
   }
+  EXPECT_GE(stopped, 1);  // the unit the worker was computing came back stopped
+  // The stopped runs resume to the reference's bytes once the damaged run is removed.
+  fs::remove_all(refs.back().dir);
+  ASSERT_TRUE(study::run_runs(refs, "training", {}));
+  expect_same_tree(local, job);
 }
 
 TEST(Cluster, ATrialBlockBeforeItsJobIsAnErrorNotACrash) {

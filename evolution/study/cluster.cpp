@@ -33,7 +33,7 @@ namespace {
 
 enum Tag : int {
   kHello = 1, kReady = 2, kMismatch = 3, kUnit = 4, kResult = 5, kQuit = 6, kBye = 7,
-  kTrialJob = 8, kTrialBlock = 9, kTrialResult = 10
+  kTrialJob = 8, kTrialBlock = 9, kTrialResult = 10, kStop = 11
 };
 
 // ---- test trials as JSON (doubles print as the shortest text that reads back, so they travel exactly) ----
@@ -361,8 +361,14 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
   };
   try {
     for (int w = 1; w < t.size(); ++w) hand_out(w);
+    bool asked_to_stop = false;
     while (true) {
-      if (failed) break;  // the job is ended by the caller (an MPI job aborts); units out there are lost, as by a kill
+      // After an error, the units out are asked to stop at their next generation; their folders get the checkpoint
+      // they send back (not complete), and no new unit goes out.
+      if (failed && !asked_to_stop) {
+        for (const auto& [worker, unit] : out) t.send(worker, kStop, "");
+        asked_to_stop = true;
+      }
       if (out.empty()) {
         std::lock_guard lock(mu);
         if (queue.empty() || stopped || !error.empty()) break;
@@ -503,8 +509,29 @@ void dismiss_workers(Transport& t) {
 int serve_units(Transport& t, const std::string& identity, const std::function<bool()>& should_stop) {
   int code = 0;
   std::optional<TrialJob> trial_job;
+  // While a unit computes, rank 0 may ask it to stop (kStop, after an error elsewhere): its run polls for that
+  // between generations. Anything else that arrives meanwhile waits in `pending`.
+  std::deque<Message> pending;
+  bool stop_asked = false;
+  const auto unit_should_stop = [&] {
+    while (auto got = t.receive()) {
+      if (got->tag == kStop) {
+        stop_asked = true;
+      } else {
+        pending.push_back(std::move(*got));
+      }
+    }
+    return stop_asked || should_stop();
+  };
   while (true) {
-    const auto m = next_message(t);
+    Message m;
+    if (pending.empty()) {
+      m = next_message(t);
+    } else {
+      m = std::move(pending.front());
+      pending.pop_front();
+    }
+    if (m.tag == kStop) continue;  // it came after its unit had finished
     if (m.tag == kQuit) break;
     if (m.tag == kTrialJob) {
       trial_job = trial_job_of(m.bytes);
@@ -538,7 +565,8 @@ int serve_units(Transport& t, const std::string& identity, const std::function<b
         t.send(0, kReady, "");
       }
     } else if (m.tag == kUnit) {
-      t.send(0, kResult, compute_unit(t, m.bytes, should_stop));
+      stop_asked = false;
+      t.send(0, kResult, compute_unit(t, m.bytes, unit_should_stop));
     }
   }
   t.send(0, kBye, "");

@@ -46,8 +46,9 @@ std::map<std::string, std::string> unpack_files(const std::string& bytes);
 // that runs another build makes it throw io::InputError naming that rank and both builds.
 void greet_workers(Transport& t, const std::string& identity);
 // Rank 0: runs `refs` over the job (rank 0 computes one unit at a time too); the same contract as run_runs.
-// `threads` is --threads for every rank (0: each rank takes its share of its machine's cores). An error throws
-// io::InputError, and units still out are lost (the caller ends the job).
+// `threads` is --threads for every rank (0: each rank takes its share of its machine's cores). An error stops new
+// units, asks the units out to stop at their next generation and writes the checkpoints they send back (not
+// complete), waits for rank 0's own unit to stop the same way, then throws io::InputError with the first error.
 bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const std::string& stage,
                          const ExperimentHooks& hooks, int threads);
 // Rank 0: the trials of evonav test over the job, in blocks (rank 0 runs blocks too); the same contract as
