@@ -403,7 +403,7 @@ PYBIND11_MODULE(evonav, m) {
       // A read-only copy: `g.genes[0] = x` raises; set genes whole with `g.genes = array`.
       .def_property("genes", [](const Genome& g) {
                       auto a = vector_array(g.g.genes.data(), g.g.genes.size());
-                      py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+                      a.attr("setflags")(py::arg("write") = false);
                       return a;
                     },
                     [](Genome& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
@@ -411,7 +411,8 @@ PYBIND11_MODULE(evonav, m) {
                       next.genes.assign(a.data(), a.data() + a.size());
                       evolution::validate(next, "genes");
                       g.g = std::move(next);
-                    })
+                    },
+                    "the genes, as a read-only copy; set them whole (g.genes = array), which checks count and bounds")
       .def_property_readonly("kind", [](const Genome& g) { return g.g.kind; })
       .def_property_readonly("params", [](const Genome& g) { return from_json_value(evolution::params_to_json(g.g.params)); })
       .def_property_readonly("objectives", [](const Genome& g) -> py::object {
@@ -511,8 +512,11 @@ PYBIND11_MODULE(evonav, m) {
      "learning kinds, as evolution does. The genomes' recorded robot and readings apply (they must agree) unless "
      "robot= is given; steps=None: their recorded max_steps. The same bytes at any thread count.");
 
-  py::class_<MazeEnv>(m, "MazeEnv", "A Gymnasium-style environment: reset() -> (obs, info), step(action) -> "
-                                    "(obs, reward, terminated, truncated, info)")
+  py::class_<MazeEnv>(m, "MazeEnv", "A Gymnasium-style environment: reset(seed=None, options={'pose'|'start'}) -> "
+                                    "(obs, info), step(action) -> (obs, reward, terminated, truncated, info). "
+                                    "genome= takes its recorded robot and readings; an action outside +-max_wheel is "
+                                    "ValueError (not clipped). info: pose (x, y, heading_deg) and step; after step() "
+                                    "also collided, touched, f1_term, f2_term")
       .def(py::init([](const py::object& maze_obj, const py::object& robot, int start, const py::object& max_steps,
                        const std::string& reward, const py::object& genome) {
         const Genome* g = genome.is_none() ? nullptr : &genome.cast<const Genome&>();
