@@ -37,7 +37,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A Python dict/list/str/number as JSON (through the json module: the exact text Python would write).
 nlohmann::json to_json_value(const py::object& o) {
-  const auto text = py::module_::import("json").attr("dumps")(o).cast<std::string>();
+  // allow_nan=False: a NaN or infinity is ValueError here ("Out of range float values are not JSON compliant").
+  const auto text = py::module_::import("json").attr("dumps")(o, py::arg("allow_nan") = false).cast<std::string>();
   return io::parse_json(text, "Python value");
 }
 

@@ -193,6 +193,13 @@ def test_non_finite_poses_raise_value_error(pose):
         env.reset(options={"pose": pose})
 
 
+def test_non_finite_numbers_in_spec_dicts_raise_value_error():
+    with pytest.raises(ValueError, match="not JSON compliant"):
+        evonav.Robot({"radius": float("nan")})
+    with pytest.raises(ValueError, match="not JSON compliant"):
+        evonav.run_episode(TRAINING, evonav.Genome.random("ffnc", 1), options={"target_score": float("inf")})
+
+
 def test_a_huge_heading_is_wrapped_and_a_pose_outside_the_maze_is_refused():
     m = evonav.Maze.load(TRAINING)
     got = evonav.Robot().sense(m, (60, 30, 1e41))  # wrapped in double: no abort in Box2D
