@@ -65,6 +65,13 @@ add_dependencies(test_faults evonav)
 if(TARGET evonav_python)
   set(EVONAV_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "EVONAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                     "EVONAV_BINARY=$<TARGET_FILE:evonav>" "MPLBACKEND=Agg")
+  if(EVONAV_SANITIZE)
+    # The sanitized module needs the sanitizer runtimes loaded first: the interpreter gets them preloaded. Leak
+    # detection is off there (the interpreter keeps its own objects until exit); ASan's other checks and UBSan stay.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE EVONAV_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE EVONAV_LIBUBSAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND EVONAV_PY_ENV "LD_PRELOAD=${EVONAV_LIBASAN} ${EVONAV_LIBUBSAN}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   add_test(NAME python.pytest COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   add_test(NAME python.example_es_ffnc COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/es_ffnc.py --iterations 10)
   add_test(NAME python.example_plot_trajectory
