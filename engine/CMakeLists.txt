@@ -3,5 +3,5 @@ target_include_directories(evonav_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evonav_engine PUBLIC evonav_io evonav_mazes evonav_controllers PRIVATE box2d::box2d fmt::fmt)
 # GCC 12 vectorises pairs of scalar operations at -O2 (SLP): here that packs a point's x and y, just stored one by
 # one, into one 16-byte load, and the failed store forwarding stalls the step (BM_ControlStep 663 -> 539 ns without
-# it; issue 12). The arithmetic is the same either way, so the results do not change.
+# it). The arithmetic is the same either way, so the results do not change.
 target_compile_options(evonav_engine PRIVATE -fno-tree-slp-vectorize)

@@ -15,8 +15,8 @@ struct Pose {
   mazes::Vec2 position() const { return {x, y}; }
 };
 
-// Wraps an angle to [-pi, pi]: std::remainder(a, 2 pi), bit for bit. The common cases skip the library call
-// (issue 12): |a| <= pi is its own remainder (a tie at pi rounds the quotient to the even 0), and for
+// Wraps an angle to [-pi, pi]: std::remainder(a, 2 pi), bit for bit. The common cases skip the library call:
+// |a| <= pi is its own remainder (a tie at pi rounds the quotient to the even 0), and for
 // pi < |a| <= 2 pi the quotient is +-1 and a -+ 2 pi is exact (Sterbenz: the operands lie within a factor of 2).
 inline double wrap_angle(double a) {
   constexpr double kTurn = 2.0 * std::numbers::pi, kHalf = std::numbers::pi;  // kHalf == kTurn / 2 exactly

@@ -123,7 +123,7 @@ struct World::RayFan {
   }
 };
 
-// A wall fixture prepared for the IR ray casts, which are most of a step (issue 12: 42% of an adaptation run went to
+// A wall fixture prepared for the IR ray casts, which are most of a step (42% of an adaptation run went to
 // b2EdgeShape::RayCast, b2PolygonShape::RayCast and the loop around them). Segments and boxes are cast here with the
 // float operations of Box2D's own RayCast of a two-sided edge and of a polygon, in the same order on the same
 // inputs, so the fractions are Box2D's to the bit (tests/test_world.cpp compares them over random rays, vertices
@@ -413,7 +413,7 @@ void World::refresh_nearby() {
   if (static_cast<int>(ray_shapes_.size()) <= nearby_scan_limit()) {
     // The walls whose box in Box2D's tree meets the query box: what QueryAABB returns (in another order, which no
     // result depends on: the rays take minima, the sweep asks whether any wall is hit). For a few walls, testing
-    // them all costs less than walking the tree (issue 12: the query was 10% of a CPNC run in the training maze).
+    // them all costs less than walking the tree (the query was 10% of a CPNC run in the training maze).
     for (const RayShape& s : ray_shapes_) {
       if (overlaps(box, s.fat)) nearby_shapes_.push_back(&s);
     }

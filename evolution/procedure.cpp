@@ -112,7 +112,7 @@ std::string Evolution::memo_key(const EvalRequest& r) {
 
 // An evaluation is a pure function of its request (the same bytes on any thread, in any order), so a request met
 // before - a child that neither crossover nor mutation changed, a clone of a member - takes the stored result
-// instead of running its episodes again (issue 12: about a sixth of an FFNC run's evaluations).
+// instead of running its episodes again (about a sixth of an FFNC run's evaluations).
 struct Evolution::Pending {
   explicit Pending(const Evolution& e) : batch(e.evaluator_, *e.kind_, e.config_.params) {}
   EvaluationBatch batch;

@@ -78,7 +78,7 @@ std::string genomes_text(const Evolution& evo, const std::vector<int>& members) 
 
 // A CSV file a run appends to, hashed as it grows (the checkpoint and the manifest record its digest without
 // reading it again). Rows wait in memory until the next checkpoint or 1 MiB, so that a generation costs no file
-// operation (issue 12: 1.6% of a run, on the serial path). A kill loses only rows after the last checkpoint, which
+// operation (1.6% of a run, on the serial path). A kill loses only rows after the last checkpoint, which
 // a resume cuts off and replays anyway.
 struct Log {
   explicit Log(std::string file) : path(std::move(file)) {}
@@ -119,7 +119,7 @@ void write_checkpoint(const std::string& dir, const Evolution& evo, Logs& logs, 
   j["complete"] = complete;
   j["files"] = {{"generations.csv", file_record(logs.generations.hash.size(), logs.generations.hash.hex())},
                 {"summary.csv", file_record(logs.summary.hash.size(), logs.summary.hash.hex())}};
-  // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run, issue 12); the rename keeps them
+  // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run); the rename keeps them
   // atomic against a killed process, and the final one (complete) is synced.
   io::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n",
                         complete ? io::Durability::fsync : io::Durability::no_fsync);
@@ -180,7 +180,7 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
   // A generation's rows are formatted and hashed on a worker thread while the next generation is bred, which is
-  // serial work (issue 12); the logs are complete again after each wait.
+  // serial work; the logs are complete again after each wait.
   Background logging;
   while (!evo.done()) {
     auto rec = evo.step();
@@ -215,7 +215,7 @@ nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_fi
 
 struct FileRecord {
   std::uintmax_t size = 0;
-  std::string sha256;  // empty in checkpoints of versions before issue 13, which record sizes only
+  std::string sha256;  // empty in checkpoints of versions before manifests, which record sizes only
 };
 
 FileRecord record_of(const io::JsonFields& files, const std::string& name) {

@@ -18,7 +18,7 @@
 // after them, every few seconds, see RunHooks::checkpoint_seconds) records how long the CSVs were, and a resume cuts
 // them back to that length and replays the generations after it deterministically, so nothing half-written survives
 // an interruption.
-// Nothing in a folder is trusted unchecked (issue 13): a resume checks the checkpoint's fields (generation in
+// Nothing in a folder is trusted unchecked: a resume checks the checkpoint's fields (generation in
 // range, population size, gene counts) and that the CSV rows it covers still hash as it recorded; a finished run is
 // checked against its manifest. A mismatch throws io::InputError naming the file, with "remove the run folder to
 // recompute it".

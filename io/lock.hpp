@@ -1,4 +1,4 @@
-// An exclusive lock on a folder (issue 13): `flock` on FOLDER/.lock, which holds the holder's pid. A second evonav
+// An exclusive lock on a folder: `flock` on FOLDER/.lock, which holds the holder's pid. A second evonav
 // on the same folder is refused at once, naming the folder and the holder. The kernel drops the lock when its
 // holder dies, so a lock file left by a killed process is simply taken over (with a note).
 #pragma once

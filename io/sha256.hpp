@@ -1,5 +1,5 @@
 // SHA-256 (FIPS 180-4), incremental: the run folders' manifests and the checkpoints' record of the CSV files they
-// depend on (issue 13). The state can be read out at any point without ending it, so a growing file is hashed once,
+// depend on. The state can be read out at any point without ending it, so a growing file is hashed once,
 // as it is written.
 #pragma once
 

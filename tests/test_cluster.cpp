@@ -1,4 +1,4 @@
-// The scheduler across processes (issue 14). In process: the packing of run folders, and a job of threads that
+// The scheduler across processes. In process: the packing of run folders, and a job of threads that
 // talk through an in-memory transport, whose run folders equal those of the local scheduler. Through mpirun (when
 // OpenMPI and libevonav_mpi.so are there, as the set-up script makes sure): a job of 3 processes writes the same
 // experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of

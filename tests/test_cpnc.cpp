@@ -343,7 +343,7 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
 }
 
 // The winner search runs two or four neurons at a time (SSE2, AVX2) over a copy of the first layer, in which the
-// Euclidean rule holds subnormal weights as 0 (issue 12). At every vector width this processor has, against the definition, summed here one neuron at a time in input order over
+// Euclidean rule holds subnormal weights as 0. At every vector width this processor has, against the definition, summed here one neuron at a time in input order over
 // the stored layer: the same winner and the same distance to the bit, for layers of 1 to 13 neurons (whole and
 // partial lanes), both winner rules, prototypes with subnormal weights, inputs of 0, ordinary inputs and inputs so
 // small that a subnormal weight changes x - w, and after learning has moved prototypes (the copy must follow).

@@ -1,4 +1,4 @@
-// Faults a careless or unlucky user meets, end to end through the CLI (issue 13): a second process on the same
+// Faults a careless or unlucky user meets, end to end through the CLI: a second process on the same
 // folder, a lock left by a killed one, run files damaged after the run, a dangling link or a read-only folder as
 // --out, a quote and $(...) in --out, and SIGTERM while the figures are drawn. Each gets exit 2 (or 143) and one
 // message naming the file and what to do; none gives a wrong table.

@@ -64,7 +64,7 @@ TEST(Ffnc, KindBoundsAndNoLearning) {
 }
 
 TEST(Ffnc, ReusedHiddenBufferGivesTheOneExpressionsBits) {
-  // act() computes the hidden layer into a buffer of the controller's (issue 12: no allocation per step). Over many
+  // act() computes the hidden layer into a buffer of the controller's (no allocation per step). Over many
   // calls of one controller, it must give the bits of the expression with its own temporary, written out here with
   // Eigen as act() had it: sigma(s V sigma(s U x)).
   std::uint64_t state = 9;

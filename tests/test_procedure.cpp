@@ -212,7 +212,7 @@ TEST(Procedure, CountsEvaluationsAndGenerations) {
 
 TEST(Procedure, RepeatedRequestsTakeTheResultOfAFreshEvaluation) {
   // Children that neither crossover nor mutation changed repeat their parent's request: the run reuses the stored
-  // result (issue 12). After every generation each member's objectives must equal a fresh evaluation's to the bit.
+  // result. After every generation each member's objectives must equal a fresh evaluation's to the bit.
   for (const std::string kind : {"ffnc", "cpnc"}) {
     auto c = small(kind, Mode::moop, 5, 25);
     Evolution e(c);

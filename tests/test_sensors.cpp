@@ -219,7 +219,7 @@ struct Uniform {
 };
 
 // SPEC 3's target reading written out one target at a time, with the engine's operations in the engine's order:
-// the reference for the four-targets-at-a-time loop (issue 12), which must give the same values to the bit.
+// the reference for the four-targets-at-a-time loop, which must give the same values to the bit.
 controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& pose, const engine::RobotSpec& spec,
                                           const std::vector<int>& consumed) {
   constexpr double deg = std::numbers::pi / 180.0;
@@ -249,7 +249,7 @@ controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& p
 }  // namespace
 
 TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
-  // At every vector width this processor has (the default per-cone reading scans all cones at once, issue 12), and
+  // At every vector width this processor has (the default per-cone reading scans all cones at once), and
   // through the one-cone-at-a-time loop of the other readings (global_nearest with a single target is per_cone).
   const int native = controllers::vector_width();
   for (int width : {2, 4}) {
@@ -307,7 +307,7 @@ TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
 
 TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {
   // Walls, a box and a disc around the robot's area; every IR value against the smallest near_ray_fraction of its
-  // fan's rays (the fan's shared bounding box only skips work, issue 12). 3 rays, and 21 (more than one batch).
+  // fan's rays (the fan's shared bounding box only skips work). 3 rays, and 21 (more than one batch).
   const auto maze = arena(60, 60, {{{20, 10}, {20, 45}}, {{25, 48}, {50, 30}}}, {{55, 55}}, {{{35, 12}, {42, 20}}},
                           {{{30, 30}, 2.0}});
   Uniform rng{5};

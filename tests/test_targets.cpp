@@ -54,7 +54,7 @@ TEST(Targets, ConsumeRejectsEmptyingTheField) {
 }
 
 TEST(Targets, UpdateGivesTheNearestDistanceToTheBit) {
-  // update() computes the distance to the nearest target it leaves present (issue 12: the episode's f2 term reads
+  // update() computes the distance to the nearest target it leaves present (the episode's f2 term reads
   // it instead of a second pass); after every update that touches none it is nearest_distance() of that centre,
   // including targets consumed earlier (absent), disarmed ones (present, not touchable) and a reappearance before.
   engine::TargetField t({{10, 10}, {30, 12}, {18, 40}, {45, 45}}, 2.75);

@@ -234,7 +234,7 @@ TEST(World, PlaceRefusesExactlyThePosesWithinRadiusOfAWall) {
 }
 
 TEST(World, NearbyWallsByScanAreThoseOfBox2DsTreeQuery) {
-  // Small mazes find the walls near the robot by testing each wall's box in Box2D's tree (issue 12); larger ones
+  // Small mazes find the walls near the robot by testing each wall's box in Box2D's tree; larger ones
   // query the tree. At random poses in the bundled mazes and in one of segments, boxes and a disc, both must find
   // the same walls, and a step from there must end at the same pose to the bit.
   const int limit = engine::World::nearby_scan_limit();

@@ -1,4 +1,4 @@
-// `evonav study`: every variant of a plan (issue 16), with shared runs, progress and ETA, resumable; study.md.
+// `evonav study`: every variant of a plan, with shared runs, progress and ETA, resumable; study.md.
 #include "evolution/study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"

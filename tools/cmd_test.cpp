@@ -1,4 +1,4 @@
-// `evonav test`: the generalisation test of genome files in mazes (issue 16), each genome under the environment
+// `evonav test`: the generalisation test of genome files in mazes, each genome under the environment
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"

@@ -3,7 +3,7 @@ target_include_directories(evonav_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evonav_study PUBLIC evonav_evolution evonav_io TBB::tbb
                                    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
-# The MPI part (issue 14): a shared library the command line opens only under mpirun (mpi_plugin.hpp).
+# The MPI part: a shared library the command line opens only under mpirun (mpi_plugin.hpp).
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   add_library(evonav_mpi SHARED mpi_plugin.cpp)

@@ -1,4 +1,4 @@
-// The work-unit scheduler across the processes of an MPI job (issue 14), behind the same interface as the local one
+// The work-unit scheduler across the processes of an MPI job, behind the same interface as the local one
 // (ExperimentHooks::run_units). Rank 0 schedules and writes every output file; every other rank takes one unit at a
 // time, computes it in a private temporary folder and sends back what it produced. A unit is one evolution run (the
 // files of its folder go out, to continue an interrupted run, and come back) or a block of test trials (the

@@ -38,7 +38,7 @@ struct ExperimentConfig {
   evolution::EvolutionConfig run;                // template of every training run (maze = training)
   std::string testing_maze_file = "mazes/testing.json";
   mazes::Maze testing_maze;
-  // The generalisation suite (issue 16): more mazes the tested controllers meet, reported beside the testing maze.
+  // The generalisation suite: more mazes the tested controllers meet, reported beside the testing maze.
   std::vector<std::string> suite_files;  // empty: no suite
   std::vector<mazes::Maze> suite;         // loaded from suite_files (and embedded in experiment.json)
   int test_steps = 500;               // A7: budget of the test-maze evaluation

@@ -1,4 +1,4 @@
-// A study of readings (issue 16): a plan names variants, each an override of the experiment config (and
+// A study of readings: a plan names variants, each an override of the experiment config (and
 // optionally other mazes); every variant runs the experiment's training runs and analyses at the plan's runs per
 // case and seed, and study.csv / study.md compare them, with a verdict per finding of the paper.
 //

@@ -1,4 +1,4 @@
-// The generalisation test as trials (issue 16): every genome x maze x start, each genome run under the robot and
+// The generalisation test as trials: every genome x maze x start, each genome run under the robot and
 // episode readings it was evolved with (its genome file's environment) unless overridden, frozen or after the
 // learning A26 asks for. `evonav test` and the experiment's own generalisation test both run through here.
 //

@@ -100,7 +100,7 @@ void BM_WorldBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldBuild);
 
-// Per-episode fixed cost after many collision-free episodes in one world (issue 12: Box2D's move buffer used to
+// Per-episode fixed cost after many collision-free episodes in one world (Box2D's move buffer used to
 // grow by one entry per episode that ended without a physics step). Arg = episodes run before the timed ones; a
 // flat cost shows as the same time per episode for every Arg.
 void BM_EpisodeAfterManyFreeEpisodes(benchmark::State& state) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Thread scaling from the `scaling` job of tools/bench/whole-runs.sh (issue 12, goal 4).
+"""Thread scaling from the `scaling` job of tools/bench/whole-runs.sh (the thread-scaling goal).
 
 Each round of that job times one CPNC MOOP run at 1 thread pinned to CPU 0, at 1 thread pinned to CPU 1, and at
 2 threads. On a shared virtual machine the two cores often run at different speeds for minutes at a time (1.5 s

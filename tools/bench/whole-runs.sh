@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process timings of issue 12's goals, for one or more evonav binaries, as interleaved repeats (so that a
+# Whole-process timings of the speed goals, for one or more evonav binaries, as interleaved repeats (so that a
 # change of the shared machine's load hits every binary alike):
 #   evolve-1t / evolve-2t   a full CPNC MOOP run (300 generations, 56 individuals) at 1 and 2 threads (goal 4)
 #   scaling                 the same run at 1 thread pinned to CPU 0, pinned to CPU 1, and at 2 threads, one after
