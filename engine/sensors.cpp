@@ -2,12 +2,15 @@
 
 #include "controllers/lanes.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <type_traits>
 
 #if defined(__x86_64__)
@@ -234,6 +237,23 @@ std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) c
     for (const auto& dir : places_[k].rays) out.push_back({f.origin[k], f.origin[k] + spec_.ir_range * rotate(dir, f.c, f.s)});
   }
   return out;
+}
+
+controllers::Inputs sense_at(const mazes::Maze& maze, const RobotSpec& robot, const Pose& pose,
+                             const std::vector<int>& consumed) {
+  TargetField targets(maze.targets, robot.touch_radius);
+  for (int i : consumed) {
+    if (i < 0 || i >= targets.size()) {
+      throw std::invalid_argument(fmt::format("target {} does not exist (maze '{}' has targets 0..{})", i, maze.name,
+                                              targets.size() - 1));
+    }
+    targets.consume(i);  // throws when none would be left
+  }
+  World world(maze, robot);
+  world.place(pose);
+  controllers::Inputs x{};
+  world.sensors().read(world, targets, x);
+  return x;
 }
 
 }  // namespace evonav::engine

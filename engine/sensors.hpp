@@ -58,4 +58,10 @@ class SensorArray {
   bool wide_span_;         // target span > 180 degrees: the dot-product test needs the sign branch
 };
 
+// The 16 readings of `robot` at `pose` in `maze` with the targets `consumed` gone, as after touching them (what
+// `evonav sense` prints and Python's Robot.sense returns). Throws std::invalid_argument for a pose that is not free,
+// a target index outside the maze's, or a list that consumes every target (they would all reappear at once).
+controllers::Inputs sense_at(const mazes::Maze& maze, const RobotSpec& robot, const Pose& pose,
+                             const std::vector<int>& consumed);
+
 }  // namespace evonav::engine

@@ -35,7 +35,7 @@ void TargetField::consume(int index) {
     present_[index] = 0;
     --remaining_;
   }
-  if (remaining_ == 0) throw std::invalid_argument("cannot consume every target: they reappear at once");
+  if (remaining_ == 0) throw std::invalid_argument("cannot consume every target (they would all reappear at once)");
   list_present();
 }
 

@@ -359,19 +359,7 @@ PYBIND11_MODULE(evonav, m) {
       .def(py::init([](const py::object& spec) { return Robot{robot_from(spec)}; }), py::arg("spec") = py::none())
       .def_property_readonly("spec", [](const Robot& r) { return from_json_value(engine::to_json(r.spec)); })
       .def("sense", [](const Robot& r, const mazes::Maze& maze, const py::sequence& pose, const std::vector<int>& consumed) {
-        const engine::Pose p = pose_from(pose);
-        engine::World world(maze, r.spec);
-        world.place(p);
-        engine::TargetField targets(maze.targets, r.spec.touch_radius);
-        for (int i : consumed) {
-          if (i < 0 || i >= targets.size()) {
-            throw std::invalid_argument(fmt::format("consumed: target {} does not exist (maze '{}' has targets 0..{})", i,
-                                                    maze.name, targets.size() - 1));
-          }
-          targets.consume(i);
-        }
-        controllers::Inputs x{};
-        world.sensors().read(world, targets, x);
+        const controllers::Inputs x = engine::sense_at(maze, r.spec, pose_from(pose), consumed);
         py::dict d;
         d["ir"] = vector_array(x.data(), engine::kSensorPlaces);
         d["target"] = vector_array(x.data() + engine::kSensorPlaces, engine::kSensorPlaces);

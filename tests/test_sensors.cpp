@@ -342,3 +342,19 @@ TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {
     EXPECT_GT(seen, 100) << "the poses should see walls often";
   }
 }
+
+TEST(Sensors, SenseAtReadsWithTheConsumedTargetsGone) {
+  // Two targets ahead in sensor 2's cone: consuming the nearer leaves the farther one as its reading.
+  const auto m = arena(100, 60, {}, {{80, 30}, {90, 30}});
+  const Pose p{40, 30, 0.0};
+  const engine::RobotSpec robot;
+  const auto both = engine::sense_at(m, robot, p, {});
+  const auto far = engine::sense_at(m, robot, p, {0});
+  // Sensor 2 sits on the rim at 13 deg and faces 10 deg; both targets lie within its 15 deg half-span.
+  const double rx = 40 + 2.75 * std::cos(13 * kDeg), ry = 30 + 2.75 * std::sin(13 * kDeg);
+  EXPECT_NEAR(both[8 + 2], 1.0 - std::hypot(80 - rx, 30 - ry) / 100.0, 1e-12);
+  EXPECT_NEAR(far[8 + 2], 1.0 - std::hypot(90 - rx, 30 - ry) / 100.0, 1e-12);
+  EXPECT_THROW(engine::sense_at(m, robot, p, {2}), std::invalid_argument);     // no target 2
+  EXPECT_THROW(engine::sense_at(m, robot, p, {0, 1}), std::invalid_argument);  // every target consumed
+  EXPECT_THROW(engine::sense_at(m, robot, {1, 30, 0}, {}), std::invalid_argument);  // against the border
+}

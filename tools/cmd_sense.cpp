@@ -1,7 +1,5 @@
 // `evonav sense`: the 16 sensor values at one pose, as JSON.
 #include "engine/sensors.hpp"
-#include "engine/targets.hpp"
-#include "engine/world.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>
@@ -24,23 +22,12 @@ int run(const Args& a) {
   const auto robot = load_robot(a.robot);
   const auto maze = load_maze_for(a.maze, robot);
   const auto pose = choose_start(maze, robot, -1, a.pose);
-  engine::TargetField targets(maze.targets, robot.touch_radius);
-  for (int i : parse_indices(a.consumed, "--consumed")) {
-    if (i >= targets.size()) {
-      throw InputError(fmt::format("--consumed: target {} does not exist (maze '{}' has targets 0..{})", i, maze.name,
-                                   targets.size() - 1));
-    }
-    try {
-      targets.consume(i);
-    } catch (const std::invalid_argument&) {
-      throw InputError(fmt::format("--consumed {}: cannot consume every target (they would all reappear at once)",
-                                   a.consumed));
-    }
-  }
-  engine::World world(maze, robot);
-  world.place(pose);
   controllers::Inputs x{};
-  world.sensors().read(world, targets, x);
+  try {
+    x = engine::sense_at(maze, robot, pose, parse_indices(a.consumed, "--consumed"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--consumed {}: {}", a.consumed, e.what()));
+  }
   nlohmann::json out;
   out["ir"] = std::vector<double>(x.begin(), x.begin() + engine::kSensorPlaces);
   out["target"] = std::vector<double>(x.begin() + engine::kSensorPlaces, x.end());
