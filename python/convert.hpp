@@ -1,0 +1,91 @@
+// What the Python module's bindings share: the wrapped types, and the conversions between Python values and the
+// library's, each checking what crosses (finite numbers, ranges, the caller's robot or the genome's recorded one).
+// Bad input throws std::invalid_argument or io::InputError, which the module raises as ValueError.
+#pragma once
+
+#include "controllers/kind.hpp"
+#include "engine/episode.hpp"
+#include "engine/robot.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome.hpp"
+#include "mazes/maze.hpp"
+
+#include <nlohmann/json.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace evonav::python {
+
+namespace py = pybind11;
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+// The episode budget's range, the CLI's (drive --steps).
+inline constexpr int kMaxSteps = 10'000'000;
+
+struct Robot {
+  engine::RobotSpec spec;
+};
+
+struct Genome {
+  evolution::Genome g;
+};
+
+struct Controller {
+  std::unique_ptr<controllers::Controller> c;
+};
+
+struct EpisodeResult {
+  engine::EpisodeResult r;
+};
+
+// The world a genome runs in, as `evonav drive` and `test` choose it: the robot and episode readings the genome
+// records (its `environment`), unless the caller gives a robot; without a record, SPEC's robot and readings.
+struct Setting {
+  engine::RobotSpec robot;
+  engine::EpisodeOptions options;
+};
+Setting setting_of(const evolution::Genome* g, const py::object& robot);
+
+// A Python dict/list/str/number as JSON (through the json module: the exact text Python would write; a NaN or
+// infinity is ValueError), and back.
+nlohmann::json to_json_value(const py::object& o);
+py::object from_json_value(const nlohmann::json& j);
+
+py::array_t<double> matrix(const std::vector<std::vector<double>>& rows, std::size_t cols);
+py::array_t<double> vector_array(const double* begin, std::size_t n);
+
+// A robot given as None (`fallback`), an evonav.Robot, a spec file's path or a dict of spec fields.
+engine::RobotSpec robot_from(const py::object& spec, const engine::RobotSpec& fallback = {});
+// A maze given as an evonav.Maze or a file path.
+mazes::Maze maze_arg(const py::object& m, const engine::RobotSpec& robot);
+
+// A number that must be finite; `what` names the argument.
+double finite(const py::handle& v, const std::string& what);
+// (x, y, heading_deg), each finite.
+engine::Pose pose_from(const py::sequence& p);
+// 16 finite controller inputs.
+controllers::Inputs inputs_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a);
+// An episode budget in 1..kMaxSteps; None takes `fallback` (a genome's recorded max_steps).
+int steps_from(const py::object& steps, int fallback);
+// The start pose: a start index of the maze, or an explicit pose (x, y, heading_deg).
+engine::Pose start_of(const mazes::Maze& maze, int start, const py::object& pose);
+// `base` with the caller's steps and options (stop_on_touch, target_score, on_contact) over it.
+engine::EpisodeOptions options_from(engine::EpisodeOptions base, const py::object& steps, const py::object& options);
+// The trajectory as a numpy record array (step, x, y, heading (deg), wl, wr, f1_term, f2_term, event, class).
+py::object trajectory_array(const std::vector<engine::StepRecord>& t);
+
+// The bindings, one function per part of the module (module.cpp, maze_env.cpp).
+void bind_maze(py::module_& m);
+void bind_robot(py::module_& m);
+void bind_controller(py::module_& m);
+void bind_genome(py::module_& m);
+void bind_episodes(py::module_& m);  // EpisodeResult, run_episode, evaluate
+void bind_maze_env(py::module_& m);
+
+}  // namespace evonav::python
