@@ -10,6 +10,7 @@
 
 #include "evolution/study/experiment.hpp"
 #include "evolution/study/trials.hpp"
+#include "evolution/study/wire.hpp"
 
 #include <functional>
 #include <map>
@@ -36,11 +37,6 @@ class Transport {
   // MPI receive spins, and would take a core from rank 0's analysis while the workers wait.)
   virtual std::optional<Message> receive() = 0;
 };
-
-// Files of a folder as one byte string and back ("NAME\nSIZE\nBYTES" each). unpack_files throws io::InputError for
-// a malformed string.
-std::string pack_files(const std::map<std::string, std::string>& files);
-std::map<std::string, std::string> unpack_files(const std::string& bytes);
 
 // Rank 0, at the start of the job: tells every other rank this build's identity and waits for each to agree. A rank
 // that runs another build makes it throw io::InputError naming that rank and both builds.

@@ -1,0 +1,37 @@
+// The messages between the processes of an MPI job (study/cluster.hpp), as bytes: a test's trial job and its
+// results as JSON (doubles print as the shortest text that reads back, so they travel exactly), and the files of a
+// run folder packed into one string.
+#pragma once
+
+#include "evolution/study/trials.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace evonav::study {
+
+// A test's trials as one job: the genomes, the mazes and the options every block of it shares.
+struct TrialJob {
+  std::vector<TrialGenome> genomes;
+  std::vector<TrialMaze> mazes;
+  TrialOptions options;
+  int threads = 0;
+};
+std::string trial_job_message(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                              const TrialOptions& o, int threads);
+TrialJob trial_job_of(const std::string& message);
+
+// A block of trials from `first`, with their episodes (trajectories included), and one episode back.
+std::string trials_message(std::size_t first, const std::vector<Trial>& trials);
+engine::EpisodeResult episode_of(const nlohmann::json& j);
+
+// Files of a folder as one byte string and back ("NAME\nSIZE\nBYTES" each). unpack_files throws io::InputError for
+// a malformed string.
+std::string pack_files(const std::map<std::string, std::string>& files);
+std::map<std::string, std::string> unpack_files(const std::string& bytes);
+
+}  // namespace evonav::study
