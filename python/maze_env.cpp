@@ -21,7 +21,7 @@ class MazeEnv {
   MazeEnv(mazes::Maze maze, engine::RobotSpec robot, engine::EpisodeOptions options, int start, const std::string& reward)
       : maze_(std::move(maze)), robot_(robot), start_(start), max_steps_(options.max_steps), f2_(reward == "f2") {
     if (reward != "f1" && reward != "f2") throw std::invalid_argument("reward '" + reward + "' is unknown (allowed: f1, f2)");
-    check_start(start);
+    start_of(maze_, start, py::none());  // a start the maze has
     world_ = std::make_unique<engine::World>(maze_, robot_);
     options.record = false;
     options.learn = false;
@@ -47,9 +47,7 @@ class MazeEnv {
         if (!py::isinstance<py::int_>(d["start"]) || py::isinstance<py::bool_>(d["start"])) {
           throw std::invalid_argument("options: start: expected a start index (int)");
         }
-        const int k = d["start"].cast<int>();
-        check_start(k);
-        p = evolution::start_pose(maze_, k);
+        p = start_of(maze_, d["start"].cast<int>(), py::none());
       }
     }
     stepper_->reset(p);
@@ -106,11 +104,6 @@ class MazeEnv {
     d["pose"] = py::make_tuple(p.x, p.y, p.heading * 180.0 / std::numbers::pi);
     d["step"] = stepper_->steps();
     return d;
-  }
-  void check_start(int start) const {
-    if (start < 0 || start >= static_cast<int>(maze_.starts.size())) {
-      throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze_.name, maze_.starts.size() - 1));
-    }
   }
   mazes::Maze maze_;
   engine::RobotSpec robot_;

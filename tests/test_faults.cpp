@@ -319,12 +319,9 @@ TEST(Faults, ARunFolderReplacedByAnotherRunOrALinkIsRefusedNamingBoth) {
   ASSERT_EQ(run_evonav(kTiny + d).exit_code, 0);
   const auto table = slurp(d + "/tables/table1.csv");
   const auto one = d + "/runs/cpnc-soop-f1/run-01", two = d + "/runs/cpnc-soop-f1/run-02";
-  const auto runs_csv = slurp(d + "/runs.csv");
-  const auto seed_of = [&](int run) {
-    const auto at = runs_csv.find(fmt::format("training,cpnc-soop-f1,{},", run));
-    return runs_csv.substr(at, runs_csv.find('\n', at) - at).substr(std::string("training,cpnc-soop-f1,1,").size());
-  };
-  const std::string seed1 = seed_of(1).substr(0, seed_of(1).find(',')), seed2 = seed_of(2).substr(0, seed_of(2).find(','));
+  const auto runs = evonav::io::read_csv(d + "/runs.csv");  // training runs first: cpnc-soop-f1 #1, #2
+  const std::string seed1 = runs.cell(0, runs.column("seed")), seed2 = runs.cell(1, runs.column("seed"));
+  ASSERT_EQ(runs.cell(1, runs.column("dir")), "runs/cpnc-soop-f1/run-02");
   // A copy of run 2 where run 1 was.
   fs::rename(one, d + "/run-01.kept");
   fs::copy(two, one, fs::copy_options::recursive);
