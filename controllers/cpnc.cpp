@@ -72,7 +72,7 @@ namespace {
 template <int kWidth, int kBlock>
 [[gnu::always_inline]] inline int scan_prototypes(const double* prototypes, int padded, int neurons, const Inputs& x,
                                                   bool dot, double& best_score) {
-  using Lanes = typename Vectors<kWidth>::Lanes;
+  using Lanes = typename io::Vectors<kWidth>::Lanes;
   static_assert(Cpnc::kBlock % kBlock == 0);
   constexpr int kGroups = kBlock / kWidth;
   int best = 0;
@@ -116,9 +116,9 @@ int scan_prototypes_sse2(const double* p, int padded, int neurons, const Inputs&
 }  // namespace
 
 int Cpnc::plain_winner(const Inputs& x, double* distance2_out) const {
-  // Four neurons per vector where the processor has AVX2, else two (controllers/lanes.hpp); the same bits either way.
+  // Four neurons per vector where the processor has AVX2, else two (io/lanes.hpp); the same bits either way.
 #if defined(__x86_64__)
-  const auto scan = vector_width() == 4 ? scan_prototypes_avx2 : scan_prototypes_sse2;
+  const auto scan = io::vector_width() == 4 ? scan_prototypes_avx2 : scan_prototypes_sse2;
 #else
   const auto scan = scan_prototypes_sse2;
 #endif

@@ -16,7 +16,7 @@
 #pragma once
 
 #include "controllers/kind.hpp"
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 #include "controllers/layout.hpp"
 
 #include <vector>

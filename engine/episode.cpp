@@ -65,7 +65,7 @@ ClusterStats cluster_stats(const EpisodeResult& r) {
 }
 
 struct EpisodeStepper::Parts {
-  const SensorArray& sensors;  // the world's: made once, not for every episode
+  SensorArray sensors;
   TargetField targets;
   double speed_scale;
 };
@@ -73,7 +73,7 @@ struct EpisodeStepper::Parts {
 EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
     : world_(world),
       options_(options),
-      parts_(std::make_unique<Parts>(Parts{world.sensors(), TargetField(world.maze().targets, world.spec().touch_radius),
+      parts_(std::make_unique<Parts>(Parts{SensorArray(world.spec()), TargetField(world.maze().targets, world.spec().touch_radius),
                                            1.0 / (2.0 * world.spec().max_wheel)})) {  // A5, A27
   if (options.max_steps < 1) throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
 }

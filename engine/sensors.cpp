@@ -1,6 +1,6 @@
 #include "engine/sensors.hpp"
 
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 
 #include <fmt/format.h>
 
@@ -146,8 +146,8 @@ struct TargetLanes {
 // at every width. Writes best2[k], the squared distance of cone k's nearest seen target (infinity: none).
 template <int kWidth, bool kWide>
 [[gnu::always_inline]] inline void scan_cones(const TargetLanes& in, double* best2) {
-  using Lanes = typename controllers::Vectors<kWidth>::Lanes;
-  using Bits = typename controllers::Vectors<kWidth>::Bits;
+  using Lanes = typename io::Vectors<kWidth>::Lanes;
+  using Bits = typename io::Vectors<kWidth>::Bits;
   static_assert(sizeof(Lanes) == 8 * kWidth);
   constexpr int kGroups = kSensorPlaces / kWidth;
   Lanes ox[kGroups], oy[kGroups], fx[kGroups], fy[kGroups], best[kGroups];
@@ -209,7 +209,7 @@ void scan_cones_sse2(const TargetLanes& in, double* value) {
 
 void SensorArray::read_targets_by_lanes(const TargetField& targets, const Frame& f, controllers::Inputs& x) const {
 #if defined(__x86_64__)
-  const auto scan = controllers::vector_width() == 4 ? scan_cones_avx2 : scan_cones_sse2;
+  const auto scan = io::vector_width() == 4 ? scan_cones_avx2 : scan_cones_sse2;
 #else
   const auto scan = scan_cones_sse2;
 #endif
@@ -252,7 +252,7 @@ controllers::Inputs sense_at(const mazes::Maze& maze, const RobotSpec& robot, co
   World world(maze, robot);
   world.place(pose);
   controllers::Inputs x{};
-  world.sensors().read(world, targets, x);
+  SensorArray(robot).read(world, targets, x);
   return x;
 }
 

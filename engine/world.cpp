@@ -1,6 +1,6 @@
 #include "engine/world.hpp"
 
-#include "engine/sensors.hpp"
+#include "engine/raycast.hpp"
 
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
@@ -16,10 +16,6 @@
 namespace evonav::engine {
 
 namespace {
-
-b2Vec2 to_units(mazes::Vec2 p) {
-  return {static_cast<float>(p.x / kCmPerUnit), static_cast<float>(p.y / kCmPerUnit)};
-}
 
 // Box2D's per-step limits, with a margin so float rounding never triggers its clipping.
 constexpr double kMaxSubstepTranslation = 0.95 * b2_maxTranslation;  // units
@@ -67,175 +63,14 @@ struct FatBoxes {
 
 std::atomic<int> nearby_scan_limit_{128};  // BM_OneStepEpisodeByWalls: scanning costs less up to ~150 walls
 
-class NearestHit final : public b2RayCastCallback {
- public:
-  explicit NearestHit(const b2Body* skip) : skip_(skip) {}
-  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
-    if (f->GetBody() == skip_) return -1.0f;  // ignore the robot, keep going
-    nearest = std::min(nearest, fraction);
-    return fraction;  // clip the ray to this hit
-  }
-  float nearest = 1.0f;
-
- private:
-  const b2Body* skip_;
-};
-
-bool overlaps(const b2AABB& a, const b2AABB& b) {
-  return a.lowerBound.x <= b.upperBound.x && b.lowerBound.x <= a.upperBound.x && a.lowerBound.y <= b.upperBound.y &&
-         b.lowerBound.y <= a.upperBound.y;
-}
-
-b2AABB box_of(b2Vec2 a, b2Vec2 b, float margin) {
-  b2AABB box;
-  box.lowerBound = {std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin};
-  box.upperBound = {std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin};
-  return box;
-}
-
-constexpr float kRayBoxMargin = 1e-4f;
-
 }  // namespace
-
-// Up to 16 rays from one point, for RayShape::cast.
-struct World::RayFan {
-  static constexpr int kMaxRays = 16;
-  const b2RayCastInput* in = nullptr;  // the rays as Box2D takes them, all from in[0].p1, max fraction 1
-  int count = 0;
-  b2Vec2 p1;                  // the start in the walls' frame, as Box2D's RayCast computes it
-  b2Vec2 d[kMaxRays];         // each ray's p2 - p1 in that frame
-  b2AABB box[kMaxRays];       // each ray's box in the world (the cheap rejection before the exact cast)
-  // The union of the boxes (subtracting or adding the margin is monotonic, so it is the box of the end points
-  // with the margin): a fixture that misses it misses every ray.
-  b2AABB all;
-
-  RayFan(const b2Transform& xf, const b2RayCastInput* rays, int n) : in(rays), count(n) {
-    p1 = b2MulT(xf.q, rays[0].p1 - xf.p);
-    all = {rays[0].p1, rays[0].p1};
-    for (int j = 0; j < n; ++j) {
-      d[j] = b2MulT(xf.q, rays[j].p2 - xf.p) - p1;
-      box[j] = box_of(rays[j].p1, rays[j].p2, kRayBoxMargin);
-      all.lowerBound = b2Min(all.lowerBound, rays[j].p2);
-      all.upperBound = b2Max(all.upperBound, rays[j].p2);
-    }
-    all.lowerBound -= b2Vec2(kRayBoxMargin, kRayBoxMargin);
-    all.upperBound += b2Vec2(kRayBoxMargin, kRayBoxMargin);
-  }
-};
-
-// A wall fixture prepared for the IR ray casts, which are most of a step (42% of an adaptation run went to
-// b2EdgeShape::RayCast, b2PolygonShape::RayCast and the loop around them). Segments and boxes are cast here with the
-// float operations of Box2D's own RayCast of a two-sided edge and of a polygon, in the same order on the same
-// inputs, so the fractions are Box2D's to the bit (tests/test_world.cpp compares them over random rays, vertices
-// and grazing rays included). What Box2D recomputes on every call is computed once: the edge's unit normal,
-// direction and squared length, the ray's start in the walls' frame, and the terms that depend on the start only
-// (the same for every ray of a fan). Circles, and any shape this does not cover, take Box2D's call.
-struct World::RayShape {
-  enum class Kind { edge, polygon, box2d } kind = Kind::box2d;
-  const b2Fixture* fixture = nullptr;
-  b2AABB aabb{};                 // the fixture's, fixed for a static wall
-  b2AABB fat{};                  // its box in Box2D's tree (aabb widened by b2_aabbExtension), which queries test
-  b2Vec2 v1{}, r{}, normal{};    // edge: first vertex, v2 - v1, right-hand unit normal (as b2Vec2::Normalize)
-  float rr = 0.0f;               // edge: dot(r, r)
-  const b2PolygonShape* polygon = nullptr;
-
-  explicit RayShape(const b2Fixture* f) : fixture(f), aabb(f->GetAABB(0)) {
-    const b2Shape* shape = f->GetShape();
-    if (shape->GetType() == b2Shape::e_edge) {
-      const auto* e = static_cast<const b2EdgeShape*>(shape);
-      if (e->m_oneSided) return;
-      kind = Kind::edge;
-      v1 = e->m_vertex1;
-      r = e->m_vertex2 - e->m_vertex1;
-      normal = b2Vec2(r.y, -r.x);
-      normal.Normalize();
-      rr = b2Dot(r, r);
-    } else if (shape->GetType() == b2Shape::e_polygon && static_cast<const b2PolygonShape*>(shape)->m_count <= 8) {
-      kind = Kind::polygon;
-      polygon = static_cast<const b2PolygonShape*>(shape);
-    }
-  }
-
-  // *best becomes the smaller of itself and the fraction of each ray's first hit of this shape.
-  void cast(const RayFan& fan, float* best) const {
-    if (!overlaps(fan.all, aabb)) return;
-    switch (kind) {
-      case Kind::edge: {
-        if (rr == 0.0f) return;  // a point
-        const float numerator = b2Dot(normal, v1 - fan.p1);
-        for (int j = 0; j < fan.count; ++j) {
-          if (!overlaps(fan.box[j], aabb)) continue;
-          const float denominator = b2Dot(normal, fan.d[j]);
-          if (denominator == 0.0f) continue;  // parallel
-          const float t = numerator / denominator;
-          if (t < 0.0f || fan.in[j].maxFraction < t || !(t < *best)) continue;
-          const b2Vec2 q = fan.p1 + t * fan.d[j];
-          const float along = b2Dot(q - v1, r) / rr;
-          if (along < 0.0f || 1.0f < along) continue;
-          *best = t;
-        }
-        return;
-      }
-      case Kind::polygon: {
-        float numerators[8];
-        for (int i = 0; i < polygon->m_count; ++i) {
-          numerators[i] = b2Dot(polygon->m_normals[i], polygon->m_vertices[i] - fan.p1);
-        }
-        for (int j = 0; j < fan.count; ++j) {
-          if (!overlaps(fan.box[j], aabb)) continue;
-          const float lower = entry(numerators, fan.d[j], fan.in[j].maxFraction);
-          if (lower >= 0.0f && lower < *best) *best = lower;
-        }
-        return;
-      }
-      case Kind::box2d: {
-        for (int j = 0; j < fan.count; ++j) {
-          b2RayCastOutput out;
-          if (overlaps(fan.box[j], aabb) && fixture->RayCast(&out, fan.in[j], 0) && out.fraction < *best) {
-            *best = out.fraction;
-          }
-        }
-        return;
-      }
-    }
-  }
-
-  // The fraction where the ray p1 + t d (t in [0, max_fraction]) enters the polygon, -1 if it does not: the part of
-  // the ray inside every side's half-plane is [lower, upper], and a hit enters through a side.
-  float entry(const float* numerators, b2Vec2 d, float max_fraction) const {
-    float lower = 0.0f, upper = max_fraction;
-    bool entered = false;
-    for (int i = 0; i < polygon->m_count; ++i) {
-      const float denominator = b2Dot(polygon->m_normals[i], d);
-      if (denominator == 0.0f) {
-        if (numerators[i] < 0.0f) return -1.0f;  // parallel to this side, outside it
-      } else if (denominator < 0.0f && numerators[i] < lower * denominator) {
-        lower = numerators[i] / denominator;
-        entered = true;
-      } else if (denominator > 0.0f && numerators[i] < upper * denominator) {
-        upper = numerators[i] / denominator;
-      }
-      if (upper < lower) return -1.0f;
-    }
-    return entered ? lower : -1.0f;
-  }
-};
-
-// The smallest fraction over the rays of `in` (at most RayFan::kMaxRays, all from in[0].p1) against the nearby
-// fixtures (1 if none is hit).
-float World::nearest_of_rays(const b2RayCastInput* in, int count) const {
-  const RayFan fan(walls_->GetTransform(), in, count);
-  float best = 1.0f;
-  for (const RayShape* shape : nearby_shapes_) shape->cast(fan, &best);
-  return best;
-}
 
 double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
   b2RayCastInput in;
   in.p1 = to_units(a);
   in.p2 = to_units(b);
   in.maxFraction = 1.0f;
-  return nearest_of_rays(&in, 1);
+  return nearest_of_rays(walls_->GetTransform(), nearby_shapes_, &in, 1);
 }
 
 void init_box2d() {
@@ -266,7 +101,7 @@ std::string box2d_version() {
 }
 
 World::World(const mazes::Maze& maze, const RobotSpec& spec)
-    : maze_(maze), spec_(spec), sensors_(std::make_unique<SensorArray>(spec)) {
+    : maze_(maze), spec_(spec) {
   init_box2d();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
@@ -538,35 +373,11 @@ bool World::step(double wheel_left, double wheel_right) {
 
 double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
                                 std::span<const mazes::Vec2> directions) const {
-  // Every ray of the fan (and its box) lies within length of a: with no fixture near that square, each ray gives 1,
-  // and the ends need not be computed.
-  const b2Vec2 from = to_units(a);
-  const float reach = static_cast<float>(length / kCmPerUnit) + 1e-3f;
-  const b2AABB square{{from.x - reach, from.y - reach}, {from.x + reach, from.y + reach}};
-  if (std::none_of(nearby_shapes_.begin(), nearby_shapes_.end(),
-                   [&](const RayShape* f) { return overlaps(square, f->aabb); })) {
-    return 1.0;
-  }
-  const auto end = [&](mazes::Vec2 d) { return a + length * mazes::Vec2{c * d.x - s * d.y, s * d.x + c * d.y}; };
-  constexpr std::size_t kMaxRays = RayFan::kMaxRays;
-  if (directions.size() > kMaxRays) {
-    double nearest = 1.0;
-    for (const auto& d : directions) nearest = std::min(nearest, near_ray_fraction(a, end(d)));
-    return nearest;
-  }
-  b2RayCastInput in[kMaxRays];
-  for (std::size_t r = 0; r < directions.size(); ++r) {
-    in[r].p1 = from;
-    in[r].p2 = to_units(end(directions[r]));
-    in[r].maxFraction = 1.0f;
-  }
-  return nearest_of_rays(in, static_cast<int>(directions.size()));
+  return fan_fraction(walls_->GetTransform(), nearby_shapes_, a, c, s, length, directions);
 }
 
 double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
-  NearestHit hit(robot_);
-  world_->RayCast(&hit, to_units(a), to_units(b));
-  return hit.nearest;
+  return world_ray_fraction(*world_, robot_, to_units(a), to_units(b));
 }
 
 }  // namespace evonav::engine

@@ -26,11 +26,10 @@
 class b2World;
 class b2Body;
 class b2Fixture;
-struct b2RayCastInput;
 
 namespace evonav::engine {
 
-class SensorArray;
+struct RayShape;  // a wall fixture prepared for ray casts (engine/raycast.hpp)
 
 inline constexpr double kCmPerUnit = 2.0;      // Box2D length unit in cm
 inline constexpr double kArcTolerance = 1e-3;  // cm: how far the checked chords may stray from the arc
@@ -61,9 +60,6 @@ class World {
   // Moves the robot for one control step (dt) with wheel speeds clamped to [-max_wheel, max_wheel].
   // Returns true if the step collided; then pose() is where Box2D stopped the robot.
   bool step(double wheel_left, double wheel_right);
-
-  // The robot's sensors (SPEC 3, engine/sensors.hpp) for this world's robot spec, made once with the world.
-  const SensorArray& sensors() const { return *sensors_; }
 
   // Fraction in [0, 1] along the ray a -> b (cm) of the nearest wall or obstacle hit; 1 if none.
   // Only fixtures near the robot are considered: use for rays starting within ir_range of the rim.
@@ -96,16 +92,12 @@ class World {
   mazes::Maze maze_;
   RobotSpec spec_;
   std::unique_ptr<b2World> world_;
-  std::unique_ptr<SensorArray> sensors_;
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;
   std::vector<b2Fixture*> nearby_;        // refresh_nearby's query result (kept for its capacity)
-  struct RayShape;                        // a wall fixture prepared for ray casts (world.cpp)
   std::vector<RayShape> ray_shapes_;      // one per wall fixture, in fixture order (segments, boxes, circles)
   std::vector<const RayShape*> nearby_shapes_;  // the wall fixtures within reach of the sensors and the next step
-  struct RayFan;                          // up to 16 rays from one point (world.cpp)
-  float nearest_of_rays(const b2RayCastInput* in, int count) const;
   std::vector<const b2Fixture*> swept_near_;  // sweep_collides' fixtures near the swept arc (kept for its capacity)
   std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order
   // sweep_collides' last turn radius and the longest chord angle it allows (a cache of one acos).

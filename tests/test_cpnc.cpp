@@ -1,6 +1,6 @@
 // CPNC forward pass, winner rule, learning and write-back against hand computations (SPEC 5).
 #include "controllers/cpnc.hpp"
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 
 #include "evolution/random.hpp"
 
@@ -348,9 +348,9 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
 // partial lanes), both winner rules, prototypes with subnormal weights, inputs of 0, ordinary inputs and inputs so
 // small that a subnormal weight changes x - w, and after learning has moved prototypes (the copy must follow).
 TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
-  const int native = vector_width();
+  const int native = evonav::io::vector_width();
   for (int width : {2, 4}) {
-    if (!set_vector_width(width)) {
+    if (!evonav::io::set_vector_width(width)) {
       EXPECT_EQ(width, 4) << "SSE2 is always there";
       continue;
     }
@@ -397,6 +397,6 @@ TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
       }
     }
   }
-  EXPECT_TRUE(set_vector_width(native));
-  EXPECT_FALSE(set_vector_width(3));
+  EXPECT_TRUE(evonav::io::set_vector_width(native));
+  EXPECT_FALSE(evonav::io::set_vector_width(3));
 }

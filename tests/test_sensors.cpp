@@ -1,5 +1,5 @@
 // Sensors against hand geometry (SPEC 3).
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
@@ -251,9 +251,9 @@ controllers::Inputs targets_by_definition(const mazes::Maze& maze, const Pose& p
 TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
   // At every vector width this processor has (the default per-cone reading scans all cones at once), and
   // through the one-cone-at-a-time loop of the other readings (global_nearest with a single target is per_cone).
-  const int native = controllers::vector_width();
+  const int native = io::vector_width();
   for (int width : {2, 4}) {
-    if (!controllers::set_vector_width(width)) {
+    if (!io::set_vector_width(width)) {
       EXPECT_EQ(width, 4) << "SSE2 is always there";
       continue;
     }
@@ -301,8 +301,8 @@ TEST(Sensors, TargetReadingsEqualTheDefinitionToTheBit) {
       }
     }
   }
-  EXPECT_TRUE(controllers::set_vector_width(native));
-  EXPECT_FALSE(controllers::set_vector_width(3));
+  EXPECT_TRUE(io::set_vector_width(native));
+  EXPECT_FALSE(io::set_vector_width(3));
 }
 
 TEST(Sensors, FanReadingsEqualTheNearestOfTheirRaysToTheBit) {

@@ -2,7 +2,7 @@
 // Run: build/tools/bench/bench_engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "controllers/controller.hpp"
 #include "controllers/cpnc.hpp"
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
@@ -151,8 +151,8 @@ BENCHMARK(BM_OneStepEpisodeByWalls)->ArgsProduct({{10, 30, 60, 100, 200}, {0, 1}
 // The CPNC's forward pass (normalisation, winner search over 9 neurons, its distance) at a vector width of Arg doubles
 // (2: SSE2, 4: AVX2 where the processor has it), over 64 fixed random inputs in turn.
 void BM_CpncAct(benchmark::State& state) {
-  const int native = controllers::vector_width();
-  if (!controllers::set_vector_width(static_cast<int>(state.range(0)))) {
+  const int native = io::vector_width();
+  if (!io::set_vector_width(static_cast<int>(state.range(0)))) {
     state.SkipWithError("this processor lacks that vector width");
     return;
   }
@@ -174,7 +174,7 @@ void BM_CpncAct(benchmark::State& state) {
     benchmark::DoNotOptimize(cpnc.act(inputs[k]));
     k = (k + 1) % inputs.size();
   }
-  controllers::set_vector_width(native);
+  io::set_vector_width(native);
 }
 BENCHMARK(BM_CpncAct)->Arg(2)->Arg(4);
 

@@ -1,8 +1,8 @@
-#include "controllers/lanes.hpp"
+#include "io/lanes.hpp"
 
 #include <atomic>
 
-namespace evonav::controllers {
+namespace evonav::io {
 
 bool has_avx2() {
 #if defined(__x86_64__)
@@ -31,4 +31,4 @@ bool set_vector_width(int lanes) {
   return true;
 }
 
-}  // namespace evonav::controllers
+}  // namespace evonav::io

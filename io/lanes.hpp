@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace evonav::controllers {
+namespace evonav::io {
 
 // kWidth doubles (Lanes) and the all-ones or all-zeros lanes of their comparisons (Bits). (GCC drops vector_size
 // when the size depends on a template parameter, hence one specialisation per width.)
@@ -31,4 +31,4 @@ bool has_avx2();
 int vector_width();
 bool set_vector_width(int lanes);
 
-}  // namespace evonav::controllers
+}  // namespace evonav::io
