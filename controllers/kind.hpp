@@ -5,6 +5,7 @@
 #pragma once
 
 #include "controllers/controller.hpp"
+#include "io/enum_names.hpp"
 
 #include <map>
 #include <memory>
@@ -17,16 +18,27 @@ namespace evonav::controllers {
 // A10, A22: how the Kohonen winner is chosen. `conscience` is DeSieno's frequency-sensitive winner (during
 // Interact #a only; frozen episodes take the Euclidean winner).
 enum class WinnerRule { euclidean, dot, conscience };
+inline constexpr io::EnumNames<WinnerRule, 3> kWinnerRuleNames{
+    {{WinnerRule::euclidean, "euclidean"}, {WinnerRule::dot, "dot"}, {WinnerRule::conscience, "conscience"}}};
 // A20: how the first random prototypes are drawn.
 enum class KohonenInit { uniform, sampled, small };
+inline constexpr io::EnumNames<KohonenInit, 3> kKohonenInitNames{
+    {{KohonenInit::uniform, "uniform"}, {KohonenInit::sampled, "sampled"}, {KohonenInit::small, "small"}}};
 // A21: whether inputs and prototypes are scaled to unit length (the classical counter-propagation network).
 enum class Normalise { none, unit };
+inline constexpr io::EnumNames<Normalise, 2> kNormaliseNames{{{Normalise::none, "none"}, {Normalise::unit, "unit"}}};
 // A23: whether the learning rate's step counter restarts every Interact #a or runs over the individual's life.
 enum class AlphaSchedule { episode, lifetime };
+inline constexpr io::EnumNames<AlphaSchedule, 2> kAlphaScheduleNames{
+    {{AlphaSchedule::episode, "episode"}, {AlphaSchedule::lifetime, "lifetime"}}};
 // A25: which neurons learn besides the winner.
 enum class Neighbourhood { none, ring, grid };
+inline constexpr io::EnumNames<Neighbourhood, 3> kNeighbourhoodNames{
+    {{Neighbourhood::none, "none"}, {Neighbourhood::ring, "ring"}, {Neighbourhood::grid, "grid"}}};
 // A16: what the phase-2 class-matched crossover does to a matched pair's Kohonen vectors.
 enum class KohonenCrossover { sbx, keep, swap };
+inline constexpr io::EnumNames<KohonenCrossover, 3> kKohonenCrossoverNames{
+    {{KohonenCrossover::sbx, "sbx"}, {KohonenCrossover::keep, "keep"}, {KohonenCrossover::swap, "swap"}}};
 
 // Parameters of a kind. Each kind reads what it needs; `extra` carries parameters of kinds added from outside.
 struct ControllerParams {
@@ -117,20 +129,11 @@ class KindRegistry {
   std::map<std::string, std::unique_ptr<ControllerKind>> kinds_;
 };
 
-std::string to_string(WinnerRule rule);
-std::string to_string(KohonenCrossover mode);
-// "sbx", "keep" or "swap"; throws std::invalid_argument otherwise.
-KohonenCrossover kohonen_crossover_from_string(const std::string& s);
-// "euclidean", "dot" or "conscience"; throws std::invalid_argument otherwise.
-WinnerRule winner_rule_from_string(const std::string& s);
-std::string to_string(KohonenInit v);
-std::string to_string(Normalise v);
-std::string to_string(AlphaSchedule v);
-std::string to_string(Neighbourhood v);
-// Each throws std::invalid_argument naming the value and the allowed ones.
-KohonenInit kohonen_init_from_string(const std::string& s);
-Normalise normalise_from_string(const std::string& s);
-AlphaSchedule alpha_schedule_from_string(const std::string& s);
-Neighbourhood neighbourhood_from_string(const std::string& s);
+inline std::string to_string(WinnerRule v) { return io::name_of(kWinnerRuleNames, v); }
+inline std::string to_string(KohonenCrossover v) { return io::name_of(kKohonenCrossoverNames, v); }
+inline std::string to_string(KohonenInit v) { return io::name_of(kKohonenInitNames, v); }
+inline std::string to_string(Normalise v) { return io::name_of(kNormaliseNames, v); }
+inline std::string to_string(AlphaSchedule v) { return io::name_of(kAlphaScheduleNames, v); }
+inline std::string to_string(Neighbourhood v) { return io::name_of(kNeighbourhoodNames, v); }
 
 }  // namespace evonav::controllers

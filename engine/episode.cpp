@@ -10,31 +10,6 @@
 
 namespace evonav::engine {
 
-std::string to_string(EndReason reason) {
-  switch (reason) {
-    case EndReason::budget: return "budget";
-    case EndReason::collision: return "collision";
-    case EndReason::reached: return "reached";
-  }
-  return "?";
-}
-
-std::string to_string(OnContact v) { return v == OnContact::end ? "end" : "stop"; }
-
-OnContact on_contact_from_string(const std::string& s) {
-  if (s == "end") return OnContact::end;
-  if (s == "stop") return OnContact::stop;
-  throw std::invalid_argument("on_contact '" + s + "' is unknown (allowed: end, stop)");
-}
-
-std::string to_string(F1Speed v) { return v == F1Speed::abs ? "abs" : "forward"; }
-
-F1Speed f1_speed_from_string(const std::string& s) {
-  if (s == "abs") return F1Speed::abs;
-  if (s == "forward") return F1Speed::forward;
-  throw std::invalid_argument("f1_speed '" + s + "' is unknown (allowed: abs, forward)");
-}
-
 std::string event_text(const StepRecord& r) {
   std::string e;
   const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };

@@ -16,6 +16,7 @@
 #include "controllers/controller.hpp"
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
+#include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
 #include <memory>
@@ -28,31 +29,45 @@ class World;
 class TargetField;
 
 enum class OnContact { end, stop };
-std::string to_string(OnContact v);
+inline constexpr io::EnumNames<OnContact, 2> kOnContactNames{{{OnContact::end, "end"}, {OnContact::stop, "stop"}}};
+inline std::string to_string(OnContact v) { return io::name_of(kOnContactNames, v); }
 // "end" or "stop"; throws std::invalid_argument otherwise.
-OnContact on_contact_from_string(const std::string& s);
+inline OnContact on_contact_from_string(const std::string& s) { return io::value_of(kOnContactNames, s, "on_contact"); }
 
 // F1's speed term V (paper 3.4: "the sum of the wheel speeds (forward or backward)").
 enum class F1Speed {
   abs,      // |wL + wR| (the paper's words; SPEC 4)
   forward,  // max(0, wL + wR): a labelled deviation that does not reward reversing
 };
-std::string to_string(F1Speed v);
-F1Speed f1_speed_from_string(const std::string& s);  // throws std::invalid_argument naming the allowed values
+inline constexpr io::EnumNames<F1Speed, 2> kF1SpeedNames{{{F1Speed::abs, "abs"}, {F1Speed::forward, "forward"}}};
+inline std::string to_string(F1Speed v) { return io::name_of(kF1SpeedNames, v); }
+// Throws std::invalid_argument naming the allowed values.
+inline F1Speed f1_speed_from_string(const std::string& s) { return io::value_of(kF1SpeedNames, s, "f1_speed"); }
 
-struct EpisodeOptions {
+// What an episode's scores are read under: a run's config and a genome's recorded environment hold these
+// (evolution/config.hpp, evolution/genome.hpp), which keep them flat in their JSON.
+struct EpisodeReadings {
   int max_steps = 200;
+  double target_score = 50.0;             // H
+  OnContact on_contact = OnContact::end;  // A29 switch
+  F1Speed f1_speed = F1Speed::abs;        // labelled deviation: abs is the paper's F1
+};
+
+// One episode: its readings and how this episode is run.
+struct EpisodeOptions : EpisodeReadings {
   bool learn = false;           // Interact #a: call the controller's learning hook every step
   bool stop_on_touch = false;   // test-maze evaluation: the first touch ends the episode ("reached")
   bool record = false;          // keep the trajectory
-  double target_score = 50.0;   // H
-  OnContact on_contact = OnContact::end;  // A29 switch
   int learn_step_offset = 0;    // A23 lifetime: learning step j of this episode is step offset + j of the life
-  F1Speed f1_speed = F1Speed::abs;
+
+  EpisodeOptions() = default;
+  explicit EpisodeOptions(const EpisodeReadings& readings) : EpisodeReadings(readings) {}
 };
 
 enum class EndReason { budget, collision, reached };
-std::string to_string(EndReason reason);
+inline constexpr io::EnumNames<EndReason, 3> kEndReasonNames{
+    {{EndReason::budget, "budget"}, {EndReason::collision, "collision"}, {EndReason::reached, "reached"}}};
+inline std::string to_string(EndReason v) { return io::name_of(kEndReasonNames, v); }
 
 struct StepRecord {
   int step = 0;        // 0 is the start pose; step j is the pose after the j-th move

@@ -22,22 +22,6 @@ std::array<SensorPlace, kSensorPlaces> RobotSpec::default_places() {
   return out;
 }
 
-std::string to_string(TargetSensing v) { return v == TargetSensing::per_cone ? "per_cone" : "global_nearest"; }
-
-TargetSensing target_sensing_from_string(const std::string& s) {
-  if (s == "per_cone") return TargetSensing::per_cone;
-  if (s == "global_nearest") return TargetSensing::global_nearest;
-  throw std::invalid_argument("target_sensing '" + s + "' is unknown (allowed: per_cone, global_nearest)");
-}
-
-std::string to_string(MotorModel v) { return v == MotorModel::instant ? "instant" : "ramp"; }
-
-MotorModel motor_model_from_string(const std::string& s) {
-  if (s == "instant") return MotorModel::instant;
-  if (s == "ramp") return MotorModel::ramp;
-  throw std::invalid_argument("motor '" + s + "' is unknown (allowed: instant, ramp)");
-}
-
 namespace {
 
 // Angles are read to a nanodegree, so files of versions that stored degrees converted back from radians
@@ -62,17 +46,9 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   s.target_range = f.number_or("target_range", s.target_range, 0.01, 1.0e5);
   s.target_span_deg = degrees(f.number_or("target_span_deg", s.target_span_deg, 0.0, 360.0));
   s.target_occlusion = f.boolean_or("target_occlusion", s.target_occlusion);
-  try {
-    s.target_sensing = target_sensing_from_string(f.string_or("target_sensing", to_string(s.target_sensing)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("target_sensing", e.what());
-  }
+  s.target_sensing = f.choice("target_sensing", kTargetSensingNames, s.target_sensing);
   s.touch_radius = f.number_or("touch_radius", s.radius, 0.0, 1000.0);  // A27: default R of this spec
-  try {
-    s.motor = motor_model_from_string(f.string_or("motor", to_string(s.motor)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("motor", e.what());
-  }
+  s.motor = f.choice("motor", kMotorModelNames, s.motor);
   s.motor_max_change = f.number_or("motor_max_change", s.motor_max_change, 1e-6, 1000.0);
   if (f.has("sensors")) {
     const auto& arr = f.require("sensors");

@@ -4,6 +4,8 @@
 // rad/s.
 #pragma once
 
+#include "io/enum_names.hpp"
+
 #include <nlohmann/json_fwd.hpp>
 
 #include <array>
@@ -56,12 +58,11 @@ struct RobotSpec {
   double max_step_distance() const { return wheel_radius * max_wheel * dt; }
 };
 
-std::string to_string(TargetSensing v);
-std::string to_string(MotorModel v);
-// "instant" or "ramp"; throws std::invalid_argument otherwise.
-MotorModel motor_model_from_string(const std::string& s);
-// "per_cone" or "global_nearest"; throws std::invalid_argument otherwise.
-TargetSensing target_sensing_from_string(const std::string& s);
+inline constexpr io::EnumNames<TargetSensing, 2> kTargetSensingNames{
+    {{TargetSensing::per_cone, "per_cone"}, {TargetSensing::global_nearest, "global_nearest"}}};
+inline constexpr io::EnumNames<MotorModel, 2> kMotorModelNames{{{MotorModel::instant, "instant"}, {MotorModel::ramp, "ramp"}}};
+inline std::string to_string(TargetSensing v) { return io::name_of(kTargetSensingNames, v); }
+inline std::string to_string(MotorModel v) { return io::name_of(kMotorModelNames, v); }
 
 // Parses a robot spec; absent fields keep the defaults. Throws io::InputError naming file and field.
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file);

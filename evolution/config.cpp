@@ -13,22 +13,6 @@ namespace evonav::evolution {
 using io::InputError;
 using io::JsonFields;
 
-std::string to_string(Mode m) {
-  switch (m) {
-    case Mode::moop: return "moop";
-    case Mode::soop_f1: return "soop-f1";
-    case Mode::soop_f2: return "soop-f2";
-  }
-  return "?";
-}
-
-Mode mode_from_string(const std::string& s) {
-  if (s == "moop") return Mode::moop;
-  if (s == "soop-f1") return Mode::soop_f1;
-  if (s == "soop-f2") return Mode::soop_f2;
-  throw std::invalid_argument("mode '" + s + "' is unknown (allowed: moop, soop-f1, soop-f2)");
-}
-
 std::string case_name(const std::string& controller, Mode m) { return controller + "-" + to_string(m); }
 
 std::string EvolutionConfig::case_name() const { return evolution::case_name(controller, mode); }
@@ -42,21 +26,12 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2) {
   return {};
 }
 
-engine::EpisodeOptions EvolutionConfig::episode_options() const {
-  engine::EpisodeOptions o;
-  o.max_steps = max_steps;
-  o.target_score = target_score;
-  o.on_contact = on_contact;
-  o.f1_speed = f1_speed;
-  return o;
-}
-
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *
                           (c.starts == StartAssignment::all ? static_cast<double>(std::max<std::size_t>(1, c.maze.starts.size())) : 1.0);
   const double evaluations = static_cast<double>(c.population) * (c.generations() + 1.0) * (c.reevaluate_survivors ? 2.0 : 1.0);
-  return evaluations * episodes * c.max_steps;
+  return evaluations * episodes * c.episode.max_steps;
 }
 
 void validate(const EvolutionConfig& c, const std::string& where) {

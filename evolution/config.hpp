@@ -5,6 +5,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
 #include <cstdint>
@@ -14,8 +15,12 @@
 namespace evonav::evolution {
 
 enum class Mode { moop, soop_f1, soop_f2 };
+inline constexpr io::EnumNames<Mode, 3> kModeNames{
+    {{Mode::moop, "moop"}, {Mode::soop_f1, "soop-f1"}, {Mode::soop_f2, "soop-f2"}}};
 // A15: where an individual is evaluated in phase 2.
 enum class StartAssignment { inherit, all };
+inline constexpr io::EnumNames<StartAssignment, 2> kStartAssignmentNames{
+    {{StartAssignment::inherit, "inherit"}, {StartAssignment::all, "all"}}};
 
 struct EvolutionConfig {
   std::string controller = "cpnc";
@@ -30,12 +35,9 @@ struct EvolutionConfig {
   double eta_c = 20.0;
   double eta_m = 20.0;
   double mutation_probability = 0.0;    // per mutable gene; 0 means 1 / (number of mutable genes) (A13)
-  int max_steps = 200;
-  double target_score = 50.0;           // H
+  engine::EpisodeReadings episode;      // max_steps, H, A29 on_contact, f1_speed (flat in the JSON)
   StartAssignment starts = StartAssignment::inherit;  // A15 switch
   bool reevaluate_survivors = false;    // A19 switch
-  engine::OnContact on_contact = engine::OnContact::end;  // A29 switch
-  engine::F1Speed f1_speed = engine::F1Speed::abs;        // labelled deviation: abs is the paper's F1
   std::uint64_t seed = 1;
   std::string name = "run";             // label written into the origin of saved genomes
   std::string maze_file = "mazes/training.json";
@@ -46,17 +48,18 @@ struct EvolutionConfig {
   std::vector<std::vector<double>> initial;
 
   int generations() const { return generations_phase1 + generations_phase2; }
-  // The episode options of a scored training episode (max_steps, H, on_contact).
-  engine::EpisodeOptions episode_options() const;
+  // The episode options of a scored training episode: its readings.
+  engine::EpisodeOptions episode_options() const { return engine::EpisodeOptions(episode); }
   std::string case_name() const;        // "cpnc-moop", ...
 };
 
-std::string to_string(Mode m);
+inline std::string to_string(Mode m) { return io::name_of(kModeNames, m); }
 // "cpnc-moop", ...: the name of a (controller, mode) case.
 std::string case_name(const std::string& controller, Mode m);
 // The objectives NSGA-II minimises for a mode (paper 3.5): moop (-F1, -F2); a SOOP holds the other at 0.
 std::vector<double> selection_objectives(Mode m, double f1, double f2);
-Mode mode_from_string(const std::string& s);  // throws std::invalid_argument listing the allowed modes
+// Throws std::invalid_argument listing the allowed modes.
+inline Mode mode_from_string(const std::string& s) { return io::value_of(kModeNames, s, "mode"); }
 
 // Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
 double estimated_steps(const EvolutionConfig& c);

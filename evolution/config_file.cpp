@@ -28,13 +28,13 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["eta_c"] = c.eta_c;
   j["eta_m"] = c.eta_m;
   j["mutation_probability"] = c.mutation_probability;
-  j["max_steps"] = c.max_steps;
-  j["target_score"] = c.target_score;
-  j["starts"] = c.starts == StartAssignment::inherit ? "inherit" : "all";
+  j["max_steps"] = c.episode.max_steps;
+  j["target_score"] = c.episode.target_score;
+  j["starts"] = io::name_of(kStartAssignmentNames, c.starts);
   j["reevaluate_survivors"] = c.reevaluate_survivors;
-  j["on_contact"] = engine::to_string(c.on_contact);
+  j["on_contact"] = engine::to_string(c.episode.on_contact);
   // Written only off the paper's F1, so the files (and config hashes) of the paper's F1 keep their bytes.
-  if (c.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(c.f1_speed);
+  if (c.episode.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(c.episode.f1_speed);
   j["seed"] = c.seed;
   j["name"] = c.name;
   j["maze_file"] = c.maze_file;
@@ -51,13 +51,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
           "target_score", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze", "robot", "version",
           "initial", "comment"});
   c.controller = f.string_or("controller", c.controller);
-  if (f.has("mode")) {
-    try {
-      c.mode = mode_from_string(f.string("mode"));
-    } catch (const std::invalid_argument& e) {
-      f.fail("mode", e.what());
-    }
-  }
+  c.mode = f.choice("mode", kModeNames, c.mode);
   if (f.has("params")) {
     // Start from the current params so a partial "params" object overrides only what it names.
     nlohmann::json merged = params_to_json(c.params);
@@ -73,24 +67,12 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   c.eta_c = f.number_or("eta_c", c.eta_c, 0.0, 1000.0);
   c.eta_m = f.number_or("eta_m", c.eta_m, 0.0, 1000.0);
   c.mutation_probability = f.number_or("mutation_probability", c.mutation_probability, 0.0, 1.0);
-  c.max_steps = static_cast<int>(f.integer_or("max_steps", c.max_steps, 1, 1000000));
-  c.target_score = f.number_or("target_score", c.target_score, 0.0, 1e9);
-  if (f.has("starts")) {
-    const auto s = f.string("starts");
-    if (s != "inherit" && s != "all") f.fail("starts", fmt::format("'{}' is unknown (allowed: inherit, all)", s));
-    c.starts = s == "inherit" ? StartAssignment::inherit : StartAssignment::all;
-  }
+  c.episode.max_steps = static_cast<int>(f.integer_or("max_steps", c.episode.max_steps, 1, 1000000));
+  c.episode.target_score = f.number_or("target_score", c.episode.target_score, 0.0, 1e9);
+  c.starts = f.choice("starts", kStartAssignmentNames, c.starts);
   c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
-  try {
-    c.on_contact = engine::on_contact_from_string(f.string_or("on_contact", engine::to_string(c.on_contact)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("on_contact", e.what());
-  }
-  try {
-    c.f1_speed = engine::f1_speed_from_string(f.string_or("f1_speed", engine::to_string(c.f1_speed)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("f1_speed", e.what());
-  }
+  c.episode.on_contact = f.choice("on_contact", engine::kOnContactNames, c.episode.on_contact);
+  c.episode.f1_speed = f.choice("f1_speed", engine::kF1SpeedNames, c.episode.f1_speed);
   c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
@@ -125,25 +107,6 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 
 std::string config_hash(const EvolutionConfig& c) { return fmt::format("{:016x}", fnv1a(to_json(c).dump())); }
 
-Environment environment_of(const EvolutionConfig& c) {
-  Environment e;
-  e.robot = c.robot;
-  e.on_contact = c.on_contact;
-  e.f1_speed = c.f1_speed;
-  e.max_steps = c.max_steps;
-  e.target_score = c.target_score;
-  e.training_maze = c.maze_file;
-  e.config_hash = config_hash(c);
-  return e;
-}
-
-engine::EpisodeOptions episode_options(const Environment& e) {
-  engine::EpisodeOptions o;
-  o.max_steps = e.max_steps;
-  o.target_score = e.target_score;
-  o.on_contact = e.on_contact;
-  o.f1_speed = e.f1_speed;
-  return o;
-}
+Environment environment_of(const EvolutionConfig& c) { return {c.robot, c.episode, c.maze_file, config_hash(c)}; }
 
 }  // namespace evonav::evolution

@@ -21,6 +21,4 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 std::string config_hash(const EvolutionConfig& c);
 // The environment a run's genomes are evolved in (robot, episode readings, maze file, config hash).
 Environment environment_of(const EvolutionConfig& c);
-// The training episode options of a genome's environment (max_steps, H, on_contact, f1_speed).
-engine::EpisodeOptions episode_options(const Environment& e);
 }  // namespace evonav::evolution

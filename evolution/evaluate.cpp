@@ -161,22 +161,6 @@ engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const
   return engine::run_episode(world, start, *controller, frozen);
 }
 
-std::string to_string(TestLearn v) {
-  switch (v) {
-    case TestLearn::none: return "none";
-    case TestLearn::training: return "training";
-    case TestLearn::testing: return "testing";
-  }
-  return "?";
-}
-
-TestLearn test_learn_from_string(const std::string& s) {
-  if (s == "none") return TestLearn::none;
-  if (s == "training") return TestLearn::training;
-  if (s == "testing") return TestLearn::testing;
-  throw std::invalid_argument("test_learn '" + s + "' is unknown (allowed: none, training, testing)");
-}
-
 engine::EpisodeResult test_genome(const Genome& g, const mazes::Maze& testing, const engine::Pose& start,
                                   const engine::EpisodeOptions& options, const mazes::Maze& training,
                                   const engine::EpisodeOptions& learn, const engine::RobotSpec& robot, TestLearn how) {

@@ -111,8 +111,11 @@ enum class TestLearn {
   training,  // an Interact #a in the training maze from the genome's own start, then frozen
   testing,   // an Interact #a in the testing maze from the test start, then frozen
 };
-std::string to_string(TestLearn v);
-TestLearn test_learn_from_string(const std::string& s);  // throws std::invalid_argument naming the allowed values
+inline constexpr io::EnumNames<TestLearn, 3> kTestLearnNames{
+    {{TestLearn::none, "none"}, {TestLearn::training, "training"}, {TestLearn::testing, "testing"}}};
+inline std::string to_string(TestLearn v) { return io::name_of(kTestLearnNames, v); }
+// Throws std::invalid_argument naming the allowed values.
+inline TestLearn test_learn_from_string(const std::string& s) { return io::value_of(kTestLearnNames, s, "test_learn"); }
 
 // The test episode of `g` in `testing` from `start` after the learning `how` asks for: an Interact #a of
 // `learn` options (the training episode's length and contact rule) in `training` from the genome's origin

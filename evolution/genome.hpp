@@ -32,10 +32,7 @@ struct Origin {
 // carry it; the members of population.json and front.json take it from their run's config.json.
 struct Environment {
   engine::RobotSpec robot;
-  engine::OnContact on_contact = engine::OnContact::end;
-  engine::F1Speed f1_speed = engine::F1Speed::abs;
-  int max_steps = 200;
-  double target_score = 50.0;
+  engine::EpisodeReadings episode;
   std::string training_maze;  // the run's maze_file
   std::string config_hash;    // config_hash() of the run's config
 };

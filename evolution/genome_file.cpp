@@ -56,10 +56,10 @@ nlohmann::json to_json(const Genome& g) {
 
 nlohmann::json to_json(const Environment& e) {
   return {{"robot", engine::to_json(e.robot)},
-          {"on_contact", engine::to_string(e.on_contact)},
-          {"f1_speed", engine::to_string(e.f1_speed)},
-          {"max_steps", e.max_steps},
-          {"target_score", e.target_score},
+          {"on_contact", engine::to_string(e.episode.on_contact)},
+          {"f1_speed", engine::to_string(e.episode.f1_speed)},
+          {"max_steps", e.episode.max_steps},
+          {"target_score", e.episode.target_score},
           {"training_maze", e.training_maze},
           {"config_hash", e.config_hash}};
 }
@@ -68,18 +68,10 @@ Environment environment_from_json(const io::JsonFields& o, const std::string& fi
   o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "training_maze", "config_hash"});
   Environment e;
   if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
-  try {
-    e.on_contact = engine::on_contact_from_string(o.string_or("on_contact", "end"));
-  } catch (const std::invalid_argument& ex) {
-    o.fail("on_contact", ex.what());
-  }
-  try {
-    e.f1_speed = engine::f1_speed_from_string(o.string_or("f1_speed", "abs"));
-  } catch (const std::invalid_argument& ex) {
-    o.fail("f1_speed", ex.what());
-  }
-  e.max_steps = static_cast<int>(o.integer_or("max_steps", e.max_steps, 1, 1000000));
-  e.target_score = o.number_or("target_score", e.target_score, 0.0, 1e9);
+  e.episode.on_contact = o.choice("on_contact", engine::kOnContactNames, engine::OnContact::end);
+  e.episode.f1_speed = o.choice("f1_speed", engine::kF1SpeedNames, engine::F1Speed::abs);
+  e.episode.max_steps = static_cast<int>(o.integer_or("max_steps", e.episode.max_steps, 1, 1000000));
+  e.episode.target_score = o.number_or("target_score", e.episode.target_score, 0.0, 1e9);
   e.training_maze = o.string_or("training_maze", "");
   e.config_hash = o.string_or("config_hash", "");
   return e;
@@ -93,41 +85,19 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
           "neighbourhood_sigma0", "extra"});
   controllers::ControllerParams p;
   p.neurons = static_cast<int>(f.integer_or("neurons", p.neurons, 1, 1000));
-  const std::string winner = f.string_or("winner", controllers::to_string(p.winner));
-  try {
-    p.winner = controllers::winner_rule_from_string(winner);
-  } catch (const std::invalid_argument& e) {
-    f.fail("winner", e.what());
-  }
+  p.winner = f.choice("winner", controllers::kWinnerRuleNames, p.winner);
   p.alpha0 = f.number_or("alpha0", p.alpha0, 0.0, 1.0);
   p.tau = f.number_or("tau", p.tau, 1e-9, 1e12);
   p.lamarckian = f.boolean_or("lamarckian", p.lamarckian);
-  try {
-    p.kohonen_crossover = controllers::kohonen_crossover_from_string(
-        f.string_or("kohonen_crossover", controllers::to_string(p.kohonen_crossover)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("kohonen_crossover", e.what());
-  }
-  // A string switch: the field's value through `parse`, with the message naming the field.
-  const auto choice = [&](const char* key, auto current, auto parse) {
-    try {
-      return parse(f.string_or(key, controllers::to_string(current)));
-    } catch (const std::invalid_argument& e) {
-      f.fail(key, e.what());
-    }
-  };
-  p.kohonen_init = choice("kohonen_init", p.kohonen_init, controllers::kohonen_init_from_string);
+  p.kohonen_crossover = f.choice("kohonen_crossover", controllers::kKohonenCrossoverNames, p.kohonen_crossover);
+  p.kohonen_init = f.choice("kohonen_init", controllers::kKohonenInitNames, p.kohonen_init);
   p.kohonen_init_eps = f.number_or("kohonen_init_eps", p.kohonen_init_eps, 1e-9, 1.0);
-  p.normalise = choice("normalise", p.normalise, controllers::normalise_from_string);
+  p.normalise = f.choice("normalise", controllers::kNormaliseNames, p.normalise);
   p.conscience_c = f.number_or("conscience_c", p.conscience_c, 0.0, 1e6);
   p.conscience_beta = f.number_or("conscience_beta", p.conscience_beta, 0.0, 1.0);
-  p.alpha_schedule = choice("alpha_schedule", p.alpha_schedule, controllers::alpha_schedule_from_string);
-  const std::string mutation = f.string_or("kohonen_mutation", p.kohonen_mutation ? "on" : "off");
-  if (mutation != "on" && mutation != "off") {
-    f.fail("kohonen_mutation", fmt::format("'{}' is unknown (allowed: off, on)", mutation));
-  }
-  p.kohonen_mutation = mutation == "on";
-  p.neighbourhood = choice("neighbourhood", p.neighbourhood, controllers::neighbourhood_from_string);
+  p.alpha_schedule = f.choice("alpha_schedule", controllers::kAlphaScheduleNames, p.alpha_schedule);
+  p.kohonen_mutation = f.choice("kohonen_mutation", io::kOnOffNames, p.kohonen_mutation);
+  p.neighbourhood = f.choice("neighbourhood", controllers::kNeighbourhoodNames, p.neighbourhood);
   p.neighbourhood_sigma0 = f.number_or("neighbourhood_sigma0", p.neighbourhood_sigma0, 1e-9, 1e6);
   if (f.has("extra")) {
     const JsonFields e = f.object("extra");

@@ -2,6 +2,8 @@
 // ("FILE: FIELD: reason"). Every layer that reads a file uses it; InputError is the project's bad-input error.
 #pragma once
 
+#include "io/enum_names.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -46,6 +48,14 @@ class JsonFields {
 
   // "FILE: FIELD" for the field `key` of this object.
   std::string field(const std::string& key) const;
+  // The value of a string field named in `names` (fallback if absent); fails naming the field and the allowed names.
+  template <class E, std::size_t N>
+  E choice(const std::string& key, const EnumNames<E, N>& names, E fallback) const {
+    if (!has(key)) return fallback;
+    const std::string s = string(key);
+    if (const auto v = find_value(names, s)) return *v;
+    fail(key, unknown_name(names, s));
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
   const nlohmann::json& json() const { return object_; }

@@ -91,7 +91,7 @@ Setting setting_of(const evolution::Genome* g, const py::object& robot) {
   const auto* env = g && g->environment ? &*g->environment : nullptr;
   Setting s;
   s.robot = robot_from(robot, env ? env->robot : engine::RobotSpec{});
-  if (env) s.options = evolution::episode_options(*env);
+  if (env) s.options = engine::EpisodeOptions(env->episode);
   return s;
 }
 
@@ -103,11 +103,7 @@ engine::EpisodeOptions options_from(engine::EpisodeOptions o, const py::object& 
     f.only({"stop_on_touch", "target_score", "on_contact"});
     o.stop_on_touch = f.boolean_or("stop_on_touch", o.stop_on_touch);
     o.target_score = f.number_or("target_score", o.target_score, 0.0, 1e9);
-    try {
-      o.on_contact = engine::on_contact_from_string(f.string_or("on_contact", engine::to_string(o.on_contact)));
-    } catch (const std::invalid_argument& e) {
-      f.fail("on_contact", e.what());
-    }
+    o.on_contact = f.choice("on_contact", engine::kOnContactNames, o.on_contact);
   }
   return o;
 }

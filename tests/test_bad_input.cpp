@@ -88,13 +88,13 @@ std::vector<Bad> cases() {
       {"experiment_preset", "experiment --preset huge --out {OUT}", "--preset huge"},
       {"experiment_bad_config", "experiment --preset tiny --out {OUT} --config " + file("e1.json", R"({"runs": 0})"), "e1.json: runs: 0 is out of range"},
       {"experiment_out_is_file", "experiment --preset tiny --out " + file("bfile", "x"), "exists and is not a folder"},
-      {"config_bad_switch", "evolve --out {OUT} --config " + file("c7.json", R"({"params": {"neighbourhood": "hex"}})"), "c7.json: params.neighbourhood: neighbourhood 'hex' is unknown (allowed: none, ring, grid)"},
+      {"config_bad_switch", "evolve --out {OUT} --config " + file("c7.json", R"({"params": {"neighbourhood": "hex"}})"), "c7.json: params.neighbourhood: 'hex' is unknown (allowed: none, ring, grid)"},
       {"config_params_not_object", "evolve --out {OUT} --config " + file("c10.json", R"({"params": 2})"), "c10.json: params: expected an object, got number"},
       {"config_bad_eps", "evolve --out {OUT} --config " + file("c8.json", R"({"params": {"kohonen_init_eps": 2}})"), "c8.json: params.kohonen_init_eps: 2 is out of range"},
-      {"config_bad_on_contact", "evolve --out {OUT} --config " + file("c9.json", R"({"on_contact": "bounce"})"), "c9.json: on_contact: on_contact 'bounce' is unknown (allowed: end, stop)"},
-      {"experiment_bad_test_learn", "experiment --preset tiny --out {OUT} --config " + file("e2.json", R"({"test_learn": "always"})"), "e2.json: test_learn: test_learn 'always' is unknown (allowed: none, training, testing)"},
-      {"drive_bad_on_contact", "drive --maze " + T + " --start 0 --wheels 0.5,0.5 --on-contact slide --out {OUT}", "--on-contact: on_contact 'slide' is unknown"},
-      {"render_bad_test_learn", "render --maze " + T + " --genome " + file("g7.json", genome_cpnc2("[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]")) + " --test-learn often --out {OUT}", "--test-learn: test_learn 'often' is unknown"},
+      {"config_bad_on_contact", "evolve --out {OUT} --config " + file("c9.json", R"({"on_contact": "bounce"})"), "c9.json: on_contact: 'bounce' is unknown (allowed: end, stop)"},
+      {"experiment_bad_test_learn", "experiment --preset tiny --out {OUT} --config " + file("e2.json", R"({"test_learn": "always"})"), "e2.json: test_learn: 'always' is unknown (allowed: none, training, testing)"},
+      {"drive_bad_on_contact", "drive --maze " + T + " --start 0 --wheels 0.5,0.5 --on-contact slide --out {OUT}", "--on-contact: 'slide' is unknown (allowed: end, stop)"},
+      {"render_bad_test_learn", "render --maze " + T + " --genome " + file("g7.json", genome_cpnc2("[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]")) + " --test-learn often --out {OUT}", "--test-learn: 'often' is unknown (allowed: none, training, testing)"},
       {"inspect_ffnc", "genome inspect --maze " + T + " --genome " + file("g8.json", R"({"kind": "ffnc", "params": {"neurons": 1}, "genes": [0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]})"), "kind 'ffnc' has no Kohonen classes"},
   };
   return v;

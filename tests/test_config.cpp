@@ -38,9 +38,9 @@ TEST(Config, DefaultsAreThePapers) {
   EXPECT_EQ(c.generations(), 300);
   EXPECT_EQ(c.crossover_phase1, 1.0);
   EXPECT_EQ(c.crossover_phase2, 0.5);
-  EXPECT_EQ(c.max_steps, 200);
-  EXPECT_EQ(c.target_score, 50.0);
-  EXPECT_EQ(c.on_contact, engine::OnContact::end);
+  EXPECT_EQ(c.episode.max_steps, 200);
+  EXPECT_EQ(c.episode.target_score, 50.0);
+  EXPECT_EQ(c.episode.on_contact, engine::OnContact::end);
   const auto o = c.episode_options();
   EXPECT_EQ(o.max_steps, 200);
   EXPECT_EQ(o.target_score, 50.0);
@@ -50,13 +50,13 @@ TEST(Config, DefaultsAreThePapers) {
 TEST(Config, JsonRoundTripKeepsEverySwitch) {
   auto c = with_maze();
   c.mode = Mode::soop_f2;
-  c.on_contact = engine::OnContact::stop;
+  c.episode.on_contact = engine::OnContact::stop;
   c.params.neighbourhood = controllers::Neighbourhood::ring;
   c.robot.target_sensing = engine::TargetSensing::global_nearest;
   c.seed = 12345678901234567890ull;
   const auto back = config_from_json(to_json(c), "c.json");
   EXPECT_EQ(to_json(back).dump(), to_json(c).dump());
-  EXPECT_EQ(back.on_contact, engine::OnContact::stop);
+  EXPECT_EQ(back.episode.on_contact, engine::OnContact::stop);
   EXPECT_EQ(back.seed, 12345678901234567890ull);
   // A partial "params" overrides only what it names.
   const auto partial = config_from_json(nlohmann::json::parse(R"({"params": {"tau": 80}})"), "c.json", back);
@@ -67,9 +67,9 @@ TEST(Config, JsonRoundTripKeepsEverySwitch) {
 TEST(Config, F1SpeedIsWrittenOnlyOffThePapersF1) {
   auto c = with_maze();
   EXPECT_FALSE(to_json(c).contains("f1_speed"));
-  c.f1_speed = engine::F1Speed::forward;
+  c.episode.f1_speed = engine::F1Speed::forward;
   const auto back = config_from_json(to_json(c), "c.json");
-  EXPECT_EQ(back.f1_speed, engine::F1Speed::forward);
+  EXPECT_EQ(back.episode.f1_speed, engine::F1Speed::forward);
   EXPECT_EQ(back.episode_options().f1_speed, engine::F1Speed::forward);
 }
 
@@ -83,13 +83,13 @@ TEST(Config, HashIsEqualForEqualConfigsOnly) {
   // The environment of a run names its hash and carries its robot and episode readings.
   auto c = with_maze();
   c.robot.target_occlusion = true;
-  c.on_contact = engine::OnContact::stop;
+  c.episode.on_contact = engine::OnContact::stop;
   const auto e = environment_of(c);
   EXPECT_TRUE(e.robot.target_occlusion);
-  EXPECT_EQ(e.on_contact, engine::OnContact::stop);
+  EXPECT_EQ(e.episode.on_contact, engine::OnContact::stop);
   EXPECT_EQ(e.config_hash, config_hash(c));
-  EXPECT_EQ(episode_options(e).on_contact, engine::OnContact::stop);
-  EXPECT_EQ(episode_options(e).max_steps, c.max_steps);
+  EXPECT_EQ(engine::EpisodeOptions(e.episode).on_contact, engine::OnContact::stop);
+  EXPECT_EQ(engine::EpisodeOptions(e.episode).max_steps, c.episode.max_steps);
 }
 
 TEST(Config, CaseNamesAndSelectionObjectives) {
@@ -115,12 +115,12 @@ TEST(Config, EstimatedStepsByHand) {
 TEST(Config, ErrorsNameTheFieldAndTheValue) {
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"population": 1})")), "c.json: population: 1 is out of range, allowed [2, 100000]");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"mode": "both"})")),
-            "c.json: mode: mode 'both' is unknown (allowed: moop, soop-f1, soop-f2)");
+            "c.json: mode: 'both' is unknown (allowed: moop, soop-f1, soop-f2)");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"starts": "some"})")), "c.json: starts: 'some' is unknown (allowed: inherit, all)");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"groups": 30})")),
             "c.json: groups: 30 groups of a population of 56 leave fewer than 2 per group");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"params": {"alpha0": 2}})")),
             "c.json: params.alpha0: 2 is out of range, allowed [0, 1]");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"on_contact": "slide"})")),
-            "c.json: on_contact: on_contact 'slide' is unknown (allowed: end, stop)");
+            "c.json: on_contact: 'slide' is unknown (allowed: end, stop)");
 }

@@ -320,13 +320,13 @@ TEST(CpncSwitches, SmallInitAndKohonenMutationChangeTheKindsHooks) {
 }
 
 TEST(CpncSwitches, SwitchNamesRoundTripAndUnknownOnesAreNamed) {
-  EXPECT_EQ(winner_rule_from_string("conscience"), WinnerRule::conscience);
+  EXPECT_EQ(evonav::io::value_of(kWinnerRuleNames, "conscience", "winner rule"), WinnerRule::conscience);
   EXPECT_EQ(to_string(KohonenInit::sampled), "sampled");
-  EXPECT_EQ(normalise_from_string("unit"), Normalise::unit);
-  EXPECT_EQ(alpha_schedule_from_string("lifetime"), AlphaSchedule::lifetime);
-  EXPECT_EQ(neighbourhood_from_string("grid"), Neighbourhood::grid);
+  EXPECT_EQ(evonav::io::value_of(kNormaliseNames, "unit", "normalise"), Normalise::unit);
+  EXPECT_EQ(evonav::io::value_of(kAlphaScheduleNames, "lifetime", "alpha_schedule"), AlphaSchedule::lifetime);
+  EXPECT_EQ(evonav::io::value_of(kNeighbourhoodNames, "grid", "neighbourhood"), Neighbourhood::grid);
   try {
-    neighbourhood_from_string("hex");
+    evonav::io::value_of(kNeighbourhoodNames, "hex", "neighbourhood");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "neighbourhood 'hex' is unknown (allowed: none, ring, grid)");

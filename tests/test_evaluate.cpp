@@ -121,7 +121,7 @@ TEST(Evaluate, OffspringInheritTheLearningCounterOfTheirParent) {
   c.groups = 2;
   c.generations_phase1 = 2;
   c.generations_phase2 = 2;
-  c.max_steps = 30;
+  c.episode.max_steps = 30;
   c.maze = maze("training");
   c.params.alpha_schedule = controllers::AlphaSchedule::lifetime;
   Evolution e(c);

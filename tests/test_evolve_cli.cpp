@@ -182,7 +182,7 @@ TEST_P(EvolveRejects, WithExitCode2) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, EvolveRejects,
     ::testing::Values(BadEvolve{"no_out", "evolve --seed 1", "--out RUN"},
-                      BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x", "mode 'best' is unknown"},
+                      BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x", "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2)"},
                       BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
                       BadEvolve{"bad_generations", "evolve --generations 300 --out /tmp/evonav_x", "expected P1+P2"},
                       BadEvolve{"zero_generations", "evolve --generations 0+0 --out /tmp/evonav_x", "at least one"},

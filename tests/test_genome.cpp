@@ -95,7 +95,7 @@ TEST(Genome, LoadErrorsNameTheField) {
       {[](json& j) { j.erase("kind"); }, "g.json: kind: missing field"},
       {[](json& j) { j["genes"] = "many"; }, "g.json: genes: expected an array"},
       {[](json& j) { j["params"]["neurons"] = 0; }, "g.json: params.neurons: 0 is out of range"},
-      {[](json& j) { j["params"]["winner"] = "manhattan"; }, "g.json: params.winner: winner rule 'manhattan' is unknown"},
+      {[](json& j) { j["params"]["winner"] = "manhattan"; }, "g.json: params.winner: 'manhattan' is unknown (allowed: euclidean, dot, conscience)"},
       {[](json& j) { j["params"]["alpha0"] = 2; }, "g.json: params.alpha0: 2 is out of range"},
       {[](json& j) { j["slope"] = 1.0; }, "g.json: slope: 1 differs from the last gene"},
       {[](json& j) { j["objectives"]["f1"] = "high"; }, "g.json: objectives.f1: expected a number"},
@@ -155,7 +155,7 @@ TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
     evolution::genome_from_json(j, "g.json");
     FAIL();
   } catch (const io::InputError& e) {
-    EXPECT_STREQ(e.what(), "g.json: params.winner: winner rule 'fair' is unknown (allowed: euclidean, dot, conscience)");
+    EXPECT_STREQ(e.what(), "g.json: params.winner: 'fair' is unknown (allowed: euclidean, dot, conscience)");
   }
 }
 
@@ -164,9 +164,9 @@ TEST(Genome, EnvironmentRoundTripsAndIsChecked) {
   evolution::Environment e;
   e.robot.target_occlusion = true;
   e.robot.motor = engine::MotorModel::ramp;
-  e.on_contact = engine::OnContact::stop;
-  e.f1_speed = engine::F1Speed::forward;
-  e.max_steps = 150;
+  e.episode.on_contact = engine::OnContact::stop;
+  e.episode.f1_speed = engine::F1Speed::forward;
+  e.episode.max_steps = 150;
   e.training_maze = "mazes/training.json";
   e.config_hash = "0123456789abcdef";
   g.environment = e;
@@ -174,9 +174,9 @@ TEST(Genome, EnvironmentRoundTripsAndIsChecked) {
   ASSERT_TRUE(back.environment.has_value());
   EXPECT_TRUE(back.environment->robot.target_occlusion);
   EXPECT_EQ(back.environment->robot.motor, engine::MotorModel::ramp);
-  EXPECT_EQ(back.environment->on_contact, engine::OnContact::stop);
-  EXPECT_EQ(back.environment->f1_speed, engine::F1Speed::forward);
-  EXPECT_EQ(back.environment->max_steps, 150);
+  EXPECT_EQ(back.environment->episode.on_contact, engine::OnContact::stop);
+  EXPECT_EQ(back.environment->episode.f1_speed, engine::F1Speed::forward);
+  EXPECT_EQ(back.environment->episode.max_steps, 150);
   EXPECT_EQ(back.environment->config_hash, "0123456789abcdef");
   EXPECT_EQ(evolution::genome_text(back), evolution::genome_text(g));
   auto j = json::parse(evolution::genome_text(g));

@@ -32,7 +32,7 @@ EvolutionConfig small(const std::string& controller, Mode mode, int p1, int p2) 
   c.groups = 4;
   c.generations_phase1 = p1;
   c.generations_phase2 = p2;
-  c.max_steps = 40;
+  c.episode.max_steps = 40;
   c.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
   return c;
 }

@@ -80,7 +80,7 @@ TEST(RobotSpec, RejectsBadValuesNamingTheField) {
       {json{{"sensors", json::array()}}, "r.json: sensors: expected an array of 8"},
       {json{{"target_occlusion", 1}}, "r.json: target_occlusion: expected true or false"},
       {json{{"radus", 2}}, "r.json: radus: unknown field"},
-      {json{{"motor", "lag"}}, "r.json: motor: motor 'lag' is unknown (allowed: instant, ramp)"},
+      {json{{"motor", "lag"}}, "r.json: motor: 'lag' is unknown (allowed: instant, ramp)"},
       {json{{"motor_max_change", 0}}, "r.json: motor_max_change: 0 is out of range"},
   };
   for (const auto& [j, expect] : cases) {

@@ -36,7 +36,7 @@ EvolutionConfig small() {
   c.groups = 2;
   c.generations_phase1 = 3;
   c.generations_phase2 = 5;
-  c.max_steps = 60;
+  c.episode.max_steps = 60;
   c.maze_file = evonav::testing::source("mazes/training.json");
   c.maze = mazes::load_maze(c.maze_file);
   return c;
@@ -91,7 +91,7 @@ TEST(Run, SavedBestGenomesReplayTheirRecordedObjectives) {
   for (const char* f : {"best_f1.json", "best_f2.json"}) {
     const auto g = load_genome((fs::path(d) / f).string());
     engine::EpisodeOptions o;
-    o.max_steps = small().max_steps;
+    o.max_steps = small().episode.max_steps;
     const auto r = run_genome(g, small().maze, {}, start_pose(small().maze, g.origin->start), o, scored_after_learning(g));
     EXPECT_EQ(r.f1, g.objectives->f1) << f;
     EXPECT_EQ(r.f2, g.objectives->f2) << f;

@@ -198,7 +198,7 @@ TEST(Sensors, RobotSpecReadsTheNewReadings) {
     engine::parse_robot_spec(nlohmann::json::parse(R"({"target_sensing": "all"})"), "robot.json");
     FAIL();
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.json: target_sensing: target_sensing 'all' is unknown (allowed: "
+    EXPECT_NE(std::string(e.what()).find("robot.json: target_sensing: 'all' is unknown (allowed: "
                                          "per_cone, global_nearest)"),
               std::string::npos)
         << e.what();

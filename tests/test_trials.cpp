@@ -83,7 +83,7 @@ TEST(Trials, EachGenomeRunsUnderItsOwnEnvironment) {
   // With on_contact = stop recorded in the genome, the blocked robot stays at the wall for the whole budget.
   auto g = constant_forward();
   evolution::Environment e;
-  e.on_contact = engine::OnContact::stop;
+  e.episode.on_contact = engine::OnContact::stop;
   g.environment = e;
   study::TrialOptions o;
   o.steps = 40;

@@ -3,6 +3,7 @@
 
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
+#include "io/enum_names.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/lock.hpp"
@@ -91,6 +92,13 @@ std::string clock_text(double seconds);
 
 // A bundled maze ("training", "testing"): mazes/NAME.json if it exists here, else the one in the source tree.
 std::string default_maze(const std::string& name);
+
+// The value `text` names in `names`; throws InputError "OPTION: 'x' is unknown (allowed: a, b)" otherwise.
+template <class E, std::size_t N>
+E option_choice(const io::EnumNames<E, N>& names, const std::string& text, const std::string& option) {
+  if (const auto v = io::find_value(names, text)) return *v;
+  throw InputError(option + ": " + io::unknown_name(names, text));
+}
 
 // Binds a parsed subcommand to its work: after parsing, `runner` becomes check(args) then run(args). Every
 // subcommand is an Args struct, a check(const Args&) that throws InputError for bad input before anything is

@@ -28,11 +28,7 @@ void check(const Args& a) {
   if (a.wheels.empty() == a.genome.empty()) throw InputError("give exactly one of --wheels and --genome");
   if (!a.save_learnt.empty() && !a.learn) throw InputError("--save-learnt needs --learn");
   if (a.steps < 1 || a.steps > 10'000'000) throw InputError(fmt::format("--steps {}: allowed 1..10000000", a.steps));
-  try {
-    if (!a.on_contact.empty()) engine::on_contact_from_string(a.on_contact);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("--on-contact: {}", e.what()));
-  }
+  if (!a.on_contact.empty()) option_choice(engine::kOnContactNames, a.on_contact, "--on-contact");
 }
 
 int run(const Args& a) {
@@ -55,11 +51,11 @@ int run(const Args& a) {
     }
     controller = std::make_unique<controllers::ConstantController>(w[0], w[1]);
   }
-  engine::EpisodeOptions options = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
+  engine::EpisodeOptions options = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
   options.max_steps = static_cast<int>(a.steps);
   options.record = true;
   options.learn = a.learn;
-  if (!a.on_contact.empty()) options.on_contact = engine::on_contact_from_string(a.on_contact);
+  if (!a.on_contact.empty()) options.on_contact = option_choice(engine::kOnContactNames, a.on_contact, "--on-contact");
   if (g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {  // A23: the life's step count
     options.learn_step_offset = static_cast<int>(std::min<long long>(g.learning_steps, 1'000'000'000));
   }

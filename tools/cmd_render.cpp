@@ -45,11 +45,7 @@ void check(const Args& a) {
   }
   if (!a.test_learn.empty()) {
     if (a.learn) throw InputError("give at most one of --learn and --test-learn");
-    try {
-      evolution::test_learn_from_string(a.test_learn);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("--test-learn: {}", e.what()));
-    }
+    option_choice(evolution::kTestLearnNames, a.test_learn, "--test-learn");
   }
 }
 
@@ -64,7 +60,7 @@ int run(const Args& a) {
   const auto robot = robot_of(genomes.front());
   const auto maze = load_maze_for(a.maze, robot);
   std::optional<evolution::TestLearn> test_learn;
-  if (!a.test_learn.empty()) test_learn = evolution::test_learn_from_string(a.test_learn);
+  if (!a.test_learn.empty()) test_learn = option_choice(evolution::kTestLearnNames, a.test_learn, "--test-learn");
   // The training maze is read only when the test's learning happens there.
   const auto training = test_learn == evolution::TestLearn::training
                             ? load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot)
@@ -82,7 +78,7 @@ int run(const Args& a) {
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     const auto& g = genomes[i];
     const auto grobot = robot_of(g);
-    engine::EpisodeOptions options = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
+    engine::EpisodeOptions options = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
     options.max_steps = static_cast<int>(a.steps);
     options.stop_on_touch = a.until_touch;
     options.record = true;
@@ -91,7 +87,7 @@ int run(const Args& a) {
     p.label = a.labels.empty() ? describe(g) : a.labels[i];
     if (test_learn) {
       // An Interact #a of the training episode's length and rules (SPEC 4).
-      const auto learn = g.environment ? evolution::episode_options(*g.environment) : engine::EpisodeOptions{};
+      const auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
       p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
     } else {
       p.episode = evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));

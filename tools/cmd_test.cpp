@@ -38,11 +38,7 @@ void check(const Args& a) {
   if (!a.pose.empty()) parse_pose(a.pose, "--pose");
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
-  try {
-    evolution::test_learn_from_string(a.learn);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("--learn: {}", e.what()));
-  }
+  option_choice(evolution::kTestLearnNames, a.learn, "--learn");
   if (fs::exists(a.out) && !fs::is_directory(a.out)) throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
 }
 
@@ -52,7 +48,7 @@ int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   study::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
-  options.learn = evolution::test_learn_from_string(a.learn);
+  options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
   options.record = a.figures;
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {

@@ -41,7 +41,7 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
     const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
     engine::EpisodeOptions o = c.run.episode_options();
     o.record = true;
-    o.max_steps = pf.testing ? c.test_steps : c.run.max_steps;
+    o.max_steps = pf.testing ? c.test_steps : c.run.episode.max_steps;
     o.stop_on_touch = pf.testing;
     const auto start = evolution::start_pose(maze, pf.start);
     render::PathSpec p;

@@ -55,7 +55,7 @@ ExperimentConfig experiment_preset(const std::string& name) {
     c.run.groups = 2;
     c.run.generations_phase1 = 2;
     c.run.generations_phase2 = 3;
-    c.run.max_steps = 40;
+    c.run.episode.max_steps = 40;
     c.test_steps = 100;
     c.adaptation_runs = 1;
     return c;
@@ -108,11 +108,9 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   const auto modes = [&](const char* key) {
     std::vector<Mode> out;
     for (const auto& s : strings(key)) {
-      try {
-        out.push_back(mode_from_string(s));
-      } catch (const std::invalid_argument& e) {
-        f.fail(key, e.what());
-      }
+      const auto m = io::find_value(kModeNames, s);
+      if (!m) f.fail(key, io::unknown_name(kModeNames, s));
+      out.push_back(*m);
     }
     return out;
   };
@@ -152,11 +150,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     }
   }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
-  try {
-    c.test_learn = test_learn_from_string(f.string_or("test_learn", to_string(c.test_learn)));
-  } catch (const std::invalid_argument& e) {
-    f.fail("test_learn", e.what());
-  }
+  c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
   c.adaptation_controller = f.string_or("adaptation_controller", c.adaptation_controller);
   for (const auto& k : c.controllers) {

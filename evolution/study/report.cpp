@@ -51,7 +51,7 @@ std::string setup_section(const ExperimentConfig& c) {
   row("SBX / PM distribution index", fmt::format("eta_c = {}, eta_m = {}", run.eta_c, run.eta_m));
   row("mutation probability (A13)", run.mutation_probability > 0 ? fmt::format("{}", run.mutation_probability)
                                                                   : "1 / number of mutable genes");
-  row("episode", fmt::format("{} steps, H = {}", run.max_steps, run.target_score));
+  row("episode", fmt::format("{} steps, H = {}", run.episode.max_steps, run.episode.target_score));
   row("Kohonen / hidden neurons", std::to_string(run.params.neurons));
   row("A1 axle", fmt::format("{} cm", run.robot.axle));
   row("A3 rays per IR sensor", std::to_string(run.robot.ir_rays));
@@ -67,7 +67,7 @@ std::string setup_section(const ExperimentConfig& c) {
   row("A25 neighbourhood", controllers::to_string(run.params.neighbourhood));
   row("A27 touch radius", fmt::format("{} cm", run.robot.touch_radius));
   row("A28 target sensing", engine::to_string(run.robot.target_sensing));
-  row("A29 on contact", engine::to_string(run.on_contact));
+  row("A29 on contact", engine::to_string(run.episode.on_contact));
   row("A10/A22 winner rule", run.params.winner == controllers::WinnerRule::conscience
                                  ? fmt::format("conscience (C = {}, beta = {})", run.params.conscience_c,
                                                run.params.conscience_beta)

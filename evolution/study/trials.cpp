@@ -105,7 +105,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     const auto& g = genomes[job.genome].genome;
     const auto& m = mazes[job.maze];
     const Environment env = trial_environment(g, options);
-    engine::EpisodeOptions test = evolution::episode_options(env);
+    engine::EpisodeOptions test(env.episode);
     const engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
     test.max_steps = options.steps;
     test.stop_on_touch = true;
