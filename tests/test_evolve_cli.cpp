@@ -137,6 +137,23 @@ TEST(EvolveCli, ExitCodeOfAStoppedRunIs128PlusTheSignal) {
   EXPECT_EQ(WEXITSTATUS(status), 143);
 }
 
+// Into a log (stderr not a terminal), evolve writes a plain progress line: the first generation at once, then at
+// most one every 30 seconds (so a short run writes one), and its summary.
+TEST(EvolveCli, WritesAProgressLineIntoALog) {
+  const auto d = fresh("progress");
+  const auto r = run_evonav("evolve --controller ffnc --mode soop-f1 --generations 2+3 --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;  // no terminal rewriting in a log
+  EXPECT_EQ(r.err.rfind("ffnc-soop-f1 gen 1/5 phase 1 | best F1 ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" eval/s | ETA "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(" gen 2/5 "), std::string::npos) << r.err;  // within 30 s of the first
+  EXPECT_NE(r.err.find("evonav evolve: ffnc-soop-f1 complete (5 generations in this session"), std::string::npos)
+      << r.err;
+  const auto quiet = run_evonav("evolve --controller ffnc --generations 1+1 --quiet --out " + fresh("progress_q"));
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
 TEST(EvolveCli, ConfigDefaultsAndOverrides) {
   const auto r = run_evonav("config defaults");
   ASSERT_EQ(r.exit_code, 0);

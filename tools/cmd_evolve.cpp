@@ -74,7 +74,7 @@ int run(const Args& a) {
     config = evolution::config_from_json(j, source);
   }
 
-  const bool tty = ::isatty(2) != 0 && !a.quiet;
+  ProgressLine line(::isatty(2) != 0, a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   int done_here = 0;
   evolution::RunHooks hooks;
@@ -83,26 +83,23 @@ int run(const Args& a) {
   hooks.on_note = [](const std::string& note) { std::cerr << "evonav evolve: " << note << "\n"; };
   hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
     ++done_here;
-    if (!tty) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int total = evo.config().generations();
     const double eta = elapsed / done_here * (total - s.generation);
     const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
-    std::cerr << fmt::format("\r{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s | ETA {}   ",
-                             evo.config().case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2,
-                             s.s_measure, rate, clock_text(eta))
-              << std::flush;
+    line.show(fmt::format("{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s | ETA {}",
+                          evo.config().case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2, s.s_measure,
+                          rate, clock_text(eta)));
   };
   install_stop_signals();
   const bool complete = resuming ? evolution::resume_run(dir, hooks) : evolution::start_run(dir, config, hooks);
-  if (tty) std::cerr << "\n";
+  line.done();
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!complete) {
-    const int sig = stop_signal();
     std::cerr << fmt::format("evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
                              "generation.\nResume with: evonav evolve --resume {}\n",
-                             sig == SIGINT ? "SIGINT" : "SIGTERM", dir, dir);
-    return 128 + (sig != 0 ? sig : SIGINT);
+                             stop_signal_name(), dir, dir);
+    return stop_exit_code();
   }
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
