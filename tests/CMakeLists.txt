@@ -57,8 +57,8 @@ evonav_test(test_bad_input cli evonav_mazes)
 add_dependencies(test_bad_input evonav)
 evonav_test(test_regressions evolution evonav_evolution)
 evonav_test(test_faults cli evonav_io)
-evonav_test(test_cluster study evonav_study)
-add_dependencies(test_cluster evonav)
+evonav_test(test_mpi_scheduler study evonav_study)
+add_dependencies(test_mpi_scheduler evonav)
 add_dependencies(test_faults evonav)
 
 # The Python module: pytest with Debian's interpreter (python3-pytest), and each example on a small budget.

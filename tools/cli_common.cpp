@@ -1,6 +1,6 @@
 #include "tools/cli_common.hpp"
 
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 
 #include <fmt/format.h>
 

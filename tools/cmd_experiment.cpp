@@ -7,7 +7,7 @@
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 #include "tools/experiment_common.hpp"
 #include "tools/renderer.hpp"
 

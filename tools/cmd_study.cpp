@@ -2,7 +2,7 @@
 #include "evolution/study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 #include "tools/experiment_common.hpp"
 
 #include <fmt/format.h>

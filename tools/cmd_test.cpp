@@ -5,7 +5,7 @@
 #include "evolution/study/trials.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 #include "tools/renderer.hpp"
 #include "io/files.hpp"
 

@@ -2,7 +2,7 @@
 // 2 bad input (file, field, option or value) or a file system that refuses (read-only, full, a dangling link),
 // 1 internal error, 128 + signal when stopped by SIGINT/SIGTERM.
 #include "tools/cli_common.hpp"
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 
 #include <fmt/format.h>
 
@@ -101,7 +101,7 @@ int run_command(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Under mpirun every rank but 0 serves runs and ends here (tools/cluster.hpp).
+  // Under mpirun every rank but 0 serves runs and ends here (tools/mpi.hpp).
   if (const auto code = evonav::tools::start_cluster(argc, argv)) return *code;
   const int code = run_command(argc, argv);
   evonav::tools::end_cluster();

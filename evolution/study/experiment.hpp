@@ -84,7 +84,7 @@ struct ExperimentHooks {
   // The folder whose entries a run folder may be a symbolic link to, the entry named by the run's config hash (a
   // study's variants link their runs into its runs/). Empty: a run folder that is a link is refused.
   std::string linked_runs;
-  // Another scheduler for the runs (study/cluster.hpp: across the processes of an MPI job); empty: this process's
+  // Another scheduler for the runs (study/mpi_scheduler.hpp: across the processes of an MPI job); empty: this process's
   // threads. It gets these hooks without itself.
   std::function<bool(const std::vector<RunRef>&, const std::string& stage, const ExperimentHooks&)> run_units;
 };

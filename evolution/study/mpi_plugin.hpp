@@ -1,7 +1,7 @@
 // The MPI library's part of evonav, as a small shared library (libevonav_mpi.so) with a C interface that the command
-// line opens only when it was started by mpirun or srun (tools/cluster.cpp), so that no other command pays for
+// line opens only when it was started by mpirun or srun (tools/mpi.cpp), so that no other command pays for
 // loading MPI and a build without MPI still runs everything else. It moves byte strings between ranks; the
-// scheduling is study/cluster.cpp.
+// scheduling is study/mpi_scheduler.cpp.
 #pragma once
 
 #include <cstddef>

@@ -52,7 +52,7 @@ struct TrialOptions {
   std::function<void(int done, int total)> on_progress;
   // Only the trials first .. first + count - 1 of the full list (a block of a job spread over processes).
   std::size_t first = 0, count = static_cast<std::size_t>(-1);
-  // Another scheduler for the trials (study/cluster.hpp), given every input, these options without itself, and
+  // Another scheduler for the trials (study/mpi_scheduler.hpp), given every input, these options without itself, and
   // the number of trials; empty: this process's threads.
   std::function<std::vector<Trial>(const std::vector<TrialGenome>&, const std::vector<TrialMaze>&,
                                           const TrialOptions&, std::size_t total)>

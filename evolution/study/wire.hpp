@@ -1,4 +1,4 @@
-// The messages between the processes of an MPI job (study/cluster.hpp), as bytes: a test's trial job and its
+// The messages between the processes of an MPI job (study/mpi_scheduler.hpp), as bytes: a test's trial job and its
 // results as JSON (doubles print as the shortest text that reads back, so they travel exactly), and the files of a
 // run folder packed into one string.
 #pragma once

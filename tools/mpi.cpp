@@ -1,4 +1,4 @@
-#include "tools/cluster.hpp"
+#include "tools/mpi.hpp"
 
 #include "tools/cli_common.hpp"
 

@@ -3,7 +3,7 @@
 // OpenMPI and libevonav_mpi.so are there, as the set-up script makes sure): a job of 3 processes writes the same
 // experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of
 // another build is refused.
-#include "evolution/study/cluster.hpp"
+#include "evolution/study/mpi_scheduler.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/experiment.hpp"
 #include "io/json_fields.hpp"

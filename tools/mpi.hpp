@@ -1,10 +1,10 @@
 // Running as one process of an MPI job: `mpirun -np N evonav experiment|study ...`. Every rank but 0
-// serves units (study/cluster.hpp) and exits; rank 0 runs the command, its runs spread over the job.
+// serves units (study/mpi_scheduler.hpp) and exits; rank 0 runs the command, its runs spread over the job.
 // libevonav_mpi.so is opened only when the environment says this process was started by mpirun or srun with more
 // than one process, so plain commands never load MPI.
 #pragma once
 
-#include "evolution/study/cluster.hpp"
+#include "evolution/study/mpi_scheduler.hpp"
 
 #include <optional>
 #include <string>

@@ -4,7 +4,7 @@
 // files of its folder go out, to continue an interrupted run, and come back) or a block of test trials (the
 // genomes and mazes go out once, the episodes come back). No shared filesystem is needed.
 //
-// The messages travel through a Transport, which the command line gets from the MPI library (tools/cluster.cpp);
+// The messages travel through a Transport, which the command line gets from the MPI library (tools/mpi.cpp);
 // nothing here depends on MPI.
 #pragma once
 
