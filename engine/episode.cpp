@@ -10,6 +10,12 @@
 
 namespace evonav::engine {
 
+EpisodeOptions::EpisodeOptions(const EpisodeReadings& readings) : EpisodeReadings(readings) {
+  for (const auto& name : objectives) {
+    if (name != "f1" && name != "f2") extra.push_back(&ObjectiveRegistry::instance().get(name));
+  }
+}
+
 std::string event_text(const StepRecord& r) {
   std::string e;
   const auto add = [&e](const std::string& s) { e += e.empty() ? s : "|" + s; };
@@ -60,6 +66,7 @@ const TargetField& EpisodeStepper::targets() const { return parts_->targets; }
 void EpisodeStepper::reset(const Pose& start) {
   world_.place(start);
   parts_->targets.reset();
+  extra_sums_.assign(options_.extra.size(), 0.0);
   wheel_left_ = wheel_right_ = 0.0;
   steps_ = 0;
   done_ = false;
@@ -98,13 +105,20 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     }
   } else {
     auto& targets = parts_->targets;
-    const double scale = parts_->speed_scale;
     s.moved = std::abs(spec.wheel_radius * (wl + wr) / 2.0) * spec.dt;
-    const double ir_max = *std::max_element(x_.begin(), x_.begin() + kSensorPlaces);
-    const double v = options_.f1_speed == F1Speed::abs ? std::abs(wl + wr) : std::max(0.0, wl + wr);
-    s.f1_term = v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - ir_max);
-    s.touched = targets.update(world_.pose().position());
-    s.f2_term = s.touched > 0 ? options_.target_score : 1.0 / (1.0 + targets.nearest_distance_after_update());
+    StepView view;
+    view.wheel_left = wl;
+    view.wheel_right = wr;
+    view.speed_scale = parts_->speed_scale;
+    view.ir_max = *std::max_element(x_.begin(), x_.begin() + kSensorPlaces);
+    view.moved = s.moved;
+    view.robot = &spec;
+    view.options = &options_;
+    s.f1_term = f1_term(view);
+    s.touched = view.touched = targets.update(world_.pose().position());
+    if (s.touched == 0) view.nearest_target = targets.nearest_distance_after_update();
+    s.f2_term = f2_term(view);
+    for (std::size_t k = 0; k < options_.extra.size(); ++k) extra_sums_[k] += options_.extra[k]->step(view);
     if (s.touched > 0 && options_.stop_on_touch) {
       s.end = EndReason::reached;
       s.done = done_ = true;
@@ -176,6 +190,10 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
   result.f1 = f1_sum / options.max_steps;
   result.f2 = f2_sum / options.max_steps;
   result.final_pose = world.pose();
+  for (std::size_t k = 0; k < options.extra.size(); ++k) {
+    result.extra.emplace_back(options.extra[k]->name(),
+                              options.extra[k]->value(stepper.extra_sums()[k], result.steps, options));
+  }
   return result;
 }
 

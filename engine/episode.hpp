@@ -15,6 +15,7 @@
 
 #include "controllers/controller.hpp"
 #include "engine/pose.hpp"
+#include "engine/objectives.hpp"
 #include "engine/robot.hpp"
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
@@ -51,6 +52,9 @@ struct EpisodeReadings {
   double target_score = 50.0;             // H
   OnContact on_contact = OnContact::end;  // A29 switch
   F1Speed f1_speed = F1Speed::abs;        // labelled deviation: abs is the paper's F1
+  // The objectives MOOP optimises, by name (engine/objectives.hpp); empty: the paper's f1 and f2. F1 and F2 are
+  // scored in every episode; the others named here are scored too.
+  std::vector<std::string> objectives;
 };
 
 // One episode: its readings and how this episode is run.
@@ -60,8 +64,12 @@ struct EpisodeOptions : EpisodeReadings {
   bool record = false;          // keep the trajectory
   int learn_step_offset = 0;    // A23 lifetime: learning step j of this episode is step offset + j of the life
 
+  // The objectives of `objectives` besides f1 and f2, in order, scored into EpisodeResult::extra.
+  std::vector<const Objective*> extra;
+
   EpisodeOptions() = default;
-  explicit EpisodeOptions(const EpisodeReadings& readings) : EpisodeReadings(readings) {}
+  // Throws std::invalid_argument for an objective that is not registered.
+  explicit EpisodeOptions(const EpisodeReadings& readings);
 };
 
 enum class EndReason { budget, collision, reached };
@@ -99,6 +107,8 @@ struct EpisodeResult {
   std::vector<int> class_steps;  // steps won by each class (controllers with classes; empty otherwise)
   double quantisation_error = 0.0;  // mean distance from a step's input to its winner's prototype
   std::vector<StepRecord> trajectory;  // only with EpisodeOptions::record; trajectory[0] is the start
+  // The objectives of EpisodeOptions::extra with their values, in order.
+  std::vector<std::pair<std::string, double>> extra;
 };
 
 // Clustering figures of one episode (paper: the Kohonen layer "clusters what the robot senses").
@@ -136,6 +146,8 @@ class EpisodeStepper {
   Step advance(double wheel_left, double wheel_right);
   int steps() const { return steps_; }
   bool done() const { return done_; }
+  // The sums of the terms of EpisodeOptions::extra so far, in order.
+  const std::vector<double>& extra_sums() const { return extra_sums_; }
   const TargetField& targets() const;
   const World& world() const { return world_; }
 
@@ -146,6 +158,7 @@ class EpisodeStepper {
   std::unique_ptr<Parts> parts_;
   controllers::Inputs x_{};
   double wheel_left_ = 0.0, wheel_right_ = 0.0;  // A30 ramp: the speeds of the last step (0 at rest)
+  std::vector<double> extra_sums_;
   int steps_ = 0;
   bool done_ = false;
 };

@@ -23,6 +23,7 @@ nlohmann::json to_json(const EvolutionState& s) {
                          ind.clustering.quantisation_error};
     }
     if (ind.learning_steps > 0) p["learning_steps"] = ind.learning_steps;
+    if (!ind.extra.empty()) p["extra"] = ind.extra;
     j["population"].push_back(std::move(p));
   }
   return j;
@@ -65,6 +66,7 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
       ind.clustering = {true, c[0], c[1], c[2], c[3], c[4]};
     }
     ind.learning_steps = p.integer_or("learning_steps", 0, 0, kBig);
+    if (p.has("extra")) ind.extra = numbers(p, "extra");
     s.population.push_back(std::move(ind));
   }
   return s;

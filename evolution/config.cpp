@@ -26,6 +26,14 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2) {
   return {};
 }
 
+std::vector<std::string> extra_objectives(const EvolutionConfig& c) {
+  std::vector<std::string> out;
+  for (const auto& n : c.episode.objectives) {
+    if (n != "f1" && n != "f2") out.push_back(n);
+  }
+  return out;
+}
+
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *

@@ -61,6 +61,9 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2);
 // Throws std::invalid_argument listing the allowed modes.
 inline Mode mode_from_string(const std::string& s) { return io::value_of(kModeNames, s, "mode"); }
 
+// The config's objectives besides F1 and F2, in order (what Evaluation::extra and Individual::extra hold).
+std::vector<std::string> extra_objectives(const EvolutionConfig& c);
+
 // Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
 double estimated_steps(const EvolutionConfig& c);
 // Resource guards: a run above this many control steps (days of CPU) or this much memory is refused up front.

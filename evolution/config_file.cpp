@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace evonav::evolution {
@@ -28,13 +29,10 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["eta_c"] = c.eta_c;
   j["eta_m"] = c.eta_m;
   j["mutation_probability"] = c.mutation_probability;
-  j["max_steps"] = c.episode.max_steps;
-  j["target_score"] = c.episode.target_score;
   j["starts"] = io::name_of(kStartAssignmentNames, c.starts);
   j["reevaluate_survivors"] = c.reevaluate_survivors;
-  j["on_contact"] = engine::to_string(c.episode.on_contact);
-  // Written only off the paper's F1, so the files (and config hashes) of the paper's F1 keep their bytes.
-  if (c.episode.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(c.episode.f1_speed);
+  // f1_speed only off the paper's F1, so the files (and config hashes) of the paper's F1 keep their bytes.
+  put_readings(j, c.episode, false);
   j["seed"] = c.seed;
   j["name"] = c.name;
   j["maze_file"] = c.maze_file;
@@ -48,7 +46,7 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   const JsonFields f(j, file);
   f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
           "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
-          "target_score", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze", "robot", "version",
+          "target_score", "objectives", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze", "robot", "version",
           "initial", "comment"});
   c.controller = f.string_or("controller", c.controller);
   c.mode = f.choice("mode", kModeNames, c.mode);
@@ -67,12 +65,9 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   c.eta_c = f.number_or("eta_c", c.eta_c, 0.0, 1000.0);
   c.eta_m = f.number_or("eta_m", c.eta_m, 0.0, 1000.0);
   c.mutation_probability = f.number_or("mutation_probability", c.mutation_probability, 0.0, 1.0);
-  c.episode.max_steps = static_cast<int>(f.integer_or("max_steps", c.episode.max_steps, 1, 1000000));
-  c.episode.target_score = f.number_or("target_score", c.episode.target_score, 0.0, 1e9);
   c.starts = f.choice("starts", kStartAssignmentNames, c.starts);
   c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
-  c.episode.on_contact = f.choice("on_contact", engine::kOnContactNames, c.episode.on_contact);
-  c.episode.f1_speed = f.choice("f1_speed", engine::kF1SpeedNames, c.episode.f1_speed);
+  c.episode = readings_from(f, c.episode);
   c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
@@ -106,6 +101,40 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 }
 
 std::string config_hash(const EvolutionConfig& c) { return fmt::format("{:016x}", fnv1a(to_json(c).dump())); }
+
+void put_readings(nlohmann::json& j, const engine::EpisodeReadings& r, bool f1_speed_always) {
+  j["max_steps"] = r.max_steps;
+  j["target_score"] = r.target_score;
+  j["on_contact"] = engine::to_string(r.on_contact);
+  if (f1_speed_always || r.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(r.f1_speed);
+  if (!r.objectives.empty()) j["objectives"] = r.objectives;  // the paper's pair is left out (and out of the hash)
+}
+
+engine::EpisodeReadings readings_from(const io::JsonFields& f, engine::EpisodeReadings r) {
+  r.max_steps = static_cast<int>(f.integer_or("max_steps", r.max_steps, 1, 1000000));
+  r.target_score = f.number_or("target_score", r.target_score, 0.0, 1e9);
+  r.on_contact = f.choice("on_contact", engine::kOnContactNames, r.on_contact);
+  r.f1_speed = f.choice("f1_speed", engine::kF1SpeedNames, r.f1_speed);
+  if (f.has("objectives")) {
+    const auto& list = f.require("objectives");
+    if (!list.is_array() || list.empty()) f.fail("objectives", "expected a non-empty array of objective names");
+    r.objectives.clear();
+    for (const auto& name : list) {
+      if (!name.is_string()) f.fail("objectives", "expected a non-empty array of objective names");
+      const auto n = name.get<std::string>();
+      if (engine::ObjectiveRegistry::instance().find(n) == nullptr) {
+        f.fail("objectives", fmt::format("unknown objective '{}' (known: {})", n,
+                                         engine::ObjectiveRegistry::instance().known()));
+      }
+      if (std::find(r.objectives.begin(), r.objectives.end(), n) != r.objectives.end()) {
+        f.fail("objectives", fmt::format("'{}' is named twice", n));
+      }
+      r.objectives.push_back(n);
+    }
+    if (r.objectives == engine::paper_objectives()) r.objectives.clear();
+  }
+  return r;
+}
 
 Environment environment_of(const EvolutionConfig& c) { return {c.robot, c.episode, c.maze_file, config_hash(c)}; }
 

@@ -58,6 +58,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   e.genes.assign(request.genes.begin(), request.genes.end());
   e.learning_steps = request.learning_steps;
   engine::World& w = world();
+  e.extra.assign(options_.extra.size(), 0.0);
   int touches = 0;
   for (const int s : request.starts) {
     auto controller = kind.build(request.genes, params);
@@ -75,6 +76,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     const auto r = engine::run_episode(w, start, *controller, options_);  // Interact #b
     e.f1 += r.f1;
     e.f2 += r.f2;
+    for (std::size_t k = 0; k < e.extra.size(); ++k) e.extra[k] += r.extra[k].second;
     touches += static_cast<int>(r.touched.size());
     const Clustering c = clustering_of(engine::cluster_stats(r));
     e.clustering.valid = c.valid;
@@ -87,6 +89,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   const double n = static_cast<double>(request.starts.size());
   e.f1 /= n;
   e.f2 /= n;
+  for (double& v : e.extra) v /= n;
   for (double* v : {&e.clustering.used, &e.clustering.used_5pct, &e.clustering.dead, &e.clustering.top_share,
                     &e.clustering.quantisation_error}) {
     *v /= n;

@@ -33,6 +33,7 @@ Clustering clustering_of(const engine::ClusterStats& s);
 struct Evaluation {
   double f1 = 0.0;
   double f2 = 0.0;
+  std::vector<double> extra;       // the objectives besides F1 and F2 (EpisodeOptions::extra), averaged over starts
   int touches = 0;                 // targets touched in Interact #b (averaged over starts for `all`, rounded down)
   std::vector<double> genes;       // the genome after evaluation: learnt first layer when Lamarckian (A12)
   Clustering clustering;           // of Interact #b

@@ -8,6 +8,7 @@
 #include "evolution/random.hpp"
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@ namespace evonav::evolution {
 struct Objectives {
   double f1 = 0.0;
   double f2 = 0.0;
+  std::map<std::string, double> extra;  // the run's objectives besides F1 and F2, by name
 };
 
 struct Origin {

@@ -1,5 +1,6 @@
 #include "evolution/genome_file.hpp"
 
+#include "evolution/config_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -41,7 +42,10 @@ nlohmann::json to_json(const Genome& g) {
   j["params"] = params_to_json(g.params);
   if (!g.genes.empty()) j["slope"] = g.genes.back();
   j["genes"] = g.genes;
-  if (g.objectives) j["objectives"] = {{"f1", g.objectives->f1}, {"f2", g.objectives->f2}};
+  if (g.objectives) {
+    j["objectives"] = {{"f1", g.objectives->f1}, {"f2", g.objectives->f2}};
+    for (const auto& [name, v] : g.objectives->extra) j["objectives"][name] = v;
+  }
   if (g.learning_steps > 0) j["learning_steps"] = g.learning_steps;
   if (g.origin) {
     j["origin"] = {{"run", g.origin->run},
@@ -55,23 +59,16 @@ nlohmann::json to_json(const Genome& g) {
 }
 
 nlohmann::json to_json(const Environment& e) {
-  return {{"robot", engine::to_json(e.robot)},
-          {"on_contact", engine::to_string(e.episode.on_contact)},
-          {"f1_speed", engine::to_string(e.episode.f1_speed)},
-          {"max_steps", e.episode.max_steps},
-          {"target_score", e.episode.target_score},
-          {"training_maze", e.training_maze},
-          {"config_hash", e.config_hash}};
+  nlohmann::json j = {{"robot", engine::to_json(e.robot)}, {"training_maze", e.training_maze}, {"config_hash", e.config_hash}};
+  put_readings(j, e.episode, true);
+  return j;
 }
 
 Environment environment_from_json(const io::JsonFields& o, const std::string& file) {
-  o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "training_maze", "config_hash"});
+  o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "objectives", "training_maze", "config_hash"});
   Environment e;
   if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
-  e.episode.on_contact = o.choice("on_contact", engine::kOnContactNames, engine::OnContact::end);
-  e.episode.f1_speed = o.choice("f1_speed", engine::kF1SpeedNames, engine::F1Speed::abs);
-  e.episode.max_steps = static_cast<int>(o.integer_or("max_steps", e.episode.max_steps, 1, 1000000));
-  e.episode.target_score = o.number_or("target_score", e.episode.target_score, 0.0, 1e9);
+  e.episode = readings_from(o, e.episode);
   e.training_maze = o.string_or("training_maze", "");
   e.config_hash = o.string_or("config_hash", "");
   return e;
@@ -128,9 +125,15 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   g.learning_steps = f.integer_or("learning_steps", 0, 0, std::numeric_limits<int>::max());
   if (f.has("objectives")) {
     const JsonFields o = f.object("objectives");
-    o.only({"f1", "f2"});
     const double big = std::numeric_limits<double>::max();
-    g.objectives = Objectives{o.number("f1", -big, big), o.number("f2", -big, big)};
+    g.objectives = Objectives{o.number("f1", -big, big), o.number("f2", -big, big), {}};
+    for (const auto& [name, v] : o.json().items()) {  // other objectives: registered names only
+      if (name == "f1" || name == "f2") continue;
+      if (engine::ObjectiveRegistry::instance().find(name) == nullptr) {
+        o.fail(name, fmt::format("unknown objective (known: {})", engine::ObjectiveRegistry::instance().known()));
+      }
+      g.objectives->extra[name] = o.number(name, -big, big);
+    }
   }
   if (f.has("origin")) {
     const JsonFields o = f.object("origin");

@@ -93,7 +93,17 @@ std::vector<std::pair<int, int>> Evolution::groups(int phase) const {
 }
 
 Objs Evolution::selection_objectives(const Individual& ind) const {
-  return evolution::selection_objectives(config_.mode, ind.f1, ind.f2);
+  const auto& names = config_.episode.objectives;
+  if (config_.mode != Mode::moop || names.empty()) return evolution::selection_objectives(config_.mode, ind.f1, ind.f2);
+  // MOOP over the config's objectives, each negated when larger is better (NSGA-II minimises).
+  Objs out;
+  std::size_t k = 0;
+  for (const auto& name : names) {
+    const auto& objective = engine::ObjectiveRegistry::instance().get(name);
+    const double v = name == "f1" ? ind.f1 : name == "f2" ? ind.f2 : ind.extra[k++];
+    out.push_back(objective.maximise() ? -v : v);
+  }
+  return out;
 }
 
 std::string Evolution::memo_key(const EvalRequest& r) {
@@ -170,6 +180,7 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
 void Evolution::apply(Individual& ind, Evaluation&& e) const {
   ind.f1 = e.f1;
   ind.f2 = e.f2;
+  ind.extra = std::move(e.extra);
   ind.touches = e.touches;
   ind.genes = std::move(e.genes);
   ind.clustering = e.clustering;
@@ -196,6 +207,7 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
       }
     }
     c->f1 = c->f2 = 0.0;
+    std::fill(c->extra.begin(), c->extra.end(), 0.0);
     c->touches = 0;
   }
 }
@@ -248,7 +260,7 @@ GenerationRecord Evolution::step() {
   hooks.outcome = [&](const Individual& m, int g, int i, int rank, bool survived) {
     const auto [begin, end] = gs[static_cast<std::size_t>(g)];
     const bool evaluated = i >= end - begin || member_evaluated[static_cast<std::size_t>(begin + i)];
-    if (evaluated) rec.rows.push_back({m.id, m.start, m.f1, m.f2, rank, survived});
+    if (evaluated) rec.rows.push_back({m.id, m.start, m.f1, m.f2, m.extra, rank, survived});
   };
   next_generation(pop, gs, sel, hooks);
   state_.generation = generation;
@@ -328,6 +340,17 @@ Summary Evolution::summarise(int generation) const {
   s.mean_f2 /= static_cast<double>(pop.size());
   s.reached_fraction = static_cast<double>(reached) / static_cast<double>(pop.size());
   s.clustering = median_clustering(pop);
+  const auto extra = extra_objectives(config_);
+  for (std::size_t k = 0; k < extra.size(); ++k) {
+    const bool maximise = engine::ObjectiveRegistry::instance().get(extra[k]).maximise();
+    double best = pop[0].extra[k], mean = 0.0;
+    for (const auto& p : pop) {
+      best = maximise ? std::max(best, p.extra[k]) : std::min(best, p.extra[k]);
+      mean += p.extra[k];
+    }
+    s.best_extra.push_back(best);
+    s.mean_extra.push_back(mean / static_cast<double>(pop.size()));
+  }
   return s;
 }
 
@@ -336,7 +359,9 @@ Genome Evolution::genome_of(const Individual& ind) const {
   g.kind = config_.controller;
   g.params = config_.params;
   g.genes = ind.genes;
-  g.objectives = Objectives{ind.f1, ind.f2};
+  g.objectives = Objectives{ind.f1, ind.f2, {}};
+  const auto extra = extra_objectives(config_);
+  for (std::size_t k = 0; k < extra.size(); ++k) g.objectives->extra[extra[k]] = ind.extra[k];
   g.origin = Origin{config_.name, config_.case_name(), state_.generation, config_.seed, ind.start};
   g.learning_steps = ind.learning_steps;
   return g;

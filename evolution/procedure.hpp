@@ -26,6 +26,7 @@ struct Individual {
   std::vector<double> genes;
   double f1 = 0.0;
   double f2 = 0.0;
+  std::vector<double> extra;  // the config's objectives besides F1 and F2 (extra_objectives), in order
   int start = 0;     // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
   int touches = 0;   // targets touched in its last Interact #b
   Clustering clustering;         // of its last Interact #b
@@ -37,6 +38,7 @@ struct EvalRow {
   std::uint64_t id = 0;
   int start = 0;
   double f1 = 0.0, f2 = 0.0;
+  std::vector<double> extra;
   int rank = 0;        // NSGA-II rank in the merged members + offspring of its group
   bool survived = false;
 };
@@ -52,6 +54,7 @@ struct Summary {
   long long evaluations = 0;      // cumulative
   // Medians over the population of its members' clustering figures (kinds with classes only).
   Clustering clustering;
+  std::vector<double> best_extra, mean_extra;  // per objective besides F1 and F2 (best by its direction)
 };
 
 struct GenerationRecord {
@@ -93,8 +96,11 @@ class Evolution {
   // [begin, end) of each group in `phase`.
   std::vector<std::pair<int, int>> groups(int phase) const;
 
- private:
+  // What NSGA-II minimises for a member: moop every objective of the config (negated when larger is better),
+  // soop-f1 (-F1, 0), soop-f2 (0, -F2).
   std::vector<double> selection_objectives(const Individual& ind) const;
+
+ private:
   EvalRequest request_for(const Individual& ind) const;
   // Evaluations in flight: a request met before takes its stored result, the others start on a worker thread as
   // they are added, while the caller goes on (start); finish waits and returns every result, in order.

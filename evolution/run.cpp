@@ -27,7 +27,6 @@ using io::InputError;
 
 namespace {
 
-const char* kGenerationsHeader = "generation,individual,group,f1,f2,rank,survived\n";
 const char* kSummaryHeader =
     "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations,"
     "classes_used,classes_used_5pct,dead_prototypes,top_class_share,quantisation_error\n";
@@ -38,11 +37,27 @@ const char* kSummaryHeaderV1 =
 std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
 
+// The CSV headers of a run: the objectives besides F1 and F2 add a column each to generations.csv (after f2) and
+// best_NAME, mean_NAME to summary.csv (at the end).
+std::string generations_header(const EvolutionConfig& c) {
+  std::string h = "generation,individual,group,f1,f2";
+  for (const auto& n : extra_objectives(c)) h += "," + n;
+  return h + ",rank,survived\n";
+}
+
+std::string summary_header(const EvolutionConfig& c) {
+  std::string h = kSummaryHeader;
+  h.pop_back();
+  for (const auto& n : extra_objectives(c)) h += fmt::format(",best_{},mean_{}", n, n);
+  return h + "\n";
+}
+
 std::string rows_text(int generation, const GenerationRecord& rec) {
   std::string out;
   for (const auto& r : rec.rows) {
-    out += fmt::format("{},{},{},{},{},{},{}\n", generation, r.id, r.start, io::number(r.f1), io::number(r.f2), r.rank,
-                       r.survived ? 1 : 0);
+    out += fmt::format("{},{},{},{},{}", generation, r.id, r.start, io::number(r.f1), io::number(r.f2));
+    for (double v : r.extra) out += "," + io::number(v);
+    out += fmt::format(",{},{}\n", r.rank, r.survived ? 1 : 0);
   }
   return out;
 }
@@ -57,6 +72,9 @@ std::string summary_text(const Summary& s, bool clustering_columns) {
     row += c.valid ? fmt::format(",{},{},{},{},{}", io::number(c.used), io::number(c.used_5pct), io::number(c.dead), io::number(c.top_share),
                                  io::number(c.quantisation_error))
                    : std::string(",,,,,");
+  }
+  for (std::size_t k = 0; k < s.best_extra.size(); ++k) {
+    row += fmt::format(",{},{}", io::number(s.best_extra[k]), io::number(s.mean_extra[k]));
   }
   return row + "\n";
 }
@@ -316,10 +334,10 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
 }
 
 // The CSV files of a run with their headers only.
-Logs fresh_logs(const std::string& dir) {
+Logs fresh_logs(const std::string& dir, const EvolutionConfig& config) {
   Logs logs(dir);
   for (Log* log : {&logs.generations, &logs.summary}) {
-    const char* header = log == &logs.summary ? kSummaryHeader : kGenerationsHeader;
+    const std::string header = log == &logs.summary ? summary_header(config) : generations_header(config);
     log->hash.update(header);
     // No fsync: until the first checkpoint, a resume starts over and writes the headers again.
     io::write_file_atomic(log->path, header, io::Durability::no_fsync);
@@ -356,7 +374,7 @@ bool start_run(const std::string& dir, const EvolutionConfig& config, const RunH
   Evolution evo(config);
   nlohmann::json cj = to_json(config);
   cj["version"] = EVONAV_VERSION;
-  Logs logs = fresh_logs(dir);
+  Logs logs = fresh_logs(dir, config);
   io::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
   return run_loop(dir, evo, logs, hooks);
 }
@@ -368,7 +386,7 @@ bool resume_run(const std::string& dir, const RunHooks& hooks) {
   const EvolutionConfig config = load_run_config(dir);
   if (!fs::exists(path_in(dir, "checkpoint.json"))) {
     // Interrupted before the first generation finished: start over in place.
-    Logs logs = fresh_logs(dir);
+    Logs logs = fresh_logs(dir, config);
     Evolution evo(config);
     return run_loop(dir, evo, logs, hooks);
   }

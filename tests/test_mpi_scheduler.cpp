@@ -223,9 +223,11 @@ TEST(Cluster, AFailedUnitStopsTheOthersUncompletedAndIsNamed) {
   });
   ThreadTransport t0(boxes, 0);
   study::greet_workers(t0, "build A");
-  // The damaged run comes first in the queue, so the local run is stopped while it computes.
-  std::vector<study::RunRef> order{refs.back()};
-  order.insert(order.end(), refs.begin(), refs.end() - 1);
+  // The damaged run comes second in the queue: whichever of rank 0's thread and the worker takes the first run
+  // computes it, the other takes the damaged one and fails, and the first is stopped while it computes. (First in
+  // the queue, the damaged run could fail before any run had started, leaving none to stop.)
+  std::vector<study::RunRef> order{refs.front(), refs.back()};
+  order.insert(order.end(), refs.begin() + 1, refs.end() - 1);
   try {
     study::run_runs_on_cluster(t0, order, "training", {}, 1);
     ADD_FAILURE() << "the damaged run was accepted";

@@ -170,16 +170,31 @@ std::pair<double, double> wilson_interval(int k, int n, double z) {
 
 std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                        const std::vector<Trial>& trials) {
-  std::string csv = "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length\n";
+  // Objectives besides F1 and F2 (of genomes evolved with them) add a column each, empty where a trial lacks it.
+  std::vector<std::string> extra;
+  for (const auto& t : trials) {
+    for (const auto& [name, value] : t.episode.extra) {
+      if (std::find(extra.begin(), extra.end(), name) == extra.end()) extra.push_back(name);
+    }
+  }
+  std::string csv = "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length";
+  for (const auto& name : extra) csv += "," + io::csv_cell(name);
+  csv += "\n";
   for (const auto& t : trials) {
     const auto& g = genomes[t.genome].genome;
     const auto c = engine::cluster_stats(t.episode);
     // The start is always quoted (a pose holds commas); names are quoted when they need it.
-    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}\n", io::csv_cell(genomes[t.genome].file), g.kind,
+    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}", io::csv_cell(genomes[t.genome].file), g.kind,
                        io::csv_cell(case_of(g)), io::csv_cell(g.origin ? g.origin->run : ""),
                        g.origin ? std::to_string(g.origin->seed) : "", io::csv_cell(mazes[t.maze].file), t.start, engine::to_string(t.episode.end), t.episode.steps,
                        t.episode.first_touch_step, number(t.episode.f1), number(t.episode.f2),
                        c.valid ? std::to_string(c.used) : "", number(t.episode.path_length));
+    for (const auto& name : extra) {
+      const auto it = std::find_if(t.episode.extra.begin(), t.episode.extra.end(),
+                                   [&](const auto& e) { return e.first == name; });
+      csv += "," + (it == t.episode.extra.end() ? std::string() : number(it->second));
+    }
+    csv += "\n";
   }
   return csv;
 }

@@ -28,7 +28,7 @@ nlohmann::json episode_json(const engine::EpisodeResult& e) {
   return {{"f1", e.f1}, {"f2", e.f2}, {"steps", e.steps}, {"end", static_cast<int>(e.end)}, {"touched", e.touched},
           {"first_touch_step", e.first_touch_step}, {"path_length", e.path_length}, {"start", pose_json(e.start)},
           {"final_pose", pose_json(e.final_pose)}, {"contacts", e.contacts}, {"class_steps", e.class_steps},
-          {"quantisation_error", e.quantisation_error}, {"trajectory", steps}};
+          {"quantisation_error", e.quantisation_error}, {"trajectory", steps}, {"extra", e.extra}};
 }
 
 }  // namespace
@@ -41,6 +41,7 @@ engine::EpisodeResult episode_of(const nlohmann::json& j) {
   e.end = static_cast<engine::EndReason>(j.at("end").get<int>());
   e.touched = j.at("touched").get<std::vector<int>>();
   e.first_touch_step = j.at("first_touch_step").get<int>();
+  e.extra = j.at("extra").get<std::vector<std::pair<std::string, double>>>();
   e.path_length = j.at("path_length").get<double>();
   e.start = pose_of(j.at("start"));
   e.final_pose = pose_of(j.at("final_pose"));

@@ -1,0 +1,70 @@
+// Objectives: what an episode scores (paper 3.4: F1 and F2), as plug-in points. An objective has a name (its
+// config and CSV name), a direction, a term per control step and an end-of-episode value made from the terms'
+// sum (its normalisation). F1 and F2 are registered here; another objective is one class and one add() call
+// (tests/test_objectives.cpp adds a third). A run names its objectives in its config (`objectives`, default
+// ["f1", "f2"]); MOOP optimises all of them, SOOP-F1 and SOOP-F2 the one they name.
+#pragma once
+
+#include "engine/robot.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace evonav::engine {
+
+struct EpisodeOptions;
+
+// What an objective sees of one control step that moved (a blocked or colliding step scores nothing, A29).
+struct StepView {
+  double wheel_left = 0.0, wheel_right = 0.0;  // the step's wheel speeds (rad/s)
+  double speed_scale = 1.0;                    // 1 / (2 max_wheel)
+  double ir_max = 0.0;                         // the largest IR reading before the move
+  double moved = 0.0;                          // cm travelled by the centre
+  int touched = 0;                             // targets touched by this step
+  double nearest_target = 0.0;  // cm from the centre to the nearest present target after a step that touched none
+  const RobotSpec* robot = nullptr;
+  const EpisodeOptions* options = nullptr;
+};
+
+class Objective {
+ public:
+  virtual ~Objective() = default;
+  virtual std::string name() const = 0;
+  // Larger is better (true for F1 and F2); NSGA-II minimises the negated value.
+  virtual bool maximise() const { return true; }
+  // The term of one step.
+  virtual double step(const StepView& s) const = 0;
+  // The episode's value from the sum of its terms; F1 and F2 divide by the step budget (paper 3.4).
+  virtual double value(double sum, int steps, const EpisodeOptions& options) const;
+};
+
+// F1's term (paper 3.4): V (1 - sqrt(dV)) (1 - i) with wheel speeds scaled by 1 / (2 max_wheel).
+double f1_term(const StepView& s);
+// F2's term (paper 3.4): H on a step that touches a target, else 1 / (1 + d) to the nearest present target.
+double f2_term(const StepView& s);
+
+// Objectives by name. The built-in `f1` and `f2` are always present.
+class ObjectiveRegistry {
+ public:
+  static ObjectiveRegistry& instance();
+  // Adds an objective; throws std::invalid_argument if the name is taken.
+  void add(std::unique_ptr<Objective> objective);
+  const Objective* find(const std::string& name) const;
+  // Throws std::invalid_argument listing the known names.
+  const Objective& get(const std::string& name) const;
+  std::string known() const;
+
+ private:
+  ObjectiveRegistry();
+  std::map<std::string, std::unique_ptr<Objective>> objectives_;
+};
+
+// The default objectives of a run: the paper's.
+inline const std::vector<std::string>& paper_objectives() {
+  static const std::vector<std::string> names = {"f1", "f2"};
+  return names;
+}
+
+}  // namespace evonav::engine

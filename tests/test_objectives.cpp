@@ -1,0 +1,188 @@
+// Objectives as plug-in points: a third objective added from outside, the way a controller kind is, with one class
+// and one registration line, then a 3-objective NSGA-II run evolved, resumed and tested end to end.
+#include "engine/episode.hpp"
+#include "engine/objectives.hpp"
+#include "engine/world.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
+#include "evolution/procedure.hpp"
+#include "evolution/run.hpp"
+#include "evolution/study/trials.hpp"
+#include "io/csv.hpp"
+#include "io/files.hpp"
+
+#include "test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <memory>
+
+using namespace evonav;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Travel: the share of the step budget's full-speed distance that the robot covered (larger is better).
+class Travel final : public engine::Objective {
+ public:
+  std::string name() const override { return "travel"; }
+  double step(const engine::StepView& s) const override { return s.moved / s.robot->max_step_distance(); }
+};
+
+// The registration line.
+const bool kTravelAdded = [] {
+  engine::ObjectiveRegistry::instance().add(std::make_unique<Travel>());
+  return true;
+}();
+
+evolution::EvolutionConfig three_objectives() {
+  evolution::EvolutionConfig c;
+  c.controller = "ffnc";
+  c.population = 8;
+  c.groups = 2;
+  c.generations_phase1 = 2;
+  c.generations_phase2 = 3;
+  c.episode.max_steps = 60;
+  c.episode.objectives = {"f1", "f2", "travel"};
+  c.maze_file = evonav::testing::source("mazes/training.json");
+  c.maze = mazes::load_maze(c.maze_file);
+  return c;
+}
+
+std::string fresh(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_objectives_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Objectives, BuiltInsAndAddedOnesAreRegisteredOnceByName) {
+  ASSERT_TRUE(kTravelAdded);
+  auto& registry = engine::ObjectiveRegistry::instance();
+  EXPECT_EQ(registry.get("f1").name(), "f1");
+  EXPECT_TRUE(registry.get("f2").maximise());
+  EXPECT_EQ(registry.known(), "f1, f2, travel");
+  EXPECT_THROW(registry.add(std::make_unique<Travel>()), std::invalid_argument);
+  try {
+    registry.get("energy");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown objective 'energy' (known: f1, f2, travel)");
+  }
+}
+
+TEST(Objectives, AnAddedObjectiveIsScoredFromTheStepsByItsOwnRule) {
+  // Full speed straight ahead from start 0 of the training maze: each free step covers 2.5 cm, so travel is the
+  // path length over 2.5 cm times the budget; F1 and F2 are those of the episode without the extra objective.
+  const auto maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  engine::RobotSpec robot;
+  engine::EpisodeReadings readings;
+  readings.max_steps = 40;
+  readings.objectives = {"f1", "f2", "travel"};
+  const engine::EpisodeOptions with(readings);
+  ASSERT_EQ(with.extra.size(), 1u);
+  engine::EpisodeOptions without;
+  without.max_steps = 40;
+  struct Ahead final : controllers::Controller {
+    controllers::Wheels act(const controllers::Inputs&) override { return {0.5, 0.5}; }
+  };
+  Ahead a, b;
+  const auto start = evolution::start_pose(maze, 0);
+  const auto r = engine::run_episode(maze, robot, start, a, with);
+  const auto plain = engine::run_episode(maze, robot, start, b, without);
+  ASSERT_EQ(r.extra.size(), 1u);
+  EXPECT_EQ(r.extra[0].first, "travel");
+  const double moving_steps = r.end == engine::EndReason::collision ? r.steps - 1 : r.steps;
+  EXPECT_NEAR(r.extra[0].second, moving_steps * 2.5 / (2.5 * 40), 1e-12);
+  EXPECT_GT(r.extra[0].second, 0.0);
+  EXPECT_EQ(r.f1, plain.f1);
+  EXPECT_EQ(r.f2, plain.f2);
+  EXPECT_TRUE(plain.extra.empty());
+}
+
+TEST(Objectives, TheConfigNamesThemAndThePaperPairKeepsTheHash) {
+  auto c = three_objectives();
+  auto paper = c;
+  paper.episode.objectives.clear();
+  const auto j = evolution::to_json(c);
+  EXPECT_EQ(j.at("objectives"), nlohmann::json({"f1", "f2", "travel"}));
+  EXPECT_FALSE(evolution::to_json(paper).contains("objectives"));
+  // Written out as the paper's pair, the default reads back as the default: the same config and hash.
+  auto explicit_pair = evolution::to_json(paper);
+  explicit_pair["objectives"] = {"f1", "f2"};
+  const auto back = evolution::config_from_json(explicit_pair, "c.json");
+  EXPECT_TRUE(back.episode.objectives.empty());
+  EXPECT_EQ(evolution::config_hash(back), evolution::config_hash(paper));
+  EXPECT_NE(evolution::config_hash(c), evolution::config_hash(paper));
+  EXPECT_EQ(evolution::config_from_json(j, "c.json").episode.objectives, c.episode.objectives);
+  const auto error = [&](const nlohmann::json& objectives) {
+    auto bad = j;
+    bad["objectives"] = objectives;
+    try {
+      evolution::config_from_json(bad, "c.json");
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error({"f1", "energy"}), "c.json: objectives: unknown objective 'energy' (known: f1, f2, travel)");
+  EXPECT_EQ(error({"f1", "f1"}), "c.json: objectives: 'f1' is named twice");
+  EXPECT_EQ(error(nlohmann::json::array()), "c.json: objectives: expected a non-empty array of objective names");
+}
+
+TEST(Objectives, AThreeObjectiveRunEvolvesResumesAndTests) {
+  const auto c = three_objectives();
+  // NSGA-II minimises three objectives for MOOP: -F1, -F2 and -travel.
+  const evolution::Evolution evo(c);
+  evolution::Individual ind;
+  ind.f1 = 0.25;
+  ind.f2 = 1.5;
+  ind.extra = {0.75};
+  EXPECT_EQ(evo.selection_objectives(ind), (std::vector<double>{-0.25, -1.5, -0.75}));
+  auto soop = c;
+  soop.mode = evolution::Mode::soop_f1;
+  EXPECT_EQ(evolution::Evolution(soop).selection_objectives(ind), (std::vector<double>{-0.25, 0.0}));
+
+  // Evolve, and the same run stopped after generation 2 and resumed: the same bytes.
+  const auto whole = fresh("whole"), parts = fresh("parts");
+  ASSERT_TRUE(evolution::start_run(whole, c));
+  int seen = 0;
+  evolution::RunHooks stop;
+  stop.on_generation = [&](const evolution::Evolution&, const evolution::Summary&) { ++seen; };
+  stop.should_stop = [&] { return seen == 2; };
+  EXPECT_FALSE(evolution::start_run(parts, c, stop));
+  EXPECT_TRUE(evolution::resume_run(parts));
+  for (const auto* f : {"generations.csv", "summary.csv", "population.json", "best_f1.json", "checkpoint.json"}) {
+    EXPECT_EQ(evonav::testing::slurp(whole + "/" + f), evonav::testing::slurp(parts + "/" + f)) << f;
+  }
+  // The CSVs name the third objective in their headers; every row has its value.
+  const auto gens = io::read_csv(whole + "/generations.csv");
+  EXPECT_EQ(gens.header(), (std::vector<std::string>{"generation", "individual", "group", "f1", "f2", "travel",
+                                                      "rank", "survived"}));
+  const auto summary = io::read_csv(whole + "/summary.csv");
+  ASSERT_GE(summary.header().size(), 2u);
+  EXPECT_EQ(summary.header()[summary.header().size() - 2], "best_travel");
+  EXPECT_EQ(summary.header().back(), "mean_travel");
+  ASSERT_EQ(summary.rows(), 5u);
+  EXPECT_GT(std::stod(summary.cell(4, summary.header().size() - 2)), 0.0);
+
+  // The saved genome carries the objective and its environment names it; a test replays it.
+  const auto g = evolution::load_genome(whole + "/best_f1.json");
+  ASSERT_TRUE(g.objectives && g.environment);
+  ASSERT_EQ(g.objectives->extra.count("travel"), 1u);
+  EXPECT_EQ(g.environment->episode.objectives, c.episode.objectives);
+  study::TrialGenome tg{whole + "/best_f1.json", g};
+  study::TrialMaze tm{c.maze_file, c.maze};
+  study::TrialOptions o;
+  o.steps = 60;
+  const auto trials = study::run_trials({tg}, {tm}, o);
+  ASSERT_FALSE(trials.empty());
+  ASSERT_EQ(trials[0].episode.extra.size(), 1u);
+  EXPECT_EQ(trials[0].episode.extra[0].first, "travel");
+  const auto csv = study::trials_csv({tg}, {tm}, trials);
+  EXPECT_NE(csv.find(",path_length,travel\n"), std::string::npos) << csv.substr(0, 200);
+}
