@@ -337,6 +337,12 @@ class CpncKind final : public ControllerKind {
     if (!p.kohonen_mutation) std::fill(m.begin(), m.begin() + l.second_begin(), false);
     return m;
   }
+  ControllerParams used_params(const ControllerParams& p) const override {
+    ControllerParams used = p;  // every named parameter; none of the outside kinds' extras
+    used.extra.clear();
+    used.choices.clear();
+    return used;
+  }
   void check(const ControllerParams& p) const override {
     ControllerKind::check(p);
     if (!(p.alpha0 >= 0.0 && p.alpha0 <= 1.0)) {

@@ -46,9 +46,8 @@ class FfncKind final : public ControllerKind {
     return std::make_unique<Ffnc>(genes, p);
   }
   ControllerParams used_params(const ControllerParams& p) const override {
-    ControllerParams used;  // the hidden layer's size and any extension parameters; the Kohonen ones are unused
+    ControllerParams used;  // the hidden layer's size; the Kohonen ones and the outside kinds' extras are unused
     used.neurons = p.neurons;
-    used.extra = p.extra;
     return used;
   }
 };

@@ -40,7 +40,9 @@ enum class KohonenCrossover { sbx, keep, swap };
 inline constexpr io::EnumNames<KohonenCrossover, 3> kKohonenCrossoverNames{
     {{KohonenCrossover::sbx, "sbx"}, {KohonenCrossover::keep, "keep"}, {KohonenCrossover::swap, "swap"}}};
 
-// Parameters of a kind. Each kind reads what it needs; `extra` carries parameters of kinds added from outside.
+// Parameters of a kind. Each kind reads what it needs. Kinds added from outside keep theirs in `extra` (numbers)
+// and `choices` (named switches, checked by the kind's check() against its io::EnumNames table); both are written
+// in the JSON's "extra" object, and only when set, so they stay out of other kinds' files and hashes.
 struct ControllerParams {
   int neurons = 9;                              // Kohonen / hidden neurons (paper: 9 are optimal)
   WinnerRule winner = WinnerRule::euclidean;    // A10 switch
@@ -58,6 +60,7 @@ struct ControllerParams {
   Neighbourhood neighbourhood = Neighbourhood::none;  // A25 switch
   double neighbourhood_sigma0 = 1.0;                // A25: Gaussian width at step 0 (in neurons), decays with tau
   std::map<std::string, double> extra;
+  std::map<std::string, std::string> choices;
 };
 
 struct GeneBounds {
@@ -107,8 +110,9 @@ class ControllerKind {
   // Checks the parameters; throws std::invalid_argument naming the offending one.
   virtual void check(const ControllerParams& p) const;
   // The parameters with every one this kind ignores at its default, so that two runs of the kind that differ only
-  // in ignored parameters (an FFNC run of a CPNC-only switch) have equal configs (default: all are used).
-  virtual ControllerParams used_params(const ControllerParams& p) const { return p; }
+  // in ignored parameters (an FFNC run of a CPNC-only switch) have equal configs, and a study shares their runs.
+  // Every kind lists what it uses.
+  virtual ControllerParams used_params(const ControllerParams& p) const = 0;
 };
 
 // Kinds by name. The built-in `cpnc` and `ffnc` are always present.

@@ -33,6 +33,7 @@ nlohmann::json params_to_json(const controllers::ControllerParams& p) {
                       {"neighbourhood", controllers::to_string(p.neighbourhood)},
                       {"neighbourhood_sigma0", p.neighbourhood_sigma0}};
   for (const auto& [k, v] : p.extra) j["extra"][k] = v;
+  for (const auto& [k, v] : p.choices) j["extra"][k] = v;
   return j;
 }
 
@@ -98,7 +99,13 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
   p.neighbourhood_sigma0 = f.number_or("neighbourhood_sigma0", p.neighbourhood_sigma0, 1e-9, 1e6);
   if (f.has("extra")) {
     const JsonFields e = f.object("extra");
-    for (const auto& [k, v] : e.json().items()) p.extra[k] = io::finite_number(v, e.field(k));
+    for (const auto& [k, v] : e.json().items()) {
+      if (v.is_string()) {
+        p.choices[k] = v.get<std::string>();  // a named switch, which its kind checks
+      } else {
+        p.extra[k] = io::finite_number(v, e.field(k));
+      }
+    }
   }
   return p;
 }

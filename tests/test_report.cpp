@@ -68,3 +68,24 @@ TEST(Report, FiguresNotDrawnAreNamedWithTheirScript) {
   EXPECT_NE(md.find("**Figure 13**: not drawn (script `figures/fig13-moop-s-measure.gp`)"), std::string::npos) << md;
   EXPECT_NE(md.find("![Figure 9a](figures/fig09a.png)"), std::string::npos);
 }
+
+TEST(Report, ReachIsCountedPerKindAndTheComparedPairIsTheConfigs) {
+  auto c = experiment_preset("tiny");
+  auto r = results();
+  const auto md = report_markdown(c, r, {});
+  EXPECT_NE(md.find("Median S-measure: CPNC 2.000 vs FFNC 0.500 here"), std::string::npos) << md;
+  EXPECT_NE(md.find("In the testing maze 1 CPNC and 0 FFNC controllers reached the target"), std::string::npos);
+  // A third kind: its reaches are its own (not counted as FFNC), and the paper makes no claim about it.
+  c.controllers = {"cpnc", "ffnc", "ffnc-wide"};
+  TestedController wide = r.tested[0];
+  wide.case_name = "ffnc-wide-moop";
+  r.tested.push_back(wide);
+  r.reached["ffnc-wide-moop"] = {4, 1};
+  const auto three = report_markdown(c, r, {});
+  EXPECT_NE(three.find("In the testing maze 1 CPNC, 0 FFNC and 1 FFNC-WIDE controllers reached"), std::string::npos)
+      << three;
+  EXPECT_NE(three.find("| ffnc-wide-moop | 4 (combined front) | 1 | 140.000 | - |"), std::string::npos) << three;
+  // The compared pair comes from the config's order.
+  c.controllers = {"ffnc", "cpnc"};
+  EXPECT_NE(report_markdown(c, r, {}).find("Median S-measure: FFNC 0.500 vs CPNC 2.000 here"), std::string::npos);
+}

@@ -5,7 +5,9 @@
 #include "engine/world.hpp"
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
+#include <map>
 
 namespace evonav::study {
 
@@ -32,6 +34,20 @@ struct PaperRow {
   const char* ffnc;
   const char* p;
 };
+
+// The controller kind of a case ("cpnc-moop" -> "cpnc"): the longest of the config's controllers that prefixes it.
+std::string kind_of_case(const ExperimentConfig& c, const std::string& case_name) {
+  std::string kind;
+  for (const auto& k : c.controllers) {
+    if (case_name.rfind(k + "-", 0) == 0 && k.size() > kind.size()) kind = k;
+  }
+  return kind;
+}
+
+std::string upper(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return s;
+}
 
 std::string setup_section(const ExperimentConfig& c) {
   std::string md;
@@ -108,7 +124,7 @@ std::string table1_section(const ExperimentResults& r) {
   return md;
 }
 
-std::string generalisation_section(const ExperimentResults& r) {
+std::string generalisation_section(const ExperimentConfig& c, const ExperimentResults& r) {
   std::string md;
   md += "\n## Generalisation test (testing maze, start (5, 55) facing right, target (80, 10))\n\n";
   md += "| case | tested | reached the target | median steps to the target | paper |\n|---|---|---|---|---|\n";
@@ -119,9 +135,11 @@ std::string generalisation_section(const ExperimentResults& r) {
     }
     const bool moop = name.find("moop") != std::string::npos;
     const bool f2 = name.find("soop-f2") != std::string::npos;
-    const bool cpnc = name.rfind("cpnc", 0) == 0;
-    const char* claim = cpnc ? (moop || f2 ? "reached (Figures 14, 15)" : "not reached (not shown)")
-                             : (moop || f2 ? "none reached" : "not reached (not shown)");
+    // The paper's claims are about its two kinds; other kinds have none.
+    const std::string kind = kind_of_case(c, name);
+    const char* claim = kind == "cpnc"   ? (moop || f2 ? "reached (Figures 14, 15)" : "not reached (not shown)")
+                        : kind == "ffnc" ? (moop || f2 ? "none reached" : "not reached (not shown)")
+                                         : "-";
     md += fmt::format("| {} | {} ({}) | {} | {} | {} |\n", name, tr.first, moop ? "combined front" : "best of each run",
                       tr.second, steps.empty() ? "-" : f3(median(steps)), claim);
   }
@@ -198,24 +216,29 @@ std::string figures_section(const ReportExtras& x) {
   return md;
 }
 
-std::string differences_section(const ExperimentResults& r) {
+std::string differences_section(const ExperimentConfig& c, const ExperimentResults& r) {
   std::string md;
   md += "## Where our numbers differ from the paper\n\n";
   md += "The mazes are reconstructions (A18) and SPEC.md fixes what the paper leaves open, so exact agreement is not "
         "expected; the comparisons above show the differences as they are. ";
+  // The compared pair is the config's first two controllers (the paper's CPNC and FFNC by default).
   const auto t1 = r.table1.find(Mode::moop);
-  if (t1 != r.table1.end() && t1->second.values.count("cpnc") && t1->second.values.count("ffnc")) {
-    md += fmt::format("Median S-measure: CPNC {} vs FFNC {} here, 1.55 vs 1.3 in the paper. ",
-                      f3(median(t1->second.values.at("cpnc"))), f3(median(t1->second.values.at("ffnc"))));
+  if (c.controllers.size() >= 2 && t1 != r.table1.end() && t1->second.values.count(c.controllers[0]) &&
+      t1->second.values.count(c.controllers[1])) {
+    md += fmt::format("Median S-measure: {} {} vs {} {} here, 1.55 vs 1.3 in the paper. ",
+                      upper(c.controllers[0]), f3(median(t1->second.values.at(c.controllers[0]))),
+                      upper(c.controllers[1]), f3(median(t1->second.values.at(c.controllers[1]))));
   }
-  int cpnc_reached = 0, ffnc_reached = 0;
-  for (const auto& t : r.tested) {
-    if (!t.reached) continue;
-    (t.case_name.rfind("cpnc", 0) == 0 ? cpnc_reached : ffnc_reached)++;
+  std::map<std::string, int> reached;  // per kind
+  for (const auto& t : r.tested) reached[kind_of_case(c, t.case_name)] += t.reached ? 1 : 0;
+  std::string counts;
+  for (std::size_t i = 0; i < c.controllers.size(); ++i) {
+    counts += i == 0 ? "" : i + 1 == c.controllers.size() ? " and " : ", ";
+    counts += fmt::format("{} {}", reached[c.controllers[i]], upper(c.controllers[i]));
   }
-  md += fmt::format("In the testing maze {} CPNC and {} FFNC controllers reached the target (paper: CPNCs from MOOP and "
-                    "SOOP-F2 did, no FFNC did).\n",
-                    cpnc_reached, ffnc_reached);
+  md += fmt::format("In the testing maze {} controllers reached the target (paper: CPNCs from MOOP and SOOP-F2 did, no "
+                    "FFNC did).\n",
+                    counts);
   return md;
 }
 
@@ -232,11 +255,11 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
 
   md += setup_section(c);
   md += table1_section(r);
-  md += generalisation_section(r);
+  md += generalisation_section(c, r);
   md += clustering_section(r);
   md += adaptation_section(r);
   md += figures_section(x);
-  md += differences_section(r);
+  md += differences_section(c, r);
   return md;
 }
 
