@@ -62,6 +62,55 @@ double clearance(const Maze& maze, Vec2 p) {
   return d;
 }
 
+namespace {
+
+bool inside(const Maze& m, double x, double y) { return x >= 0 && x <= m.width && y >= 0 && y <= m.height; }
+
+InputError outside(const Maze& m, const std::string& file, const std::string& where, const std::string& what) {
+  return InputError(fmt::format("{}: {}: {} lies outside the arena [0, {}] x [0, {}]", file, where, what, m.width,
+                                m.height));
+}
+
+// The walls: segments, then the optional boxes and circles, each inside the arena.
+void parse_walls(const JsonFields& f, const std::string& file, Maze& m) {
+  const auto& segs = array_field(f, "segments");
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const auto where = fmt::format("segments[{}]", i);
+    const auto v = numbers(segs[i], fmt::format("{}: {}", file, where), 4);
+    const Segment s{{v[0], v[1]}, {v[2], v[3]}};
+    if (!inside(m, v[0], v[1]) || !inside(m, v[2], v[3])) throw outside(m, file, where, "an end point");
+    if (v[0] == v[2] && v[1] == v[3]) throw InputError(fmt::format("{}: {}: zero-length segment", file, where));
+    m.segments.push_back(s);
+  }
+  if (f.has("boxes")) {
+    const auto& boxes = array_field(f, "boxes");
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const auto where = fmt::format("boxes[{}]", i);
+      const auto v = numbers(boxes[i], fmt::format("{}: {}", file, where), 4);
+      if (!(v[2] > v[0] && v[3] > v[1])) {
+        throw InputError(fmt::format("{}: {}: expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin", file,
+                                     where));
+      }
+      if (!inside(m, v[0], v[1]) || !inside(m, v[2], v[3])) throw outside(m, file, where, "a corner");
+      m.boxes.push_back({{v[0], v[1]}, {v[2], v[3]}});
+    }
+  }
+  if (f.has("circles")) {
+    const auto& circles = array_field(f, "circles");
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+      const auto where = fmt::format("circles[{}]", i);
+      const auto v = numbers(circles[i], fmt::format("{}: {}", file, where), 3);
+      if (v[2] <= 0.0) throw InputError(fmt::format("{}: {}: radius {} must be > 0", file, where, v[2]));
+      if (!inside(m, v[0] - v[2], v[1] - v[2]) || !inside(m, v[0] + v[2], v[1] + v[2])) {
+        throw outside(m, file, where, "the disc");
+      }
+      m.circles.push_back({{v[0], v[1]}, v[2]});
+    }
+  }
+}
+
+}  // namespace
+
 Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_clearance) {
   const JsonFields f(root, file);
   f.only({"name", "size", "segments", "boxes", "circles", "targets", "starts", "comment"});
@@ -75,47 +124,9 @@ Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_
       f.fail("size", fmt::format("[{}, {}]: width and height must be in (0, {}] cm", m.width, m.height, kMaxArena));
     }
   }
-  const auto inside = [&](double x, double y) { return x >= 0 && x <= m.width && y >= 0 && y <= m.height; };
-  const auto outside_msg = [&](const std::string& where, const std::string& what) {
-    return InputError(fmt::format("{}: {}: {} lies outside the arena [0, {}] x [0, {}]", file, where, what, m.width,
-                                  m.height));
-  };
-
-  const auto& segs = array_field(f, "segments");
-  for (std::size_t i = 0; i < segs.size(); ++i) {
-    const auto where = fmt::format("segments[{}]", i);
-    const auto v = numbers(segs[i], fmt::format("{}: {}", file, where), 4);
-    const Segment s{{v[0], v[1]}, {v[2], v[3]}};
-    if (!inside(v[0], v[1]) || !inside(v[2], v[3])) throw outside_msg(where, "an end point");
-    if (v[0] == v[2] && v[1] == v[3]) throw InputError(fmt::format("{}: {}: zero-length segment", file, where));
-    m.segments.push_back(s);
-  }
-  if (f.has("boxes")) {
-    const auto& boxes = array_field(f, "boxes");
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      const auto where = fmt::format("boxes[{}]", i);
-      const auto v = numbers(boxes[i], fmt::format("{}: {}", file, where), 4);
-      if (!(v[2] > v[0] && v[3] > v[1])) {
-        throw InputError(fmt::format("{}: {}: expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin", file,
-                                     where));
-      }
-      if (!inside(v[0], v[1]) || !inside(v[2], v[3])) throw outside_msg(where, "a corner");
-      m.boxes.push_back({{v[0], v[1]}, {v[2], v[3]}});
-    }
-  }
-  if (f.has("circles")) {
-    const auto& circles = array_field(f, "circles");
-    for (std::size_t i = 0; i < circles.size(); ++i) {
-      const auto where = fmt::format("circles[{}]", i);
-      const auto v = numbers(circles[i], fmt::format("{}: {}", file, where), 3);
-      if (v[2] <= 0.0) throw InputError(fmt::format("{}: {}: radius {} must be > 0", file, where, v[2]));
-      if (!inside(v[0] - v[2], v[1] - v[2]) || !inside(v[0] + v[2], v[1] + v[2])) throw outside_msg(where, "the disc");
-      m.circles.push_back({{v[0], v[1]}, v[2]});
-    }
-  }
-
+  parse_walls(f, file, m);
   const auto check_clear = [&](const std::string& where, Vec2 p) {
-    if (!inside(p.x, p.y)) throw outside_msg(where, fmt::format("({}, {})", p.x, p.y));
+    if (!inside(m, p.x, p.y)) throw outside(m, file, where, fmt::format("({}, {})", p.x, p.y));
     const double c = clearance(m, p);
     if (c <= min_clearance) {
       throw InputError(fmt::format("{}: {}: ({}, {}) is {} a wall or obstacle (clearance {:.4g} cm, needs > {} cm, "

@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -131,7 +132,7 @@ void bind_genome(py::module_& m) {
       .def("to_json", [](const Genome& g) { return evolution::genome_text(g.g); });
 }
 
-void bind_episodes(py::module_& m) {
+void bind_episode_result(py::module_& m) {
   py::class_<EpisodeResult>(m, "EpisodeResult", "One episode: F1, F2, end reason, touched targets, trajectory")
       .def_property_readonly("f1", [](const EpisodeResult& e) { return e.r.f1; })
       .def_property_readonly("f2", [](const EpisodeResult& e) { return e.r.f2; })
@@ -141,8 +142,35 @@ void bind_episodes(py::module_& m) {
       .def_property_readonly("first_touch_step", [](const EpisodeResult& e) { return e.r.first_touch_step; })
       .def_property_readonly("path_length", [](const EpisodeResult& e) { return e.r.path_length; })
       .def_property_readonly("class_steps", [](const EpisodeResult& e) { return e.r.class_steps; })
-      .def_property_readonly("trajectory", [](const EpisodeResult& e) { return trajectory_array(e.r.trajectory); });
+      .def_property_readonly("trajectory", [](const EpisodeResult& e) { return trajectory_array(e.r.trajectory); })
+      .def_property_readonly(
+          "objectives",
+          [](const EpisodeResult& e) {
+            std::map<std::string, double> out{{"f1", e.r.f1}, {"f2", e.r.f2}};
+            for (const auto& [name, v] : e.r.extra) out[name] = v;
+            return out;
+          },
+          "F1, F2 and the objectives besides them that the genome's run named, by name");
+}
 
+// One world for a batch: every genome must record the robot and readings of the first, unless `robot` is given.
+void check_same_setting(const std::vector<Genome>& genomes, const Setting& set, const py::object& robot) {
+  for (std::size_t i = 1; i < genomes.size(); ++i) {
+    const Setting other = setting_of(&genomes[i].g, robot);
+    const auto& a = set.options;
+    const auto& b = other.options;
+    if (engine::to_json(other.robot) != engine::to_json(set.robot) || a.max_steps != b.max_steps ||
+        a.target_score != b.target_score || a.on_contact != b.on_contact || a.f1_speed != b.f1_speed ||
+        a.objectives != b.objectives) {
+      throw std::invalid_argument(fmt::format("genomes[{}] records another robot or other episode readings than "
+                                              "genomes[0]; evaluate them in separate calls",
+                                              i));
+    }
+  }
+}
+
+void bind_episodes(py::module_& m) {
+  bind_episode_result(m);
   m.def("run_episode", [](const py::object& maze_obj, const Genome& genome, int start, const py::object& pose,
                           const py::object& steps, bool learn, const py::object& robot, const py::object& options) {
     const Setting set = setting_of(&genome.g, robot);
@@ -167,19 +195,8 @@ void bind_episodes(py::module_& m) {
 
   m.def("evaluate", [](const std::vector<Genome>& genomes, const py::object& maze_obj, const std::vector<int>& starts,
                        const py::object& steps, bool learn, int threads, const py::object& robot) {
-    // One world for the batch: the genomes must record the same robot and readings, unless `robot` is given.
     const Setting set = setting_of(genomes.empty() ? nullptr : &genomes.front().g, robot);
-    for (std::size_t i = 1; i < genomes.size(); ++i) {
-      const Setting other = setting_of(&genomes[i].g, robot);
-      const auto& a = set.options;
-      const auto& b = other.options;
-      if (engine::to_json(other.robot) != engine::to_json(set.robot) || a.max_steps != b.max_steps ||
-          a.target_score != b.target_score || a.on_contact != b.on_contact || a.f1_speed != b.f1_speed) {
-        throw std::invalid_argument(fmt::format("genomes[{}] records another robot or other episode readings than "
-                                                "genomes[0]; evaluate them in separate calls",
-                                                i));
-      }
-    }
+    check_same_setting(genomes, set, robot);
     const auto maze = maze_arg(maze_obj, set.robot);
     if (starts.empty()) throw std::invalid_argument("starts: give at least one start index");
     for (int s : starts) start_of(maze, s, py::none());

@@ -168,46 +168,11 @@ Frame figure_frame(const mazes::Maze& maze, const FigureOptions& o) {
   return f;
 }
 
-Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, const FigureOptions& o,
-                   const std::string& png_path) {
-  const Frame f = figure_frame(maze, o);
-  Canvas c(f.width, f.height);
-  Painter p{c, f, maze, o};
-  p.grid_and_axes();
-  p.obstacles();
-  p.targets(paths.empty() ? std::vector<bool>(maze.targets.size(), false) : consumed_at_end(maze, paths[0].episode),
-            false);
+namespace {
 
-  std::set<int> classes;
-  for (std::size_t k = 0; k < paths.size(); ++k) {
-    const auto& path = paths[k];
-    const auto& traj = path.episode.trajectory;
-    const int steps = static_cast<int>(traj.size()) - 1;
-    for (const auto& r : path.rays) c.line(p.at(r[0]), p.at(r[1]), 1.0, kRay);
-    const double w = std::max(2.5, p.px(0.3));
-    if (path.colour == PathColour::solid || path.dashed) {
-      std::vector<Vec2> pts;
-      for (const auto& s : traj) pts.push_back(p.at(s.pose.position()));
-      c.polyline(pts, w, path_colour(path, k, 0, steps), path.dashed ? 12.0 : 0.0);
-    } else {
-      for (int i = 0; i < steps; ++i) {
-        const Rgb col = path_colour(path, k, i + 1, steps);
-        c.line(p.at(traj[i].pose.position()), p.at(traj[i + 1].pose.position()), w, col);
-        c.disc(p.at(traj[i + 1].pose.position()), w / 2, col);
-        if (path.colour == PathColour::klass) classes.insert(traj[i + 1].controller_class);
-      }
-    }
-    for (int i = 0; i <= steps; ++i) {
-      const bool last = i == steps;
-      if (last || (o.body_every > 0 && i > 0 && i % o.body_every == 0)) {
-        p.body(traj[i].pose, last ? kInk : mix(path_colour(path, k, i, steps), Rgb{1, 1, 1}, 0.15));
-      }
-    }
-    if (!traj.empty()) p.arrow(traj[0].pose.position(), traj[0].pose.heading, 6.0, kInk);
-    p.end_marker(path.episode, path_colour(path, k, steps, steps));
-  }
-
-  // Legend, right of the arena.
+// The legend, right of the arena: each path, the time ramp, the Kohonen winners drawn, and the markers.
+void legend(Painter& p, Canvas& c, const Frame& f, const mazes::Maze& maze, const FigureOptions& o,
+            const std::vector<PathSpec>& paths, const std::set<int>& classes) {
   const double lx = f.left + maze.width * o.scale + 24;
   double ly = f.height - kTop - 8;
   const auto entry = [&](const std::string& s) {
@@ -249,6 +214,51 @@ Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, 
   entry("steps ran out");
   c.ring({lx + 13, ly}, 8, 1.6, kMuted);
   entry(o.body_every > 0 ? fmt::format("robot every {} steps", o.body_every) : "robot at the end");
+
+}
+
+}  // namespace
+
+Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, const FigureOptions& o,
+                   const std::string& png_path) {
+  const Frame f = figure_frame(maze, o);
+  Canvas c(f.width, f.height);
+  Painter p{c, f, maze, o};
+  p.grid_and_axes();
+  p.obstacles();
+  p.targets(paths.empty() ? std::vector<bool>(maze.targets.size(), false) : consumed_at_end(maze, paths[0].episode),
+            false);
+
+  std::set<int> classes;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const auto& path = paths[k];
+    const auto& traj = path.episode.trajectory;
+    const int steps = static_cast<int>(traj.size()) - 1;
+    for (const auto& r : path.rays) c.line(p.at(r[0]), p.at(r[1]), 1.0, kRay);
+    const double w = std::max(2.5, p.px(0.3));
+    if (path.colour == PathColour::solid || path.dashed) {
+      std::vector<Vec2> pts;
+      for (const auto& s : traj) pts.push_back(p.at(s.pose.position()));
+      c.polyline(pts, w, path_colour(path, k, 0, steps), path.dashed ? 12.0 : 0.0);
+    } else {
+      for (int i = 0; i < steps; ++i) {
+        const Rgb col = path_colour(path, k, i + 1, steps);
+        c.line(p.at(traj[i].pose.position()), p.at(traj[i + 1].pose.position()), w, col);
+        c.disc(p.at(traj[i + 1].pose.position()), w / 2, col);
+        if (path.colour == PathColour::klass) classes.insert(traj[i + 1].controller_class);
+      }
+    }
+    for (int i = 0; i <= steps; ++i) {
+      const bool last = i == steps;
+      if (last || (o.body_every > 0 && i > 0 && i % o.body_every == 0)) {
+        p.body(traj[i].pose, last ? kInk : mix(path_colour(path, k, i, steps), Rgb{1, 1, 1}, 0.15));
+      }
+    }
+    if (!traj.empty()) p.arrow(traj[0].pose.position(), traj[0].pose.heading, 6.0, kInk);
+    p.end_marker(path.episode, path_colour(path, k, steps, steps));
+  }
+
+  legend(p, c, f, maze, o, paths, classes);
 
   p.scale_bar();
   p.title_and_caption();

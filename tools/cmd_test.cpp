@@ -44,6 +44,29 @@ void check(const Args& a) {
 
 std::string stem(const std::string& file) { return fs::path(file).stem().string(); }
 
+// One path figure per trial under OUT/figures; false when a signal stopped the drawing (the figures drawn are kept).
+bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                        const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials,
+                        const study::TrialOptions& options) {
+  io::make_own_folder((fs::path(a.out) / "figures").string());
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (stop_signal() != 0) return false;
+    const auto& t = trials[i];
+    const auto& g = genomes[t.genome];
+    render::PathSpec p;
+    p.label = g.genome.origin && !g.genome.origin->case_name.empty() ? g.genome.origin->case_name : g.genome.kind;
+    p.episode = t.episode;
+    render::FigureOptions fo;
+    fo.robot_radius = study::trial_environment(g.genome, options).robot.radius;
+    fo.title = fmt::format("{} in {} from start {}", g.file, mazes[t.maze].file, t.start);
+    fo.caption = fmt::format("F1 {:.3f}  F2 {:.3f}  {} steps  end {}", t.episode.f1, t.episode.f2, t.episode.steps,
+                             engine::to_string(t.episode.end));
+    const auto name = fmt::format("{:04}-{}-{}-{}.png", i, stem(g.file), stem(mazes[t.maze].file), t.start);
+    draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / name).string());
+  }
+  return true;
+}
+
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   study::TrialOptions options;
@@ -92,26 +115,9 @@ int run(const Args& a) {
   line.done();
   fs::create_directories(a.out);
   const auto rows = study::reach_summary(genomes, mazes, trials);
-  if (a.figures) {
-    io::make_own_folder((fs::path(a.out) / "figures").string());
-    for (std::size_t i = 0; i < trials.size(); ++i) {
-      if (stop_signal() != 0) {
-        std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
-        return stop_exit_code();
-      }
-      const auto& t = trials[i];
-      const auto& g = genomes[t.genome];
-      render::PathSpec p;
-      p.label = g.genome.origin && !g.genome.origin->case_name.empty() ? g.genome.origin->case_name : g.genome.kind;
-      p.episode = t.episode;
-      render::FigureOptions fo;
-      fo.robot_radius = study::trial_environment(g.genome, options).robot.radius;
-      fo.title = fmt::format("{} in {} from start {}", g.file, mazes[t.maze].file, t.start);
-      fo.caption = fmt::format("F1 {:.3f}  F2 {:.3f}  {} steps  end {}", t.episode.f1, t.episode.f2, t.episode.steps,
-                               engine::to_string(t.episode.end));
-      const auto name = fmt::format("{:04}-{}-{}-{}.png", i, stem(g.file), stem(mazes[t.maze].file), t.start);
-      draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / name).string());
-    }
+  if (a.figures && !draw_trial_figures(a, genomes, mazes, trials, options)) {
+    std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
+    return stop_exit_code();
   }
   write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
   write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));

@@ -12,12 +12,9 @@
 
 namespace {
 
-int run_command(int argc, char** argv) {
+// Every subcommand, each bound to `run`.
+void add_commands(CLI::App& app, evonav::tools::Runner& run) {
   using namespace evonav::tools;
-  CLI::App app{"evonav: evolve and test neuro-controllers for a Khepera-like robot in Box2D mazes"};
-  app.set_version_flag("--version", std::string("evonav ") + EVONAV_VERSION);
-  app.require_subcommand(1);
-  Runner run;
   add_sense_command(app, run);
   add_drive_command(app, run);
   auto* genome = app.add_subcommand("genome", "Make and inspect genome files");
@@ -36,6 +33,15 @@ int run_command(int argc, char** argv) {
   add_experiment_command(app, run);
   add_test_command(app, run);
   add_study_command(app, run);
+}
+
+int run_command(int argc, char** argv) {
+  using namespace evonav::tools;
+  CLI::App app{"evonav: evolve and test neuro-controllers for a Khepera-like robot in Box2D mazes"};
+  app.set_version_flag("--version", std::string("evonav ") + EVONAV_VERSION);
+  app.require_subcommand(1);
+  Runner run;
+  add_commands(app, run);
   std::string names;
   bool known = false;
   for (const auto* sub : app.get_subcommands({})) {

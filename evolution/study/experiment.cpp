@@ -14,18 +14,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <mutex>
-#include <numeric>
 #include <set>
-#include <sstream>
 
 namespace evonav::study {
 
@@ -271,116 +263,6 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
 
 }  // namespace
 
-namespace {
-
-std::string run_label(const RunRef& r) { return fmt::format("{} #{}", r.case_name, r.index); }
-
-}  // namespace
-
-void RunTally::started(const RunRef& r) { running_.insert(run_label(r)); }
-
-void RunTally::finished(const RunRef& r, bool complete, bool before) {
-  running_.erase(run_label(r));
-  if (complete) {
-    ++done_;
-    finished_before_ += before;
-  }
-  report();
-}
-
-void RunTally::report() const {
-  if (!hooks_.on_progress) return;
-  ExperimentProgress p;
-  p.done = done_;
-  p.finished_before = finished_before_;
-  p.total = total_;
-  p.stage = stage_;
-  p.running.assign(running_.begin(), running_.end());
-  hooks_.on_progress(p);
-}
-
-bool run_one(const RunRef& r, const RunHooks& hooks) {
-  return has_run(r.dir) ? resume_run(r.dir, hooks) : start_run(r.dir, r.config, hooks);
-}
-
-void check_run_folder(const RunRef& r, const std::string& linked_runs, const std::string& root) {
-  if (const auto link = io::first_link_below(root, fs::path(r.dir).parent_path().string()); !link.empty()) {
-    throw InputError(fmt::format("{}: is a symbolic link; evonav makes this folder itself and does not write through "
-                                 "links in {}: remove it",
-                                 link, root));
-  }
-  std::error_code ec;
-  if (fs::is_symlink(fs::symlink_status(r.dir, ec))) {
-    const std::string to = fs::read_symlink(r.dir, ec).string();
-    if (linked_runs.empty()) {
-      throw InputError(fmt::format("{}: is a symbolic link (to {}), which evonav does not make here; remove it to "
-                                   "compute the run in its own folder",
-                                   r.dir, to));
-    }
-    const std::string expected = (fs::path(linked_runs) / evolution::config_hash(r.config)).string();
-    if (fs::is_symlink(fs::symlink_status(expected, ec)) || !fs::exists(expected, ec) ||
-        !fs::equivalent(r.dir, expected, ec)) {
-      throw InputError(fmt::format("{}: links to {}, but its run is {}; remove the link to make it again", r.dir, to,
-                                   expected));
-    }
-  }
-  if (!has_run(r.dir)) return;
-  const EvolutionConfig stored = load_run_config(r.dir);
-  const std::string have = evolution::config_hash(stored), want = evolution::config_hash(r.config);
-  if (have != want) {
-    throw InputError(fmt::format("{}: holds a run of seed {} (config hash {}), but {} #{} is the run of seed {} "
-                                 "(config hash {}); remove the folder to compute the run asked for",
-                                 r.dir, stored.seed, have, r.case_name, r.index, r.config.seed, want));
-  }
-}
-
-bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const ExperimentHooks& hooks) {
-  if (hooks.run_units) {
-    ExperimentHooks local = hooks;
-    local.run_units = nullptr;
-    return hooks.run_units(refs, stage, local);
-  }
-  // An error in one run stops the others at their next generation (with a checkpoint, not complete) and no new
-  // run starts; the first error is rethrown once every run has stopped. It must not leave the parallel loop as an
-  // exception: TBB would cancel the loop's context, and with it work the other runs are doing.
-  std::atomic<bool> stopped{false}, failed{false};
-  std::exception_ptr error;
-  std::mutex mu;
-  RunTally tally(hooks, stage, static_cast<int>(refs.size()));
-  const auto should_stop = [&] { return failed || (hooks.should_stop && hooks.should_stop()); };
-  tbb::parallel_for(std::size_t{0}, refs.size(), std::size_t{1}, [&](std::size_t i) {
-    const auto& r = refs[i];
-    if (stopped || should_stop()) {
-      stopped = true;
-      return;
-    }
-    {
-      std::lock_guard lock(mu);
-      tally.started(r);
-    }
-    RunHooks rh;
-    rh.should_stop = should_stop;
-    rh.log_evaluations = hooks.log_evaluations;
-    rh.on_generation = [&](const Evolution&, const Summary&) {
-      std::lock_guard lock(mu);
-      tally.report();
-    };
-    try {
-      const bool before = run_complete(r.dir);
-      const bool complete = run_one(r, rh);
-      if (!complete) stopped = true;
-      std::lock_guard lock(mu);
-      tally.finished(r, complete, before);
-    } catch (...) {
-      std::lock_guard lock(mu);
-      if (!error) error = std::current_exception();
-      failed = stopped = true;
-      tally.finished(r, false, false);
-    }
-  });
-  if (error) std::rethrow_exception(error);
-  return !stopped;
-}
 
 // OUT/runs.csv: every run of the experiment with its seed and folder, for joining the per-run files.
 std::string runs_index(const ExperimentConfig& c, const std::string& out) {

@@ -44,10 +44,8 @@ std::string case_of(const evolution::Genome& g) {
   return g.origin && !g.origin->case_name.empty() ? g.origin->case_name : g.kind;
 }
 
-}  // namespace
-
-std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
-                              const TrialOptions& options) {
+// Every (genome, maze, start) of the test, genome-major, each start checked against its maze.
+std::vector<Job> trial_jobs(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes) {
   std::vector<Job> jobs;
   for (std::size_t gi = 0; gi < genomes.size(); ++gi) {
     for (std::size_t mi = 0; mi < mazes.size(); ++mi) {
@@ -69,6 +67,14 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
       }
     }
   }
+  return jobs;
+}
+
+}  // namespace
+
+std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                              const TrialOptions& options) {
+  std::vector<Job> jobs = trial_jobs(genomes, mazes);
   if (options.run_units) {
     TrialOptions here = options;
     here.run_units = nullptr;

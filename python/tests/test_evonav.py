@@ -91,6 +91,7 @@ def test_evaluate_equals_episodes_and_is_the_same_at_any_thread_count():
     for g, (f1, f2) in zip(genomes, frozen):
         e = evonav.run_episode(m, g, start=3, steps=120)
         assert (f1, f2) == (e.f1, e.f2)
+        assert e.objectives == {"f1": e.f1, "f2": e.f2}  # a genome of the paper's objectives has no others
     # learn=True for a CPNC is Interact #a then #b (the frozen episode after a learning one): it changes some
     # CPNC scores; an FFNC does not learn, so its scores stay.
     learnt = evonav.evaluate(genomes, m, starts=[3], steps=120, learn=True)
