@@ -12,7 +12,7 @@ inline constexpr int kInputs = 16;
 using Inputs = std::array<double, kInputs>;
 
 struct Wheels {
-  double left = 0.0;   // rad/s; the engine clamps to the robot's range ([-0.5, 0.5] by default)
+  double left = 0.0;  // rad/s; the engine clamps to the robot's range ([-0.5, 0.5] by default)
   double right = 0.0;
 };
 

@@ -291,8 +291,10 @@ void cpnc_crossover(const ControllerParams& params, CrossoverCall& call, Crossov
     for (int d = 0; d < kInputs; ++d) {
       double& a = c1[l.first(i, d)];
       double& b = c2[l.first(m, d)];
-      if (params.kohonen_crossover == KohonenCrossover::sbx) ops.sbx(a, b, 0.0, 1.0);
-      else if (params.kohonen_crossover == KohonenCrossover::swap) std::swap(a, b);
+      if (params.kohonen_crossover == KohonenCrossover::sbx)
+        ops.sbx(a, b, 0.0, 1.0);
+      else if (params.kohonen_crossover == KohonenCrossover::swap)
+        std::swap(a, b);
     }
   }
   ops.sbx(c1[l.slope()], c2[l.slope()], kSlopeLo, kSlopeHi);

@@ -16,8 +16,8 @@
 #pragma once
 
 #include "controllers/kind.hpp"
-#include "io/lanes.hpp"
 #include "controllers/layout.hpp"
+#include "io/lanes.hpp"
 
 #include <vector>
 

@@ -44,21 +44,21 @@ inline constexpr io::EnumNames<KohonenCrossover, 3> kKohonenCrossoverNames{
 // and `choices` (named switches, checked by the kind's check() against its io::EnumNames table); both are written
 // in the JSON's "extra" object, and only when set, so they stay out of other kinds' files and hashes.
 struct ControllerParams {
-  int neurons = 9;                              // Kohonen / hidden neurons (paper: 9 are optimal)
-  WinnerRule winner = WinnerRule::euclidean;    // A10 switch
-  double alpha0 = 0.5;                          // A11: learning rate at step 0
-  double tau = 50.0;                            // A11: decay constant in steps, alpha_j = alpha0 exp(-j / tau)
-  bool lamarckian = true;                       // A12 switch: write the learnt first layer back into the genome
+  int neurons = 9;                            // Kohonen / hidden neurons (paper: 9 are optimal)
+  WinnerRule winner = WinnerRule::euclidean;  // A10 switch
+  double alpha0 = 0.5;                        // A11: learning rate at step 0
+  double tau = 50.0;                          // A11: decay constant in steps, alpha_j = alpha0 exp(-j / tau)
+  bool lamarckian = true;                     // A12 switch: write the learnt first layer back into the genome
   KohonenCrossover kohonen_crossover = KohonenCrossover::sbx;  // A16 switch
-  KohonenInit kohonen_init = KohonenInit::uniform;  // A20 switch
-  double kohonen_init_eps = 0.1;                    // A20 `small`: prototypes uniform in [0, eps]
-  Normalise normalise = Normalise::none;            // A21 switch
-  double conscience_c = 10.0;                       // A22 `conscience`: bias factor C (DeSieno 1988)
-  double conscience_beta = 0.01;                    // A22 `conscience`: rate of the running win frequency
-  AlphaSchedule alpha_schedule = AlphaSchedule::episode;  // A23 switch
-  bool kohonen_mutation = false;                    // A24 switch: polynomial mutation on the first layer too
-  Neighbourhood neighbourhood = Neighbourhood::none;  // A25 switch
-  double neighbourhood_sigma0 = 1.0;                // A25: Gaussian width at step 0 (in neurons), decays with tau
+  KohonenInit kohonen_init = KohonenInit::uniform;             // A20 switch
+  double kohonen_init_eps = 0.1;                               // A20 `small`: prototypes uniform in [0, eps]
+  Normalise normalise = Normalise::none;                       // A21 switch
+  double conscience_c = 10.0;                                  // A22 `conscience`: bias factor C (DeSieno 1988)
+  double conscience_beta = 0.01;                               // A22 `conscience`: rate of the running win frequency
+  AlphaSchedule alpha_schedule = AlphaSchedule::episode;       // A23 switch
+  bool kohonen_mutation = false;                               // A24 switch: polynomial mutation on the first layer too
+  Neighbourhood neighbourhood = Neighbourhood::none;           // A25 switch
+  double neighbourhood_sigma0 = 1.0;  // A25: Gaussian width at step 0 (in neurons), decays with tau
   std::map<std::string, double> extra;
   std::map<std::string, std::string> choices;
 };

@@ -54,9 +54,11 @@ struct EpisodeStepper::Parts {
 EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
     : world_(world),
       options_(options),
-      parts_(std::make_unique<Parts>(Parts{SensorArray(world.spec()), TargetField(world.maze().targets, world.spec().touch_radius),
+      parts_(std::make_unique<Parts>(Parts{SensorArray(world.spec()),
+                                           TargetField(world.maze().targets, world.spec().touch_radius),
                                            1.0 / (2.0 * world.spec().max_wheel)})) {  // A5, A27
-  if (options.max_steps < 1) throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
+  if (options.max_steps < 1)
+    throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
 }
 
 EpisodeStepper::~EpisodeStepper() = default;

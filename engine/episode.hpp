@@ -14,8 +14,8 @@
 #pragma once
 
 #include "controllers/controller.hpp"
-#include "engine/pose.hpp"
 #include "engine/objectives.hpp"
+#include "engine/pose.hpp"
 #include "engine/robot.hpp"
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
@@ -59,10 +59,10 @@ struct EpisodeReadings {
 
 // One episode: its readings and how this episode is run.
 struct EpisodeOptions : EpisodeReadings {
-  bool learn = false;           // Interact #a: call the controller's learning hook every step
-  bool stop_on_touch = false;   // test-maze evaluation: the first touch ends the episode ("reached")
-  bool record = false;          // keep the trajectory
-  int learn_step_offset = 0;    // A23 lifetime: learning step j of this episode is step offset + j of the life
+  bool learn = false;          // Interact #a: call the controller's learning hook every step
+  bool stop_on_touch = false;  // test-maze evaluation: the first touch ends the episode ("reached")
+  bool record = false;         // keep the trajectory
+  int learn_step_offset = 0;   // A23 lifetime: learning step j of this episode is step offset + j of the life
 
   // The objectives of `objectives` besides f1 and f2, in order, scored into EpisodeResult::extra.
   std::vector<const Objective*> extra;
@@ -78,13 +78,13 @@ inline constexpr io::EnumNames<EndReason, 3> kEndReasonNames{
 inline std::string to_string(EndReason v) { return io::name_of(kEndReasonNames, v); }
 
 struct StepRecord {
-  int step = 0;        // 0 is the start pose; step j is the pose after the j-th move
+  int step = 0;  // 0 is the start pose; step j is the pose after the j-th move
   Pose pose;
   double wheel_left = 0.0, wheel_right = 0.0;  // wheel speeds of this step (the clamped commands when instant)
   double f1_term = 0.0, f2_term = 0.0;
-  int controller_class = -1;                   // e.g. the winning Kohonen neuron
-  controllers::Inputs inputs{};                // sensor values read before this step's move
-  std::vector<int> touched;                    // target indices touched by this step
+  int controller_class = -1;     // e.g. the winning Kohonen neuron
+  controllers::Inputs inputs{};  // sensor values read before this step's move
+  std::vector<int> touched;      // target indices touched by this step
   bool reappeared = false;
   bool collided = false;
 };
@@ -96,16 +96,16 @@ std::string event_text(const StepRecord& r);
 struct EpisodeResult {
   double f1 = 0.0;
   double f2 = 0.0;
-  int steps = 0;                 // steps made, the colliding one included
+  int steps = 0;  // steps made, the colliding one included
   EndReason end = EndReason::budget;
-  std::vector<int> touched;      // target indices in the order they were touched
-  int first_touch_step = -1;     // step of the first touch, -1 if none
-  double path_length = 0.0;      // cm travelled by the centre
+  std::vector<int> touched;   // target indices in the order they were touched
+  int first_touch_step = -1;  // step of the first touch, -1 if none
+  double path_length = 0.0;   // cm travelled by the centre
   Pose start;
   Pose final_pose;
-  int contacts = 0;              // blocked steps (on_contact = stop) or the colliding one (end)
-  std::vector<int> class_steps;  // steps won by each class (controllers with classes; empty otherwise)
-  double quantisation_error = 0.0;  // mean distance from a step's input to its winner's prototype
+  int contacts = 0;                    // blocked steps (on_contact = stop) or the colliding one (end)
+  std::vector<int> class_steps;        // steps won by each class (controllers with classes; empty otherwise)
+  double quantisation_error = 0.0;     // mean distance from a step's input to its winner's prototype
   std::vector<StepRecord> trajectory;  // only with EpisodeOptions::record; trajectory[0] is the start
   // The objectives of EpisodeOptions::extra with their values, in order.
   std::vector<std::pair<std::string, double>> extra;
@@ -113,12 +113,12 @@ struct EpisodeResult {
 
 // Clustering figures of one episode (paper: the Kohonen layer "clusters what the robot senses").
 struct ClusterStats {
-  bool valid = false;        // false for controllers without classes
-  int classes = 0;           // neurons
-  int used = 0;              // classes that won at least one step
-  int used_5pct = 0;         // classes that won at least 5% of the steps
-  int dead = 0;              // classes that won no step
-  double top_share = 0.0;    // share of the steps won by the most frequent class
+  bool valid = false;      // false for controllers without classes
+  int classes = 0;         // neurons
+  int used = 0;            // classes that won at least one step
+  int used_5pct = 0;       // classes that won at least 5% of the steps
+  int dead = 0;            // classes that won no step
+  double top_share = 0.0;  // share of the steps won by the most frequent class
   double quantisation_error = 0.0;
 };
 ClusterStats cluster_stats(const EpisodeResult& r);
@@ -134,12 +134,13 @@ class EpisodeStepper {
   // The 16 sensor values at the current pose; the next advance() scores I from them.
   const controllers::Inputs& sense();
   struct Step {
-    double wheel_left = 0.0, wheel_right = 0.0;  // the wheel speeds of this step: clamped commands (A30 instant) or ramped
+    double wheel_left = 0.0,
+           wheel_right = 0.0;  // the wheel speeds of this step: clamped commands (A30 instant) or ramped
     double f1_term = 0.0, f2_term = 0.0;
     bool collided = false;
-    int touched = 0;          // targets touched by this step
-    double moved = 0.0;       // cm travelled by the centre
-    bool done = false;        // the episode ended with this step
+    int touched = 0;     // targets touched by this step
+    double moved = 0.0;  // cm travelled by the centre
+    bool done = false;   // the episode ended with this step
     EndReason end = EndReason::budget;
   };
   // Moves for one control step with these wheel commands (clamped to the robot's range).

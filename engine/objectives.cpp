@@ -15,9 +15,7 @@ double f1_term(const StepView& s) {
   return v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - s.ir_max);
 }
 
-double f2_term(const StepView& s) {
-  return s.touched > 0 ? s.options->target_score : 1.0 / (1.0 + s.nearest_target);
-}
+double f2_term(const StepView& s) { return s.touched > 0 ? s.options->target_score : 1.0 / (1.0 + s.nearest_target); }
 
 namespace {
 

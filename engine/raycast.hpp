@@ -36,9 +36,9 @@ struct RayFan {
   static constexpr int kMaxRays = 16;
   const b2RayCastInput* in = nullptr;  // the rays as Box2D takes them, all from in[0].p1, max fraction 1
   int count = 0;
-  b2Vec2 p1;                  // the start in the walls' frame, as Box2D's RayCast computes it
-  b2Vec2 d[kMaxRays];         // each ray's p2 - p1 in that frame
-  b2AABB box[kMaxRays];       // each ray's box in the world (the cheap rejection before the exact cast)
+  b2Vec2 p1;             // the start in the walls' frame, as Box2D's RayCast computes it
+  b2Vec2 d[kMaxRays];    // each ray's p2 - p1 in that frame
+  b2AABB box[kMaxRays];  // each ray's box in the world (the cheap rejection before the exact cast)
   // The union of the boxes (subtracting or adding the margin is monotonic, so it is the box of the end points
   // with the margin): a fixture that misses it misses every ray.
   b2AABB all;
@@ -61,10 +61,10 @@ struct RayFan {
 struct RayShape {
   enum class Kind { edge, polygon, box2d } kind = Kind::box2d;
   const b2Fixture* fixture = nullptr;
-  b2AABB aabb{};                 // the fixture's, fixed for a static wall
-  b2AABB fat{};                  // its box in Box2D's tree (aabb widened by b2_aabbExtension), which queries test
-  b2Vec2 v1{}, r{}, normal{};    // edge: first vertex, v2 - v1, right-hand unit normal (as b2Vec2::Normalize)
-  float rr = 0.0f;               // edge: dot(r, r)
+  b2AABB aabb{};               // the fixture's, fixed for a static wall
+  b2AABB fat{};                // its box in Box2D's tree (aabb widened by b2_aabbExtension), which queries test
+  b2Vec2 v1{}, r{}, normal{};  // edge: first vertex, v2 - v1, right-hand unit normal (as b2Vec2::Normalize)
+  float rr = 0.0f;             // edge: dot(r, r)
   const b2PolygonShape* polygon = nullptr;
 
   explicit RayShape(const b2Fixture* f);

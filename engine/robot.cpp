@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace evonav::engine {
 
@@ -33,7 +33,8 @@ double degrees(double v) { return std::round(v * 1e9) / 1e9; }
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
   f.only({"radius", "wheel_radius", "axle", "max_wheel", "dt", "sensors", "ir_range", "ir_span_deg", "ir_rays",
-          "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "motor", "motor_max_change", "comment"});
+          "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "motor",
+          "motor_max_change", "comment"});
   RobotSpec s;
   s.radius = f.number_or("radius", s.radius, 0.1, 100.0);
   s.wheel_radius = f.number_or("wheel_radius", s.wheel_radius, 0.01, 100.0);

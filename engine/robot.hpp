@@ -34,19 +34,19 @@ enum class MotorModel {
 };
 
 struct RobotSpec {
-  double radius = 2.75;        // body disc (Khepera: 5.5 cm diameter)
+  double radius = 2.75;  // body disc (Khepera: 5.5 cm diameter)
   double wheel_radius = 1.0;
-  double axle = 5.3;           // wheel separation, A1: Khepera I value (not in the paper)
-  double max_wheel = 0.5;      // wheel commands are clamped to [-max_wheel, max_wheel] rad/s
-  double dt = 5.0;             // control step; full speed moves wheel_radius * max_wheel * dt = 2.5 cm
+  double axle = 5.3;       // wheel separation, A1: Khepera I value (not in the paper)
+  double max_wheel = 0.5;  // wheel commands are clamped to [-max_wheel, max_wheel] rad/s
+  double dt = 5.0;         // control step; full speed moves wheel_radius * max_wheel * dt = 2.5 cm
   // A2: Khepera I layout as used by KiKS (SPEC 3 table).
   std::array<SensorPlace, kSensorPlaces> places = default_places();
-  double ir_range = 5.0;       // cm; IR value = 1 - d / ir_range
-  double ir_span_deg = 6.0;    // total fan width
-  int ir_rays = 3;             // A3: rays per IR fan, spread evenly over the span
-  double target_range = 100.0; // cm; target value = 1 - d / target_range
+  double ir_range = 5.0;        // cm; IR value = 1 - d / ir_range
+  double ir_span_deg = 6.0;     // total fan width
+  int ir_rays = 3;              // A3: rays per IR fan, spread evenly over the span
+  double target_range = 100.0;  // cm; target value = 1 - d / target_range
   double target_span_deg = 30.0;
-  bool target_occlusion = false;  // A4 switch: walls hide targets when true
+  bool target_occlusion = false;                           // A4 switch: walls hide targets when true
   TargetSensing target_sensing = TargetSensing::per_cone;  // A28 switch
   double touch_radius = 2.75;  // A5, A27: a target is touched within this distance of the centre (default R)
   MotorModel motor = MotorModel::instant;  // A30 switch
@@ -60,7 +60,8 @@ struct RobotSpec {
 
 inline constexpr io::EnumNames<TargetSensing, 2> kTargetSensingNames{
     {{TargetSensing::per_cone, "per_cone"}, {TargetSensing::global_nearest, "global_nearest"}}};
-inline constexpr io::EnumNames<MotorModel, 2> kMotorModelNames{{{MotorModel::instant, "instant"}, {MotorModel::ramp, "ramp"}}};
+inline constexpr io::EnumNames<MotorModel, 2> kMotorModelNames{
+    {{MotorModel::instant, "instant"}, {MotorModel::ramp, "ramp"}}};
 inline std::string to_string(TargetSensing v) { return io::name_of(kTargetSensingNames, v); }
 inline std::string to_string(MotorModel v) { return io::name_of(kMotorModelNames, v); }
 

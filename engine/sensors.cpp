@@ -5,9 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -51,7 +51,8 @@ SensorArray::Frame SensorArray::frame(const Pose& pose) const {
   Frame f;
   f.c = std::cos(pose.heading);
   f.s = std::sin(pose.heading);
-  for (int k = 0; k < kSensorPlaces; ++k) f.origin[k] = pose.position() + spec_.radius * rotate(places_[k].rim, f.c, f.s);
+  for (int k = 0; k < kSensorPlaces; ++k)
+    f.origin[k] = pose.position() + spec_.radius * rotate(places_[k].rim, f.c, f.s);
   return f;
 }
 
@@ -134,7 +135,7 @@ constexpr double kNone = std::numeric_limits<double>::infinity();  // no target 
 struct TargetLanes {
   alignas(64) double ox[kSensorPlaces], oy[kSensorPlaces];  // the places' origins, world frame
   alignas(64) double fx[kSensorPlaces], fy[kSensorPlaces];  // their facings
-  const mazes::Vec2* targets = nullptr;                  // the present ones
+  const mazes::Vec2* targets = nullptr;                     // the present ones
   int count = 0;
   double range = 0.0, range2 = 0.0, cos_half_span2 = 0.0;
   bool wide = false;
@@ -176,8 +177,10 @@ template <int kWidth, bool kWide>
 
 template <int kWidth>
 [[gnu::always_inline]] inline void scan_cones(const TargetLanes& in, double* best2) {
-  if (in.wide) scan_cones<kWidth, true>(in, best2);
-  else scan_cones<kWidth, false>(in, best2);
+  if (in.wide)
+    scan_cones<kWidth, true>(in, best2);
+  else
+    scan_cones<kWidth, false>(in, best2);
 }
 
 // The scan, then each cone's reading from its best2 as SensorArray::target_value computes it, in every lane with the
@@ -234,7 +237,8 @@ std::vector<std::array<mazes::Vec2, 2>> SensorArray::ir_rays(const Pose& pose) c
   const Frame f = frame(pose);
   std::vector<std::array<mazes::Vec2, 2>> out;
   for (int k = 0; k < kSensorPlaces; ++k) {
-    for (const auto& dir : places_[k].rays) out.push_back({f.origin[k], f.origin[k] + spec_.ir_range * rotate(dir, f.c, f.s)});
+    for (const auto& dir : places_[k].rays)
+      out.push_back({f.origin[k], f.origin[k] + spec_.ir_range * rotate(dir, f.c, f.s)});
   }
   return out;
 }
@@ -244,8 +248,8 @@ controllers::Inputs sense_at(const mazes::Maze& maze, const RobotSpec& robot, co
   TargetField targets(maze.targets, robot.touch_radius);
   for (int i : consumed) {
     if (i < 0 || i >= targets.size()) {
-      throw std::invalid_argument(fmt::format("target {} does not exist (maze '{}' has targets 0..{})", i, maze.name,
-                                              targets.size() - 1));
+      throw std::invalid_argument(
+          fmt::format("target {} does not exist (maze '{}' has targets 0..{})", i, maze.name, targets.size() - 1));
     }
     targets.consume(i);  // throws when none would be left
   }

@@ -35,8 +35,8 @@ class SensorArray {
 
  private:
   struct Place {
-    mazes::Vec2 rim;     // unit vector of phi_k in the body frame
-    mazes::Vec2 facing;  // unit vector of psi_k in the body frame
+    mazes::Vec2 rim;                // unit vector of phi_k in the body frame
+    mazes::Vec2 facing;             // unit vector of psi_k in the body frame
     std::vector<mazes::Vec2> rays;  // unit ray directions in the body frame
   };
   // The world-frame sensor origins at `pose`, with the heading's (cos, sin).

@@ -96,12 +96,9 @@ void init_box2d() {
   });
 }
 
-std::string box2d_version() {
-  return fmt::format("{}.{}.{}", b2_version.major, b2_version.minor, b2_version.revision);
-}
+std::string box2d_version() { return fmt::format("{}.{}.{}", b2_version.major, b2_version.minor, b2_version.revision); }
 
-World::World(const mazes::Maze& maze, const RobotSpec& spec)
-    : maze_(maze), spec_(spec) {
+World::World(const mazes::Maze& maze, const RobotSpec& spec) : maze_(maze), spec_(spec) {
   init_box2d();
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
@@ -207,9 +204,10 @@ void World::place(const Pose& pose) {
   }
   const double c = clearance_within(pose.position(), spec_.radius);
   if (c <= spec_.radius) {
-    throw std::invalid_argument(fmt::format("pose ({}, {}) puts the robot disc {} a wall or obstacle (clearance {:.4g} "
-                                            "cm, needs > {} cm)",
-                                            pose.x, pose.y, c < 0 ? "inside" : "against", c, spec_.radius));
+    throw std::invalid_argument(
+        fmt::format("pose ({}, {}) puts the robot disc {} a wall or obstacle (clearance {:.4g} "
+                    "cm, needs > {} cm)",
+                    pose.x, pose.y, c < 0 ? "inside" : "against", c, spec_.radius));
   }
   // A fresh body each time: no contacts or impulses survive from an earlier episode.
   if (robot_ != nullptr) {

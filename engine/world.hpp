@@ -95,11 +95,11 @@ class World {
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;
   Pose pose_;
-  std::vector<b2Fixture*> nearby_;        // refresh_nearby's query result (kept for its capacity)
-  std::vector<RayShape> ray_shapes_;      // one per wall fixture, in fixture order (segments, boxes, circles)
+  std::vector<b2Fixture*> nearby_;              // refresh_nearby's query result (kept for its capacity)
+  std::vector<RayShape> ray_shapes_;            // one per wall fixture, in fixture order (segments, boxes, circles)
   std::vector<const RayShape*> nearby_shapes_;  // the wall fixtures within reach of the sensors and the next step
-  std::vector<const b2Fixture*> swept_near_;  // sweep_collides' fixtures near the swept arc (kept for its capacity)
-  std::vector<mazes::Segment> segments_;  // the maze's segments with the border, in fixture order
+  std::vector<const b2Fixture*> swept_near_;    // sweep_collides' fixtures near the swept arc (kept for its capacity)
+  std::vector<mazes::Segment> segments_;        // the maze's segments with the border, in fixture order
   // sweep_collides' last turn radius and the longest chord angle it allows (a cache of one acos).
   double piece_rho_ = -1.0, max_piece_ = 0.0;
 };

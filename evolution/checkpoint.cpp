@@ -16,8 +16,8 @@ nlohmann::json to_json(const EvolutionState& s) {
   j["evaluations"] = s.evaluations;
   j["population"] = nlohmann::json::array();
   for (const auto& ind : s.population) {
-    nlohmann::json p = {{"id", ind.id}, {"start", ind.start}, {"f1", ind.f1}, {"f2", ind.f2},
-                        {"touches", ind.touches}, {"genes", ind.genes}};
+    nlohmann::json p = {{"id", ind.id}, {"start", ind.start},     {"f1", ind.f1},
+                        {"f2", ind.f2}, {"touches", ind.touches}, {"genes", ind.genes}};
     if (ind.clustering.valid) {
       p["clustering"] = {ind.clustering.used, ind.clustering.used_5pct, ind.clustering.dead, ind.clustering.top_share,
                          ind.clustering.quantisation_error};
@@ -35,7 +35,8 @@ std::vector<double> numbers(const io::JsonFields& f, const std::string& key) {
   const auto& v = f.require(key);
   if (!v.is_array()) f.fail(key, fmt::format("expected an array of numbers, got {}", io::type_name(v)));
   std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(io::finite_number(v[i], fmt::format("{}[{}]", f.field(key), i)));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out.push_back(io::finite_number(v[i], fmt::format("{}[{}]", f.field(key), i)));
   return out;
 }
 

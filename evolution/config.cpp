@@ -36,9 +36,11 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c) {
 
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
-  const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *
-                          (c.starts == StartAssignment::all ? static_cast<double>(std::max<std::size_t>(1, c.maze.starts.size())) : 1.0);
-  const double evaluations = static_cast<double>(c.population) * (c.generations() + 1.0) * (c.reevaluate_survivors ? 2.0 : 1.0);
+  const double episodes =
+      (kind && kind->learns() ? 2.0 : 1.0) *
+      (c.starts == StartAssignment::all ? static_cast<double>(std::max<std::size_t>(1, c.maze.starts.size())) : 1.0);
+  const double evaluations =
+      static_cast<double>(c.population) * (c.generations() + 1.0) * (c.reevaluate_survivors ? 2.0 : 1.0);
   return evaluations * episodes * c.episode.max_steps;
 }
 
@@ -64,18 +66,21 @@ void validate(const EvolutionConfig& c, const std::string& where) {
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {
-    throw InputError(fmt::format("{}: estimated work {:.3g} control steps (about {:.0f} CPU-hours at 1 us a step) is "
-                                 "beyond the limit of {:.0g} per run; lower population, generations or max_steps",
-                                 where, steps, steps * 1e-6 / 3600, kMaxRunSteps));
+    throw InputError(
+        fmt::format("{}: estimated work {:.3g} control steps (about {:.0f} CPU-hours at 1 us a step) is "
+                    "beyond the limit of {:.0g} per run; lower population, generations or max_steps",
+                    where, steps, steps * 1e-6 / 3600, kMaxRunSteps));
   }
   const double bytes = 4.0 * 8.0 * c.population * kind->gene_count(c.params);  // members, offspring, copies
   if (bytes > kMaxRunBytes) {
-    throw InputError(fmt::format("{}: estimated memory {:.3g} GB for the population's genes is beyond the limit of {:.0f} GB",
-                                 where, bytes / 1e9, kMaxRunBytes / 1e9));
+    throw InputError(
+        fmt::format("{}: estimated memory {:.3g} GB for the population's genes is beyond the limit of {:.0f} GB", where,
+                    bytes / 1e9, kMaxRunBytes / 1e9));
   }
   if (!c.initial.empty()) {
     if (static_cast<int>(c.initial.size()) != c.population) {
-      throw InputError(fmt::format("{}: initial: {} members for a population of {}", where, c.initial.size(), c.population));
+      throw InputError(
+          fmt::format("{}: initial: {} members for a population of {}", where, c.initial.size(), c.population));
     }
     for (std::size_t i = 0; i < c.initial.size(); ++i) {
       Genome g;

@@ -27,21 +27,21 @@ struct EvolutionConfig {
   Mode mode = Mode::moop;
   controllers::ControllerParams params;
   int population = 56;
-  int groups = 4;                       // phase 1: group g evolves on its own from start g (mod the maze's starts)
+  int groups = 4;  // phase 1: group g evolves on its own from start g (mod the maze's starts)
   int generations_phase1 = 50;
   int generations_phase2 = 250;
-  double crossover_phase1 = 1.0;        // CPNC: per pair of parents; plain SBX: per pair of parents
-  double crossover_phase2 = 0.5;        // CPNC: per class-matched neuron pair; plain SBX: per pair of parents
+  double crossover_phase1 = 1.0;  // CPNC: per pair of parents; plain SBX: per pair of parents
+  double crossover_phase2 = 0.5;  // CPNC: per class-matched neuron pair; plain SBX: per pair of parents
   double eta_c = 20.0;
   double eta_m = 20.0;
-  double mutation_probability = 0.0;    // per mutable gene; 0 means 1 / (number of mutable genes) (A13)
-  engine::EpisodeReadings episode;      // max_steps, H, A29 on_contact, f1_speed (flat in the JSON)
+  double mutation_probability = 0.0;                  // per mutable gene; 0 means 1 / (number of mutable genes) (A13)
+  engine::EpisodeReadings episode;                    // max_steps, H, A29 on_contact, f1_speed (flat in the JSON)
   StartAssignment starts = StartAssignment::inherit;  // A15 switch
-  bool reevaluate_survivors = false;    // A19 switch
+  bool reevaluate_survivors = false;                  // A19 switch
   std::uint64_t seed = 1;
-  std::string name = "run";             // label written into the origin of saved genomes
+  std::string name = "run";  // label written into the origin of saved genomes
   std::string maze_file = "mazes/training.json";
-  mazes::Maze maze;                     // loaded from maze_file (and embedded in RUN/config.json)
+  mazes::Maze maze;  // loaded from maze_file (and embedded in RUN/config.json)
   engine::RobotSpec robot;
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
@@ -50,7 +50,7 @@ struct EvolutionConfig {
   int generations() const { return generations_phase1 + generations_phase2; }
   // The episode options of a scored training episode: its readings.
   engine::EpisodeOptions episode_options() const { return engine::EpisodeOptions(episode); }
-  std::string case_name() const;        // "cpnc-moop", ...
+  std::string case_name() const;  // "cpnc-moop", ...
 };
 
 inline std::string to_string(Mode m) { return io::name_of(kModeNames, m); }

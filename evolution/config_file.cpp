@@ -44,10 +44,33 @@ nlohmann::json to_json(const EvolutionConfig& c) {
 
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig c) {
   const JsonFields f(j, file);
-  f.only({"controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
-          "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps",
-          "target_score", "objectives", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze", "robot", "version",
-          "initial", "comment"});
+  f.only({"controller",
+          "mode",
+          "params",
+          "population",
+          "groups",
+          "generations_phase1",
+          "generations_phase2",
+          "crossover_phase1",
+          "crossover_phase2",
+          "eta_c",
+          "eta_m",
+          "mutation_probability",
+          "max_steps",
+          "target_score",
+          "objectives",
+          "starts",
+          "reevaluate_survivors",
+          "on_contact",
+          "f1_speed",
+          "seed",
+          "name",
+          "maze_file",
+          "maze",
+          "robot",
+          "version",
+          "initial",
+          "comment"});
   c.controller = f.string_or("controller", c.controller);
   c.mode = f.choice("mode", kModeNames, c.mode);
   if (f.has("params")) {
@@ -123,8 +146,8 @@ engine::EpisodeReadings readings_from(const io::JsonFields& f, engine::EpisodeRe
       if (!name.is_string()) f.fail("objectives", "expected a non-empty array of objective names");
       const auto n = name.get<std::string>();
       if (engine::ObjectiveRegistry::instance().find(n) == nullptr) {
-        f.fail("objectives", fmt::format("unknown objective '{}' (known: {})", n,
-                                         engine::ObjectiveRegistry::instance().known()));
+        f.fail("objectives",
+               fmt::format("unknown objective '{}' (known: {})", n, engine::ObjectiveRegistry::instance().known()));
       }
       if (std::find(r.objectives.begin(), r.objectives.end(), n) != r.objectives.end()) {
         f.fail("objectives", fmt::format("'{}' is named twice", n));

@@ -69,7 +69,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
       learn.learn_step_offset = learning_offset(params, request.learning_steps);
       const auto a = engine::run_episode(w, start, *controller, learn);  // Interact #a
       if (params.lamarckian && s == request.own_start) {
-        controller->learnt_genes(e.genes);  // A12
+        controller->learnt_genes(e.genes);                                                               // A12
         if (params.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += a.steps;  // A23
       }
     }

@@ -21,11 +21,11 @@ namespace evonav::evolution {
 
 // Clustering figures of a scored episode (engine::ClusterStats), averaged over the starts of an evaluation.
 struct Clustering {
-  bool valid = false;        // false for kinds without classes
-  double used = 0.0;         // classes that won at least one step
-  double used_5pct = 0.0;    // classes that won at least 5% of the steps
-  double dead = 0.0;         // classes that won no step
-  double top_share = 0.0;    // share of the steps of the most frequent class
+  bool valid = false;      // false for kinds without classes
+  double used = 0.0;       // classes that won at least one step
+  double used_5pct = 0.0;  // classes that won at least 5% of the steps
+  double dead = 0.0;       // classes that won no step
+  double top_share = 0.0;  // share of the steps of the most frequent class
   double quantisation_error = 0.0;
 };
 Clustering clustering_of(const engine::ClusterStats& s);
@@ -33,11 +33,11 @@ Clustering clustering_of(const engine::ClusterStats& s);
 struct Evaluation {
   double f1 = 0.0;
   double f2 = 0.0;
-  std::vector<double> extra;       // the objectives besides F1 and F2 (EpisodeOptions::extra), averaged over starts
-  int touches = 0;                 // targets touched in Interact #b (averaged over starts for `all`, rounded down)
-  std::vector<double> genes;       // the genome after evaluation: learnt first layer when Lamarckian (A12)
-  Clustering clustering;           // of Interact #b
-  long long learning_steps = 0;    // A23 lifetime: the life's learning steps after this evaluation
+  std::vector<double> extra;     // the objectives besides F1 and F2 (EpisodeOptions::extra), averaged over starts
+  int touches = 0;               // targets touched in Interact #b (averaged over starts for `all`, rounded down)
+  std::vector<double> genes;     // the genome after evaluation: learnt first layer when Lamarckian (A12)
+  Clustering clustering;         // of Interact #b
+  long long learning_steps = 0;  // A23 lifetime: the life's learning steps after this evaluation
 };
 
 // One evaluation request: genes of `kind` evaluated from the maze's start points `starts` (objectives averaged);
@@ -46,8 +46,8 @@ struct EvalRequest {
   std::span<const double> genes;
   std::vector<int> starts;
   int own_start = 0;
-  long long learning_steps = 0;    // A23 lifetime: learning steps the genome has lived through
-  bool learn = true;               // false: the frozen episode only, without the Interact #a before it
+  long long learning_steps = 0;  // A23 lifetime: learning steps the genome has lived through
+  bool learn = true;             // false: the frozen episode only, without the Interact #a before it
 };
 
 class Evaluator {

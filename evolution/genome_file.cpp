@@ -60,13 +60,15 @@ nlohmann::json to_json(const Genome& g) {
 }
 
 nlohmann::json to_json(const Environment& e) {
-  nlohmann::json j = {{"robot", engine::to_json(e.robot)}, {"training_maze", e.training_maze}, {"config_hash", e.config_hash}};
+  nlohmann::json j = {
+      {"robot", engine::to_json(e.robot)}, {"training_maze", e.training_maze}, {"config_hash", e.config_hash}};
   put_readings(j, e.episode, true);
   return j;
 }
 
 Environment environment_from_json(const io::JsonFields& o, const std::string& file) {
-  o.only({"robot", "on_contact", "f1_speed", "max_steps", "target_score", "objectives", "training_maze", "config_hash"});
+  o.only(
+      {"robot", "on_contact", "f1_speed", "max_steps", "target_score", "objectives", "training_maze", "config_hash"});
   Environment e;
   if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
   e.episode = readings_from(o, e.episode);
@@ -125,8 +127,9 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   if (f.has("slope")) {
     const double s = f.number("slope", -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
     if (s != g.genes.back()) {
-      f.fail("slope", fmt::format("{} differs from the last gene genes[{}] = {} (the slope is that gene; edit it there)",
-                                  s, g.genes.size() - 1, g.genes.back()));
+      f.fail("slope",
+             fmt::format("{} differs from the last gene genes[{}] = {} (the slope is that gene; edit it there)", s,
+                         g.genes.size() - 1, g.genes.back()));
     }
   }
   g.learning_steps = f.integer_or("learning_steps", 0, 0, std::numeric_limits<int>::max());
@@ -164,7 +167,8 @@ std::string genome_text(const Genome& g) {
   const nlohmann::json j = to_json(g);
   std::string out = "{\n";
   bool first = true;
-  for (const char* key : {"kind", "params", "slope", "objectives", "origin", "learning_steps", "environment", "genes"}) {
+  for (const char* key :
+       {"kind", "params", "slope", "objectives", "origin", "learning_steps", "environment", "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

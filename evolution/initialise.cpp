@@ -29,8 +29,9 @@ class RandomWheels final : public controllers::Controller {
 std::vector<controllers::Inputs> random_wheel_inputs(const mazes::Maze& maze, const engine::RobotSpec& robot,
                                                      engine::EpisodeOptions options, const engine::Pose& start,
                                                      Rng& rng, int steps, int hold) {
-  if (steps < 1 || hold < 1) throw std::invalid_argument("random_wheel_inputs: steps = " + std::to_string(steps) + " and hold = " +
-                                std::to_string(hold) + " must be >= 1");
+  if (steps < 1 || hold < 1)
+    throw std::invalid_argument("random_wheel_inputs: steps = " + std::to_string(steps) +
+                                " and hold = " + std::to_string(hold) + " must be >= 1");
   RandomWheels wheels(rng, robot.max_wheel, hold);
   options.max_steps = steps;
   options.record = true;

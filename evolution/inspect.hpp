@@ -14,15 +14,15 @@ namespace evonav::evolution {
 struct NeuronReport {
   int neuron = 0;
   int steps_won = 0;
-  double share = 0.0;              // of the steps made
+  double share = 0.0;  // of the steps made
   double wheel_left = 0.0, wheel_right = 0.0;
-  double nearest_input = 0.0;      // Euclidean distance from the prototype to the nearest input read
+  double nearest_input = 0.0;  // Euclidean distance from the prototype to the nearest input read
   bool dead = false;
-  std::vector<double> prototype;   // 8 IR values, then 8 target values
+  std::vector<double> prototype;  // 8 IR values, then 8 target values
 };
 
 struct GenomeInspection {
-  engine::EpisodeResult episode;   // recorded
+  engine::EpisodeResult episode;  // recorded
   engine::ClusterStats stats;
   std::vector<NeuronReport> neurons;
 };

@@ -145,7 +145,8 @@ void rank_and_crowding(const std::vector<Objs>& objs, std::vector<int>& rank, st
 }
 
 Survivors survive(const std::vector<Objs>& objs, int n) {
-  if (n > static_cast<int>(objs.size())) throw std::invalid_argument("survive: " + std::to_string(n) + " survivors asked of " + std::to_string(objs.size()) +
+  if (n > static_cast<int>(objs.size()))
+    throw std::invalid_argument("survive: " + std::to_string(n) + " survivors asked of " + std::to_string(objs.size()) +
                                 " candidates");
   Survivors s;
   const auto fronts = non_dominated_sort(objs, &s.candidate_rank);
@@ -212,9 +213,8 @@ double polynomial_mutation(double x, double lo, double hi, double eta, Rng& rng)
 double hypervolume_max2d(std::vector<std::pair<double, double>> pts, std::pair<double, double> ref) {
   // Sweep by the first objective, best first; each point adds the strip above the best second objective so far.
   std::erase_if(pts, [&](const auto& p) { return !(p.first > ref.first && p.second > ref.second); });
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second > b.second;
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second > b.second; });
   double area = 0.0, best2 = ref.second;
   for (const auto& [f1, f2] : pts) {
     if (f2 > best2) {
@@ -232,8 +232,10 @@ double hypervolume_min2d(std::vector<std::pair<double, double>> pts, std::pair<d
 
 Nsga2Result nsga2(const Problem& problem, const Nsga2Options& o) {
   const int nv = static_cast<int>(problem.lo.size());
-  if (o.population < 2) throw std::invalid_argument("nsga2: population = " + std::to_string(o.population) + " must be >= 2");
-  if (nv == 0 || problem.hi.size() != problem.lo.size()) throw std::invalid_argument("nsga2: " + std::to_string(problem.lo.size()) + " lower and " +
+  if (o.population < 2)
+    throw std::invalid_argument("nsga2: population = " + std::to_string(o.population) + " must be >= 2");
+  if (nv == 0 || problem.hi.size() != problem.lo.size())
+    throw std::invalid_argument("nsga2: " + std::to_string(problem.lo.size()) + " lower and " +
                                 std::to_string(problem.hi.size()) + " upper bounds (need the same count, at least 1)");
   const double pm = o.mutation_probability < 0 ? 1.0 / nv : o.mutation_probability;
   struct Member {

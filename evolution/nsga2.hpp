@@ -25,7 +25,6 @@ std::vector<double> crowding_distance(const std::vector<Objs>& objs, const std::
 // Binary tournament: two distinct random members; lower rank wins, then larger crowding, then a fair coin.
 int tournament(const std::vector<int>& rank, const std::vector<double>& crowding, Rng& rng);
 
-
 // Elitist survival: the indices of the best `n` of `objs` by rank, the last front cut by crowding distance
 // (larger first, ties by index), with each survivor's rank and crowding in the merged set, and every candidate's
 // rank (candidate_rank[i] for objs[i]). The next tournament
@@ -65,11 +64,11 @@ double hypervolume_min2d(std::vector<std::pair<double, double>> points, std::pai
 // keeps the best of members + offspring (survive()). The population becomes the survivors, group after group.
 template <class T>
 struct GenerationHooks {
-  std::function<Objs(const T&)> objectives;                                 // minimised
+  std::function<Objs(const T&)> objectives;  // minimised
   std::function<void(const T& p1, const T& p2, T& c1, T& c2, int group)> vary;
   // Optional: each child as it joins the offspring, in order (e.g. to start its evaluation early).
   std::function<void(T& child, int group)> offspring;
-  std::function<void(std::vector<std::vector<T>>& offspring)> evaluate;    // every group's offspring at once
+  std::function<void(std::vector<std::vector<T>>& offspring)> evaluate;  // every group's offspring at once
   // Optional: what happened in each group, before the survivors move into the population: every one of its members
   // and then its offspring (index counts both), with its rank among them and whether it survived.
   std::function<void(const T& m, int group, int index, int rank, bool survived)> outcome;
@@ -132,7 +131,7 @@ struct Problem {
 
 struct Nsga2Options {
   int population = 100;
-  int generations = 250;       // offspring generations after the initial population
+  int generations = 250;               // offspring generations after the initial population
   double crossover_probability = 0.9;  // per pair of parents
   double eta_c = 20.0;
   double eta_m = 20.0;

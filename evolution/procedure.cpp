@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <limits>
 #include <map>
-#include <set>
 #include <numeric>
+#include <set>
 
 namespace evonav::evolution {
 
@@ -68,7 +68,7 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
   const std::size_t genes = kind_->bounds(config_.params).size();
   if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
     throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
-                                        state_.population.size(), config_.population));
+                                     state_.population.size(), config_.population));
   }
   for (const auto& ind : state_.population) {
     if (ind.genes.size() != genes) {
@@ -187,8 +187,8 @@ void Evolution::apply(Individual& ind, Evaluation&& e) const {
   ind.learning_steps = e.learning_steps;
 }
 
-void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase,
-                     Rng& cx, Rng& mut) const {
+void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
+                     Rng& mut) const {
   const auto bounds = kind_->bounds(config_.params);
   const auto mask = kind_->mutable_genes(config_.params, phase);
   const auto mutable_count = std::count(mask.begin(), mask.end(), true);
@@ -198,7 +198,8 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
   Ops ops(cx, config_.eta_c);
   controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
   if (!kind_->crossover(config_.params, call, ops) && cx.uniform() < pc) {
-    for (std::size_t i = 0; i < bounds.size(); ++i) sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
+    for (std::size_t i = 0; i < bounds.size(); ++i)
+      sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
   }
   for (Individual* c : {&c1, &c2}) {
     for (std::size_t i = 0; i < bounds.size(); ++i) {

@@ -3,12 +3,14 @@
 // Generation g = 1 .. P1 + P2. At g = 1 the random population is evaluated. Every generation then runs NSGA-II's
 // next_generation (nsga2.hpp, the loop the ZDT tests exercise too): one offspring per member by binary tournament,
 // crossover (the kind's hook or plain gene-wise SBX) and polynomial mutation of the kind's mutable genes, the
-// offspring evaluated, and the best of members + offspring kept (survival on the selection objectives). In phase 1 (g <= P1) each group does this on its own, from its
-// own start point; in phase 2 the groups are one population and an offspring inherits the start point of its
-// parent (child k from parent k, A15). Selection objectives: moop (F1, F2); soop-f1 (F1, 0); soop-f2 (0, F2).
+// offspring evaluated, and the best of members + offspring kept (survival on the selection objectives). In phase 1 (g
+// <= P1) each group does this on its own, from its own start point; in phase 2 the groups are one population and an
+// offspring inherits the start point of its parent (child k from parent k, A15). Selection objectives: moop (F1, F2);
+// soop-f1 (F1, 0); soop-f2 (0, F2).
 //
 // Random streams (SPEC 8), all from the run seed: "initial" (per group; A20 `sampled` draws its random wheels and
-// picks from it too), "tournament", "crossover", "mutation" (per generation and group). Nothing else draws random numbers, so a run is a pure function of its config.
+// picks from it too), "tournament", "crossover", "mutation" (per generation and group). Nothing else draws random
+// numbers, so a run is a pure function of its config.
 #pragma once
 
 #include "evolution/config.hpp"
@@ -27,9 +29,9 @@ struct Individual {
   double f1 = 0.0;
   double f2 = 0.0;
   std::vector<double> extra;  // the config's objectives besides F1 and F2 (extra_objectives), in order
-  int start = 0;     // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
-  int touches = 0;   // targets touched in its last Interact #b
-  Clustering clustering;         // of its last Interact #b
+  int start = 0;              // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
+  int touches = 0;            // targets touched in its last Interact #b
+  Clustering clustering;      // of its last Interact #b
   long long learning_steps = 0;  // A23 lifetime: learning steps lived through
 };
 
@@ -39,7 +41,7 @@ struct EvalRow {
   int start = 0;
   double f1 = 0.0, f2 = 0.0;
   std::vector<double> extra;
-  int rank = 0;        // NSGA-II rank in the merged members + offspring of its group
+  int rank = 0;  // NSGA-II rank in the merged members + offspring of its group
   bool survived = false;
 };
 
@@ -47,7 +49,7 @@ struct Summary {
   int generation = 0;
   int phase = 1;
   double best_f1 = 0.0, best_f2 = 0.0;
-  double s_measure = 0.0;   // area dominated by the (F1, F2) first front of the population, reference (0, 0)
+  double s_measure = 0.0;  // area dominated by the (F1, F2) first front of the population, reference (0, 0)
   int front_size = 0;
   double mean_f1 = 0.0, mean_f2 = 0.0;
   double reached_fraction = 0.0;  // share of the population that touched a target in Interact #b
@@ -128,6 +130,5 @@ class Evolution {
 
 // Medians of the members' clustering figures (invalid if no member has classes).
 Clustering median_clustering(const std::vector<Individual>& members);
-
 
 }  // namespace evonav::evolution

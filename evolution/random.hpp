@@ -13,7 +13,7 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed);
   std::uint64_t next();
-  double uniform();                  // [0, 1)
+  double uniform();  // [0, 1)
   double uniform(double lo, double hi);
   std::uint64_t below(std::uint64_t n);  // [0, n), unbiased
   bool coin() { return (next() >> 63) != 0; }

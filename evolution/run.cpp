@@ -6,14 +6,14 @@
 
 #include "io/csv.hpp"
 #include "io/files.hpp"
-#include "io/lock.hpp"
 #include "io/json_fields.hpp"
+#include "io/lock.hpp"
 #include "io/number.hpp"
 #include "io/sha256.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/task_group.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -35,7 +35,6 @@ const char* kSummaryHeaderV1 =
     "generation,phase,best_f1,best_f2,s_measure,front_size,mean_f1,mean_f2,reached_fraction,evaluations\n";
 
 std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
-
 
 // The CSV headers of a run: the objectives besides F1 and F2 add a column each to generations.csv (after f2) and
 // best_NAME, mean_NAME to summary.csv (at the end).
@@ -64,13 +63,13 @@ std::string rows_text(int generation, const GenerationRecord& rec) {
 
 // One summary row; the clustering columns are empty for kinds without classes, absent in a V1 folder.
 std::string summary_text(const Summary& s, bool clustering_columns) {
-  std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", s.generation, s.phase, io::number(s.best_f1), io::number(s.best_f2),
-                                io::number(s.s_measure), s.front_size, io::number(s.mean_f1), io::number(s.mean_f2),
-                                io::number(s.reached_fraction), s.evaluations);
+  std::string row = fmt::format("{},{},{},{},{},{},{},{},{},{}", s.generation, s.phase, io::number(s.best_f1),
+                                io::number(s.best_f2), io::number(s.s_measure), s.front_size, io::number(s.mean_f1),
+                                io::number(s.mean_f2), io::number(s.reached_fraction), s.evaluations);
   if (clustering_columns) {
     const Clustering& c = s.clustering;
-    row += c.valid ? fmt::format(",{},{},{},{},{}", io::number(c.used), io::number(c.used_5pct), io::number(c.dead), io::number(c.top_share),
-                                 io::number(c.quantisation_error))
+    row += c.valid ? fmt::format(",{},{},{},{},{}", io::number(c.used), io::number(c.used_5pct), io::number(c.dead),
+                                 io::number(c.top_share), io::number(c.quantisation_error))
                    : std::string(",,,,,");
   }
   for (std::size_t k = 0; k < s.best_extra.size(); ++k) {
@@ -254,8 +253,8 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
   const io::JsonFields cp(checkpoint, cp_path);
   const long long generation = cp.integer("generation", 0, std::numeric_limits<int>::max());
   if (generation != config.generations()) {
-    cp.fail("generation", fmt::format("{}, but the run is marked complete and has {} generations", generation,
-                                      config.generations()));
+    cp.fail("generation",
+            fmt::format("{}, but the run is marked complete and has {} generations", generation, config.generations()));
   }
   const auto manifest_path = path_in(dir, "manifest.json");
   if (!fs::exists(manifest_path)) {
@@ -263,7 +262,8 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
     // checkpoint records the CSV files' sizes, and their SHA-256 since the version that writes manifests: a
     // removed manifest does not switch verification off.
     for (const auto& name : kFinishedFiles) {
-      if (!fs::exists(path_in(dir, name.c_str()))) damaged(path_in(dir, name.c_str()), "missing, but the run is marked complete");
+      if (!fs::exists(path_in(dir, name.c_str())))
+        damaged(path_in(dir, name.c_str()), "missing, but the run is marked complete");
     }
     if (cp.has("files")) {
       const io::JsonFields files = cp.object("files");
@@ -282,7 +282,8 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
     }
     const auto summary = io::read_csv(path_in(dir, "summary.csv"));
     if (static_cast<int>(summary.rows()) != config.generations()) {
-      damaged(path_in(dir, "summary.csv"), fmt::format("holds {} generation rows, the run has {}", summary.rows(), config.generations()));
+      damaged(path_in(dir, "summary.csv"),
+              fmt::format("holds {} generation rows, the run has {}", summary.rows(), config.generations()));
     }
     return;
   }
@@ -298,7 +299,8 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
       damaged(path, fmt::format("does not match the run's manifest (size {}, expected {})", text.size(), want.size));
     }
     if (io::sha256_hex(text) != want.sha256) {
-      damaged(path, fmt::format("does not match the run's manifest (size {} as expected, but other content)", text.size()));
+      damaged(path,
+              fmt::format("does not match the run's manifest (size {} as expected, but other content)", text.size()));
     }
   }
 }
@@ -317,7 +319,8 @@ Logs restore_logs(const std::string& dir, const nlohmann::json& checkpoint, int 
     if (!fs::exists(path)) damaged(path, "missing (the run's checkpoint needs it)");
     std::string text = io::read_text_file(path, io::kAnySize);
     if (text.size() < want.size) {
-      damaged(path, fmt::format("shorter than its checkpoint says (size {}, expected at least {})", text.size(), want.size));
+      damaged(path,
+              fmt::format("shorter than its checkpoint says (size {}, expected at least {})", text.size(), want.size));
     }
     text.resize(want.size);  // rows of a generation that did not reach its checkpoint are dropped
     if (!want.sha256.empty() && io::sha256_hex(text) != want.sha256) {
@@ -368,7 +371,8 @@ bool start_run(const std::string& dir, const EvolutionConfig& config, const RunH
   const io::FolderLock lock(dir);
   note_takeover(lock, hooks);
   if (has_run(dir)) {
-    throw InputError(fmt::format("{}: already holds a run (continue it with --resume {}, or choose another --out)", dir, dir));
+    throw InputError(
+        fmt::format("{}: already holds a run (continue it with --resume {}, or choose another --out)", dir, dir));
   }
   validate(config, "config");
   Evolution evo(config);

@@ -26,8 +26,8 @@ CsvTable::CsvTable(const std::string& text, std::string file) : file_(std::move(
   if (text.back() != '\n') {
     std::size_t lines = 1;
     for (const char ch : text) lines += ch == '\n';
-    throw InputError(fmt::format("{}:{}: the last line is cut short (no newline at its end); the file is damaged",
-                                 file_, lines));
+    throw InputError(
+        fmt::format("{}:{}: the last line is cut short (no newline at its end); the file is damaged", file_, lines));
   }
   std::size_t pos = 0, line_no = 1, line_start = 0;
   const auto here = [&] { return fmt::format("{}:{}:{}", file_, line_no, pos - line_start + 1); };
@@ -42,7 +42,8 @@ CsvTable::CsvTable(const std::string& text, std::string file) : file_(std::move(
       if (text[pos] == '"') {
         const std::string opened = here();
         for (++pos;; ++pos) {
-          if (pos >= text.size()) throw InputError(fmt::format("{}: a quoted cell without its closing quote; the file is damaged", opened));
+          if (pos >= text.size())
+            throw InputError(fmt::format("{}: a quoted cell without its closing quote; the file is damaged", opened));
           const char ch = text[pos];
           if (ch == '"') {
             if (pos + 1 < text.size() && text[pos + 1] == '"') {
@@ -116,7 +117,8 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw InputError(fmt::format("{}: {}: '{}' is not a number; the file is damaged", where(row, col), header_[col], s));
+    throw InputError(
+        fmt::format("{}: {}: '{}' is not a number; the file is damaged", where(row, col), header_[col], s));
   }
   return v;
 }

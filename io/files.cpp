@@ -5,13 +5,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace evonav::io {
 
@@ -32,11 +32,12 @@ std::string read_text_file(const std::string& path, std::uintmax_t max_bytes) {
   if (::fstat(fd, &st) != 0) throw InputError(fmt::format("{}: cannot read ({})", path, std::strerror(errno)));
   if (S_ISDIR(st.st_mode)) throw InputError(fmt::format("{}: is a folder, expected a file", path));
   if (!S_ISREG(st.st_mode)) {
-    throw InputError(fmt::format("{}: is not a regular file (a device, pipe or socket); evonav reads regular files only", path));
+    throw InputError(
+        fmt::format("{}: is not a regular file (a device, pipe or socket); evonav reads regular files only", path));
   }
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
-    throw InputError(fmt::format("{}: is {} bytes; evonav reads input files of at most {} MiB", path, st.st_size,
-                                 max_bytes >> 20));
+    throw InputError(
+        fmt::format("{}: is {} bytes; evonav reads input files of at most {} MiB", path, st.st_size, max_bytes >> 20));
   }
   std::string text;
   text.reserve(static_cast<std::size_t>(st.st_size));
@@ -66,12 +67,14 @@ nlohmann::json parse_json(const std::string& text, const std::string& what) {
   try {
     return nlohmann::json::parse(text, depth_cap);
   } catch (const TooDeep&) {
-    throw InputError(fmt::format("{}: JSON nested deeper than {} levels (evonav files need a handful)", what, kMaxJsonDepth));
+    throw InputError(
+        fmt::format("{}: JSON nested deeper than {} levels (evonav files need a handful)", what, kMaxJsonDepth));
   } catch (const nlohmann::json::exception& e) {
     // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     std::string message = e.what();
     const auto at = message.find("parse error");
-    throw InputError(fmt::format("{}: malformed JSON: {}", what, at == std::string::npos ? message : message.substr(at)));
+    throw InputError(
+        fmt::format("{}: malformed JSON: {}", what, at == std::string::npos ? message : message.substr(at)));
   }
 }
 
@@ -133,8 +136,8 @@ bool make_folder(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_symlink(fs::symlink_status(path, ec)) && !fs::exists(path, ec)) {
-    throw InputError(fmt::format("{}: is a symbolic link to a missing target ({})", path,
-                                 fs::read_symlink(path, ec).string()));
+    throw InputError(
+        fmt::format("{}: is a symbolic link to a missing target ({})", path, fs::read_symlink(path, ec).string()));
   }
   if (fs::exists(path, ec)) {
     if (!fs::is_directory(path, ec)) throw InputError(fmt::format("{}: exists and is not a folder", path));
@@ -149,9 +152,10 @@ void make_own_folder(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_symlink(fs::symlink_status(path, ec))) {
-    throw InputError(fmt::format("{}: is a symbolic link (to {}); evonav makes this folder itself and does not write "
-                                 "through links in its output: remove it",
-                                 path, fs::read_symlink(path, ec).string()));
+    throw InputError(
+        fmt::format("{}: is a symbolic link (to {}); evonav makes this folder itself and does not write "
+                    "through links in its output: remove it",
+                    path, fs::read_symlink(path, ec).string()));
   }
   make_folder(path);
 }

@@ -5,14 +5,14 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
-#include <filesystem>
 #include <sys/file.h>
-#include <csignal>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
 
 namespace evonav::io {
 
@@ -51,28 +51,32 @@ FolderLock::FolderLock(const std::string& folder)
     // Never through a link: a planted .lock link would make evonav write its pid into the link's target.
     fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
     if (fd_ < 0 && errno == ELOOP) {
-      throw InputError(fmt::format("{}: is a symbolic link; evonav's lock files are regular files it makes itself: "
-                                   "remove it",
-                                   path_));
+      throw InputError(
+          fmt::format("{}: is a symbolic link; evonav's lock files are regular files it makes itself: "
+                      "remove it",
+                      path_));
     }
     if (fd_ < 0) fail("cannot create the lock file");
     struct stat st {};
     if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
       ::close(fd_);
       fd_ = -1;
-      throw InputError(fmt::format("{}: is not a regular file; evonav's lock files are regular files: remove it", path_));
+      throw InputError(
+          fmt::format("{}: is not a regular file; evonav's lock files are regular files: remove it", path_));
     }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       if (errno != EWOULDBLOCK) fail("cannot lock");
       const std::string holder = read_pid(fd_);
       ::close(fd_);
       fd_ = -1;
-      throw InputError(fmt::format("{}: in use by another evonav process ({}); wait for it to end or stop it, then "
-                                   "run the command again",
-                                   folder_, holder.empty() ? "its lock file holds no pid yet" : "pid " + holder));
+      throw InputError(
+          fmt::format("{}: in use by another evonav process ({}); wait for it to end or stop it, then "
+                      "run the command again",
+                      folder_, holder.empty() ? "its lock file holds no pid yet" : "pid " + holder));
     }
     // The file may have been removed by its previous holder between open and flock: lock the file at the path.
-    struct stat held {}, now {};
+    struct stat held {
+    }, now{};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &now) == 0 && held.st_ino == now.st_ino &&
         held.st_dev == now.st_dev) {
       break;
@@ -82,9 +86,10 @@ FolderLock::FolderLock(const std::string& folder)
   const std::string previous = read_pid(fd_);
   if (!previous.empty()) {
     note_ = process_alive(previous)
-                ? fmt::format("took over {} left by pid {}, which is running but does not hold the lock (the file was "
-                              "left behind or copied)",
-                              path_, previous)
+                ? fmt::format(
+                      "took over {} left by pid {}, which is running but does not hold the lock (the file was "
+                      "left behind or copied)",
+                      path_, previous)
                 : fmt::format("took over {} left by pid {}, which has ended", path_, previous);
   }
   const std::string pid = fmt::format("{}\n", ::getpid());

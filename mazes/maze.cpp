@@ -16,8 +16,8 @@ namespace evonav::mazes {
 using io::finite_number;
 using io::InputError;
 using io::JsonFields;
-using io::type_name;
 using io::read_json_file;
+using io::type_name;
 using io::write_file_atomic;
 
 namespace {
@@ -67,8 +67,8 @@ namespace {
 bool inside(const Maze& m, double x, double y) { return x >= 0 && x <= m.width && y >= 0 && y <= m.height; }
 
 InputError outside(const Maze& m, const std::string& file, const std::string& where, const std::string& what) {
-  return InputError(fmt::format("{}: {}: {} lies outside the arena [0, {}] x [0, {}]", file, where, what, m.width,
-                                m.height));
+  return InputError(
+      fmt::format("{}: {}: {} lies outside the arena [0, {}] x [0, {}]", file, where, what, m.width, m.height));
 }
 
 // The walls: segments, then the optional boxes and circles, each inside the arena.
@@ -88,8 +88,8 @@ void parse_walls(const JsonFields& f, const std::string& file, Maze& m) {
       const auto where = fmt::format("boxes[{}]", i);
       const auto v = numbers(boxes[i], fmt::format("{}: {}", file, where), 4);
       if (!(v[2] > v[0] && v[3] > v[1])) {
-        throw InputError(fmt::format("{}: {}: expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin", file,
-                                     where));
+        throw InputError(
+            fmt::format("{}: {}: expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin", file, where));
       }
       if (!inside(m, v[0], v[1]) || !inside(m, v[2], v[3])) throw outside(m, file, where, "a corner");
       m.boxes.push_back({{v[0], v[1]}, {v[2], v[3]}});
@@ -129,9 +129,10 @@ Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_
     if (!inside(m, p.x, p.y)) throw outside(m, file, where, fmt::format("({}, {})", p.x, p.y));
     const double c = clearance(m, p);
     if (c <= min_clearance) {
-      throw InputError(fmt::format("{}: {}: ({}, {}) is {} a wall or obstacle (clearance {:.4g} cm, needs > {} cm, "
-                                   "the robot radius)",
-                                   file, where, p.x, p.y, c < 0 ? "inside" : "too close to", c, min_clearance));
+      throw InputError(
+          fmt::format("{}: {}: ({}, {}) is {} a wall or obstacle (clearance {:.4g} cm, needs > {} cm, "
+                      "the robot radius)",
+                      file, where, p.x, p.y, c < 0 ? "inside" : "too close to", c, min_clearance));
     }
   };
   const auto& targets = array_field(f, "targets");
@@ -176,7 +177,8 @@ nlohmann::json to_json(const Maze& m) {
   for (const auto& t : m.targets) j["targets"].push_back({t.x, t.y});
   j["starts"] = nlohmann::json::array();
   for (const auto& s : m.starts) {
-    j["starts"].push_back({{"x", s.position.x}, {"y", s.position.y}, {"heading_deg", s.heading * 180.0 / std::numbers::pi}});
+    j["starts"].push_back(
+        {{"x", s.position.x}, {"y", s.position.y}, {"heading_deg", s.heading * 180.0 / std::numbers::pi}});
   }
   return j;
 }

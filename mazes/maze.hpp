@@ -18,7 +18,7 @@ struct StartPose {
 
 struct Maze {
   std::string name;
-  double width = 0.0;   // the arena is [0, width] x [0, height], closed by four walls
+  double width = 0.0;  // the arena is [0, width] x [0, height], closed by four walls
   double height = 0.0;
   std::vector<Segment> segments;  // inner walls (the border is implicit, see border())
   std::vector<Box> boxes;

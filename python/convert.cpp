@@ -49,22 +49,26 @@ double finite(const py::handle& v, const std::string& what) {
 }
 
 engine::Pose pose_from(const py::sequence& p) {
-  if (p.size() != 3) throw std::invalid_argument(fmt::format("pose: expected (x, y, heading_deg), got {} values", p.size()));
+  if (p.size() != 3)
+    throw std::invalid_argument(fmt::format("pose: expected (x, y, heading_deg), got {} values", p.size()));
   const double x = finite(p[0], "pose x"), y = finite(p[1], "pose y"), h = finite(p[2], "pose heading_deg");
   if (!std::isfinite(h * kDeg)) {
-    throw std::invalid_argument(fmt::format("pose heading_deg: {} is too large (allowed: |heading| < 1e300 degrees)", h));
+    throw std::invalid_argument(
+        fmt::format("pose heading_deg: {} is too large (allowed: |heading| < 1e300 degrees)", h));
   }
   return {x, y, h * kDeg};
 }
 
 controllers::Inputs inputs_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 1 || a.shape(0) != controllers::kInputs) {
-    throw std::invalid_argument(fmt::format("inputs: expected 16 values, got shape ({})", a.ndim() == 1 ? a.shape(0) : -1));
+    throw std::invalid_argument(
+        fmt::format("inputs: expected 16 values, got shape ({})", a.ndim() == 1 ? a.shape(0) : -1));
   }
   controllers::Inputs x{};
   std::copy(a.data(), a.data() + controllers::kInputs, x.begin());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) throw std::invalid_argument(fmt::format("inputs[{}]: {} is not a finite number", i, x[i]));
+    if (!std::isfinite(x[i]))
+      throw std::invalid_argument(fmt::format("inputs[{}]: {} is not a finite number", i, x[i]));
   }
   return x;
 }
@@ -82,7 +86,8 @@ int steps_from(const py::object& steps, int fallback) {
 engine::Pose start_of(const mazes::Maze& maze, int start, const py::object& pose) {
   if (!pose.is_none()) return pose_from(pose.cast<py::sequence>());
   if (start < 0 || start >= static_cast<int>(maze.starts.size())) {
-    throw std::invalid_argument(fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze.name, maze.starts.size() - 1));
+    throw std::invalid_argument(
+        fmt::format("start {}: the maze '{}' has starts 0..{}", start, maze.name, maze.starts.size() - 1));
   }
   return evolution::start_pose(maze, start);
 }
@@ -127,12 +132,13 @@ py::object trajectory_array(const std::vector<engine::StepRecord>& t) {
   }
   auto np = py::module_::import("numpy");
   py::list cols;
-  for (const py::object& c : {py::object(step), py::object(x), py::object(y), py::object(h), py::object(wl),
-                              py::object(wr), py::object(f1), py::object(f2), np.attr("array")(ev, "U64"),
-                              py::object(cls)}) {
+  for (const py::object& c :
+       {py::object(step), py::object(x), py::object(y), py::object(h), py::object(wl), py::object(wr), py::object(f1),
+        py::object(f2), np.attr("array")(ev, "U64"), py::object(cls)}) {
     cols.append(c);
   }
-  return np.attr("rec").attr("fromarrays")(cols, py::arg("names") = "step,x,y,heading,wl,wr,f1_term,f2_term,event,class");
+  return np.attr("rec").attr("fromarrays")(cols,
+                                           py::arg("names") = "step,x,y,heading,wl,wr,f1_term,f2_term,event,class");
 }
 
 mazes::Maze maze_arg(const py::object& m, const engine::RobotSpec& robot) {

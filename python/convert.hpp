@@ -10,10 +10,10 @@
 #include "evolution/genome.hpp"
 #include "mazes/maze.hpp"
 
-#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <nlohmann/json.hpp>
 
 #include <memory>
 #include <numbers>

@@ -18,9 +18,11 @@ namespace {
 // The episode readings (budget, contact rule, F1 speed, target score) are a genome's recorded ones or SPEC's.
 class MazeEnv {
  public:
-  MazeEnv(mazes::Maze maze, engine::RobotSpec robot, engine::EpisodeOptions options, int start, const std::string& reward)
+  MazeEnv(mazes::Maze maze, engine::RobotSpec robot, engine::EpisodeOptions options, int start,
+          const std::string& reward)
       : maze_(std::move(maze)), robot_(robot), start_(start), max_steps_(options.max_steps), f2_(reward == "f2") {
-    if (reward != "f1" && reward != "f2") throw std::invalid_argument("reward '" + reward + "' is unknown (allowed: f1, f2)");
+    if (reward != "f1" && reward != "f2")
+      throw std::invalid_argument("reward '" + reward + "' is unknown (allowed: f1, f2)");
     start_of(maze_, start, py::none());  // a start the maze has
     world_ = std::make_unique<engine::World>(maze_, robot_);
     options.record = false;
@@ -29,19 +31,23 @@ class MazeEnv {
   }
   py::tuple reset(const py::object& seed, const py::object& options) {
     // The environment draws no random numbers; a seed is accepted (Gymnasium passes one) if it is one.
-    if (!seed.is_none() && (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed) || seed.cast<py::int_>() < py::int_(0))) {
-      throw std::invalid_argument(fmt::format("seed: expected None or a non-negative integer, got {}",
-                                              py::repr(seed).cast<std::string>()));
+    if (!seed.is_none() &&
+        (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed) || seed.cast<py::int_>() < py::int_(0))) {
+      throw std::invalid_argument(
+          fmt::format("seed: expected None or a non-negative integer, got {}", py::repr(seed).cast<std::string>()));
     }
     engine::Pose p = evolution::start_pose(maze_, start_);
     if (!options.is_none()) {
-      if (!py::isinstance<py::dict>(options)) throw std::invalid_argument("options: expected a dict (keys: pose, start)");
+      if (!py::isinstance<py::dict>(options))
+        throw std::invalid_argument("options: expected a dict (keys: pose, start)");
       const auto d = options.cast<py::dict>();
       for (const auto& [key, value] : d) {
         const auto k = py::str(key).cast<std::string>();
-        if (k != "pose" && k != "start") throw std::invalid_argument("options: unknown key '" + k + "' (allowed: pose, start)");
+        if (k != "pose" && k != "start")
+          throw std::invalid_argument("options: unknown key '" + k + "' (allowed: pose, start)");
       }
-      if (d.contains("pose") && d.contains("start")) throw std::invalid_argument("options: give pose or start, not both");
+      if (d.contains("pose") && d.contains("start"))
+        throw std::invalid_argument("options: give pose or start, not both");
       if (d.contains("pose")) p = pose_from(d["pose"].cast<py::sequence>());
       if (d.contains("start")) {
         if (!py::isinstance<py::int_>(d["start"]) || py::isinstance<py::bool_>(d["start"])) {
@@ -62,9 +68,10 @@ class MazeEnv {
     for (int i = 0; i < 2; ++i) {
       const double v = action.data()[i];
       if (!std::isfinite(v) || std::abs(v) > robot_.max_wheel) {
-        throw std::invalid_argument(fmt::format("action[{}]: {} is out of range, allowed [{}, {}] rad/s (as evonav drive "
-                                                "--wheels)",
-                                                i, v, -robot_.max_wheel, robot_.max_wheel));
+        throw std::invalid_argument(
+            fmt::format("action[{}]: {} is out of range, allowed [{}, {}] rad/s (as evonav drive "
+                        "--wheels)",
+                        i, v, -robot_.max_wheel, robot_.max_wheel));
       }
     }
     const auto s = stepper_->advance(action.data()[0], action.data()[1]);
@@ -117,19 +124,21 @@ class MazeEnv {
 }  // namespace
 
 void bind_maze_env(py::module_& m) {
-  py::class_<MazeEnv>(m, "MazeEnv", "A Gymnasium-style environment: reset(seed=None, options={'pose'|'start'}) -> "
-                                    "(obs, info), step(action) -> (obs, reward, terminated, truncated, info). "
-                                    "genome= takes its recorded robot and readings; an action outside +-max_wheel is "
-                                    "ValueError (not clipped). info: pose (x, y, heading_deg) and step; after step() "
-                                    "also collided, touched, f1_term, f2_term")
+  py::class_<MazeEnv>(m, "MazeEnv",
+                      "A Gymnasium-style environment: reset(seed=None, options={'pose'|'start'}) -> "
+                      "(obs, info), step(action) -> (obs, reward, terminated, truncated, info). "
+                      "genome= takes its recorded robot and readings; an action outside +-max_wheel is "
+                      "ValueError (not clipped). info: pose (x, y, heading_deg) and step; after step() "
+                      "also collided, touched, f1_term, f2_term")
       .def(py::init([](const py::object& maze_obj, const py::object& robot, int start, const py::object& max_steps,
                        const std::string& reward, const py::object& genome) {
-        const Genome* g = genome.is_none() ? nullptr : &genome.cast<const Genome&>();
-        const Setting set = setting_of(g ? &g->g : nullptr, robot);
-        const auto o = options_from(set.options, max_steps, py::none());
-        return std::make_unique<MazeEnv>(maze_arg(maze_obj, set.robot), set.robot, o, start, reward);
-      }), py::arg("maze"), py::arg("robot") = py::none(), py::arg("start") = 0, py::arg("max_steps") = py::none(),
-          py::arg("reward") = "f2", py::arg("genome") = py::none())
+             const Genome* g = genome.is_none() ? nullptr : &genome.cast<const Genome&>();
+             const Setting set = setting_of(g ? &g->g : nullptr, robot);
+             const auto o = options_from(set.options, max_steps, py::none());
+             return std::make_unique<MazeEnv>(maze_arg(maze_obj, set.robot), set.robot, o, start, reward);
+           }),
+           py::arg("maze"), py::arg("robot") = py::none(), py::arg("start") = 0, py::arg("max_steps") = py::none(),
+           py::arg("reward") = "f2", py::arg("genome") = py::none())
       .def("reset", &MazeEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::none())
       .def("step", &MazeEnv::step, py::arg("action"))
       .def_property_readonly("max_steps", &MazeEnv::max_steps)

@@ -1,7 +1,7 @@
 #include "render/canvas.hpp"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <GL/osmesa.h>
 
 #define STB_EASY_FONT_IMPLEMENTATION
 #include <stb/stb_easy_font.h>
@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <numbers>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 
 namespace evonav::render {
@@ -177,7 +177,8 @@ double Canvas::text_width(const std::string& s, double size) {
 void Canvas::text(Vec2 at, const std::string& s, double size, Rgb col) {
   // stb_easy_font: quads in a y-down frame, capitals 7 units tall from y = 0 to 7 (the baseline at 7).
   static thread_local std::vector<char> buf(1 << 20);
-  const int quads = stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, buf.data(), static_cast<int>(buf.size()));
+  const int quads =
+      stb_easy_font_print(0, 0, const_cast<char*>(s.c_str()), nullptr, buf.data(), static_cast<int>(buf.size()));
   const double k = size / 7.0;
   colour(col);
   glBegin(GL_QUADS);

@@ -36,12 +36,14 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       for (int i = 0; i < n; ++i) {
         const auto& c = spec.series[i];
         const double shift = n == 1 ? 0.0 : (i - (n - 1) / 2.0) * 3.0;
-        plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):4:3:7:6 with candlesticks whiskerbars lc rgb '{}' "
-                                    "lw 1.2 title '{}'",
-                                    c.csv, shift, c.colour, c.label));
+        plots.push_back(
+            fmt::format("'{}' skip 1 using ($1+{}):4:3:7:6 with candlesticks whiskerbars lc rgb '{}' "
+                        "lw 1.2 title '{}'",
+                        c.csv, shift, c.colour, c.label));
         plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):5:5:5:5 with candlesticks lc rgb 'black' lw 2 notitle",
                                     c.csv, shift));
-        plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):8 with points pt 3 ps 0.8 lc rgb 'black' notitle", c.csv, shift));
+        plots.push_back(
+            fmt::format("'{}' skip 1 using ($1+{}):8 with points pt 3 ps 0.8 lc rgb 'black' notitle", c.csv, shift));
         if (!c.outliers.empty()) {
           plots.push_back(fmt::format("'{}' skip 1 using ($1+{}):2 with points pt 7 ps 0.4 lc rgb '{}' notitle",
                                       c.outliers, shift, c.colour));
@@ -53,7 +55,8 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       for (int i = 0; i < n; ++i) {
         const auto& c = spec.series[i];
         if (i == 0) {
-          plots.push_back(fmt::format("'{}' skip 1 using 2:3:1 with points pt 7 ps 0.7 lc variable title '{}'", c.csv, c.label));
+          plots.push_back(
+              fmt::format("'{}' skip 1 using 2:3:1 with points pt 7 ps 0.7 lc variable title '{}'", c.csv, c.label));
         } else {
           plots.push_back(fmt::format("'{}' skip 1 using 1:2 with linespoints pt 6 ps 1.2 lw 2 lc rgb '{}' title '{}'",
                                       c.csv, c.colour, c.label));
@@ -65,8 +68,8 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       s += spec.unit_y ? "set yrange [0:1.05]\n" : "set yrange [0:*]\n";
       for (const auto& c : spec.series) {
         const auto colon = c.csv.rfind(':');
-        plots.push_back(fmt::format("'{}' skip 1 using 1:{} with lines lw 2 lc rgb '{}' title '{}'", c.csv.substr(0, colon),
-                                    c.csv.substr(colon + 1), c.colour, c.label));
+        plots.push_back(fmt::format("'{}' skip 1 using 1:{} with lines lw 2 lc rgb '{}' title '{}'",
+                                    c.csv.substr(0, colon), c.csv.substr(colon + 1), c.colour, c.label));
       }
       break;
     }

@@ -8,10 +8,10 @@
 namespace evonav::render {
 
 struct ChartSeries {
-  std::string csv;      // path relative to the script's folder
+  std::string csv;  // path relative to the script's folder
   std::string label;
-  std::string colour;   // "#1f77b4"
-  std::string outliers; // for boxes: CSV of generation,value (optional)
+  std::string colour;    // "#1f77b4"
+  std::string outliers;  // for boxes: CSV of generation,value (optional)
 };
 
 enum class ChartKind {
@@ -23,8 +23,8 @@ enum class ChartKind {
 struct ChartSpec {
   ChartKind kind = ChartKind::boxes;
   std::string title, xlabel, ylabel;
-  std::string png;                 // output file name, relative to the script's folder
-  bool unit_y = true;              // lines: y from 0 to 1.05 (fractions); false lets gnuplot choose
+  std::string png;     // output file name, relative to the script's folder
+  bool unit_y = true;  // lines: y from 0 to 1.05 (fractions); false lets gnuplot choose
   std::vector<ChartSeries> series;
 };
 

@@ -95,8 +95,14 @@ struct Painter {
     const Vec2 p = at(e.final_pose.position());
     switch (e.end) {
       case engine::EndReason::collision: c.cross(p, 9, 3.5, kCollision); break;
-      case engine::EndReason::reached: c.star(p, 13, kReached); c.ring(p, 13.5, 1.0, kInk); break;
-      case engine::EndReason::budget: c.disc(p, 6, path_colour); c.ring(p, 6, 1.2, kInk); break;
+      case engine::EndReason::reached:
+        c.star(p, 13, kReached);
+        c.ring(p, 13.5, 1.0, kInk);
+        break;
+      case engine::EndReason::budget:
+        c.disc(p, 6, path_colour);
+        c.ring(p, 6, 1.2, kInk);
+        break;
     }
   }
 
@@ -154,7 +160,7 @@ Rgb sequential(double t) {
 Rgb categorical(int i) {
   static const Rgb c[] = {{0.12f, 0.47f, 0.71f}, {0.84f, 0.15f, 0.16f}, {0.17f, 0.63f, 0.17f}, {0.58f, 0.40f, 0.74f},
                           {1.00f, 0.50f, 0.05f}, {0.55f, 0.34f, 0.29f}, {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f},
-                          {0.74f, 0.74f, 0.13f}, {0.09f, 0.75f, 0.81f}, {0.0f, 0.0f, 0.5f},   {0.5f, 0.0f, 0.0f}};
+                          {0.74f, 0.74f, 0.13f}, {0.09f, 0.75f, 0.81f}, {0.0f, 0.0f, 0.5f},    {0.5f, 0.0f, 0.0f}};
   return c[((i % 12) + 12) % 12];
 }
 
@@ -214,7 +220,6 @@ void legend(Painter& p, Canvas& c, const Frame& f, const mazes::Maze& maze, cons
   entry("steps ran out");
   c.ring({lx + 13, ly}, 8, 1.6, kMuted);
   entry(o.body_every > 0 ? fmt::format("robot every {} steps", o.body_every) : "robot at the end");
-
 }
 
 }  // namespace

@@ -16,18 +16,18 @@ enum class PathColour { time, klass, solid };
 
 struct PathSpec {
   std::string label;
-  engine::EpisodeResult episode;                  // with its trajectory (EpisodeOptions::record)
-  PathColour colour = PathColour::time;           // time: sequential palette; klass: one colour per controller class
+  engine::EpisodeResult episode;         // with its trajectory (EpisodeOptions::record)
+  PathColour colour = PathColour::time;  // time: sequential palette; klass: one colour per controller class
   bool dashed = false;
-  std::vector<std::array<mazes::Vec2, 2>> rays;   // optional overlay (e.g. IR fans at the drawn poses), in cm
+  std::vector<std::array<mazes::Vec2, 2>> rays;  // optional overlay (e.g. IR fans at the drawn poses), in cm
 };
 
 struct FigureOptions {
-  double scale = 10.0;       // pixels per cm
-  int body_every = 10;       // draw the robot body every k steps (and at the end); 0 = only at the end
+  double scale = 10.0;  // pixels per cm
+  int body_every = 10;  // draw the robot body every k steps (and at the end); 0 = only at the end
   double robot_radius = 2.75;
   std::string title;
-  std::string caption;       // e.g. controller kind, mode, start, F1, F2, steps, end reason
+  std::string caption;  // e.g. controller kind, mode, start, F1, F2, steps, end reason
 };
 
 // Where the arena lies in the image: world (cm) to image pixel (column, row from the top).

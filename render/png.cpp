@@ -56,7 +56,8 @@ Image read_png(const std::string& path) {
   img.width = static_cast<int>(png_get_image_width(png, info));
   img.height = static_cast<int>(png_get_image_height(png, info));
   img.rgb.resize(static_cast<std::size_t>(img.width) * img.height * 3);
-  for (int y = 0; y < img.height; ++y) png_read_row(png, img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3, nullptr);
+  for (int y = 0; y < img.height; ++y)
+    png_read_row(png, img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return img;
 }

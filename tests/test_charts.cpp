@@ -1,12 +1,12 @@
 // Charts: gnuplot runs without a shell (a folder named with a quote and $(...) is only a folder), its PNG appears
 // only when it succeeded, and a failing script leaves none.
-#include "render/charts.hpp"
 #include "io/files.hpp"
+#include "render/charts.hpp"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 using namespace evonav;
 namespace fs = std::filesystem;
@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string hostile_dir() {
-  const auto d = ::testing::TempDir() + "evonav charts x'; touch pwned; echo '$(touch pwned2)" + std::to_string(::getpid());
+  const auto d =
+      ::testing::TempDir() + "evonav charts x'; touch pwned; echo '$(touch pwned2)" + std::to_string(::getpid());
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -95,8 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, CliRejects,
     ::testing::Values(
         BadCall{"unknown_option", "sense --maze " + kTraining + " --pose 50,30,0 --colour red", "--colour"},
-        BadCall{"unknown_command", "fly", "fly"},
-        BadCall{"no_command", "", "subcommand"},
+        BadCall{"unknown_command", "fly", "fly"}, BadCall{"no_command", "", "subcommand"},
         BadCall{"pose_short", "sense --maze " + kTraining + " --pose 50,30", "expected 3"},
         BadCall{"pose_text", "sense --maze " + kTraining + " --pose 50,abc,0", "'abc' is not a number"},
         BadCall{"pose_nan", "sense --maze " + kTraining + " --pose nan,30,0", "not a finite number"},
@@ -105,19 +104,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"pose_far_outside", "drive --maze " + kTraining + " --pose 1e41,30,0 --wheels 0,0",
                 "lies outside maze 'training'"},
         BadCall{"empty_maze", "sense --maze '' --pose 60,30,0", "--maze '': empty; expected: maze file (JSON)"},
-        BadCall{"empty_genomes", "test --genomes '' --maze " + kTraining + " --out /tmp/evonav_never", "--genomes '': empty"},
+        BadCall{"empty_genomes", "test --genomes '' --maze " + kTraining + " --out /tmp/evonav_never",
+                "--genomes '': empty"},
         BadCall{"empty_plan", "study --plan '' --out /tmp/evonav_never", "--plan '': empty"},
         BadCall{"maze_device", "sense --maze /dev/zero --pose 60,30,0",
                 "/dev/zero: is not a regular file (a device, pipe or socket); evonav reads regular files only"},
         BadCall{"plan_device", "study --plan /dev/zero --out /tmp/evonav_never", "/dev/zero: is not a regular file"},
         BadCall{"pose_inf", "sense --maze " + kTraining + " --pose 50,inf,0", "not a finite number"},
         BadCall{"pose_in_wall", "sense --maze " + kTraining + " --pose 45,20,0", "overlaps or touches"},
-        BadCall{"pose_outside", "sense --maze " + kTraining + " --pose 150,20,0", "lies outside maze 'training' (allowed: x in 0..100"},
+        BadCall{"pose_outside", "sense --maze " + kTraining + " --pose 150,20,0",
+                "lies outside maze 'training' (allowed: x in 0..100"},
         BadCall{"consumed_bad", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 1,x", "not a non-negative"},
         BadCall{"consumed_range", "sense --maze " + kTraining + " --pose 60,30,0 --consumed 13", "targets 0..12"},
         BadCall{"missing_maze", "sense --maze /nonexistent.json --pose 50,30,0", "/nonexistent.json: cannot open"},
         BadCall{"start_range", "drive --maze " + kTraining + " --start 4 --wheels 0.5,0.5", "starts 0..3"},
-        BadCall{"start_and_pose", "drive --maze " + kTraining + " --start 1 --pose 60,30,0 --wheels 0,0", "exactly one"},
+        BadCall{"start_and_pose", "drive --maze " + kTraining + " --start 1 --pose 60,30,0 --wheels 0,0",
+                "exactly one"},
         BadCall{"wheels_range", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.7", "allowed [-0.5, 0.5]"},
         BadCall{"wheels_nan", "drive --maze " + kTraining + " --start 1 --wheels 0.5,nan", "not a finite"},
         BadCall{"steps_zero", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --steps 0", "--steps 0"},
@@ -125,11 +127,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCall{"genome_kind", "genome random --kind som --seed 1 --out /tmp/x.json", "unknown controller kind 'som'"},
         BadCall{"genome_neurons", "genome random --kind cpnc --neurons 0 --seed 1 --out /tmp/x.json", "neurons = 0"},
         BadCall{"genome_no_sub", "genome", "subcommand"},
-        BadCall{"genome_missing", "genome eval --genome /nonexistent/g.json --input 0", "/nonexistent/g.json: cannot open"},
+        BadCall{"genome_missing", "genome eval --genome /nonexistent/g.json --input 0",
+                "/nonexistent/g.json: cannot open"},
         BadCall{"drive_both", "drive --maze " + kTraining + " --start 1 --wheels 0,0 --genome /tmp/g.json", "excludes"},
         BadCall{"save_without_learn", "drive --maze " + kTraining + " --start 1 --wheels 0,0 --save-learnt /tmp/l.json",
                 "--save-learnt needs --learn"},
-        BadCall{"out_unwritable", "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --out /nonexistent/d/x.csv",
+        BadCall{"out_unwritable",
+                "drive --maze " + kTraining + " --start 1 --wheels 0.5,0.5 --out /nonexistent/d/x.csv",
                 "cannot write"}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -181,7 +185,8 @@ std::string two_neuron_genome() {
 
 TEST(Cli, GenomeEvalMatchesAHandComputation) {
   const auto path = two_neuron_genome();
-  const auto r = run_evonav("genome eval --genome " + path + " --input 0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9");
+  const auto r = run_evonav("genome eval --genome " + path +
+                            " --input 0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9,0.9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["winner"], 1);
@@ -211,7 +216,8 @@ TEST(Cli, DriveWithGenomeLearnsAndSavesTheLamarckianGenome) {
   const auto path = two_neuron_genome();
   const std::string learnt = ::testing::TempDir() + "learnt.json";
   std::filesystem::remove(learnt);
-  const auto r = run_evonav("drive --maze " + kTraining + " --start 3 --genome " + path + " --learn --save-learnt " + learnt);
+  const auto r =
+      run_evonav("drive --maze " + kTraining + " --start 3 --genome " + path + " --learn --save-learnt " + learnt);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string header;
@@ -222,7 +228,7 @@ TEST(Cli, DriveWithGenomeLearnsAndSavesTheLamarckianGenome) {
   EXPECT_NE(std::vector<double>(after.genes.begin(), after.genes.begin() + 32),
             std::vector<double>(before.genes.begin(), before.genes.begin() + 32));  // Kohonen layer learnt
   EXPECT_EQ(std::vector<double>(after.genes.begin() + 32, after.genes.end()),
-            std::vector<double>(before.genes.begin() + 32, before.genes.end()));   // Grossberg and slope kept
+            std::vector<double>(before.genes.begin() + 32, before.genes.end()));  // Grossberg and slope kept
 }
 
 TEST(Cli, GenomeInspectCountsTheWinnersOfTheDriveEpisode) {
@@ -283,7 +289,8 @@ TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
   EXPECT_NE(own.out.find("touch:9"), std::string::npos) << own.out;
   const std::string robot = ::testing::TempDir() + "env_robot.json";
   std::ofstream(robot) << "{}";
-  const auto given = run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g + " --robot " + robot);
+  const auto given =
+      run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g + " --robot " + robot);
   ASSERT_EQ(given.exit_code, 0) << given.err;
   EXPECT_EQ(given.out.find("touch:"), std::string::npos) << given.out;
 }

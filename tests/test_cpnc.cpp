@@ -180,7 +180,12 @@ TEST(Cpnc, KindBoundsAndMutableGenes) {
   EXPECT_FALSE(m[143]);
   EXPECT_TRUE(m[144]);
   EXPECT_TRUE(kind->learns());
-  EXPECT_THROW(kind->check([] { auto p = n(9); p.tau = 0; return p; }()), std::invalid_argument);
+  EXPECT_THROW(kind->check([] {
+    auto p = n(9);
+    p.tau = 0;
+    return p;
+  }()),
+               std::invalid_argument);
   EXPECT_THROW(kind->check(n(0)), std::invalid_argument);
 }
 
@@ -308,7 +313,7 @@ TEST(CpncSwitches, SmallInitAndKohonenMutationChangeTheKindsHooks) {
   p.kohonen_init_eps = 0.1;
   const auto b = kind.initial_bounds(p);
   EXPECT_EQ(b[143].hi, 0.1);
-  EXPECT_EQ(b[144].lo, -1.0);  // Grossberg bounds unchanged
+  EXPECT_EQ(b[144].lo, -1.0);            // Grossberg bounds unchanged
   EXPECT_EQ(kind.bounds(p)[0].hi, 1.0);  // the search bounds stay [0, 1]
   p.kohonen_init = KohonenInit::sampled;
   EXPECT_EQ(kind.sampled_prototypes(p), 9);
@@ -343,10 +348,11 @@ TEST(CpncSwitches, QuantisationDistanceIsTheWinnersEuclideanDistance) {
 }
 
 // The winner search runs two or four neurons at a time (SSE2, AVX2) over a copy of the first layer, in which the
-// Euclidean rule holds subnormal weights as 0. At every vector width this processor has, against the definition, summed here one neuron at a time in input order over
-// the stored layer: the same winner and the same distance to the bit, for layers of 1 to 13 neurons (whole and
-// partial lanes), both winner rules, prototypes with subnormal weights, inputs of 0, ordinary inputs and inputs so
-// small that a subnormal weight changes x - w, and after learning has moved prototypes (the copy must follow).
+// Euclidean rule holds subnormal weights as 0. At every vector width this processor has, against the definition, summed
+// here one neuron at a time in input order over the stored layer: the same winner and the same distance to the bit, for
+// layers of 1 to 13 neurons (whole and partial lanes), both winner rules, prototypes with subnormal weights, inputs of
+// 0, ordinary inputs and inputs so small that a subnormal weight changes x - w, and after learning has moved prototypes
+// (the copy must follow).
 TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
   const int native = evonav::io::vector_width();
   for (int width : {2, 4}) {
@@ -361,12 +367,13 @@ TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
         p.winner = rule;
         std::vector<double> genes(Layout{neurons}.count());
         const double subnormals[] = {5e-324, 3e-310, 2.2e-308};
-        for (double& g : genes) g = rng.uniform() < 0.15 ? subnormals[static_cast<int>(rng.uniform() * 3)] : rng.uniform();
+        for (double& g : genes)
+          g = rng.uniform() < 0.15 ? subnormals[static_cast<int>(rng.uniform() * 3)] : rng.uniform();
         Cpnc c(genes, p);
         for (int step = 0; step < 200; ++step) {
           Inputs x;
           for (double& v : x) v = rng.uniform() < 0.3 ? 0.0 : rng.uniform();
-          if (step % 17 == 0) x = filled(0.5);  // one more case of equal terms
+          if (step % 17 == 0) x = filled(0.5);                            // one more case of equal terms
           if (step % 13 == 0) x[step % 16] = step % 2 ? 1e-310 : 4e-295;  // x - w != x for a subnormal w
           const auto& w = c.genes();
           int best = 0;
@@ -375,8 +382,10 @@ TEST(Cpnc, WinnerSearchEqualsTheDefinitionToTheBit) {
             double score = 0.0;
             for (int i = 0; i < kInputs; ++i) {
               const double wi = w[Layout{neurons}.first(j, i)];
-              if (rule == WinnerRule::euclidean) score += (x[i] - wi) * (x[i] - wi);
-              else score -= x[i] * wi;
+              if (rule == WinnerRule::euclidean)
+                score += (x[i] - wi) * (x[i] - wi);
+              else
+                score -= x[i] * wi;
             }
             if (j == 0 || score < best_score) {
               best = j;

@@ -113,8 +113,10 @@ TEST(Crossover, PairProbabilityZeroChangesNothingButTheSlope) {
   CrossoverCall call{p1, p2, c1, c2, 2, 0.0};
   Ops ops(1);
   cpnc_crossover(p, call, ops);
-  EXPECT_EQ(std::vector<double>(c1.begin(), c1.begin() + l.slope()), std::vector<double>(p1.begin(), p1.begin() + l.slope()));
-  EXPECT_EQ(std::vector<double>(c2.begin(), c2.begin() + l.slope()), std::vector<double>(p2.begin(), p2.begin() + l.slope()));
+  EXPECT_EQ(std::vector<double>(c1.begin(), c1.begin() + l.slope()),
+            std::vector<double>(p1.begin(), p1.begin() + l.slope()));
+  EXPECT_EQ(std::vector<double>(c2.begin(), c2.begin() + l.slope()),
+            std::vector<double>(p2.begin(), p2.begin() + l.slope()));
 }
 
 TEST(Crossover, Phase1PairsGrossbergWeightsByNeuronIndex) {

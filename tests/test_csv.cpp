@@ -29,12 +29,14 @@ TEST(Csv, CellsAndNumbersByColumn) {
 TEST(Csv, DamageIsNamedByFileLineAndColumn) {
   EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2x\n", "S.csv").number(0, 1); }),
             "S.csv:2:3: b: '2x' is not a number; the file is damaged");
-  EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2\n3\n", "S.csv"); }), "S.csv:3:2: 1 cells, the header has 2; the file is damaged");
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2\n3\n", "S.csv"); }),
+            "S.csv:3:2: 1 cells, the header has 2; the file is damaged");
   EXPECT_EQ(input_error([] { CsvTable("a,b\n1,2\n3,", "S.csv"); }),
             "S.csv:3: the last line is cut short (no newline at its end); the file is damaged");
   EXPECT_EQ(input_error([] { CsvTable("", "S.csv"); }), "S.csv:1:1: empty file, expected a header line");
   EXPECT_EQ(input_error([] { CsvTable("a,b\n", "S.csv").column("c"); }), "S.csv:1: no column 'c' (header: a,b)");
-  EXPECT_EQ(input_error([] { evonav::io::read_csv("/nonexistent/S.csv"); }), "/nonexistent/S.csv: cannot open file for reading (No such file or directory)");
+  EXPECT_EQ(input_error([] { evonav::io::read_csv("/nonexistent/S.csv"); }),
+            "/nonexistent/S.csv: cannot open file for reading (No such file or directory)");
 }
 
 TEST(Csv, CellsThatHoldCommasQuotesOrLineBreaksAreQuotedAndReadBack) {
@@ -44,7 +46,8 @@ TEST(Csv, CellsThatHoldCommasQuotesOrLineBreaksAreQuotedAndReadBack) {
   EXPECT_EQ(csv_cell("with,comma.json"), "\"with,comma.json\"");
   EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(csv_cell("two\nlines"), "\"two\nlines\"");
-  const std::vector<std::string> names = {"with,comma.json", "a \"quoted\" label", "line\nbreak,and comma", "plain", ""};
+  const std::vector<std::string> names = {"with,comma.json", "a \"quoted\" label", "line\nbreak,and comma", "plain",
+                                          ""};
   std::string text = "name,n\n";
   for (std::size_t i = 0; i < names.size(); ++i) text += csv_cell(names[i]) + "," + std::to_string(i) + "\n";
   const CsvTable t(text, "q.csv");
@@ -61,8 +64,10 @@ TEST(Csv, CellsThatHoldCommasQuotesOrLineBreaksAreQuotedAndReadBack) {
 TEST(Csv, BrokenQuotingIsNamed) {
   EXPECT_EQ(input_error([] { CsvTable("a,b\n\"open,1\n", "q.csv"); }),
             "q.csv:2:1: a quoted cell without its closing quote; the file is damaged");
-  EXPECT_EQ(input_error([] { CsvTable("a,b\n\"x\"y,1\n", "q.csv"); }), "q.csv:2:4: text after a closing quote; the file is damaged");
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n\"x\"y,1\n", "q.csv"); }),
+            "q.csv:2:4: text after a closing quote; the file is damaged");
   EXPECT_EQ(input_error([] { CsvTable("a,b\nx\"y,1\n", "q.csv"); }),
             "q.csv:2:2: a quote inside an unquoted cell; the file is damaged");
-  EXPECT_EQ(input_error([] { CsvTable("a,b\n\"x,y\"\n", "q.csv"); }), "q.csv:2:6: 1 cells, the header has 2; the file is damaged");
+  EXPECT_EQ(input_error([] { CsvTable("a,b\n\"x,y\"\n", "q.csv"); }),
+            "q.csv:2:6: 1 cells, the header has 2; the file is damaged");
 }

@@ -82,7 +82,7 @@ TEST(Episode, TurningAndSpinningF1Terms) {
   o.record = true;
   const auto r = engine::run_episode(maze, {}, {150, 150, 0}, c, o);
   EXPECT_NEAR(r.trajectory[1].f1_term, 0.8 * (1 - std::sqrt(0.2)), 1e-15);
-  EXPECT_EQ(r.trajectory[2].f1_term, 0.0);  // spin in place: V = 0
+  EXPECT_EQ(r.trajectory[2].f1_term, 0.0);           // spin in place: V = 0
   EXPECT_NEAR(r.trajectory[3].f1_term, 1.0, 1e-15);  // full speed backwards: V = |-1| = 1
   EXPECT_NEAR(r.trajectory[4].f1_term, 0.2 * (1 - std::sqrt(0.2)), 1e-15);
   EXPECT_NEAR(r.f1, (0.8 * (1 - std::sqrt(0.2)) + 1.0 + 0.2 * (1 - std::sqrt(0.2))) / 4, 1e-15);
@@ -157,8 +157,8 @@ TEST(Episode, RejectsStartTouchingAWall) {
 namespace {
 
 std::vector<double> signature(const engine::EpisodeResult& r) {
-  std::vector<double> s = {r.f1, r.f2, static_cast<double>(r.steps), r.final_pose.x, r.final_pose.y,
-                           r.final_pose.heading};
+  std::vector<double> s = {r.f1,           r.f2,           static_cast<double>(r.steps),
+                           r.final_pose.x, r.final_pose.y, r.final_pose.heading};
   return s;
 }
 

@@ -37,7 +37,8 @@ TEST(Evaluate, ClusteringIsThatOfTheScoredEpisode) {
   engine::EpisodeOptions learn = o;
   learn.learn = true;
   engine::run_episode(maze("training"), {}, start_pose(maze("training"), 1), *c, learn);
-  const auto b = engine::cluster_stats(engine::run_episode(maze("training"), {}, start_pose(maze("training"), 1), *c, o));
+  const auto b =
+      engine::cluster_stats(engine::run_episode(maze("training"), {}, start_pose(maze("training"), 1), *c, o));
   ASSERT_TRUE(e.clustering.valid);
   EXPECT_EQ(e.clustering.used, b.used);
   EXPECT_EQ(e.clustering.used_5pct, b.used_5pct);
@@ -148,7 +149,8 @@ TEST(Evaluate, BatchGivesTheResultsOfSingleEvaluationsInOrderAtAnyThreadCount) {
   const auto params = genomes[0].params;
   std::vector<Evaluation> expected;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
-    expected.push_back(ev.evaluate(kind, params, {genomes[i].genes, {static_cast<int>(i % 4)}, static_cast<int>(i % 4)}));
+    expected.push_back(
+        ev.evaluate(kind, params, {genomes[i].genes, {static_cast<int>(i % 4)}, static_cast<int>(i % 4)}));
   }
   for (const std::size_t threads : {1u, 2u}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);

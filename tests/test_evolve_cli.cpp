@@ -34,7 +34,6 @@ std::string fresh(const std::string& name) {
   return d;
 }
 
-
 int checkpoint_generation(const std::string& dir) {
   try {
     return evonav::io::read_json_file(dir + "/checkpoint.json").at("generation").get<int>();
@@ -54,7 +53,7 @@ bool wait_for_generation(pid_t pid, const std::string& dir, int g) {
   return false;
 }
 
-const std::vector<std::string> kFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
+const std::vector<std::string> kFiles = {"config.json", "generations.csv", "summary.csv",  "population.json",
                                          "front.json",  "best_f1.json",    "best_f2.json", "checkpoint.json"};
 
 }  // namespace
@@ -76,7 +75,8 @@ TEST(EvolveCli, SigkillAtSeveralMomentsThenResumeMatchesAnUninterruptedRun) {
     }
     const auto r = run_evonav("evolve --resume " + d + " --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref) / f)) << f << " after kill at " << at;
+    for (const auto& f : kFiles)
+      EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref) / f)) << f << " after kill at " << at;
   }
   EXPECT_GE(killed, 3) << "the runs finished before they could be killed";
 }
@@ -84,7 +84,8 @@ TEST(EvolveCli, SigkillAtSeveralMomentsThenResumeMatchesAnUninterruptedRun) {
 TEST(EvolveCli, SigkillWithSparseCheckpointsReplaysToTheSameBytes) {
   // Checkpoints every 20 ms: a kill lands some generations after the last checkpoint, and the resume cuts the CSVs
   // back to it and replays the generations in between.
-  const std::string sparse = "evolve --controller cpnc --mode moop --seed 3 --generations 10+40 --quiet --checkpoint-every 0.02";
+  const std::string sparse =
+      "evolve --controller cpnc --mode moop --seed 3 --generations 10+40 --quiet --checkpoint-every 0.02";
   const auto ref2 = fresh("ref_sparse2");
   ASSERT_EQ(run_evonav(sparse + " --out " + ref2).exit_code, 0);
   const auto d = fresh("sparse");
@@ -98,8 +99,8 @@ TEST(EvolveCli, SigkillWithSparseCheckpointsReplaysToTheSameBytes) {
   const int checkpointed = checkpoint_generation(d);
   const auto r = run_evonav("evolve --resume " + d + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const auto& f : kFiles) EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref2) / f)) << f << " (killed after "
-                                                                                            << checkpointed << ")";
+  for (const auto& f : kFiles)
+    EXPECT_EQ(slurp(fs::path(d) / f), slurp(fs::path(ref2) / f)) << f << " (killed after " << checkpointed << ")";
 }
 
 TEST(EvolveCli, SigintAndSigtermStopCleanlyAndSayHowToResume) {
@@ -114,7 +115,8 @@ TEST(EvolveCli, SigintAndSigtermStopCleanlyAndSayHowToResume) {
     ASSERT_EQ(fscanf(p, "%d", &pid), 1);
     pclose(p);
     // popen's shell is gone; the evolve process is not our child: poll for its end with kill(pid, 0).
-    for (int i = 0; i < 20000 && checkpoint_generation(d) < 5; ++i) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    for (int i = 0; i < 20000 && checkpoint_generation(d) < 5; ++i)
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
     kill(pid, sig);
     for (int i = 0; i < 20000 && kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::microseconds(500));
     const auto msg = slurp(err);
@@ -198,16 +200,18 @@ TEST_P(EvolveRejects, WithExitCode2) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, EvolveRejects,
-    ::testing::Values(BadEvolve{"no_out", "evolve --seed 1", "--out RUN"},
-                      BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x", "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2)"},
-                      BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
-                      BadEvolve{"bad_generations", "evolve --generations 300 --out /tmp/evonav_x", "expected P1+P2"},
-                      BadEvolve{"zero_generations", "evolve --generations 0+0 --out /tmp/evonav_x", "at least one"},
-                      BadEvolve{"threads", "evolve --threads -1 --out /tmp/evonav_x", "--threads -1"},
-                      BadEvolve{"resume_and_seed", "evolve --resume /tmp/evonav_x --seed 3", "--resume takes"},
-                      BadEvolve{"resume_nothing", "evolve --resume /nonexistent/run", "holds no run"},
-                      BadEvolve{"missing_config", "evolve --config /nonexistent.json --out /tmp/evonav_x", "cannot open"},
-                      BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"}),
+    ::testing::Values(
+        BadEvolve{"no_out", "evolve --seed 1", "--out RUN"},
+        BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x",
+                  "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2)"},
+        BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
+        BadEvolve{"bad_generations", "evolve --generations 300 --out /tmp/evonav_x", "expected P1+P2"},
+        BadEvolve{"zero_generations", "evolve --generations 0+0 --out /tmp/evonav_x", "at least one"},
+        BadEvolve{"threads", "evolve --threads -1 --out /tmp/evonav_x", "--threads -1"},
+        BadEvolve{"resume_and_seed", "evolve --resume /tmp/evonav_x --seed 3", "--resume takes"},
+        BadEvolve{"resume_nothing", "evolve --resume /nonexistent/run", "holds no run"},
+        BadEvolve{"missing_config", "evolve --config /nonexistent.json --out /tmp/evonav_x", "cannot open"},
+        BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(EvolveCli, BadConfigFieldsAreNamed) {

@@ -1,9 +1,9 @@
 // The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
-#include "evolution/study/analysis.hpp"
-#include "evolution/nsga2.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/nsga2.hpp"
 #include "evolution/run.hpp"
+#include "evolution/study/analysis.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -14,14 +14,14 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
 #include <csignal>
 #include <filesystem>
-#include <sys/wait.h>
-#include <thread>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 using namespace evonav;
 using namespace evonav::evolution;
@@ -31,7 +31,6 @@ using evonav::testing::run_evonav;
 using evonav::testing::slurp;
 
 namespace {
-
 
 std::vector<std::vector<std::string>> csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;
@@ -69,10 +68,10 @@ ExperimentConfig tiny_config() {
 
 TEST(Experiment, WritesEveryFileOfTheReport) {
   const fs::path d = experiment_dir();
-  for (const char* f : {"report.md", "experiment.json", "tables/table1.csv", "tables/wilcoxon.csv",
-                        "tables/generalisation.csv", "tables/generalisation_summary.csv",
-                        "series/box_cpnc-moop_s_measure.csv", "series/fronts_cpnc-moop.csv",
-                        "series/combined_front_ffnc-moop.csv", "series/adapt_moop_reach.csv"}) {
+  for (const char* f :
+       {"report.md", "experiment.json", "tables/table1.csv", "tables/wilcoxon.csv", "tables/generalisation.csv",
+        "tables/generalisation_summary.csv", "series/box_cpnc-moop_s_measure.csv", "series/fronts_cpnc-moop.csv",
+        "series/combined_front_ffnc-moop.csv", "series/adapt_moop_reach.csv"}) {
     EXPECT_TRUE(fs::exists(d / f)) << f;
   }
   const auto report = slurp(d / "report.md");
@@ -161,10 +160,12 @@ TEST(Experiment, GeneralisationTableCoversEveryTestedController) {
 
 TEST(Experiment, RerunningContinuesWithoutRedoingRuns) {
   const fs::path d = experiment_dir();
-  const auto before = fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv");
+  const auto before =
+      fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv");
   const auto r = run_evonav("experiment --preset tiny --quiet --no-figures --out " + d.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv"), before);
+  EXPECT_EQ(fs::last_write_time(fs::path(training_runs(tiny_config(), d.string()).front().dir) / "summary.csv"),
+            before);
   // Other settings on the same folder are refused.
   const auto other = run_evonav("experiment --preset tiny --runs 3 --quiet --out " + d.string());
   EXPECT_EQ(other.exit_code, 2);
@@ -200,7 +201,8 @@ TEST(Experiment, QuickPresetSmoke) {
 TEST(Experiment, SigintStopsCleanlyAndTheSameCommandContinues) {
   const std::string d = ::testing::TempDir() + "evonav_experiment_sigint_" + std::to_string(::getpid());
   fs::remove_all(d);
-  const std::string args = "experiment --preset tiny --generations 10+800 --adaptation-runs 0 --no-figures --quiet --out " + d;
+  const std::string args =
+      "experiment --preset tiny --generations 10+800 --adaptation-runs 0 --no-figures --quiet --out " + d;
   const pid_t pid = evonav::testing::spawn(args);
   // Wait until some run has checkpointed, then interrupt.
   for (int i = 0; i < 20000; ++i) {
@@ -221,9 +223,9 @@ TEST(Experiment, SigintStopsCleanlyAndTheSameCommandContinues) {
   fs::remove_all(d);
 }
 
-TEST(Experiment, EveryCsvHeaderIsTheOneTheReadmeDocuments) {
-  // The README's schema table (between the csv-schemas markers): file pattern -> header.
-  const std::string readme = slurp(evonav::testing::source("README.md"));
+TEST(Experiment, EveryCsvHeaderIsTheOneTheFormatsPageDocuments) {
+  // The schema table of docs/formats.md (between the csv-schemas markers): file pattern -> header.
+  const std::string readme = slurp(evonav::testing::source("docs/formats.md"));
   const auto begin = readme.find("<!-- csv-schemas -->"), end = readme.find("<!-- /csv-schemas -->");
   ASSERT_NE(begin, std::string::npos);
   ASSERT_NE(end, std::string::npos);
@@ -258,7 +260,7 @@ TEST(Experiment, EveryCsvHeaderIsTheOneTheReadmeDocuments) {
       const std::string text = slurp(e.path().string());
       EXPECT_EQ(text.substr(0, text.find('\n')), schema[i].second) << rel;
     }
-    EXPECT_EQ(hits, 1) << rel << " matches " << hits << " rows of the README's schema table";
+    EXPECT_EQ(hits, 1) << rel << " matches " << hits << " rows of the schema table in docs/formats.md";
   }
   EXPECT_GT(files, 20);
   for (std::size_t i = 0; i < schema.size(); ++i) EXPECT_GT(matched[i], 0) << "no file for " << patterns[i];

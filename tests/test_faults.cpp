@@ -3,14 +3,16 @@
 // --out, a quote and $(...) in --out, and SIGTERM while the figures are drawn. Each gets exit 2 (or 143) and one
 // message naming the file and what to do; none gives a wrong table.
 #include "io/csv.hpp"
-#include "io/lock.hpp"
 #include "io/files.hpp"
+#include "io/lock.hpp"
 
 #include "test_util.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -18,9 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 using evonav::testing::run_evonav;
 using evonav::testing::slurp;
@@ -62,7 +62,8 @@ TEST(Faults, AHeldFolderIsRefusedByEveryCommandThatWritesIntoIt) {
   const std::vector<std::pair<std::string, std::string>> commands = {
       {d + "/exp", kTiny + d + "/exp"},
       {d + "/study", fmt::format("study --plan {} --quiet --out {}/study", plan, d)},
-      {d + "/test", fmt::format("test --genomes {0}/g.json --maze {1} --quiet --out {0}/test", d, source("mazes/testing.json"))},
+      {d + "/test",
+       fmt::format("test --genomes {0}/g.json --maze {1} --quiet --out {0}/test", d, source("mazes/testing.json"))},
       {d + "/new-run", fmt::format("evolve --generations 1+1 --out {}/new-run", d)},
       {run, fmt::format("evolve --resume {}", run)},
   };
@@ -80,9 +81,11 @@ TEST(Faults, AHeldFolderIsRefusedByEveryCommandThatWritesIntoIt) {
 TEST(Faults, TwoExperimentsRacingOnOneFolder) {
   const auto d = fresh("race");
   const auto err = d + "-first.txt";
-  const std::string args = "experiment --preset tiny --generations 10+2000 --adaptation-runs 0 --no-figures --quiet --out " + d;
+  const std::string args =
+      "experiment --preset tiny --generations 10+2000 --adaptation-runs 0 --no-figures --quiet --out " + d;
   const pid_t first = evonav::testing::spawn(args, err);
-  for (int i = 0; i < 20000 && !fs::exists(d + "/runs.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 20000 && !fs::exists(d + "/runs.csv"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_TRUE(fs::exists(d + "/.lock"));
   const auto second = run_evonav(args);
   EXPECT_EQ(second.exit_code, 2) << second.err;
@@ -99,8 +102,9 @@ TEST(Faults, TwoExperimentsRacingOnOneFolder) {
   }
   ::kill(third, SIGTERM);
   EXPECT_EQ(wait_exit(third), 143);
-  EXPECT_NE(slurp(err).find(fmt::format("evonav experiment: took over {}/.lock left by pid {}, which has ended", d, first)),
-            std::string::npos)
+  EXPECT_NE(
+      slurp(err).find(fmt::format("evonav experiment: took over {}/.lock left by pid {}, which has ended", d, first)),
+      std::string::npos)
       << slurp(err);
   EXPECT_FALSE(fs::exists(d + "/.lock"));  // released at the clean stop
   fs::remove_all(d);
@@ -156,9 +160,11 @@ TEST(Faults, AReadOnlyFolderIsNamedWithTheOsReason) {
   const auto d = fresh("readonly");
   fs::create_directories(d);
   std::string wrap;
-  if (std::system(fmt::format("unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0}' >/dev/null 2>&1", d)
-                      .c_str()) == 0) {
-    wrap = fmt::format("unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0} && exec \"$0\" \"$@\"' ", d);
+  if (std::system(
+          fmt::format("unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0}' >/dev/null 2>&1", d)
+              .c_str()) == 0) {
+    wrap = fmt::format(
+        "unshare -rm sh -c 'mount --bind {0} {0} && mount -o remount,bind,ro {0} && exec \"$0\" \"$@\"' ", d);
   } else if (::geteuid() != 0) {
     fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
   } else {
@@ -174,7 +180,8 @@ TEST(Faults, AReadOnlyFolderIsNamedWithTheOsReason) {
   const std::string reason = wrap.empty() ? "Permission denied" : "Read-only file system";
   expect(kTiny + d + "/exp", fmt::format("evonav: {}/exp: cannot create the folder ({})", d, reason));
   expect(kTiny + d, fmt::format("evonav: {}/.lock: cannot create the lock file ({})", d, reason));
-  expect("evolve --generations 1+1 --out " + d + "/run", fmt::format("evonav: {}/run: cannot create the folder ({})", d, reason));
+  expect("evolve --generations 1+1 --out " + d + "/run",
+         fmt::format("evonav: {}/run: cannot create the folder ({})", d, reason));
   fs::permissions(d, fs::perms::owner_all);
   EXPECT_TRUE(fs::is_empty(d));
   fs::remove_all(d);
@@ -184,14 +191,17 @@ TEST(Faults, AFullDiskIsNamedAndLeavesNoTemporaryFile) {
   // A 100 KB file system of its own (tmpfs in a private mount namespace) fills up during the first runs.
   const auto d = fresh("full");
   fs::create_directories(d);
-  if (std::system(fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {}' >/dev/null 2>&1", d).c_str()) != 0) {
+  if (std::system(fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {}' >/dev/null 2>&1", d).c_str()) !=
+      0) {
     GTEST_SKIP() << "no private mount namespace here (unshare -rm, mount): cannot make a small file system";
   }
   // Inside the namespace, after evonav: exit 99 if any temporary file (.NAME.tmpPID) or lock was left in it.
-  const auto r = run_evonav(kTiny + d + "/x", fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {0} || exit 98; "
-                                                           "\"$0\" \"$@\"; code=$?; "
-                                                           "find {0} -name \".*.tmp*\" -o -name .lock | grep -q . && exit 99; "
-                                                           "exit $code' ", d));
+  const auto r =
+      run_evonav(kTiny + d + "/x", fmt::format("unshare -rm sh -c 'mount -t tmpfs -o size=100k tmpfs {0} || exit 98; "
+                                               "\"$0\" \"$@\"; code=$?; "
+                                               "find {0} -name \".*.tmp*\" -o -name .lock | grep -q . && exit 99; "
+                                               "exit $code' ",
+                                               d));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("write failed (No space left on device)"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -225,7 +235,8 @@ TEST(Faults, SigtermWhileTheFiguresAreDrawnStopsWithoutAReport) {
   fs::remove(d + "/report.md");
   const std::string args = "experiment --preset tiny --quiet --out " + d;
   const pid_t pid = evonav::testing::spawn(args, err);
-  for (int i = 0; i < 20000 && !fs::exists(d + "/figures"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 20000 && !fs::exists(d + "/figures"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ::kill(pid, SIGTERM);
   const int code = wait_exit(pid);
   if (code == 0) GTEST_SKIP() << "the figures were done before the signal";
@@ -247,17 +258,20 @@ TEST(Faults, SigtermWhileTheFiguresAreDrawnStopsWithoutAReport) {
 namespace {
 
 // A small experiment of one case whose runs are long enough to be computing when another run's error is found.
-const std::string kOneCase = "experiment --preset tiny --runs 6 --generations 2+40 --adaptation-runs 0 --no-figures "
-                             "--no-suite --threads 2 --quiet --config ";
+const std::string kOneCase =
+    "experiment --preset tiny --runs 6 --generations 2+40 --adaptation-runs 0 --no-figures "
+    "--no-suite --threads 2 --quiet --config ";
 
 std::string one_case_config(const std::string& d) {
   const auto path = d + "-config.json";
-  io::write_file_atomic(path, R"({"controllers": ["cpnc"], "modes": ["soop-f1"], "run": {"population": 16, "max_steps": 400}})");
+  io::write_file_atomic(
+      path, R"({"controllers": ["cpnc"], "modes": ["soop-f1"], "run": {"population": 16, "max_steps": 400}})");
   return path;
 }
 
 bool marked_complete(const std::string& run) {
-  return fs::exists(run + "/checkpoint.json") && slurp(run + "/checkpoint.json").find("\"complete\":true") != std::string::npos;
+  return fs::exists(run + "/checkpoint.json") &&
+         slurp(run + "/checkpoint.json").find("\"complete\":true") != std::string::npos;
 }
 
 // The files of a run folder (its lock aside).
@@ -334,8 +348,9 @@ TEST(Faults, ARunFolderReplacedByAnotherRunOrALinkIsRefusedNamingBoth) {
   fs::create_directory_symlink("run-02", one);
   r = run_evonav(kTiny + d);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "evonav: " + one + ": is a symbolic link (to run-02), which evonav does not make here; remove it to "
-                                      "compute the run in its own folder\n");
+  EXPECT_EQ(r.err, "evonav: " + one +
+                       ": is a symbolic link (to run-02), which evonav does not make here; remove it to "
+                       "compute the run in its own folder\n");
   // A link where evonav makes a case folder.
   fs::remove(one);
   fs::rename(d + "/run-01.kept", one);
@@ -375,8 +390,8 @@ TEST(Faults, BadExperimentsAndPlansAreRefusedBeforeAnythingIsWritten) {
   const auto config = d + "-config.json";
   const auto refused = [&](const std::string& json, const std::string& expect, const std::string& extra = "") {
     io::write_file_atomic(config, json);
-    const auto r = run_evonav("experiment --preset tiny --no-figures --quiet --threads 2 " + extra + "--config " + config +
-                              " --out " + d);
+    const auto r = run_evonav("experiment --preset tiny --no-figures --quiet --threads 2 " + extra + "--config " +
+                              config + " --out " + d);
     EXPECT_EQ(r.exit_code, 2) << json << ": " << r.err;
     EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d)) << json;
@@ -390,8 +405,8 @@ TEST(Faults, BadExperimentsAndPlansAreRefusedBeforeAnythingIsWritten) {
   // A plan's overrides of the wrong type, beside a training maze.
   const auto plan = d + "-plan.json";
   for (const std::string bad : {"5", "[1]", "\"x\"", "true"}) {
-    io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "variants": [{"label": "v", "override": {"run": )" + bad +
-                                    R"(}, "training_maze": ")" + source("mazes/training.json") + R"("}]})");
+    io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "variants": [{"label": "v", "override": {"run": )" +
+                                    bad + R"(}, "training_maze": ")" + source("mazes/training.json") + R"("}]})");
     const auto r = run_evonav("study --quiet --plan " + plan + " --out " + d);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("variants[0].override: run: expected an object"), std::string::npos) << r.err;
@@ -407,7 +422,8 @@ TEST(Faults, BadExperimentsAndPlansAreRefusedBeforeAnythingIsWritten) {
   ASSERT_EQ(run_evonav("study --quiet --plan " + plan + " --out " + d).exit_code, 0);
   const auto plan_json = slurp(d + "/plan.json");
   io::write_file_atomic(plan, R"({"preset": "tiny", "runs": 1, "adaptation": false,
-    "variants": [{"label": "v", "override": {"controllers": ["ffnc"], "modes": ["soop-f1"], "run": {"population": 10}}}]})");
+    "variants": [{"label": "v",
+                  "override": {"controllers": ["ffnc"], "modes": ["soop-f1"], "run": {"population": 10}}}]})");
   r = run_evonav("study --quiet --plan " + plan + " --out " + d);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("the variant's settings changed"), std::string::npos) << r.err;
@@ -448,7 +464,8 @@ TEST(Faults, NamesWithCommasQuotesAndLineBreaksStayInTheirCsvCells) {
   j["origin"] = {{"run", "r\"1\""}, {"case", "label, with comma\nand a line break"}, {"seed", 1}};
   io::write_file_atomic(genome, j.dump());
   const auto out = d + "/out";
-  const auto r = run_evonav("test --genomes '" + genome + "' --maze " + source("mazes/training.json") + " --steps 20 --out " + out);
+  const auto r = run_evonav("test --genomes '" + genome + "' --maze " + source("mazes/training.json") +
+                            " --steps 20 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto trials = evonav::io::read_csv(out + "/trials.csv");
   ASSERT_EQ(trials.rows(), 4u);  // the training maze's four starts

@@ -86,16 +86,25 @@ TEST(Genome, LoadErrorsNameTheField) {
     std::string expect;
   };
   const std::vector<Case> cases = {
-      {[](json& j) { j["genes"].erase(j["genes"].begin()); j.erase("slope"); }, "g.json: genes: 162 genes, but kind 'cpnc' with 9 neurons needs 163"},
+      {[](json& j) {
+         j["genes"].erase(j["genes"].begin());
+         j.erase("slope");
+       },
+       "g.json: genes: 162 genes, but kind 'cpnc' with 9 neurons needs 163"},
       {[](json& j) { j["genes"][3] = nullptr; }, "g.json: genes[3]: expected a number, got null"},
       {[](json& j) { j["genes"][3] = 1.5; }, "g.json: genes[3]: 1.5 is outside the bounds [0, 1]"},
       {[](json& j) { j["genes"][150] = -2; }, "g.json: genes[150]: -2 is outside the bounds [-1, 1]"},
-      {[](json& j) { j["genes"][162] = 9; j["slope"] = 9; }, "g.json: genes[162]: 9 is outside the bounds [0.5, 5]"},
+      {[](json& j) {
+         j["genes"][162] = 9;
+         j["slope"] = 9;
+       },
+       "g.json: genes[162]: 9 is outside the bounds [0.5, 5]"},
       {[](json& j) { j["kind"] = "som"; }, "g.json: kind: unknown controller kind 'som'"},
       {[](json& j) { j.erase("kind"); }, "g.json: kind: missing field"},
       {[](json& j) { j["genes"] = "many"; }, "g.json: genes: expected an array"},
       {[](json& j) { j["params"]["neurons"] = 0; }, "g.json: params.neurons: 0 is out of range"},
-      {[](json& j) { j["params"]["winner"] = "manhattan"; }, "g.json: params.winner: 'manhattan' is unknown (allowed: euclidean, dot, conscience)"},
+      {[](json& j) { j["params"]["winner"] = "manhattan"; },
+       "g.json: params.winner: 'manhattan' is unknown (allowed: euclidean, dot, conscience)"},
       {[](json& j) { j["params"]["alpha0"] = 2; }, "g.json: params.alpha0: 2 is out of range"},
       {[](json& j) { j["slope"] = 1.0; }, "g.json: slope: 1 differs from the last gene"},
       {[](json& j) { j["objectives"]["f1"] = "high"; }, "g.json: objectives.f1: expected a number"},
@@ -119,9 +128,7 @@ TEST(Genome, NeuronCountChangesTheGeneCount) {
   EXPECT_NO_THROW(evolution::genome_from_json(evolution::to_json(g), "x"));
 }
 
-TEST(Genome, MissingFileIsNamed) {
-  EXPECT_THROW(evolution::load_genome("/nonexistent/g.json"), io::InputError);
-}
+TEST(Genome, MissingFileIsNamed) { EXPECT_THROW(evolution::load_genome("/nonexistent/g.json"), io::InputError); }
 
 TEST(Genome, ClusteringSwitchesAndLearningStepsRoundTrip) {
   auto rng = evolution::stream(2, "t");
@@ -189,7 +196,8 @@ TEST(Genome, EnvironmentRoundTripsAndIsChecked) {
 
 TEST(Genome, FilesOfEarlierVersionsStillLoad) {
   // A committed genome of docs/experiment, written before the clustering switches: the defaults fill in.
-  const auto g = evolution::load_genome(evonav::testing::source("docs/experiment/genomes/cpnc-moop/combined-front-000.json"));
+  const auto g =
+      evolution::load_genome(evonav::testing::source("docs/experiment/genomes/cpnc-moop/combined-front-000.json"));
   EXPECT_EQ(g.kind, "cpnc");
   EXPECT_EQ(g.params.kohonen_init, controllers::KohonenInit::uniform);
   EXPECT_EQ(g.params.normalise, controllers::Normalise::none);

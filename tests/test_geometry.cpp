@@ -6,9 +6,9 @@ using namespace evonav::mazes;
 
 TEST(Geometry, DistanceToSegmentInteriorAndEnds) {
   const Segment s{{0, 0}, {10, 0}};
-  EXPECT_DOUBLE_EQ(distance_to_segment({5, 3}, s), 3.0);   // perpendicular foot inside
-  EXPECT_DOUBLE_EQ(distance_to_segment({-3, 4}, s), 5.0);  // nearest is end a
-  EXPECT_DOUBLE_EQ(distance_to_segment({13, -4}, s), 5.0); // nearest is end b
+  EXPECT_DOUBLE_EQ(distance_to_segment({5, 3}, s), 3.0);    // perpendicular foot inside
+  EXPECT_DOUBLE_EQ(distance_to_segment({-3, 4}, s), 5.0);   // nearest is end a
+  EXPECT_DOUBLE_EQ(distance_to_segment({13, -4}, s), 5.0);  // nearest is end b
   EXPECT_DOUBLE_EQ(distance_to_segment({7, 0}, s), 0.0);
 }
 
@@ -18,10 +18,10 @@ TEST(Geometry, DegenerateSegmentIsAPoint) {
 
 TEST(Geometry, SignedDistanceToBox) {
   const Box b{{0, 0}, {10, 4}};
-  EXPECT_DOUBLE_EQ(signed_distance_to_box({5, 7}, b), 3.0);    // above
-  EXPECT_DOUBLE_EQ(signed_distance_to_box({13, 8}, b), 5.0);   // off the corner (3-4-5)
-  EXPECT_DOUBLE_EQ(signed_distance_to_box({5, 1}, b), -1.0);   // inside, nearest side is the bottom
-  EXPECT_DOUBLE_EQ(signed_distance_to_box({9.5, 2}, b), -0.5); // inside, nearest side is the right
+  EXPECT_DOUBLE_EQ(signed_distance_to_box({5, 7}, b), 3.0);     // above
+  EXPECT_DOUBLE_EQ(signed_distance_to_box({13, 8}, b), 5.0);    // off the corner (3-4-5)
+  EXPECT_DOUBLE_EQ(signed_distance_to_box({5, 1}, b), -1.0);    // inside, nearest side is the bottom
+  EXPECT_DOUBLE_EQ(signed_distance_to_box({9.5, 2}, b), -0.5);  // inside, nearest side is the right
 }
 
 TEST(Geometry, SignedDistanceToCircle) {

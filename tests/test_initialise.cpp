@@ -1,9 +1,9 @@
 // A20 `kohonen_init = sampled`: prototypes are sensor vectors recorded on a random-wheel episode.
 #include "engine/sensors.hpp"
 #include "engine/world.hpp"
-#include "evolution/initialise.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/initialise.hpp"
 #include "evolution/procedure.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

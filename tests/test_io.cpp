@@ -9,14 +9,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
 using namespace evonav;
 using evonav::testing::input_error;
@@ -29,7 +29,8 @@ TEST(Io, JsonFieldsNameFileFieldAndValue) {
   EXPECT_EQ(input_error([&] { f.integer("n", 0, 10); }), "f.json: n: 12 is out of range, allowed [0, 10]");
   EXPECT_EQ(input_error([&] { f.number("x", 0, 1); }), "f.json: x: expected a number, got string");
   EXPECT_EQ(input_error([&] { f.require("y"); }), "f.json: y: missing field");
-  EXPECT_EQ(input_error([&] { f.object("sub").number("k", 0, 1); }), "f.json: sub.k: 1.5 is out of range, allowed [0, 1]");
+  EXPECT_EQ(input_error([&] { f.object("sub").number("k", 0, 1); }),
+            "f.json: sub.k: 1.5 is out of range, allowed [0, 1]");
   EXPECT_EQ(input_error([&] { f.only({"n", "x"}); }), "f.json: sub: unknown field (allowed: n, x)");
 }
 
@@ -41,7 +42,9 @@ TEST(Io, DeepJsonIsRefusedAtTheNestingLimit) {
             "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
   EXPECT_EQ(input_error([&] { io::parse_json("{\"seed\": " + nested(100000) + "}", "d.json"); }),
             "d.json: JSON nested deeper than 512 levels (evonav files need a handful)");
-  EXPECT_EQ(input_error([&] { io::parse_json("{\"a\": 1,, }", "m.json"); }).rfind("m.json: malformed JSON: parse error", 0), 0u);
+  EXPECT_EQ(
+      input_error([&] { io::parse_json("{\"a\": 1,, }", "m.json"); }).rfind("m.json: malformed JSON: parse error", 0),
+      0u);
 }
 
 TEST(Io, MessagesShowAtMost80CharactersOfAValue) {
@@ -72,7 +75,8 @@ TEST(Io, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
             (dir / "missing" / "b.txt").string() + ": cannot write (No such file or directory)");
   EXPECT_EQ(input_error([&] { io::read_text_file((dir / "none").string()); }),
             (dir / "none").string() + ": cannot open file for reading (No such file or directory)");
-  EXPECT_EQ(input_error([&] { io::read_json_file(dir.string()); }), dir.string() + ": is a folder, expected a JSON file");
+  EXPECT_EQ(input_error([&] { io::read_json_file(dir.string()); }),
+            dir.string() + ": is a folder, expected a JSON file");
   fs::remove_all(dir);
 }
 
@@ -114,7 +118,8 @@ TEST(Io, WritesNeverFollowALinkEvonavDidNotMake) {
   // An appended CSV planted as a link: refused, the target untouched.
   fs::create_symlink(outside, dir / "out" / "generations.csv");
   EXPECT_EQ(input_error([&] { io::append_file((dir / "out" / "generations.csv").string(), "row\n"); }),
-            (dir / "out" / "generations.csv").string() + ": is a symbolic link; evonav writes its own files, not through links");
+            (dir / "out" / "generations.csv").string() +
+                ": is a symbolic link; evonav writes its own files, not through links");
   // An atomic write replaces a link at its path by the file and leaves the link's target alone.
   io::write_file_atomic((dir / "out" / "generations.csv").string(), "new\n");
   EXPECT_FALSE(fs::is_symlink(dir / "out" / "generations.csv"));

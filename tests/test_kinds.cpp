@@ -114,8 +114,8 @@ TEST(Kinds, AKindsOwnNamedSwitchTravelsInItsParamsAndStaysOutOfOtherKinds) {
   auto& r = KindRegistry::instance();
   if (r.find("sided") == nullptr) r.add(std::make_unique<SidedKind>());
   const auto& kind = r.get("sided");
-  const auto p = evonav::evolution::params_from_json(nlohmann::json::parse(R"({"extra": {"side": "left"}})"), "p.json",
-                                                     "params");
+  const auto p =
+      evonav::evolution::params_from_json(nlohmann::json::parse(R"({"extra": {"side": "left"}})"), "p.json", "params");
   EXPECT_EQ(p.choices.at("side"), "left");
   EXPECT_NO_THROW(kind.check(p));
   EXPECT_EQ(evonav::evolution::params_to_json(p).at("extra"), nlohmann::json::parse(R"({"side": "left"})"));

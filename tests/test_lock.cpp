@@ -1,23 +1,23 @@
 // Folder locks: a second holder is refused naming the first one's pid, a lock left by a dead process is taken
 // over with a note, and releasing leaves the folder as it was.
-#include "io/lock.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/lock.hpp"
 
 #include "test_util.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <sys/file.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace evonav;
 using evonav::testing::input_error;
@@ -137,9 +137,10 @@ TEST(Lock, TheHoldersPidIsReadAsAPidOnly) {
   }
   char c;
   ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  EXPECT_EQ(input_error([&] { io::FolderLock lock(d); }),
-            d + ": in use by another evonav process (its lock file holds no pid yet); wait for it to end or stop it, then "
-                "run the command again");
+  EXPECT_EQ(
+      input_error([&] { io::FolderLock lock(d); }),
+      d + ": in use by another evonav process (its lock file holds no pid yet); wait for it to end or stop it, then "
+          "run the command again");
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);
   // A live process's pid in a lock it does not hold is not called ended.

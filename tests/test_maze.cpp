@@ -48,8 +48,8 @@ TEST(Maze, TrainingMazeIsSpec9) {
   EXPECT_DOUBLE_EQ(m.starts[0].position.x, 95);
   EXPECT_DOUBLE_EQ(m.starts[0].heading, std::numbers::pi);  // facing left
   EXPECT_DOUBLE_EQ(m.starts[3].position.y, 45);
-  EXPECT_DOUBLE_EQ(m.starts[3].heading, 0.0);               // facing right
-  EXPECT_EQ(m.all_segments().size(), 13u);                  // 4 border walls + 9
+  EXPECT_DOUBLE_EQ(m.starts[3].heading, 0.0);  // facing right
+  EXPECT_EQ(m.all_segments().size(), 13u);     // 4 border walls + 9
 }
 
 TEST(Maze, TestingMazeIsSpec9) {
@@ -97,7 +97,8 @@ TEST_P(MazeRejects, WithFileFieldAndReason) {
   const auto msg = message_of(j);
   EXPECT_NE(msg, "(accepted)");
   EXPECT_NE(msg.find("m.json"), std::string::npos) << msg;
-  for (const auto& s : GetParam().expect) EXPECT_NE(msg.find(s), std::string::npos) << "missing '" << s << "' in: " << msg;
+  for (const auto& s : GetParam().expect)
+    EXPECT_NE(msg.find(s), std::string::npos) << "missing '" << s << "' in: " << msg;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -106,27 +107,82 @@ INSTANTIATE_TEST_SUITE_P(
         BadMaze{"missing_name", [](json& j) { j.erase("name"); }, {"name", "missing field"}},
         BadMaze{"missing_targets", [](json& j) { j.erase("targets"); }, {"targets", "missing"}},
         BadMaze{"size_string", [](json& j) { j["size"] = "big"; }, {"size", "array of 2 numbers"}},
-        BadMaze{"size_negative", [](json& j) { j["size"] = {-1, 60}; }, {"size", "must be in"}},
-        BadMaze{"segment_short", [](json& j) { j["segments"][0] = {1, 2, 3}; }, {"segments[0]", "4 numbers"}},
+        BadMaze{"size_negative",
+                [](json& j) {
+                  j["size"] = {-1, 60};
+                },
+                {"size", "must be in"}},
+        BadMaze{"segment_short",
+                [](json& j) {
+                  j["segments"][0] = {1, 2, 3};
+                },
+                {"segments[0]", "4 numbers"}},
         BadMaze{"segment_string", [](json& j) { j["segments"][0][2] = "x"; }, {"segments[0][2]", "expected a number"}},
-        BadMaze{"segment_outside", [](json& j) { j["segments"][0] = {50, 0, 150, 30}; }, {"segments[0]", "outside the arena"}},
-        BadMaze{"segment_zero", [](json& j) { j["segments"][0] = {50, 5, 50, 5}; }, {"segments[0]", "zero-length"}},
+        BadMaze{"segment_outside",
+                [](json& j) {
+                  j["segments"][0] = {50, 0, 150, 30};
+                },
+                {"segments[0]", "outside the arena"}},
+        BadMaze{"segment_zero",
+                [](json& j) {
+                  j["segments"][0] = {50, 5, 50, 5};
+                },
+                {"segments[0]", "zero-length"}},
         BadMaze{"segment_huge", [](json& j) { j["segments"][0][0] = 1e300; }, {"segments[0]", "outside"}},
-        BadMaze{"box_inverted", [](json& j) { j["boxes"][0] = {80, 10, 70, 20}; }, {"boxes[0]", "xmax > xmin"}},
-        BadMaze{"box_outside", [](json& j) { j["boxes"][0] = {70, 10, 80, 70}; }, {"boxes[0]", "outside"}},
+        BadMaze{"box_inverted",
+                [](json& j) {
+                  j["boxes"][0] = {80, 10, 70, 20};
+                },
+                {"boxes[0]", "xmax > xmin"}},
+        BadMaze{"box_outside",
+                [](json& j) {
+                  j["boxes"][0] = {70, 10, 80, 70};
+                },
+                {"boxes[0]", "outside"}},
         BadMaze{"circle_radius", [](json& j) { j["circles"][0][2] = 0; }, {"circles[0]", "radius"}},
-        BadMaze{"circle_outside", [](json& j) { j["circles"][0] = {2, 40, 5}; }, {"circles[0]", "outside"}},
+        BadMaze{"circle_outside",
+                [](json& j) {
+                  j["circles"][0] = {2, 40, 5};
+                },
+                {"circles[0]", "outside"}},
         BadMaze{"no_targets", [](json& j) { j["targets"] = json::array(); }, {"targets", "at least one"}},
         BadMaze{"no_starts", [](json& j) { j["starts"] = json::array(); }, {"starts", "at least one"}},
-        BadMaze{"target_in_box", [](json& j) { j["targets"][0] = {75, 15}; }, {"targets[0]", "inside"}},
-        BadMaze{"target_in_circle", [](json& j) { j["targets"][0] = {21, 41}; }, {"targets[0]", "inside"}},
-        BadMaze{"target_near_wall", [](json& j) { j["targets"][0] = {52, 20}; }, {"targets[0]", "too close"}},
-        BadMaze{"target_outside", [](json& j) { j["targets"][0] = {120, 20}; }, {"targets[0]", "outside"}},
+        BadMaze{"target_in_box",
+                [](json& j) {
+                  j["targets"][0] = {75, 15};
+                },
+                {"targets[0]", "inside"}},
+        BadMaze{"target_in_circle",
+                [](json& j) {
+                  j["targets"][0] = {21, 41};
+                },
+                {"targets[0]", "inside"}},
+        BadMaze{"target_near_wall",
+                [](json& j) {
+                  j["targets"][0] = {52, 20};
+                },
+                {"targets[0]", "too close"}},
+        BadMaze{"target_outside",
+                [](json& j) {
+                  j["targets"][0] = {120, 20};
+                },
+                {"targets[0]", "outside"}},
         BadMaze{"start_near_border", [](json& j) { j["starts"][0]["x"] = 2.75; }, {"starts[0]", "too close"}},
-        BadMaze{"start_in_box", [](json& j) { j["starts"][0]["x"] = 75; j["starts"][0]["y"] = 15; }, {"starts[0]", "inside"}},
-        BadMaze{"start_missing_heading", [](json& j) { j["starts"][0].erase("heading_deg"); }, {"starts[0].heading_deg", "missing"}},
-        BadMaze{"start_heading_type", [](json& j) { j["starts"][0]["heading_deg"] = "left"; }, {"heading_deg", "expected a number"}},
-        BadMaze{"start_heading_range", [](json& j) { j["starts"][0]["heading_deg"] = 1000; }, {"heading_deg", "out of range"}},
+        BadMaze{"start_in_box",
+                [](json& j) {
+                  j["starts"][0]["x"] = 75;
+                  j["starts"][0]["y"] = 15;
+                },
+                {"starts[0]", "inside"}},
+        BadMaze{"start_missing_heading",
+                [](json& j) { j["starts"][0].erase("heading_deg"); },
+                {"starts[0].heading_deg", "missing"}},
+        BadMaze{"start_heading_type",
+                [](json& j) { j["starts"][0]["heading_deg"] = "left"; },
+                {"heading_deg", "expected a number"}},
+        BadMaze{"start_heading_range",
+                [](json& j) { j["starts"][0]["heading_deg"] = 1000; },
+                {"heading_deg", "out of range"}},
         BadMaze{"unknown_field", [](json& j) { j["segmnts"] = json::array(); }, {"segmnts", "unknown field"}},
         BadMaze{"root_array", [](json& j) { j = json::array(); }, {"expected an object"}}),
     [](const auto& info) { return std::string(info.param.name); });

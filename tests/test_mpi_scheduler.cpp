@@ -3,9 +3,9 @@
 // OpenMPI and libevonav_mpi.so are there, as the set-up script makes sure): a job of 3 processes writes the same
 // experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of
 // another build is refused.
-#include "evolution/study/mpi_scheduler.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/experiment.hpp"
+#include "evolution/study/mpi_scheduler.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
 
@@ -14,6 +14,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <sched.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <chrono>
 #include <csignal>
 #include <deque>
@@ -21,10 +24,7 @@
 #include <fstream>
 #include <mutex>
 #include <regex>
-#include <sched.h>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 using namespace evonav;
 using evonav::testing::run_evonav;
@@ -159,7 +159,8 @@ pid_t rank_pid(const std::string& marker, int rank) {
 }  // namespace
 
 TEST(Cluster, FoldersPackAndUnpack) {
-  const std::map<std::string, std::string> files = {{"a.csv", "x,y\n1,2\n"}, {"empty", ""}, {"bytes", std::string("\0\n7\n", 4)}};
+  const std::map<std::string, std::string> files = {
+      {"a.csv", "x,y\n1,2\n"}, {"empty", ""}, {"bytes", std::string("\0\n7\n", 4)}};
   EXPECT_EQ(study::unpack_files(study::pack_files(files)), files);
   EXPECT_THROW(study::unpack_files("a.csv\n99\nshort"), io::InputError);
   EXPECT_THROW(study::unpack_files("a.csv\nx\n"), io::InputError);
@@ -279,8 +280,9 @@ TEST(Cluster, ARankOfAnotherBuildIsRefused) {
     study::greet_workers(t0, "build A");
     ADD_FAILURE() << "the other build was accepted";
   } catch (const io::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "rank 1 runs another evonav build (build B) than rank 0 (build A); byte-identical "
-                                     "results need the same binary and maths library on every node");
+    EXPECT_EQ(std::string(e.what()),
+              "rank 1 runs another evonav build (build B) than rank 0 (build A); byte-identical "
+              "results need the same binary and maths library on every node");
   }
   worker.join();
 }
@@ -358,9 +360,11 @@ TEST(ClusterMpi, AKilledWorkerEndsTheJobAndTheNextLaunchCompletes) {
   const auto d = fresh("killed"), err = d + ".err";
   const pid_t job = spawn_mpirun(3, kJob + d, err);
   pid_t worker = 0;
-  for (int i = 0; i < 30000 && (worker = rank_pid(d, 1)) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 30000 && (worker = rank_pid(d, 1)) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_NE(worker, 0);
-  for (int i = 0; i < 30000 && !fs::exists(d + "/runs.csv"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int i = 0; i < 30000 && !fs::exists(d + "/runs.csv"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(worker, SIGKILL);
   const int code = wait_exit(job);
@@ -382,8 +386,9 @@ TEST(ClusterMpi, ARankRunningAnotherBinaryIsRefused) {
   fs::permissions(other, fs::perms::owner_all);
   // The copy finds the MPI library through the environment (it is not in the build tree).
   const auto library = fs::path(EVONAV_BINARY).parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so";
-  const std::string cmd = fmt::format("EVONAV_MPI_LIBRARY={} {} -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out : -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out",
-                                      library.string(), kMpirun, EVONAV_BINARY, kJob, d, other, kJob, d);
+  const std::string cmd = fmt::format(
+      "EVONAV_MPI_LIBRARY={} {} -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out : -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out",
+      library.string(), kMpirun, EVONAV_BINARY, kJob, d, other, kJob, d);
   const int status = std::system((cmd + " 2>" + d + "/err.txt").c_str());
   EXPECT_NE(status, 0);
   const std::string err = slurp(d + "/err.txt");
@@ -398,10 +403,13 @@ TEST(ClusterMpi, WithoutItsMpiLibraryEvonavSaysSoUnderMpirun) {
   const auto d = fresh("nompi");
   fs::create_directories(d);
   fs::copy_file(EVONAV_BINARY, d + "/evonav");
-  const int status = std::system(fmt::format("{} -np 2 {}/evonav {}{}/out 2>{}/err.txt", kMpirun, d, kJob, d, d).c_str());
+  const int status =
+      std::system(fmt::format("{} -np 2 {}/evonav {}{}/out 2>{}/err.txt", kMpirun, d, kJob, d, d).c_str());
   EXPECT_NE(status, 0);
   const std::string err = slurp(d + "/err.txt");
-  EXPECT_NE(err.find("evonav: started by mpirun with 2 processes, but this evonav was built without MPI"), std::string::npos) << err;
+  EXPECT_NE(err.find("evonav: started by mpirun with 2 processes, but this evonav was built without MPI"),
+            std::string::npos)
+      << err;
   EXPECT_FALSE(fs::exists(d + "/out"));
   // Without mpirun the same binary runs as ever.
   EXPECT_EQ(std::system(fmt::format("{}/evonav --version >/dev/null", d).c_str()), 0);
@@ -412,5 +420,6 @@ TEST(ClusterMpi, OtherCommandsRunWithoutMpirunOnly) {
   if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
   const auto r = run_evonav("sense --maze " + evonav::testing::source("mazes/testing.json") + " --start 0", mpirun(2));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("under mpirun only 'experiment', 'study' and 'test' spread their work"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("under mpirun only 'experiment', 'study' and 'test' spread their work"), std::string::npos)
+      << r.err;
 }

@@ -136,8 +136,8 @@ TEST(Nsga2, HypervolumeOnHandMadeFronts) {
   // sorted by f1 desc: (3,1) adds 3*1, (2,2) adds 2*1, (1,3) adds 1*1 -> 6.
   EXPECT_DOUBLE_EQ(hypervolume_max2d({{1, 3}, {2, 2}, {3, 1}}), 6.0);
   EXPECT_DOUBLE_EQ(hypervolume_max2d({{2, 2}}), 4.0);
-  EXPECT_DOUBLE_EQ(hypervolume_max2d({{2, 2}, {1, 1}}), 4.0);         // dominated point adds nothing
-  EXPECT_DOUBLE_EQ(hypervolume_max2d({{2, 2}, {-1, 5}, {3, 0}}), 4.0); // outside the reference box
+  EXPECT_DOUBLE_EQ(hypervolume_max2d({{2, 2}, {1, 1}}), 4.0);           // dominated point adds nothing
+  EXPECT_DOUBLE_EQ(hypervolume_max2d({{2, 2}, {-1, 5}, {3, 0}}), 4.0);  // outside the reference box
   EXPECT_DOUBLE_EQ(hypervolume_max2d({}), 0.0);
   EXPECT_DOUBLE_EQ(hypervolume_max2d({{0.5, 2.0}, {1.0, 1.0}}), 1.5);
   // Minimisation, reference (1.1, 1.1): two 1.1 x 0.1 strips overlapping in a 0.1 x 0.1 corner.
@@ -156,7 +156,7 @@ Problem zdt(int which) {
     for (std::size_t i = 1; i < x.size(); ++i) s += x[i];
     const double g = 1 + 9 * s / (x.size() - 1);
     const double r = x[0] / g;
-    const double h = which == 1 ? 1 - std::sqrt(r)
+    const double h = which == 1   ? 1 - std::sqrt(r)
                      : which == 2 ? 1 - r * r
                                   : 1 - std::sqrt(r) - r * std::sin(10 * std::numbers::pi * x[0]);
     f = {x[0], g * h};
@@ -169,7 +169,7 @@ double true_hv(int which) {
   std::vector<std::pair<double, double>> pts;
   for (int i = 0; i <= 200000; ++i) {
     const double f1 = i / 200000.0;
-    const double f2 = which == 1 ? 1 - std::sqrt(f1)
+    const double f2 = which == 1   ? 1 - std::sqrt(f1)
                       : which == 2 ? 1 - f1 * f1
                                    : 1 - std::sqrt(f1) - f1 * std::sin(10 * std::numbers::pi * f1);
     pts.push_back({f1, f2});

@@ -161,8 +161,8 @@ TEST(Objectives, AThreeObjectiveRunEvolvesResumesAndTests) {
   }
   // The CSVs name the third objective in their headers; every row has its value.
   const auto gens = io::read_csv(whole + "/generations.csv");
-  EXPECT_EQ(gens.header(), (std::vector<std::string>{"generation", "individual", "group", "f1", "f2", "travel",
-                                                      "rank", "survived"}));
+  EXPECT_EQ(gens.header(),
+            (std::vector<std::string>{"generation", "individual", "group", "f1", "f2", "travel", "rank", "survived"}));
   const auto summary = io::read_csv(whole + "/summary.csv");
   ASSERT_GE(summary.header().size(), 2u);
   EXPECT_EQ(summary.header()[summary.header().size() - 2], "best_travel");

@@ -31,7 +31,13 @@ void expect_remainder(double a) {
 
 TEST(Pose, WrapAngleIsTheRemainderAtTheEdges) {
   const double pi = std::numbers::pi, inf = std::numeric_limits<double>::infinity();
-  std::vector<double> edges = {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e300, -1e300,
+  std::vector<double> edges = {0.0,
+                               -0.0,
+                               inf,
+                               -inf,
+                               std::numeric_limits<double>::quiet_NaN(),
+                               1e300,
+                               -1e300,
                                std::numeric_limits<double>::denorm_min()};
   for (const double e : {pi, 2 * pi, 3 * pi, 1.5 * 2 * pi, 0.5 * pi}) {
     for (const double s : {1.0, -1.0}) {
@@ -41,7 +47,7 @@ TEST(Pose, WrapAngleIsTheRemainderAtTheEdges) {
     }
   }
   for (const double a : edges) expect_remainder(a);
-  EXPECT_EQ(wrap_angle(pi), pi);    // a tie: the quotient 0.5 rounds to the even 0
+  EXPECT_EQ(wrap_angle(pi), pi);  // a tie: the quotient 0.5 rounds to the even 0
   EXPECT_EQ(wrap_angle(-pi), -pi);
 }
 

@@ -11,8 +11,8 @@
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
 #include <map>
 #include <set>
@@ -243,7 +243,8 @@ std::string run_bytes(const EvolutionConfig& c, int threads) {
   std::string log;
   while (!e.done()) {
     const auto rec = e.step();
-    for (const auto& r : rec.rows) log += fmt::format("{} {} {} {:a} {:a} {}\n", rec.summary.generation, r.id, r.start, r.f1, r.f2, r.rank);
+    for (const auto& r : rec.rows)
+      log += fmt::format("{} {} {} {:a} {:a} {}\n", rec.summary.generation, r.id, r.start, r.f1, r.f2, r.rank);
   }
   return log + to_json(e.state()).dump();
 }

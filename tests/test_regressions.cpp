@@ -39,7 +39,8 @@ void load_maze(const std::string& p) { mazes::load_maze(p); }
 void load_genome(const std::string& p) { evolution::load_genome(p); }
 void load_config(const std::string& p) {
   auto j = io::read_json_file(p);
-  if (j.is_object() && !j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = evonav::testing::source("mazes/training.json");
+  if (j.is_object() && !j.contains("maze") && !j.contains("maze_file"))
+    j["maze_file"] = evonav::testing::source("mazes/training.json");
   evolution::config_from_json(j, p);
 }
 
@@ -65,12 +66,17 @@ TEST(Regressions, KeptInputsAreAcceptedOrCleanlyRejected) {
 
 TEST(Regressions, FuzzCorpusIsValid) {
   // The seeds of the fuzzers are valid files: they load without error.
-  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/maze"))) EXPECT_NO_THROW(load_maze(e.path().string()));
-  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/genome"))) EXPECT_NO_THROW(load_genome(e.path().string()));
-  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/checkpoint"))) EXPECT_NO_THROW(load_checkpoint(e.path().string()));
-  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/csv"))) EXPECT_NO_THROW(load_csv(e.path().string()));
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/maze")))
+    EXPECT_NO_THROW(load_maze(e.path().string()));
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/genome")))
+    EXPECT_NO_THROW(load_genome(e.path().string()));
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/checkpoint")))
+    EXPECT_NO_THROW(load_checkpoint(e.path().string()));
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/csv")))
+    EXPECT_NO_THROW(load_csv(e.path().string()));
   const auto cwd = fs::current_path();
   fs::current_path(EVONAV_SOURCE_DIR);  // config corpus names mazes relative to the repo root
-  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/config"))) EXPECT_NO_THROW(load_config(e.path().string())) << e.path();
+  for (const auto& e : fs::directory_iterator(evonav::testing::source("tools/fuzz/corpus/config")))
+    EXPECT_NO_THROW(load_config(e.path().string())) << e.path();
   fs::current_path(cwd);
 }

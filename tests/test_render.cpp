@@ -47,7 +47,6 @@ engine::EpisodeResult straight(int steps, engine::EndReason end, double y = 30.0
 
 std::string out(const std::string& name) { return ::testing::TempDir() + "evonav_render_" + name + ".png"; }
 
-
 int brightness(const render::Image& img, std::array<int, 2> px) {
   const auto* p = img.at(px[0], px[1]);
   return (p[0] + p[1] + p[2]) / 3;

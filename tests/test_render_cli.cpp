@@ -56,11 +56,13 @@ TEST(RenderCli, BadInputExits2AndLeavesNoPng) {
   const std::string maze = source("mazes/training.json");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"render --maze " + maze + " --genome /nonexistent/g.json --out " + out, "/nonexistent/g.json: cannot open"},
-      {"render --maze /nonexistent/m.json --genome " + genome("cpnc") + " --out " + out, "/nonexistent/m.json: cannot open"},
+      {"render --maze /nonexistent/m.json --genome " + genome("cpnc") + " --out " + out,
+       "/nonexistent/m.json: cannot open"},
       {"render --maze " + maze + " --genome " + genome("ffnc") + " --colour class --out " + out, "has no classes"},
       {"render --maze " + maze + " --genome " + genome("cpnc") + " --colour rainbow --out " + out, "--colour rainbow"},
       {"render --maze " + maze + " --genome " + genome("cpnc") + " --scale 0 --out " + out, "--scale 0"},
-      {"render --maze " + maze + " --genome " + genome("cpnc") + " --label A --label B --out " + out, "--label given 2 times"},
+      {"render --maze " + maze + " --genome " + genome("cpnc") + " --label A --label B --out " + out,
+       "--label given 2 times"},
       {"render --maze " + maze + " --genome " + genome("cpnc") + " --out /nonexistent/dir/x.png", "cannot write"},
       {"maze render /nonexistent/m.json --out " + out, "cannot open"},
   };

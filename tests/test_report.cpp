@@ -35,8 +35,9 @@ ExperimentResults results() {
 TEST(Report, Table1RowsShowMedianAndQuartilesBesideThePaper) {
   const auto md = report_markdown(experiment_preset("tiny"), results(), {});
   // Medians and R type-7 quartiles by hand: CPNC 2 [1.5, 2.5], FFNC 0.5 [0.5, 1].
-  EXPECT_NE(md.find("| S-measure, MOOP | 2.000 [1.500, 2.500] | 1.55 [0.95, 1.7] | 0.500 [0.500, 1.000] | 1.3 [0.85, 1.4] |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| S-measure, MOOP | 2.000 [1.500, 2.500] | 1.55 [0.95, 1.7] | 0.500 [0.500, 1.000] | 1.3 [0.85, 1.4] |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| cpnc-moop | 4 (combined front) | 1 | 140.000 |"), std::string::npos) << md;
   EXPECT_NE(md.find("- cpnc-moop run 3 (front): 140 steps, path 210.5 cm"), std::string::npos) << md;

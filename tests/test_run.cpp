@@ -1,6 +1,6 @@
 // Run folders: the files of DESIGN.md, stop and resume to byte-identical files, refusing to overwrite.
-#include "evolution/evaluate.hpp"
 #include "evolution/config_file.hpp"
+#include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "io/files.hpp"
@@ -12,8 +12,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -48,10 +48,9 @@ std::string fresh_dir(const std::string& name) {
   return d;
 }
 
-
-const std::vector<std::string> kFiles = {"config.json",  "generations.csv", "summary.csv", "population.json",
-                                         "front.json",   "best_f1.json",    "best_f2.json", "checkpoint.json",
-                                         "manifest.json"};
+const std::vector<std::string> kFiles = {"config.json",     "generations.csv", "summary.csv",
+                                         "population.json", "front.json",      "best_f1.json",
+                                         "best_f2.json",    "checkpoint.json", "manifest.json"};
 
 void expect_same_files(const std::string& a, const std::string& b) {
   for (const auto& f : kFiles) {
@@ -84,18 +83,19 @@ TEST(Run, WritesTheRunFolder) {
 
 TEST(Run, SavedBestGenomesReplayTheirRecordedObjectives) {
   for (const bool lamarckian : {true, false}) {
-  auto c = small();
-  c.params.lamarckian = lamarckian;
-  const auto d = fresh_dir(lamarckian ? "replay_lam" : "replay_bald");
-  ASSERT_TRUE(start_run(d, c));
-  for (const char* f : {"best_f1.json", "best_f2.json"}) {
-    const auto g = load_genome((fs::path(d) / f).string());
-    engine::EpisodeOptions o;
-    o.max_steps = small().episode.max_steps;
-    const auto r = run_genome(g, small().maze, {}, start_pose(small().maze, g.origin->start), o, scored_after_learning(g));
-    EXPECT_EQ(r.f1, g.objectives->f1) << f;
-    EXPECT_EQ(r.f2, g.objectives->f2) << f;
-  }
+    auto c = small();
+    c.params.lamarckian = lamarckian;
+    const auto d = fresh_dir(lamarckian ? "replay_lam" : "replay_bald");
+    ASSERT_TRUE(start_run(d, c));
+    for (const char* f : {"best_f1.json", "best_f2.json"}) {
+      const auto g = load_genome((fs::path(d) / f).string());
+      engine::EpisodeOptions o;
+      o.max_steps = small().episode.max_steps;
+      const auto r =
+          run_genome(g, small().maze, {}, start_pose(small().maze, g.origin->start), o, scored_after_learning(g));
+      EXPECT_EQ(r.f1, g.objectives->f1) << f;
+      EXPECT_EQ(r.f2, g.objectives->f2) << f;
+    }
   }
 }
 
@@ -259,7 +259,8 @@ TEST(Run, AnEditedCheckpointIsRefusedNamingItsField) {
   cp["generation"] = -5;
   EXPECT_EQ(resume_error(cp), path + ": generation: -5 is out of range, allowed [0, 2147483647]");
   cp["generation"] = 1000;
-  EXPECT_EQ(resume_error(cp), path + ": generation: 1000 is outside 1..7 (the run has 8 generations and is not complete)");
+  EXPECT_EQ(resume_error(cp),
+            path + ": generation: 1000 is outside 1..7 (the run has 8 generations and is not complete)");
   cp = good;
   cp.erase("files");
   EXPECT_EQ(resume_error(cp), path + ": files: missing field");
@@ -283,19 +284,22 @@ TEST(Run, ChangedRowsBeforeTheCheckpointAreNoticed) {
   const auto d = stopped_run("garbled_prefix");
   const auto summary = d + "/summary.csv";
   std::string text = slurp(summary);
-  const auto at = text.find('\n') + 3;  // inside the first data row
+  const auto at = text.find('\n') + 3;     // inside the first data row
   text[at] = text[at] == '7' ? '8' : '7';  // same length, other digit
   io::write_file_atomic(summary, text);
   EXPECT_EQ(input_error([&] { resume_run(d); }),
-            summary + ": does not match its checkpoint (the rows the checkpoint covers were changed); remove the run "
-                      "folder to recompute it");
+            summary +
+                ": does not match its checkpoint (the rows the checkpoint covers were changed); remove the run "
+                "folder to recompute it");
   const auto d2 = stopped_run("short_csv");
   const auto gens = d2 + "/generations.csv";
   const auto size = fs::file_size(gens);
   fs::resize_file(gens, size - 10);
-  EXPECT_EQ(input_error([&] { resume_run(d2); }),
-            fmt::format("{}: shorter than its checkpoint says (size {}, expected at least {}); remove the run folder to "
-                        "recompute it", gens, size - 10, size));
+  EXPECT_EQ(
+      input_error([&] { resume_run(d2); }),
+      fmt::format("{}: shorter than its checkpoint says (size {}, expected at least {}); remove the run folder to "
+                  "recompute it",
+                  gens, size - 10, size));
 }
 
 TEST(Run, AFinishedRunIsCheckedAgainstItsManifest) {
@@ -306,13 +310,16 @@ TEST(Run, AFinishedRunIsCheckedAgainstItsManifest) {
   io::write_file_atomic(summary, good.substr(0, good.size() - 60));
   EXPECT_EQ(input_error([&] { resume_run(d); }),
             fmt::format("{}: does not match the run's manifest (size {}, expected {}); remove the run folder to "
-                        "recompute it", summary, good.size() - 60, good.size()));
+                        "recompute it",
+                        summary, good.size() - 60, good.size()));
   std::string garbled = good;
   garbled[garbled.size() / 2] = garbled[garbled.size() / 2] == '1' ? '2' : '1';
   io::write_file_atomic(summary, garbled);
-  EXPECT_EQ(input_error([&] { resume_run(d); }),
-            fmt::format("{}: does not match the run's manifest (size {} as expected, but other content); remove the run "
-                        "folder to recompute it", summary, good.size()));
+  EXPECT_EQ(
+      input_error([&] { resume_run(d); }),
+      fmt::format("{}: does not match the run's manifest (size {} as expected, but other content); remove the run "
+                  "folder to recompute it",
+                  summary, good.size()));
   io::write_file_atomic(summary, good);
   fs::remove(d + "/front.json");
   EXPECT_EQ(input_error([&] { resume_run(d); }),
@@ -324,7 +331,8 @@ TEST(Run, AFolderHeldByAnotherProcessIsRefused) {
   const io::FolderLock other(d);  // as another evonav would hold it
   EXPECT_EQ(input_error([&] { resume_run(d); }),
             fmt::format("{}: in use by another evonav process (pid {}); wait for it to end or stop it, then run the "
-                        "command again", d, ::getpid()));
+                        "command again",
+                        d, ::getpid()));
 }
 
 TEST(Run, ALockLeftByAKilledProcessIsTakenOverWithANote) {
@@ -350,9 +358,10 @@ TEST(Run, AFinishedRunOfAnEarlierVersionIsCheckedForItsFilesAndRows) {
   const auto summary = d + "/summary.csv";
   const std::string good = slurp(summary);
   io::write_file_atomic(summary, good.substr(0, good.rfind('\n', good.size() - 2) + 1));  // the last row cut off
-  EXPECT_EQ(input_error([&] { resume_run(d); }),
-            summary + ": does not match the run's final checkpoint (size " + std::to_string(good.rfind('\n', good.size() - 2) + 1) +
-                ", expected " + std::to_string(good.size()) + "); remove the run folder to recompute it");
+  EXPECT_EQ(input_error([&] { resume_run(d); }), summary + ": does not match the run's final checkpoint (size " +
+                                                     std::to_string(good.rfind('\n', good.size() - 2) + 1) +
+                                                     ", expected " + std::to_string(good.size()) +
+                                                     "); remove the run folder to recompute it");
 }
 
 TEST(Run, ARemovedManifestDoesNotSwitchVerificationOff) {
@@ -366,17 +375,19 @@ TEST(Run, ARemovedManifestDoesNotSwitchVerificationOff) {
   text[text.size() - 3] = text[text.size() - 3] == '1' ? '2' : '1';  // same size, other content
   io::write_file_atomic(summary, text);
   EXPECT_EQ(input_error([&] { resume_run(d); }),
-            summary + ": does not match the run's final checkpoint (size " + std::to_string(text.size()) + ", expected " +
-                std::to_string(text.size()) + ", and its recorded SHA-256); remove the run folder to recompute it");
+            summary + ": does not match the run's final checkpoint (size " + std::to_string(text.size()) +
+                ", expected " + std::to_string(text.size()) +
+                ", and its recorded SHA-256); remove the run folder to recompute it");
 }
 
 TEST(Run, ARemovedManifestOfAnIntactRunIsNamed) {
   const auto d = fresh_dir("manifest_removed_intact");
   ASSERT_TRUE(start_run(d, small()));
   fs::remove(d + "/manifest.json");
-  EXPECT_EQ(input_error([&] { resume_run(d); }),
-            d + "/manifest.json: missing, but the run's checkpoint is of a version that writes one; remove the run folder "
-                "to recompute it");
+  EXPECT_EQ(
+      input_error([&] { resume_run(d); }),
+      d + "/manifest.json: missing, but the run's checkpoint is of a version that writes one; remove the run folder "
+          "to recompute it");
 }
 
 TEST(Run, ACompleteFlagOrCheckpointOfTheWrongTypeIsNamed) {

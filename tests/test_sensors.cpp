@@ -1,8 +1,8 @@
 // Sensors against hand geometry (SPEC 3).
-#include "io/lanes.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
+#include "io/lanes.hpp"
 
 #include "test_util.hpp"
 
@@ -105,8 +105,8 @@ TEST(Sensors, TargetInsideConeAndRange) {
     double dist, deg, expect;
   };
   const std::vector<Case> cases = {
-      {50, 0, 0.5},   {50, 14.9, 0.5},  {50, -14.9, 0.5}, {50, 15.2, 0.0}, {50, -15.2, 0.0},
-      {99.9, 5, 1 - 0.999}, {100.1, 5, 0.0}, {20, 180, 0.0}, {10, 90, 0.0},
+      {50, 0, 0.5},         {50, 14.9, 0.5}, {50, -14.9, 0.5}, {50, 15.2, 0.0}, {50, -15.2, 0.0},
+      {99.9, 5, 1 - 0.999}, {100.1, 5, 0.0}, {20, 180, 0.0},   {10, 90, 0.0},
   };
   for (const auto& c : cases) {
     const auto maze = arena(400, 400, {}, {at(c.dist, c.deg)});
@@ -354,7 +354,7 @@ TEST(Sensors, SenseAtReadsWithTheConsumedTargetsGone) {
   const double rx = 40 + 2.75 * std::cos(13 * kDeg), ry = 30 + 2.75 * std::sin(13 * kDeg);
   EXPECT_NEAR(both[8 + 2], 1.0 - std::hypot(80 - rx, 30 - ry) / 100.0, 1e-12);
   EXPECT_NEAR(far[8 + 2], 1.0 - std::hypot(90 - rx, 30 - ry) / 100.0, 1e-12);
-  EXPECT_THROW(engine::sense_at(m, robot, p, {2}), std::invalid_argument);     // no target 2
-  EXPECT_THROW(engine::sense_at(m, robot, p, {0, 1}), std::invalid_argument);  // every target consumed
+  EXPECT_THROW(engine::sense_at(m, robot, p, {2}), std::invalid_argument);          // no target 2
+  EXPECT_THROW(engine::sense_at(m, robot, p, {0, 1}), std::invalid_argument);       // every target consumed
   EXPECT_THROW(engine::sense_at(m, robot, {1, 30, 0}, {}), std::invalid_argument);  // against the border
 }

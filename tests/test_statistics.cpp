@@ -10,8 +10,8 @@ using namespace evonav::study;
 TEST(Statistics, QuantilesInterpolateLinearly) {
   const std::vector<double> v = {7, 1, 3, 5};  // sorted 1 3 5 7
   EXPECT_DOUBLE_EQ(median(v), 4.0);
-  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 2.5);   // h = 0.75: 1 + 0.75 * 2
-  EXPECT_DOUBLE_EQ(quantile(v, 0.75), 5.5);   // h = 2.25: 5 + 0.25 * 2
+  EXPECT_DOUBLE_EQ(quantile(v, 0.25), 2.5);  // h = 0.75: 1 + 0.75 * 2
+  EXPECT_DOUBLE_EQ(quantile(v, 0.75), 5.5);  // h = 2.25: 5 + 0.25 * 2
   EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(quantile(v, 1.0), 7.0);
   EXPECT_DOUBLE_EQ(median({2, 9, 4}), 4.0);

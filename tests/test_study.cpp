@@ -35,7 +35,8 @@ study::ExperimentConfig tiny_base(const std::string& preset) {
 
 json tiny_plan() {
   return json::parse(R"({"name": "t", "preset": "tiny", "runs": 2, "seed": 3,
-    "variants": [{"label": "literal"}, {"label": "ring", "override": {"run": {"params": {"neighbourhood": "ring"}}}}]})");
+    "variants": [{"label": "literal"},
+                 {"label": "ring", "override": {"run": {"params": {"neighbourhood": "ring"}}}}]})");
 }
 
 std::string plan_error(const json& j) {

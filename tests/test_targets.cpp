@@ -16,12 +16,12 @@ TEST(Targets, TouchWithinRadiusConsumes) {
 
 TEST(Targets, TouchBoundaryIsInclusive) {
   engine::TargetField t({{10, 0}, {20, 0}}, 2.5);
-  EXPECT_EQ(t.update({7.0, 0}), 0);   // 3.0 away
-  EXPECT_EQ(t.update({7.5, 0}), 1);   // exactly 2.5 away (A5: at most R)
+  EXPECT_EQ(t.update({7.0, 0}), 0);  // 3.0 away
+  EXPECT_EQ(t.update({7.5, 0}), 1);  // exactly 2.5 away (A5: at most R)
   EXPECT_EQ(t.touched(), std::vector<int>{0});
   EXPECT_FALSE(t.present(0));
   EXPECT_TRUE(t.present(1));
-  EXPECT_EQ(t.update({7.5, 0}), 0);   // consumed: not touched again
+  EXPECT_EQ(t.update({7.5, 0}), 0);                      // consumed: not touched again
   EXPECT_DOUBLE_EQ(t.nearest_distance({7.5, 0}), 12.5);  // only target 1 remains
 }
 
@@ -30,7 +30,7 @@ TEST(Targets, AllConsumedReappearAndRearmOnlyAfterLeaving) {
   EXPECT_EQ(t.update({10, 1}), 1);
   EXPECT_TRUE(t.reappeared());
   EXPECT_TRUE(t.present(0));
-  EXPECT_EQ(t.update({10, 1}), 0);    // A6: still within R since the reappearance
+  EXPECT_EQ(t.update({10, 1}), 0);  // A6: still within R since the reappearance
   EXPECT_EQ(t.update({10, 2.7}), 0);
   EXPECT_FALSE(t.reappeared());
   EXPECT_EQ(t.update({10, 2.8}), 0);  // leaves: re-armed
@@ -40,9 +40,9 @@ TEST(Targets, AllConsumedReappearAndRearmOnlyAfterLeaving) {
 TEST(Targets, ReappearedFarTargetsAreArmed) {
   engine::TargetField t({{10, 0}, {50, 0}}, 2.75);
   EXPECT_EQ(t.update({10, 0}), 1);
-  EXPECT_EQ(t.update({50, 0}), 1);    // last one: all reappear
+  EXPECT_EQ(t.update({50, 0}), 1);  // last one: all reappear
   EXPECT_TRUE(t.reappeared());
-  EXPECT_EQ(t.update({10, 0}), 1);    // target 0 was far at reappearance: armed
+  EXPECT_EQ(t.update({10, 0}), 1);  // target 0 was far at reappearance: armed
 }
 
 TEST(Targets, ConsumeRejectsEmptyingTheField) {

@@ -7,8 +7,8 @@
 
 #include "test_util.hpp"
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -41,8 +41,8 @@ double forward_step_cm(const engine::RobotSpec& r) {
 
 mazes::Maze corridor(bool wall) {
   // 100 x 40, start (10, 20) facing +x, target (50, 20); optionally a wall across at x = 30.
-  auto m = evonav::testing::arena(100, 40, wall ? std::vector<mazes::Segment>{{{30, 0}, {30, 40}}} : std::vector<mazes::Segment>{},
-                                  {{50, 20}});
+  auto m = evonav::testing::arena(
+      100, 40, wall ? std::vector<mazes::Segment>{{{30, 0}, {30, 40}}} : std::vector<mazes::Segment>{}, {{50, 20}});
   m.name = wall ? "blocked" : "open";
   m.starts = {{{10, 20}, 0.0}};
   return m;
@@ -72,7 +72,8 @@ TEST(Trials, ConstantControllerCollidesWithAWallAcrossItsWay) {
   const engine::RobotSpec robot;
   // The body (radius R) meets the wall at x = 30 on the first step n with 10 + n d + R > 30.
   const int expected = static_cast<int>(std::floor((30.0 - robot.radius - 10.0) / forward_step_cm(robot))) + 1;
-  const auto trials = study::run_trials({{"g.json", constant_forward()}}, {{"blocked.json", corridor(true), {}, {}}}, {});
+  const auto trials =
+      study::run_trials({{"g.json", constant_forward()}}, {{"blocked.json", corridor(true), {}, {}}}, {});
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_EQ(trials[0].episode.end, engine::EndReason::collision);
   EXPECT_EQ(trials[0].episode.steps, expected);
@@ -114,15 +115,17 @@ TEST(Trials, CommandWritesOneRowPerTrialAndTheReachSummary) {
   evolution::save_genome(d + "/fwd.json", constant_forward());
   io::write_file_atomic(d + "/open.json", mazes::to_json(corridor(false)).dump());
   io::write_file_atomic(d + "/blocked.json", mazes::to_json(corridor(true)).dump());
-  const auto r = run_evonav(fmt::format("test --genomes {0}/fwd.json --maze {0}/open.json --maze {0}/blocked.json "
-                                        "--threads 2 --out {0}/out",
-                                        d));
+  const auto r =
+      run_evonav(fmt::format("test --genomes {0}/fwd.json --maze {0}/open.json --maze {0}/blocked.json "
+                             "--threads 2 --out {0}/out",
+                             d));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto trials = slurp(d + "/out/trials.csv");
   EXPECT_EQ(trials.substr(0, trials.find('\n')),
             "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length");
   EXPECT_NE(trials.find(fmt::format("{0}/fwd.json,ffnc,ffnc-hand,hand/run-01,7,{0}/open.json,\"0\",reached,", d)),
-            std::string::npos) << trials;
+            std::string::npos)
+      << trials;
   EXPECT_NE(trials.find(fmt::format("{0}/blocked.json,\"0\",collision,", d)), std::string::npos) << trials;
   const auto summary = slurp(d + "/out/summary.csv");
   EXPECT_NE(summary.find(fmt::format("ffnc-hand,{}/open.json,1,1,1,", d)), std::string::npos) << summary;
@@ -130,9 +133,15 @@ TEST(Trials, CommandWritesOneRowPerTrialAndTheReachSummary) {
   EXPECT_NE(slurp(d + "/out/summary.md").find("| ffnc-hand |"), std::string::npos);
   // The same trials at 1 thread give the same bytes.
   ASSERT_EQ(run_evonav(fmt::format("test --genomes {0} --maze {0}/open.json --maze {0}/blocked.json --threads 1 "
-                                   "--out {0}/one", d)).exit_code, 2);  // the folder holds maze files, not genomes
+                                   "--out {0}/one",
+                                   d))
+                .exit_code,
+            2);  // the folder holds maze files, not genomes
   ASSERT_EQ(run_evonav(fmt::format("test --genomes {0}/fwd.json --maze {0}/open.json --maze {0}/blocked.json "
-                                   "--threads 1 --out {0}/one", d)).exit_code, 0);
+                                   "--threads 1 --out {0}/one",
+                                   d))
+                .exit_code,
+            0);
   EXPECT_EQ(slurp(d + "/one/trials.csv"), trials);
 }
 
@@ -140,11 +149,12 @@ TEST(Trials, CommandRefusesBadInputWithoutOutput) {
   const auto d = dir("bad");
   evolution::save_genome(d + "/fwd.json", constant_forward());
   const std::string maze = evonav::testing::source("mazes/testing.json");
-  for (const auto& args : {fmt::format("test --genomes {0}/missing.json --maze {1} --out {0}/o", d, maze),
-                           fmt::format("test --genomes {0}/fwd.json --maze {0}/nomaze.json --out {0}/o", d),
-                           fmt::format("test --genomes {0}/fwd.json --maze {1} --learn sometimes --out {0}/o", d, maze),
-                           fmt::format("test --genomes {0}/fwd.json --maze {1} --start 3 --out {0}/o", d, maze),
-                           fmt::format("test --genomes {0}/fwd.json --maze {1} --start 0 --pose 5,55,0 --out {0}/o", d, maze)}) {
+  for (const auto& args :
+       {fmt::format("test --genomes {0}/missing.json --maze {1} --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {0}/nomaze.json --out {0}/o", d),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --learn sometimes --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --start 3 --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --start 0 --pose 5,55,0 --out {0}/o", d, maze)}) {
     const auto r = run_evonav(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty());

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
-#include <unistd.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <unistd.h>
+#include <array>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -61,7 +61,8 @@ struct CommandResult {
 // Runs the evonav binary with `args` (a shell-quoted string).
 inline CommandResult run_evonav(const std::string& args, const std::string& env = "") {
   static int counter = 0;
-  const std::string err_path = ::testing::TempDir() + "evonav_err_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".txt";
+  const std::string err_path =
+      ::testing::TempDir() + "evonav_err_" + std::to_string(::getpid()) + "_" + std::to_string(++counter) + ".txt";
   const std::string cmd = env + " " EVONAV_BINARY " " + args + " 2>" + err_path;
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");

@@ -44,8 +44,8 @@ TEST(World, FullSpeedStepMovesExactly2_5cm) {
 TEST(World, FreeStepEndsOnTheExactArc) {
   const auto maze = arena(200, 200);
   engine::World w(maze, {});
-  const std::vector<std::pair<double, double>> wheels = {
-      {0.5, 0.3}, {0.3, 0.5}, {0.0, 0.5}, {-0.5, 0.5}, {0.5, -0.5}, {-0.2, -0.4}, {0.5, 0.4999}, {0.1, 0.0}};
+  const std::vector<std::pair<double, double>> wheels = {{0.5, 0.3},  {0.3, 0.5},   {0.0, 0.5},    {-0.5, 0.5},
+                                                         {0.5, -0.5}, {-0.2, -0.4}, {0.5, 0.4999}, {0.1, 0.0}};
   for (const auto& [wl, wr] : wheels) {
     const Pose start{100, 100, 20 * kDeg};
     w.place(start);
@@ -282,10 +282,12 @@ TEST(World, NearRaysEqualBox2DsOwnRayCastToTheBit) {
   // in random directions, aimed exactly at vertices and corners (and beyond them), and along walls and box sides -
   // must give the same fraction to the bit.
   const auto maze = arena(200, 150,
-                          {{{30, 30}, {90, 42}}, {{120, 20}, {120, 80}}, {{40, 110}, {100, 110}},
-                           {{150, 100}, {180, 140}}, {{60, 70}, {61, 71}}},
-                          {}, {{{70, 50}, {85, 62}}, {{140, 30}, {160, 45}}, {{20, 80}, {32, 95}}},
-                          {{{100, 90}, 6}});
+                          {{{30, 30}, {90, 42}},
+                           {{120, 20}, {120, 80}},
+                           {{40, 110}, {100, 110}},
+                           {{150, 100}, {180, 140}},
+                           {{60, 70}, {61, 71}}},
+                          {}, {{{70, 50}, {85, 62}}, {{140, 30}, {160, 45}}, {{20, 80}, {32, 95}}}, {{{100, 90}, 6}});
   engine::World w(maze, {});
   const engine::RobotSpec spec;
   std::vector<mazes::Vec2> aims;  // every vertex and corner, and the disc's centre
@@ -324,7 +326,8 @@ TEST(World, NearRaysEqualBox2DsOwnRayCastToTheBit) {
                             : mazes::Vec2{a.x, a.y + (uniform() < 0.5 ? -1 : 1) * spec.ir_range};
       }
       const double near = w.near_ray_fraction(a, b), box2d = w.ray_fraction(a, b);
-      ASSERT_EQ(near, box2d) << fmt::format("ray ({}, {}) -> ({}, {}) from pose ({}, {})", a.x, a.y, b.x, b.y, c.x, c.y);
+      ASSERT_EQ(near, box2d) << fmt::format("ray ({}, {}) -> ({}, {}) from pose ({}, {})", a.x, a.y, b.x, b.y, c.x,
+                                            c.y);
       ++rays;
       hits += box2d < 1.0;
     }
@@ -342,15 +345,20 @@ TEST(World, RaysAlongAWallAndThroughItsEndsEqualBox2D) {
     Pose robot;
     mazes::Vec2 a, b;
   };
-  const std::vector<Case> cases = {
-      {{36, 50, 0}, {38.75, 50}, {43.75, 50}},  {{84, 50, 0}, {81.25, 50}, {76.25, 50}},
-      {{42, 54, 0}, {42, 51.25}, {40, 50}},     {{78, 54, 0}, {78, 51.25}, {80, 50}},
-      {{42, 54, 0}, {42, 51.25}, {38, 48.75}},  {{36, 53, 0}, {38.75, 53}, {40, 50}},
-      {{96, 16, 0}, {97.9445, 17.9445}, {101.5, 21.5}}, {{96, 16, 0}, {97.9445, 17.9445}, {100, 20}},
-      {{96, 34, 0}, {98.75, 34}, {100, 30}},    {{60, 54, 0}, {60, 51.25}, {60, 46.25}}};
+  const std::vector<Case> cases = {{{36, 50, 0}, {38.75, 50}, {43.75, 50}},
+                                   {{84, 50, 0}, {81.25, 50}, {76.25, 50}},
+                                   {{42, 54, 0}, {42, 51.25}, {40, 50}},
+                                   {{78, 54, 0}, {78, 51.25}, {80, 50}},
+                                   {{42, 54, 0}, {42, 51.25}, {38, 48.75}},
+                                   {{36, 53, 0}, {38.75, 53}, {40, 50}},
+                                   {{96, 16, 0}, {97.9445, 17.9445}, {101.5, 21.5}},
+                                   {{96, 16, 0}, {97.9445, 17.9445}, {100, 20}},
+                                   {{96, 34, 0}, {98.75, 34}, {100, 30}},
+                                   {{60, 54, 0}, {60, 51.25}, {60, 46.25}}};
   for (const auto& [robot, a, b] : cases) {
     w.place(robot);
-    EXPECT_EQ(w.near_ray_fraction(a, b), w.ray_fraction(a, b)) << fmt::format("({}, {}) -> ({}, {})", a.x, a.y, b.x, b.y);
+    EXPECT_EQ(w.near_ray_fraction(a, b), w.ray_fraction(a, b))
+        << fmt::format("({}, {}) -> ({}, {})", a.x, a.y, b.x, b.y);
   }
   w.place({60, 54, 0});
   EXPECT_EQ(w.near_ray_fraction({60, 51.25}, {60, 46.25}), w.ray_fraction({60, 51.25}, {60, 46.25}));

@@ -5,11 +5,11 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <csignal>
-#include <thread>
-#include <filesystem>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <numbers>
+#include <thread>
 
 namespace evonav::tools {
 
@@ -35,7 +35,8 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 std::vector<double> parse_numbers(const std::string& text, const std::string& what, std::size_t count) {
   const auto parts = split(text);
   if (parts.size() != count) {
-    throw InputError(fmt::format("{} '{}': expected {} comma-separated numbers, got {}", what, text, count, parts.size()));
+    throw InputError(
+        fmt::format("{} '{}': expected {} comma-separated numbers, got {}", what, text, count, parts.size()));
   }
   std::vector<double> out;
   for (const auto& p : parts) {
@@ -54,8 +55,8 @@ engine::Pose parse_pose(const std::string& text, const std::string& what) {
   const auto v = parse_numbers(text, what + " (X,Y,HEADING_DEG)", 3);
   const double heading = v[2] * std::numbers::pi / 180.0;
   if (!std::isfinite(heading)) {
-    throw InputError(fmt::format("{} '{}': heading {} degrees is too large (allowed: |heading| < 1e300 degrees)", what,
-                                 text, v[2]));
+    throw InputError(
+        fmt::format("{} '{}': heading {} degrees is too large (allowed: |heading| < 1e300 degrees)", what, text, v[2]));
   }
   return {v[0], v[1], heading};
 }
@@ -88,8 +89,8 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
   if (by_index == !pose_text.empty()) throw InputError("give exactly one of --start K and --pose X,Y,HEADING_DEG");
   if (by_index) {
     if (start_index >= static_cast<int>(maze.starts.size())) {
-      throw InputError(fmt::format("--start {}: the maze '{}' has starts 0..{}", start_index, maze.name,
-                                   maze.starts.size() - 1));
+      throw InputError(
+          fmt::format("--start {}: the maze '{}' has starts 0..{}", start_index, maze.name, maze.starts.size() - 1));
     }
     const auto& s = maze.starts[start_index];
     return {s.position.x, s.position.y, s.heading};
@@ -101,9 +102,10 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
   }
   const double c = mazes::clearance(maze, p.position());
   if (c <= robot.radius) {
-    throw InputError(fmt::format("--pose {}: the robot disc (radius {} cm) {} a wall or obstacle of maze '{}' "
-                                 "(clearance {:.4g} cm)",
-                                 pose_text, robot.radius, c < 0 ? "lies inside" : "overlaps or touches", maze.name, c));
+    throw InputError(
+        fmt::format("--pose {}: the robot disc (radius {} cm) {} a wall or obstacle of maze '{}' "
+                    "(clearance {:.4g} cm)",
+                    pose_text, robot.radius, c < 0 ? "lies inside" : "overlaps or touches", maze.name, c));
   }
   return p;
 }
@@ -116,10 +118,9 @@ std::string default_maze(const std::string& name) {
 
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
-  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60) : fmt::format("{}:{:02}", s / 60, s % 60);
+  return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+                   : fmt::format("{}:{:02}", s / 60, s % 60);
 }
-
-
 
 void install_stop_signals() {
   std::signal(SIGINT, on_signal);
@@ -139,7 +140,8 @@ std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::stri
 }
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
-  if (threads < 0 || threads > 1024) throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
+  if (threads < 0 || threads > 1024)
+    throw InputError(fmt::format("--threads {}: allowed 1..1024 (0 = all cores)", threads));
   const int n = threads == 0 ? default_threads() : threads;
   return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, n);
 }
@@ -147,7 +149,8 @@ std::unique_ptr<tbb::global_control> limit_threads(int threads) {
 std::pair<int, int> parse_generations(const std::string& text) {
   const auto plus = text.find('+');
   const auto bad = [&] {
-    return InputError(fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250)", text));
+    return InputError(
+        fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250)", text));
   };
   if (plus == std::string::npos) throw bad();
   const auto p1 = parse_indices(text.substr(0, plus), "--generations");

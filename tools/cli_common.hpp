@@ -24,8 +24,8 @@
 namespace evonav::tools {
 
 using io::InputError;
-using io::write_file_atomic;
 using io::number;
+using io::write_file_atomic;
 
 // What a subcommand runs after parsing; returns the exit code.
 using Runner = std::function<int()>;
@@ -88,7 +88,6 @@ class ProgressLine {
 
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
 std::string clock_text(double seconds);
-
 
 // A bundled maze ("training", "testing"): mazes/NAME.json if it exists here, else the one in the source tree.
 std::string default_maze(const std::string& name);

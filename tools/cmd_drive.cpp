@@ -51,7 +51,8 @@ int run(const Args& a) {
     }
     controller = std::make_unique<controllers::ConstantController>(w[0], w[1]);
   }
-  engine::EpisodeOptions options = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+  engine::EpisodeOptions options =
+      g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
   options.max_steps = static_cast<int>(a.steps);
   options.record = true;
   options.learn = a.learn;
@@ -100,8 +101,8 @@ void add_drive_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--maze", a->maze, "maze file (JSON)")->required();
   cmd->add_option("--start", a->start, "index of a start pose of the maze");
   cmd->add_option("--pose", a->pose, "start pose X,Y,HEADING_DEG instead of --start");
-  auto* wheels = cmd->add_option("--wheels", a->wheels,
-                                 "constant wheel speeds WL,WR in rad/s, each in [-max_wheel, max_wheel]");
+  auto* wheels =
+      cmd->add_option("--wheels", a->wheels, "constant wheel speeds WL,WR in rad/s, each in [-max_wheel, max_wheel]");
   auto* genome = cmd->add_option("--genome", a->genome, "drive with the controller of this genome file");
   wheels->excludes(genome);
   cmd->add_flag("--learn", a->learn, "run the episode as Interact #a: the controller learns (CPNC)");
@@ -109,7 +110,8 @@ void add_drive_command(CLI::App& app, Runner& runner) {
                   "with --learn: write the genome with the learnt first layer (Lamarckian write-back, A12)");
   cmd->add_option("--steps", a->steps, "step budget (max_steps)")->capture_default_str();
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
-  cmd->add_option("--on-contact", a->on_contact, "end (SPEC 2) or stop: a blocked step stays in place (A29); default: the genome's own, else end")
+  cmd->add_option("--on-contact", a->on_contact,
+                  "end (SPEC 2) or stop: a blocked step stays in place (A29); default: the genome's own, else end")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "write the CSV to this file instead of standard output");
   bind(cmd, runner, a, check, run);

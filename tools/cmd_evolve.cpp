@@ -6,16 +6,16 @@
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <chrono>
 #include <csignal>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <thread>
-#include <unistd.h>
 
 namespace evonav::tools {
 
@@ -96,9 +96,10 @@ int run(const Args& a) {
   line.done();
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!complete) {
-    std::cerr << fmt::format("evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
-                             "generation.\nResume with: evonav evolve --resume {}\n",
-                             stop_signal_name(), dir, dir);
+    std::cerr << fmt::format(
+        "evonav evolve: stopped by {} after a finished generation; {} keeps every finished "
+        "generation.\nResume with: evonav evolve --resume {}\n",
+        stop_signal_name(), dir, dir);
     return stop_exit_code();
   }
   if (!a.quiet) {

@@ -7,30 +7,29 @@
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
-#include "tools/mpi.hpp"
 #include "tools/experiment_common.hpp"
+#include "tools/mpi.hpp"
 #include "tools/renderer.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <thread>
-#include <unistd.h>
 
 namespace evonav::tools {
 
 namespace fs = std::filesystem;
 
 namespace {
-
 
 struct Args {
   std::string preset = "paper", out, config, generations;
@@ -41,7 +40,8 @@ struct Args {
 
 void check(const Args& a) {
   study::experiment_preset(a.preset);
-  if (a.runs != 0 && (a.runs < 1 || a.runs > 10000)) throw InputError(fmt::format("--runs {}: allowed 1..10000", a.runs));
+  if (a.runs != 0 && (a.runs < 1 || a.runs > 10000))
+    throw InputError(fmt::format("--runs {}: allowed 1..10000", a.runs));
   if (!a.generations.empty()) parse_generations(a.generations);
   if (a.adaptation_runs > 10000) {
     throw InputError(fmt::format("--adaptation-runs {}: allowed 0..10000", a.adaptation_runs));
@@ -52,7 +52,8 @@ study::ExperimentConfig experiment_config(const Args& a) {
   auto c = bundled_experiment(a.preset, !a.no_suite);
   if (!a.config.empty()) c = study::experiment_from_json(io::read_json_file(a.config), a.config, c);
   if (a.runs != 0) c.runs = a.runs;
-  if (!a.generations.empty()) std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a.generations);
+  if (!a.generations.empty())
+    std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a.generations);
   if (a.seed) c.seed = *a.seed;
   if (a.adaptation_runs >= 0) c.adaptation_runs = a.adaptation_runs;
   evolution::validate(c.run, "experiment run template");
@@ -61,9 +62,10 @@ study::ExperimentConfig experiment_config(const Args& a) {
 }
 
 int interrupted(const char* what) {
-  std::cerr << fmt::format("evonav experiment: {} interrupted by {}; every finished run is kept. Run the same command "
-                           "(same --out) to finish.\n",
-                           what, stop_signal_name());
+  std::cerr << fmt::format(
+      "evonav experiment: {} interrupted by {}; every finished run is kept. Run the same command "
+      "(same --out) to finish.\n",
+      what, stop_signal_name());
   return stop_exit_code();
 }
 
@@ -134,7 +136,8 @@ int run(const Args& a) {
   extras.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto report = (fs::path(a.out) / "report.md").string();
   io::write_file_atomic(report, study::report_markdown(c, results, extras));
-  if (!a.quiet) std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
+  if (!a.quiet)
+    std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
   return 0;
 }
 
@@ -142,8 +145,10 @@ int run(const Args& a) {
 
 void add_experiment_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("experiment", "Run the paper's whole study and write report.md with tables and figures");
-  cmd->add_option("--preset", a->preset, "paper (the paper's numbers), quick (about a minute) or tiny")->capture_default_str();
+  auto* cmd =
+      app.add_subcommand("experiment", "Run the paper's whole study and write report.md with tables and figures");
+  cmd->add_option("--preset", a->preset, "paper (the paper's numbers), quick (about a minute) or tiny")
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "experiment folder (re-running on it continues)")->required();
   cmd->add_option("--runs", a->runs, "runs per case (paper: 30)");
   cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations of every run, e.g. 50+250");
@@ -152,7 +157,8 @@ void add_experiment_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--config", a->config, "JSON overriding any experiment field (see experiment.json of a run)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_flag("--no-figures", a->no_figures, "skip path figures and charts (tables and report only)");
-  cmd->add_flag("--no-suite", a->no_suite, "test the controllers in the testing maze only, not in the generalisation suite (mazes/suite)");
+  cmd->add_flag("--no-suite", a->no_suite,
+                "test the controllers in the testing maze only, not in the generalisation suite (mazes/suite)");
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   bind(cmd, runner, a, check, run);
 }

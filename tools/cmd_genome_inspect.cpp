@@ -61,7 +61,8 @@ int run(const Args& a) {
   out += "neuron  steps  share   wL      wR      nearest  dead  prototype IR 0..7 | target 0..7\n";
   for (const auto& n : r.neurons) {
     std::string proto;
-    for (int i = 0; i < controllers::kInputs; ++i) proto += fmt::format("{}{:.2f}", i == 0 ? "" : (i == 8 ? " | " : " "), n.prototype[i]);
+    for (int i = 0; i < controllers::kInputs; ++i)
+      proto += fmt::format("{}{:.2f}", i == 0 ? "" : (i == 8 ? " | " : " "), n.prototype[i]);
     out += fmt::format("{:>6}  {:>5}  {:>5.1f}%  {:>6.3f}  {:>6.3f}  {:>7.4f}  {:<4}  {}\n", n.neuron, n.steps_won,
                        100.0 * n.share, n.wheel_left, n.wheel_right, n.nearest_input, n.dead ? "yes" : "no", proto);
   }

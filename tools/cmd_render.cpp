@@ -1,8 +1,8 @@
 // `evonav render`: run episodes of genome files and draw their paths.
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
-#include "evolution/evaluate.hpp"
 #include "evolution/config_file.hpp"
+#include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
@@ -78,7 +78,8 @@ int run(const Args& a) {
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     const auto& g = genomes[i];
     const auto grobot = robot_of(g);
-    engine::EpisodeOptions options = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+    engine::EpisodeOptions options =
+        g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
     options.max_steps = static_cast<int>(a.steps);
     options.stop_on_touch = a.until_touch;
     options.record = true;
@@ -90,7 +91,8 @@ int run(const Args& a) {
       const auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
       p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
     } else {
-      p.episode = evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));
+      p.episode =
+          evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));
     }
     p.colour = genomes.size() > 1 ? render::PathColour::solid
                                   : (a.colour == "class" ? render::PathColour::klass : render::PathColour::time);
@@ -114,10 +116,9 @@ int run(const Args& a) {
   fo.scale = a.scale;
   fo.body_every = a.every;
   fo.robot_radius = robot.radius;
-  fo.title = a.title.empty()
-                 ? fmt::format("{} maze, start ({:g}, {:g}, {:g} deg){}", maze.name, start.x, start.y,
-                               start.heading * 180 / std::numbers::pi, a.learn ? ", after Interact #a" : "")
-                 : a.title;
+  fo.title = a.title.empty() ? fmt::format("{} maze, start ({:g}, {:g}, {:g} deg){}", maze.name, start.x, start.y,
+                                           start.heading * 180 / std::numbers::pi, a.learn ? ", after Interact #a" : "")
+                             : a.title;
   fo.caption = caption;
   draw_paths(maze, paths, fo, a.out);
   std::cerr << fmt::format("evonav render: {} written ({})\n", a.out, caption);
@@ -139,10 +140,12 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_flag("--learn", a->learn,
                 "run Interact #a (learning) before the drawn episode; without it a Baldwinian genome still learns "
                 "first and a Lamarckian one (which holds its learnt weights) is drawn frozen, as it was scored");
-  cmd->add_option("--test-learn", a->test_learn,
-                  "as the generalisation test (A26): none (frozen as stored), training (an Interact #a in the "
-                  "training maze from the genome's own start, then frozen) or testing (an Interact #a in --maze first)");
-  cmd->add_option("--training-maze", a->training_maze, "training maze for --test-learn training (default: the bundled one)");
+  cmd->add_option(
+      "--test-learn", a->test_learn,
+      "as the generalisation test (A26): none (frozen as stored), training (an Interact #a in the "
+      "training maze from the genome's own start, then frozen) or testing (an Interact #a in --maze first)");
+  cmd->add_option("--training-maze", a->training_maze,
+                  "training maze for --test-learn training (default: the bundled one)");
   cmd->add_option("--colour", a->colour, "path colour: time (sequential palette) or class (CPNC Kohonen winner)")
       ->capture_default_str();
   cmd->add_flag("--rays", a->rays, "draw the IR fans at the poses where the robot body is drawn");

@@ -2,8 +2,8 @@
 #include "evolution/study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
-#include "tools/mpi.hpp"
 #include "tools/experiment_common.hpp"
+#include "tools/mpi.hpp"
 
 #include <fmt/format.h>
 
@@ -30,13 +30,15 @@ struct Args {
 
 void check(const Args& a) {
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
-  if (fs::exists(a.out) && !fs::is_directory(a.out)) throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
+  if (fs::exists(a.out) && !fs::is_directory(a.out))
+    throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
 }
 
 int interrupted(const char* what) {
-  std::cerr << fmt::format("evonav study: {} interrupted by {}; every finished run is kept. Run the same command "
-                           "(same --plan, same --out) to finish.\n",
-                           what, stop_signal_name());
+  std::cerr << fmt::format(
+      "evonav study: {} interrupted by {}; every finished run is kept. Run the same command "
+      "(same --plan, same --out) to finish.\n",
+      what, stop_signal_name());
   return stop_exit_code();
 }
 
@@ -77,7 +79,8 @@ int run(const Args& a) {
     const double elapsed = std::chrono::duration<double>(now - t0).count();
     const int here = p.done - first_done;
     const std::string eta = here > 0 ? clock_text(elapsed / here * (p.total - p.done)) : "?";
-    line.show(fmt::format("[study {}] runs {}/{} done | {} | ETA {}", p.stage, p.done, p.total, clock_text(elapsed), eta));
+    line.show(
+        fmt::format("[study {}] runs {}/{} done | {} | ETA {}", p.stage, p.done, p.total, clock_text(elapsed), eta));
   };
   install_stop_signals();
   const bool complete = study::run_study(plan, a.out, hooks);
@@ -123,7 +126,8 @@ void add_study_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("study", "Run every variant of a study plan and compare them (study.md, study.csv)");
   cmd->add_option("--plan", a->plan, "plan file (JSON; docs/reproduction/PLAN.md shows one)")->required();
-  cmd->add_option("--out", a->out, "study folder (re-running on it continues; runs are shared between variants)")->required();
+  cmd->add_option("--out", a->out, "study folder (re-running on it continues; runs are shared between variants)")
+      ->required();
   cmd->add_flag("--dry-run", a->dry_run, "print the variants, the runs, the estimated time and disk, and stop");
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");

@@ -3,11 +3,11 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/trials.hpp"
+#include "io/files.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/mpi.hpp"
 #include "tools/renderer.hpp"
-#include "io/files.hpp"
 
 #include <fmt/format.h>
 
@@ -39,7 +39,8 @@ void check(const Args& a) {
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
   option_choice(evolution::kTestLearnNames, a.learn, "--learn");
-  if (fs::exists(a.out) && !fs::is_directory(a.out)) throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
+  if (fs::exists(a.out) && !fs::is_directory(a.out))
+    throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
 }
 
 std::string stem(const std::string& file) { return fs::path(file).stem().string(); }
@@ -75,9 +76,12 @@ int run(const Args& a) {
   options.record = a.figures;
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {
-    options.environment = evolution::environment_of(evolution::config_from_json(io::read_json_file(a.config), a.config));
+    options.environment =
+        evolution::environment_of(evolution::config_from_json(io::read_json_file(a.config), a.config));
   }
-  if (!a.training_maze.empty()) options.training_maze = mazes::load_maze(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
+  if (!a.training_maze.empty())
+    options.training_maze =
+        mazes::load_maze(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
   std::vector<study::TrialGenome> genomes;
   for (const auto& p : a.genomes) {
     for (auto& g : study::collect_trial_genomes(p)) genomes.push_back(std::move(g));
@@ -121,11 +125,11 @@ int run(const Args& a) {
   }
   write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
   write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
-  write_file_atomic((fs::path(a.out) / "summary.md").string(),
-                    fmt::format("# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, "
-                                "learning before the test: {}.\n\n{}",
-                                genomes.size(), mazes.size(), trials.size(), a.steps, a.learn,
-                                study::reach_markdown(rows)));
+  write_file_atomic(
+      (fs::path(a.out) / "summary.md").string(),
+      fmt::format("# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, "
+                  "learning before the test: {}.\n\n{}",
+                  genomes.size(), mazes.size(), trials.size(), a.steps, a.learn, study::reach_markdown(rows)));
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;
   if (!a.quiet) {

@@ -3,11 +3,11 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/figure_plan.hpp"
+#include "io/files.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/renderer.hpp"
-#include "io/files.hpp"
 
 #include <fmt/format.h>
 
@@ -51,7 +51,8 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
                                                     c.test_learn)
                            : evolution::run_genome(g, maze, c.run.robot, start, o, evolution::scored_after_learning(g));
     p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
-    if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0) p.colour = render::PathColour::time;
+    if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0)
+      p.colour = render::PathColour::time;
     render::FigureOptions fo;
     fo.robot_radius = c.run.robot.radius;
     fo.title = pf.title;

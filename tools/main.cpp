@@ -1,6 +1,6 @@
-// The `evonav` command line: one subcommand per file (tools/cmd_*.cpp; `genome random` is cmd_genome_random.cpp). Exit codes: 0 success,
-// 2 bad input (file, field, option or value) or a file system that refuses (read-only, full, a dangling link),
-// 1 internal error, 128 + signal when stopped by SIGINT/SIGTERM.
+// The `evonav` command line: one subcommand per file (tools/cmd_*.cpp; `genome random` is cmd_genome_random.cpp). Exit
+// codes: 0 success, 2 bad input (file, field, option or value) or a file system that refuses (read-only, full, a
+// dangling link), 1 internal error, 128 + signal when stopped by SIGINT/SIGTERM.
 #include "tools/cli_common.hpp"
 #include "tools/mpi.hpp"
 
@@ -54,8 +54,9 @@ int run_command(int argc, char** argv) {
   }
   const std::string command = argc > 1 ? argv[1] : "";
   if (cluster() && command != "experiment" && command != "study" && command != "test") {
-    std::cerr << "evonav: under mpirun only 'experiment', 'study' and 'test' spread their work over the processes; run '"
-              << (argc > 1 ? argv[1] : "evonav") << "' without mpirun\n";
+    std::cerr
+        << "evonav: under mpirun only 'experiment', 'study' and 'test' spread their work over the processes; run '"
+        << (argc > 1 ? argv[1] : "evonav") << "' without mpirun\n";
     return 2;
   }
   try {
@@ -78,7 +79,8 @@ int run_command(int argc, char** argv) {
     for (const auto* opt : sub->get_options()) {
       if (opt->get_type_size() == 0) continue;  // a flag
       for (const auto& r : opt->results()) {
-        if (r.empty()) throw InputError(fmt::format("{} '': empty; expected: {}", opt->get_name(), opt->get_description()));
+        if (r.empty())
+          throw InputError(fmt::format("{} '': empty; expected: {}", opt->get_name(), opt->get_description()));
       }
     }
     for (const auto* child : sub->get_subcommands()) refuse_empty(child);

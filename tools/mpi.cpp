@@ -101,10 +101,11 @@ void* open_mpi_library() {
     if (void* lib = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL)) return lib;
     errors += fmt::format("\n  {}: {}", path, ::dlerror());
   }
-  throw io::InputError(fmt::format("started by mpirun with {} processes, but this evonav was built without MPI "
-                                   "(install libopenmpi-dev and openmpi-bin, then rebuild), or its "
-                                   "libevonav_mpi.so cannot be opened:{}",
-                                   job_size_from_environment(), errors));
+  throw io::InputError(
+      fmt::format("started by mpirun with {} processes, but this evonav was built without MPI "
+                  "(install libopenmpi-dev and openmpi-bin, then rebuild), or its "
+                  "libevonav_mpi.so cannot be opened:{}",
+                  job_size_from_environment(), errors));
 }
 
 }  // namespace
@@ -135,9 +136,10 @@ std::optional<int> start_cluster(int& argc, char**& argv) {
   g_job->start();
   if (g_job->size() != job_size_from_environment()) {
     // e.g. srun with an MPI built without Slurm's PMI: every process would be a rank 0 of its own.
-    std::cerr << fmt::format("evonav: the launcher started {} processes, but MPI sees a job of {}; launch with mpirun, "
-                             "or give srun the --mpi type your MPI library supports\n",
-                             job_size_from_environment(), g_job->size());
+    std::cerr << fmt::format(
+        "evonav: the launcher started {} processes, but MPI sees a job of {}; launch with mpirun, "
+        "or give srun the --mpi type your MPI library supports\n",
+        job_size_from_environment(), g_job->size());
     g_job->finalize();
     return 2;
   }
@@ -187,8 +189,9 @@ void spread_over_cluster(study::ExperimentHooks& hooks, int threads) {
 
 void spread_over_cluster(study::TrialOptions& options, int threads) {
   if (!g_job) return;
-  options.run_units = [threads](const std::vector<study::TrialGenome>& genomes, const std::vector<study::TrialMaze>& mazes,
-                                const study::TrialOptions& o, std::size_t total) {
+  options.run_units = [threads](const std::vector<study::TrialGenome>& genomes,
+                                const std::vector<study::TrialMaze>& mazes, const study::TrialOptions& o,
+                                std::size_t total) {
     try {
       return study::run_trials_on_cluster(*g_job, genomes, mazes, o, total, threads);
     } catch (const study::Interrupted&) {

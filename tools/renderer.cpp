@@ -47,8 +47,8 @@ F* entry(const char* name) {
 
 }  // namespace
 
-void draw_paths(const mazes::Maze& maze, const std::vector<render::PathSpec>& paths, const render::FigureOptions& options,
-                const std::string& png_path) {
+void draw_paths(const mazes::Maze& maze, const std::vector<render::PathSpec>& paths,
+                const render::FigureOptions& options, const std::string& png_path) {
   entry<decltype(evonav_render_paths)>("evonav_render_paths")(maze, paths, options, png_path);
 }
 

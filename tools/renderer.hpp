@@ -9,8 +9,8 @@
 
 namespace evonav::tools {
 
-void draw_paths(const mazes::Maze& maze, const std::vector<render::PathSpec>& paths, const render::FigureOptions& options,
-                const std::string& png_path);
+void draw_paths(const mazes::Maze& maze, const std::vector<render::PathSpec>& paths,
+                const render::FigureOptions& options, const std::string& png_path);
 void draw_maze(const mazes::Maze& maze, const render::FigureOptions& options, const std::string& png_path);
 
 }  // namespace evonav::tools

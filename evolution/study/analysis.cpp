@@ -1,7 +1,7 @@
 #include "evolution/study/analysis.hpp"
 
-#include "evolution/evaluate.hpp"
 #include "evolution/config_file.hpp"
+#include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/study/figure_plan.hpp"
@@ -24,7 +24,9 @@ using io::number;
 
 namespace {
 
-const char* metric_of(Mode m) { return m == Mode::soop_f1 ? "best_f1" : (m == Mode::soop_f2 ? "best_f2" : "s_measure"); }
+const char* metric_of(Mode m) {
+  return m == Mode::soop_f1 ? "best_f1" : (m == Mode::soop_f2 ? "best_f2" : "s_measure");
+}
 
 void write(const std::string& path, const std::string& text) {
   io::make_own_folder(fs::path(path).parent_path().string());
@@ -91,7 +93,8 @@ std::map<Mode, CaseTable> analyse_table1(const ExperimentConfig& c, const std::s
       write_series(out, SeriesNames::box(name, t.metric), box_series(s, t.metric, &outliers));
       write_series(out, SeriesNames::box_outliers(name, t.metric), outliers);
     }
-    if (t.values.count("cpnc") && t.values.count("ffnc")) t.test = wilcoxon_rank_sum(t.values["cpnc"], t.values["ffnc"]);
+    if (t.values.count("cpnc") && t.values.count("ffnc"))
+      t.test = wilcoxon_rank_sum(t.values["cpnc"], t.values["ffnc"]);
     table1[m] = t;
   }
   std::string t1 = "mode,metric,controller,runs,median,q1,q3,min,max\n";
@@ -103,7 +106,8 @@ std::map<Mode, CaseTable> analyse_table1(const ExperimentConfig& c, const std::s
                         number(*std::min_element(v.begin(), v.end())), number(*std::max_element(v.begin(), v.end())));
     }
     if (t.values.size() == 2) {
-      wx += fmt::format("{},{},{},{},{}\n", to_string(m), t.metric, number(t.test.w), number(t.test.p), t.test.exact ? 1 : 0);
+      wx += fmt::format("{},{},{},{},{}\n", to_string(m), t.metric, number(t.test.w), number(t.test.p),
+                        t.test.exact ? 1 : 0);
     }
   }
   write((fs::path(out) / "tables" / "table1.csv").string(), t1);
@@ -122,7 +126,8 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
           if (r.case_name != name) continue;
           auto g = load_genome(r.dir + (m == Mode::soop_f1 ? "/best_f1.json" : "/best_f2.json"));
           if (!g.environment) g.environment = environment_of(r.config);  // run folders of earlier versions
-          candidates.push_back({g, name, r.index, "best", save(out, fmt::format("genomes/{}/best-run-{:02}.json", name, r.index), g)});
+          candidates.push_back(
+              {g, name, r.index, "best", save(out, fmt::format("genomes/{}/best-run-{:02}.json", name, r.index), g)});
         }
         continue;
       }
@@ -147,7 +152,8 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
       for (std::size_t i = 0; i < front.size(); ++i) {
         const auto& [g, run] = pool[front[i]];
         combined += fmt::format("{},{},{}\n", number(g.objectives->f1), number(g.objectives->f2), run);
-        candidates.push_back({g, name, run, "front", save(out, fmt::format("genomes/{}/combined-front-{:03}.json", name, i), g)});
+        candidates.push_back(
+            {g, name, run, "front", save(out, fmt::format("genomes/{}/combined-front-{:03}.json", name, i), g)});
       }
       write_series(out, SeriesNames::combined_front(name), combined);
     }
@@ -200,8 +206,8 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
   std::map<std::string, std::vector<double>> steps_to_target;
   for (const auto& t : tested) {
     gen += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", io::csv_cell(t.case_name), t.run, io::csv_cell(t.source),
-                       io::csv_cell(t.genome_file), number(t.f1),
-                       number(t.f2), t.reached ? 1 : 0, t.steps, number(t.path_length), t.end);
+                       io::csv_cell(t.genome_file), number(t.f1), number(t.f2), t.reached ? 1 : 0, t.steps,
+                       number(t.path_length), t.end);
     auto& [n, r] = reached[t.case_name];
     ++n;
     if (t.reached) {
@@ -221,22 +227,23 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
 
 std::map<std::string, CaseClustering> analyse_clustering(const std::vector<TestedController>& tested,
                                                          const std::string& out) {
-  std::string cl = "case,run,source,genome,classes,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
-                   "quantisation_error,test_classes_used_5pct\n";
+  std::string cl =
+      "case,run,source,genome,classes,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
+      "quantisation_error,test_classes_used_5pct\n";
   std::map<std::string, std::vector<const TestedController*>> by_case;
   for (const auto& t : tested) {
     if (!t.training_clusters.valid) continue;
     const auto& k = t.training_clusters;
     cl += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", io::csv_cell(t.case_name), t.run, io::csv_cell(t.source),
-                      io::csv_cell(t.genome_file), k.classes,
-                      k.used, k.used_5pct, k.dead, number(k.top_share), number(k.quantisation_error),
-                      t.test_clusters.used_5pct);
+                      io::csv_cell(t.genome_file), k.classes, k.used, k.used_5pct, k.dead, number(k.top_share),
+                      number(k.quantisation_error), t.test_clusters.used_5pct);
     by_case[t.case_name].push_back(&t);
   }
   write((fs::path(out) / "tables" / "clustering.csv").string(), cl);
   std::map<std::string, CaseClustering> result;
-  std::string csum = "case,controllers,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
-                     "quantisation_error,test_classes_used_5pct\n";
+  std::string csum =
+      "case,controllers,classes_used,classes_used_5pct,dead_prototypes,top_class_share,"
+      "quantisation_error,test_classes_used_5pct\n";
   for (const auto& [name, ts] : by_case) {
     CaseClustering cc;
     cc.controllers = static_cast<int>(ts.size());
@@ -260,10 +267,12 @@ std::map<std::string, CaseClustering> analyse_clustering(const std::vector<Teste
     cc.test_used_5pct = median(test5);
     cc.used_5pct_histogram.assign(static_cast<std::size_t>(classes) + 1, 0);
     for (const auto* t : ts) ++cc.used_5pct_histogram[static_cast<std::size_t>(t->training_clusters.used_5pct)];
-    csum += fmt::format("{},{},{},{},{},{},{},{}\n", io::csv_cell(name), cc.controllers, number(cc.used), number(cc.used_5pct),
-                        number(cc.dead), number(cc.top_share), number(cc.quantisation_error), number(cc.test_used_5pct));
+    csum += fmt::format("{},{},{},{},{},{},{},{}\n", io::csv_cell(name), cc.controllers, number(cc.used),
+                        number(cc.used_5pct), number(cc.dead), number(cc.top_share), number(cc.quantisation_error),
+                        number(cc.test_used_5pct));
     std::string hist = "classes_used_5pct,controllers\n";
-    for (std::size_t n = 0; n < cc.used_5pct_histogram.size(); ++n) hist += fmt::format("{},{}\n", n, cc.used_5pct_histogram[n]);
+    for (std::size_t n = 0; n < cc.used_5pct_histogram.size(); ++n)
+      hist += fmt::format("{},{}\n", n, cc.used_5pct_histogram[n]);
     write_series(out, SeriesNames::class_usage(name), hist);
     result[name] = cc;
   }

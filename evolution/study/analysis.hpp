@@ -7,12 +7,12 @@
 #include "evolution/genome.hpp"
 #include "evolution/study/experiment.hpp"
 #include "evolution/study/interrupted.hpp"
-#include "evolution/study/trials.hpp"
 #include "evolution/study/statistics.hpp"
+#include "evolution/study/trials.hpp"
 
 #include <functional>
-#include <stdexcept>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,23 +20,23 @@ namespace evonav::study {
 
 // Everything the report needs, also written as CSV under OUT/tables and OUT/series.
 struct CaseTable {
-  std::string metric;                       // best_f1, best_f2 or s_measure
+  std::string metric;                                 // best_f1, best_f2 or s_measure
   std::map<std::string, std::vector<double>> values;  // controller -> final value per run
-  RankSum test;                             // CPNC vs FFNC
+  RankSum test;                                       // CPNC vs FFNC
 };
 
 struct TestedController {
   std::string case_name;
   int run = 0;
-  std::string source;                       // "front" (combined front member) or "best" (best of a soop run)
-  std::string genome_file;                  // under OUT/genomes
-  double f1 = 0, f2 = 0;                    // training objectives
+  std::string source;       // "front" (combined front member) or "best" (best of a soop run)
+  std::string genome_file;  // under OUT/genomes
+  double f1 = 0, f2 = 0;    // training objectives
   bool reached = false;
-  int steps = 0;                            // steps to the target, or steps made
+  int steps = 0;  // steps to the target, or steps made
   double path_length = 0;
   std::string end;
-  engine::ClusterStats training_clusters;   // in its scored training episode (replayed)
-  engine::ClusterStats test_clusters;       // in the test episode
+  engine::ClusterStats training_clusters;  // in its scored training episode (replayed)
+  engine::ClusterStats test_clusters;      // in the test episode
 };
 
 // Medians of the clustering figures of a case's tested controllers (in their scored training episodes).
@@ -44,22 +44,22 @@ struct CaseClustering {
   int controllers = 0;
   double used = 0, used_5pct = 0, dead = 0, top_share = 0, quantisation_error = 0;
   double test_used_5pct = 0;
-  std::vector<int> used_5pct_histogram;     // controllers by classes used (>= 5% of the steps): index 0..neurons
+  std::vector<int> used_5pct_histogram;  // controllers by classes used (>= 5% of the steps): index 0..neurons
 };
 
 struct PathFigure {
-  std::string file;                         // under OUT/figures
+  std::string file;  // under OUT/figures
   std::string title;
   std::string genome_file;
-  bool testing = false;                     // testing maze (frozen, test_steps, stop at the target)
+  bool testing = false;  // testing maze (frozen, test_steps, stop at the target)
   int start = 0;
 };
 
 struct ExperimentResults {
   std::map<evolution::Mode, CaseTable> table1;
   std::vector<TestedController> tested;
-  std::map<std::string, std::pair<int, int>> reached;  // case -> (tested, reached)
-  std::map<std::string, CaseClustering> clustering;    // case -> medians (kinds with classes only)
+  std::map<std::string, std::pair<int, int>> reached;    // case -> (tested, reached)
+  std::map<std::string, CaseClustering> clustering;      // case -> medians (kinds with classes only)
   std::map<std::string, double> adaptation_final_reach;  // "moop-pretrained" -> median reached fraction at the end
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;

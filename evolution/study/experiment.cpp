@@ -83,8 +83,9 @@ nlohmann::json to_json(const ExperimentConfig& c) {
 
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const io::JsonFields f(j, file);
-  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files", "suite", "test_steps", "test_learn",
-          "adaptation_runs", "adaptation_controller", "adaptation_modes", "comment"});
+  f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
+          "suite", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller", "adaptation_modes",
+          "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
   const auto strings = [&](const char* key) {
@@ -126,7 +127,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   if (f.has("suite_files")) {
     c.suite_files = strings("suite_files");
     for (std::size_t i = 0; i < c.suite_files.size(); ++i) {
-      if (c.suite_files[i].empty()) f.fail("suite_files", fmt::format("entry {} is an empty path (expected a maze file)", i));
+      if (c.suite_files[i].empty())
+        f.fail("suite_files", fmt::format("entry {} is an empty path (expected a maze file)", i));
     }
     c.suite.clear();
     if (f.has("suite")) {
@@ -146,7 +148,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
   c.adaptation_controller = f.string_or("adaptation_controller", c.adaptation_controller);
   for (const auto& k : c.controllers) {
-    if (!controllers::KindRegistry::instance().find(k)) f.fail("controllers", fmt::format("unknown controller kind '{}'", k));
+    if (!controllers::KindRegistry::instance().find(k))
+      f.fail("controllers", fmt::format("unknown controller kind '{}'", k));
   }
   return c;
 }
@@ -168,7 +171,8 @@ void refuse_repeats(const std::vector<T>& values, Name name, const std::string& 
 void validate(const ExperimentConfig& c, const std::string& where) {
   const auto self = [](const std::string& s) { return s; };
   const auto mode = [](Mode m) { return to_string(m); };
-  if (c.controllers.empty()) throw InputError(fmt::format("{}: controllers: expected at least one controller kind", where));
+  if (c.controllers.empty())
+    throw InputError(fmt::format("{}: controllers: expected at least one controller kind", where));
   if (c.modes.empty()) throw InputError(fmt::format("{}: modes: expected at least one mode", where));
   refuse_repeats(c.controllers, self, where, "controllers");
   refuse_repeats(c.modes, mode, where, "modes");
@@ -178,15 +182,17 @@ void validate(const ExperimentConfig& c, const std::string& where) {
     return std::find(c.controllers.begin(), c.controllers.end(), k) != c.controllers.end();
   };
   if (!listed(c.adaptation_controller)) {
-    throw InputError(fmt::format("{}: adaptation_controller: '{}' is not among the trained controllers ({}); the "
-                                 "adaptation study starts from its training populations (or set adaptation_runs 0)",
-                                 where, c.adaptation_controller, fmt::join(c.controllers, ", ")));
+    throw InputError(
+        fmt::format("{}: adaptation_controller: '{}' is not among the trained controllers ({}); the "
+                    "adaptation study starts from its training populations (or set adaptation_runs 0)",
+                    where, c.adaptation_controller, fmt::join(c.controllers, ", ")));
   }
   for (Mode m : c.adaptation_modes) {
     if (std::find(c.modes.begin(), c.modes.end(), m) == c.modes.end()) {
-      throw InputError(fmt::format("{}: adaptation_modes: '{}' is not among the trained modes; the adaptation study "
-                                   "starts from the training populations of {} (or set adaptation_runs 0)",
-                                   where, to_string(m), case_name(c.adaptation_controller, m)));
+      throw InputError(
+          fmt::format("{}: adaptation_modes: '{}' is not among the trained modes; the adaptation study "
+                      "starts from the training populations of {} (or set adaptation_runs 0)",
+                      where, to_string(m), case_name(c.adaptation_controller, m)));
     }
   }
 }
@@ -199,7 +205,8 @@ std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& 
       for (int i = 1; i <= c.runs; ++i) {
         RunRef r{name, i, run_dir((fs::path(out) / "runs").string(), name, i), c.run};
         r.config.controller = k;
-        if (const auto* kind = controllers::KindRegistry::instance().find(k)) r.config.params = kind->used_params(c.run.params);
+        if (const auto* kind = controllers::KindRegistry::instance().find(k))
+          r.config.params = kind->used_params(c.run.params);
         r.config.mode = m;
         r.config.seed = stream_seed(c.seed, name, static_cast<std::uint64_t>(i));
         r.config.name = fmt::format("{}/run-{:02}", name, i);
@@ -263,7 +270,6 @@ std::vector<RunRef> adaptation_runs(const ExperimentConfig& c, const std::string
 
 }  // namespace
 
-
 // OUT/runs.csv: every run of the experiment with its seed and folder, for joining the per-run files.
 std::string runs_index(const ExperimentConfig& c, const std::string& out) {
   std::string csv = "stage,case,run,seed,dir\n";
@@ -276,8 +282,9 @@ std::string runs_index(const ExperimentConfig& c, const std::string& out) {
       for (const char* which : {"pretrained", "random"}) {
         const std::string name = fmt::format("{}-{}", to_string(m), which);
         for (int i = 1; i <= c.adaptation_runs; ++i) {
-          csv += fmt::format("adaptation,{},{},{},{}\n", name, i, adaptation_seed(c, name, i),
-                             fs::relative(run_dir((fs::path(out) / "adaptation").string(), name, i), out).generic_string());
+          csv += fmt::format(
+              "adaptation,{},{},{},{}\n", name, i, adaptation_seed(c, name, i),
+              fs::relative(run_dir((fs::path(out) / "adaptation").string(), name, i), out).generic_string());
         }
       }
     }
@@ -293,9 +300,10 @@ void check_experiment_folder(const ExperimentConfig& c, const std::string& out) 
   // when it holds the same settings.
   const ExperimentConfig stored = experiment_from_json(io::read_json_file(path), path, ExperimentConfig{});
   if (to_json(stored) != to_json(c)) {
-    throw InputError(fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
-                                 "or choose another --out",
-                                 out));
+    throw InputError(
+        fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
+                    "or choose another --out",
+                    out));
   }
 }
 

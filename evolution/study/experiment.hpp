@@ -26,24 +26,24 @@
 namespace evonav::study {
 
 // The bundled generalisation suite: mazes/suite/NAME.json for each name (mazes/README.md describes them).
-inline const std::vector<std::string> kSuiteMazes = {"testing-corridor15", "testing-mirrored", "l-corridor", "zigzag",
-                                                     "cross", "doorway-room", "open-wall"};
+inline const std::vector<std::string> kSuiteMazes = {
+    "testing-corridor15", "testing-mirrored", "l-corridor", "zigzag", "cross", "doorway-room", "open-wall"};
 
 struct ExperimentConfig {
   std::string preset = "paper";
   int runs = 30;
   std::vector<std::string> controllers = {"cpnc", "ffnc"};
   std::vector<evolution::Mode> modes = {evolution::Mode::soop_f1, evolution::Mode::soop_f2, evolution::Mode::moop};
-  std::uint64_t seed = 1;             // base seed; run i of a case gets stream_seed(seed, case, i)
-  evolution::EvolutionConfig run;                // template of every training run (maze = training)
+  std::uint64_t seed = 1;          // base seed; run i of a case gets stream_seed(seed, case, i)
+  evolution::EvolutionConfig run;  // template of every training run (maze = training)
   std::string testing_maze_file = "mazes/testing.json";
   mazes::Maze testing_maze;
   // The generalisation suite: more mazes the tested controllers meet, reported beside the testing maze.
   std::vector<std::string> suite_files;  // empty: no suite
-  std::vector<mazes::Maze> suite;         // loaded from suite_files (and embedded in experiment.json)
-  int test_steps = 500;               // A7: budget of the test-maze evaluation
+  std::vector<mazes::Maze> suite;        // loaded from suite_files (and embedded in experiment.json)
+  int test_steps = 500;                  // A7: budget of the test-maze evaluation
   evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
-  int adaptation_runs = 10;           // per (mode, initial population); 0 skips the adaptation study
+  int adaptation_runs = 10;  // per (mode, initial population); 0 skips the adaptation study
   std::string adaptation_controller = "cpnc";
   std::vector<evolution::Mode> adaptation_modes = {evolution::Mode::soop_f2, evolution::Mode::moop};
 };
@@ -73,7 +73,7 @@ std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& 
 struct ExperimentProgress {
   int done = 0, total = 0;
   int finished_before = 0;  // of `done`: runs that were complete before (verified, not computed), for ETAs
-  std::string stage;  // "training" or "adaptation"
+  std::string stage;        // "training" or "adaptation"
   std::vector<std::string> running;
 };
 

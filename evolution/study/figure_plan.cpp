@@ -28,16 +28,16 @@ std::string SeriesNames::adapt_reach(Mode m) { return fmt::format("adapt_{}_reac
 std::string path_figure_name(const std::string& figure, const std::string& controller, const std::string& what) {
   const std::map<std::string, std::string> letter = {{"cpnc", "a"}, {"ffnc", "b"}};
   const std::string l = letter.count(controller) ? letter.at(controller) : controller;
-  return fmt::format("fig{}{}-{}-{}", figure.substr(0, 2), figure.size() > 2 ? l + figure.substr(2) : l, controller, what);
+  return fmt::format("fig{}{}-{}-{}", figure.substr(0, 2), figure.size() > 2 ? l + figure.substr(2) : l, controller,
+                     what);
 }
 
 namespace {
 
 std::string colour(const std::string& k) {
-  static const std::map<std::string, std::string> c = {{"cpnc", "#1f77b4"}, {"ffnc", "#d62728"},
-                                                       {"pretrained", "#1f77b4"}, {"random", "#2ca02c"},
-                                                       {"soop-f1", "#2ca02c"}, {"soop-f2", "#ff7f0e"},
-                                                       {"moop", "#1f77b4"}};
+  static const std::map<std::string, std::string> c = {
+      {"cpnc", "#1f77b4"},    {"ffnc", "#d62728"},    {"pretrained", "#1f77b4"}, {"random", "#2ca02c"},
+      {"soop-f1", "#2ca02c"}, {"soop-f2", "#ff7f0e"}, {"moop", "#1f77b4"}};
   return c.count(k) ? c.at(k) : std::string("#555555");
 }
 
@@ -45,7 +45,8 @@ std::string in_series(const std::string& file) { return "../series/" + file; }
 
 }  // namespace
 
-std::vector<ChartPlan> chart_plan(const ExperimentConfig& c, const std::function<bool(const std::string&)>& has_series) {
+std::vector<ChartPlan> chart_plan(const ExperimentConfig& c,
+                                  const std::function<bool(const std::string&)>& has_series) {
   std::vector<ChartPlan> charts;
   const auto boxes = [&](const std::string& png, const std::string& title, const std::string& ylabel, Mode m,
                          const std::string& metric) {
@@ -89,7 +90,8 @@ std::vector<ChartPlan> chart_plan(const ExperimentConfig& c, const std::function
       for (const auto m : c.modes) {
         const std::string name = evolution::case_name(k, m);
         if (!has_series(SeriesNames::class_usage(name))) continue;
-        s.series.push_back({in_series(SeriesNames::class_usage(name)) + ":2", name, colour(evolution::to_string(m)), ""});
+        s.series.push_back(
+            {in_series(SeriesNames::class_usage(name)) + ":2", name, colour(evolution::to_string(m)), ""});
       }
     }
     if (!s.series.empty()) charts.push_back(s);
@@ -111,7 +113,8 @@ std::vector<ChartPlan> chart_plan(const ExperimentConfig& c, const std::function
       charts.push_back(s);
       ChartPlan l;
       l.kind = ChartKind::lines;
-      l.title = fmt::format("Figure 19: adaptation ({}), fraction of the population reaching the target (median)", mode);
+      l.title =
+          fmt::format("Figure 19: adaptation ({}), fraction of the population reaching the target (median)", mode);
       l.xlabel = "generation";
       l.ylabel = "fraction reaching the target";
       l.png = fmt::format("fig19-adapt-{}-reach.png", mode);

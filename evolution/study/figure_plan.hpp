@@ -18,9 +18,9 @@ struct SeriesNames {
   // Box plots every 10 generations of a case's `metric` (best_f1, best_f2, s_measure), and their outliers.
   static std::string box(const std::string& case_name, const std::string& metric);
   static std::string box_outliers(const std::string& case_name, const std::string& metric);
-  static std::string fronts(const std::string& case_name);          // every run's final front
+  static std::string fronts(const std::string& case_name);  // every run's final front
   static std::string combined_front(const std::string& case_name);
-  static std::string class_usage(const std::string& case_name);     // controllers by classes used (5%)
+  static std::string class_usage(const std::string& case_name);  // controllers by classes used (5%)
   // Adaptation: `name` is MODE-INIT (moop-pretrained, ...).
   static std::string adapt_best_f1(const std::string& name);
   static std::string adapt_best_f1_outliers(const std::string& name);
@@ -30,7 +30,7 @@ struct SeriesNames {
 enum class ChartKind { boxes, scatter, lines };
 
 struct ChartSeries {
-  std::string csv;       // relative to OUT/figures ("../series/..."), for lines with ":COLUMN"
+  std::string csv;  // relative to OUT/figures ("../series/..."), for lines with ":COLUMN"
   std::string label;
   std::string colour;
   std::string outliers;  // boxes only (optional)
@@ -39,8 +39,8 @@ struct ChartSeries {
 struct ChartPlan {
   ChartKind kind = ChartKind::boxes;
   std::string title, xlabel, ylabel;
-  std::string png;        // under OUT/figures
-  bool unit_y = true;     // lines: y in [0, 1.05]
+  std::string png;     // under OUT/figures
+  bool unit_y = true;  // lines: y in [0, 1.05]
   std::vector<ChartSeries> series;
 };
 

@@ -51,7 +51,9 @@ int evonav_mpi_probe(int* from, int* tag, long long* size) {
 }
 
 int evonav_mpi_recv(int from, int tag, char* data, long long size) {
-  return MPI_Recv(data, static_cast<int>(size), MPI_BYTE, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE) == MPI_SUCCESS ? 0 : 1;
+  return MPI_Recv(data, static_cast<int>(size), MPI_BYTE, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE) == MPI_SUCCESS
+             ? 0
+             : 1;
 }
 
 void evonav_mpi_finalize() { MPI_Finalize(); }

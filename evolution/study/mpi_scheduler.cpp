@@ -7,9 +7,11 @@
 #include "io/lock.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
+#include <sched.h>
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -20,8 +22,6 @@
 #include <mutex>
 #include <set>
 #include <thread>
-#include <sched.h>
-#include <unistd.h>
 
 namespace evonav::study {
 
@@ -31,8 +31,17 @@ using io::InputError;
 namespace {
 
 enum Tag : int {
-  kHello = 1, kReady = 2, kMismatch = 3, kUnit = 4, kResult = 5, kQuit = 6, kBye = 7,
-  kTrialJob = 8, kTrialBlock = 9, kTrialResult = 10, kStop = 11
+  kHello = 1,
+  kReady = 2,
+  kMismatch = 3,
+  kUnit = 4,
+  kResult = 5,
+  kQuit = 6,
+  kBye = 7,
+  kTrialJob = 8,
+  kTrialBlock = 9,
+  kTrialResult = 10,
+  kStop = 11
 };
 
 // A message that has arrived, or nullopt after a 2 ms nap.
@@ -150,9 +159,10 @@ void greet_workers(Transport& t, const std::string& identity) {
   for (int answers = 1; answers < t.size(); ++answers) {
     const auto m = next_message(t);
     if (m.tag == kMismatch && mismatch.empty()) {
-      mismatch = fmt::format("rank {} runs another evonav build ({}) than rank 0 ({}); byte-identical results need the "
-                             "same binary and maths library on every node",
-                             m.from, m.bytes, identity);
+      mismatch = fmt::format(
+          "rank {} runs another evonav build ({}) than rank 0 ({}); byte-identical results need the "
+          "same binary and maths library on every node",
+          m.from, m.bytes, identity);
     }
   }
   if (!mismatch.empty()) {

@@ -2,8 +2,8 @@
 
 #include "controllers/kind.hpp"
 
-#include "engine/world.hpp"
 #include <fmt/format.h>
+#include "engine/world.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -65,8 +65,8 @@ std::string setup_section(const ExperimentConfig& c) {
   row("generations", fmt::format("{} + {} = {}", run.generations_phase1, run.generations_phase2, run.generations()));
   row("crossover probability", fmt::format("phase 1: {}, phase 2: {}", run.crossover_phase1, run.crossover_phase2));
   row("SBX / PM distribution index", fmt::format("eta_c = {}, eta_m = {}", run.eta_c, run.eta_m));
-  row("mutation probability (A13)", run.mutation_probability > 0 ? fmt::format("{}", run.mutation_probability)
-                                                                  : "1 / number of mutable genes");
+  row("mutation probability (A13)",
+      run.mutation_probability > 0 ? fmt::format("{}", run.mutation_probability) : "1 / number of mutable genes");
   row("episode", fmt::format("{} steps, H = {}", run.episode.max_steps, run.episode.target_score));
   row("Kohonen / hidden neurons", std::to_string(run.params.neurons));
   row("A1 axle", fmt::format("{} cm", run.robot.axle));
@@ -84,21 +84,24 @@ std::string setup_section(const ExperimentConfig& c) {
   row("A27 touch radius", fmt::format("{} cm", run.robot.touch_radius));
   row("A28 target sensing", engine::to_string(run.robot.target_sensing));
   row("A29 on contact", engine::to_string(run.episode.on_contact));
-  row("A10/A22 winner rule", run.params.winner == controllers::WinnerRule::conscience
-                                 ? fmt::format("conscience (C = {}, beta = {})", run.params.conscience_c,
-                                               run.params.conscience_beta)
-                                 : controllers::to_string(run.params.winner));
+  row("A10/A22 winner rule",
+      run.params.winner == controllers::WinnerRule::conscience
+          ? fmt::format("conscience (C = {}, beta = {})", run.params.conscience_c, run.params.conscience_beta)
+          : controllers::to_string(run.params.winner));
   row("A11 learning rate", fmt::format("alpha0 = {}, tau = {}", run.params.alpha0, run.params.tau));
   row("A12 write-back", run.params.lamarckian ? "Lamarckian" : "Baldwinian");
-  row("A15 start points", run.starts == StartAssignment::inherit ? "inherit (offspring from its parent's start)" : "all");
+  row("A15 start points",
+      run.starts == StartAssignment::inherit ? "inherit (offspring from its parent's start)" : "all");
   row("A16 Kohonen crossover (phase 2)", controllers::to_string(run.params.kohonen_crossover));
   row("A19 re-evaluate survivors", run.reevaluate_survivors ? "yes" : "no");
-  row("mazes", fmt::format("training `{}` ({} targets, {} starts), testing `{}`", run.maze_file, run.maze.targets.size(),
-                           run.maze.starts.size(), c.testing_maze_file));
-  row("adaptation study", c.adaptation_runs > 0 ? fmt::format("{} runs per mode and initial population, {} in the testing maze",
-                                                              c.adaptation_runs, c.adaptation_controller)
-                                                : "skipped");
-  row("versions", fmt::format("evonav {}, Box2D {}, compiler {}", EVONAV_VERSION, engine::box2d_version(), __VERSION__));
+  row("mazes", fmt::format("training `{}` ({} targets, {} starts), testing `{}`", run.maze_file,
+                           run.maze.targets.size(), run.maze.starts.size(), c.testing_maze_file));
+  row("adaptation study", c.adaptation_runs > 0
+                              ? fmt::format("{} runs per mode and initial population, {} in the testing maze",
+                                            c.adaptation_runs, c.adaptation_controller)
+                              : "skipped");
+  row("versions",
+      fmt::format("evonav {}, Box2D {}, compiler {}", EVONAV_VERSION, engine::box2d_version(), __VERSION__));
 
   return md;
 }
@@ -106,7 +109,9 @@ std::string setup_section(const ExperimentConfig& c) {
 std::string table1_section(const ExperimentResults& r) {
   std::string md;
   md += "\n## Table 1: final generation, over runs (median [25%, 75%])\n\n";
-  md += "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) |\n";
+  md +=
+      "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) "
+      "|\n";
   md += "|---|---|---|---|---|---|---|\n";
   const PaperRow paper[] = {{Mode::soop_f1, "best F1, SOOP-F1", "0.7 [0.5, 0.7]", "0.7 [0.4, 0.7]", "not significant"},
                             {Mode::soop_f2, "best F2, SOOP-F2", "2.1 [1.6, 2.6]", "1.8 [1.55, 1.85]", "0.013"},
@@ -154,8 +159,9 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
   if (listed == 0) md += "- none\n";
   md += "\nEvery tested controller: `tables/generalisation.csv`.\n";
   if (r.maze_reach.size() > r.reached.size()) {
-    md += "\n### The generalisation suite\n\nThe same controllers, frozen in the same way, from every start of each maze "
-          "of the suite (mazes/suite, issue 16), beside the testing maze; 95% Wilson intervals.\n\n";
+    md +=
+        "\n### The generalisation suite\n\nThe same controllers, frozen in the same way, from every start of each maze "
+        "of the suite (mazes/suite, issue 16), beside the testing maze; 95% Wilson intervals.\n\n";
     md += reach_markdown(r.maze_reach);
     md += "\nAs a table: `tables/suite.csv`.\n";
   }
@@ -166,16 +172,18 @@ std::string clustering_section(const ExperimentResults& r) {
   std::string md;
   if (!r.clustering.empty()) {
     md += "\n## Clustering (the Kohonen layer of the tested controllers, in their scored training episodes)\n\n";
-    md += "| case | controllers | classes used | classes used (>= 5% of the steps) | dead prototypes | top-class share | "
-          "quantisation error | classes used in the test (>= 5%) |\n|---|---|---|---|---|---|---|---|\n";
+    md +=
+        "| case | controllers | classes used | classes used (>= 5% of the steps) | dead prototypes | top-class share | "
+        "quantisation error | classes used in the test (>= 5%) |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& [name, k] : r.clustering) {
       md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, k.controllers, f3(k.used), f3(k.used_5pct),
                         f3(k.dead), f3(k.top_share), f3(k.quantisation_error), f3(k.test_used_5pct));
     }
-    md += "\nMedians over the controllers (combined front for moop, best of each run for soop). A class is a Kohonen "
-          "neuron; it is used when it wins a step, dead when it wins none; the quantisation error is the mean distance "
-          "from an input to its winner's prototype. Per controller: `tables/clustering.csv`; the distribution of "
-          "classes used: `series/class_usage_CASE.csv`.\n";
+    md +=
+        "\nMedians over the controllers (combined front for moop, best of each run for soop). A class is a Kohonen "
+        "neuron; it is used when it wins a step, dead when it wins none; the quantisation error is the mean distance "
+        "from an input to its winner's prototype. Per controller: `tables/clustering.csv`; the distribution of "
+        "classes used: `series/class_usage_CASE.csv`.\n";
   }
 
   return md;
@@ -185,14 +193,17 @@ std::string adaptation_section(const ExperimentResults& r) {
   std::string md;
   if (!r.adaptation_final_reach.empty()) {
     md += "\n## Adaptation study (CPNC evolved in the testing maze)\n\n";
-    md += "| mode | initial population | reached fraction, generation 1 | reached fraction, last generation |\n|---|---|---|---|\n";
+    md +=
+        "| mode | initial population | reached fraction, generation 1 | reached fraction, last generation "
+        "|\n|---|---|---|---|\n";
     for (const auto& [name, final_reach] : r.adaptation_final_reach) {
       const auto dash = name.rfind('-');
-      md += fmt::format("| {} | {} | {} | {} |\n", name.substr(0, dash), name.substr(dash + 1), f3(r.adaptation_start_reach.at(name)),
-                        f3(final_reach));
+      md += fmt::format("| {} | {} | {} | {} |\n", name.substr(0, dash), name.substr(dash + 1),
+                        f3(r.adaptation_start_reach.at(name)), f3(final_reach));
     }
-    md += "\nMedians over runs of the share of the population that touched the target in its scored episode. "
-          "Paper (4.4): the pre-trained populations reach the target almost from the start; the random ones far less.\n";
+    md +=
+        "\nMedians over runs of the share of the population that touched the target in its scored episode. "
+        "Paper (4.4): the pre-trained populations reach the target almost from the start; the random ones far less.\n";
   }
 
   return md;
@@ -202,8 +213,10 @@ std::string figures_section(const ReportExtras& x) {
   std::string md;
   md += "\n## Figures\n\n";
   if (x.gnuplot_missing) {
-    md += "gnuplot was not found, so the charts were not drawn. Their scripts and data are in `figures/` and `series/`: "
-          "install gnuplot (`apt-get install gnuplot-nox`) and run `cd figures && for f in *.gp; do gnuplot \"$f\"; done`.\n\n";
+    md +=
+        "gnuplot was not found, so the charts were not drawn. Their scripts and data are in `figures/` and `series/`: "
+        "install gnuplot (`apt-get install gnuplot-nox`) and run `cd figures && for f in *.gp; do gnuplot \"$f\"; "
+        "done`.\n\n";
   }
   for (const auto& f : x.figures) {
     if (f.drawn) {
@@ -219,15 +232,16 @@ std::string figures_section(const ReportExtras& x) {
 std::string differences_section(const ExperimentConfig& c, const ExperimentResults& r) {
   std::string md;
   md += "## Where our numbers differ from the paper\n\n";
-  md += "The mazes are reconstructions (A18) and SPEC.md fixes what the paper leaves open, so exact agreement is not "
-        "expected; the comparisons above show the differences as they are. ";
+  md +=
+      "The mazes are reconstructions (A18) and SPEC.md fixes what the paper leaves open, so exact agreement is not "
+      "expected; the comparisons above show the differences as they are. ";
   // The compared pair is the config's first two controllers (the paper's CPNC and FFNC by default).
   const auto t1 = r.table1.find(Mode::moop);
   if (c.controllers.size() >= 2 && t1 != r.table1.end() && t1->second.values.count(c.controllers[0]) &&
       t1->second.values.count(c.controllers[1])) {
-    md += fmt::format("Median S-measure: {} {} vs {} {} here, 1.55 vs 1.3 in the paper. ",
-                      upper(c.controllers[0]), f3(median(t1->second.values.at(c.controllers[0]))),
-                      upper(c.controllers[1]), f3(median(t1->second.values.at(c.controllers[1]))));
+    md += fmt::format("Median S-measure: {} {} vs {} {} here, 1.55 vs 1.3 in the paper. ", upper(c.controllers[0]),
+                      f3(median(t1->second.values.at(c.controllers[0]))), upper(c.controllers[1]),
+                      f3(median(t1->second.values.at(c.controllers[1]))));
   }
   std::map<std::string, int> reached;  // per kind
   for (const auto& t : r.tested) reached[kind_of_case(c, t.case_name)] += t.reached ? 1 : 0;
@@ -236,9 +250,10 @@ std::string differences_section(const ExperimentConfig& c, const ExperimentResul
     counts += i == 0 ? "" : i + 1 == c.controllers.size() ? " and " : ", ";
     counts += fmt::format("{} {}", reached[c.controllers[i]], upper(c.controllers[i]));
   }
-  md += fmt::format("In the testing maze {} controllers reached the target (paper: CPNCs from MOOP and SOOP-F2 did, no "
-                    "FFNC did).\n",
-                    counts);
+  md += fmt::format(
+      "In the testing maze {} controllers reached the target (paper: CPNCs from MOOP and SOOP-F2 did, no "
+      "FFNC did).\n",
+      counts);
   return md;
 }
 
@@ -247,10 +262,11 @@ std::string differences_section(const ExperimentConfig& c, const ExperimentResul
 std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& x) {
   std::string md;
   md += "# evonav experiment report\n\n";
-  md += fmt::format("Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
-                    "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
-                    "threads.\n\n",
-                    EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+  md += fmt::format(
+      "Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
+      "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
+      "threads.\n\n",
+      EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
   if (!x.command.empty()) md += fmt::format("Command: `{}`\n\n", x.command);
 
   md += setup_section(c);

@@ -10,9 +10,9 @@
 namespace evonav::study {
 
 struct ReportFigure {
-  std::string file;     // relative to report.md
+  std::string file;  // relative to report.md
   std::string caption;
-  bool drawn = true;    // false: only its script/CSV exists (e.g. gnuplot missing)
+  bool drawn = true;  // false: only its script/CSV exists (e.g. gnuplot missing)
 };
 
 struct ReportExtras {

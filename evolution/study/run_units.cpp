@@ -8,8 +8,8 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <exception>
@@ -57,32 +57,35 @@ bool run_one(const RunRef& r, const RunHooks& hooks) {
 
 void check_run_folder(const RunRef& r, const std::string& linked_runs, const std::string& root) {
   if (const auto link = io::first_link_below(root, fs::path(r.dir).parent_path().string()); !link.empty()) {
-    throw InputError(fmt::format("{}: is a symbolic link; evonav makes this folder itself and does not write through "
-                                 "links in {}: remove it",
-                                 link, root));
+    throw InputError(
+        fmt::format("{}: is a symbolic link; evonav makes this folder itself and does not write through "
+                    "links in {}: remove it",
+                    link, root));
   }
   std::error_code ec;
   if (fs::is_symlink(fs::symlink_status(r.dir, ec))) {
     const std::string to = fs::read_symlink(r.dir, ec).string();
     if (linked_runs.empty()) {
-      throw InputError(fmt::format("{}: is a symbolic link (to {}), which evonav does not make here; remove it to "
-                                   "compute the run in its own folder",
-                                   r.dir, to));
+      throw InputError(
+          fmt::format("{}: is a symbolic link (to {}), which evonav does not make here; remove it to "
+                      "compute the run in its own folder",
+                      r.dir, to));
     }
     const std::string expected = (fs::path(linked_runs) / evolution::config_hash(r.config)).string();
     if (fs::is_symlink(fs::symlink_status(expected, ec)) || !fs::exists(expected, ec) ||
         !fs::equivalent(r.dir, expected, ec)) {
-      throw InputError(fmt::format("{}: links to {}, but its run is {}; remove the link to make it again", r.dir, to,
-                                   expected));
+      throw InputError(
+          fmt::format("{}: links to {}, but its run is {}; remove the link to make it again", r.dir, to, expected));
     }
   }
   if (!has_run(r.dir)) return;
   const EvolutionConfig stored = load_run_config(r.dir);
   const std::string have = evolution::config_hash(stored), want = evolution::config_hash(r.config);
   if (have != want) {
-    throw InputError(fmt::format("{}: holds a run of seed {} (config hash {}), but {} #{} is the run of seed {} "
-                                 "(config hash {}); remove the folder to compute the run asked for",
-                                 r.dir, stored.seed, have, r.case_name, r.index, r.config.seed, want));
+    throw InputError(
+        fmt::format("{}: holds a run of seed {} (config hash {}), but {} #{} is the run of seed {} "
+                    "(config hash {}); remove the folder to compute the run asked for",
+                    r.dir, stored.seed, have, r.case_name, r.index, r.config.seed, want));
   }
 }
 

@@ -22,10 +22,10 @@ BoxStats box_stats(const std::vector<double>& v);
 // (the permutation distribution of the rank sum) when there are no ties and both samples have at most
 // `exact_limit` values; otherwise the normal approximation with tie correction and continuity correction.
 struct RankSum {
-  double w = 0;        // rank sum of x minus nx (nx + 1) / 2, i.e. the Mann-Whitney U of x (R's W)
-  double p = 1;        // two-sided p-value
+  double w = 0;  // rank sum of x minus nx (nx + 1) / 2, i.e. the Mann-Whitney U of x (R's W)
+  double p = 1;  // two-sided p-value
   bool exact = false;
-  double z = 0;        // the normal score (approximation only)
+  double z = 0;  // the normal score (approximation only)
 };
 RankSum wilcoxon_rank_sum(const std::vector<double>& x, const std::vector<double>& y, int exact_limit = 49);
 

@@ -41,8 +41,9 @@ std::string run_store(const std::string& dir, const evolution::EvolutionConfig& 
 }
 
 bool label_ok(const std::string& s) {
-  return !s.empty() && s.size() <= 64 && s.front() != '.' &&
-         std::all_of(s.begin(), s.end(), [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.'; });
+  return !s.empty() && s.size() <= 64 && s.front() != '.' && std::all_of(s.begin(), s.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
+  });
 }
 
 }  // namespace
@@ -60,13 +61,15 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
   p.adaptation = f.boolean_or("adaptation", p.adaptation);
   p.figures = f.boolean_or("figures", p.figures);
   p.log = f.string_or("log", p.log);
-  if (p.log != "summary" && p.log != "full") f.fail("log", fmt::format("'{}' is unknown (allowed: summary, full)", p.log));
+  if (p.log != "summary" && p.log != "full")
+    f.fail("log", fmt::format("'{}' is unknown (allowed: summary, full)", p.log));
   p.rules.alpha = f.number_or("alpha", p.rules.alpha, 1e-9, 0.5);
   p.rules.reach_share = f.number_or("reach_share", p.rules.reach_share, 0.0, 1.0);
   nlohmann::json common = nlohmann::json::object();
   if (f.has("base")) common = f.object("base").json();
   const auto& vs = f.require("variants");
-  if (!vs.is_array() || vs.empty()) f.fail("variants", "expected a non-empty array of {\"label\", \"override\"} objects");
+  if (!vs.is_array() || vs.empty())
+    f.fail("variants", "expected a non-empty array of {\"label\", \"override\"} objects");
   const ExperimentConfig preset_config = base(preset);
   std::set<std::string> labels;
   for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -75,14 +78,16 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
     StudyVariant sv;
     sv.label = v.string("label");
     if (!label_ok(sv.label)) {
-      v.fail("label", fmt::format("'{}' is not a folder name (allowed: letters, digits, '-', '_', '.'; at most 64)", sv.label));
+      v.fail("label",
+             fmt::format("'{}' is not a folder name (allowed: letters, digits, '-', '_', '.'; at most 64)", sv.label));
     }
     if (!labels.insert(sv.label).second) v.fail("label", fmt::format("'{}' names two variants", sv.label));
     nlohmann::json patch = common;
     if (v.has("override")) {
       const auto& o = v.object("override").json();
       for (const char* key : {"runs", "seed", "adaptation_runs"}) {
-        if (o.contains(key)) v.fail("override", fmt::format("'{}' is the plan's to set (plan fields runs, seed, adaptation)", key));
+        if (o.contains(key))
+          v.fail("override", fmt::format("'{}' is the plan's to set (plan fields runs, seed, adaptation)", key));
       }
       patch.merge_patch(o);
     }
@@ -138,7 +143,8 @@ std::vector<RunRef> study_runs(const StudyPlan& p, const std::string& dir) {
 
 StudyEstimate estimate_study(const StudyPlan& p, const std::string& dir) {
   StudyEstimate e;
-  for (const auto& v : p.variants) e.runs += static_cast<int>(v.config.controllers.size() * v.config.modes.size()) * v.config.runs;
+  for (const auto& v : p.variants)
+    e.runs += static_cast<int>(v.config.controllers.size() * v.config.modes.size()) * v.config.runs;
   const auto refs = study_runs(p, dir);
   e.distinct = static_cast<int>(refs.size());
   for (const auto& r : refs) {
@@ -174,9 +180,10 @@ void check_variant_folder(const StudyVariant& v, const std::string& dir) {
     std::error_code ec;
     if (fs::is_symlink(fs::symlink_status(link, ec))) {
       if (fs::read_symlink(link, ec) == target) continue;
-      throw InputError(fmt::format("{}: links to {}, but the plan's variant '{}' needs {}; the variant's settings "
-                                   "changed: choose another label or remove {}",
-                                   r.dir, fs::read_symlink(link, ec).string(), v.label, target.string(), vdir));
+      throw InputError(
+          fmt::format("{}: links to {}, but the plan's variant '{}' needs {}; the variant's settings "
+                      "changed: choose another label or remove {}",
+                      r.dir, fs::read_symlink(link, ec).string(), v.label, target.string(), vdir));
     }
     if (fs::exists(fs::symlink_status(link, ec))) {
       throw InputError(fmt::format("{}: exists and is not a link into {}/runs", r.dir, dir));
@@ -332,9 +339,10 @@ std::string counts(const std::map<std::string, std::pair<int, int>>& m, const st
 std::string study_csv(const std::vector<VariantResult>& rows) {
   std::string csv = "variant";
   for (const char* m : {"s", "f1", "f2"}) {
-    csv += fmt::format(",{0}_cpnc_median,{0}_cpnc_q1,{0}_cpnc_q3,{0}_ffnc_median,{0}_ffnc_q1,{0}_ffnc_q3,{0}_p,"
-                       "{0}_rank_biserial,{0}_p_holm",
-                       m);
+    csv += fmt::format(
+        ",{0}_cpnc_median,{0}_cpnc_q1,{0}_cpnc_q3,{0}_ffnc_median,{0}_ffnc_q1,{0}_ffnc_q3,{0}_p,"
+        "{0}_rank_biserial,{0}_p_holm",
+        m);
   }
   csv += ",cpnc_moop_classes_5pct,cpnc_moop_dead";
   for (const auto& c : kCases) csv += ",reach_" + c;
@@ -351,7 +359,8 @@ std::string study_csv(const std::vector<VariantResult>& rows) {
     for (const auto& c : kCases) csv += "," + counts(r.reach, c);
     for (const auto& c : kCases) csv += "," + counts(r.suite, c);
     const auto& v = r.verdicts;
-    csv += fmt::format(",{},{},{},{},{},{}\n", int(v.f1_equal), int(v.f2), int(v.s), int(v.reach), int(v.ffnc), v.passed());
+    csv += fmt::format(",{},{},{},{},{},{}\n", int(v.f1_equal), int(v.f2), int(v.s), int(v.reach), int(v.ffnc),
+                       v.passed());
   }
   return csv;
 }
@@ -365,19 +374,22 @@ std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>&
     return fmt::format("p {:.3g} (Holm {:.3g}), r {:+.2f}", m.p, m.p_holm, m.rank_biserial);
   };
   const auto yes = [](bool b) { return b ? "yes" : "no"; };
-  std::string md = fmt::format("# Study '{}'\n\n{} variants, {} runs per case, seed {}. Medians [IQR] CPNC / FFNC; "
-                               "Wilcoxon rank-sum p, Holm-corrected across the variants, and the rank-biserial r "
-                               "(positive: CPNC higher). Verdicts as defined in docs/reproduction/PLAN.md (alpha {}, "
-                               "reach share {}).\n\n",
-                               p.name, rows.size(), p.runs, p.seed, p.rules.alpha, p.rules.reach_share);
-  md += "## Training (Table 1)\n\n| variant | S (MOOP) | test | best F1 (SOOP-F1) | test | best F2 (SOOP-F2) | test | "
-        "classes at 5% / dead (CPNC MOOP) |\n|---|---|---|---|---|---|---|---|\n";
+  std::string md = fmt::format(
+      "# Study '{}'\n\n{} variants, {} runs per case, seed {}. Medians [IQR] CPNC / FFNC; "
+      "Wilcoxon rank-sum p, Holm-corrected across the variants, and the rank-biserial r "
+      "(positive: CPNC higher). Verdicts as defined in docs/reproduction/PLAN.md (alpha {}, "
+      "reach share {}).\n\n",
+      p.name, rows.size(), p.runs, p.seed, p.rules.alpha, p.rules.reach_share);
+  md +=
+      "## Training (Table 1)\n\n| variant | S (MOOP) | test | best F1 (SOOP-F1) | test | best F2 (SOOP-F2) | test | "
+      "classes at 5% / dead (CPNC MOOP) |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} / {} |\n", r.label, cell(r.s), test(r.s), cell(r.f1),
                       test(r.f1), cell(r.f2), test(r.f2), r.classes_5pct, r.dead);
   }
-  md += "\n## Generalisation: reached / tested\n\nTesting maze per case, then the suite's mazes pooled (trials from "
-        "every start).\n\n| variant |";
+  md +=
+      "\n## Generalisation: reached / tested\n\nTesting maze per case, then the suite's mazes pooled (trials from "
+      "every start).\n\n| variant |";
   for (const auto& c : kCases) md += " " + c + " |";
   for (const auto& c : kCases) md += " suite " + c + " |";
   md += "\n|---|";
@@ -389,7 +401,9 @@ std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>&
     for (const auto& c : kCases) md += " " + counts(r.suite, c) + " |";
     md += "\n";
   }
-  md += "\n## Verdicts\n\n| variant | F1 equal | F2 higher | S higher | reach | FFNC none | passed |\n|---|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Verdicts\n\n| variant | F1 equal | F2 higher | S higher | reach | FFNC none | passed "
+      "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const auto& v = r.verdicts;
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {}/5 |\n", r.label, yes(v.f1_equal), yes(v.f2), yes(v.s),
@@ -403,10 +417,12 @@ std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>&
     return std::make_tuple(r->verdicts.passed(), share(pooled(r->reach, "cpnc")), share(pooled(r->suite, "cpnc")));
   };
   std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return key(a) > key(b); });
-  md += "\n## Ranking\n\nBy verdicts passed, then the CPNC reach share (MOOP front + SOOP-F2 bests, pooled) in the "
-        "testing maze, then the same share over the suite (PLAN.md's rule for choosing the next round).\n\n"
-        "| rank | variant | passed | CPNC reach, testing | FFNC reach, testing | CPNC reach, suite | FFNC reach, suite |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Ranking\n\nBy verdicts passed, then the CPNC reach share (MOOP front + SOOP-F2 bests, pooled) in the "
+      "testing maze, then the same share over the suite (PLAN.md's rule for choosing the next round).\n\n"
+      "| rank | variant | passed | CPNC reach, testing | FFNC reach, testing | CPNC reach, suite | FFNC reach, suite "
+      "|\n"
+      "|---|---|---|---|---|---|---|\n";
   const auto pct = [](std::pair<int, int> nr) {
     return fmt::format("{}/{} ({:.1f}%)", nr.second, nr.first, 100.0 * share(nr));
   };

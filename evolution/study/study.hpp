@@ -24,22 +24,23 @@ namespace evonav::study {
 
 struct StudyVariant {
   std::string label;
-  nlohmann::json override = nlohmann::json::object();  // merged (RFC 7386) over the plan's base, then read as experiment.json
-  ExperimentConfig config;                             // the variant's experiment
+  nlohmann::json override =
+      nlohmann::json::object();  // merged (RFC 7386) over the plan's base, then read as experiment.json
+  ExperimentConfig config;       // the variant's experiment
 };
 
 // The verdicts' thresholds (PLAN.md gives their definitions).
 struct VerdictRules {
-  double alpha = 0.05;       // F1 equal: raw p >= alpha; F2: Holm-corrected p < alpha
-  double reach_share = 0.10; // reach: CPNC MOOP + SOOP-F2 share at least this, and above the FFNC share
+  double alpha = 0.05;        // F1 equal: raw p >= alpha; F2: Holm-corrected p < alpha
+  double reach_share = 0.10;  // reach: CPNC MOOP + SOOP-F2 share at least this, and above the FFNC share
 };
 
 struct StudyPlan {
   std::string name = "study";
   int runs = 10;
   std::uint64_t seed = 1;
-  bool adaptation = false;  // the adaptation study per variant (off by default)
-  bool figures = false;     // path figures per variant (for a confirmation round)
+  bool adaptation = false;      // the adaptation study per variant (off by default)
+  bool figures = false;         // path figures per variant (for a confirmation round)
   std::string log = "summary";  // "summary": no per-evaluation rows in generations.csv; "full": as evolve
   VerdictRules rules;
   std::vector<StudyVariant> variants;
@@ -57,11 +58,11 @@ nlohmann::json to_json(const StudyPlan& p);
 std::vector<RunRef> study_runs(const StudyPlan& p, const std::string& dir);
 
 struct StudyEstimate {
-  int runs = 0;          // over all variants
-  int distinct = 0;      // after sharing
-  int done = 0;          // already complete in DIR
-  double cpu_seconds = 0; // of the distinct runs still to do (at a measured cost per control step)
-  double bytes = 0;       // disk for those runs
+  int runs = 0;            // over all variants
+  int distinct = 0;        // after sharing
+  int done = 0;            // already complete in DIR
+  double cpu_seconds = 0;  // of the distinct runs still to do (at a measured cost per control step)
+  double bytes = 0;        // disk for those runs
 };
 StudyEstimate estimate_study(const StudyPlan& p, const std::string& dir);
 
@@ -81,10 +82,10 @@ struct MetricRow {
 
 struct VariantResult {
   std::string label;
-  MetricRow s, f1, f2;                                  // MOOP S-measure, SOOP-F1 best F1, SOOP-F2 best F2
-  double classes_5pct = 0, dead = 0;                    // CPNC MOOP tested controllers, medians
-  std::map<std::string, std::pair<int, int>> reach;     // case -> (tested, reached) in the testing maze
-  std::map<std::string, std::pair<int, int>> suite;     // case -> (trials, reached) over the suite's mazes
+  MetricRow s, f1, f2;                               // MOOP S-measure, SOOP-F1 best F1, SOOP-F2 best F2
+  double classes_5pct = 0, dead = 0;                 // CPNC MOOP tested controllers, medians
+  std::map<std::string, std::pair<int, int>> reach;  // case -> (tested, reached) in the testing maze
+  std::map<std::string, std::pair<int, int>> suite;  // case -> (trials, reached) over the suite's mazes
   Verdicts verdicts;
 };
 

@@ -60,8 +60,8 @@ std::vector<Job> trial_jobs(const std::vector<TrialGenome>& genomes, const std::
       }
       for (int s : starts) {
         if (s < 0 || s >= static_cast<int>(m.maze.starts.size())) {
-          throw InputError(fmt::format("{}: start {} does not exist (the maze has {} starts)", m.file, s,
-                                       m.maze.starts.size()));
+          throw InputError(
+              fmt::format("{}: start {} does not exist (the maze has {} starts)", m.file, s, m.maze.starts.size()));
         }
         jobs.push_back({gi, mi, s});
       }
@@ -82,7 +82,8 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
   }
   if (options.count != static_cast<std::size_t>(-1)) {
     if (options.first > jobs.size() || options.count > jobs.size() - options.first) {
-      throw InputError(fmt::format("trials {}..{} asked of {}", options.first, options.first + options.count, jobs.size()));
+      throw InputError(
+          fmt::format("trials {}..{} asked of {}", options.first, options.first + options.count, jobs.size()));
     }
     jobs = std::vector<Job>(jobs.begin() + static_cast<std::ptrdiff_t>(options.first),
                             jobs.begin() + static_cast<std::ptrdiff_t>(options.first + options.count));
@@ -93,9 +94,11 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     for (const auto& tg : genomes) {
       const auto e = trial_environment(tg.genome, options);
       if (e.training_maze.empty()) {
-        throw InputError(fmt::format("{}: names no training maze for --learn training (give --training-maze)", tg.file));
+        throw InputError(
+            fmt::format("{}: names no training maze for --learn training (give --training-maze)", tg.file));
       }
-      if (!training.count(e.training_maze)) training.emplace(e.training_maze, mazes::load_maze(e.training_maze, e.robot.radius));
+      if (!training.count(e.training_maze))
+        training.emplace(e.training_maze, mazes::load_maze(e.training_maze, e.robot.radius));
     }
   }
   std::vector<Trial> trials(jobs.size());
@@ -117,7 +120,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     test.stop_on_touch = true;
     test.record = options.record;
     const engine::Pose start = m.pose ? *m.pose : evolution::start_pose(m.maze, job.start);
-    const mazes::Maze& train = options.training_maze ? *options.training_maze
+    const mazes::Maze& train = options.training_maze                             ? *options.training_maze
                                : options.learn == evolution::TestLearn::training ? training.at(env.training_maze)
                                                                                  : m.maze;
     Trial& t = trials[i];
@@ -190,14 +193,15 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
     const auto& g = genomes[t.genome].genome;
     const auto c = engine::cluster_stats(t.episode);
     // The start is always quoted (a pose holds commas); names are quoted when they need it.
-    csv += fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}", io::csv_cell(genomes[t.genome].file), g.kind,
-                       io::csv_cell(case_of(g)), io::csv_cell(g.origin ? g.origin->run : ""),
-                       g.origin ? std::to_string(g.origin->seed) : "", io::csv_cell(mazes[t.maze].file), t.start, engine::to_string(t.episode.end), t.episode.steps,
-                       t.episode.first_touch_step, number(t.episode.f1), number(t.episode.f2),
-                       c.valid ? std::to_string(c.used) : "", number(t.episode.path_length));
+    csv +=
+        fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{},{},{}", io::csv_cell(genomes[t.genome].file), g.kind,
+                    io::csv_cell(case_of(g)), io::csv_cell(g.origin ? g.origin->run : ""),
+                    g.origin ? std::to_string(g.origin->seed) : "", io::csv_cell(mazes[t.maze].file), t.start,
+                    engine::to_string(t.episode.end), t.episode.steps, t.episode.first_touch_step, number(t.episode.f1),
+                    number(t.episode.f2), c.valid ? std::to_string(c.used) : "", number(t.episode.path_length));
     for (const auto& name : extra) {
-      const auto it = std::find_if(t.episode.extra.begin(), t.episode.extra.end(),
-                                   [&](const auto& e) { return e.first == name; });
+      const auto it =
+          std::find_if(t.episode.extra.begin(), t.episode.extra.end(), [&](const auto& e) { return e.first == name; });
       csv += "," + (it == t.episode.extra.end() ? std::string() : number(it->second));
     }
     csv += "\n";
@@ -225,8 +229,9 @@ std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, con
 std::string reach_csv(const std::vector<ReachRow>& rows) {
   std::string csv = "case,maze,trials,reached,share,wilson_low,wilson_high\n";
   for (const auto& r : rows) {
-    csv += fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.maze), r.trials, r.reached,
-                       number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
+    csv +=
+        fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.maze), r.trials, r.reached,
+                    number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
   }
   return csv;
 }
@@ -234,8 +239,8 @@ std::string reach_csv(const std::vector<ReachRow>& rows) {
 std::string reach_markdown(const std::vector<ReachRow>& rows) {
   std::string md = "| case | maze | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
   for (const auto& r : rows) {
-    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.maze, r.trials, r.reached,
-                      r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
+    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.maze, r.trials,
+                      r.reached, r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
   }
   return md;
 }

@@ -41,24 +41,23 @@ struct Trial {
 };
 
 struct TrialOptions {
-  int steps = 500;                                   // SPEC 4: the test's step budget
+  int steps = 500;  // SPEC 4: the test's step budget
   evolution::TestLearn learn = evolution::TestLearn::none;
-  std::optional<engine::RobotSpec> robot;            // overrides every genome's own robot
-  std::optional<evolution::Environment> environment; // overrides every genome's own environment (robot included)
+  std::optional<engine::RobotSpec> robot;             // overrides every genome's own robot
+  std::optional<evolution::Environment> environment;  // overrides every genome's own environment (robot included)
   // The training maze of TestLearn::training; when absent, each genome's environment names its file.
   std::optional<mazes::Maze> training_maze;
-  bool record = false;                               // keep trajectories (for figures)
-  std::function<bool()> should_stop;                 // polled between trials; true throws Interrupted
+  bool record = false;                // keep trajectories (for figures)
+  std::function<bool()> should_stop;  // polled between trials; true throws Interrupted
   std::function<void(int done, int total)> on_progress;
   // Only the trials first .. first + count - 1 of the full list (a block of a job spread over processes).
   std::size_t first = 0, count = static_cast<std::size_t>(-1);
   // Another scheduler for the trials (study/mpi_scheduler.hpp), given every input, these options without itself, and
   // the number of trials; empty: this process's threads.
-  std::function<std::vector<Trial>(const std::vector<TrialGenome>&, const std::vector<TrialMaze>&,
-                                          const TrialOptions&, std::size_t total)>
+  std::function<std::vector<Trial>(const std::vector<TrialGenome>&, const std::vector<TrialMaze>&, const TrialOptions&,
+                                   std::size_t total)>
       run_units;
 };
-
 
 // The environment `g` is tested in: `options.environment`, else its own, else the defaults; `options.robot`
 // replaces the robot of either.

@@ -17,7 +17,9 @@ using io::InputError;
 namespace {
 
 nlohmann::json pose_json(const engine::Pose& p) { return {p.x, p.y, p.heading}; }
-engine::Pose pose_of(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+engine::Pose pose_of(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
 
 nlohmann::json episode_json(const engine::EpisodeResult& e) {
   nlohmann::json steps = nlohmann::json::array();
@@ -25,10 +27,20 @@ nlohmann::json episode_json(const engine::EpisodeResult& e) {
     steps.push_back({s.step, pose_json(s.pose), s.wheel_left, s.wheel_right, s.f1_term, s.f2_term, s.controller_class,
                      s.inputs, s.touched, s.reappeared, s.collided});
   }
-  return {{"f1", e.f1}, {"f2", e.f2}, {"steps", e.steps}, {"end", static_cast<int>(e.end)}, {"touched", e.touched},
-          {"first_touch_step", e.first_touch_step}, {"path_length", e.path_length}, {"start", pose_json(e.start)},
-          {"final_pose", pose_json(e.final_pose)}, {"contacts", e.contacts}, {"class_steps", e.class_steps},
-          {"quantisation_error", e.quantisation_error}, {"trajectory", steps}, {"extra", e.extra}};
+  return {{"f1", e.f1},
+          {"f2", e.f2},
+          {"steps", e.steps},
+          {"end", static_cast<int>(e.end)},
+          {"touched", e.touched},
+          {"first_touch_step", e.first_touch_step},
+          {"path_length", e.path_length},
+          {"start", pose_json(e.start)},
+          {"final_pose", pose_json(e.final_pose)},
+          {"contacts", e.contacts},
+          {"class_steps", e.class_steps},
+          {"quantisation_error", e.quantisation_error},
+          {"trajectory", steps},
+          {"extra", e.extra}};
 }
 
 }  // namespace
@@ -101,9 +113,11 @@ TrialJob trial_job_of(const std::string& message) {
   job.options.learn = evolution::test_learn_from_string(j.at("learn").get<std::string>());
   if (j.contains("robot")) job.options.robot = engine::parse_robot_spec(j.at("robot"), "trial job");
   if (j.contains("environment")) {
-    job.options.environment = evolution::environment_from_json(io::JsonFields(j.at("environment"), "trial job"), "trial job");
+    job.options.environment =
+        evolution::environment_from_json(io::JsonFields(j.at("environment"), "trial job"), "trial job");
   }
-  if (j.contains("training_maze")) job.options.training_maze = mazes::parse_maze(j.at("training_maze"), "trial job", 0.0);
+  if (j.contains("training_maze"))
+    job.options.training_maze = mazes::parse_maze(j.at("training_maze"), "trial job", 0.0);
   job.options.record = j.at("record").get<bool>();
   job.threads = j.at("threads").get<int>();
   return job;
@@ -112,7 +126,8 @@ TrialJob trial_job_of(const std::string& message) {
 std::string trials_message(std::size_t first, const std::vector<Trial>& trials) {
   nlohmann::json j = {{"first", first}, {"trials", nlohmann::json::array()}};
   for (const auto& t : trials) {
-    j["trials"].push_back({{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}});
+    j["trials"].push_back(
+        {{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}});
   }
   return j.dump();
 }

@@ -2,11 +2,11 @@
 // Run: build/tools/bench/bench_engine --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "controllers/controller.hpp"
 #include "controllers/cpnc.hpp"
-#include "io/lanes.hpp"
 #include "engine/episode.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
+#include "io/lanes.hpp"
 #include "mazes/maze.hpp"
 
 #include <benchmark/benchmark.h>
@@ -21,9 +21,9 @@ using namespace evonav;
 // A scripted wall follower: turns away from what the front sensors see, hugs the right-hand wall.
 controllers::Wheels wall_follower(const controllers::Inputs& x) {
   const double front = std::max({x[1], x[2], x[3], x[4]});
-  if (front > 0.1) return {-0.2, 0.2};                // obstacle ahead: spin left
-  if (x[5] < 0.05) return {0.5, 0.3};                 // lost the right wall: curve right
-  if (x[5] > 0.5) return {0.3, 0.5};                  // too close on the right: curve left
+  if (front > 0.1) return {-0.2, 0.2};  // obstacle ahead: spin left
+  if (x[5] < 0.05) return {0.5, 0.3};   // lost the right wall: curve right
+  if (x[5] > 0.5) return {0.3, 0.5};    // too close on the right: curve left
   return {0.5, 0.5};
 }
 

@@ -42,10 +42,19 @@ void BM_FullRun(benchmark::State& state, const std::string& controller) {
     while (!e.done()) e.step();
     evaluations += e.state().evaluations;
   }
-  state.counters["evaluations_per_s"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_FullRun, cpnc_moop, std::string("cpnc"))->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
-BENCHMARK_CAPTURE(BM_FullRun, ffnc_moop, std::string("ffnc"))->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FullRun, cpnc_moop, std::string("cpnc"))
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_FullRun, ffnc_moop, std::string("ffnc"))
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 
