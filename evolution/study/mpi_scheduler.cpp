@@ -58,44 +58,6 @@ Message next_message(Transport& t) {
   }
 }
 
-// The files of a run folder (its lock excluded).
-std::map<std::string, std::string> folder_files(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  if (!fs::is_directory(dir)) return files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const auto name = e.path().filename().string();
-    if (e.is_regular_file() && name != ".lock") files[name] = io::read_text_file(e.path().string(), io::kAnySize);
-  }
-  return files;
-}
-
-// Writes the files into `dir`, the checkpoint last: it is what says how far the run got, so a kill in between
-// leaves a folder that resumes.
-void write_files(const std::string& dir, const std::map<std::string, std::string>& files) {
-  for (const auto& [name, bytes] : files) {
-    if (name != "checkpoint.json") io::write_file_atomic((fs::path(dir) / name).string(), bytes);
-  }
-  if (const auto cp = files.find("checkpoint.json"); cp != files.end()) {
-    io::write_file_atomic((fs::path(dir) / cp->first).string(), cp->second);
-  }
-}
-
-struct UnitResult {
-  bool complete = false;
-  std::string error;  // an io::InputError on the worker (a damaged run folder)
-  std::map<std::string, std::string> files;
-};
-
-std::string unit_message(const RunRef& r, bool log_evaluations, int threads) {
-  nlohmann::json head = {{"label", fmt::format("{} #{}", r.case_name, r.index)},
-                         {"config", evolution::to_json(r.config)},
-                         {"log_evaluations", log_evaluations},
-                         {"threads", threads}};
-  auto files = folder_files(r.dir);
-  files["@unit"] = head.dump();
-  return pack_files(files);
-}
-
 // A worker's answer to one unit: the run computed in a private temporary folder, then its files.
 std::string compute_unit(const Transport& t, const std::string& message, const std::function<bool()>& should_stop) {
   auto files = unpack_files(message);
@@ -124,19 +86,6 @@ std::string compute_unit(const Transport& t, const std::string& message, const s
   fs::remove_all(dir);
   files["@result"] = answer.dump();
   return pack_files(files);
-}
-
-UnitResult read_result(const std::string& message) {
-  UnitResult out;
-  out.files = unpack_files(message);
-  const auto found = out.files.find("@result");
-  if (found == out.files.end()) throw InputError("a unit result between the job's processes has no @result part");
-  const auto head = io::parse_json(found->second, "unit result");
-  out.files.erase(found);
-  const io::JsonFields f(head, "unit result");
-  out.complete = f.boolean_or("complete", false);
-  out.error = f.string_or("error", "");
-  return out;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // run folder packed into one string.
 #pragma once
 
+#include "evolution/study/experiment.hpp"
 #include "evolution/study/trials.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -33,5 +34,20 @@ engine::EpisodeResult episode_of(const nlohmann::json& j);
 // a malformed string.
 std::string pack_files(const std::map<std::string, std::string>& files);
 std::map<std::string, std::string> unpack_files(const std::string& bytes);
+
+// A run folder's files (its lock excluded), and written back into a folder with the checkpoint last: it says how far
+// the run got, so a kill in between leaves a folder that resumes.
+std::map<std::string, std::string> folder_files(const std::string& dir);
+void write_files(const std::string& dir, const std::map<std::string, std::string>& files);
+
+// One evolution run as a unit for a worker (its config, its folder's files to continue from, how to run it), and
+// the worker's answer: complete or not, an io::InputError it met (a damaged run folder), the folder's files.
+std::string unit_message(const RunRef& r, bool log_evaluations, int threads);
+struct UnitResult {
+  bool complete = false;
+  std::string error;
+  std::map<std::string, std::string> files;
+};
+UnitResult read_result(const std::string& message);
 
 }  // namespace evonav::study
