@@ -1,5 +1,6 @@
 #include "engine/episode.hpp"
 
+#include "engine/objectives.hpp"
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"

@@ -14,7 +14,6 @@
 #pragma once
 
 #include "controllers/controller.hpp"
-#include "engine/objectives.hpp"
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
 #include "io/enum_names.hpp"
@@ -25,6 +24,8 @@
 #include <vector>
 
 namespace evonav::engine {
+
+class Objective;  // engine/objectives.hpp
 
 class World;
 class TargetField;

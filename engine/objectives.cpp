@@ -1,21 +1,11 @@
 #include "engine/objectives.hpp"
 
-#include "engine/episode.hpp"
-
 #include <cmath>
 #include <stdexcept>
 
 namespace evonav::engine {
 
 double Objective::value(double sum, int, const EpisodeOptions& options) const { return sum / options.max_steps; }
-
-double f1_term(const StepView& s) {
-  const double wl = s.wheel_left, wr = s.wheel_right, scale = s.speed_scale;
-  const double v = s.options->f1_speed == F1Speed::abs ? std::abs(wl + wr) : std::max(0.0, wl + wr);
-  return v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - s.ir_max);
-}
-
-double f2_term(const StepView& s) { return s.touched > 0 ? s.options->target_score : 1.0 / (1.0 + s.nearest_target); }
 
 namespace {
 

@@ -5,16 +5,17 @@
 // ["f1", "f2"]); MOOP optimises all of them, SOOP-F1 and SOOP-F2 the one they name.
 #pragma once
 
+#include "engine/episode.hpp"
 #include "engine/robot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace evonav::engine {
-
-struct EpisodeOptions;
 
 // What an objective sees of one control step that moved (a blocked or colliding step scores nothing, A29).
 struct StepView {
@@ -40,10 +41,17 @@ class Objective {
   virtual double value(double sum, int steps, const EpisodeOptions& options) const;
 };
 
-// F1's term (paper 3.4): V (1 - sqrt(dV)) (1 - i) with wheel speeds scaled by 1 / (2 max_wheel).
-double f1_term(const StepView& s);
+// F1's term (paper 3.4): V (1 - sqrt(dV)) (1 - i) with wheel speeds scaled by 1 / (2 max_wheel). Inline: the
+// stepper calls it every step.
+inline double f1_term(const StepView& s) {
+  const double wl = s.wheel_left, wr = s.wheel_right, scale = s.speed_scale;
+  const double v = s.options->f1_speed == F1Speed::abs ? std::abs(wl + wr) : std::max(0.0, wl + wr);
+  return v * scale * (1.0 - std::sqrt(std::abs(wl - wr) * scale)) * (1.0 - s.ir_max);
+}
 // F2's term (paper 3.4): H on a step that touches a target, else 1 / (1 + d) to the nearest present target.
-double f2_term(const StepView& s);
+inline double f2_term(const StepView& s) {
+  return s.touched > 0 ? s.options->target_score : 1.0 / (1.0 + s.nearest_target);
+}
 
 // Objectives by name. The built-in `f1` and `f2` are always present.
 class ObjectiveRegistry {

@@ -44,7 +44,8 @@ RayShape::RayShape(const b2Fixture* f) : fixture(f), aabb(f->GetAABB(0)) {
   }
 }
 
-void RayShape::cast(const RayFan& fan, float* best) const {
+// Inline: called for every nearby wall and fan of rays, the innermost loop of a control step.
+inline void RayShape::cast(const RayFan& fan, float* best) const {
   if (!overlaps(fan.all, aabb)) return;
   switch (kind) {
     case Kind::edge: {
@@ -89,7 +90,7 @@ void RayShape::cast(const RayFan& fan, float* best) const {
 
 // The fraction where the ray p1 + t d (t in [0, max_fraction]) enters the polygon, -1 if it does not: the part of
 // the ray inside every side's half-plane is [lower, upper], and a hit enters through a side.
-float RayShape::entry(const float* numerators, b2Vec2 d, float max_fraction) const {
+inline float RayShape::entry(const float* numerators, b2Vec2 d, float max_fraction) const {
   float lower = 0.0f, upper = max_fraction;
   bool entered = false;
   for (int i = 0; i < polygon->m_count; ++i) {
@@ -107,22 +108,44 @@ float RayShape::entry(const float* numerators, b2Vec2 d, float max_fraction) con
   return entered ? lower : -1.0f;
 }
 
-float nearest_of_rays(const b2Transform& walls, std::span<const RayShape* const> shapes, const b2RayCastInput* in,
-                      int count) {
+namespace {
+
+// The smallest fraction over the rays of `in` (at most RayFan::kMaxRays, all from in[0].p1) against `shapes` of the
+// walls body placed at `walls` (1 if none is hit).
+inline float nearest_of_rays(const b2Transform& walls, std::span<const RayShape* const> shapes,
+                             const b2RayCastInput* in, int count) {
   const RayFan fan(walls, in, count);
   float best = 1.0f;
   for (const RayShape* shape : shapes) shape->cast(fan, &best);
   return best;
 }
 
-double fan_fraction(const b2Transform& walls, std::span<const RayShape* const> shapes, mazes::Vec2 a, double c,
-                    double s, double length, std::span<const mazes::Vec2> directions) {
+}  // namespace
+
+float world_ray_fraction(const b2World& world, const b2Body* skip, b2Vec2 a, b2Vec2 b) {
+  NearestHit hit(skip);
+  world.RayCast(&hit, a, b);
+  return hit.nearest;
+}
+
+// World's ray queries are defined here, beside the casts they call, so that the casts inline into them.
+double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
+  b2RayCastInput in;
+  in.p1 = to_units(a);
+  in.p2 = to_units(b);
+  in.maxFraction = 1.0f;
+  return nearest_of_rays(walls_->GetTransform(), nearby_shapes_, &in, 1);
+}
+
+double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
+                                std::span<const mazes::Vec2> directions) const {
   // Every ray of the fan (and its box) lies within length of a: with no fixture near that square, each ray gives 1,
   // and the ends need not be computed.
   const b2Vec2 from = to_units(a);
   const float reach = static_cast<float>(length / kCmPerUnit) + 1e-3f;
   const b2AABB square{{from.x - reach, from.y - reach}, {from.x + reach, from.y + reach}};
-  if (std::none_of(shapes.begin(), shapes.end(), [&](const RayShape* f) { return overlaps(square, f->aabb); })) {
+  if (std::none_of(nearby_shapes_.begin(), nearby_shapes_.end(),
+                   [&](const RayShape* f) { return overlaps(square, f->aabb); })) {
     return 1.0;
   }
   const auto end = [&](mazes::Vec2 d) { return a + length * mazes::Vec2{c * d.x - s * d.y, s * d.x + c * d.y}; };
@@ -131,19 +154,17 @@ double fan_fraction(const b2Transform& walls, std::span<const RayShape* const> s
     double nearest = 1.0;
     for (const auto& d : directions) {
       const b2RayCastInput one{from, to_units(end(d)), 1.0f};
-      nearest = std::min<double>(nearest, nearest_of_rays(walls, shapes, &one, 1));
+      nearest = std::min<double>(nearest, nearest_of_rays(walls_->GetTransform(), nearby_shapes_, &one, 1));
     }
     return nearest;
   }
   b2RayCastInput in[kMaxRays];
   for (std::size_t r = 0; r < directions.size(); ++r) in[r] = {from, to_units(end(directions[r])), 1.0f};
-  return nearest_of_rays(walls, shapes, in, static_cast<int>(directions.size()));
+  return nearest_of_rays(walls_->GetTransform(), nearby_shapes_, in, static_cast<int>(directions.size()));
 }
 
-float world_ray_fraction(const b2World& world, const b2Body* skip, b2Vec2 a, b2Vec2 b) {
-  NearestHit hit(skip);
-  world.RayCast(&hit, a, b);
-  return hit.nearest;
+double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
+  return world_ray_fraction(*world_, robot_, to_units(a), to_units(b));
 }
 
 }  // namespace evonav::engine

@@ -77,17 +77,4 @@ struct RayShape {
   float entry(const float* numerators, b2Vec2 d, float max_fraction) const;
 };
 
-// The smallest fraction over the rays of `in` (at most RayFan::kMaxRays, all from in[0].p1) against `shapes` of the
-// walls body placed at `walls` (1 if none is hit).
-float nearest_of_rays(const b2Transform& walls, std::span<const RayShape* const> shapes, const b2RayCastInput* in,
-                      int count);
-
-// The smallest fraction of the rays a -> a + length * (c d.x - s d.y, s d.x + c d.y) (cm) over the directions d,
-// against `shapes`: a shape is tested against each ray only if it is near the fan's bounding box.
-double fan_fraction(const b2Transform& walls, std::span<const RayShape* const> shapes, mazes::Vec2 a, double c,
-                    double s, double length, std::span<const mazes::Vec2> directions);
-
-// The fraction of the nearest hit along a -> b (units) over every fixture of `world` but those of `skip`.
-float world_ray_fraction(const b2World& world, const b2Body* skip, b2Vec2 a, b2Vec2 b);
-
 }  // namespace evonav::engine

@@ -65,14 +65,6 @@ std::atomic<int> nearby_scan_limit_{128};  // BM_OneStepEpisodeByWalls: scanning
 
 }  // namespace
 
-double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
-  b2RayCastInput in;
-  in.p1 = to_units(a);
-  in.p2 = to_units(b);
-  in.maxFraction = 1.0f;
-  return nearest_of_rays(walls_->GetTransform(), nearby_shapes_, &in, 1);
-}
-
 void init_box2d() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -367,15 +359,6 @@ bool World::step(double wheel_left, double wheel_right) {
   pose_ = substeps == 1 && swept_time == spec_.dt ? swept_end : arc_pose(start, v, omega, spec_.dt);
   refresh_nearby();
   return false;
-}
-
-double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length,
-                                std::span<const mazes::Vec2> directions) const {
-  return fan_fraction(walls_->GetTransform(), nearby_shapes_, a, c, s, length, directions);
-}
-
-double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
-  return world_ray_fraction(*world_, robot_, to_units(a), to_units(b));
 }
 
 }  // namespace evonav::engine

@@ -1,5 +1,6 @@
 #include "evolution/config_file.hpp"
 
+#include "engine/objectives.hpp"
 #include "evolution/genome_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

@@ -1,5 +1,6 @@
 #include "evolution/procedure.hpp"
 
+#include "engine/objectives.hpp"
 #include "evolution/initialise.hpp"
 #include "evolution/nsga2.hpp"
 #include "io/files.hpp"
