@@ -14,7 +14,7 @@ void ControllerKind::check(const ControllerParams& p) const {
   }
 }
 
-KindRegistry::KindRegistry() {
+KindRegistry::KindRegistry() : Registry("controller kind") {
   add(make_cpnc_kind());
   add(make_ffnc_kind());
 }
@@ -22,33 +22,6 @@ KindRegistry::KindRegistry() {
 KindRegistry& KindRegistry::instance() {
   static KindRegistry registry;  // thread-safe initialisation
   return registry;
-}
-
-void KindRegistry::add(std::unique_ptr<ControllerKind> kind) {
-  const std::string n = kind->name();
-  if (!kinds_.emplace(n, std::move(kind)).second) throw std::invalid_argument("controller kind '" + n + "' exists");
-}
-
-const ControllerKind* KindRegistry::find(const std::string& name) const {
-  const auto it = kinds_.find(name);
-  return it == kinds_.end() ? nullptr : it->second.get();
-}
-
-const ControllerKind& KindRegistry::get(const std::string& name) const {
-  if (const auto* k = find(name)) return *k;
-  throw std::invalid_argument("unknown controller kind '" + name + "' (known: " + known() + ")");
-}
-
-std::string KindRegistry::known() const {
-  std::string out;
-  for (const auto& n : names()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-std::vector<std::string> KindRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& [n, k] : kinds_) out.push_back(n);
-  return out;
 }
 
 }  // namespace evonav::controllers

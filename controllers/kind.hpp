@@ -6,6 +6,7 @@
 
 #include "controllers/controller.hpp"
 #include "io/enum_names.hpp"
+#include "io/registry.hpp"
 
 #include <map>
 #include <memory>
@@ -116,21 +117,12 @@ class ControllerKind {
 };
 
 // Kinds by name. The built-in `cpnc` and `ffnc` are always present.
-class KindRegistry {
+class KindRegistry : public io::Registry<ControllerKind> {
  public:
   static KindRegistry& instance();
-  // Adds a kind; throws std::invalid_argument if the name is taken.
-  void add(std::unique_ptr<ControllerKind> kind);
-  // The kind called `name`; throws std::invalid_argument listing the known names.
-  const ControllerKind& get(const std::string& name) const;
-  const ControllerKind* find(const std::string& name) const;
-  std::vector<std::string> names() const;
-  // The names, comma-separated, for messages.
-  std::string known() const;
 
  private:
   KindRegistry();
-  std::map<std::string, std::unique_ptr<ControllerKind>> kinds_;
 };
 
 inline std::string to_string(WinnerRule v) { return io::name_of(kWinnerRuleNames, v); }

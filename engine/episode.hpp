@@ -56,6 +56,8 @@ struct EpisodeReadings {
   // The objectives MOOP optimises, by name (engine/objectives.hpp); empty: the paper's f1 and f2. F1 and F2 are
   // scored in every episode; the others named here are scored too.
   std::vector<std::string> objectives;
+
+  bool operator==(const EpisodeReadings&) const = default;
 };
 
 // One episode: its readings and how this episode is run.

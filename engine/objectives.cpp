@@ -23,7 +23,7 @@ class F2 final : public Objective {
 
 }  // namespace
 
-ObjectiveRegistry::ObjectiveRegistry() {
+ObjectiveRegistry::ObjectiveRegistry() : Registry("objective") {
   add(std::make_unique<F1>());
   add(std::make_unique<F2>());
 }
@@ -31,27 +31,6 @@ ObjectiveRegistry::ObjectiveRegistry() {
 ObjectiveRegistry& ObjectiveRegistry::instance() {
   static ObjectiveRegistry registry;  // thread-safe initialisation
   return registry;
-}
-
-void ObjectiveRegistry::add(std::unique_ptr<Objective> objective) {
-  const std::string n = objective->name();
-  if (!objectives_.emplace(n, std::move(objective)).second) throw std::invalid_argument("objective '" + n + "' exists");
-}
-
-const Objective* ObjectiveRegistry::find(const std::string& name) const {
-  const auto it = objectives_.find(name);
-  return it == objectives_.end() ? nullptr : it->second.get();
-}
-
-const Objective& ObjectiveRegistry::get(const std::string& name) const {
-  if (const auto* o = find(name)) return *o;
-  throw std::invalid_argument("unknown objective '" + name + "' (known: " + known() + ")");
-}
-
-std::string ObjectiveRegistry::known() const {
-  std::string out;
-  for (const auto& [n, o] : objectives_) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 }  // namespace evonav::engine

@@ -7,10 +7,10 @@
 
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "io/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,19 +54,12 @@ inline double f2_term(const StepView& s) {
 }
 
 // Objectives by name. The built-in `f1` and `f2` are always present.
-class ObjectiveRegistry {
+class ObjectiveRegistry : public io::Registry<Objective> {
  public:
   static ObjectiveRegistry& instance();
-  // Adds an objective; throws std::invalid_argument if the name is taken.
-  void add(std::unique_ptr<Objective> objective);
-  const Objective* find(const std::string& name) const;
-  // Throws std::invalid_argument listing the known names.
-  const Objective& get(const std::string& name) const;
-  std::string known() const;
 
  private:
   ObjectiveRegistry();
-  std::map<std::string, std::unique_ptr<Objective>> objectives_;
 };
 
 // The default objectives of a run: the paper's.

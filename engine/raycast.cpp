@@ -122,12 +122,6 @@ inline float nearest_of_rays(const b2Transform& walls, std::span<const RayShape*
 
 }  // namespace
 
-float world_ray_fraction(const b2World& world, const b2Body* skip, b2Vec2 a, b2Vec2 b) {
-  NearestHit hit(skip);
-  world.RayCast(&hit, a, b);
-  return hit.nearest;
-}
-
 // World's ray queries are defined here, beside the casts they call, so that the casts inline into them.
 double World::near_ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
   b2RayCastInput in;
@@ -164,7 +158,9 @@ double World::near_fan_fraction(mazes::Vec2 a, double c, double s, double length
 }
 
 double World::ray_fraction(mazes::Vec2 a, mazes::Vec2 b) const {
-  return world_ray_fraction(*world_, robot_, to_units(a), to_units(b));
+  NearestHit hit(robot_);
+  world_->RayCast(&hit, to_units(a), to_units(b));
+  return hit.nearest;
 }
 
 }  // namespace evonav::engine

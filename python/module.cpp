@@ -186,11 +186,9 @@ void bind_episode_result(py::module_& m) {
 void check_same_setting(const std::vector<Genome>& genomes, const Setting& set, const py::object& robot) {
   for (std::size_t i = 1; i < genomes.size(); ++i) {
     const Setting other = setting_of(&genomes[i].g, robot);
-    const auto& a = set.options;
-    const auto& b = other.options;
-    if (engine::to_json(other.robot) != engine::to_json(set.robot) || a.max_steps != b.max_steps ||
-        a.target_score != b.target_score || a.on_contact != b.on_contact || a.f1_speed != b.f1_speed ||
-        a.objectives != b.objectives) {
+    const engine::EpisodeReadings& a = set.options;
+    const engine::EpisodeReadings& b = other.options;
+    if (engine::to_json(other.robot) != engine::to_json(set.robot) || a != b) {
       throw std::invalid_argument(
           fmt::format("genomes[{}] records another robot or other episode readings than "
                       "genomes[0]; evaluate them in separate calls",
