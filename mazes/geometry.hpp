@@ -37,4 +37,16 @@ double distance_to_segment(Vec2 p, const Segment& s);
 double signed_distance_to_box(Vec2 p, const Box& b);
 double signed_distance_to_circle(Vec2 p, const Circle& c);
 
+// Whether two closed segments share a point.
+bool segments_meet(const Segment& s, const Segment& t);
+// Distance between two closed segments (0 when they meet).
+double distance_between_segments(const Segment& s, const Segment& t);
+// Distance from the closed segment s to the solid box b (0 when s touches or enters it).
+double distance_segment_to_box(const Segment& s, const Box& b);
+// Distance along the ray from o in the unit direction u to the segment s; infinity when it misses.
+double ray_to_segment(Vec2 o, Vec2 u, const Segment& s);
+// Distance along the ray from o in the unit direction u to the circle's boundary (o outside it); infinity when it
+// misses.
+double ray_to_circle(Vec2 o, Vec2 u, const Circle& c);
+
 }  // namespace evonav::mazes

@@ -109,12 +109,44 @@ void parse_walls(const JsonFields& f, const std::string& file, Maze& m) {
   }
 }
 
+Provenance parse_provenance(const JsonFields& f) {
+  f.only({"family", "version", "params", "seed"});
+  Provenance p;
+  p.family = f.string("family");
+  p.version = static_cast<int>(f.integer("version", 1, 1'000'000));
+  p.seed = f.unsigned_or("seed", 0);
+  const auto& params = f.require("params");
+  if (!params.is_object()) f.fail("params", fmt::format("expected an object, got {}", type_name(params)));
+  for (const auto& [k, v] : params.items()) p.params.emplace_back(k, finite_number(v, f.field("params") + "." + k));
+  return p;
+}
+
+Measures parse_measures(const JsonFields& f) {
+  f.only({"radius", "reachable", "shortest_path_cm", "min_clearance_cm", "turns", "line_of_sight", "wall_count",
+          "free_area_fraction"});
+  const double inf = std::numeric_limits<double>::infinity();
+  Measures m;
+  m.radius = f.number("radius", 0.0, inf);
+  m.reachable = f.boolean_or("reachable", false);
+  m.shortest_path_cm = f.number("shortest_path_cm", 0.0, inf);
+  m.min_clearance_cm = f.number("min_clearance_cm", 0.0, inf);
+  m.turns = static_cast<int>(f.integer("turns", 0, 1'000'000));
+  m.line_of_sight = f.boolean_or("line_of_sight", false);
+  m.wall_count = static_cast<int>(f.integer("wall_count", 0, 100'000'000));
+  m.free_area_fraction = f.number("free_area_fraction", 0.0, 1.0);
+  return m;
+}
+
 }  // namespace
 
 Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_clearance) {
   const JsonFields f(root, file);
-  f.only({"name", "size", "segments", "boxes", "circles", "targets", "starts", "comment"});
+  f.only({"format", "name", "size", "segments", "boxes", "circles", "targets", "starts", "comment", "generator",
+          "measures"});
+  if (f.has("format")) f.integer("format", kMazeFormat, kMazeFormat);
   Maze m;
+  if (f.has("generator")) m.generator = parse_provenance(f.object("generator"));
+  if (f.has("measures")) m.measures = parse_measures(f.object("measures"));
   m.name = f.string("name");
   const auto size = numbers(f.require("size"), f.field("size"), 2);
   m.width = size[0];
@@ -165,6 +197,7 @@ Maze load_maze(const std::string& path, double min_clearance) {
 
 nlohmann::json to_json(const Maze& m) {
   nlohmann::json j;
+  if (m.generator) j["format"] = kMazeFormat;
   j["name"] = m.name;
   j["size"] = {m.width, m.height};
   j["segments"] = nlohmann::json::array();
@@ -179,6 +212,25 @@ nlohmann::json to_json(const Maze& m) {
   for (const auto& s : m.starts) {
     j["starts"].push_back(
         {{"x", s.position.x}, {"y", s.position.y}, {"heading_deg", s.heading * 180.0 / std::numbers::pi}});
+  }
+  if (m.generator) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [k, v] : m.generator->params) params[k] = v;
+    j["generator"] = {{"family", m.generator->family},
+                      {"version", m.generator->version},
+                      {"params", params},
+                      {"seed", m.generator->seed}};
+  }
+  if (m.measures) {
+    const auto& x = *m.measures;
+    j["measures"] = {{"radius", x.radius},
+                     {"reachable", x.reachable},
+                     {"shortest_path_cm", x.shortest_path_cm},
+                     {"min_clearance_cm", x.min_clearance_cm},
+                     {"turns", x.turns},
+                     {"line_of_sight", x.line_of_sight},
+                     {"wall_count", x.wall_count},
+                     {"free_area_fraction", x.free_area_fraction}};
   }
   return j;
 }

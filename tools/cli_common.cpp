@@ -1,5 +1,6 @@
 #include "tools/cli_common.hpp"
 
+#include "mazes/cspace.hpp"
 #include "tools/mpi.hpp"
 
 #include <fmt/format.h>
@@ -8,7 +9,9 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <mutex>
 #include <numbers>
+#include <set>
 #include <thread>
 
 namespace evonav::tools {
@@ -81,6 +84,29 @@ engine::RobotSpec load_robot(const std::string& path) {
 
 mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot) {
   return mazes::load_maze(path, robot.radius);
+}
+
+void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, double radius, const std::string& command) {
+  static std::mutex mu;
+  static std::set<std::pair<std::string, double>> seen;
+  {
+    std::lock_guard lock(mu);
+    if (!seen.insert({file, radius}).second) return;
+  }
+  if (maze.measures && maze.measures->radius == radius) {
+    if (!maze.measures->reachable) {
+      std::cerr << fmt::format("evonav {}: warning: {}: a target cannot be reached (its recorded measures)\n", command,
+                               file);
+    }
+    return;
+  }
+  mazes::CheckOptions o;
+  o.radius = radius;
+  const auto c = mazes::check_maze(maze, o);
+  if (!c.reachable()) {
+    std::cerr << fmt::format("evonav {}: warning: {}: {} (see evonav maze check)\n", command, file,
+                             mazes::unreachable_message(c));
+  }
 }
 
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,

@@ -40,6 +40,10 @@ std::vector<int> parse_indices(const std::string& text, const std::string& what)
 // Loads the robot spec (defaults when path is empty) and the maze validated for that robot's radius.
 engine::RobotSpec load_robot(const std::string& path);
 mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot);
+// Warns on stderr ("evonav COMMAND: warning: FILE: target 1 cannot be reached ...") when a maze has an unreachable
+// target or a sealed start for a robot of `radius`. A generated maze's recorded measures answer when they were made
+// for that radius; other mazes are checked (mazes/cspace.hpp). Each file is checked once per process.
+void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, double radius, const std::string& command);
 
 // The start pose from --start K or --pose X,Y,H (exactly one given), checked against the maze.
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
@@ -123,6 +127,7 @@ void add_evolve_command(CLI::App& app, Runner& run);
 void add_config_defaults_command(CLI::App& config, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
 void add_maze_render_command(CLI::App& maze, Runner& run);
+void add_maze_check_command(CLI::App& maze, Runner& run);
 void add_experiment_command(CLI::App& app, Runner& run);
 void add_test_command(CLI::App& app, Runner& run);
 void add_study_command(CLI::App& app, Runner& run);

@@ -72,6 +72,8 @@ int run(const Args& a) {
     }
     if (!j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = default_maze("training");
     config = evolution::config_from_json(j, source);
+    warn_if_unreachable(config.maze, config.maze_file.empty() ? source : config.maze_file, config.robot.radius,
+                        "evolve");
   }
 
   ProgressLine line(::isatty(2) != 0, a.quiet);

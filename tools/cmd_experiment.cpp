@@ -73,6 +73,7 @@ int run(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto threads = limit_threads(a.threads);
   const auto c = experiment_config(a);
+  warn_unreachable_mazes(c, "experiment");
   const auto lock = lock_out(a.out, "experiment");
   ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;

@@ -47,6 +47,7 @@ int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   const auto plan = study::load_plan(io::read_json_file(a.plan), a.plan,
                                      [](const std::string& preset) { return bundled_experiment(preset, true); });
+  for (const auto& v : plan.variants) warn_unreachable_mazes(v.config, "study");
   const auto est = study::estimate_study(plan, a.out);
   const int cores = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string summary = fmt::format(

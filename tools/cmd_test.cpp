@@ -92,6 +92,7 @@ int run(const Args& a) {
   std::vector<study::TrialMaze> mazes;
   for (const auto& f : a.mazes) {
     study::TrialMaze m{f, mazes::load_maze(f, radius), {}, std::nullopt};
+    warn_if_unreachable(m.maze, f, radius, "test");
     if (a.start >= 0) m.starts = {a.start};
     if (!a.pose.empty()) {
       engine::RobotSpec r;

@@ -32,6 +32,14 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
   return c;
 }
 
+void warn_unreachable_mazes(const study::ExperimentConfig& c, const std::string& command) {
+  const double r = c.run.robot.radius;
+  warn_if_unreachable(c.run.maze, c.run.maze_file, r, command);
+  warn_if_unreachable(c.testing_maze, c.testing_maze_file, r, command);
+  for (std::size_t i = 0; i < c.suite.size() && i < c.suite_files.size(); ++i)
+    warn_if_unreachable(c.suite[i], c.suite_files[i], r, command);
+}
+
 void draw_path_figures(const study::ExperimentConfig& c, const study::ExperimentResults& r, const std::string& out,
                        std::vector<study::ReportFigure>& figures, const Each& each) {
   for (std::size_t i = 0; i < r.path_figures.size(); ++i) {

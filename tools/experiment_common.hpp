@@ -14,6 +14,9 @@ namespace evonav::tools {
 // The preset's experiment with the bundled training and testing mazes, and the generalisation suite when `suite`.
 study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite);
 
+// warn_if_unreachable for the experiment's training, testing and suite mazes.
+void warn_unreachable_mazes(const study::ExperimentConfig& c, const std::string& command);
+
 // `each(i, n)` is called before item i of n (progress, and a chance to stop).
 using Each = std::function<void(std::size_t, std::size_t)>;
 

@@ -1,6 +1,6 @@
-#include "evolution/random.hpp"
+#include "io/random.hpp"
 
-namespace evonav::evolution {
+namespace evonav::io {
 
 namespace {
 
@@ -61,4 +61,4 @@ std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name, std::ui
   return splitmix64(x);
 }
 
-}  // namespace evonav::evolution
+}  // namespace evonav::io
