@@ -236,3 +236,28 @@ nlohmann::json to_json(const Maze& m) {
 }
 
 }  // namespace evonav::mazes
+
+namespace evonav::mazes {
+
+std::string maze_text(const Maze& m) {
+  const auto j = to_json(m);
+  std::string out = "{";
+  bool first = true;
+  for (const char* key : {"format", "name", "size", "segments", "boxes", "circles", "targets", "starts", "generator",
+                          "measures"}) {
+    if (!j.contains(key)) continue;
+    out += fmt::format("{}\n  \"{}\": ", first ? "" : ",", key);
+    first = false;
+    const auto& v = j[key];
+    if (v.is_array() && !v.empty() && v[0].is_structured() && std::string(key) != "size") {
+      out += "[";
+      for (std::size_t i = 0; i < v.size(); ++i) out += fmt::format("{}\n    {}", i ? "," : "", v[i].dump());
+      out += "\n  ]";
+    } else {
+      out += v.dump();
+    }
+  }
+  return out + "\n}\n";
+}
+
+}  // namespace evonav::mazes

@@ -74,5 +74,7 @@ inline constexpr int kMazeFormat = 1;
 
 // The maze as JSON in the file format (round-trips through parse_maze).
 nlohmann::json to_json(const Maze& maze);
+// The maze file's text: the fields in a fixed order, one wall, target or start per line.
+std::string maze_text(const Maze& maze);
 
 }  // namespace evonav::mazes

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 namespace evonav::render {
 
@@ -297,6 +298,42 @@ Frame render_maze(const mazes::Maze& maze, const FigureOptions& o, const std::st
   p.title_and_caption();
   write_png(png_path, {f.width, f.height, c.pixels()});
   return f;
+}
+
+void render_sheet(const std::vector<mazes::Maze>& mazes, const std::vector<std::string>& labels, int columns,
+                  int cell_px, const std::string& title, const std::string& png_path) {
+  if (mazes.empty()) throw std::invalid_argument("render_sheet: no mazes");
+  columns = std::max(1, std::min(columns, static_cast<int>(mazes.size())));
+  const int rows = (static_cast<int>(mazes.size()) + columns - 1) / columns;
+  double aspect = 0.0;  // the tallest maze for its width sets the cells' height
+  for (const auto& m : mazes) aspect = std::max(aspect, m.height / m.width);
+  const double pad = 12, label = 18, head = title.empty() ? 0 : 36;
+  const double inner = cell_px - 2 * pad;
+  const int cell_h = static_cast<int>(std::ceil(inner * aspect + 2 * pad + label));
+  const int width = columns * cell_px, height = rows * cell_h + static_cast<int>(head);
+  Canvas c(width, height);
+  if (!title.empty()) c.text({pad, height - 26.0}, title, 14, kInk);
+  FigureOptions o;
+  for (std::size_t i = 0; i < mazes.size(); ++i) {
+    const auto& m = mazes[i];
+    const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
+    Frame f;
+    f.scale = inner / std::max(m.width, m.height / aspect);
+    f.width = width;
+    f.height = height;
+    f.left = col * cell_px + pad;
+    f.bottom = height - head - (row + 1) * cell_h + pad + label;
+    o.scale = f.scale;
+    Painter p{c, f, m, o};
+    p.obstacles();
+    p.targets(std::vector<bool>(m.targets.size(), false), false);
+    for (const auto& s : m.starts) {
+      c.ring(p.at(s.position), p.px(o.robot_radius), 1.4, kMuted);
+      p.arrow(s.position, s.heading, 5.0, kInk, 2.0);
+    }
+    if (i < labels.size()) c.text({f.left, f.bottom - label + 2}, labels[i], 11, kInk);
+  }
+  write_png(png_path, {width, height, c.pixels()});
 }
 
 }  // namespace evonav::render

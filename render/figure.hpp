@@ -50,6 +50,11 @@ Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, 
 // The maze alone, with its targets (numbered) and start poses (numbered arrows).
 Frame render_maze(const mazes::Maze& maze, const FigureOptions& options, const std::string& png_path);
 
+// A contact sheet: every maze scaled into a cell of `cell_px` pixels (width), `columns` per row, each with its
+// walls, targets, starts and its label under it.
+void render_sheet(const std::vector<mazes::Maze>& mazes, const std::vector<std::string>& labels, int columns,
+                  int cell_px, const std::string& title, const std::string& png_path);
+
 // Palettes: a sequential one (viridis) for t in [0, 1], a categorical one for classes and paths.
 Rgb sequential(double t);
 Rgb categorical(int i);

@@ -9,3 +9,8 @@ void evonav_render_maze(const evonav::mazes::Maze& maze, const evonav::render::F
                         const std::string& png_path) {
   evonav::render::render_maze(maze, options, png_path);
 }
+
+void evonav_render_sheet(const std::vector<evonav::mazes::Maze>& mazes, const std::vector<std::string>& labels,
+                         int columns, int cell_px, const std::string& title, const std::string& png_path) {
+  evonav::render::render_sheet(mazes, labels, columns, cell_px, title, png_path);
+}

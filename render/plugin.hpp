@@ -11,4 +11,6 @@ void evonav_render_paths(const evonav::mazes::Maze& maze, const std::vector<evon
                          const evonav::render::FigureOptions& options, const std::string& png_path);
 void evonav_render_maze(const evonav::mazes::Maze& maze, const evonav::render::FigureOptions& options,
                         const std::string& png_path);
+void evonav_render_sheet(const std::vector<evonav::mazes::Maze>& mazes, const std::vector<std::string>& labels,
+                         int columns, int cell_px, const std::string& title, const std::string& png_path);
 }

@@ -128,6 +128,7 @@ void add_config_defaults_command(CLI::App& config, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
 void add_maze_render_command(CLI::App& maze, Runner& run);
 void add_maze_check_command(CLI::App& maze, Runner& run);
+void add_maze_generate_command(CLI::App& maze, Runner& run);
 void add_experiment_command(CLI::App& app, Runner& run);
 void add_test_command(CLI::App& app, Runner& run);
 void add_study_command(CLI::App& app, Runner& run);

@@ -56,4 +56,9 @@ void draw_maze(const mazes::Maze& maze, const render::FigureOptions& options, co
   entry<decltype(evonav_render_maze)>("evonav_render_maze")(maze, options, png_path);
 }
 
+void draw_sheet(const std::vector<mazes::Maze>& mazes, const std::vector<std::string>& labels, int columns, int cell_px,
+                const std::string& title, const std::string& png_path) {
+  entry<decltype(evonav_render_sheet)>("evonav_render_sheet")(mazes, labels, columns, cell_px, title, png_path);
+}
+
 }  // namespace evonav::tools

@@ -12,5 +12,7 @@ namespace evonav::tools {
 void draw_paths(const mazes::Maze& maze, const std::vector<render::PathSpec>& paths,
                 const render::FigureOptions& options, const std::string& png_path);
 void draw_maze(const mazes::Maze& maze, const render::FigureOptions& options, const std::string& png_path);
+void draw_sheet(const std::vector<mazes::Maze>& mazes, const std::vector<std::string>& labels, int columns, int cell_px,
+                const std::string& title, const std::string& png_path);
 
 }  // namespace evonav::tools

@@ -1,0 +1,60 @@
+// Seeded maze families. generate_maze(family, seed, params) gives the same maze, to the byte, on any machine and at
+// any thread count: every draw comes from the project's xoshiro streams (io/random.hpp) as integers, and every
+// coordinate is an integer number of millimetres. A maze is kept only when every target is reachable from every
+// start (mazes/cspace.hpp); otherwise the next sub-seed of the same seed is tried, up to kGenerateTries times.
+//
+//   grid       a perfect maze on a grid of cells (depth-first search), corridors one cell wide, optional loops
+//   rooms      a grid of rooms of jittered sizes, joined by doorways (a spanning tree, and optional extra doors)
+//   pillars    an open arena with boxes and discs at a given density
+//   corridors  the paper's testing-maze shape: the start in a narrow corridor along one wall, the target far across
+//              the arena behind obstacles
+#pragma once
+
+#include "mazes/maze.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace evonav::mazes {
+
+struct FamilyParam {
+  std::string name;
+  double lo = 0, hi = 0, fallback = 0;
+  bool integer = false;
+  std::string doc;
+};
+
+struct FamilyInfo {
+  std::string name;
+  int version = 1;
+  std::string doc;
+  std::vector<FamilyParam> params;
+};
+
+// Every family, in the order above.
+const std::vector<FamilyInfo>& maze_families();
+// The family of that name; throws InputError naming the known families.
+const FamilyInfo& maze_family(const std::string& name);
+
+using MazeParams = std::map<std::string, double>;
+
+// Every parameter of `family`: the given ones checked (a known name, inside its range, whole where it must be), the
+// rest at their defaults. Throws InputError naming the parameter, the value and what is allowed.
+MazeParams resolve_params(const FamilyInfo& family, const MazeParams& given);
+
+// Tries per seed before giving up.
+inline constexpr int kGenerateTries = 20;
+
+struct Generated {
+  Maze maze;
+  int attempt = 0;  // the sub-seed that gave a reachable maze (0: the first try)
+};
+
+// The maze of `family` for `seed` and `params` (resolved here), reachable for a robot of `radius`, named
+// "<family>-<seed>", with its provenance and measures. Throws InputError when no try of kGenerateTries gives a
+// reachable maze.
+Generated generate_maze(const std::string& family, std::uint64_t seed, const MazeParams& params = {},
+                        double radius = kDefaultClearance);
+
+}  // namespace evonav::mazes
