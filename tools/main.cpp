@@ -32,6 +32,7 @@ void add_commands(CLI::App& app, evonav::tools::Runner& run) {
   add_maze_render_command(*maze, run);
   add_maze_check_command(*maze, run);
   add_maze_generate_command(*maze, run);
+  add_maze_set_command(*maze, run);
   add_experiment_command(app, run);
   add_test_command(app, run);
   add_study_command(app, run);
