@@ -73,6 +73,15 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       }
       break;
     }
+    case ChartKind::bands: {
+      s += "set yrange [0:1.05]\nset style fill transparent solid 0.18 noborder\n";
+      for (const auto& c : spec.series) {
+        plots.push_back(fmt::format("'{}' skip 1 using 1:3:4 with filledcurves lc rgb '{}' notitle", c.csv, c.colour));
+        plots.push_back(fmt::format("'{}' skip 1 using 1:2 with linespoints pt 7 ps 0.8 lw 2 lc rgb '{}' title '{}'",
+                                    c.csv, c.colour, c.label));
+      }
+      break;
+    }
   }
   s += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n     " : "") + plots[i];

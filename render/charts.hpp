@@ -18,6 +18,7 @@ enum class ChartKind {
   boxes,    // CSV generation,n,whisker_lo,q1,median,q3,whisker_hi,mean; series side by side per generation
   scatter,  // CSV with columns x,y,group (fronts: f1,f2,run); the first series as points, the others as lines
   lines,    // CSV generation,<columns>: each series plots column `label` index given in csv after ':'
+  bands,    // CSV x,share,low,high: each series a line with points and a shaded band from low to high
 };
 
 struct ChartSpec {

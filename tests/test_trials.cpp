@@ -3,6 +3,7 @@
 #include "controllers/layout.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/trials.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 
 #include "test_util.hpp"
@@ -11,8 +12,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <map>
+#include <thread>
 
 using namespace evonav;
 using evonav::testing::run_evonav;
@@ -160,4 +167,76 @@ TEST(Trials, CommandRefusesBadInputWithoutOutput) {
     EXPECT_FALSE(r.err.empty());
     EXPECT_FALSE(fs::exists(d + "/o")) << args;
   }
+}
+
+namespace {
+
+// A maze set of `n` grid mazes in its test split, and two genomes: the straight runner and a random FFNC.
+std::string set_and_genomes(const std::string& d, int n) {
+  evolution::save_genome(d + "/fwd.json", constant_forward());
+  EXPECT_EQ(run_evonav("genome random --kind ffnc --seed 4 --out " + d + "/rnd.json").exit_code, 0);
+  io::write_file_atomic(d + "/set.json",
+                        fmt::format(R"({{"name": "s", "family": "grid", "params": {{"cell": 12, "starts": 2}},
+                                        "splits": {{"train": [0, 9], "test": [100, {}]}}}})",
+                                    99 + n));
+  return fmt::format("test --genomes {0}/fwd.json --genomes {0}/rnd.json --maze-set {0}/set.json:test --quiet", d);
+}
+
+}  // namespace
+
+TEST(Trials, AMazeSetTestGivesTheSameBytesAtOneAndTwoThreadsAndGroupedReach) {
+  const auto d = dir("set");
+  const auto cmd = set_and_genomes(d, 40);
+  ASSERT_EQ(run_evonav(cmd + " --threads 2 --out " + d + "/two").exit_code, 0);
+  ASSERT_EQ(run_evonav(cmd + " --threads 1 --out " + d + "/one").exit_code, 0);
+  for (const auto* f : {"trials.csv", "summary.csv", "summary.md", "figures/reach-vs-path-ffnc.csv"})
+    EXPECT_EQ(slurp(d + "/one/" + f), slurp(d + "/two/" + f)) << f;
+  // 2 genomes x 40 mazes x 2 starts; each row carries its maze's family and difficulty.
+  const auto trials = io::read_csv(d + "/two/trials.csv");
+  ASSERT_EQ(trials.rows(), 160u);
+  EXPECT_EQ(trials.header().back(), "free_area_fraction");
+  EXPECT_EQ(trials.cell(0, 14), "grid");
+  int reached = 0;
+  for (std::size_t r = 0; r < trials.rows(); ++r) reached += trials.cell(r, 7) == "reached" ? 1 : 0;
+  // Every grouping counts every trial once: the rows of each grouping add up to the trials and the reached ones.
+  const auto summary = io::read_csv(d + "/two/summary.csv");
+  std::map<std::string, std::pair<int, int>> sums;
+  for (std::size_t r = 0; r < summary.rows(); ++r) {
+    sums[summary.cell(r, 0)].first += std::stoi(summary.cell(r, 4));
+    sums[summary.cell(r, 0)].second += std::stoi(summary.cell(r, 5));
+  }
+  ASSERT_EQ(sums.size(), 4u);
+  for (const auto& [grouping, nr] : sums) {
+    EXPECT_EQ(nr.first, 160) << grouping;
+    EXPECT_EQ(nr.second, reached) << grouping;
+  }
+}
+
+TEST(Trials, AnInterruptedTestGoesOnWhereItStopped) {
+  const auto d = dir("resume");
+  const auto cmd = set_and_genomes(d, 300) + " --threads 2";  // 1200 trials in blocks of 256
+  ASSERT_EQ(run_evonav(cmd + " --out " + d + "/ref").exit_code, 0);
+  bool resumed = false;
+  for (int attempt = 0; attempt < 3 && !resumed; ++attempt) {
+    const auto out = fmt::format("{}/cut{}", d, attempt);
+    const pid_t pid = evonav::testing::spawn(cmd + " --out " + out);
+    while (!fs::exists(out + "/.partial/block-000000000.json")) {
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) == pid) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 130) continue;  // it had finished
+    EXPECT_FALSE(fs::exists(out + "/trials.csv"));
+    EXPECT_TRUE(fs::exists(out + "/.partial/block-000000000.json"));  // kept for the next run to read back
+    const auto r = run_evonav(cmd + " --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    resumed = true;
+    for (const auto* f : {"trials.csv", "summary.csv", "summary.md"})
+      EXPECT_EQ(slurp(out + "/" + f), slurp(d + "/ref/" + f)) << f;
+    EXPECT_FALSE(fs::exists(out + "/.partial"));
+  }
+  EXPECT_TRUE(resumed) << "every run finished before it could be interrupted";
 }

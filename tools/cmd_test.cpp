@@ -3,7 +3,12 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/trials.hpp"
+#include "evolution/study/wire.hpp"
 #include "io/files.hpp"
+#include "io/sha256.hpp"
+#include "mazes/cspace.hpp"
+#include "mazes/maze_set.hpp"
+#include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/mpi.hpp"
@@ -16,6 +21,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 namespace evonav::tools {
 
@@ -24,12 +30,16 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Args {
-  std::vector<std::string> genomes, mazes;
+  std::vector<std::string> genomes, mazes, maze_sets;
   std::string pose, learn = "none", robot, config, training_maze, out;
-  int start = -1, threads = 0;
+  int start = -1, threads = 0, figures_max = 24;
   long long steps = 500;
   bool figures = false, quiet = false;
 };
+
+// Trials per block of work kept on disk (OUT/.partial), so that an interrupted test goes on where it stopped: about
+// a fiftieth of the test, from 256 to 4096 trials.
+std::size_t block_size(std::size_t total) { return std::clamp<std::size_t>(total / 50, 256, 4096); }
 
 void check(const Args& a) {
   if (a.steps < 1 || a.steps > 1'000'000) throw InputError(fmt::format("--steps {}: allowed 1..1000000", a.steps));
@@ -38,6 +48,10 @@ void check(const Args& a) {
   if (!a.pose.empty()) parse_pose(a.pose, "--pose");
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
+  if (a.mazes.empty() && a.maze_sets.empty()) throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
+  if (a.figures_max < 0 || a.figures_max > 100000)
+    throw InputError(fmt::format("--figures-max {}: allowed 0..100000", a.figures_max));
+  for (const auto& s : a.maze_sets) mazes::parse_set_spec(s, "--maze-set");
   option_choice(evolution::kTestLearnNames, a.learn, "--learn");
   if (fs::exists(a.out) && !fs::is_directory(a.out))
     throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
@@ -50,7 +64,7 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
                         const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials,
                         const study::TrialOptions& options) {
   io::make_own_folder((fs::path(a.out) / "figures").string());
-  for (std::size_t i = 0; i < trials.size(); ++i) {
+  for (std::size_t i = 0; i < trials.size() && i < static_cast<std::size_t>(a.figures_max); ++i) {
     if (stop_signal() != 0) return false;
     const auto& t = trials[i];
     const auto& g = genomes[t.genome];
@@ -68,12 +82,110 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
   return true;
 }
 
+// The mazes of --maze and --maze-set, for a robot of `radius`. With a maze set, or when a maze records its measures,
+// every maze carries its measures (computed here for files without them), for the difficulty columns and summaries.
+std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
+  std::vector<study::TrialMaze> mazes;
+  const auto add = [&](const std::string& label, mazes::Maze maze) {
+    study::TrialMaze m{label, std::move(maze), {}, std::nullopt};
+    if (a.start >= 0) m.starts = {a.start};
+    if (!a.pose.empty()) {
+      engine::RobotSpec r;
+      r.radius = radius;
+      m.pose = choose_start(m.maze, r, -1, a.pose);
+    }
+    mazes.push_back(std::move(m));
+  };
+  for (const auto& f : a.mazes) {
+    auto m = mazes::load_maze(f, radius);
+    warn_if_unreachable(m, f, radius, "test");
+    add(f, std::move(m));
+  }
+  for (const auto& spec : a.maze_sets) {
+    auto set = load_set_split(spec, radius, "--maze-set");
+    for (std::size_t i = 0; i < set.mazes.size(); ++i) add(set.labels[i], std::move(set.mazes[i]));
+  }
+  const bool measured = !a.maze_sets.empty() ||
+                        std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
+  if (measured) {
+    mazes::CheckOptions o;
+    o.radius = radius;
+    for (auto& m : mazes) {
+      if (!m.maze.measures || m.maze.measures->radius != radius)
+        m.maze.measures = mazes::measures_of(mazes::check_maze(m.maze, o), radius);
+    }
+  }
+  return mazes;
+}
+
+// Every trial, in blocks kept under OUT/.partial until the test is done: a block already there (of the same inputs)
+// is read back instead of run again. Throws study::Interrupted when a signal stopped it.
+std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                                   const std::vector<study::TrialMaze>& mazes, study::TrialOptions options,
+                                   ProgressLine& line) {
+  const std::size_t total = study::trial_count(genomes, mazes);
+  if (options.run_units) return study::run_trials(genomes, mazes, options);  // under mpirun: one job, not kept
+  const auto dir = fs::path(a.out) / ".partial";
+  const std::string key = io::sha256_hex(study::trial_job_message(genomes, mazes, options, 0));
+  if (fs::exists(dir) && (!fs::exists(dir / "key") || io::read_text_file((dir / "key").string()) != key)) {
+    fs::remove_all(dir);
+    std::cerr << "evonav test: " << dir.string() << " held trials of other inputs; they were discarded\n";
+  }
+  fs::create_directories(dir);
+  write_file_atomic((dir / "key").string(), key);
+  std::vector<study::Trial> trials;
+  std::size_t kept = 0;
+  const std::size_t size = block_size(total);
+  for (std::size_t first = 0; first < total; first += size) {
+    const auto file = dir / fmt::format("block-{:09}.json", first);
+    std::vector<study::Trial> block;
+    if (fs::exists(file)) {
+      block = study::trials_of(io::read_json_file(file.string()));
+      kept += block.size();
+    } else {
+      options.first = first;
+      options.count = std::min(size, total - first);
+      options.on_progress = [&, first](int done, int) {
+        if (done % 64 == 0) line.show(fmt::format("[test] trials {}/{}", first + done, total));
+      };
+      block = study::run_trials(genomes, mazes, options);
+      write_file_atomic(file.string(), study::trials_message(first, block), io::Durability::no_fsync);
+    }
+    trials.insert(trials.end(), std::make_move_iterator(block.begin()), std::make_move_iterator(block.end()));
+    line.show(fmt::format("[test] trials {}/{}", trials.size(), total));
+  }
+  if (kept > 0 && !a.quiet) std::cerr << fmt::format("evonav test: {} trials read back from an earlier run\n", kept);
+  return trials;
+}
+
+// Reach against the shortest path per kind: figures/reach-vs-path-KIND.csv, its gnuplot script and PNG.
+void draw_reach_by_path(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                        const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials) {
+  const auto dir = fs::path(a.out) / "figures";
+  fs::create_directories(dir);
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::bands;
+  spec.title = "Reach share against the shortest path (95% Wilson bands)";
+  spec.xlabel = "shortest path to the target (cm), median of each bin of mazes";
+  spec.ylabel = "share of trials that reach the target";
+  spec.png = "reach-vs-path.png";
+  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  int i = 0;
+  for (const auto& [kind, csv] : study::reach_by_path(genomes, mazes, trials)) {
+    const auto name = "reach-vs-path-" + kind + ".csv";
+    write_file_atomic((dir / name).string(), csv);
+    spec.series.push_back({name, kind, colours[i++ % 5], ""});
+  }
+  const auto script = (dir / "reach-vs-path.gp").string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
+}
+
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   study::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
   options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
-  options.record = a.figures;
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {
     options.environment =
@@ -89,48 +201,58 @@ int run(const Args& a) {
   // Mazes are checked for the largest robot of the genomes tested in them.
   double radius = 0.0;
   for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);
-  std::vector<study::TrialMaze> mazes;
-  for (const auto& f : a.mazes) {
-    study::TrialMaze m{f, mazes::load_maze(f, radius), {}, std::nullopt};
-    warn_if_unreachable(m.maze, f, radius, "test");
-    if (a.start >= 0) m.starts = {a.start};
-    if (!a.pose.empty()) {
-      engine::RobotSpec r;
-      r.radius = radius;
-      m.pose = choose_start(m.maze, r, -1, a.pose);
-    }
-    mazes.push_back(std::move(m));
-  }
+  const auto mazes = test_mazes(a, radius);
   const auto lock = lock_out(a.out, "test");  // removes OUT again if it made it and nothing was written
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
   options.should_stop = [] { return stop_signal() != 0; };
   spread_over_cluster(options, a.threads);  // under mpirun
-  options.on_progress = [&](int done, int total) {
-    if (done % 16 == 0 || done == total) line.show(fmt::format("[test] trials {}/{}", done, total));
-  };
   std::vector<study::Trial> trials;
   try {
-    trials = study::run_trials(genomes, mazes, options);
+    trials = run_kept(a, genomes, mazes, options, line);
   } catch (const study::Interrupted&) {
     line.done();
-    std::cerr << "evonav test: interrupted; nothing was written. Run the same command to test again.\n";
+    std::cerr << "evonav test: interrupted; the finished blocks of trials are kept in " << a.out
+              << "/.partial. Run the same command to go on.\n";
     return stop_exit_code();
   }
   line.done();
   fs::create_directories(a.out);
+  if (a.figures) {
+    // The figured trials again, with their trajectories.
+    study::TrialOptions drawn = options;
+    drawn.record = true;
+    drawn.first = 0;
+    drawn.count = std::min(trials.size(), static_cast<std::size_t>(a.figures_max));
+    drawn.on_progress = nullptr;
+    drawn.run_units = nullptr;
+    const auto recorded = study::run_trials(genomes, mazes, drawn);
+    if (!draw_trial_figures(a, genomes, mazes, recorded, options)) {
+      std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
+      return stop_exit_code();
+    }
+  }
+  const bool measured = std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
   const auto rows = study::reach_summary(genomes, mazes, trials);
-  if (a.figures && !draw_trial_figures(a, genomes, mazes, trials, options)) {
-    std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
-    return stop_exit_code();
+  std::string md = fmt::format(
+      "# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, learning before the test: "
+      "{}.{}\n\n",
+      genomes.size(), mazes.size(), trials.size(), a.steps, a.learn,
+      a.figures ? fmt::format(" Path figures of the first {} trials in figures/.", std::min<std::size_t>(trials.size(), a.figures_max))
+                : "");
+  if (measured) {
+    const auto groups = study::grouped_reach(genomes, mazes, trials);
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
+    draw_reach_by_path(a, genomes, mazes, trials);
+    md += study::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
+    if (mazes.size() <= 20) md += "## By maze\n\n" + study::reach_markdown(rows);
+  } else {
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
+    md += study::reach_markdown(rows);
   }
   write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
-  write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
-  write_file_atomic(
-      (fs::path(a.out) / "summary.md").string(),
-      fmt::format("# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, "
-                  "learning before the test: {}.\n\n{}",
-                  genomes.size(), mazes.size(), trials.size(), a.steps, a.learn, study::reach_markdown(rows)));
+  write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
+  fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;
   if (!a.quiet) {
@@ -149,7 +271,9 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "genome file, folder of genome files (recursive), or experiment folder (its tested controllers); "
                   "repeatable")
       ->required();
-  cmd->add_option("--maze", a->mazes, "maze file; repeatable (e.g. mazes/testing.json mazes/suite/*.json)")->required();
+  cmd->add_option("--maze", a->mazes, "maze file; repeatable (e.g. mazes/testing.json mazes/suite/*.json)");
+  cmd->add_option("--maze-set", a->maze_sets,
+                  "the mazes of one split of a maze set, SETFILE:SPLIT (e.g. sets/grid.json:test); repeatable");
   cmd->add_option("--start", a->start, "test from this start index of every maze only (default: every start)");
   cmd->add_option("--pose", a->pose, "test from this pose X,Y,HEADING_DEG instead of the mazes' starts");
   cmd->add_option("--steps", a->steps, "step budget of a trial (SPEC 4: 500)")->capture_default_str();
@@ -162,7 +286,8 @@ void add_test_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--robot", a->robot, "robot spec file: overrides the robot each genome was evolved with");
   cmd->add_option("--config", a->config,
                   "run config file: its robot and episode readings override the genomes' own environments");
-  cmd->add_flag("--figures", a->figures, "draw one path figure per trial under OUT/figures");
+  cmd->add_flag("--figures", a->figures, "draw path figures of the first trials under OUT/figures (see --figures-max)");
+  cmd->add_option("--figures-max", a->figures_max, "most path figures --figures draws")->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--out", a->out, "folder for trials.csv, summary.csv and summary.md")->required();

@@ -307,12 +307,7 @@ std::vector<Trial> run_trials_on_cluster(Transport& t, const std::vector<TrialGe
     const auto j = io::parse_json(m.bytes, "trial result");
     if (j.contains("error")) throw InputError(j.at("error").get<std::string>());
     if (j.contains("stopped")) return stop();
-    std::vector<Trial> got;
-    for (const auto& tj : j.at("trials")) {
-      got.push_back({tj.at("genome").get<std::size_t>(), tj.at("maze").get<std::size_t>(),
-                     tj.at("start").get<std::string>(), episode_of(tj.at("episode"))});
-    }
-    store(j.at("first").get<std::size_t>(), std::move(got));
+    store(j.at("first").get<std::size_t>(), trials_of(j));
   };
   const std::string job = trial_job_message(genomes, mazes, options, threads);
   for (int w = 1; w < t.size(); ++w) t.send(w, kTrialJob, job);

@@ -18,7 +18,9 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace evonav::study {
 
@@ -39,6 +41,8 @@ struct Job {
   std::size_t genome, maze;
   int start = -1;  // index, or -1 for the maze's pose
 };
+
+std::string family_of(const mazes::Maze& m) { return m.generator ? m.generator->family : "file"; }
 
 std::string case_of(const evolution::Genome& g) {
   return g.origin && !g.origin->case_name.empty() ? g.origin->case_name : g.kind;
@@ -140,6 +144,10 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
   return trials;
 }
 
+std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes) {
+  return trial_jobs(genomes, mazes).size();
+}
+
 std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: no such file or folder", path));
@@ -186,8 +194,11 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
       if (std::find(extra.begin(), extra.end(), name) == extra.end()) extra.push_back(name);
     }
   }
+  // Mazes with measures (a test over a maze set) add their family and difficulty.
+  const bool difficulty = std::any_of(mazes.begin(), mazes.end(), [](const TrialMaze& m) { return m.maze.measures; });
   std::string csv = "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length";
   for (const auto& name : extra) csv += "," + io::csv_cell(name);
+  if (difficulty) csv += ",family,shortest_path_cm,min_clearance_cm,turns,line_of_sight,free_area_fraction";
   csv += "\n";
   for (const auto& t : trials) {
     const auto& g = genomes[t.genome].genome;
@@ -203,6 +214,17 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
       const auto it =
           std::find_if(t.episode.extra.begin(), t.episode.extra.end(), [&](const auto& e) { return e.first == name; });
       csv += "," + (it == t.episode.extra.end() ? std::string() : number(it->second));
+    }
+    if (difficulty) {
+      const auto& m = mazes[t.maze].maze;
+      csv += "," + io::csv_cell(family_of(m));
+      if (m.measures) {
+        const auto& x = *m.measures;
+        csv += fmt::format(",{},{},{},{},{}", number(x.shortest_path_cm), number(x.min_clearance_cm), x.turns,
+                           x.line_of_sight ? 1 : 0, number(x.free_area_fraction));
+      } else {
+        csv += ",,,,,";
+      }
     }
     csv += "\n";
   }
@@ -243,6 +265,137 @@ std::string reach_markdown(const std::vector<ReachRow>& rows) {
                       r.reached, r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
   }
   return md;
+}
+
+namespace {
+
+// The q-quantile of sorted values (linear between order statistics).
+double quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double at = q * (sorted.size() - 1);
+  const auto i = static_cast<std::size_t>(at);
+  return i + 1 < sorted.size() ? sorted[i] + (at - i) * (sorted[i + 1] - sorted[i]) : sorted.back();
+}
+
+// Each maze's quartile (1..4) of a measure over the mazes, and the labels "Q1 [lo, hi]".
+std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vector<double>& values) {
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  const double q1 = quantile(sorted, 0.25), q2 = quantile(sorted, 0.5), q3 = quantile(sorted, 0.75);
+  std::vector<int> bin;
+  for (double v : values) bin.push_back(v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4);
+  const double edges[5] = {sorted.empty() ? 0 : sorted.front(), q1, q2, q3, sorted.empty() ? 0 : sorted.back()};
+  std::vector<std::string> labels;
+  for (int k = 0; k < 4; ++k) labels.push_back(fmt::format("Q{} [{:.1f}, {:.1f}]", k + 1, edges[k], edges[k + 1]));
+  return {bin, labels};
+}
+
+}  // namespace
+
+std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                                    const std::vector<Trial>& trials) {
+  std::vector<double> path, gap;
+  for (const auto& m : mazes) {
+    path.push_back(m.maze.measures ? m.maze.measures->shortest_path_cm : 0.0);
+    gap.push_back(m.maze.measures ? m.maze.measures->min_clearance_cm : 0.0);
+  }
+  const auto [path_bin, path_label] = quartiles(path);
+  const auto [gap_bin, gap_label] = quartiles(gap);
+  // (grouping order, group, case) -> kind, trials, reached
+  std::map<std::tuple<int, std::string, std::string>, std::tuple<std::string, int, int>> counts;
+  for (const auto& t : trials) {
+    const auto& g = genomes[t.genome].genome;
+    const auto c = case_of(g);
+    const std::pair<int, std::string> keys[] = {{0, "all"},
+                                                {1, family_of(mazes[t.maze].maze)},
+                                                {2, path_label[path_bin[t.maze] - 1]},
+                                                {3, gap_label[gap_bin[t.maze] - 1]}};
+    for (const auto& [order, group] : keys) {
+      auto& [kind, n, r] = counts[{order, group, c}];
+      kind = g.kind;
+      ++n;
+      r += t.reached() ? 1 : 0;
+    }
+  }
+  static const char* names[] = {"case", "family", "shortest_path_quartile", "clearance_quartile"};
+  std::vector<GroupRow> rows;
+  for (const auto& [key, v] : counts) {
+    GroupRow row{names[std::get<0>(key)], std::get<1>(key), std::get<0>(v), std::get<2>(key), std::get<1>(v),
+                 std::get<2>(v)};
+    std::tie(row.low, row.high) = wilson_interval(row.reached, row.trials);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string grouped_csv(const std::vector<GroupRow>& rows) {
+  std::string csv = "grouping,group,kind,case,trials,reached,share,wilson_low,wilson_high\n";
+  for (const auto& r : rows) {
+    csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.grouping, io::csv_cell(r.group), r.kind,
+                       io::csv_cell(r.case_name), r.trials, r.reached,
+                       number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low),
+                       number(r.high));
+  }
+  return csv;
+}
+
+std::string grouped_markdown(const std::vector<GroupRow>& rows) {
+  static const std::pair<const char*, const char*> titles[] = {
+      {"case", "By case"},
+      {"family", "By maze family"},
+      {"shortest_path_quartile", "By shortest path (quartiles over the mazes, cm)"},
+      {"clearance_quartile", "By narrowest gap (quartiles over the mazes, cm)"}};
+  std::string md;
+  for (const auto& [grouping, title] : titles) {
+    md += fmt::format("## {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
+                      "|---|---|---|---:|---:|---:|---|\n",
+                      title);
+    for (const auto& r : rows) {
+      if (r.grouping != grouping) continue;
+      md += fmt::format("| {} | {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.group, r.case_name, r.kind,
+                        r.trials, r.reached, r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low,
+                        100.0 * r.high);
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+std::vector<std::pair<std::string, std::string>> reach_by_path(const std::vector<TrialGenome>& genomes,
+                                                               const std::vector<TrialMaze>& mazes,
+                                                               const std::vector<Trial>& trials, int bins) {
+  // Mazes ordered by their shortest path, cut into bins of equal count.
+  std::vector<std::size_t> order(mazes.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const auto path = [&](std::size_t i) { return mazes[i].maze.measures ? mazes[i].maze.measures->shortest_path_cm : 0.0; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return path(a) < path(b); });
+  bins = std::max(1, std::min(bins, static_cast<int>(mazes.size())));
+  std::vector<int> bin_of(mazes.size());
+  std::vector<std::vector<double>> bin_paths(bins);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const int b = static_cast<int>(k * bins / order.size());
+    bin_of[order[k]] = b;
+    bin_paths[b].push_back(path(order[k]));
+  }
+  std::map<std::string, std::vector<std::pair<int, int>>> counts;  // kind -> per bin (trials, reached)
+  for (const auto& t : trials) {
+    auto& v = counts[genomes[t.genome].genome.kind];
+    v.resize(bins);
+    ++v[bin_of[t.maze]].first;
+    v[bin_of[t.maze]].second += t.reached() ? 1 : 0;
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [kind, v] : counts) {
+    std::string csv = "path_cm,share,wilson_low,wilson_high\n";
+    for (int b = 0; b < bins; ++b) {
+      if (v[b].first == 0) continue;
+      const auto [lo, hi] = wilson_interval(v[b].second, v[b].first);
+      csv += fmt::format("{},{},{},{}\n", number(quantile(bin_paths[b], 0.5)),
+                         number(static_cast<double>(v[b].second) / v[b].first), number(lo), number(hi));
+    }
+    out.emplace_back(kind, csv);
+  }
+  return out;
 }
 
 }  // namespace evonav::study

@@ -68,6 +68,9 @@ evolution::Environment trial_environment(const evolution::Genome& g, const Trial
 std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                               const TrialOptions& options);
 
+// How many trials run_trials makes of these inputs (every genome x maze x start).
+std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes);
+
 // The genome files PATH names: a genome file, a folder of them (searched recursively, sorted), or an experiment
 // folder (the controllers of its tables/generalisation.csv). Throws io::InputError naming the path.
 std::vector<TrialGenome> collect_trial_genomes(const std::string& path);
@@ -88,5 +91,26 @@ std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, con
                                     const std::vector<Trial>& trials);
 std::string reach_csv(const std::vector<ReachRow>& rows);
 std::string reach_markdown(const std::vector<ReachRow>& rows);
+
+// Reach over a distribution of mazes, when the mazes carry their measures (mazes::Maze::measures): rows grouped
+//   by "case"                  every maze together,
+//   by "family"                the maze's generator family ("file" for a maze without one),
+//   by "shortest_path_quartile" and "clearance_quartile": the quartiles, over the tested mazes, of the shortest path
+//                              and of the narrowest gap (Q1 the shortest or narrowest),
+// each for every case (its kind beside it), with the 95% Wilson interval.
+struct GroupRow {
+  std::string grouping, group, kind, case_name;
+  int trials = 0, reached = 0;
+  double low = 0, high = 0;
+};
+std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                                    const std::vector<Trial>& trials);
+std::string grouped_csv(const std::vector<GroupRow>& rows);
+std::string grouped_markdown(const std::vector<GroupRow>& rows);
+// Reach against the shortest path per controller kind: the tested mazes in `bins` bins of equal count, one CSV per
+// kind with columns path_cm (the bin's median), share, wilson_low, wilson_high. Returns (kind, CSV) pairs.
+std::vector<std::pair<std::string, std::string>> reach_by_path(const std::vector<TrialGenome>& genomes,
+                                                               const std::vector<TrialMaze>& mazes,
+                                                               const std::vector<Trial>& trials, int bins = 8);
 
 }  // namespace evonav::study

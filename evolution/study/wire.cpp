@@ -133,6 +133,15 @@ std::string trials_message(std::size_t first, const std::vector<Trial>& trials) 
   return j.dump();
 }
 
+std::vector<Trial> trials_of(const nlohmann::json& j) {
+  std::vector<Trial> got;
+  for (const auto& tj : j.at("trials")) {
+    got.push_back({tj.at("genome").get<std::size_t>(), tj.at("maze").get<std::size_t>(),
+                   tj.at("start").get<std::string>(), episode_of(tj.at("episode"))});
+  }
+  return got;
+}
+
 std::string pack_files(const std::map<std::string, std::string>& files) {
   std::string out;
   for (const auto& [name, bytes] : files) out += fmt::format("{}\n{}\n", name, bytes.size()) + bytes;

@@ -29,6 +29,8 @@ TrialJob trial_job_of(const std::string& message);
 // A block of trials from `first`, with their episodes (trajectories included), and one episode back.
 std::string trials_message(std::size_t first, const std::vector<Trial>& trials);
 engine::EpisodeResult episode_of(const nlohmann::json& j);
+// The trials of a trials_message, parsed.
+std::vector<Trial> trials_of(const nlohmann::json& j);
 
 // Files of a folder as one byte string and back ("NAME\nSIZE\nBYTES" each). unpack_files throws io::InputError for
 // a malformed string.
