@@ -1,6 +1,7 @@
 #include "mazes/cspace.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -464,6 +465,35 @@ Measures measures_of(const MazeCheck& check, double radius) {
   m.wall_count = check.wall_count;
   m.free_area_fraction = check.free_area_fraction;
   return m;
+}
+
+namespace {
+
+nlohmann::ordered_json path_fields(const PathCheck& p) {
+  nlohmann::ordered_json j;
+  j["reachable"] = p.reachable;
+  j["shortest_path_cm"] = p.reachable ? nlohmann::ordered_json(p.shortest_path_cm) : nlohmann::ordered_json();
+  j["min_clearance_cm"] = p.reachable ? nlohmann::ordered_json(p.min_clearance_cm) : nlohmann::ordered_json();
+  j["turns"] = p.reachable ? nlohmann::ordered_json(p.turns) : nlohmann::ordered_json();
+  j["line_of_sight"] = p.line_of_sight;
+  return j;
+}
+}  // namespace
+
+nlohmann::ordered_json check_json(const std::string& file, const MazeCheck& c) {
+  nlohmann::ordered_json j = {{"file", file}};
+  const auto first = path_fields(c.pairs.front());
+  j["reachable"] = c.reachable();
+  for (const char* k : {"shortest_path_cm", "min_clearance_cm", "turns", "line_of_sight"}) j[k] = first[k];
+  j["wall_count"] = c.wall_count;
+  j["free_area_fraction"] = c.free_area_fraction;
+  j["pairs"] = nlohmann::ordered_json::array();
+  for (const auto& p : c.pairs) {
+    nlohmann::ordered_json e = {{"start", p.start}, {"target", p.target}};
+    e.update(path_fields(p));
+    j["pairs"].push_back(e);
+  }
+  return j;
 }
 
 std::string unreachable_message(const MazeCheck& check) {

@@ -16,6 +16,8 @@
 
 #include "mazes/maze.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <vector>
 
 namespace evonav::mazes {
@@ -55,6 +57,11 @@ struct MazeCheck {
 MazeCheck check_maze(const Maze& maze, const CheckOptions& options = {});
 // The measures a maze file records: those of start 0 to target 0, reachability over every pair.
 Measures measures_of(const MazeCheck& check, double radius);
+
+// The check as `evonav maze check --json` prints it: {"file", "reachable", "shortest_path_cm", "min_clearance_cm",
+// "turns", "line_of_sight", "wall_count", "free_area_fraction", "pairs"}; the path fields are those of start 0 to
+// target 0, and null where a pair is unreachable.
+nlohmann::ordered_json check_json(const std::string& file, const MazeCheck& check);
 
 // A sentence naming the sealed starts and the unreachable targets of a check ("" when every target is reachable).
 std::string unreachable_message(const MazeCheck& check);

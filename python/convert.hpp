@@ -87,5 +87,7 @@ void bind_controller(py::module_& m);
 void bind_genome(py::module_& m);
 void bind_episodes(py::module_& m);  // EpisodeResult, run_episode, evaluate
 void bind_maze_env(py::module_& m);
+void bind_maze_tools(py::module_& m);  // generate_maze, maze_families, MazeSet
+void add_maze_methods(py::class_<mazes::Maze>& maze);  // Maze.check, to_text, generator, measures
 
 }  // namespace evonav::python

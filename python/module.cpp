@@ -24,8 +24,8 @@
 namespace evonav::python {
 
 void bind_maze(py::module_& m) {
-  py::class_<mazes::Maze>(m, "Maze", "A maze: arena, walls, obstacles, targets and start poses (cm, degrees)")
-      .def_static(
+  py::class_<mazes::Maze> maze(m, "Maze", "A maze: arena, walls, obstacles, targets and start poses (cm, degrees)");
+  maze.def_static(
           "load", [](const std::string& path) { return mazes::load_maze(path); }, py::arg("path"))
       .def_static(
           "from_json",
@@ -66,6 +66,7 @@ void bind_maze(py::module_& m) {
                                return matrix(r, 3);
                              })
       .def("to_json", [](const mazes::Maze& z) { return mazes::to_json(z).dump(); });
+  add_maze_methods(maze);
 }
 
 void bind_robot(py::module_& m) {
@@ -289,4 +290,5 @@ PYBIND11_MODULE(evonav, m) {
   bind_genome(m);
   bind_episodes(m);
   bind_maze_env(m);
+  bind_maze_tools(m);
 }

@@ -25,32 +25,6 @@ void check(const Args& a) {
     throw InputError(fmt::format("--turn-threshold {}: allowed (0, 180] degrees", a.turn_deg));
 }
 
-nlohmann::ordered_json path_fields(const mazes::PathCheck& p) {
-  nlohmann::ordered_json j;
-  j["reachable"] = p.reachable;
-  j["shortest_path_cm"] = p.reachable ? nlohmann::ordered_json(p.shortest_path_cm) : nlohmann::ordered_json();
-  j["min_clearance_cm"] = p.reachable ? nlohmann::ordered_json(p.min_clearance_cm) : nlohmann::ordered_json();
-  j["turns"] = p.reachable ? nlohmann::ordered_json(p.turns) : nlohmann::ordered_json();
-  j["line_of_sight"] = p.line_of_sight;
-  return j;
-}
-
-nlohmann::ordered_json to_json(const std::string& file, const mazes::MazeCheck& c) {
-  nlohmann::ordered_json j = {{"file", file}};
-  const auto first = path_fields(c.pairs.front());
-  j["reachable"] = c.reachable();
-  for (const char* k : {"shortest_path_cm", "min_clearance_cm", "turns", "line_of_sight"}) j[k] = first[k];
-  j["wall_count"] = c.wall_count;
-  j["free_area_fraction"] = c.free_area_fraction;
-  j["pairs"] = nlohmann::ordered_json::array();
-  for (const auto& p : c.pairs) {
-    nlohmann::ordered_json e = {{"start", p.start}, {"target", p.target}};
-    e.update(path_fields(p));
-    j["pairs"].push_back(e);
-  }
-  return j;
-}
-
 std::string table(const std::string& file, const mazes::MazeCheck& c) {
   std::string out = fmt::format("{}: {} walls, free area {:.1f}%, {}\n", file, c.wall_count,
                                 100.0 * c.free_area_fraction,
@@ -80,7 +54,7 @@ int run(const Args& a) {
       std::cerr << fmt::format("evonav maze check: {}: {}\n", f, mazes::unreachable_message(c));
       code = 2;
     }
-    all.push_back(to_json(f, c));
+    all.push_back(mazes::check_json(f, c));
     text += table(f, c);
   }
   if (a.json) {
