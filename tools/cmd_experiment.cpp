@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Args {
-  std::string preset = "paper", out, config, generations;
+  std::string preset = "paper", out, config, generations, maze_set;
   int runs = 0, adaptation_runs = -1, threads = 0;
   std::optional<std::uint64_t> seed;
   bool quiet = false, no_figures = false, no_suite = false;
@@ -51,6 +51,7 @@ void check(const Args& a) {
 study::ExperimentConfig experiment_config(const Args& a) {
   auto c = bundled_experiment(a.preset, !a.no_suite);
   if (!a.config.empty()) c = study::experiment_from_json(io::read_json_file(a.config), a.config, c);
+  if (!a.maze_set.empty()) c = study::experiment_from_json({{"suite_set", a.maze_set}}, "--maze-set", c);
   if (a.runs != 0) c.runs = a.runs;
   if (!a.generations.empty())
     std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a.generations);
@@ -156,6 +157,8 @@ void add_experiment_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--seed", a->seed, "base seed");
   cmd->add_option("--adaptation-runs", a->adaptation_runs, "runs per adaptation case (0 skips the adaptation study)");
   cmd->add_option("--config", a->config, "JSON overriding any experiment field (see experiment.json of a run)");
+  cmd->add_option("--maze-set", a->maze_set,
+                  "the generalisation suite as one split of a maze set, SETFILE:SPLIT (instead of the bundled suite)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_flag("--no-figures", a->no_figures, "skip path figures and charts (tables and report only)");
   cmd->add_flag("--no-suite", a->no_suite,

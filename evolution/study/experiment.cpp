@@ -1,5 +1,7 @@
 #include "evolution/study/experiment.hpp"
 
+#include "mazes/maze_set.hpp"
+
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 
@@ -10,10 +12,12 @@
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
+#include "mazes/maze_set.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -55,6 +59,26 @@ ExperimentConfig experiment_preset(const std::string& name) {
   throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny)", name));
 }
 
+namespace {
+
+// The suite as the mazes of c.suite_set, after the set's overlap check.
+void load_suite_set(ExperimentConfig& c, const std::string& where) {
+  const auto [file, split] = mazes::parse_set_spec(c.suite_set, where);
+  const auto set = mazes::load_maze_set(file);
+  const auto entries = set.entries(split);
+  const double radius = c.run.robot.radius;
+  const mazes::ForEach parallel = [](std::size_t n, const std::function<void(std::size_t)>& each) {
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { each(i); });
+  };
+  mazes::check_overlap(set, parallel, radius);
+  c.suite_files.clear();
+  c.suite.assign(entries.size(), {});
+  parallel(entries.size(), [&](std::size_t i) { c.suite[i] = mazes::make_entry(entries[i], radius); });
+  for (const auto& e : entries) c.suite_files.push_back(e.label());
+}
+
+}  // namespace
+
 nlohmann::json to_json(const ExperimentConfig& c) {
   nlohmann::json j;
   j["preset"] = c.preset;
@@ -68,6 +92,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   j["run"] = evolution::to_json(c.run);
   j["testing_maze_file"] = c.testing_maze_file;
   if (!c.testing_maze.name.empty()) j["testing_maze"] = mazes::to_json(c.testing_maze);
+  if (!c.suite_set.empty()) j["suite_set"] = c.suite_set;
   if (!c.suite_files.empty()) {
     j["suite_files"] = c.suite_files;
     j["suite"] = nlohmann::json::array();
@@ -84,7 +109,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const io::JsonFields f(j, file);
   f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
-          "suite", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller", "adaptation_modes",
+          "suite", "suite_set", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller", "adaptation_modes",
           "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
@@ -142,6 +167,14 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     } else {
       for (const auto& m : c.suite_files) c.suite.push_back(mazes::load_maze(m, c.run.robot.radius));
     }
+  }
+  if (f.has("suite_set") && f.has("suite_files") && !f.has("suite"))
+    f.fail("suite_set", "give suite_set or suite_files, not both");
+  if (f.has("suite_set") && !f.has("suite")) {
+    c.suite_set = f.string("suite_set");
+    load_suite_set(c, f.field("suite_set"));
+  } else if (f.has("suite_set")) {
+    c.suite_set = f.string("suite_set");  // its mazes are embedded
   }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);

@@ -41,6 +41,8 @@ struct ExperimentConfig {
   // The generalisation suite: more mazes the tested controllers meet, reported beside the testing maze.
   std::vector<std::string> suite_files;  // empty: no suite
   std::vector<mazes::Maze> suite;        // loaded from suite_files (and embedded in experiment.json)
+  // The suite as one split of a maze set, "SETFILE:SPLIT" (mazes/maze_set.hpp): suite_files are then its mazes' labels.
+  std::string suite_set;
   int test_steps = 500;                  // A7: budget of the test-maze evaluation
   evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
   int adaptation_runs = 10;  // per (mode, initial population); 0 skips the adaptation study
