@@ -34,7 +34,7 @@ struct Args {
   std::string pose, learn = "none", robot, config, training_maze, out;
   int start = -1, threads = 0, figures_max = 24;
   long long steps = 500;
-  bool figures = false, quiet = false;
+  bool figures = false, quiet = false, ood = false;
 };
 
 // Trials per block of work kept on disk (OUT/.partial), so that an interrupted test goes on where it stopped: about
@@ -105,7 +105,7 @@ std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
     auto set = load_set_split(spec, radius, "--maze-set");
     for (std::size_t i = 0; i < set.mazes.size(); ++i) add(set.labels[i], std::move(set.mazes[i]));
   }
-  const bool measured = !a.maze_sets.empty() ||
+  const bool measured = !a.maze_sets.empty() || a.ood ||
                         std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
   if (measured) {
     mazes::CheckOptions o;
@@ -158,25 +158,26 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
   return trials;
 }
 
-// Reach against the shortest path per kind: figures/reach-vs-path-KIND.csv, its gnuplot script and PNG.
-void draw_reach_by_path(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                        const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials) {
+// Reach against a value of each trial per kind: figures/NAME-KIND.csv, its gnuplot script and PNG.
+void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes, const std::vector<study::Trial>& trials,
+                   const std::vector<double>& values, const std::string& name, const std::string& column,
+                   const std::string& xlabel) {
   const auto dir = fs::path(a.out) / "figures";
   fs::create_directories(dir);
   render::ChartSpec spec;
   spec.kind = render::ChartKind::bands;
-  spec.title = "Reach share against the shortest path (95% Wilson bands)";
-  spec.xlabel = "shortest path to the target (cm), median of each bin of mazes";
+  spec.title = "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)";
+  spec.xlabel = xlabel + ", median of each bin";
   spec.ylabel = "share of trials that reach the target";
-  spec.png = "reach-vs-path.png";
+  spec.png = name + ".png";
   static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   int i = 0;
-  for (const auto& [kind, csv] : study::reach_by_path(genomes, mazes, trials)) {
-    const auto name = "reach-vs-path-" + kind + ".csv";
-    write_file_atomic((dir / name).string(), csv);
-    spec.series.push_back({name, kind, colours[i++ % 5], ""});
+  for (const auto& [kind, csv] : study::reach_by_value(genomes, trials, values, column)) {
+    const auto file = name + "-" + kind + ".csv";
+    write_file_atomic((dir / file).string(), csv);
+    spec.series.push_back({file, kind, colours[i++ % 5], ""});
   }
-  const auto script = (dir / "reach-vs-path.gp").string();
+  const auto script = (dir / (name + ".gp")).string();
   render::write_chart_script(spec, script);
   if (render::gnuplot_available()) render::run_gnuplot(script);
 }
@@ -186,6 +187,7 @@ int run(const Args& a) {
   study::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
   options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
+  options.ood = a.ood;
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {
     options.environment =
@@ -243,8 +245,18 @@ int run(const Args& a) {
   if (measured) {
     const auto groups = study::grouped_reach(genomes, mazes, trials);
     write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
-    draw_reach_by_path(a, genomes, mazes, trials);
+    std::vector<double> path, far;
+    for (const auto& t : trials) {
+      path.push_back(mazes[t.maze].maze.measures->shortest_path_cm);
+      far.push_back(t.ood ? t.ood->median : 0.0);
+    }
+    draw_reach_by(a, genomes, trials, path, "reach-vs-path", "path_cm", "the shortest path to the target (cm)");
     md += study::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
+    if (a.ood) {
+      draw_reach_by(a, genomes, trials, far, "reach-vs-ood", "ood_median",
+                    "the median distance of the inputs from the training ones");
+      md += "![reach against the OOD measure](figures/reach-vs-ood.png)\n\n";
+    }
     if (mazes.size() <= 20) md += "## By maze\n\n" + study::reach_markdown(rows);
   } else {
     write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
@@ -288,6 +300,9 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "run config file: its robot and episode readings override the genomes' own environments");
   cmd->add_flag("--figures", a->figures, "draw path figures of the first trials under OUT/figures (see --figures-max)");
   cmd->add_option("--figures-max", a->figures_max, "most path figures --figures draws")->capture_default_str();
+  cmd->add_flag("--ood", a->ood,
+                "measure how far each trial's inputs lie from the genome's training inputs (ood_median, ood_p90, "
+                "qe_ratio columns; needs each genome's training maze)");
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--out", a->out, "folder for trials.csv, summary.csv and summary.md")->required();

@@ -92,19 +92,28 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     jobs = std::vector<Job>(jobs.begin() + static_cast<std::ptrdiff_t>(options.first),
                             jobs.begin() + static_cast<std::ptrdiff_t>(options.first + options.count));
   }
-  // The training mazes TestLearn::training needs, read once per file.
+  // The training mazes TestLearn::training and the OOD references need, read once per file.
+  const bool own_training = (options.learn == evolution::TestLearn::training || options.ood) && !options.training_maze;
   std::map<std::string, mazes::Maze> training;
-  if (options.learn == evolution::TestLearn::training && !options.training_maze) {
+  if (own_training) {
     for (const auto& tg : genomes) {
       const auto e = trial_environment(tg.genome, options);
       if (e.training_maze.empty()) {
-        throw InputError(
-            fmt::format("{}: names no training maze for --learn training (give --training-maze)", tg.file));
+        throw InputError(fmt::format("{}: names no training maze for {} (give --training-maze)", tg.file,
+                                     options.ood ? "the OOD measure" : "--learn training"));
       }
       if (!training.count(e.training_maze))
         training.emplace(e.training_maze, mazes::load_maze(e.training_maze, e.robot.radius));
     }
   }
+  const auto training_of = [&](const Environment& env) -> const mazes::Maze& {
+    return options.training_maze ? *options.training_maze : training.at(env.training_maze);
+  };
+  std::vector<OodReference> references(options.ood ? genomes.size() : 0);
+  tbb::parallel_for(std::size_t{0}, references.size(), [&](std::size_t gi) {
+    const auto env = trial_environment(genomes[gi].genome, options);
+    references[gi] = ood_reference(genomes[gi].genome, env, training_of(env));
+  });
   std::vector<Trial> trials(jobs.size());
   std::atomic<int> done{0};
   std::atomic<bool> stopped{false};
@@ -122,11 +131,10 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     const engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
     test.max_steps = options.steps;
     test.stop_on_touch = true;
-    test.record = options.record;
+    test.record = options.record || options.ood;
     const engine::Pose start = m.pose ? *m.pose : evolution::start_pose(m.maze, job.start);
-    const mazes::Maze& train = options.training_maze                             ? *options.training_maze
-                               : options.learn == evolution::TestLearn::training ? training.at(env.training_maze)
-                                                                                 : m.maze;
+    const mazes::Maze& train =
+        options.training_maze || options.learn == evolution::TestLearn::training ? training_of(env) : m.maze;
     Trial& t = trials[i];
     t.genome = job.genome;
     t.maze = job.maze;
@@ -134,6 +142,10 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
                              : fmt::format("{},{},{}", number(start.x), number(start.y),
                                            number(start.heading * 180.0 / std::numbers::pi));
     t.episode = evolution::test_genome(g, m.maze, start, test, train, learn, env.robot, options.learn);
+    if (options.ood) {
+      t.ood = ood_of(t.episode, references[job.genome]);
+      if (!options.record) t.episode.trajectory = {};
+    }
     const int n = ++done;
     if (options.on_progress) {
       std::lock_guard lock(mu);
@@ -199,6 +211,8 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
   std::string csv = "genome,kind,case,run,seed,maze,start,end,steps,first_touch_step,f1,f2,classes_used,path_length";
   for (const auto& name : extra) csv += "," + io::csv_cell(name);
   if (difficulty) csv += ",family,shortest_path_cm,min_clearance_cm,turns,line_of_sight,free_area_fraction";
+  const bool ood = std::any_of(trials.begin(), trials.end(), [](const Trial& t) { return t.ood.has_value(); });
+  if (ood) csv += ",ood_median,ood_p90,qe_ratio";
   csv += "\n";
   for (const auto& t : trials) {
     const auto& g = genomes[t.genome].genome;
@@ -225,6 +239,11 @@ std::string trials_csv(const std::vector<TrialGenome>& genomes, const std::vecto
       } else {
         csv += ",,,,,";
       }
+    }
+    if (ood) {
+      csv += t.ood ? fmt::format(",{},{},{}", number(t.ood->median), number(t.ood->p90),
+                                 t.ood->qe_ratio < 0 ? std::string() : number(t.ood->qe_ratio))
+                   : ",,,";
     }
     csv += "\n";
   }
@@ -286,7 +305,7 @@ std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vecto
   for (double v : values) bin.push_back(v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4);
   const double edges[5] = {sorted.empty() ? 0 : sorted.front(), q1, q2, q3, sorted.empty() ? 0 : sorted.back()};
   std::vector<std::string> labels;
-  for (int k = 0; k < 4; ++k) labels.push_back(fmt::format("Q{} [{:.1f}, {:.1f}]", k + 1, edges[k], edges[k + 1]));
+  for (int k = 0; k < 4; ++k) labels.push_back(fmt::format("Q{} [{:.3g}, {:.3g}]", k + 1, edges[k], edges[k + 1]));
   return {bin, labels};
 }
 
@@ -301,15 +320,21 @@ std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, con
   }
   const auto [path_bin, path_label] = quartiles(path);
   const auto [gap_bin, gap_label] = quartiles(gap);
+  const bool ood = std::any_of(trials.begin(), trials.end(), [](const Trial& t) { return t.ood.has_value(); });
+  std::vector<double> far;
+  for (const auto& t : trials) far.push_back(t.ood ? t.ood->median : 0.0);
+  const auto [far_bin, far_label] = quartiles(far);
   // (grouping order, group, case) -> kind, trials, reached
   std::map<std::tuple<int, std::string, std::string>, std::tuple<std::string, int, int>> counts;
-  for (const auto& t : trials) {
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const auto& t = trials[i];
     const auto& g = genomes[t.genome].genome;
     const auto c = case_of(g);
-    const std::pair<int, std::string> keys[] = {{0, "all"},
-                                                {1, family_of(mazes[t.maze].maze)},
-                                                {2, path_label[path_bin[t.maze] - 1]},
-                                                {3, gap_label[gap_bin[t.maze] - 1]}};
+    std::vector<std::pair<int, std::string>> keys = {{0, "all"},
+                                                     {1, family_of(mazes[t.maze].maze)},
+                                                     {2, path_label[path_bin[t.maze] - 1]},
+                                                     {3, gap_label[gap_bin[t.maze] - 1]}};
+    if (ood) keys.push_back({4, far_label[far_bin[i] - 1]});
     for (const auto& [order, group] : keys) {
       auto& [kind, n, r] = counts[{order, group, c}];
       kind = g.kind;
@@ -317,7 +342,7 @@ std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, con
       r += t.reached() ? 1 : 0;
     }
   }
-  static const char* names[] = {"case", "family", "shortest_path_quartile", "clearance_quartile"};
+  static const char* names[] = {"case", "family", "shortest_path_quartile", "clearance_quartile", "ood_quartile"};
   std::vector<GroupRow> rows;
   for (const auto& [key, v] : counts) {
     GroupRow row{names[std::get<0>(key)], std::get<1>(key), std::get<0>(v), std::get<2>(key), std::get<1>(v),
@@ -344,9 +369,11 @@ std::string grouped_markdown(const std::vector<GroupRow>& rows) {
       {"case", "By case"},
       {"family", "By maze family"},
       {"shortest_path_quartile", "By shortest path (quartiles over the mazes, cm)"},
-      {"clearance_quartile", "By narrowest gap (quartiles over the mazes, cm)"}};
+      {"clearance_quartile", "By narrowest gap (quartiles over the mazes, cm)"},
+      {"ood_quartile", "By distance of the inputs from the training ones (quartiles over the trials of the OOD median)"}};
   std::string md;
   for (const auto& [grouping, title] : titles) {
+    if (std::none_of(rows.begin(), rows.end(), [&](const GroupRow& r) { return r.grouping == grouping; })) continue;
     md += fmt::format("## {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
                       "|---|---|---|---:|---:|---:|---|\n",
                       title);
@@ -361,37 +388,29 @@ std::string grouped_markdown(const std::vector<GroupRow>& rows) {
   return md;
 }
 
-std::vector<std::pair<std::string, std::string>> reach_by_path(const std::vector<TrialGenome>& genomes,
-                                                               const std::vector<TrialMaze>& mazes,
-                                                               const std::vector<Trial>& trials, int bins) {
-  // Mazes ordered by their shortest path, cut into bins of equal count.
-  std::vector<std::size_t> order(mazes.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  const auto path = [&](std::size_t i) { return mazes[i].maze.measures ? mazes[i].maze.measures->shortest_path_cm : 0.0; };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return path(a) < path(b); });
-  bins = std::max(1, std::min(bins, static_cast<int>(mazes.size())));
-  std::vector<int> bin_of(mazes.size());
-  std::vector<std::vector<double>> bin_paths(bins);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const int b = static_cast<int>(k * bins / order.size());
-    bin_of[order[k]] = b;
-    bin_paths[b].push_back(path(order[k]));
-  }
-  std::map<std::string, std::vector<std::pair<int, int>>> counts;  // kind -> per bin (trials, reached)
-  for (const auto& t : trials) {
-    auto& v = counts[genomes[t.genome].genome.kind];
-    v.resize(bins);
-    ++v[bin_of[t.maze]].first;
-    v[bin_of[t.maze]].second += t.reached() ? 1 : 0;
-  }
+std::vector<std::pair<std::string, std::string>> reach_by_value(const std::vector<TrialGenome>& genomes,
+                                                                const std::vector<Trial>& trials,
+                                                                const std::vector<double>& values,
+                                                                const std::string& column, int bins) {
+  std::map<std::string, std::vector<std::size_t>> by_kind;  // kind -> its trials
+  for (std::size_t i = 0; i < trials.size(); ++i) by_kind[genomes[trials[i].genome].genome.kind].push_back(i);
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [kind, v] : counts) {
-    std::string csv = "path_cm,share,wilson_low,wilson_high\n";
-    for (int b = 0; b < bins; ++b) {
-      if (v[b].first == 0) continue;
-      const auto [lo, hi] = wilson_interval(v[b].second, v[b].first);
-      csv += fmt::format("{},{},{},{}\n", number(quantile(bin_paths[b], 0.5)),
-                         number(static_cast<double>(v[b].second) / v[b].first), number(lo), number(hi));
+  for (auto& [kind, idx] : by_kind) {
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    const int n = std::max(1, std::min(bins, static_cast<int>(idx.size())));
+    std::string csv = column + ",share,wilson_low,wilson_high\n";
+    for (int b = 0; b < n; ++b) {
+      const std::size_t lo = idx.size() * b / n, hi = idx.size() * (b + 1) / n;
+      std::vector<double> v;
+      int reached = 0;
+      for (std::size_t k = lo; k < hi; ++k) {
+        v.push_back(values[idx[k]]);
+        reached += trials[idx[k]].reached() ? 1 : 0;
+      }
+      const int count = static_cast<int>(hi - lo);
+      const auto [wl, wh] = wilson_interval(reached, count);
+      csv += fmt::format("{},{},{},{}\n", number(quantile(v, 0.5)), number(static_cast<double>(reached) / count),
+                         number(wl), number(wh));
     }
     out.emplace_back(kind, csv);
   }

@@ -3,7 +3,7 @@
 // learning A26 asks for. `evonav test` and the experiment's own generalisation test both run through here.
 //
 //   trials.csv   one row per trial (genome, kind, case, run, seed, maze, start, end, steps, first touch, F1, F2,
-//                classes used, path length)
+//                classes used, path length; the mazes' family and difficulty and the OOD measure when there)
 //   summary.csv  the reach share per case and maze with its 95% Wilson interval; summary.md the same as a table
 #pragma once
 
@@ -12,6 +12,7 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/study/interrupted.hpp"
+#include "evolution/study/ood.hpp"
 #include "mazes/maze.hpp"
 
 #include <functional>
@@ -37,6 +38,7 @@ struct Trial {
   std::size_t genome = 0, maze = 0;  // indices into the inputs
   std::string start;                 // "0", "1", ... or "x,y,heading_deg"
   engine::EpisodeResult episode;
+  std::optional<OodMeasure> ood;  // with TrialOptions::ood
   bool reached() const { return episode.end == engine::EndReason::reached; }
 };
 
@@ -48,6 +50,7 @@ struct TrialOptions {
   // The training maze of TestLearn::training; when absent, each genome's environment names its file.
   std::optional<mazes::Maze> training_maze;
   bool record = false;                // keep trajectories (for figures)
+  bool ood = false;                   // measure each trial's inputs against its genome's training ones (ood.hpp)
   std::function<bool()> should_stop;  // polled between trials; true throws Interrupted
   std::function<void(int done, int total)> on_progress;
   // Only the trials first .. first + count - 1 of the full list (a block of a job spread over processes).
@@ -97,6 +100,7 @@ std::string reach_markdown(const std::vector<ReachRow>& rows);
 //   by "family"                the maze's generator family ("file" for a maze without one),
 //   by "shortest_path_quartile" and "clearance_quartile": the quartiles, over the tested mazes, of the shortest path
 //                              and of the narrowest gap (Q1 the shortest or narrowest),
+//   by "ood_quartile"          the quartiles, over the trials, of their OOD median (when measured),
 // each for every case (its kind beside it), with the 95% Wilson interval.
 struct GroupRow {
   std::string grouping, group, kind, case_name;
@@ -107,10 +111,12 @@ std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, con
                                     const std::vector<Trial>& trials);
 std::string grouped_csv(const std::vector<GroupRow>& rows);
 std::string grouped_markdown(const std::vector<GroupRow>& rows);
-// Reach against the shortest path per controller kind: the tested mazes in `bins` bins of equal count, one CSV per
-// kind with columns path_cm (the bin's median), share, wilson_low, wilson_high. Returns (kind, CSV) pairs.
-std::vector<std::pair<std::string, std::string>> reach_by_path(const std::vector<TrialGenome>& genomes,
-                                                               const std::vector<TrialMaze>& mazes,
-                                                               const std::vector<Trial>& trials, int bins = 8);
+// Reach against a value of each trial per controller kind (the shortest path of its maze, its OOD median, ...): the
+// trials of a kind in `bins` bins of equal count by that value, one CSV per kind with columns COLUMN (the bin's
+// median value), share, wilson_low, wilson_high. Returns (kind, CSV) pairs.
+std::vector<std::pair<std::string, std::string>> reach_by_value(const std::vector<TrialGenome>& genomes,
+                                                                const std::vector<Trial>& trials,
+                                                                const std::vector<double>& values,
+                                                                const std::string& column, int bins = 8);
 
 }  // namespace evonav::study

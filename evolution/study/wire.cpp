@@ -94,6 +94,7 @@ std::string trial_job_message(const std::vector<TrialGenome>& genomes, const std
   if (o.environment) j["environment"] = evolution::to_json(*o.environment);
   if (o.training_maze) j["training_maze"] = mazes::to_json(*o.training_maze);
   j["record"] = o.record;
+  if (o.ood) j["ood"] = true;
   j["threads"] = threads;
   return j.dump();
 }
@@ -120,6 +121,7 @@ TrialJob trial_job_of(const std::string& message) {
   if (j.contains("training_maze"))
     job.options.training_maze = mazes::parse_maze(j.at("training_maze"), "trial job", 0.0);
   job.options.record = j.at("record").get<bool>();
+  job.options.ood = j.value("ood", false);
   job.threads = j.at("threads").get<int>();
   return job;
 }
@@ -127,8 +129,9 @@ TrialJob trial_job_of(const std::string& message) {
 std::string trials_message(std::size_t first, const std::vector<Trial>& trials) {
   nlohmann::json j = {{"first", first}, {"trials", nlohmann::json::array()}};
   for (const auto& t : trials) {
-    j["trials"].push_back(
-        {{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}});
+    nlohmann::json tj = {{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}};
+    if (t.ood) tj["ood"] = {t.ood->median, t.ood->p90, t.ood->qe_ratio};
+    j["trials"].push_back(tj);
   }
   return j.dump();
 }
@@ -137,7 +140,11 @@ std::vector<Trial> trials_of(const nlohmann::json& j) {
   std::vector<Trial> got;
   for (const auto& tj : j.at("trials")) {
     got.push_back({tj.at("genome").get<std::size_t>(), tj.at("maze").get<std::size_t>(),
-                   tj.at("start").get<std::string>(), episode_of(tj.at("episode"))});
+                   tj.at("start").get<std::string>(), episode_of(tj.at("episode")), std::nullopt});
+    if (tj.contains("ood")) {
+      const auto& o = tj.at("ood");
+      got.back().ood = OodMeasure{o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>()};
+    }
   }
   return got;
 }

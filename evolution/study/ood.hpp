@@ -1,0 +1,41 @@
+// How far a test trial's sensor inputs lie from what the controller saw in training (an out-of-distribution measure).
+//
+// The reference of a genome is a sample of the 16-value input vectors of its own training episodes, replayed from
+// its genome file and recorded environment: one scored episode from every start of its training maze (after the
+// Interact #a it was scored after, A12), the same every time. Of those inputs, `size` are kept at evenly spaced
+// places (all of them when fewer). A trial is measured at up to 64 of its inputs, at evenly spaced steps: the
+// Euclidean distance from each to its nearest reference vector, of which the median and the 90th percentile (linear
+// between order statistics) are reported. For a CPNC, the trial's quantisation error (mean distance from an input
+// to its winning prototype) is also given relative to the training episodes' one.
+#pragma once
+
+#include "controllers/controller.hpp"
+#include "engine/episode.hpp"
+#include "evolution/genome.hpp"
+#include "mazes/maze.hpp"
+
+#include <vector>
+
+namespace evonav::study {
+
+struct OodReference {
+  std::vector<controllers::Inputs> sample;
+  double training_qe = 0.0;  // mean quantisation error of the training episodes (0 for a kind without classes)
+};
+
+struct OodMeasure {
+  double median = 0.0, p90 = 0.0;
+  double qe_ratio = -1.0;  // the trial's quantisation error over the training one; -1 for a kind without classes
+};
+
+inline constexpr std::size_t kOodSample = 1024;
+inline constexpr std::size_t kOodPoints = 64;
+
+OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env, const mazes::Maze& training,
+                           std::size_t size = kOodSample);
+// The distance from x to its nearest vector of the sample (infinity for an empty sample).
+double nearest_distance(const controllers::Inputs& x, const std::vector<controllers::Inputs>& sample);
+// The measure of a trial episode recorded with its inputs.
+OodMeasure ood_of(const engine::EpisodeResult& trial, const OodReference& ref, std::size_t points = kOodPoints);
+
+}  // namespace evonav::study
