@@ -327,7 +327,7 @@ const std::vector<Family>& registry() {
   static const std::vector<Family> all = {
       {{"grid", 1, "a perfect maze on a grid of cells by depth-first search; corridors one cell wide",
         with(arena_params(100, 60, 30, 1),
-             {{"cell", 11, 200, 20, false, "cell size (cm); a corridor is one cell wide, at least 2 robot diameters"},
+             {{"cell", 11, 200, 12, false, "cell size (cm); a corridor is one cell wide, at least 2 robot diameters"},
               {"loops", 0, 1, 0, false, "share of the remaining inner walls removed (0: a perfect maze)"}})},
        make_grid},
       {{"rooms", 1, "rooms of jittered sizes joined by doorways (a spanning tree of doors, plus extra ones)",

@@ -80,9 +80,14 @@ TEST(Generate, ParametersAreRespected) {
   }
   // A perfect maze of 5 x 3 cells has 22 inner edges, 14 of them opened; loops = 1 opens every one.
   double walls = 0;
-  for (const auto& s : mazes::generate_maze("grid", 3).maze.segments) walls += mazes::distance(s.a, s.b);
+  for (const auto& s : mazes::generate_maze("grid", 3, {{"cell", 20}}).maze.segments) walls += mazes::distance(s.a, s.b);
   EXPECT_DOUBLE_EQ(walls, (22 - 14) * 20.0);
   EXPECT_TRUE(mazes::generate_maze("grid", 3, {{"loops", 1}}).maze.segments.empty());
+  // The default 12 cm cells: 8 x 5 cells of 12.5 x 12 cm, 67 inner edges, 39 of them opened: 28 cell walls.
+  double cell_walls = 0;
+  for (const auto& s : mazes::generate_maze("grid", 3).maze.segments)
+    cell_walls += s.a.x == s.b.x ? std::abs(s.b.y - s.a.y) / 12.0 : std::abs(s.b.x - s.a.x) / 12.5;
+  EXPECT_NEAR(cell_walls, 28.0, 1e-9);
 
   // Doorways of the rooms are the width asked for: every wall gap along a dividing line is 9 cm or a room corner.
   const auto r = mazes::generate_maze("rooms", 5, {{"door", 9}, {"rooms_x", 2}, {"rooms_y", 1}, {"jitter", 0}}).maze;

@@ -40,7 +40,7 @@ TEST(Ood, NearestDistanceIsZeroInTheSampleAndEuclideanOutside) {
   x[0] = 0.3;
   x[15] = 0.4;
   EXPECT_DOUBLE_EQ(study::nearest_distance(x, sample), std::sqrt(0.09 + 0.01));
-  EXPECT_TRUE(std::isinf(study::nearest_distance(x, {})));
+  EXPECT_TRUE(std::isinf(study::nearest_distance(x, std::vector<Inputs>{})));
 }
 
 TEST(Ood, MedianAndP90OfEvenlySpacedSteps) {

@@ -19,8 +19,9 @@
 namespace evonav::study {
 
 struct OodReference {
-  std::vector<controllers::Inputs> sample;
+  std::vector<controllers::Inputs> sample;  // in the order of ascending norm when `norms` is set
   double training_qe = 0.0;  // mean quantisation error of the training episodes (0 for a kind without classes)
+  std::vector<double> norms;  // each sample vector's Euclidean norm (ood_reference sets it; optional)
 };
 
 struct OodMeasure {
@@ -35,6 +36,9 @@ OodReference ood_reference(const evolution::Genome& g, const evolution::Environm
                            std::size_t size = kOodSample);
 // The distance from x to its nearest vector of the sample (infinity for an empty sample).
 double nearest_distance(const controllers::Inputs& x, const std::vector<controllers::Inputs>& sample);
+// The same against a reference, faster with its norms: |x - y| >= | |x| - |y| |, so the search runs outwards from x's
+// norm and stops where the norms alone are farther apart than the nearest found.
+double nearest_distance(const controllers::Inputs& x, const OodReference& ref);
 // The measure of a trial episode recorded with its inputs.
 OodMeasure ood_of(const engine::EpisodeResult& trial, const OodReference& ref, std::size_t points = kOodPoints);
 

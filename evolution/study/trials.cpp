@@ -144,7 +144,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     t.episode = evolution::test_genome(g, m.maze, start, test, train, learn, env.robot, options.learn);
     if (options.ood) {
       t.ood = ood_of(t.episode, references[job.genome]);
-      if (!options.record) t.episode.trajectory = {};
+      if (!options.record) std::vector<engine::StepRecord>().swap(t.episode.trajectory);  // its memory back
     }
     const int n = ++done;
     if (options.on_progress) {

@@ -10,12 +10,12 @@ out=tools/bench/results
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for b in bench_engine bench_evolution; do
+for b in bench_engine bench_evolution bench_mazes; do
   "$build/tools/bench/$b" --benchmark_repetitions=5 --benchmark_out="$tmp/$b.json" --benchmark_out_format=json >/dev/null
 done
 # One CSV of Google Benchmark's results (its own CSV writer needs the same counters in every benchmark): one row per
 # repetition and aggregate, user counters (the step breakdown) in the last column as name=value pairs.
-python3 - "$tmp/bench_engine.json" "$tmp/bench_evolution.json" > "$out/$machine.csv" <<'PY'
+python3 - "$tmp/bench_engine.json" "$tmp/bench_evolution.json" "$tmp/bench_mazes.json" > "$out/$machine.csv" <<'PY'
 import json, sys
 fixed = ["name", "run_name", "run_type", "aggregate_name", "repetitions", "iterations", "real_time", "cpu_time", "time_unit"]
 print("binary," + ",".join(fixed) + ",counters")
