@@ -277,3 +277,34 @@ TEST(Experiment, RunsIndexNamesEveryRunWithItsSeed) {
     EXPECT_EQ(std::to_string(config["seed"].get<std::uint64_t>()), r[3]) << r[4];
   }
 }
+
+TEST(Experiment, TheSuiteMayBeASplitOfAMazeSet) {
+  const auto d = ::testing::TempDir() + "evonav_suite_set_" + std::to_string(::getpid());
+  fs::create_directories(d);
+  io::write_file_atomic(d + "/set.json", R"({"name": "s", "family": "rooms",
+    "splits": {"train": [0, 4], "test": [10, 12]}})");
+  study::ExperimentConfig base;
+  base.run.maze_file = evonav::testing::source("mazes/training.json");
+  base.run.maze = mazes::load_maze(base.run.maze_file);
+  base.testing_maze_file = evonav::testing::source("mazes/testing.json");
+  base.testing_maze = mazes::load_maze(base.testing_maze_file);
+  const auto c = study::experiment_from_json({{"suite_set", d + "/set.json:test"}}, "x.json", base);
+  EXPECT_EQ(c.suite_files, (std::vector<std::string>{"rooms-10", "rooms-11", "rooms-12"}));
+  ASSERT_EQ(c.suite.size(), 3u);
+  EXPECT_EQ(c.suite[1].name, "rooms-11");
+  // experiment.json embeds the mazes: reading it back does not generate them again, and gives the same config.
+  const auto j = study::to_json(c);
+  EXPECT_EQ(j["suite_set"], d + "/set.json:test");
+  const auto back = study::experiment_from_json(j, "experiment.json", base);
+  EXPECT_EQ(back.suite_files, c.suite_files);
+  EXPECT_EQ(study::to_json(back)["suite"], j["suite"]);
+  EXPECT_NE(evonav::testing::input_error([&] {
+              study::experiment_from_json({{"suite_set", d + "/set.json:tset"}}, "x.json", base);
+            }).find("split 'tset' is unknown (allowed: train, test)"),
+            std::string::npos);
+  EXPECT_NE(evonav::testing::input_error([&] {
+              study::experiment_from_json({{"suite_set", d + "/set.json:test"}, {"suite_files", {"a.json"}}}, "x.json",
+                                          base);
+            }).find("give suite_set or suite_files, not both"),
+            std::string::npos);
+}

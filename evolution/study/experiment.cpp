@@ -149,6 +149,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   } else if (c.testing_maze.name.empty() || f.has("testing_maze_file")) {
     c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   }
+  if (f.has("suite_set") && f.has("suite_files") && !f.has("suite"))
+    f.fail("suite_set", "give suite_set or suite_files, not both");
   if (f.has("suite_files")) {
     c.suite_files = strings("suite_files");
     for (std::size_t i = 0; i < c.suite_files.size(); ++i) {
@@ -168,8 +170,6 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
       for (const auto& m : c.suite_files) c.suite.push_back(mazes::load_maze(m, c.run.robot.radius));
     }
   }
-  if (f.has("suite_set") && f.has("suite_files") && !f.has("suite"))
-    f.fail("suite_set", "give suite_set or suite_files, not both");
   if (f.has("suite_set") && !f.has("suite")) {
     c.suite_set = f.string("suite_set");
     load_suite_set(c, f.field("suite_set"));
