@@ -171,6 +171,7 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
       const auto& t = stepper.targets().touched();
       result.touched.insert(result.touched.end(), t.begin(), t.end());
     }
+    if (options.inputs) options.inputs->push_back(x);
     if (options.record) {  // only when recording: the loop is the hottest path of the project
       StepRecord& rec = result.trajectory.emplace_back();
       rec.step = result.steps;

@@ -65,6 +65,9 @@ struct EpisodeOptions : EpisodeReadings {
   bool learn = false;          // Interact #a: call the controller's learning hook every step
   bool stop_on_touch = false;  // test-maze evaluation: the first touch ends the episode ("reached")
   bool record = false;         // keep the trajectory
+  // When set, every step's 16 inputs are appended to it: what a measure of the inputs needs, at a fraction of the
+  // cost of `record`.
+  std::vector<controllers::Inputs>* inputs = nullptr;
   int learn_step_offset = 0;   // A23 lifetime: learning step j of this episode is step offset + j of the life
 
   // The objectives of `objectives` besides f1 and f2, in order, scored into EpisodeResult::extra.

@@ -155,6 +155,7 @@ engine::EpisodeResult run_genome(const Genome& g, const mazes::Maze& maze, const
     engine::EpisodeOptions learn = options;
     learn.learn = true;
     learn.record = false;
+    learn.inputs = nullptr;  // the inputs asked for are the scored episode's
     learn.stop_on_touch = false;
     learn.learn_step_offset = learning_offset(g.params, g.learning_steps);
     engine::run_episode(world, start, *controller, learn);

@@ -53,7 +53,8 @@ MazeSet::Part read_part(const JsonFields& f, const std::string& dir) {
     const auto where = sf.field(name);
     if (v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number()) {
       if (part.family.empty()) throw InputError(fmt::format("{}: a seed range needs a family", where));
-      const auto lo = sf.json()[name][0], hi = sf.json()[name][1];
+      const auto& lo = v[0];
+      const auto& hi = v[1];
       if (!lo.is_number_unsigned() || !hi.is_number_unsigned() || hi.get<std::uint64_t>() < lo.get<std::uint64_t>() ||
           hi.get<std::uint64_t>() - lo.get<std::uint64_t>() >= kMaxSplit) {
         throw InputError(fmt::format("{}: {}: expected [FIRST, LAST], whole seeds with FIRST <= LAST and at most {} "

@@ -22,14 +22,6 @@ Inputs unit(int k, double v = 1.0) {
   return x;
 }
 
-// An episode whose recorded inputs (after the start record) are `xs`.
-engine::EpisodeResult episode_of(const std::vector<Inputs>& xs) {
-  engine::EpisodeResult e;
-  e.trajectory.resize(xs.size() + 1);
-  for (std::size_t i = 0; i < xs.size(); ++i) e.trajectory[i + 1].inputs = xs[i];
-  return e;
-}
-
 }  // namespace
 
 TEST(Ood, NearestDistanceIsZeroInTheSampleAndEuclideanOutside) {
@@ -48,19 +40,35 @@ TEST(Ood, MedianAndP90OfEvenlySpacedSteps) {
   std::vector<Inputs> xs;
   for (int i = 0; i < 10; ++i) xs.push_back(unit(3, 0.1 * i));
   study::OodReference ref{{Inputs{}}, 0.0};
-  const auto m = study::ood_of(episode_of(xs), ref);
+  const auto m = study::ood_of(xs, 0.0, ref);
   EXPECT_NEAR(m.median, 0.45, 1e-12);  // between the 5th and 6th of ten
   EXPECT_NEAR(m.p90, 0.81, 1e-12);     // 0.9 * 9 = 8.1: 0.8 + 0.1 * 0.1
   EXPECT_EQ(m.qe_ratio, -1.0);
   // 640 steps measured at 64 of them, every tenth: the ones at distance 1 (steps 0, 10, ...) only.
   std::vector<Inputs> many(640, unit(2, 0.25));
   for (std::size_t i = 0; i < many.size(); i += 10) many[i] = unit(2, 1.0);
-  EXPECT_DOUBLE_EQ(study::ood_of(episode_of(many), ref).median, 1.0);
+  EXPECT_DOUBLE_EQ(study::ood_of(many, 0.0, ref).median, 1.0);
   // A CPNC's quantisation error against the training one.
   ref.training_qe = 0.2;
-  auto e = episode_of(xs);
-  e.quantisation_error = 0.3;
-  EXPECT_DOUBLE_EQ(study::ood_of(e, ref).qe_ratio, 1.5);
+  EXPECT_DOUBLE_EQ(study::ood_of(xs, 0.3, ref).qe_ratio, 1.5);
+}
+
+TEST(Ood, TheSearchByNormsIsThePlainScanToTheBit) {
+  // Sparse vectors, as sensors read them (most values 0), some repeated, some queries in the sample.
+  auto rng = evolution::stream(9, "ood-search");
+  const auto draw = [&] {
+    Inputs x{};
+    for (auto& v : x) v = rng.uniform() < 0.7 ? 0.0 : static_cast<double>(rng.below(8)) / 8.0 + rng.uniform() * 0.01;
+    return x;
+  };
+  study::OodReference ref;
+  for (int i = 0; i < 1024; ++i) ref.sample.push_back(i % 7 == 3 && i > 0 ? ref.sample[i - 1] : draw());
+  const auto plain = ref.sample;
+  ref.index();
+  for (int q = 0; q < 2000; ++q) {
+    const Inputs x = q % 10 == 0 ? plain[q % plain.size()] : draw();
+    EXPECT_EQ(study::nearest_distance(x, ref), study::nearest_distance(x, plain)) << q;
+  }
 }
 
 TEST(Ood, TheReferenceIsTheTrainingEpisodesReplayed) {
@@ -71,15 +79,19 @@ TEST(Ood, TheReferenceIsTheTrainingEpisodesReplayed) {
   const auto a = study::ood_reference(g, env, training), b = study::ood_reference(g, env, training);
   EXPECT_EQ(a.sample, b.sample);
   EXPECT_GT(a.training_qe, 0.0);
-  // The sample is the replayed inputs: as many as the four episodes' steps (up to 1024, evenly spaced beyond).
+  // The sample is the scored episodes' inputs, the ones a recorded trajectory holds: as many as their steps (up to
+  // 1024, evenly spaced beyond).
   std::size_t steps = 0;
   engine::EpisodeOptions o(env.episode);
   o.record = true;
+  std::vector<Inputs> recorded;
   for (int s = 0; s < 4; ++s) {
-    steps += evolution::run_genome(g, training, env.robot, evolution::start_pose(training, s), o,
-                                   evolution::scored_after_learning(g))
-                 .steps;
+    const auto e = evolution::run_genome(g, training, env.robot, evolution::start_pose(training, s), o,
+                                         evolution::scored_after_learning(g));
+    steps += e.steps;
+    for (std::size_t i = 1; i < e.trajectory.size(); ++i) recorded.push_back(e.trajectory[i].inputs);
   }
+  for (const auto& x : a.sample) EXPECT_EQ(study::nearest_distance(x, recorded), 0.0);
   EXPECT_EQ(a.sample.size(), std::min<std::size_t>(steps, study::kOodSample));
   const auto small = study::ood_reference(g, env, training, 10);
   ASSERT_EQ(small.sample.size(), std::min<std::size_t>(steps, 10));

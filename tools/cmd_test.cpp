@@ -182,6 +182,42 @@ void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes
   if (render::gnuplot_available()) render::run_gnuplot(script);
 }
 
+// trials.csv, summary.csv and summary.md (grouped by family and difficulty when the mazes carry their measures) and
+// the figures of reach against the shortest path and the OOD measure.
+void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                   const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials) {
+  const bool measured = std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
+  const auto rows = study::reach_summary(genomes, mazes, trials);
+  std::string md = fmt::format(
+      "# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, learning before the test: "
+      "{}.{}\n\n",
+      genomes.size(), mazes.size(), trials.size(), a.steps, a.learn,
+      a.figures ? fmt::format(" Path figures of the first {} trials in figures/.", std::min<std::size_t>(trials.size(), a.figures_max))
+                : "");
+  if (measured) {
+    const auto groups = study::grouped_reach(genomes, mazes, trials);
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
+    std::vector<double> path, far;
+    for (const auto& t : trials) {
+      path.push_back(mazes[t.maze].maze.measures->shortest_path_cm);
+      far.push_back(t.ood ? t.ood->median : 0.0);
+    }
+    draw_reach_by(a, genomes, trials, path, "reach-vs-path", "path_cm", "the shortest path to the target (cm)");
+    md += study::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
+    if (a.ood) {
+      draw_reach_by(a, genomes, trials, far, "reach-vs-ood", "ood_median",
+                    "the median distance of the inputs from the training ones");
+      md += "![reach against the OOD measure](figures/reach-vs-ood.png)\n\n";
+    }
+    if (mazes.size() <= 20) md += "## By maze\n\n" + study::reach_markdown(rows);
+  } else {
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
+    md += study::reach_markdown(rows);
+  }
+  write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
+  write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
+}
+
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   study::TrialOptions options;
@@ -234,36 +270,7 @@ int run(const Args& a) {
       return stop_exit_code();
     }
   }
-  const bool measured = std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
-  const auto rows = study::reach_summary(genomes, mazes, trials);
-  std::string md = fmt::format(
-      "# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, learning before the test: "
-      "{}.{}\n\n",
-      genomes.size(), mazes.size(), trials.size(), a.steps, a.learn,
-      a.figures ? fmt::format(" Path figures of the first {} trials in figures/.", std::min<std::size_t>(trials.size(), a.figures_max))
-                : "");
-  if (measured) {
-    const auto groups = study::grouped_reach(genomes, mazes, trials);
-    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
-    std::vector<double> path, far;
-    for (const auto& t : trials) {
-      path.push_back(mazes[t.maze].maze.measures->shortest_path_cm);
-      far.push_back(t.ood ? t.ood->median : 0.0);
-    }
-    draw_reach_by(a, genomes, trials, path, "reach-vs-path", "path_cm", "the shortest path to the target (cm)");
-    md += study::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
-    if (a.ood) {
-      draw_reach_by(a, genomes, trials, far, "reach-vs-ood", "ood_median",
-                    "the median distance of the inputs from the training ones");
-      md += "![reach against the OOD measure](figures/reach-vs-ood.png)\n\n";
-    }
-    if (mazes.size() <= 20) md += "## By maze\n\n" + study::reach_markdown(rows);
-  } else {
-    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
-    md += study::reach_markdown(rows);
-  }
-  write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
-  write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
+  write_results(a, genomes, mazes, trials);
   fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;

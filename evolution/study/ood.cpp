@@ -3,6 +3,7 @@
 #include "evolution/evaluate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -47,21 +48,24 @@ double quantile_of(std::vector<double> v, double q) {
 OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env, const mazes::Maze& training,
                            std::size_t size) {
   engine::EpisodeOptions o(env.episode);
-  o.record = true;
   std::vector<controllers::Inputs> all;
+  o.inputs = &all;
   OodReference ref;
   for (int s = 0; s < static_cast<int>(training.starts.size()); ++s) {
     const auto e = evolution::run_genome(g, training, env.robot, evolution::start_pose(training, s), o,
                                          evolution::scored_after_learning(g));
-    // The record holds the start pose first; each later record holds the inputs read before its move.
-    for (std::size_t i = 1; i < e.trajectory.size(); ++i) all.push_back(e.trajectory[i].inputs);
     ref.training_qe += e.quantisation_error / training.starts.size();
   }
   for (std::size_t i : spread(all.size(), size)) ref.sample.push_back(all[i]);
-  std::stable_sort(ref.sample.begin(), ref.sample.end(),
-                   [](const controllers::Inputs& a, const controllers::Inputs& b) { return norm(a) < norm(b); });
-  for (const auto& x : ref.sample) ref.norms.push_back(norm(x));
+  ref.index();
   return ref;
+}
+
+void OodReference::index() {
+  std::stable_sort(sample.begin(), sample.end(),
+                   [](const controllers::Inputs& a, const controllers::Inputs& b) { return norm(a) < norm(b); });
+  norms.clear();
+  for (const auto& x : sample) norms.push_back(norm(x));
 }
 
 double nearest_distance(const controllers::Inputs& x, const std::vector<controllers::Inputs>& sample) {
@@ -72,29 +76,48 @@ double nearest_distance(const controllers::Inputs& x, const std::vector<controll
 
 double nearest_distance(const controllers::Inputs& x, const OodReference& ref) {
   if (ref.norms.size() != ref.sample.size()) return nearest_distance(x, ref.sample);
-  const double nx = norm(x);
+  constexpr double kSlack = 1e-9;  // far above the rounding of |x|^2 + |y|^2 - 2 x.y for values in [0, 1]
+  std::array<int, controllers::kInputs> nonzero{};
+  int m = 0;
+  for (int k = 0; k < controllers::kInputs; ++k) {
+    if (x[k] != 0.0) nonzero[m++] = k;
+  }
+  const double nx = norm(x), nx2 = nx * nx;
   const auto n = static_cast<std::ptrdiff_t>(ref.norms.size());
   std::ptrdiff_t up = std::lower_bound(ref.norms.begin(), ref.norms.end(), nx) - ref.norms.begin(), down = up - 1;
-  double best = std::numeric_limits<double>::infinity();  // squared
+  double best = std::numeric_limits<double>::infinity();  // the least estimate of a squared distance
+  std::vector<std::pair<double, std::ptrdiff_t>> near;    // candidates within kSlack of the least estimate
   while (up < n || down >= 0) {
     const double gap_up = up < n ? ref.norms[up] - nx : std::numeric_limits<double>::infinity();
     const double gap_down = down >= 0 ? nx - ref.norms[down] : std::numeric_limits<double>::infinity();
     const bool go_up = gap_up <= gap_down;
     const double gap = go_up ? gap_up : gap_down;
-    if (gap * gap >= best) break;
-    best = std::min(best, squared_within(x, ref.sample[go_up ? up++ : down--], best));
+    if (gap * gap > best + kSlack) break;
+    const std::ptrdiff_t i = go_up ? up++ : down--;
+    const auto& y = ref.sample[i];
+    double dot = 0.0;
+    for (int j = 0; j < m; ++j) dot += x[nonzero[j]] * y[nonzero[j]];
+    const double estimate = nx2 + ref.norms[i] * ref.norms[i] - 2.0 * dot;
+    if (estimate <= best + kSlack) {
+      near.push_back({estimate, i});
+      best = std::min(best, estimate);
+    }
   }
-  return std::sqrt(best);
+  double exact = std::numeric_limits<double>::infinity();
+  for (const auto& [estimate, i] : near) {
+    if (estimate <= best + kSlack) exact = std::min(exact, squared_within(x, ref.sample[i], exact));
+  }
+  return std::sqrt(exact);
 }
 
-OodMeasure ood_of(const engine::EpisodeResult& trial, const OodReference& ref, std::size_t points) {
+OodMeasure ood_of(const std::vector<controllers::Inputs>& inputs, double quantisation_error, const OodReference& ref,
+                  std::size_t points) {
   OodMeasure m;
-  const std::size_t n = trial.trajectory.size() > 0 ? trial.trajectory.size() - 1 : 0;
   std::vector<double> d;
-  for (std::size_t i : spread(n, points)) d.push_back(nearest_distance(trial.trajectory[i + 1].inputs, ref));
+  for (std::size_t i : spread(inputs.size(), points)) d.push_back(nearest_distance(inputs[i], ref));
   m.median = quantile_of(d, 0.5);
   m.p90 = quantile_of(d, 0.9);
-  if (ref.training_qe > 0.0) m.qe_ratio = trial.quantisation_error / ref.training_qe;
+  if (ref.training_qe > 0.0) m.qe_ratio = quantisation_error / ref.training_qe;
   return m;
 }
 

@@ -21,7 +21,9 @@ namespace evonav::study {
 struct OodReference {
   std::vector<controllers::Inputs> sample;  // in the order of ascending norm when `norms` is set
   double training_qe = 0.0;  // mean quantisation error of the training episodes (0 for a kind without classes)
-  std::vector<double> norms;  // each sample vector's Euclidean norm (ood_reference sets it; optional)
+  std::vector<double> norms;  // each sample vector's Euclidean norm (index() sets it; optional)
+  // Sorts the sample by norm and records the norms, for the faster search.
+  void index();
 };
 
 struct OodMeasure {
@@ -36,10 +38,13 @@ OodReference ood_reference(const evolution::Genome& g, const evolution::Environm
                            std::size_t size = kOodSample);
 // The distance from x to its nearest vector of the sample (infinity for an empty sample).
 double nearest_distance(const controllers::Inputs& x, const std::vector<controllers::Inputs>& sample);
-// The same against a reference, faster with its norms: |x - y| >= | |x| - |y| |, so the search runs outwards from x's
-// norm and stops where the norms alone are farther apart than the nearest found.
+// The same against a reference, faster with its norms and the inputs' zeros (most sensors read 0): the search runs
+// outwards from x's norm, since |x - y| >= | |x| - |y| |, and stops where the norms alone are farther apart than
+// the nearest found. Each candidate's |x - y|^2 is first taken as |x|^2 + |y|^2 - 2 x.y over x's non-zero values;
+// those within 1e-9 of the least are then computed term by term, so the result is the plain scan's to the bit.
 double nearest_distance(const controllers::Inputs& x, const OodReference& ref);
-// The measure of a trial episode recorded with its inputs.
-OodMeasure ood_of(const engine::EpisodeResult& trial, const OodReference& ref, std::size_t points = kOodPoints);
+// The measure of a trial from the inputs it read (EpisodeOptions::inputs) and its quantisation error.
+OodMeasure ood_of(const std::vector<controllers::Inputs>& inputs, double quantisation_error, const OodReference& ref,
+                  std::size_t points = kOodPoints);
 
 }  // namespace evonav::study

@@ -131,7 +131,9 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     const engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
     test.max_steps = options.steps;
     test.stop_on_touch = true;
-    test.record = options.record || options.ood;
+    test.record = options.record;
+    std::vector<controllers::Inputs> inputs;
+    if (options.ood) test.inputs = &inputs;
     const engine::Pose start = m.pose ? *m.pose : evolution::start_pose(m.maze, job.start);
     const mazes::Maze& train =
         options.training_maze || options.learn == evolution::TestLearn::training ? training_of(env) : m.maze;
@@ -142,10 +144,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
                              : fmt::format("{},{},{}", number(start.x), number(start.y),
                                            number(start.heading * 180.0 / std::numbers::pi));
     t.episode = evolution::test_genome(g, m.maze, start, test, train, learn, env.robot, options.learn);
-    if (options.ood) {
-      t.ood = ood_of(t.episode, references[job.genome]);
-      if (!options.record) std::vector<engine::StepRecord>().swap(t.episode.trajectory);  // its memory back
-    }
+    if (options.ood) t.ood = ood_of(inputs, t.episode.quantisation_error, references[job.genome]);
     const int n = ++done;
     if (options.on_progress) {
       std::lock_guard lock(mu);

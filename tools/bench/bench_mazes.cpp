@@ -35,28 +35,19 @@ BENCHMARK_CAPTURE(BM_Generate, rooms, "rooms")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Generate, pillars, "pillars")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Generate, corridors, "corridors")->Unit(benchmark::kMillisecond);
 
-// The nearest of 1,024 reference vectors for one input: a plain scan, and the search by norms that the test uses.
+// The nearest of 1,024 reference vectors for one input: a plain scan (0), and the search by norms over the input's
+// non-zero values that the test uses (1).
 void BM_OodNearest(benchmark::State& state) {
   auto rng = io::stream(1, "bench-ood");
   const auto draw = [&] {
     controllers::Inputs x{};
-    for (auto& v : x) v = rng.uniform() < 0.6 ? 0.0 : rng.uniform();  // sensors read 0 most of the time
+    // Sensors read 0 most of the time: in the test's trials about 2 of the 16 values are non-zero.
+    for (auto& v : x) v = rng.uniform() < 0.875 ? 0.0 : rng.uniform();
     return x;
   };
   study::OodReference ref;
   for (std::size_t i = 0; i < study::kOodSample; ++i) ref.sample.push_back(draw());
-  if (state.range(0) == 1) {
-    std::sort(ref.sample.begin(), ref.sample.end(), [](const auto& a, const auto& b) {
-      double na = 0, nb = 0;
-      for (std::size_t k = 0; k < a.size(); ++k) na += a[k] * a[k], nb += b[k] * b[k];
-      return na < nb;
-    });
-    for (const auto& x : ref.sample) {
-      double n = 0;
-      for (double v : x) n += v * v;
-      ref.norms.push_back(std::sqrt(n));
-    }
-  }
+  if (state.range(0) == 1) ref.index();
   const auto query = draw();
   for (auto _ : state) benchmark::DoNotOptimize(study::nearest_distance(query, ref));
 }
