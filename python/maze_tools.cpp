@@ -32,7 +32,9 @@ void add_maze_methods(py::class_<mazes::Maze>& maze) {
           "check",
           [](const mazes::Maze& z, const py::object& robot, double turn_threshold_deg) {
             mazes::CheckOptions o;
-            o.radius = robot_from(robot).radius;
+            const auto spec = robot_from(robot);
+            o.radius = spec.radius;
+            o.touch_radius = spec.touch_radius;
             o.turn_threshold_deg = turn_threshold_deg;
             mazes::MazeCheck c;
             {

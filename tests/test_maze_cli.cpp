@@ -57,6 +57,18 @@ TEST(MazeCli, CheckPrintsTheFieldsAsJson) {
   EXPECT_EQ(a[1]["pairs"].size(), 4u * 13u);  // every start and target of the training maze
 }
 
+TEST(MazeCli, TheRobotSpecsTouchRadiusShortensThePath) {
+  fs::create_directories(kDir);
+  const auto robot = kDir + "touch5.json";
+  io::write_file_atomic(robot, R"({"touch_radius": 5})");
+  const auto base = nlohmann::json::parse(run_evonav("maze check --json " + source("mazes/testing.json")).out);
+  const auto r = run_evonav("maze check --json --robot " + robot + " " + source("mazes/testing.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The last straight piece into the target is longer than 5 cm: touching 2.25 cm earlier shortens the path by that.
+  EXPECT_NEAR(json::parse(r.out)["shortest_path_cm"].get<double>(), base["shortest_path_cm"].get<double>() - 2.25,
+              1e-9);
+}
+
 TEST(MazeCli, ASealedStartIsExit2AndAWarningElsewhere) {
   const auto maze = sealed_maze();
   const auto r = run_evonav("maze check " + maze);

@@ -44,6 +44,7 @@ int run(const Args& a) {
   const auto robot = load_robot(a.robot);
   mazes::CheckOptions o;
   o.radius = robot.radius;
+  o.touch_radius = robot.touch_radius;
   o.turn_threshold_deg = a.turn_deg;
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   std::string text;
