@@ -240,3 +240,32 @@ TEST(Trials, AnInterruptedTestGoesOnWhereItStopped) {
   }
   EXPECT_TRUE(resumed) << "every run finished before it could be interrupted";
 }
+
+TEST(Trials, RunFoldersAndPopulationFilesAreGenomes) {
+  const auto d = dir("runs");
+  ASSERT_EQ(run_evonav("evolve --controller ffnc --mode moop --generations 1+2 --seed 5 --quiet --out " + d + "/moop")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run_evonav("evolve --controller cpnc --mode soop-f2 --generations 1+1 --seed 5 --quiet --out " + d + "/soop")
+          .exit_code,
+      0);
+  // A MOOP run folder is its final front, under the run's environment; a SOOP run folder its two best genomes.
+  const auto front = study::collect_trial_genomes(d + "/moop");
+  const auto members = nlohmann::json::parse(slurp(d + "/moop/front.json"))["individuals"].size();
+  ASSERT_EQ(front.size(), members);
+  EXPECT_EQ(front[0].file, d + "/moop/front.json#0");
+  ASSERT_TRUE(front[0].genome.environment.has_value());
+  EXPECT_EQ(front[0].genome.environment->config_hash,
+            evolution::load_genome(d + "/moop/best_f1.json").environment->config_hash);
+  const auto soop = study::collect_trial_genomes(d + "/soop");
+  ASSERT_EQ(soop.size(), 2u);
+  EXPECT_EQ(soop[1].file, d + "/soop/best_f2.json");
+  // population.json as a file; a folder of run folders takes each run's controllers, not its other files.
+  EXPECT_EQ(study::collect_trial_genomes(d + "/moop/population.json").size(), 56u);
+  EXPECT_EQ(study::collect_trial_genomes(d).size(), members + 2);
+  const auto r = run_evonav("test --genomes " + d + " --maze " + evonav::testing::source("mazes/testing.json") +
+                            " --quiet --out " + d + "/t");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(io::read_csv(d + "/t/trials.csv").rows(), members + 2);
+}

@@ -287,8 +287,9 @@ void add_test_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("test", "Generalisation test: run genomes in mazes and count who reaches the target");
   cmd->add_option("--genomes", a->genomes,
-                  "genome file, folder of genome files (recursive), or experiment folder (its tested controllers); "
-                  "repeatable")
+                  "genome file; population.json or front.json (every member); run folder (its front for MOOP, "
+                  "best_f1/best_f2 for SOOP); experiment folder (its tested controllers); or a folder of these "
+                  "(recursive); repeatable")
       ->required();
   cmd->add_option("--maze", a->mazes, "maze file; repeatable (e.g. mazes/testing.json mazes/suite/*.json)");
   cmd->add_option("--maze-set", a->maze_sets,

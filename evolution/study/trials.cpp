@@ -159,13 +159,60 @@ std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vect
   return trial_jobs(genomes, mazes).size();
 }
 
+namespace {
+
+bool is_run_folder(const fs::path& p) {
+  return fs::is_regular_file(p / "config.json") && fs::is_regular_file(p / "front.json");
+}
+
+// The members of a population.json or front.json, each under the environment of the run's config.json beside it.
+std::vector<TrialGenome> members_of(const fs::path& file) {
+  const auto config = file.parent_path() / "config.json";
+  std::optional<Environment> env;
+  if (fs::is_regular_file(config))
+    env = evolution::environment_of(evolution::config_from_json(io::read_json_file(config.string()), config.string()));
+  const auto j = io::read_json_file(file.string());
+  if (!j.is_object() || !j.contains("individuals") || !j.at("individuals").is_array())
+    throw InputError(fmt::format("{}: not a population file (no \"individuals\" array)", file.string()));
+  std::vector<TrialGenome> out;
+  const auto& all = j.at("individuals");
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    auto g = evolution::genome_from_json(all[i], fmt::format("{}: individuals[{}]", file.string(), i));
+    if (!g.environment) g.environment = env;
+    out.push_back({fmt::format("{}#{}", file.string(), i), std::move(g)});
+  }
+  return out;
+}
+
+// A run folder's controllers: its final front for a MOOP run, its best_f1.json and best_f2.json for a SOOP run.
+std::vector<TrialGenome> run_genomes(const fs::path& dir) {
+  const auto config = io::read_json_file((dir / "config.json").string());
+  const auto mode = config.is_object() && config.contains("mode") && config["mode"].is_string()
+                        ? config["mode"].get<std::string>()
+                        : std::string();
+  if (mode == "moop") return members_of(dir / "front.json");
+  std::vector<TrialGenome> out;
+  for (const auto* f : {"best_f1.json", "best_f2.json"}) {
+    const auto p = (dir / f).string();
+    out.push_back({p, evolution::load_genome(p)});
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(fmt::format("{}: no such file or folder", path));
-  std::vector<std::string> files;
+  if (fs::is_directory(path) && is_run_folder(path)) return run_genomes(path);
   if (!fs::is_directory(path)) {
-    files.push_back(path);
-  } else if (fs::exists(fs::path(path) / "experiment.json")) {
+    const auto j = io::read_json_file(path);
+    if (j.is_object() && j.contains("individuals")) return members_of(path);
+    return {{path, evolution::load_genome(path)}};
+  }
+  std::vector<std::string> files;
+  std::vector<fs::path> runs;
+  if (fs::exists(fs::path(path) / "experiment.json")) {
     // An experiment folder: the controllers its report names (its generalisation table).
     const auto table = (fs::path(path) / "tables" / "generalisation.csv").string();
     const auto csv = io::read_csv(table);
@@ -177,14 +224,25 @@ std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
       files.push_back((fs::path(path) / csv.cell(r, 3)).string());
     }
   } else {
-    for (const auto& e : fs::recursive_directory_iterator(path)) {
-      if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path().string());
+    // A folder: its genome files, and the controllers of the run folders in it (not their other files).
+    for (auto it = fs::recursive_directory_iterator(path); it != fs::recursive_directory_iterator(); ++it) {
+      if (it->is_directory() && is_run_folder(it->path())) {
+        runs.push_back(it->path());
+        it.disable_recursion_pending();
+      } else if (it->is_regular_file() && it->path().extension() == ".json") {
+        files.push_back(it->path().string());
+      }
     }
     std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError(fmt::format("{}: the folder holds no genome files (*.json)", path));
+    std::sort(runs.begin(), runs.end());
+    if (files.empty() && runs.empty())
+      throw InputError(fmt::format("{}: the folder holds no genome files (*.json) or run folders", path));
   }
   std::vector<TrialGenome> out;
   for (const auto& f : files) out.push_back({f, evolution::load_genome(f)});
+  for (const auto& r : runs) {
+    for (auto& g : run_genomes(r)) out.push_back(std::move(g));
+  }
   return out;
 }
 

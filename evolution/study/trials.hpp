@@ -74,8 +74,10 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
 // How many trials run_trials makes of these inputs (every genome x maze x start).
 std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes);
 
-// The genome files PATH names: a genome file, a folder of them (searched recursively, sorted), or an experiment
-// folder (the controllers of its tables/generalisation.csv). Throws io::InputError naming the path.
+// The genomes PATH names: a genome file; a population.json or front.json (every member, under the environment of
+// the config.json beside it, named FILE#K); a run folder (its final front for a MOOP run, best_f1.json and
+// best_f2.json for a SOOP run); an experiment folder (the controllers of its tables/generalisation.csv); or a
+// folder of genome files and run folders (searched recursively, sorted). Throws io::InputError naming the path.
 std::vector<TrialGenome> collect_trial_genomes(const std::string& path);
 
 // 95% Wilson score interval of k successes in n trials (0, 0 for n = 0).
