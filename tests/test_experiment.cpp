@@ -308,3 +308,20 @@ TEST(Experiment, TheSuiteMayBeASplitOfAMazeSet) {
             }).find("give suite_set or suite_files, not both"),
             std::string::npos);
 }
+
+TEST(Experiment, TheReportsCommandIsTheOneThatRan) {
+  const auto d = experiment_dir();
+  EXPECT_NE(slurp(d + "/report.md").find("Command: `evonav experiment --preset tiny --quiet --out " + d + "`"),
+            std::string::npos);
+  // Every argument as given, quoted for a shell where it needs it.
+  const auto q = ::testing::TempDir() + "evonav exp'q_" + std::to_string(::getpid());
+  fs::remove_all(q);
+  const auto r = run_evonav("experiment --preset tiny --seed 4 --no-figures --quiet --out '" +
+                            std::regex_replace(q, std::regex("'"), "'\\''") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(q + "/report.md")
+                .find("Command: `evonav experiment --preset tiny --seed 4 --no-figures --quiet --out '" +
+                      std::regex_replace(q, std::regex("'"), "'\\''") + "'`"),
+            std::string::npos)
+      << slurp(q + "/report.md").substr(0, 600);
+}

@@ -169,6 +169,28 @@ std::string default_maze(const std::string& name) {
   return std::string(EVONAV_SOURCE_DIR) + "/" + local;
 }
 
+namespace {
+std::string g_command_line = "evonav";
+}
+
+void set_command_line(int argc, char** argv) {
+  g_command_line = "evonav";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                             "0123456789-_./:=,+@%") == std::string::npos;
+    if (plain) {
+      g_command_line += " " + arg;
+      continue;
+    }
+    std::string quoted = "'";
+    for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    g_command_line += " " + quoted + "'";
+  }
+}
+
+const std::string& command_line() { return g_command_line; }
+
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
   return s >= 3600 ? fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)

@@ -99,6 +99,11 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_;
 };
 
+// The command that runs: "evonav" and the arguments as given, each quoted for a POSIX shell where it needs it
+// (set_command_line records them at start).
+void set_command_line(int argc, char** argv);
+const std::string& command_line();
+
 // "1:02:03" (or "2:03" under an hour) for a duration in seconds, for progress lines.
 std::string clock_text(double seconds);
 

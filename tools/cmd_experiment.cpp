@@ -115,7 +115,7 @@ int run(const Args& a) {
   try {
     results = study::analyse_experiment(c, a.out, step, should_stop);
     extras.threads = a.threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : a.threads;
-    extras.command = fmt::format("evonav experiment --preset {} --out {}", a.preset, a.out);
+    extras.command = command_line();
     if (!a.no_figures) {
       draw_path_figures(c, results, a.out, extras.figures, [&](std::size_t i, std::size_t n) {
         if (should_stop()) throw study::Interrupted("figures");

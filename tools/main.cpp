@@ -40,6 +40,7 @@ void add_commands(CLI::App& app, evonav::tools::Runner& run) {
 
 int run_command(int argc, char** argv) {
   using namespace evonav::tools;
+  set_command_line(argc, argv);
   CLI::App app{"evonav: evolve and test neuro-controllers for a Khepera-like robot in Box2D mazes"};
   app.set_version_flag("--version", std::string("evonav ") + EVONAV_VERSION);
   app.require_subcommand(1);
