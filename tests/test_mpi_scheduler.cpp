@@ -347,7 +347,12 @@ TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
   ::kill(job, SIGTERM);
   const int code = wait_exit(job);
   if (code == 0) GTEST_SKIP() << "the job finished before the signal";
-  EXPECT_NE(slurp(err).find("runs interrupted by SIGTERM"), std::string::npos) << slurp(err);
+  // The signal lands during the runs, or on a fast machine after them, in the analysis: either stage stops the job
+  // with its message, and the next launch must finish it to the same bytes.
+  const auto message = slurp(err);
+  EXPECT_TRUE(message.find("runs interrupted by SIGTERM") != std::string::npos ||
+              message.find("analysis interrupted by SIGTERM") != std::string::npos)
+      << message;
   const auto r = run_evonav(kJob + d, mpirun(2));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_tree(reference(), d);
