@@ -1,11 +1,9 @@
 #include "tools/cli_common.hpp"
 
 #include "mazes/cspace.hpp"
-#include "mazes/maze_set.hpp"
 #include "tools/mpi.hpp"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
 #include <charconv>
 #include <cmath>
@@ -111,31 +109,6 @@ void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, doubl
   }
 }
 
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& option) {
-  const auto [file, split] = mazes::parse_set_spec(spec, option);
-  const auto set = mazes::load_maze_set(file);
-  const auto entries = set.entries(split);
-  const mazes::ForEach parallel = [](std::size_t n, const std::function<void(std::size_t)>& each) {
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { each(i); });
-  };
-  mazes::check_overlap(set, parallel, radius);
-  SetMazes out;
-  out.mazes.resize(entries.size());
-  std::vector<std::string> errors(entries.size());
-  parallel(entries.size(), [&](std::size_t i) {
-    try {
-      out.mazes[i] = mazes::make_entry(entries[i], radius);
-    } catch (const InputError& e) {
-      errors[i] = e.what();
-    }
-  });
-  for (const auto& e : errors) {
-    if (!e.empty()) throw InputError(fmt::format("{} {}: {}", option, spec, e));
-  }
-  for (const auto& e : entries) out.labels.push_back(e.label());
-  return out;
-}
-
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
                           const std::string& pose_text) {
   const bool by_index = start_index >= 0;
@@ -177,8 +150,9 @@ void set_command_line(int argc, char** argv) {
   g_command_line = "evonav";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const bool plain = !arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789-_./:=,+@%") == std::string::npos;
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789-_./:=,+@%") == std::string::npos;
     if (plain) {
       g_command_line += " " + arg;
       continue;

@@ -45,15 +45,6 @@ mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robo
 // for that radius; other mazes are checked (mazes/cspace.hpp). Each file is checked once per process.
 void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, double radius, const std::string& command);
 
-// The mazes of split SPLIT of a maze set, from "SETFILE:SPLIT" (mazes/maze_set.hpp): the overlap check of the whole
-// set first, then the split's mazes generated or loaded for a robot of `radius`, in parallel. `labels` name them
-// ("grid-2000", or the file's path).
-struct SetMazes {
-  std::vector<std::string> labels;
-  std::vector<mazes::Maze> mazes;
-};
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& option);
-
 // The start pose from --start K or --pose X,Y,H (exactly one given), checked against the maze.
 engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robot, int start_index,
                           const std::string& pose_text);

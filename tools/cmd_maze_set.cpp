@@ -1,4 +1,5 @@
 // `evonav maze set`: a maze set's splits and their overlap check, and the mazes of one split written to a folder.
+#include "evolution/study/experiment.hpp"
 #include "mazes/maze_set.hpp"
 #include "tools/cli_common.hpp"
 
@@ -31,7 +32,7 @@ int run(const Args& a) {
   const auto robot = load_robot(a.robot);
   const auto set = mazes::load_maze_set(a.file);
   if (a.split.empty()) {
-    load_set_split(a.file + ":" + set.split_names.front(), robot.radius, "maze set");  // the overlap check
+    study::load_set_split(a.file + ":" + set.split_names.front(), robot.radius, "maze set");  // the overlap check
     std::cout << fmt::format("maze set '{}' ({}): no maze in two splits\n", set.name, a.file);
     for (const auto& name : set.split_names) {
       const auto e = set.entries(name);
@@ -39,7 +40,7 @@ int run(const Args& a) {
     }
     return 0;
   }
-  const auto m = load_set_split(a.file + ":" + a.split, robot.radius, "maze set");
+  const auto m = study::load_set_split(a.file + ":" + a.split, robot.radius, "maze set");
   const auto lock = lock_out(a.out, "maze set");
   for (std::size_t i = 0; i < m.mazes.size(); ++i) {
     const auto name = fs::path(m.labels[i]).stem().string() + ".json";

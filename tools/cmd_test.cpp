@@ -102,7 +102,7 @@ std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
     add(f, std::move(m));
   }
   for (const auto& spec : a.maze_sets) {
-    auto set = load_set_split(spec, radius, "--maze-set");
+    auto set = study::load_set_split(spec, radius, "--maze-set");
     for (std::size_t i = 0; i < set.mazes.size(); ++i) add(set.labels[i], std::move(set.mazes[i]));
   }
   const bool measured = !a.maze_sets.empty() || a.ood ||

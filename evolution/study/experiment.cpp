@@ -16,8 +16,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -59,25 +59,30 @@ ExperimentConfig experiment_preset(const std::string& name) {
   throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny)", name));
 }
 
-namespace {
-
-// The suite as the mazes of c.suite_set, after the set's overlap check.
-void load_suite_set(ExperimentConfig& c, const std::string& where) {
-  const auto [file, split] = mazes::parse_set_spec(c.suite_set, where);
+SetMazes load_set_split(const std::string& spec, double radius, const std::string& where) {
+  const auto [file, split] = mazes::parse_set_spec(spec, where);
   const auto set = mazes::load_maze_set(file);
   const auto entries = set.entries(split);
-  const double radius = c.run.robot.radius;
   const mazes::ForEach parallel = [](std::size_t n, const std::function<void(std::size_t)>& each) {
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { each(i); });
   };
   mazes::check_overlap(set, parallel, radius);
-  c.suite_files.clear();
-  c.suite.assign(entries.size(), {});
-  parallel(entries.size(), [&](std::size_t i) { c.suite[i] = mazes::make_entry(entries[i], radius); });
-  for (const auto& e : entries) c.suite_files.push_back(e.label());
+  SetMazes out;
+  out.mazes.resize(entries.size());
+  std::vector<std::string> errors(entries.size());
+  parallel(entries.size(), [&](std::size_t i) {
+    try {
+      out.mazes[i] = mazes::make_entry(entries[i], radius);
+    } catch (const InputError& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const auto& e : errors) {
+    if (!e.empty()) throw InputError(fmt::format("{} {}: {}", where, spec, e));
+  }
+  for (const auto& e : entries) out.labels.push_back(e.label());
+  return out;
 }
-
-}  // namespace
 
 nlohmann::json to_json(const ExperimentConfig& c) {
   nlohmann::json j;
@@ -109,8 +114,8 @@ nlohmann::json to_json(const ExperimentConfig& c) {
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const io::JsonFields f(j, file);
   f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
-          "suite", "suite_set", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller", "adaptation_modes",
-          "comment"});
+          "suite", "suite_set", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller",
+          "adaptation_modes", "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
   const auto strings = [&](const char* key) {
@@ -172,7 +177,9 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   }
   if (f.has("suite_set") && !f.has("suite")) {
     c.suite_set = f.string("suite_set");
-    load_suite_set(c, f.field("suite_set"));
+    auto set = load_set_split(c.suite_set, c.run.robot.radius, f.field("suite_set"));
+    c.suite_files = std::move(set.labels);
+    c.suite = std::move(set.mazes);
   } else if (f.has("suite_set")) {
     c.suite_set = f.string("suite_set");  // its mazes are embedded
   }

@@ -43,7 +43,7 @@ struct ExperimentConfig {
   std::vector<mazes::Maze> suite;        // loaded from suite_files (and embedded in experiment.json)
   // The suite as one split of a maze set, "SETFILE:SPLIT" (mazes/maze_set.hpp): suite_files are then its mazes' labels.
   std::string suite_set;
-  int test_steps = 500;                  // A7: budget of the test-maze evaluation
+  int test_steps = 500;                                          // A7: budget of the test-maze evaluation
   evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
   int adaptation_runs = 10;  // per (mode, initial population); 0 skips the adaptation study
   std::string adaptation_controller = "cpnc";
@@ -52,6 +52,15 @@ struct ExperimentConfig {
 
 // "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests). Throws InputError otherwise.
 ExperimentConfig experiment_preset(const std::string& name);
+// The mazes of split SPLIT of a maze set, from "SETFILE:SPLIT" (mazes/maze_set.hpp): the overlap check of the whole
+// set first, then the split's mazes generated or loaded for a robot of `radius`, in parallel. `labels` name them
+// ("grid-2000", or the file's path); `where` names the option or field in messages.
+struct SetMazes {
+  std::vector<std::string> labels;
+  std::vector<mazes::Maze> mazes;
+};
+SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
+
 nlohmann::json to_json(const ExperimentConfig& c);
 // Fields present in `j` override `base`.
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig base);

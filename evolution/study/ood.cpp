@@ -1,6 +1,7 @@
 #include "evolution/study/ood.hpp"
 
 #include "evolution/evaluate.hpp"
+#include "evolution/study/statistics.hpp"
 
 #include <algorithm>
 #include <array>
@@ -33,14 +34,6 @@ double squared_within(const controllers::Inputs& x, const controllers::Inputs& y
   double d = 0.0;
   for (std::size_t k = 0; k < x.size() && d < bound; ++k) d += (x[k] - y[k]) * (x[k] - y[k]);
   return d;
-}
-
-double quantile_of(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * (v.size() - 1);
-  const auto i = static_cast<std::size_t>(at);
-  return i + 1 < v.size() ? v[i] + (at - i) * (v[i + 1] - v[i]) : v.back();
 }
 
 }  // namespace
@@ -115,8 +108,10 @@ OodMeasure ood_of(const std::vector<controllers::Inputs>& inputs, double quantis
   OodMeasure m;
   std::vector<double> d;
   for (std::size_t i : spread(inputs.size(), points)) d.push_back(nearest_distance(inputs[i], ref));
-  m.median = quantile_of(d, 0.5);
-  m.p90 = quantile_of(d, 0.9);
+  if (!d.empty()) {
+    m.median = quantile(d, 0.5);
+    m.p90 = quantile(d, 0.9);
+  }
   if (ref.training_qe > 0.0) m.qe_ratio = quantisation_error / ref.training_qe;
   return m;
 }

@@ -2,6 +2,7 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/study/statistics.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
@@ -345,19 +346,11 @@ std::string reach_markdown(const std::vector<ReachRow>& rows) {
 
 namespace {
 
-// The q-quantile of sorted values (linear between order statistics).
-double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0.0;
-  const double at = q * (sorted.size() - 1);
-  const auto i = static_cast<std::size_t>(at);
-  return i + 1 < sorted.size() ? sorted[i] + (at - i) * (sorted[i + 1] - sorted[i]) : sorted.back();
-}
-
 // Each maze's quartile (1..4) of a measure over the mazes, and the labels "Q1 [lo, hi]".
 std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vector<double>& values) {
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
-  const double q1 = quantile(sorted, 0.25), q2 = quantile(sorted, 0.5), q3 = quantile(sorted, 0.75);
+  const double q1 = quantile(values, 0.25), q2 = quantile(values, 0.5), q3 = quantile(values, 0.75);
   std::vector<int> bin;
   for (double v : values) bin.push_back(v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4);
   const double edges[5] = {sorted.empty() ? 0 : sorted.front(), q1, q2, q3, sorted.empty() ? 0 : sorted.back()};
@@ -402,8 +395,8 @@ std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, con
   static const char* names[] = {"case", "family", "shortest_path_quartile", "clearance_quartile", "ood_quartile"};
   std::vector<GroupRow> rows;
   for (const auto& [key, v] : counts) {
-    GroupRow row{names[std::get<0>(key)], std::get<1>(key), std::get<0>(v), std::get<2>(key), std::get<1>(v),
-                 std::get<2>(v)};
+    GroupRow row{names[std::get<0>(key)], std::get<1>(key), std::get<0>(v),
+                 std::get<2>(key),        std::get<1>(v),   std::get<2>(v)};
     std::tie(row.low, row.high) = wilson_interval(row.reached, row.trials);
     rows.push_back(row);
   }
@@ -413,10 +406,9 @@ std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, con
 std::string grouped_csv(const std::vector<GroupRow>& rows) {
   std::string csv = "grouping,group,kind,case,trials,reached,share,wilson_low,wilson_high\n";
   for (const auto& r : rows) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.grouping, io::csv_cell(r.group), r.kind,
-                       io::csv_cell(r.case_name), r.trials, r.reached,
-                       number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low),
-                       number(r.high));
+    csv += fmt::format(
+        "{},{},{},{},{},{},{},{},{}\n", r.grouping, io::csv_cell(r.group), r.kind, io::csv_cell(r.case_name), r.trials,
+        r.reached, number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
   }
   return csv;
 }
@@ -427,13 +419,15 @@ std::string grouped_markdown(const std::vector<GroupRow>& rows) {
       {"family", "By maze family"},
       {"shortest_path_quartile", "By shortest path (quartiles over the mazes, cm)"},
       {"clearance_quartile", "By narrowest gap (quartiles over the mazes, cm)"},
-      {"ood_quartile", "By distance of the inputs from the training ones (quartiles over the trials of the OOD median)"}};
+      {"ood_quartile",
+       "By distance of the inputs from the training ones (quartiles over the trials of the OOD median)"}};
   std::string md;
   for (const auto& [grouping, title] : titles) {
     if (std::none_of(rows.begin(), rows.end(), [&](const GroupRow& r) { return r.grouping == grouping; })) continue;
-    md += fmt::format("## {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
-                      "|---|---|---|---:|---:|---:|---|\n",
-                      title);
+    md += fmt::format(
+        "## {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
+        "|---|---|---|---:|---:|---:|---|\n",
+        title);
     for (const auto& r : rows) {
       if (r.grouping != grouping) continue;
       md += fmt::format("| {} | {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.group, r.case_name, r.kind,
