@@ -4,6 +4,7 @@
 #include "engine/sensors.hpp"
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
+#include "io/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +51,22 @@ struct EpisodeStepper::Parts {
   SensorArray sensors;
   TargetField targets;
   double speed_scale;
+  io::Rng noise{0};
 };
+
+namespace {
+
+// Sensor noise of one step on the readings x (RobotSpec's noise fields): Gaussian on each value, clipped to [0, 1];
+// an IR sensor that drops out reads 0.
+void add_sensor_noise(const RobotSpec& spec, io::Rng& rng, controllers::Inputs& x) {
+  for (int k = 0; k < 2 * kSensorPlaces; ++k) {
+    const double sd = k < kSensorPlaces ? spec.ir_noise_sd : spec.target_noise_sd;
+    if (sd > 0.0) x[k] = std::clamp(x[k] + sd * rng.normal(), 0.0, 1.0);
+    if (k < kSensorPlaces && spec.ir_dropout > 0.0 && rng.uniform() < spec.ir_dropout) x[k] = 0.0;
+  }
+}
+
+}  // namespace
 
 EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
     : world_(world),
@@ -73,10 +89,12 @@ void EpisodeStepper::reset(const Pose& start) {
   wheel_left_ = wheel_right_ = 0.0;
   steps_ = 0;
   done_ = false;
+  parts_->noise = io::Rng(options_.noise_seed);
 }
 
 const controllers::Inputs& EpisodeStepper::sense() {
   parts_->sensors.read(world_, parts_->targets, x_);
+  if (world_.spec().sensor_noise()) add_sensor_noise(world_.spec(), parts_->noise, x_);
   return x_;
 }
 
@@ -90,12 +108,21 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     s.wheel_left = wheel_left_ + std::clamp(s.wheel_left - wheel_left_, -m, m);
     s.wheel_right = wheel_right_ + std::clamp(s.wheel_right - wheel_right_, -m, m);
   }
+  // The ramp follows the commands; motor noise perturbs the speeds the wheels turn at in this step (what moves the
+  // robot and what F1 scores).
+  const double ramp_left = s.wheel_left, ramp_right = s.wheel_right;
+  if (spec.wheel_noise_sd > 0.0) {
+    auto& rng = parts_->noise;
+    s.wheel_left = std::clamp(s.wheel_left * (1.0 + spec.wheel_noise_sd * rng.normal()), -spec.max_wheel, spec.max_wheel);
+    s.wheel_right =
+        std::clamp(s.wheel_right * (1.0 + spec.wheel_noise_sd * rng.normal()), -spec.max_wheel, spec.max_wheel);
+  }
   const double wl = s.wheel_left, wr = s.wheel_right;
   const Pose before = world_.pose();
   s.collided = world_.step(wl, wr);
   ++steps_;
-  wheel_left_ = wl;
-  wheel_right_ = wr;
+  wheel_left_ = ramp_left;
+  wheel_right_ = ramp_right;
   if (s.collided) {
     if (options_.on_contact == OnContact::stop) {  // A29: stay, count the step, go on
       world_.put_back(before);

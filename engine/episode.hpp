@@ -19,6 +19,7 @@
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,6 +70,10 @@ struct EpisodeOptions : EpisodeReadings {
   // cost of `record`.
   std::vector<controllers::Inputs>* inputs = nullptr;
   int learn_step_offset = 0;   // A23 lifetime: learning step j of this episode is step offset + j of the life
+  // The seed of this episode's noise stream, when the robot spec has noise (RobotSpec::noisy): the caller derives it
+  // from what identifies the episode (run seed, generation, individual, maze, start), so an episode's noise is the
+  // same on any thread. The sensors draw first, in sensor order, then the wheels, every step.
+  std::uint64_t noise_seed = 0;
 
   // The objectives of `objectives` besides f1 and f2, in order, scored into EpisodeResult::extra.
   std::vector<const Objective*> extra;

@@ -34,7 +34,7 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
   f.only({"radius", "wheel_radius", "axle", "max_wheel", "dt", "sensors", "ir_range", "ir_span_deg", "ir_rays",
           "target_range", "target_span_deg", "target_occlusion", "target_sensing", "touch_radius", "motor",
-          "motor_max_change", "comment"});
+          "motor_max_change", "ir_noise_sd", "target_noise_sd", "ir_dropout", "wheel_noise_sd", "comment"});
   RobotSpec s;
   s.radius = f.number_or("radius", s.radius, 0.1, 100.0);
   s.wheel_radius = f.number_or("wheel_radius", s.wheel_radius, 0.01, 100.0);
@@ -51,6 +51,10 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
   s.touch_radius = f.number_or("touch_radius", s.radius, 0.0, 1000.0);  // A27: default R of this spec
   s.motor = f.choice("motor", kMotorModelNames, s.motor);
   s.motor_max_change = f.number_or("motor_max_change", s.motor_max_change, 1e-6, 1000.0);
+  s.ir_noise_sd = f.number_or("ir_noise_sd", s.ir_noise_sd, 0.0, 1.0);
+  s.target_noise_sd = f.number_or("target_noise_sd", s.target_noise_sd, 0.0, 1.0);
+  s.ir_dropout = f.number_or("ir_dropout", s.ir_dropout, 0.0, 1.0);
+  s.wheel_noise_sd = f.number_or("wheel_noise_sd", s.wheel_noise_sd, 0.0, 1.0);
   if (f.has("sensors")) {
     const auto& arr = f.require("sensors");
     if (!arr.is_array() || arr.size() != kSensorPlaces) {
@@ -71,7 +75,7 @@ RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file) {
 
 RobotSpec load_robot_spec(const std::string& path) { return parse_robot_spec(io::read_json_file(path), path); }
 
-nlohmann::json to_json(const RobotSpec& s) {
+nlohmann::json to_json(const RobotSpec& s, bool with_defaults) {
   nlohmann::json j;
   j["radius"] = s.radius;
   j["wheel_radius"] = s.wheel_radius;
@@ -92,6 +96,13 @@ nlohmann::json to_json(const RobotSpec& s) {
   if (s.motor != MotorModel::instant) {
     j["motor"] = to_string(s.motor);
     j["motor_max_change"] = s.motor_max_change;
+  }
+  const std::pair<const char*, double> noise[] = {{"ir_noise_sd", s.ir_noise_sd},
+                                                  {"target_noise_sd", s.target_noise_sd},
+                                                  {"ir_dropout", s.ir_dropout},
+                                                  {"wheel_noise_sd", s.wheel_noise_sd}};
+  for (const auto& [name, value] : noise) {
+    if (with_defaults || value != 0.0) j[name] = value;
   }
   return j;
 }

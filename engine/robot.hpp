@@ -51,6 +51,15 @@ struct RobotSpec {
   double touch_radius = 2.75;  // A5, A27: a target is touched within this distance of the centre (default R)
   MotorModel motor = MotorModel::instant;  // A30 switch
   double motor_max_change = 0.25;          // rad/s per control step (ramp): full forward to full reverse in 4 steps
+  // Seeded noise (off by default, SPEC 3: "optional Gaussian noise is an extension with its own seeded stream"),
+  // drawn from the episode's stream (EpisodeOptions::noise_seed):
+  double ir_noise_sd = 0.0;      // Gaussian added to each IR value, then clipped to [0, 1]
+  double target_noise_sd = 0.0;  // Gaussian added to each target value, then clipped to [0, 1]
+  double ir_dropout = 0.0;       // probability that an IR sensor reads 0 in a step
+  double wheel_noise_sd = 0.0;   // each wheel's speed times (1 + N(0, sd)) per step, then clamped to max_wheel
+
+  bool sensor_noise() const { return ir_noise_sd > 0.0 || target_noise_sd > 0.0 || ir_dropout > 0.0; }
+  bool noisy() const { return sensor_noise() || wheel_noise_sd > 0.0; }
 
   static std::array<SensorPlace, kSensorPlaces> default_places();
 
@@ -68,6 +77,9 @@ inline std::string to_string(MotorModel v) { return io::name_of(kMotorModelNames
 // Parses a robot spec; absent fields keep the defaults. Throws io::InputError naming file and field.
 RobotSpec parse_robot_spec(const nlohmann::json& j, const std::string& file);
 RobotSpec load_robot_spec(const std::string& path);
-nlohmann::json to_json(const RobotSpec& spec);
+// The noise fields appear only when non-zero (and the motor fields only off `instant`), so the files and config
+// hashes of noiseless robots keep their bytes; `with_defaults` writes the noise fields at 0 too (what `config
+// defaults` shows).
+nlohmann::json to_json(const RobotSpec& spec, bool with_defaults = false);
 
 }  // namespace evonav::engine

@@ -1,5 +1,7 @@
 #include "io/random.hpp"
 
+#include <cmath>
+
 namespace evonav::io {
 
 namespace {
@@ -34,6 +36,12 @@ std::uint64_t Rng::next() {
 double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+double Rng::normal() {
+  const double u1 = 1.0 - uniform();  // (0, 1]: log stays finite
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
 
 std::uint64_t Rng::below(std::uint64_t n) {
   // Rejection of the top partial block keeps the draw unbiased.

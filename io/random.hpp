@@ -16,6 +16,9 @@ class Rng {
   double uniform();  // [0, 1)
   double uniform(double lo, double hi);
   std::uint64_t below(std::uint64_t n);  // [0, n), unbiased
+  // Standard normal by Box-Muller from two uniforms (one draw per call; the pair's second value is dropped, so
+  // a stream's k-th normal is always made of its (2k)-th and (2k+1)-th uniforms).
+  double normal();
   bool coin() { return (next() >> 63) != 0; }
 
  private:

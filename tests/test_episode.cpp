@@ -347,3 +347,136 @@ TEST(Episode, ForwardF1SpeedScoresReversingNothing) {
   EXPECT_NEAR(engine::run_episode(maze, {}, {200, 50, 0}, b, o).f1, 0.5, 1e-12);
   EXPECT_THROW(engine::f1_speed_from_string("backward"), std::invalid_argument);
 }
+
+namespace {
+
+// n noisy readings at one pose (each sense() draws anew), with the noiseless reading beside them.
+struct NoisySensing {
+  controllers::Inputs clean{};
+  std::vector<controllers::Inputs> reads;
+};
+NoisySensing sense_noisy(const engine::RobotSpec& spec, int n, std::uint64_t seed) {
+  // A wall 2 cm ahead of the front sensors' rim, a target 50 cm ahead.
+  const auto maze = arena(300, 300, {{{152, 100}, {152, 200}}}, {{200, 150}});
+  engine::World world(maze, spec);
+  NoisySensing out;
+  engine::World clean_world(maze, engine::RobotSpec{});
+  engine::EpisodeOptions o;
+  engine::EpisodeStepper clean(clean_world, o);
+  clean.reset({150 - spec.radius, 150, 0});
+  out.clean = clean.sense();
+  o.noise_seed = seed;
+  engine::EpisodeStepper noisy(world, o);
+  noisy.reset({150 - spec.radius, 150, 0});
+  for (int i = 0; i < n; ++i) out.reads.push_back(noisy.sense());
+  return out;
+}
+
+double mean_of(const std::vector<controllers::Inputs>& reads, int k) {
+  double s = 0;
+  for (const auto& x : reads) s += x[k];
+  return s / static_cast<double>(reads.size());
+}
+
+double sd_of(const std::vector<controllers::Inputs>& reads, int k) {
+  const double m = mean_of(reads, k);
+  double s = 0;
+  for (const auto& x : reads) s += (x[k] - m) * (x[k] - m);
+  return std::sqrt(s / static_cast<double>(reads.size()));
+}
+
+}  // namespace
+
+TEST(Episode, SensorNoiseHasTheSpecsSpreadAndIsClippedAtZero) {
+  engine::RobotSpec spec;
+  spec.ir_noise_sd = 0.02;
+  spec.target_noise_sd = 0.05;
+  const int n = 100000;
+  const auto s = sense_noisy(spec, n, 7);
+  // Sensors 2 and 3 face the wall (readings well inside (0, 1)); sensor 0 faces sideways and reads 0.
+  ASSERT_GT(s.clean[2], 0.2);
+  ASSERT_LT(s.clean[2], 0.8);
+  ASSERT_EQ(s.clean[0], 0.0);
+  ASSERT_GT(s.clean[8 + 2], 0.3);  // the target cones ahead
+  // Unclipped: mean = the reading (sd of the mean sigma/sqrt(n)), spread sigma (sd of the sample sd ~sigma/sqrt(2n)).
+  for (const auto& [k, sigma] : {std::pair{2, 0.02}, std::pair{3, 0.02}, std::pair{10, 0.05}}) {
+    EXPECT_NEAR(mean_of(s.reads, k), s.clean[k], 5 * sigma / std::sqrt(n)) << "sensor " << k;
+    EXPECT_NEAR(sd_of(s.reads, k), sigma, 5 * sigma / std::sqrt(2.0 * n)) << "sensor " << k;
+  }
+  // A reading of 0 plus N(0, sigma), clipped to [0, 1]: half the draws read 0 and the mean is sigma / sqrt(2 pi);
+  // the mean of max(0, Z) has variance sigma^2 (1/2 - 1/(2 pi)).
+  int zeros = 0;
+  for (const auto& x : s.reads) zeros += x[0] == 0.0;
+  EXPECT_NEAR(zeros / static_cast<double>(n), 0.5, 5 * std::sqrt(0.25 / n));
+  EXPECT_NEAR(mean_of(s.reads, 0), 0.02 / std::sqrt(2 * M_PI), 5 * 0.02 * std::sqrt((0.5 - 0.5 / M_PI) / n));
+  for (const auto& x : s.reads) {
+    for (double v : x) ASSERT_TRUE(v >= 0.0 && v <= 1.0);
+  }
+}
+
+TEST(Episode, IrDropoutReadsZeroWithItsProbability) {
+  engine::RobotSpec spec;
+  spec.ir_dropout = 0.25;
+  const int n = 100000;
+  const auto s = sense_noisy(spec, n, 8);
+  int dropped = 0;
+  for (const auto& x : s.reads) {
+    ASSERT_TRUE(x[2] == 0.0 || x[2] == s.clean[2]);  // no Gaussian: a reading is kept or dropped
+    dropped += x[2] == 0.0;
+    ASSERT_EQ(x[10], s.clean[10]);  // the target sensors never drop out
+  }
+  EXPECT_NEAR(dropped / static_cast<double>(n), 0.25, 5 * std::sqrt(0.25 * 0.75 / n));
+}
+
+TEST(Episode, WheelNoiseIsMultiplicativeWithTheSpecsSpread) {
+  // Spinning on the spot at 0.2 rad/s: the recorded speeds are 0.2 (1 + N(0, 0.05)), far from the clamp at 0.5.
+  engine::RobotSpec spec;
+  spec.wheel_noise_sd = 0.05;
+  const auto maze = arena(300, 300, {}, {{290, 290}});
+  controllers::ConstantController c(0.2, -0.2);
+  engine::EpisodeOptions o;
+  o.max_steps = 50000;
+  o.record = true;
+  o.noise_seed = 5;
+  const auto r = engine::run_episode(maze, spec, {150, 150, 0}, c, o);
+  ASSERT_EQ(r.steps, o.max_steps);
+  double sum = 0, sum2 = 0;
+  const double n = 2.0 * o.max_steps;
+  for (int j = 1; j <= o.max_steps; ++j) {
+    for (const double w : {r.trajectory[j].wheel_left / 0.2, -r.trajectory[j].wheel_right / 0.2}) {
+      sum += w - 1;
+      sum2 += (w - 1) * (w - 1);
+    }
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 5 * 0.05 / std::sqrt(n));
+  EXPECT_NEAR(sd, 0.05, 5 * 0.05 / std::sqrt(2 * n));
+}
+
+TEST(Episode, NoiseIsAPureFunctionOfItsSeedAndZeroSigmaIsNoNoise) {
+  const auto maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  const auto episode = [&](const engine::RobotSpec& spec, std::uint64_t seed) {
+    Scripted c({{0.5, 0.3}, {0.4, 0.5}, {0.5, 0.5}, {0.2, 0.5}});
+    engine::EpisodeOptions o;
+    o.max_steps = 200;
+    o.record = true;
+    o.noise_seed = seed;
+    const auto r = engine::run_episode(maze, spec, {maze.starts[0].position.x, maze.starts[0].position.y,
+                                                    maze.starts[0].heading}, c, o);
+    std::vector<double> out = {r.f1, r.f2, static_cast<double>(r.steps)};
+    for (const auto& s : r.trajectory) {
+      out.insert(out.end(), {s.pose.x, s.pose.y, s.pose.heading, s.wheel_left});
+      out.insert(out.end(), s.inputs.begin(), s.inputs.end());
+    }
+    return out;
+  };
+  const engine::RobotSpec quiet;
+  engine::RobotSpec loud;
+  loud.ir_noise_sd = loud.target_noise_sd = 0.02;
+  loud.ir_dropout = 0.01;
+  loud.wheel_noise_sd = 0.05;
+  EXPECT_EQ(episode(quiet, 1), episode(quiet, 2));  // no noise: the seed is unused
+  EXPECT_EQ(episode(loud, 3), episode(loud, 3));
+  EXPECT_NE(episode(loud, 3), episode(loud, 4));
+  EXPECT_NE(episode(loud, 3), episode(quiet, 3));
+}

@@ -51,3 +51,19 @@ TEST(Random, BelowIsUnbiased) {
   // Each count ~ Binomial(n, 1/6): mean 10000, sd sqrt(n p (1-p)) = 91.3; allow 5 sd.
   for (int c : count) EXPECT_NEAR(c, n / k, 5 * std::sqrt(n * (1.0 / k) * (1 - 1.0 / k)));
 }
+
+TEST(Random, NormalHasMeanZeroAndUnitSpread) {
+  Rng r(11);
+  const int n = 100000;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = r.normal();
+    ASSERT_TRUE(std::isfinite(z));
+    sum += z;
+    sum2 += z * z;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  // Sampling error: the mean's sd is 1/sqrt(n) = 0.0032, the sample sd's about 1/sqrt(2n) = 0.0022; allow 5 of each.
+  EXPECT_NEAR(mean, 0.0, 5 / std::sqrt(n));
+  EXPECT_NEAR(sd, 1.0, 5 / std::sqrt(2.0 * n));
+}

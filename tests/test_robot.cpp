@@ -59,6 +59,25 @@ TEST(RobotSpec, MotorModelIsWrittenOnlyOffTheDefault) {
   EXPECT_EQ(again.motor_max_change, 0.1);
 }
 
+TEST(RobotSpec, NoiseFieldsAreWrittenOnlyWhenOn) {
+  // Noiseless robots keep their bytes; with_defaults (config defaults) shows the four fields at 0.
+  const auto quiet = engine::to_json(engine::RobotSpec{});
+  for (const char* k : {"ir_noise_sd", "target_noise_sd", "ir_dropout", "wheel_noise_sd"}) {
+    EXPECT_FALSE(quiet.contains(k)) << k;
+    EXPECT_EQ(engine::to_json(engine::RobotSpec{}, true).at(k), 0.0) << k;
+  }
+  const auto s = engine::parse_robot_spec(json{{"ir_noise_sd", 0.02}, {"wheel_noise_sd", 0.05}}, "r.json");
+  EXPECT_TRUE(s.noisy());
+  EXPECT_TRUE(s.sensor_noise());
+  const auto j = engine::to_json(s);
+  EXPECT_EQ(j.at("ir_noise_sd"), 0.02);
+  EXPECT_EQ(j.at("wheel_noise_sd"), 0.05);
+  EXPECT_FALSE(j.contains("ir_dropout"));
+  const auto motor_only = engine::parse_robot_spec(json{{"wheel_noise_sd", 0.1}}, "r.json");
+  EXPECT_TRUE(motor_only.noisy());
+  EXPECT_FALSE(motor_only.sensor_noise());
+}
+
 TEST(RobotSpec, AnglesAreWrittenInTheDegreesTheUserGave) {
   // Kept in degrees and converted only inside the engine: 30 prints as 30, not 29.999999999999996.
   const auto j = engine::to_json(engine::RobotSpec{});
@@ -82,6 +101,9 @@ TEST(RobotSpec, RejectsBadValuesNamingTheField) {
       {json{{"radus", 2}}, "r.json: radus: unknown field"},
       {json{{"motor", "lag"}}, "r.json: motor: 'lag' is unknown (allowed: instant, ramp)"},
       {json{{"motor_max_change", 0}}, "r.json: motor_max_change: 0 is out of range"},
+      {json{{"ir_noise_sd", -0.01}}, "r.json: ir_noise_sd: -0.01 is out of range"},
+      {json{{"ir_dropout", 1.5}}, "r.json: ir_dropout: 1.5 is out of range"},
+      {json{{"wheel_noise_sd", "high"}}, "r.json: wheel_noise_sd: expected a number"},
   };
   for (const auto& [j, expect] : cases) {
     try {

@@ -17,7 +17,9 @@ void check(const Args&) {}
 
 int run(const Args&) {
   const evolution::EvolutionConfig defaults;
-  std::cout << evolution::to_json(defaults).dump(2) << "\n";
+  auto j = evolution::to_json(defaults);
+  j["robot"] = engine::to_json(defaults.robot, true);  // the noise fields too, at 0
+  std::cout << j.dump(2) << "\n";
   return 0;
 }
 
