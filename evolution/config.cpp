@@ -26,6 +26,31 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2) {
   return {};
 }
 
+std::vector<mazes::Maze> EvolutionConfig::training_set() const {
+  return training_mazes.empty() ? std::vector<mazes::Maze>{maze} : training_mazes.mazes;
+}
+
+int EvolutionConfig::mazes_per_evaluation_or_all() const {
+  const int n = training_mazes.empty() ? 1 : static_cast<int>(training_mazes.size());
+  return mazes_per_evaluation > 0 ? mazes_per_evaluation : n;
+}
+
+int EvolutionConfig::start_slots() const {
+  return start_poses == StartPoses::random ? groups : static_cast<int>(std::max<std::size_t>(1, maze.starts.size()));
+}
+
+StartSampling EvolutionConfig::start_sampling() const {
+  StartSampling s;
+  s.poses = start_poses;
+  s.heading_min_deg = start_heading_min_deg;
+  s.heading_max_deg = start_heading_max_deg;
+  s.jitter_cm = start_jitter_cm;
+  s.jitter_deg = start_jitter_deg;
+  s.radius = robot.radius;
+  s.touch_radius = robot.touch_radius;
+  return s;
+}
+
 std::vector<std::string> extra_objectives(const EvolutionConfig& c) {
   std::vector<std::string> out;
   for (const auto& n : c.episode.objectives) {
@@ -36,9 +61,9 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c) {
 
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
-  const double episodes =
-      (kind && kind->learns() ? 2.0 : 1.0) *
-      (c.starts == StartAssignment::all ? static_cast<double>(std::max<std::size_t>(1, c.maze.starts.size())) : 1.0);
+  const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *
+                          (c.starts == StartAssignment::all ? static_cast<double>(c.start_slots()) : 1.0) *
+                          c.mazes_per_evaluation_or_all();
   const double evaluations =
       static_cast<double>(c.population) * (c.generations() + 1.0) * (c.reevaluate_survivors ? 2.0 : 1.0);
   return evaluations * episodes * c.episode.max_steps;
@@ -64,6 +89,29 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: generations_phase1 + generations_phase2 must be >= 1", where));
   }
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
+  const int n = c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
+  if (c.mazes_per_evaluation < 0 || c.mazes_per_evaluation > n) {
+    throw InputError(fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
+                                 "training maze{})",
+                                 where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
+  }
+  for (std::size_t i = 0; i < c.training_mazes.size(); ++i) {
+    if (c.training_mazes.mazes[i].starts.empty() && c.start_poses == StartPoses::fixed) {
+      throw InputError(fmt::format("{}: training_mazes: {} has no start (allowed with start_poses random only)", where,
+                                   c.training_mazes.sources[i]));
+    }
+  }
+  if (c.start_heading_min_deg >= c.start_heading_max_deg) {
+    throw InputError(fmt::format("{}: start_heading_min_deg: {} must be below start_heading_max_deg {}", where,
+                                 c.start_heading_min_deg, c.start_heading_max_deg));
+  }
+  if (!c.validation_mazes.empty()) check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
+  if (c.champion == Champion::validation && c.validation_mazes.empty()) {
+    throw InputError(fmt::format("{}: champion: 'validation' needs validation_mazes", where));
+  }
+  if (c.early_stop_patience > 0 && c.validation_mazes.empty()) {
+    throw InputError(fmt::format("{}: early_stop_patience: needs validation_mazes", where));
+  }
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {
     throw InputError(

@@ -5,6 +5,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/training.hpp"
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
@@ -43,11 +44,34 @@ struct EvolutionConfig {
   std::string maze_file = "mazes/training.json";
   mazes::Maze maze;  // loaded from maze_file (and embedded in RUN/config.json)
   engine::RobotSpec robot;
+  // Training beyond one maze (training.hpp). With training_mazes empty, `maze` is the one training maze; otherwise
+  // `maze` and `maze_file` are the list's first (the maze a genome's environment names).
+  MazeList training_mazes;
+  int mazes_per_evaluation = 0;  // K: training mazes per evaluation; 0 means all of them
+  MazeSchedule maze_schedule = MazeSchedule::fixed;
+  int maze_rotate_every = 10;  // generations per sample (rotate)
+  Aggregate aggregate = Aggregate::mean;
+  StartPoses start_poses = StartPoses::fixed;
+  double start_heading_min_deg = -180.0, start_heading_max_deg = 180.0;  // random
+  double start_jitter_cm = 0.0, start_jitter_deg = 0.0;                  // fixed
+  // Validation (training.hpp): every validation_every generations (and at the last) the front (MOOP) or the best
+  // individual (SOOP) is evaluated on these mazes; `champion` chooses what the run's genome files name, and
+  // early_stop_patience > 0 ends the run after that many validations without a better validated champion.
+  MazeList validation_mazes;
+  int validation_every = 10;
+  Champion champion = Champion::train;
+  int early_stop_patience = 0;
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;
 
   int generations() const { return generations_phase1 + generations_phase2; }
+  // The mazes an evaluation chooses from: training_mazes, or `maze` alone.
+  std::vector<mazes::Maze> training_set() const;
+  int mazes_per_evaluation_or_all() const;
+  // The start slots of a maze: the first maze's starts (fixed) or one per group (random).
+  int start_slots() const;
+  StartSampling start_sampling() const;
   // The episode options of a scored training episode: its readings.
   engine::EpisodeOptions episode_options() const { return engine::EpisodeOptions(episode); }
   std::string case_name() const;  // "cpnc-moop", ...

@@ -16,6 +16,56 @@ namespace evonav::evolution {
 using io::InputError;
 using io::JsonFields;
 
+namespace {
+
+// The fields of training beyond one maze, only when they are used, so that a one-maze run keeps its bytes and hash.
+void put_training(nlohmann::json& j, const EvolutionConfig& c) {
+  if (!c.training_mazes.empty()) {
+    j["training_mazes"] = to_json(c.training_mazes);
+    j["mazes_per_evaluation"] = c.mazes_per_evaluation;
+    j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
+    if (c.maze_schedule == MazeSchedule::rotate) j["maze_rotate_every"] = c.maze_rotate_every;
+    j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
+  }
+  if (c.start_poses == StartPoses::random) {
+    j["start_poses"] = io::name_of(kStartPosesNames, c.start_poses);
+    j["start_heading_min_deg"] = c.start_heading_min_deg;
+    j["start_heading_max_deg"] = c.start_heading_max_deg;
+  }
+  if (c.start_jitter_cm > 0.0) j["start_jitter_cm"] = c.start_jitter_cm;
+  if (c.start_jitter_deg > 0.0) j["start_jitter_deg"] = c.start_jitter_deg;
+  if (!c.validation_mazes.empty()) {
+    j["validation_mazes"] = to_json(c.validation_mazes);
+    j["validation_every"] = c.validation_every;
+    j["champion"] = io::name_of(kChampionNames, c.champion);
+    if (c.early_stop_patience > 0) j["early_stop_patience"] = c.early_stop_patience;
+  }
+}
+
+void read_training(const JsonFields& f, EvolutionConfig& c) {
+  if (f.has("training_mazes")) {
+    c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius);
+    c.maze = c.training_mazes.mazes.front();
+    c.maze_file = c.training_mazes.set.empty() ? c.training_mazes.sources.front()
+                                               : c.training_mazes.set + "#" + c.training_mazes.sources.front();
+  }
+  c.mazes_per_evaluation = static_cast<int>(f.integer_or("mazes_per_evaluation", c.mazes_per_evaluation, 0, 100000));
+  c.maze_schedule = f.choice("maze_schedule", kMazeScheduleNames, c.maze_schedule);
+  c.maze_rotate_every = static_cast<int>(f.integer_or("maze_rotate_every", c.maze_rotate_every, 1, 1000000));
+  c.aggregate = f.choice("aggregate", kAggregateNames, c.aggregate);
+  c.start_poses = f.choice("start_poses", kStartPosesNames, c.start_poses);
+  c.start_heading_min_deg = f.number_or("start_heading_min_deg", c.start_heading_min_deg, -360.0, 360.0);
+  c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
+  c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
+  c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
+  if (f.has("validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius);
+  c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
+  c.champion = f.choice("champion", kChampionNames, c.champion);
+  c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
+}
+
+}  // namespace
+
 nlohmann::json to_json(const EvolutionConfig& c) {
   nlohmann::json j;
   j["controller"] = c.controller;
@@ -40,6 +90,7 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   if (!c.maze.name.empty()) j["maze"] = mazes::to_json(c.maze);
   j["robot"] = engine::to_json(c.robot);
   if (!c.initial.empty()) j["initial"] = c.initial;
+  put_training(j, c);
   return j;
 }
 
@@ -71,6 +122,20 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
           "robot",
           "version",
           "initial",
+          "training_mazes",
+          "mazes_per_evaluation",
+          "maze_schedule",
+          "maze_rotate_every",
+          "aggregate",
+          "start_poses",
+          "start_heading_min_deg",
+          "start_heading_max_deg",
+          "start_jitter_cm",
+          "start_jitter_deg",
+          "validation_mazes",
+          "validation_every",
+          "champion",
+          "early_stop_patience",
           "comment"});
   c.controller = f.string_or("controller", c.controller);
   c.mode = f.choice("mode", kModeNames, c.mode);
@@ -98,10 +163,11 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   if (f.has("maze")) {
     c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
     c.maze_file = f.string_or("maze_file", c.maze_file);
-  } else if (f.has("maze_file") || c.maze.name.empty()) {
+  } else if (f.has("maze_file") || (c.maze.name.empty() && !f.has("training_mazes"))) {
     c.maze_file = f.path_or("maze_file", c.maze_file);
     c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
   }
+  read_training(f, c);
   if (f.has("initial")) {
     const auto& init = f.require("initial");
     if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");

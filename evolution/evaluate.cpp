@@ -2,6 +2,7 @@
 
 #include "engine/world.hpp"
 #include "evolution/genome_file.hpp"
+#include "io/random.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_group.h>
@@ -13,11 +14,20 @@
 namespace evonav::evolution {
 
 struct Evaluator::Worlds {
-  tbb::enumerable_thread_specific<std::unique_ptr<engine::World>> per_thread;
+  tbb::enumerable_thread_specific<std::vector<std::unique_ptr<engine::World>>> per_thread;
 };
 
 Evaluator::Evaluator(const mazes::Maze& maze, const engine::RobotSpec& robot, engine::EpisodeOptions options)
-    : maze_(maze), robot_(robot), options_(options), worlds_(std::make_unique<Worlds>()) {
+    : Evaluator(std::vector<mazes::Maze>{maze}, robot, std::move(options), Aggregate::mean) {}
+
+Evaluator::Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& robot, engine::EpisodeOptions options,
+                     Aggregate aggregate)
+    : mazes_(std::move(mazes)),
+      robot_(robot),
+      options_(options),
+      aggregate_(aggregate),
+      worlds_(std::make_unique<Worlds>()) {
+  if (mazes_.empty()) throw std::invalid_argument("an evaluator needs at least one maze");
   options_.record = false;
   options_.learn = false;
   engine::init_box2d();
@@ -25,9 +35,11 @@ Evaluator::Evaluator(const mazes::Maze& maze, const engine::RobotSpec& robot, en
 
 Evaluator::~Evaluator() = default;
 
-engine::World& Evaluator::world() const {
-  auto& w = worlds_->per_thread.local();
-  if (!w) w = std::make_unique<engine::World>(maze_, robot_);
+engine::World& Evaluator::world(int maze) const {
+  auto& worlds = worlds_->per_thread.local();
+  if (worlds.empty()) worlds.resize(mazes_.size());
+  auto& w = worlds.at(static_cast<std::size_t>(maze));
+  if (!w) w = std::make_unique<engine::World>(mazes_[static_cast<std::size_t>(maze)], robot_);
   return *w;
 }
 
@@ -52,32 +64,67 @@ int learning_offset(const controllers::ControllerParams& p, long long lived) {
   return static_cast<int>(std::min<long long>(lived, 1'000'000'000));
 }
 
+namespace {
+
+// Objective sums of the episodes of one maze, and the running aggregate over the mazes.
+struct Tally {
+  double f1 = 0.0, f2 = 0.0;
+  std::vector<double> extra;
+  int episodes = 0;
+};
+
+void fold(Evaluation& e, const Tally& t, Aggregate how, bool first) {
+  const double n = static_cast<double>(t.episodes);
+  const auto take = [&](double& into, double sum) {
+    const double v = sum / n;
+    into = first ? v : how == Aggregate::min ? std::min(into, v) : into + v;
+  };
+  take(e.f1, t.f1);
+  take(e.f2, t.f2);
+  for (std::size_t k = 0; k < e.extra.size(); ++k) take(e.extra[k], t.extra[k]);
+}
+
+}  // namespace
+
 Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                                const EvalRequest& request) const {
   Evaluation e;
   e.genes.assign(request.genes.begin(), request.genes.end());
   e.learning_steps = request.learning_steps;
-  engine::World& w = world();
   e.extra.assign(options_.extra.size(), 0.0);
-  int touches = 0;
-  for (const int s : request.starts) {
+  std::vector<EvalEpisode> episodes = request.episodes;
+  if (episodes.empty()) {
+    for (const int s : request.starts) episodes.push_back({0, s, start_pose(mazes_.front(), s)});
+  }
+  const bool noisy = robot_.noisy();
+  int touches = 0, reached = 0, mazes = 0;
+  Tally tally;
+  tally.extra.assign(e.extra.size(), 0.0);
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const EvalEpisode& ep = episodes[i];
+    engine::World& w = world(ep.maze);
+    const auto m = static_cast<std::uint64_t>(ep.maze), slot = static_cast<std::uint64_t>(ep.slot);
     auto controller = kind.build(request.genes, params);
-    const engine::Pose start = start_pose(maze_, s);
     if (kind.learns() && request.learn) {
       engine::EpisodeOptions learn = options_;
       learn.learn = true;
       learn.learn_step_offset = learning_offset(params, request.learning_steps);
-      const auto a = engine::run_episode(w, start, *controller, learn);  // Interact #a
-      if (params.lamarckian && s == request.own_start) {
+      if (noisy) learn.noise_seed = io::stream_seed(request.noise_seed, "learn", m, slot);
+      const auto a = engine::run_episode(w, ep.pose, *controller, learn);  // Interact #a
+      if (params.lamarckian && ep.slot == request.own_start && ep.maze == episodes.front().maze) {
         controller->learnt_genes(e.genes);                                                               // A12
         if (params.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += a.steps;  // A23
       }
     }
-    const auto r = engine::run_episode(w, start, *controller, options_);  // Interact #b
-    e.f1 += r.f1;
-    e.f2 += r.f2;
-    for (std::size_t k = 0; k < e.extra.size(); ++k) e.extra[k] += r.extra[k].second;
+    engine::EpisodeOptions scored = options_;
+    if (noisy) scored.noise_seed = io::stream_seed(request.noise_seed, "scored", m, slot);
+    const auto r = engine::run_episode(w, ep.pose, *controller, scored);  // Interact #b
+    tally.f1 += r.f1;
+    tally.f2 += r.f2;
+    for (std::size_t k = 0; k < e.extra.size(); ++k) tally.extra[k] += r.extra[k].second;
+    ++tally.episodes;
     touches += static_cast<int>(r.touched.size());
+    reached += r.touched.empty() ? 0 : 1;
     const Clustering c = clustering_of(engine::cluster_stats(r));
     e.clustering.valid = c.valid;
     e.clustering.used += c.used;
@@ -85,16 +132,24 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     e.clustering.dead += c.dead;
     e.clustering.top_share += c.top_share;
     e.clustering.quantisation_error += c.quantisation_error;
+    if (i + 1 == episodes.size() || episodes[i + 1].maze != ep.maze) {  // the last episode of this maze
+      fold(e, tally, aggregate_, mazes == 0);
+      ++mazes;
+      tally = Tally{0.0, 0.0, std::vector<double>(e.extra.size(), 0.0), 0};
+    }
   }
-  const double n = static_cast<double>(request.starts.size());
-  e.f1 /= n;
-  e.f2 /= n;
-  for (double& v : e.extra) v /= n;
+  if (aggregate_ == Aggregate::mean && mazes > 1) {
+    e.f1 /= mazes;
+    e.f2 /= mazes;
+    for (double& v : e.extra) v /= mazes;
+  }
+  const double n = static_cast<double>(episodes.size());
   for (double* v : {&e.clustering.used, &e.clustering.used_5pct, &e.clustering.dead, &e.clustering.top_share,
                     &e.clustering.quantisation_error}) {
     *v /= n;
   }
-  e.touches = touches / static_cast<int>(request.starts.size());
+  e.touches = touches / static_cast<int>(episodes.size());
+  e.reached = reached / n;
   return e;
 }
 

@@ -7,6 +7,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/training.hpp"
 #include "mazes/maze.hpp"
 
 #include <memory>
@@ -38,34 +39,52 @@ struct Evaluation {
   std::vector<double> genes;     // the genome after evaluation: learnt first layer when Lamarckian (A12)
   Clustering clustering;         // of Interact #b
   long long learning_steps = 0;  // A23 lifetime: the life's learning steps after this evaluation
+  double reached = 0.0;          // share of the scored episodes (Interact #b) that touched a target
 };
 
-// One evaluation request: genes of `kind` evaluated from the maze's start points `starts` (objectives averaged);
-// the Lamarckian write-back takes the weights learnt from `own_start`.
+// One episode of an evaluation: maze `maze` of the evaluator's list, from start slot `slot` at `pose`.
+struct EvalEpisode {
+  int maze = 0;
+  int slot = 0;
+  engine::Pose pose;
+};
+
+// One evaluation request: genes of `kind` evaluated from the first maze's start points `starts` (objectives
+// averaged), or, when `episodes` is given, in those episodes instead. Over several mazes, an objective is the mean
+// over a maze's episodes, then the evaluator's aggregate (mean or min) over the mazes. For a learning kind each
+// episode's controller starts from the genome (Interact #a, then the scored #b, in every maze). The Lamarckian
+// write-back takes the weights learnt from slot `own_start` of the first maze.
 struct EvalRequest {
   std::span<const double> genes;
   std::vector<int> starts;
   int own_start = 0;
   long long learning_steps = 0;  // A23 lifetime: learning steps the genome has lived through
   bool learn = true;             // false: the frozen episode only, without the Interact #a before it
+  std::vector<EvalEpisode> episodes = {};
+  // With a noisy robot: the evaluation's noise stream, from which each episode's comes (by maze and slot).
+  std::uint64_t noise_seed = 0;
 };
 
 class Evaluator {
  public:
   Evaluator(const mazes::Maze& maze, const engine::RobotSpec& robot, engine::EpisodeOptions options);
+  Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& robot, engine::EpisodeOptions options,
+            Aggregate aggregate);
   ~Evaluator();
 
   Evaluation evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                       const EvalRequest& request) const;
 
-  const mazes::Maze& maze() const { return maze_; }
+  const mazes::Maze& maze() const { return mazes_.front(); }
+  const std::vector<mazes::Maze>& mazes() const { return mazes_; }
   const engine::EpisodeOptions& options() const { return options_; }
 
  private:
-  engine::World& world() const;
-  mazes::Maze maze_;
+  engine::World& world(int maze) const;
+  std::vector<mazes::Maze> mazes_;
   engine::RobotSpec robot_;
   engine::EpisodeOptions options_;
+  Aggregate aggregate_ = Aggregate::mean;
   struct Worlds;
   std::unique_ptr<Worlds> worlds_;
 };

@@ -29,13 +29,22 @@ class Ops final : public controllers::CrossoverOps {
   double eta_;
 };
 
+// The evaluator of the validation mazes, without the robot's noise: validation estimates the noiseless test.
+std::unique_ptr<Evaluator> make_validator(const EvolutionConfig& c) {
+  if (c.validation_mazes.empty()) return nullptr;
+  auto quiet = c.robot;
+  quiet.ir_noise_sd = quiet.target_noise_sd = quiet.ir_dropout = quiet.wheel_noise_sd = 0.0;
+  return std::make_unique<Evaluator>(c.validation_mazes.mazes, quiet, c.episode_options(), Aggregate::mean);
+}
+
 }  // namespace
 
 Evolution::Evolution(EvolutionConfig config)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.maze, config_.robot, config_.episode_options()) {
+      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate) {
   validate(config_, "config");
+  validator_ = make_validator(config_);
   const auto bounds = kind_->initial_bounds(config_.params);
   const int sampled = kind_->sampled_prototypes(config_.params);
   const auto gs = groups(1);
@@ -44,7 +53,7 @@ Evolution::Evolution(EvolutionConfig config)
     for (int i = gs[g].first; i < gs[g].second; ++i) {
       Individual ind;
       ind.id = state_.next_id++;
-      ind.start = g % static_cast<int>(config_.maze.starts.size());
+      ind.start = g % config_.start_slots();
       if (config_.initial.empty()) {
         for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
         if (sampled > 0) {  // A20: prototypes from a random-wheel episode at the individual's start
@@ -63,9 +72,10 @@ Evolution::Evolution(EvolutionConfig config)
 Evolution::Evolution(EvolutionConfig config, EvolutionState state)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.maze, config_.robot, config_.episode_options()),
+      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate),
       state_(std::move(state)) {
   validate(config_, "config");
+  validator_ = make_validator(config_);
   const std::size_t genes = kind_->bounds(config_.params).size();
   if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
     throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
@@ -118,6 +128,12 @@ std::string Evolution::memo_key(const EvalRequest& r) {
   bytes(key, r.learning_steps);
   bytes(key, static_cast<char>(r.learn));
   for (int s : r.starts) bytes(key, s);
+  bytes(key, r.noise_seed);
+  for (const auto& e : r.episodes) {
+    bytes(key, e.maze);
+    bytes(key, e.slot);
+    bytes(key, e.pose);
+  }
   return key;
 }
 
@@ -165,16 +181,49 @@ void Evolution::forget_all_but_members() {
   memo_ = std::move(kept);
 }
 
+bool Evolution::plain() const { return config_.training_mazes.empty() && !config_.start_sampling().varied(); }
+
+void Evolution::enter(int generation) {
+  const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
+  if (epoch == epoch_) return;
+  epoch_ = epoch;
+  const auto mazes = config_.training_set();
+  sample_ = maze_sample(config_.maze_schedule, static_cast<int>(mazes.size()), config_.mazes_per_evaluation_or_all(),
+                        config_.seed, epoch);
+  poses_.clear();
+  if (plain()) return;
+  for (const int m : sample_) {
+    poses_.push_back(slot_poses(mazes[static_cast<std::size_t>(m)], m, config_.start_slots(), config_.start_sampling(),
+                                config_.seed, epoch));
+  }
+}
+
 EvalRequest Evolution::request_for(const Individual& ind) const {
   EvalRequest r;
   r.genes = ind.genes;
   r.own_start = ind.start;
   r.learning_steps = ind.learning_steps;
-  if (config_.starts == StartAssignment::all) {
-    for (int s = 0; s < static_cast<int>(config_.maze.starts.size()); ++s) r.starts.push_back(s);
-  } else {
-    r.starts = {ind.start};
+  if (config_.robot.noisy()) {
+    r.noise_seed = stream_seed(config_.seed, "noise", static_cast<std::uint64_t>(eval_generation_), ind.id);
   }
+  const int slots = config_.start_slots();
+  if (plain()) {
+    if (config_.starts == StartAssignment::all) {
+      for (int s = 0; s < slots; ++s) r.starts.push_back(s);
+    } else {
+      r.starts = {ind.start};
+    }
+    return r;
+  }
+  for (std::size_t k = 0; k < sample_.size(); ++k) {
+    if (config_.starts == StartAssignment::all) {
+      for (int s = 0; s < slots; ++s) r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
+    } else {
+      const int s = ind.start % slots;
+      r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
+    }
+  }
+  r.own_start = ind.start % slots;
   return r;
 }
 
@@ -219,10 +268,15 @@ GenerationRecord Evolution::step() {
   const int phase = phase_of(generation);
   auto& pop = state_.population;
   GenerationRecord rec;
+  enter(generation);
+  eval_generation_ = generation;
+  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
+  const bool new_epoch = generation > 1 && epoch_of(generation) != epoch_of(generation - 1);
 
-  // Members evaluated this generation: the random population at g = 1, every member with A19.
+  // Members evaluated this generation: the random population at g = 1, every member with A19 or when a new sample
+  // epoch has begun (its mazes or start poses differ from those the members were scored in).
   std::vector<char> member_evaluated(pop.size(), 0);
-  if (generation == 1 || config_.reevaluate_survivors) {
+  if (generation == 1 || config_.reevaluate_survivors || new_epoch) {
     std::vector<EvalRequest> reqs;
     for (const auto& ind : pop) reqs.push_back(request_for(ind));
     auto res = evaluate(reqs);
@@ -268,7 +322,79 @@ GenerationRecord Evolution::step() {
   state_.generation = generation;
   forget_all_but_members();
   rec.summary = summarise(generation);
+  if (validator_ && (generation % config_.validation_every == 0 || generation == config_.generations())) {
+    run_validation(generation);
+  }
   return rec;
+}
+
+bool Evolution::done() const {
+  if (state_.generation >= config_.generations()) return true;
+  return config_.early_stop_patience > 0 && state_.validations_since_better >= config_.early_stop_patience;
+}
+
+void Evolution::run_validation(int generation) {
+  const auto& pop = state_.population;
+  std::vector<int> who;
+  if (config_.mode == Mode::moop) {
+    who = first_front();
+  } else {
+    who = {best(config_.mode == Mode::soop_f2)};
+  }
+  std::vector<EvalEpisode> episodes;  // every start of every validation maze, as the maze has it
+  const auto& mazes = validator_->mazes();
+  for (int v = 0; v < static_cast<int>(mazes.size()); ++v) {
+    for (int s = 0; s < static_cast<int>(mazes[v].starts.size()); ++s) episodes.push_back({v, s, start_pose(mazes[v], s)});
+  }
+  EvaluationBatch batch(*validator_, *kind_, config_.params);
+  for (const int i : who) {
+    EvalRequest r;
+    r.genes = pop[static_cast<std::size_t>(i)].genes;
+    r.learning_steps = pop[static_cast<std::size_t>(i)].learning_steps;
+    r.episodes = episodes;
+    batch.add(r);
+  }
+  const auto results = batch.finish();
+  bool better = false;
+  auto& champions = state_.champions;
+  for (std::size_t k = 0; k < who.size(); ++k) {
+    const Individual& m = pop[static_cast<std::size_t>(who[k])];
+    const Evaluation& e = results[k];
+    state_.validation.push_back({generation, m.id, m.f1, m.f2, e.f1, e.f2, e.reached});
+    const Validated v{m, generation, e.f1, e.f2, e.reached};
+    if (config_.mode != Mode::moop) {  // the one champion, by the mode's objective
+      const auto score = [this](const Validated& c) { return config_.mode == Mode::soop_f1 ? c.f1 : c.f2; };
+      if (champions.empty() || score(v) > score(champions.front())) {
+        champions = {v};
+        better = true;
+      }
+      continue;
+    }
+    // MOOP: the non-dominated archive of (F1, F2) on validation; a point equal to an archived one stays out.
+    bool dominated = false;
+    for (const auto& c : champions) dominated = dominated || (c.f1 >= v.f1 && c.f2 >= v.f2);
+    if (dominated) continue;
+    std::erase_if(champions, [&](const Validated& c) { return v.f1 >= c.f1 && v.f2 >= c.f2; });
+    champions.push_back(v);
+    better = true;
+  }
+  state_.validations_since_better = better ? 0 : state_.validations_since_better + 1;
+}
+
+const Validated& Evolution::validated_best(bool f2) const {
+  const auto& c = state_.champions;
+  if (c.empty()) throw std::logic_error("no validated champion yet");
+  std::size_t b = 0;
+  for (std::size_t i = 1; i < c.size(); ++i) {
+    if ((f2 ? c[i].f2 : c[i].f1) > (f2 ? c[b].f2 : c[b].f1)) b = i;
+  }
+  return c[b];
+}
+
+std::vector<const Validated*> Evolution::validated_front() const {
+  std::vector<const Validated*> out;
+  for (const auto& c : state_.champions) out.push_back(&c);
+  return out;
 }
 
 std::vector<int> Evolution::first_front() const {
@@ -356,7 +482,7 @@ Summary Evolution::summarise(int generation) const {
   return s;
 }
 
-Genome Evolution::genome_of(const Individual& ind) const {
+Genome Evolution::genome_of(const Individual& ind, int generation) const {
   Genome g;
   g.kind = config_.controller;
   g.params = config_.params;
@@ -364,7 +490,8 @@ Genome Evolution::genome_of(const Individual& ind) const {
   g.objectives = Objectives{ind.f1, ind.f2, {}};
   const auto extra = extra_objectives(config_);
   for (std::size_t k = 0; k < extra.size(); ++k) g.objectives->extra[extra[k]] = ind.extra[k];
-  g.origin = Origin{config_.name, config_.case_name(), state_.generation, config_.seed, ind.start};
+  g.origin =
+      Origin{config_.name, config_.case_name(), generation < 0 ? state_.generation : generation, config_.seed, ind.start};
   g.learning_steps = ind.learning_steps;
   return g;
 }

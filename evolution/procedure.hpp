@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 namespace evonav::evolution {
@@ -64,12 +65,32 @@ struct GenerationRecord {
   std::vector<EvalRow> rows;
 };
 
+// One validation of one member (RUN/validation.csv): its training objectives and those on the validation mazes.
+struct ValidationRow {
+  int generation = 0;
+  std::uint64_t id = 0;
+  double train_f1 = 0.0, train_f2 = 0.0;
+  double f1 = 0.0, f2 = 0.0;
+  double reached = 0.0;  // share of the validation episodes that touched a target
+};
+
+// A validated member: the champion (SOOP) or the non-dominated archive (MOOP) on the validation objectives.
+struct Validated {
+  Individual member;
+  int generation = 0;
+  double f1 = 0.0, f2 = 0.0, reached = 0.0;
+};
+
 // Everything needed to continue a run bit-identically (with its config).
 struct EvolutionState {
   int generation = 0;  // completed generations
   std::uint64_t next_id = 0;
   long long evaluations = 0;
   std::vector<Individual> population;
+  // With validation_mazes: every validation so far, the champions, and validations since the champions improved.
+  std::vector<ValidationRow> validation;
+  std::vector<Validated> champions;
+  int validations_since_better = 0;
 };
 
 class Evolution {
@@ -77,7 +98,8 @@ class Evolution {
   explicit Evolution(EvolutionConfig config);
   Evolution(EvolutionConfig config, EvolutionState state);
 
-  bool done() const { return state_.generation >= config_.generations(); }
+  // The last generation is run, or early_stop_patience validations in a row did not improve the champions.
+  bool done() const;
   int generation() const { return state_.generation; }
   int phase_of(int generation) const { return generation <= config_.generations_phase1 ? 1 : 2; }
   // Runs the next generation.
@@ -92,8 +114,11 @@ class Evolution {
   std::vector<int> first_front() const;
   // The member with the largest F1 (or F2); ties to the lowest index.
   int best(bool f2) const;
-  // A member as a genome file with objectives and origin.
-  Genome genome_of(const Individual& ind) const;
+  // A member as a genome file with objectives and origin (of generation `generation`, the current one by default).
+  Genome genome_of(const Individual& ind, int generation = -1) const;
+  // The validated champion with the best validation F1 (or F2) and the validation front (champion: validation).
+  const Validated& validated_best(bool f2) const;
+  std::vector<const Validated*> validated_front() const;
 
   // [begin, end) of each group in `phase`.
   std::vector<std::pair<int, int>> groups(int phase) const;
@@ -119,10 +144,20 @@ class Evolution {
   void vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
             Rng& mut) const;
   Summary summarise(int generation) const;
+  // The sample epoch's mazes and start poses (training.hpp) for `generation`.
+  void enter(int generation);
+  bool plain() const;  // one maze, its fixed starts: the requests of a one-maze run
+  // Evaluates the front (MOOP) or the best member (SOOP) on the validation mazes, and updates the champions.
+  void run_validation(int generation);
 
   EvolutionConfig config_;
   const controllers::ControllerKind* kind_;
   Evaluator evaluator_;
+  std::unique_ptr<Evaluator> validator_;  // with validation_mazes
+  int epoch_ = -1;
+  int eval_generation_ = 1;               // the generation whose evaluations are being requested (noise streams)
+  std::vector<int> sample_;               // the epoch's mazes (indices into the training list)
+  std::vector<std::vector<engine::Pose>> poses_;  // per maze of the sample, per start slot
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
   long long computed_ = 0;

@@ -453,6 +453,30 @@ MazeCheck check_maze(const Maze& maze, const CheckOptions& options) {
   return out;
 }
 
+std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& points, const CheckOptions& options) {
+  Graph g(maze, options.radius);
+  std::vector<int> nodes, targets, all;
+  for (const auto& p : points) nodes.push_back(g.add_point(p));
+  for (const auto& t : maze.targets) targets.push_back(g.add_point(t));
+  all = nodes;
+  all.insert(all.end(), targets.begin(), targets.end());
+  for (int s : nodes) {
+    for (int t : targets) {
+      if (g.free_point(g.node(s).p) && g.free_piece(g.node(s).p, g.node(t).p)) g.join(s, t);
+    }
+  }
+  g.build(all);
+  std::vector<bool> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) out[i] = g.free_point(points[i]);
+  std::vector<double> dist, sweep;
+  std::vector<int> from;
+  for (int t : targets) {  // the graph is undirected: a point reaches t when t reaches it
+    g.dijkstra(t, dist, from, sweep);
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = out[i] && std::isfinite(dist[nodes[i]]);
+  }
+  return out;
+}
+
 Measures measures_of(const MazeCheck& check, double radius) {
   Measures m;
   m.radius = radius;

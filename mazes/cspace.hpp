@@ -55,6 +55,9 @@ struct MazeCheck {
 };
 
 MazeCheck check_maze(const Maze& maze, const CheckOptions& options = {});
+// For each point, whether the robot's centre may stand there (at least the radius from every wall) and reach every
+// target of the maze from it: one tangent graph and one Dijkstra per target for all the points (random starts).
+std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& points, const CheckOptions& options = {});
 // The measures a maze file records: those of start 0 to target 0, reachability over every pair.
 Measures measures_of(const MazeCheck& check, double radius);
 

@@ -22,7 +22,8 @@ namespace evonav::tools {
 namespace {
 
 struct Args {
-  std::string controller, mode, out, generations, config, maze, resume;
+  std::string controller, mode, out, generations, config, resume;
+  std::vector<std::string> maze;
   std::optional<std::uint64_t> seed;
   int threads = 0;
   double checkpoint_every = 5.0;
@@ -66,14 +67,30 @@ int run(const Args& a) {
       j["generations_phase1"] = p1;
       j["generations_phase2"] = p2;
     }
-    if (!a.maze.empty()) {
+    if (a.maze.size() == 1) {  // one maze: the paper's maze_file, with the same bytes and hash
       j.erase("maze");
-      j["maze_file"] = a.maze;
+      j["maze_file"] = a.maze.front();
+    } else if (a.maze.size() > 1) {  // several: trained on all of them in every evaluation, the mean of each objective
+      j.erase("maze");
+      j.erase("maze_file");
+      j["training_mazes"] = a.maze;
+      j["mazes_per_evaluation"] = 0;
+      j["maze_schedule"] = "fixed";
+      j["aggregate"] = "mean";
     }
-    if (!j.contains("maze") && !j.contains("maze_file")) j["maze_file"] = default_maze("training");
+    if (!j.contains("maze") && !j.contains("maze_file") && !j.contains("training_mazes")) {
+      j["maze_file"] = default_maze("training");
+    }
     config = evolution::config_from_json(j, source);
-    warn_if_unreachable(config.maze, config.maze_file.empty() ? source : config.maze_file, config.robot.radius,
-                        "evolve");
+    if (config.training_mazes.empty()) {
+      warn_if_unreachable(config.maze, config.maze_file.empty() ? source : config.maze_file, config.robot.radius,
+                          "evolve");
+    } else {
+      for (std::size_t i = 0; i < config.training_mazes.size(); ++i) {
+        warn_if_unreachable(config.training_mazes.mazes[i], config.training_mazes.sources[i], config.robot.radius,
+                            "evolve");
+      }
+    }
   }
 
   ProgressLine line(::isatty(2) != 0, a.quiet);
@@ -123,7 +140,9 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations, e.g. 50+250 (default)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
-  cmd->add_option("--maze", a->maze, "maze file (default mazes/training.json)");
+  cmd->add_option("--maze", a->maze,
+                  "maze file (default mazes/training.json); repeat it to train on several mazes at once (every one in "
+                  "each evaluation, objectives averaged)");
   cmd->add_option("--resume", a->resume, "continue the interrupted run in this folder");
   cmd->add_option("--checkpoint-every", a->checkpoint_every,
                   "seconds between checkpoints (0: every generation); a kill loses at most this much work, which "

@@ -59,31 +59,6 @@ ExperimentConfig experiment_preset(const std::string& name) {
   throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny)", name));
 }
 
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& where) {
-  const auto [file, split] = mazes::parse_set_spec(spec, where);
-  const auto set = mazes::load_maze_set(file);
-  const auto entries = set.entries(split);
-  const mazes::ForEach parallel = [](std::size_t n, const std::function<void(std::size_t)>& each) {
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { each(i); });
-  };
-  mazes::check_overlap(set, parallel, radius);
-  SetMazes out;
-  out.mazes.resize(entries.size());
-  std::vector<std::string> errors(entries.size());
-  parallel(entries.size(), [&](std::size_t i) {
-    try {
-      out.mazes[i] = mazes::make_entry(entries[i], radius);
-    } catch (const InputError& e) {
-      errors[i] = e.what();
-    }
-  });
-  for (const auto& e : errors) {
-    if (!e.empty()) throw InputError(fmt::format("{} {}: {}", where, spec, e));
-  }
-  for (const auto& e : entries) out.labels.push_back(e.label());
-  return out;
-}
-
 nlohmann::json to_json(const ExperimentConfig& c) {
   nlohmann::json j;
   j["preset"] = c.preset;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "evolution/config.hpp"
+#include "evolution/training.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/run.hpp"
@@ -52,14 +53,9 @@ struct ExperimentConfig {
 
 // "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests). Throws InputError otherwise.
 ExperimentConfig experiment_preset(const std::string& name);
-// The mazes of split SPLIT of a maze set, from "SETFILE:SPLIT" (mazes/maze_set.hpp): the overlap check of the whole
-// set first, then the split's mazes generated or loaded for a robot of `radius`, in parallel. `labels` name them
-// ("grid-2000", or the file's path); `where` names the option or field in messages.
-struct SetMazes {
-  std::vector<std::string> labels;
-  std::vector<mazes::Maze> mazes;
-};
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
+// The mazes of a set split (evolution/training.hpp), as the test and the experiment's suite_set load them.
+using evolution::load_set_split;
+using evolution::SetMazes;
 
 nlohmann::json to_json(const ExperimentConfig& c);
 // Fields present in `j` override `base`.

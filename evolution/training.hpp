@@ -1,0 +1,106 @@
+// Training beyond one maze: the lists of mazes a run trains and validates on, which of them an evaluation uses in a
+// generation, and the start poses of its episodes. Every choice is drawn from the run seed's named streams, per
+// sample epoch, so a run stays a pure function of its config at any thread count.
+//
+// Sample epochs. The maze schedule cuts the generations into epochs: `fixed` has one (the first K mazes of the
+// list, for the whole run), `rotate` a new one every `maze_rotate_every` generations, `per_generation` one per
+// generation. Epoch e draws its K distinct mazes from stream ("mazes", e) by a partial Fisher-Yates shuffle (draw j
+// in [i, N) with below(N - i), swap it to place i, for i = 0..K-1). When the epoch changes, the members are evaluated
+// again in the new epoch before the generation's offspring, so that survival compares every individual in the same
+// mazes.
+//
+// Start poses. An individual keeps its start slot (phase-1 group g uses slot g mod S, and a child its parent's,
+// A15). With `start_poses: fixed`, slot s of a maze is its start s mod its starts (S = the first maze's starts),
+// moved by up to `start_jitter_cm` (uniform in a disc) and `start_jitter_deg` when these are set. With `random`,
+// S = groups and the slots of a maze are drawn uniformly over its free configuration space: positions uniform in the
+// arena shrunk by the radius, headings uniform in [start_heading_min_deg, start_heading_max_deg), keeping in draw
+// order the first poses that stand clear of every wall, do not touch a target, and reach every target
+// (mazes::reachable_points). The draws of maze m in epoch e come from stream ("starts", e, m) (jitter: "jitter");
+// every individual of an epoch meets the same poses, so selection compares controllers, not their luck of draw.
+#pragma once
+
+#include "engine/pose.hpp"
+#include "io/enum_names.hpp"
+#include "mazes/maze.hpp"
+#include "mazes/maze_set.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace evonav::io {
+class JsonFields;
+}
+
+namespace evonav::evolution {
+
+enum class MazeSchedule { fixed, rotate, per_generation };
+inline constexpr io::EnumNames<MazeSchedule, 3> kMazeScheduleNames{{{MazeSchedule::fixed, "fixed"},
+                                                                     {MazeSchedule::rotate, "rotate"},
+                                                                     {MazeSchedule::per_generation, "per_generation"}}};
+// How an objective is taken over the mazes of an evaluation (each maze's value is the mean over its starts).
+enum class Aggregate { mean, min };
+inline constexpr io::EnumNames<Aggregate, 2> kAggregateNames{{{Aggregate::mean, "mean"}, {Aggregate::min, "min"}}};
+enum class StartPoses { fixed, random };
+inline constexpr io::EnumNames<StartPoses, 2> kStartPosesNames{
+    {{StartPoses::fixed, "fixed"}, {StartPoses::random, "random"}}};
+// Which genomes a run's best_f1, best_f2 and front files name: the last population's (train) or the best on the
+// validation mazes over the run (validation).
+enum class Champion { train, validation };
+inline constexpr io::EnumNames<Champion, 2> kChampionNames{
+    {{Champion::train, "train"}, {Champion::validation, "validation"}}};
+
+// A list of mazes: files, or the mazes of a set split ("SETFILE:SPLIT"). Each is recorded with the SHA-256 of its
+// canonical text (mazes::maze_text), which a run's config.json keeps and a resume checks.
+struct MazeList {
+  std::string set;                   // "SETFILE:SPLIT" when the list is a set split
+  std::vector<std::string> sources;  // per maze: its file, or its label in the set ("grid-3")
+  std::vector<std::string> sha256;
+  std::vector<mazes::Maze> mazes;
+
+  bool empty() const { return mazes.empty(); }
+  std::size_t size() const { return mazes.size(); }
+};
+
+// The mazes of split SPLIT of a maze set, from "SETFILE:SPLIT" (mazes/maze_set.hpp): the overlap check of the whole
+// set first, then the split's mazes generated or loaded for a robot of `radius`, in parallel. `labels` name them
+// ("grid-2000", or the file's path); `where` names the option or field in messages.
+struct SetMazes {
+  std::vector<std::string> labels;
+  std::vector<mazes::Maze> mazes;
+};
+SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
+// A parallel loop (oneTBB) for mazes::check_overlap and the like.
+mazes::ForEach parallel_each();
+
+// Reads field `key` of `f`: a string "SETFILE:SPLIT", an array of maze files, or the array of {"path"|"label",
+// "sha256"} objects that to_json writes (with "set" beside it for a split). Mazes are loaded for `radius`; a recorded
+// SHA-256 that the maze no longer has is an error naming the maze. Throws io::InputError naming the field.
+MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius);
+// Files given on the command line, in order.
+MazeList maze_list_of_files(const std::vector<std::string>& files, double radius);
+// {"set": ..., "mazes": [{"label"|"path", "sha256"}, ...]} (set only for a split).
+nlohmann::json to_json(const MazeList& list);
+// Refuses (io::InputError naming both) a maze of `validation` whose geometry (mazes::geometry_hash) is in `training`.
+void check_disjoint(const std::vector<mazes::Maze>& training, const MazeList& validation, const std::string& where);
+
+// The sample epoch of generation g (1-based) under a schedule.
+int sample_epoch(MazeSchedule schedule, int rotate_every, int generation);
+// The K maze indices (into a list of n) of epoch e: the first K for `fixed`, else drawn from stream ("mazes", e).
+std::vector<int> maze_sample(MazeSchedule schedule, int n, int k, std::uint64_t seed, int epoch);
+
+struct StartSampling {
+  StartPoses poses = StartPoses::fixed;
+  double heading_min_deg = -180.0, heading_max_deg = 180.0;  // random
+  double jitter_cm = 0.0, jitter_deg = 0.0;                  // fixed
+  double radius = 2.75, touch_radius = 2.75;                 // of the robot
+  bool varied() const { return poses == StartPoses::random || jitter_cm > 0.0 || jitter_deg > 0.0; }
+};
+// The poses of slots 0..slots-1 of maze `m` (its index in the training list) in epoch e. Throws std::runtime_error
+// when no reachable pose turns up in 4,096 draws.
+std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, const StartSampling& how,
+                                     std::uint64_t seed, int epoch);
+
+}  // namespace evonav::evolution

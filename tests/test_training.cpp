@@ -1,0 +1,393 @@
+// Training beyond one maze (evolution/training.hpp): maze samples and start poses computed by hand from the seed
+// streams, mean and min over mazes, noise and several mazes at 1 and 2 threads, validation and champions, and the
+// config's bad input.
+#include "evolution/checkpoint.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/evaluate.hpp"
+#include "evolution/genome_file.hpp"
+#include "evolution/run.hpp"
+#include "evolution/training.hpp"
+#include "io/csv.hpp"
+#include "io/files.hpp"
+#include "io/json_fields.hpp"
+#include "io/number.hpp"
+#include "io/random.hpp"
+#include "mazes/cspace.hpp"
+#include "mazes/generate.hpp"
+
+#include "test_util.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <numbers>
+
+using namespace evonav;
+using namespace evonav::evolution;
+namespace fs = std::filesystem;
+using evonav::testing::input_error;
+using evonav::testing::slurp;
+using nlohmann::json;
+
+namespace {
+
+std::string fresh_dir(const std::string& name) {
+  const auto d = ::testing::TempDir() + "evonav_training_" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+// Generated grid mazes written as files (seeds first..first+n-1), their paths in order.
+std::vector<std::string> grid_files(const std::string& dir, int first, int n) {
+  fs::create_directories(dir);
+  std::vector<std::string> out;
+  for (int s = first; s < first + n; ++s) {
+    const auto path = (fs::path(dir) / fmt::format("grid-{}.json", s)).string();
+    if (!fs::exists(path)) io::write_file_atomic(path, mazes::maze_text(mazes::generate_maze("grid", s).maze));
+    out.push_back(path);
+  }
+  return out;
+}
+
+std::string maze_dir() { return ::testing::TempDir() + "evonav_training_mazes"; }
+
+EvolutionConfig small(const std::string& controller = "ffnc") {
+  EvolutionConfig c;
+  c.controller = controller;
+  c.population = 8;
+  c.groups = 2;
+  c.generations_phase1 = 2;
+  c.generations_phase2 = 4;
+  c.episode.max_steps = 60;
+  c.maze_file = evonav::testing::source("mazes/training.json");
+  c.maze = mazes::load_maze(c.maze_file);
+  return c;
+}
+
+EvolutionConfig several(const std::string& controller = "ffnc") {
+  auto c = small(controller);
+  c.training_mazes = maze_list_of_files(grid_files(maze_dir(), 0, 5), c.robot.radius);
+  c.maze = c.training_mazes.mazes.front();
+  c.maze_file = c.training_mazes.sources.front();
+  c.mazes_per_evaluation = 2;
+  c.maze_schedule = MazeSchedule::rotate;
+  c.maze_rotate_every = 2;
+  c.start_poses = StartPoses::random;
+  return c;
+}
+
+const std::vector<std::string> kRunFiles = {"config.json",  "generations.csv", "summary.csv",     "population.json",
+                                            "front.json",   "best_f1.json",    "best_f2.json",    "checkpoint.json",
+                                            "manifest.json"};
+
+void expect_same_files(const std::string& a, const std::string& b, std::vector<std::string> files = kRunFiles) {
+  for (const auto& f : files) {
+    ASSERT_TRUE(fs::exists(fs::path(a) / f)) << f;
+    EXPECT_EQ(slurp(fs::path(a) / f), slurp(fs::path(b) / f)) << f << " differs";
+  }
+}
+
+void run_at(int threads, const std::string& dir, const EvolutionConfig& c) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  ASSERT_TRUE(start_run(dir, c));
+}
+
+}  // namespace
+
+TEST(Training, SampleEpochsFollowTheSchedule) {
+  EXPECT_EQ(sample_epoch(MazeSchedule::fixed, 10, 1), 0);
+  EXPECT_EQ(sample_epoch(MazeSchedule::fixed, 10, 300), 0);
+  EXPECT_EQ(sample_epoch(MazeSchedule::rotate, 10, 1), 0);
+  EXPECT_EQ(sample_epoch(MazeSchedule::rotate, 10, 10), 0);
+  EXPECT_EQ(sample_epoch(MazeSchedule::rotate, 10, 11), 1);
+  EXPECT_EQ(sample_epoch(MazeSchedule::rotate, 10, 300), 29);
+  EXPECT_EQ(sample_epoch(MazeSchedule::per_generation, 10, 1), 0);
+  EXPECT_EQ(sample_epoch(MazeSchedule::per_generation, 10, 7), 6);
+}
+
+TEST(Training, MazeSamplesAreThePartialShuffleOfTheEpochsStream) {
+  EXPECT_EQ(maze_sample(MazeSchedule::fixed, 20, 4, 1, 5), (std::vector<int>{0, 1, 2, 3}));
+  for (const auto schedule : {MazeSchedule::rotate, MazeSchedule::per_generation}) {
+    for (const int epoch : {0, 1, 7}) {
+      // By hand: place i takes the index at i + below(20 - i) of the current order.
+      io::Rng rng = io::stream(42, "mazes", static_cast<std::uint64_t>(epoch));
+      std::vector<int> order(20);
+      for (int i = 0; i < 20; ++i) order[i] = i;
+      std::vector<int> expect;
+      for (int i = 0; i < 4; ++i) {
+        const int j = i + static_cast<int>(rng.below(20 - i));
+        std::swap(order[i], order[j]);
+        expect.push_back(order[i]);
+      }
+      const auto got = maze_sample(schedule, 20, 4, 42, epoch);
+      EXPECT_EQ(got, expect);
+      EXPECT_EQ(std::set<int>(got.begin(), got.end()).size(), 4u);  // distinct
+    }
+  }
+  EXPECT_NE(maze_sample(MazeSchedule::rotate, 20, 4, 42, 0), maze_sample(MazeSchedule::rotate, 20, 4, 42, 1));
+}
+
+TEST(Training, RandomStartsAreFreeReachingAndDrawnInStreamOrder) {
+  const auto maze = mazes::generate_maze("rooms", 3).maze;
+  StartSampling how;
+  how.poses = StartPoses::random;
+  how.heading_min_deg = -90;
+  how.heading_max_deg = 90;
+  const auto poses = slot_poses(maze, 2, 4, how, 9, 3);
+  ASSERT_EQ(poses.size(), 4u);
+  // The first free, reaching candidates of stream ("starts", 3, 2), drawn (x, y, heading) in that order.
+  io::Rng rng = io::stream(9, "starts", 3, 2);
+  std::vector<mazes::Vec2> points;
+  std::vector<double> headings;
+  for (int d = 0; d < 16; ++d) {
+    points.push_back({rng.uniform(how.radius, maze.width - how.radius), rng.uniform(how.radius, maze.height - how.radius)});
+    headings.push_back(rng.uniform(-90, 90) * std::numbers::pi / 180);
+  }
+  const auto ok = mazes::reachable_points(maze, points, {how.radius + 0.1, how.touch_radius});
+  std::size_t k = 0;
+  for (int d = 0; d < 16 && k < poses.size(); ++d) {
+    if (!ok[d] || mazes::distance(points[d], maze.targets[0]) <= how.touch_radius) continue;
+    EXPECT_EQ(poses[k].x, points[d].x);
+    EXPECT_EQ(poses[k].y, points[d].y);
+    EXPECT_EQ(poses[k].heading, headings[d]);
+    ++k;
+  }
+  ASSERT_EQ(k, poses.size()) << "the first 16 draws hold the 4 poses";
+  for (const auto& p : poses) {
+    EXPECT_GE(p.heading, -std::numbers::pi / 2);
+    EXPECT_LT(p.heading, std::numbers::pi / 2);
+    mazes::Maze one = maze;
+    one.starts = {{{p.x, p.y}, p.heading}};
+    EXPECT_TRUE(mazes::check_maze(one).reachable());  // the exact check agrees
+  }
+  // A maze whose target sits in a closed 4 cm square (narrower than the robot) has no reachable start.
+  mazes::Maze sealed = evonav::testing::arena(
+      100, 100, {{{88, 48}, {92, 48}}, {{92, 48}, {92, 52}}, {{92, 52}, {88, 52}}, {{88, 52}, {88, 48}}}, {{90, 50}});
+  EXPECT_THROW(slot_poses(sealed, 0, 1, how, 1, 0), std::runtime_error);
+}
+
+TEST(Training, JitteredStartsStayNearTheFixedOnes) {
+  const auto maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  StartSampling how;
+  how.jitter_cm = 2.0;
+  how.jitter_deg = 10.0;
+  const auto poses = slot_poses(maze, 0, 4, how, 1, 0);
+  ASSERT_EQ(poses.size(), 4u);
+  for (int s = 0; s < 4; ++s) {
+    const auto& base = maze.starts[s];
+    EXPECT_LE(mazes::distance({poses[s].x, poses[s].y}, base.position), 2.0 + 1e-12);
+    EXPECT_LE(std::abs(poses[s].heading - base.heading), 10.0 * std::numbers::pi / 180 + 1e-12);
+    EXPECT_NE(poses[s].x, base.position.x);
+  }
+  StartSampling none;
+  const auto same = slot_poses(maze, 0, 4, none, 1, 0);
+  for (int s = 0; s < 4; ++s) EXPECT_EQ(same[s].x, maze.starts[s].position.x);
+}
+
+TEST(Training, MeanAndMinOverMazesByHand) {
+  const auto files = grid_files(maze_dir(), 0, 2);
+  std::vector<mazes::Maze> ms = {mazes::load_maze(files[0]), mazes::load_maze(files[1])};
+  const auto& kind = controllers::KindRegistry::instance().get("cpnc");
+  controllers::ControllerParams params;
+  io::Rng rng(3);
+  std::vector<double> genes;
+  for (const auto& b : kind.initial_bounds(params)) genes.push_back(rng.uniform(b.lo, b.hi));
+  engine::EpisodeOptions o;
+  o.max_steps = 80;
+  const auto pose = [&](int m) { return start_pose(ms[m], 0); };
+  // Each maze alone: its own value.
+  double f1[2], f2[2];
+  for (int m = 0; m < 2; ++m) {
+    Evaluator one(ms[m], {}, o);
+    EvalRequest r{genes, {0}, 0};
+    const auto e = one.evaluate(kind, params, r);
+    f1[m] = e.f1;
+    f2[m] = e.f2;
+  }
+  ASSERT_NE(f2[0], f2[1]);
+  for (const auto how : {Aggregate::mean, Aggregate::min}) {
+    Evaluator both(ms, {}, o, how);
+    EvalRequest r;
+    r.genes = genes;
+    r.episodes = {{0, 0, pose(0)}, {1, 0, pose(1)}};
+    const auto e = both.evaluate(kind, params, r);
+    if (how == Aggregate::mean) {
+      EXPECT_EQ(e.f1, (f1[0] + f1[1]) / 2);
+      EXPECT_EQ(e.f2, (f2[0] + f2[1]) / 2);
+    } else {
+      EXPECT_EQ(e.f1, std::min(f1[0], f1[1]));
+      EXPECT_EQ(e.f2, std::min(f2[0], f2[1]));
+    }
+  }
+  // One maze given as episodes is the one-maze evaluation, bit for bit.
+  Evaluator both(ms, {}, o, Aggregate::mean);
+  EvalRequest r;
+  r.genes = genes;
+  r.episodes = {{1, 0, pose(1)}};
+  EXPECT_EQ(both.evaluate(kind, params, r).f2, f2[1]);
+}
+
+TEST(Training, SeveralMazesRandomStartsAndNoiseGiveTheSameBytesAtOneAndTwoThreads) {
+  for (const auto& controller : {"ffnc", "cpnc"}) {
+    auto c = several(controller);
+    c.robot.ir_noise_sd = c.robot.target_noise_sd = 0.02;
+    c.robot.wheel_noise_sd = 0.05;
+    c.robot.ir_dropout = 0.01;
+    const auto one = fresh_dir(std::string("t1") + controller), two = fresh_dir(std::string("t2") + controller);
+    run_at(1, one, c);
+    run_at(2, two, c);
+    expect_same_files(one, two);
+  }
+}
+
+TEST(Training, ANewEpochEvaluatesTheMembersAgain) {
+  // Rotating every 2 generations: generations 3 and 5 start epochs, so their members are scored again (A19-like rows).
+  const auto c = several();
+  const auto d = fresh_dir("epochs");
+  ASSERT_TRUE(start_run(d, c));
+  const auto rows = io::read_csv((fs::path(d) / "generations.csv").string());
+  std::map<int, int> per_generation;
+  for (std::size_t i = 0; i < rows.rows(); ++i) ++per_generation[std::stoi(rows.cell(i, 0))];
+  EXPECT_EQ(per_generation[1], 8 + 8);  // the random population and its offspring
+  EXPECT_EQ(per_generation[2], 8);
+  EXPECT_EQ(per_generation[3], 8 + 8);
+  EXPECT_EQ(per_generation[4], 8);
+  EXPECT_EQ(per_generation[5], 8 + 8);
+}
+
+TEST(Training, StopAndResumeWithSeveralMazesEndsByteIdentical) {
+  auto c = several();
+  c.robot.wheel_noise_sd = 0.05;
+  c.validation_mazes = maze_list_of_files(grid_files(maze_dir(), 100, 3), c.robot.radius);
+  c.validation_every = 2;
+  c.champion = Champion::validation;
+  const auto whole = fresh_dir("whole"), parts = fresh_dir("parts");
+  ASSERT_TRUE(start_run(whole, c));
+  int seen = 0;
+  RunHooks stop;
+  stop.checkpoint_seconds = 0;
+  stop.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
+  stop.should_stop = [&] { return seen == 3; };
+  EXPECT_FALSE(start_run(parts, c, stop));
+  EXPECT_TRUE(resume_run(parts));
+  auto files = kRunFiles;
+  files.push_back("validation.csv");
+  expect_same_files(whole, parts, files);
+}
+
+TEST(Training, ValidationCsvAndTheValidationChampion) {
+  for (const auto mode : {Mode::moop, Mode::soop_f2}) {
+    auto c = several();
+    c.mode = mode;
+    c.validation_mazes = maze_list_of_files(grid_files(maze_dir(), 100, 3), c.robot.radius);
+    c.validation_every = 2;
+    c.champion = Champion::validation;
+    const auto d = fresh_dir(std::string("validation_") + to_string(mode));
+    ASSERT_TRUE(start_run(d, c));
+    const auto csv = io::read_csv((fs::path(d) / "validation.csv").string());
+    EXPECT_EQ(csv.header(),
+              (std::vector<std::string>{"generation", "member", "train_f1", "train_f2", "f1", "f2", "reached"}));
+    std::set<int> generations;
+    double best = -1;
+    std::string best_member;
+    for (std::size_t i = 0; i < csv.rows(); ++i) {
+      generations.insert(std::stoi(csv.cell(i, 0)));
+      if (csv.number(i, 5) > best) {
+        best = csv.number(i, 5);
+        best_member = csv.cell(i, 1);
+      }
+    }
+    EXPECT_EQ(generations, (std::set<int>{2, 4, 6}));  // every 2 generations, and the last
+    if (mode == Mode::soop_f2) EXPECT_EQ(csv.rows(), 3u);  // the best member at each
+    // best_f2.json is the member with the best validation F2; its validation F2 replays from the genome.
+    const auto g = load_genome((fs::path(d) / "best_f2.json").string());
+    const auto state = state_from_json(io::read_json_file((fs::path(d) / "checkpoint.json").string()), "checkpoint");
+    const auto& champion = *std::max_element(state.champions.begin(), state.champions.end(),
+                                             [](const Validated& a, const Validated& b) { return a.f2 < b.f2; });
+    EXPECT_EQ(std::to_string(champion.member.id), best_member);
+    EXPECT_EQ(g.genes, champion.member.genes);
+    EXPECT_EQ(g.origin->generation, champion.generation);
+    Evaluator v(c.validation_mazes.mazes, c.robot, c.episode_options(), Aggregate::mean);
+    EvalRequest r;
+    r.genes = g.genes;
+    for (int m = 0; m < 3; ++m) r.episodes.push_back({m, 0, start_pose(c.validation_mazes.mazes[m], 0)});
+    EXPECT_EQ(io::number(v.evaluate(g.kind_ref(), g.params, r).f2), io::number(best));
+  }
+}
+
+TEST(Training, EarlyStopEndsTheRunAfterPatienceValidationsWithoutABetterChampion) {
+  auto c = several();
+  c.mode = Mode::soop_f2;
+  c.generations_phase2 = 40;
+  c.validation_mazes = maze_list_of_files(grid_files(maze_dir(), 100, 3), c.robot.radius);
+  c.validation_every = 1;
+  c.early_stop_patience = 2;
+  const auto d = fresh_dir("early");
+  ASSERT_TRUE(start_run(d, c));
+  const auto csv = io::read_csv((fs::path(d) / "validation.csv").string());
+  // By hand from the rows: the run ends at the first validation that makes two in a row without a new best.
+  double best = -1;
+  int since = 0, end = 0;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    const double f2 = csv.number(i, 5);
+    since = f2 > best ? 0 : since + 1;
+    best = std::max(best, f2);
+    end = std::stoi(csv.cell(i, 0));
+    if (since >= 2) break;
+  }
+  ASSERT_LT(end, c.generations()) << "the run should stop early";
+  const auto summary = io::read_csv((fs::path(d) / "summary.csv").string());
+  EXPECT_EQ(static_cast<int>(summary.rows()), end);
+  EXPECT_EQ(std::stoi(csv.cell(csv.rows() - 1, 0)), end);
+  EXPECT_TRUE(run_complete(d));
+}
+
+TEST(Training, ConfigRecordsEveryMazeWithItsHashAndOneMazeKeepsItsBytes) {
+  const auto files = grid_files(maze_dir(), 0, 3);
+  const json j = {{"training_mazes", files}, {"mazes_per_evaluation", 2}, {"maze_schedule", "rotate"},
+                  {"start_poses", "random"}};
+  const auto c = config_from_json(j, "c.json");
+  ASSERT_EQ(c.training_mazes.size(), 3u);
+  EXPECT_EQ(c.maze_file, files[0]);
+  const auto out = to_json(c);
+  ASSERT_EQ(out["training_mazes"]["mazes"].size(), 3u);
+  EXPECT_EQ(out["training_mazes"]["mazes"][1]["path"], files[1]);
+  EXPECT_EQ(out["training_mazes"]["mazes"][1]["sha256"].get<std::string>().size(), 64u);
+  EXPECT_EQ(out["maze_rotate_every"], 10);
+  EXPECT_EQ(config_hash(config_from_json(out, "config.json")), config_hash(c));  // reads back as itself
+  // One maze: none of the new fields, so the paper's config keeps its hash.
+  const auto plain = to_json(EvolutionConfig{});
+  for (const char* k : {"training_mazes", "mazes_per_evaluation", "maze_schedule", "aggregate", "start_poses",
+                        "validation_mazes", "champion"}) {
+    EXPECT_FALSE(plain.contains(k)) << k;
+  }
+  // A maze whose bytes changed since the run recorded it is named.
+  auto edited = out;
+  edited["training_mazes"]["mazes"][1]["sha256"] = std::string(64, '0');
+  EXPECT_NE(input_error([&] { config_from_json(edited, "config.json"); }).find("has changed since the run recorded it"),
+            std::string::npos);
+}
+
+TEST(Training, BadTrainingInputIsNamed) {
+  const auto files = grid_files(maze_dir(), 0, 3);
+  const auto message = [](const json& j) { return input_error([&] { config_from_json(j, "c.json"); }); };
+  EXPECT_NE(message({{"training_mazes", json::array()}}).find("c.json: training_mazes: expected"), std::string::npos);
+  EXPECT_NE(message({{"training_mazes", files}, {"mazes_per_evaluation", 4}})
+                .find("mazes_per_evaluation: 4 is out of range (allowed: 0 for all, or 1 to the 3 training mazes)"),
+            std::string::npos);
+  EXPECT_NE(message({{"training_mazes", files}, {"maze_schedule", "weekly"}}).find("maze_schedule: 'weekly' is unknown"),
+            std::string::npos);
+  EXPECT_NE(message({{"training_mazes", {"no/such.json"}}}).find("no/such.json"), std::string::npos);
+  EXPECT_NE(message({{"robot", {{"ir_noise_sd", -0.1}}}}).find("ir_noise_sd: -0.1 is out of range"),
+            std::string::npos);
+  // A validation maze with the layout of a training maze is refused, naming both.
+  const auto overlap = message({{"training_mazes", files}, {"validation_mazes", {files[2]}}});
+  EXPECT_NE(overlap.find("validation maze " + files[2] + " has the layout of training maze 2"), std::string::npos)
+      << overlap;
+  const auto champion = message({{"training_mazes", files}, {"champion", "validation"}});
+  EXPECT_NE(champion.find("champion: 'validation' needs validation_mazes"), std::string::npos) << champion;
+}
