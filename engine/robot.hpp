@@ -67,6 +67,19 @@ struct RobotSpec {
   double max_step_distance() const { return wheel_radius * max_wheel * dt; }
 };
 
+// The four noise settings of a robot spec, as a whole (a test's --noise replaces them together).
+struct RobotNoise {
+  double ir = 0.0, target = 0.0, dropout = 0.0, wheel = 0.0;
+  bool operator==(const RobotNoise&) const = default;
+};
+inline RobotNoise noise_of(const RobotSpec& s) { return {s.ir_noise_sd, s.target_noise_sd, s.ir_dropout, s.wheel_noise_sd}; }
+inline void set_noise(RobotSpec& s, const RobotNoise& n) {
+  s.ir_noise_sd = n.ir;
+  s.target_noise_sd = n.target;
+  s.ir_dropout = n.dropout;
+  s.wheel_noise_sd = n.wheel;
+}
+
 inline constexpr io::EnumNames<TargetSensing, 2> kTargetSensingNames{
     {{TargetSensing::per_cone, "per_cone"}, {TargetSensing::global_nearest, "global_nearest"}}};
 inline constexpr io::EnumNames<MotorModel, 2> kMotorModelNames{

@@ -46,8 +46,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c) {
   if (f.has("training_mazes")) {
     c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius);
     c.maze = c.training_mazes.mazes.front();
-    c.maze_file = c.training_mazes.set.empty() ? c.training_mazes.sources.front()
-                                               : c.training_mazes.set + "#" + c.training_mazes.sources.front();
+    c.maze_file = maze_ref(c.training_mazes, 0);
   }
   c.mazes_per_evaluation = static_cast<int>(f.integer_or("mazes_per_evaluation", c.mazes_per_evaluation, 0, 100000));
   c.maze_schedule = f.choice("maze_schedule", kMazeScheduleNames, c.maze_schedule);

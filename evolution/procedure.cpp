@@ -33,7 +33,7 @@ class Ops final : public controllers::CrossoverOps {
 std::unique_ptr<Evaluator> make_validator(const EvolutionConfig& c) {
   if (c.validation_mazes.empty()) return nullptr;
   auto quiet = c.robot;
-  quiet.ir_noise_sd = quiet.target_noise_sd = quiet.ir_dropout = quiet.wheel_noise_sd = 0.0;
+  engine::set_noise(quiet, {});
   return std::make_unique<Evaluator>(c.validation_mazes.mazes, quiet, c.episode_options(), Aggregate::mean);
 }
 

@@ -49,6 +49,21 @@ SetMazes load_set_split(const std::string& spec, double radius, const std::strin
   return out;
 }
 
+mazes::Maze load_maze_ref(const std::string& ref, double radius) {
+  const auto hash = ref.rfind('#');
+  if (hash == std::string::npos || ref.find(':') == std::string::npos) return mazes::load_maze(ref, radius);
+  const auto label = ref.substr(hash + 1);
+  auto split = load_set_split(ref.substr(0, hash), radius, "maze " + ref);
+  for (std::size_t i = 0; i < split.labels.size(); ++i) {
+    if (split.labels[i] == label) return std::move(split.mazes[i]);
+  }
+  throw InputError(fmt::format("maze {}: '{}' is not a maze of {}", ref, label, ref.substr(0, hash)));
+}
+
+std::string maze_ref(const MazeList& list, std::size_t i) {
+  return list.set.empty() ? list.sources.at(i) : list.set + "#" + list.sources.at(i);
+}
+
 namespace {
 
 std::string maze_sha(const mazes::Maze& m) { return io::sha256_hex(mazes::maze_text(m)); }

@@ -72,6 +72,11 @@ struct SetMazes {
   std::vector<mazes::Maze> mazes;
 };
 SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
+// The maze a genome's environment names: a file, or "SETFILE:SPLIT#LABEL" for a maze of a set split (what a run on a
+// set's mazes records as its first training maze). Throws io::InputError naming the reference.
+mazes::Maze load_maze_ref(const std::string& ref, double radius);
+// The reference of maze i of a list: its file, or "SETFILE:SPLIT#LABEL".
+std::string maze_ref(const MazeList& list, std::size_t i);
 // A parallel loop (oneTBB) for mazes::check_overlap and the like.
 mazes::ForEach parallel_each();
 

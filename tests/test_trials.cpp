@@ -161,7 +161,11 @@ TEST(Trials, CommandRefusesBadInputWithoutOutput) {
         fmt::format("test --genomes {0}/fwd.json --maze {0}/nomaze.json --out {0}/o", d),
         fmt::format("test --genomes {0}/fwd.json --maze {1} --learn sometimes --out {0}/o", d, maze),
         fmt::format("test --genomes {0}/fwd.json --maze {1} --start 3 --out {0}/o", d, maze),
-        fmt::format("test --genomes {0}/fwd.json --maze {1} --start 0 --pose 5,55,0 --out {0}/o", d, maze)}) {
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --start 0 --pose 5,55,0 --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --noise ir=2 --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --noise loud --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --noise-sweep ir=0:0.1 --out {0}/o", d, maze),
+        fmt::format("test --genomes {0}/fwd.json --maze {1} --noise-sweep colour=0:1:3 --out {0}/o", d, maze)}) {
     const auto r = run_evonav(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_FALSE(r.err.empty());
@@ -210,6 +214,40 @@ TEST(Trials, AMazeSetTestGivesTheSameBytesAtOneAndTwoThreadsAndGroupedReach) {
     EXPECT_EQ(nr.first, 160) << grouping;
     EXPECT_EQ(nr.second, reached) << grouping;
   }
+}
+
+TEST(Trials, NoiseIsTheSameAtOneAndTwoThreadsAndNoneIsTheNoiselessTest) {
+  const auto d = dir("noise");
+  const auto cmd = set_and_genomes(d, 20);
+  const std::string noise = " --noise ir=0.05,target=0.05,wheel=0.1,dropout=0.05 --seed 5";
+  ASSERT_EQ(run_evonav(cmd + noise + " --threads 1 --out " + d + "/one").exit_code, 0);
+  ASSERT_EQ(run_evonav(cmd + noise + " --threads 2 --out " + d + "/two").exit_code, 0);
+  EXPECT_EQ(slurp(d + "/one/trials.csv"), slurp(d + "/two/trials.csv"));
+  ASSERT_EQ(run_evonav(cmd + " --noise ir=0.05,target=0.05,wheel=0.1,dropout=0.05 --seed 6 --out " + d + "/six").exit_code,
+            0);
+  EXPECT_NE(slurp(d + "/one/trials.csv"), slurp(d + "/six/trials.csv"));  // another seed, other noise
+  ASSERT_EQ(run_evonav(cmd + " --out " + d + "/quiet").exit_code, 0);
+  ASSERT_EQ(run_evonav(cmd + " --noise none --seed 9 --out " + d + "/none").exit_code, 0);
+  EXPECT_EQ(slurp(d + "/quiet/trials.csv"), slurp(d + "/none/trials.csv"));
+  EXPECT_NE(slurp(d + "/quiet/trials.csv"), slurp(d + "/one/trials.csv"));
+}
+
+TEST(Trials, ANoiseSweepCountsEveryLevelsTrials) {
+  const auto d = dir("sweep");
+  const auto cmd = set_and_genomes(d, 10);
+  ASSERT_EQ(run_evonav(cmd + " --noise-sweep wheel=0:0.2:3 --out " + d + "/s").exit_code, 0);
+  const auto sweep = io::read_csv(d + "/s/sweep.csv");
+  EXPECT_EQ(sweep.header()[0], "channel");
+  ASSERT_EQ(sweep.rows(), 3u);  // 3 levels x one kind (ffnc)
+  EXPECT_EQ(sweep.cell(1, 1), "0.1");
+  for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(sweep.cell(r, 3), "40");  // 2 genomes x 10 mazes x 2 starts
+  // Level 0 is the noiseless test: its reached trials are those of trials.csv.
+  const auto trials = io::read_csv(d + "/s/trials.csv");
+  int reached = 0;
+  for (std::size_t r = 0; r < trials.rows(); ++r) reached += trials.cell(r, 7) == "reached" ? 1 : 0;
+  EXPECT_EQ(sweep.cell(0, 4), std::to_string(reached));
+  EXPECT_TRUE(fs::exists(d + "/s/figures/reach-vs-noise-ffnc.csv"));
+  EXPECT_FALSE(fs::exists(d + "/s/.partial"));
 }
 
 TEST(Trials, AnInterruptedTestGoesOnWhereItStopped) {

@@ -31,11 +31,67 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::vector<std::string> genomes, mazes, maze_sets;
-  std::string pose, learn = "none", robot, config, training_maze, out;
+  std::string pose, learn = "none", robot, config, training_maze, out, noise, noise_sweep;
+  std::uint64_t seed = 1;
   int start = -1, threads = 0, figures_max = 24;
   long long steps = 500;
   bool figures = false, quiet = false, ood = false;
 };
+
+double parse_number(const std::string& text, const std::string& what) { return parse_numbers(text, what, 1).front(); }
+
+// --noise: "none", or channel=sigma pairs (ir, target, wheel, dropout) joined by commas; channels not named are 0.
+engine::RobotNoise parse_noise(const std::string& text) {
+  engine::RobotNoise n;
+  if (text == "none") return n;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const auto end = std::min(text.find(',', at), text.size());
+    const auto item = text.substr(at, end - at);
+    const auto eq = item.find('=');
+    const auto name = item.substr(0, eq);
+    double* slot = name == "ir" ? &n.ir : name == "target" ? &n.target : name == "wheel" ? &n.wheel
+                                                         : name == "dropout" ? &n.dropout : nullptr;
+    if (eq == std::string::npos || slot == nullptr) {
+      throw InputError(fmt::format("--noise {}: '{}' is not CHANNEL=SIGMA (channels: ir, target, wheel, dropout; or "
+                                   "'none')",
+                                   text, item));
+    }
+    *slot = parse_number(item.substr(eq + 1), fmt::format("--noise {}", name));
+    if (!(*slot >= 0.0 && *slot <= 1.0)) {
+      throw InputError(fmt::format("--noise {}: {} is out of range (allowed 0..1)", name, *slot));
+    }
+    at = end + 1;
+  }
+  return n;
+}
+
+// --noise-sweep CHANNEL=LO:HI:N: N levels of one channel from LO to HI, evenly spaced.
+struct Sweep {
+  std::string channel;
+  std::vector<double> levels;
+};
+Sweep parse_sweep(const std::string& text) {
+  const auto eq = text.find('=');
+  Sweep s;
+  s.channel = text.substr(0, eq);
+  const auto range = eq == std::string::npos ? "" : text.substr(eq + 1);
+  const auto c1 = range.find(':'), c2 = range.find(':', c1 == std::string::npos ? c1 : c1 + 1);
+  if (eq == std::string::npos || c1 == std::string::npos || c2 == std::string::npos ||
+      (s.channel != "ir" && s.channel != "target" && s.channel != "wheel" && s.channel != "dropout")) {
+    throw InputError(fmt::format(
+        "--noise-sweep {}: expected CHANNEL=LO:HI:N with CHANNEL one of ir, target, wheel, dropout (e.g. ir=0:0.1:5)",
+        text));
+  }
+  const double lo = parse_number(range.substr(0, c1), "--noise-sweep LO");
+  const double hi = parse_number(range.substr(c1 + 1, c2 - c1 - 1), "--noise-sweep HI");
+  const double n = parse_number(range.substr(c2 + 1), "--noise-sweep N");
+  if (!(lo >= 0.0 && hi <= 1.0 && lo <= hi) || n < 2 || n > 100 || n != std::floor(n)) {
+    throw InputError(fmt::format("--noise-sweep {}: allowed 0 <= LO <= HI <= 1 and N a whole number in 2..100", text));
+  }
+  for (int i = 0; i < static_cast<int>(n); ++i) s.levels.push_back(lo + (hi - lo) * i / (n - 1));
+  return s;
+}
 
 // Trials per block of work kept on disk (OUT/.partial), so that an interrupted test goes on where it stopped: about
 // a fiftieth of the test, from 256 to 4096 trials.
@@ -53,6 +109,8 @@ void check(const Args& a) {
     throw InputError(fmt::format("--figures-max {}: allowed 0..100000", a.figures_max));
   for (const auto& s : a.maze_sets) mazes::parse_set_spec(s, "--maze-set");
   option_choice(evolution::kTestLearnNames, a.learn, "--learn");
+  if (!a.noise.empty()) parse_noise(a.noise);
+  if (!a.noise_sweep.empty()) parse_sweep(a.noise_sweep);
   if (fs::exists(a.out) && !fs::is_directory(a.out))
     throw InputError(fmt::format("--out {}: exists and is not a folder", a.out));
 }
@@ -120,15 +178,18 @@ std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
 
 // Every trial, in blocks kept under OUT/.partial until the test is done: a block already there (of the same inputs)
 // is read back instead of run again. Throws study::Interrupted when a signal stopped it.
+// The trials, kept in blocks under OUT/.partial/PART (PART empty: the test's own; "sweep-K": level K of a sweep).
 std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::TrialGenome>& genomes,
                                    const std::vector<study::TrialMaze>& mazes, study::TrialOptions options,
-                                   ProgressLine& line) {
+                                   ProgressLine& line, const std::string& part = "") {
   const std::size_t total = study::trial_count(genomes, mazes);
   if (options.run_units) return study::run_trials(genomes, mazes, options);  // under mpirun: one job, not kept
-  const auto dir = fs::path(a.out) / ".partial";
+  const auto dir = part.empty() ? fs::path(a.out) / ".partial" : fs::path(a.out) / ".partial" / part;
   const std::string key = io::sha256_hex(study::trial_job_message(genomes, mazes, options, 0));
   if (fs::exists(dir) && (!fs::exists(dir / "key") || io::read_text_file((dir / "key").string()) != key)) {
-    fs::remove_all(dir);
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (!e.is_directory()) fs::remove(e.path());  // a sweep's levels below stay: their keys are their own
+    }
     std::cerr << "evonav test: " << dir.string() << " held trials of other inputs; they were discarded\n";
   }
   fs::create_directories(dir);
@@ -218,12 +279,73 @@ void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes
   write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
 }
 
+// --noise-sweep: the trials again at every level of one channel; sweep.csv (channel, sigma, kind, trials, reached,
+// share, Wilson interval) and figures/reach-vs-noise.png. Returns the markdown section, or nullopt when stopped.
+std::optional<std::string> run_sweep(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                                     const std::vector<study::TrialMaze>& mazes, const study::TrialOptions& options,
+                                     ProgressLine& line) {
+  const auto sweep = parse_sweep(a.noise_sweep);
+  std::string csv = "channel,sigma,kind,trials,reached,share,wilson_low,wilson_high\n";
+  std::map<std::string, std::string> by_kind;  // kind -> its series CSV
+  std::string md = fmt::format("## Reach against {} noise\n\n| sigma | kind | trials | reached | share [95% Wilson] |\n"
+                               "|---|---|---|---|---|\n",
+                               sweep.channel);
+  for (std::size_t k = 0; k < sweep.levels.size(); ++k) {
+    study::TrialOptions level = options;
+    auto noise = options.noise.value_or(engine::RobotNoise{});
+    const double sigma = sweep.levels[k];
+    (sweep.channel == "ir" ? noise.ir : sweep.channel == "target" ? noise.target
+                                      : sweep.channel == "wheel"  ? noise.wheel
+                                                                  : noise.dropout) = sigma;
+    level.noise = noise;
+    std::vector<study::Trial> trials;
+    try {
+      trials = run_kept(a, genomes, mazes, level, line, fmt::format("sweep-{}", k));
+    } catch (const study::Interrupted&) {
+      return std::nullopt;
+    }
+    for (const auto& [kind, tr] : study::reach_by_kind(genomes, trials)) {
+      const auto [n, r] = tr;
+      const auto [lo, hi] = study::wilson_interval(r, n);
+      const double share = n > 0 ? static_cast<double>(r) / n : 0.0;
+      csv += fmt::format("{},{},{},{},{},{},{},{}\n", sweep.channel, io::number(sigma), kind, n, r, io::number(share),
+                         io::number(lo), io::number(hi));
+      auto& series = by_kind[kind];
+      if (series.empty()) series = "sigma,share,wilson_low,wilson_high\n";
+      series += fmt::format("{},{},{},{}\n", io::number(sigma), io::number(share), io::number(lo), io::number(hi));
+      md += fmt::format("| {} | {} | {} | {} | {:.3f} [{:.3f}, {:.3f}] |\n", io::number(sigma), kind, n, r, share, lo, hi);
+    }
+  }
+  write_file_atomic((fs::path(a.out) / "sweep.csv").string(), csv);
+  const auto dir = fs::path(a.out) / "figures";
+  fs::create_directories(dir);
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::bands;
+  spec.title = fmt::format("Reach share against {} noise (95% Wilson bands)", sweep.channel);
+  spec.xlabel = sweep.channel + " noise";
+  spec.ylabel = "share of trials that reach the target";
+  spec.png = "reach-vs-noise.png";
+  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  int i = 0;
+  for (const auto& [kind, series] : by_kind) {
+    const auto file = "reach-vs-noise-" + kind + ".csv";
+    write_file_atomic((dir / file).string(), series);
+    spec.series.push_back({file, kind, colours[i++ % 5], ""});
+  }
+  const auto script = (dir / "reach-vs-noise.gp").string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
+  return md + "\n![reach against the noise](figures/reach-vs-noise.png)\n";
+}
+
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   study::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
   options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
   options.ood = a.ood;
+  options.seed = a.seed;
+  if (!a.noise.empty()) options.noise = parse_noise(a.noise);
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {
     options.environment =
@@ -271,6 +393,17 @@ int run(const Args& a) {
     }
   }
   write_results(a, genomes, mazes, trials);
+  if (!a.noise_sweep.empty()) {
+    const auto md = run_sweep(a, genomes, mazes, options, line);
+    line.done();
+    if (!md) {
+      std::cerr << "evonav test: interrupted in the noise sweep; its finished blocks are kept in " << a.out
+                << "/.partial. Run the same command to go on.\n";
+      return stop_exit_code();
+    }
+    const auto summary = (fs::path(a.out) / "summary.md").string();
+    write_file_atomic(summary, io::read_text_file(summary) + "\n" + *md);
+  }
   fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;
@@ -311,6 +444,13 @@ void add_test_command(CLI::App& app, Runner& runner) {
   cmd->add_flag("--ood", a->ood,
                 "measure how far each trial's inputs lie from the genome's training inputs (ood_median, ood_p90, "
                 "qe_ratio columns; needs each genome's training maze)");
+  cmd->add_option("--noise", a->noise,
+                  "test under this noise instead of each genome's own: CHANNEL=SIGMA,... (ir, target, wheel, dropout; "
+                  "unnamed channels 0) or 'none', e.g. ir=0.02,target=0.02,wheel=0.05,dropout=0.01");
+  cmd->add_option("--noise-sweep", a->noise_sweep,
+                  "test again at N levels of one channel, CHANNEL=LO:HI:N (e.g. ir=0:0.1:5): sweep.csv and "
+                  "figures/reach-vs-noise.png");
+  cmd->add_option("--seed", a->seed, "seed of the trials' noise streams")->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--out", a->out, "folder for trials.csv, summary.csv and summary.md")->required();

@@ -2,11 +2,13 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/training.hpp"
 #include "evolution/study/statistics.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
+#include "io/random.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -33,6 +35,7 @@ using io::number;
 Environment trial_environment(const evolution::Genome& g, const TrialOptions& options) {
   Environment e = options.environment ? *options.environment : (g.environment ? *g.environment : Environment{});
   if (options.robot) e.robot = *options.robot;
+  if (options.noise) engine::set_noise(e.robot, *options.noise);
   return e;
 }
 
@@ -104,7 +107,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
                                      options.ood ? "the OOD measure" : "--learn training"));
       }
       if (!training.count(e.training_maze))
-        training.emplace(e.training_maze, mazes::load_maze(e.training_maze, e.robot.radius));
+        training.emplace(e.training_maze, evolution::load_maze_ref(e.training_maze, e.robot.radius));
     }
   }
   const auto training_of = [&](const Environment& env) -> const mazes::Maze& {
@@ -129,7 +132,13 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     const auto& m = mazes[job.maze];
     const Environment env = trial_environment(g, options);
     engine::EpisodeOptions test(env.episode);
-    const engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
+    engine::EpisodeOptions learn = test;  // an Interact #a of the training episode's length and rules
+    if (env.robot.noisy()) {
+      const auto trial = io::stream_seed(options.seed, "trial", job.genome, job.maze);
+      const auto s = static_cast<std::uint64_t>(job.start + 1);
+      test.noise_seed = io::stream_seed(trial, "scored", s);
+      learn.noise_seed = io::stream_seed(trial, "learn", s);
+    }
     test.max_steps = options.steps;
     test.stop_on_touch = true;
     test.record = options.record;
@@ -464,6 +473,17 @@ std::vector<std::pair<std::string, std::string>> reach_by_value(const std::vecto
                          number(wl), number(wh));
     }
     out.emplace_back(kind, csv);
+  }
+  return out;
+}
+
+std::map<std::string, std::pair<int, int>> reach_by_kind(const std::vector<TrialGenome>& genomes,
+                                                         const std::vector<Trial>& trials) {
+  std::map<std::string, std::pair<int, int>> out;
+  for (const auto& t : trials) {
+    auto& [n, k] = out[genomes[t.genome].genome.kind];
+    ++n;
+    k += t.reached() ? 1 : 0;
   }
   return out;
 }

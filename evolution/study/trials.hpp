@@ -16,6 +16,7 @@
 #include "mazes/maze.hpp"
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ struct TrialOptions {
   evolution::TestLearn learn = evolution::TestLearn::none;
   std::optional<engine::RobotSpec> robot;             // overrides every genome's own robot
   std::optional<evolution::Environment> environment;  // overrides every genome's own environment (robot included)
+  // Replaces the noise of every tested robot (all four settings; zeros test without noise).
+  std::optional<engine::RobotNoise> noise;
+  // The seed of the trials' noise streams: trial (genome g, maze m, start s) draws from stream ("trial", g, m) of
+  // it, then ("scored" or "learn", s + 1) (index 0 for a pose), so a trial's noise does not depend on the threads.
+  std::uint64_t seed = 1;
   // The training maze of TestLearn::training; when absent, each genome's environment names its file.
   std::optional<mazes::Maze> training_maze;
   bool record = false;                // keep trajectories (for figures)
@@ -63,7 +69,7 @@ struct TrialOptions {
 };
 
 // The environment `g` is tested in: `options.environment`, else its own, else the defaults; `options.robot`
-// replaces the robot of either.
+// replaces the robot of either, and `options.noise` its noise.
 evolution::Environment trial_environment(const evolution::Genome& g, const TrialOptions& options);
 
 // Every genome x maze x start, in parallel; results in that order (independent of the thread count). Bad start
@@ -120,5 +126,9 @@ std::vector<std::pair<std::string, std::string>> reach_by_value(const std::vecto
                                                                 const std::vector<Trial>& trials,
                                                                 const std::vector<double>& values,
                                                                 const std::string& column, int bins = 8);
+
+// Trials and reached trials per controller kind.
+std::map<std::string, std::pair<int, int>> reach_by_kind(const std::vector<TrialGenome>& genomes,
+                                                         const std::vector<Trial>& trials);
 
 }  // namespace evonav::study

@@ -95,6 +95,8 @@ std::string trial_job_message(const std::vector<TrialGenome>& genomes, const std
   if (o.training_maze) j["training_maze"] = mazes::to_json(*o.training_maze);
   j["record"] = o.record;
   if (o.ood) j["ood"] = true;
+  if (o.noise) j["noise"] = {o.noise->ir, o.noise->target, o.noise->dropout, o.noise->wheel};
+  if (o.seed != 1) j["seed"] = o.seed;
   j["threads"] = threads;
   return j.dump();
 }
@@ -122,6 +124,11 @@ TrialJob trial_job_of(const std::string& message) {
     job.options.training_maze = mazes::parse_maze(j.at("training_maze"), "trial job", 0.0);
   job.options.record = j.at("record").get<bool>();
   job.options.ood = j.value("ood", false);
+  if (j.contains("noise")) {
+    const auto n = j.at("noise").get<std::vector<double>>();
+    job.options.noise = engine::RobotNoise{n.at(0), n.at(1), n.at(2), n.at(3)};
+  }
+  job.options.seed = j.value("seed", std::uint64_t{1});
   job.threads = j.at("threads").get<int>();
   return job;
 }

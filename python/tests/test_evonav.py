@@ -303,3 +303,31 @@ def test_evaluate_refuses_genomes_of_different_environments(tmp_path):
         evonav.evaluate([g, plain], TRAINING, robot=evonav.Robot())  # the readings still differ
     F = evonav.evaluate([plain, plain], TRAINING, steps=100, learn=False)
     assert F.shape == (2, 2)
+
+
+def test_evaluate_over_several_mazes_aggregates_each_mazes_mean():
+    a, b = evonav.Maze.load(TRAINING), evonav.Maze.load(TESTING)
+    genomes = [evonav.Genome.random("ffnc", s) for s in range(5)]
+    fa = evonav.evaluate(genomes, a, starts=[0], steps=100)
+    fb = evonav.evaluate(genomes, b, starts=[0], steps=100)
+    mean = evonav.evaluate(genomes, [a, b], starts=[0], steps=100)
+    low = evonav.evaluate(genomes, [a, TESTING], starts=[0], steps=100, aggregate="min")
+    assert mean.tobytes() == ((fa + fb) / 2).tobytes()
+    assert low.tobytes() == np.minimum(fa, fb).tobytes()
+    with pytest.raises(ValueError, match=r"aggregate 'max' is unknown \(allowed: mean, min\)"):
+        evonav.evaluate(genomes, [a, b], aggregate="max")
+    with pytest.raises(ValueError, match="non-empty list"):
+        evonav.evaluate(genomes, [])
+
+
+def test_evaluate_under_noise_is_a_function_of_its_seed():
+    m = evonav.Maze.load(TRAINING)
+    genomes = [evonav.Genome.random("ffnc", s) for s in range(4)]
+    loud = evonav.Robot({"ir_noise_sd": 0.05, "wheel_noise_sd": 0.1})
+    assert loud.spec["ir_noise_sd"] == 0.05
+    one = evonav.evaluate(genomes, m, steps=100, robot=loud, seed=3, threads=1)
+    two = evonav.evaluate(genomes, m, steps=100, robot=loud, seed=3, threads=2)
+    assert one.tobytes() == two.tobytes()
+    assert evonav.evaluate(genomes, m, steps=100, robot=loud, seed=4).tobytes() != one.tobytes()
+    quiet = evonav.evaluate(genomes, m, steps=100)
+    assert evonav.evaluate(genomes, m, steps=100, robot=evonav.Robot(), seed=9).tobytes() == quiet.tobytes()
