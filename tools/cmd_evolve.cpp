@@ -3,6 +3,8 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
+#include "evolution/study/compare.hpp"
+#include "render/charts.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include <unistd.h>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,6 +23,8 @@
 namespace evonav::tools {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 struct Args {
   std::string controller, mode, out, generations, config, resume;
@@ -41,6 +46,24 @@ void check(const Args& a) {
   if (!(a.checkpoint_every >= 0.0 && a.checkpoint_every <= 86400.0)) {
     throw InputError(fmt::format("--checkpoint-every {}: allowed 0..86400 seconds", a.checkpoint_every));
   }
+}
+
+// RUN/figures/gap.csv and gap.png (gnuplot): training against validation F2 of the validated members per validation.
+void draw_gap(const std::string& dir) {
+  const auto figures = fs::path(dir) / "figures";
+  fs::create_directories(figures);
+  write_file_atomic((figures / "gap.csv").string(), study::generalisation_gap_csv(dir));
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::lines;
+  spec.title = "Generalisation gap: F2 of the validated members in training and on the validation mazes (means)";
+  spec.xlabel = "generation";
+  spec.ylabel = "F2";
+  spec.png = "gap.png";
+  spec.unit_y = false;
+  spec.series = {{"gap.csv:4", "training", "#1f77b4", ""}, {"gap.csv:5", "validation", "#d62728", ""}};
+  const auto script = (figures / "gap.gp").string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
 }
 
 int run(const Args& a) {
@@ -120,6 +143,9 @@ int run(const Args& a) {
         "generation.\nResume with: evonav evolve --resume {}\n",
         stop_signal_name(), dir, dir);
     return stop_exit_code();
+  }
+  if (!config.validation_mazes.empty() || (resuming && fs::exists(fs::path(dir) / "validation.csv"))) {
+    draw_gap(dir);
   }
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",

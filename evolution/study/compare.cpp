@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -179,6 +180,30 @@ std::vector<ControllerReach> controller_reach(const std::string& trials_csv) {
     c.reached += t.cell(r, end) == "reached" ? 1 : 0;
   }
   return out;
+}
+
+std::string generalisation_gap_csv(const std::string& run_dir) {
+  const auto path = (fs::path(run_dir) / "validation.csv").string();
+  if (!fs::exists(path)) throw InputError(fmt::format("{}: no such file (the run has no validation_mazes)", path));
+  const auto t = io::read_csv(path);
+  const std::size_t gen = t.column("generation");
+  const std::size_t cols[] = {t.column("train_f1"), t.column("f1"), t.column("train_f2"), t.column("f2"),
+                              t.column("reached")};
+  std::map<int, std::pair<int, std::array<double, 5>>> by;  // generation -> (members, sums)
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    auto& [n, sums] = by[static_cast<int>(t.number(r, gen))];
+    ++n;
+    for (std::size_t k = 0; k < 5; ++k) sums[k] += t.number(r, cols[k]);
+  }
+  std::string csv = "generation,train_f1,validation_f1,train_f2,validation_f2,gap_f1,gap_f2,validation_reached\n";
+  for (const auto& [g, ns] : by) {
+    const auto& [n, sums] = ns;
+    std::array<double, 5> m{};
+    for (std::size_t k = 0; k < 5; ++k) m[k] = sums[k] / n;
+    csv += fmt::format("{},{},{},{},{},{},{},{}\n", g, io::number(m[0]), io::number(m[1]), io::number(m[2]),
+                       io::number(m[3]), io::number(m[0] - m[1]), io::number(m[2] - m[3]), io::number(m[4]));
+  }
+  return csv;
 }
 
 Comparison compare_folders(const std::string& a, const std::string& b) {

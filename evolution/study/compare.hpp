@@ -55,4 +55,9 @@ struct ControllerReach {
 };
 std::vector<ControllerReach> controller_reach(const std::string& trials_csv);
 
+// A run's generalisation gap per validation (RUN/validation.csv): generation, then the means over the validated
+// members of train_f1, f1 (validation), train_f2, f2 (validation), gap_f1 and gap_f2 (train minus validation) and the
+// validation reach, as CSV. Throws io::InputError when the run has no validation.csv.
+std::string generalisation_gap_csv(const std::string& run_dir);
+
 }  // namespace evonav::study

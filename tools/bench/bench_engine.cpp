@@ -63,6 +63,38 @@ BENCHMARK(BM_ControlStep);
 
 // Breakdown of BM_ControlStep: the same loop with a clock read around each part (the clock reads add
 // ~20 ns per part; the counters are mean ns per control step).
+// The wall follower as a controller, for whole episodes.
+class WallFollower final : public controllers::Controller {
+ public:
+  controllers::Wheels act(const controllers::Inputs& x) override { return wall_follower(x); }
+};
+
+// Control steps of whole episodes (run_episode, 200 steps or a collision) without noise, with every noise channel at
+// 0 but a seed given, and with every channel on (range(0): 0 none, 1 zero, 2 on); counters: ns per step.
+void BM_EpisodeStepNoise(benchmark::State& state) {
+  const auto maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");
+  engine::RobotSpec spec;
+  if (state.range(0) == 2) {
+    spec.ir_noise_sd = spec.target_noise_sd = 0.02;
+    spec.ir_dropout = 0.01;
+    spec.wheel_noise_sd = 0.05;
+  }
+  engine::World world(maze, spec);
+  WallFollower c;
+  engine::EpisodeOptions o;
+  o.max_steps = 200;
+  long long steps = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    if (state.range(0) > 0) o.noise_seed = ++seed;
+    const auto& s = maze.starts[seed % 4];
+    steps += engine::run_episode(world, {s.position.x, s.position.y, s.heading}, c, o).steps;
+  }
+  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate |
+                                                                                      benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EpisodeStepNoise)->Arg(0)->Arg(1)->Arg(2);
+
 void BM_ControlStepBreakdown(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
   Fixture f;

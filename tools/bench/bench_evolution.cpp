@@ -3,6 +3,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
+#include "mazes/generate.hpp"
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
@@ -55,6 +56,48 @@ BENCHMARK_CAPTURE(BM_FullRun, ffnc_moop, std::string("ffnc"))
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
+
+// Runs of 56 individuals, 10 + 40 generations, CPNC MOOP, 2 threads, on several training mazes (range(0)):
+// 0 the training maze alone; 1 K = 4 copies of it; 2 K = 4 different grid mazes; 3 that with validation every 10
+// generations on 10 grid mazes; 4 the same on 50.
+void BM_TrainingRun(benchmark::State& state) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  auto c = config("cpnc");
+  c.generations_phase1 = 10;
+  c.generations_phase2 = 40;
+  const auto grid = [&](int first, int n) {
+    evolution::MazeList list;
+    for (int s = first; s < first + n; ++s) {
+      list.mazes.push_back(mazes::generate_maze("grid", static_cast<std::uint64_t>(s)).maze);
+      list.sources.push_back("grid-" + std::to_string(s));
+      list.sha256.push_back("");
+    }
+    return list;
+  };
+  const auto variant = state.range(0);
+  if (variant == 1) {
+    for (int k = 0; k < 4; ++k) {
+      c.training_mazes.mazes.push_back(c.maze);
+      c.training_mazes.sources.push_back("training");
+      c.training_mazes.sha256.push_back("");
+    }
+  } else if (variant >= 2) {
+    c.training_mazes = grid(0, 4);
+    c.maze = c.training_mazes.mazes.front();
+  }
+  if (variant >= 3) {
+    c.validation_mazes = grid(1000, variant == 3 ? 10 : 50);
+    c.validation_every = 10;
+  }
+  long long evaluations = 0;
+  for (auto _ : state) {
+    evolution::Evolution e(c);
+    while (!e.done()) e.step();
+    evaluations += e.state().evaluations;
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_TrainingRun)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 
