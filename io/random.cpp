@@ -37,10 +37,51 @@ double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
+namespace {
+
+// The ziggurat of the standard normal density f(x) = exp(-x^2 / 2) in 128 layers of equal area V: x[0] = V / f(R)
+// (the base layer's width, its tail beyond R included), x[1] = R, x[i + 1] = f^-1(f(x[i]) + V / x[i]), x[128] = 0;
+// f_at[i] = f(x[i]).
+struct Ziggurat {
+  static constexpr double kR = 3.442619855899;
+  static constexpr double kV = 9.91256303526217e-3;
+  double x[129];
+  double f_at[129];
+  Ziggurat() {
+    const auto f = [](double v) { return std::exp(-0.5 * v * v); };
+    x[0] = kV / f(kR);
+    x[1] = kR;
+    for (int i = 1; i < 127; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(f(x[i]) + kV / x[i]));
+    x[128] = 0.0;
+    for (int i = 0; i <= 128; ++i) f_at[i] = f(x[i]);
+  }
+};
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat z;
+  return z;
+}
+
+}  // namespace
+
 double Rng::normal() {
-  const double u1 = 1.0 - uniform();  // (0, 1]: log stays finite
-  const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  const Ziggurat& z = ziggurat();
+  for (;;) {
+    const std::uint64_t b = next();
+    const int i = static_cast<int>(b & 127);
+    const double u = static_cast<double>(b >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
+    const double v = u * z.x[i];
+    if (std::abs(v) < z.x[i + 1]) return v;  // inside the layer's part that lies wholly under the curve
+    if (i == 0) {  // the tail beyond R (Marsaglia 1964)
+      double t = 0.0, y = 0.0;
+      do {
+        t = -std::log(1.0 - uniform()) / Ziggurat::kR;
+        y = -std::log(1.0 - uniform());
+      } while (2.0 * y < t * t);
+      return u < 0.0 ? -(Ziggurat::kR + t) : Ziggurat::kR + t;
+    }
+    if (z.f_at[i] + uniform() * (z.f_at[i + 1] - z.f_at[i]) < std::exp(-0.5 * v * v)) return v;
+  }
 }
 
 std::uint64_t Rng::below(std::uint64_t n) {

@@ -16,8 +16,9 @@ class Rng {
   double uniform();  // [0, 1)
   double uniform(double lo, double hi);
   std::uint64_t below(std::uint64_t n);  // [0, n), unbiased
-  // Standard normal by Box-Muller from two uniforms (one draw per call; the pair's second value is dropped, so
-  // a stream's k-th normal is always made of its (2k)-th and (2k+1)-th uniforms).
+  // Standard normal by the ziggurat method (Marsaglia & Tsang 2000, 128 layers, in doubles): one 64-bit draw gives
+  // the layer (its low 7 bits) and a uniform in [-1, 1) (its top 53 bits), and most calls end there; the rest take
+  // more draws from the same stream. About 5 ns a call, against 40 ns for Box-Muller's log, sqrt and cos.
   double normal();
   bool coin() { return (next() >> 63) != 0; }
 

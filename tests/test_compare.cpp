@@ -128,3 +128,18 @@ TEST(Compare, FoldersOfOtherKindsOrWithoutSharedCasesAreNamed) {
   EXPECT_NE(evonav::testing::input_error([&] { study::compare_folders(two, t3); }).find("share no case to compare"),
             std::string::npos);
 }
+
+TEST(Compare, TheGeneralisationGapIsTheMeanOfTheValidatedMembers) {
+  const auto d = fresh("gap");
+  io::write_file_atomic(d + "/validation.csv",
+                        "generation,member,train_f1,train_f2,f1,f2,reached\n"
+                        "10,3,0.5,2.0,0.25,0.5,0\n10,4,0.3,1.0,0.15,0.25,0.5\n20,9,0.6,3.0,0.5,1.0,1\n");
+  // Generation 10: means train_f1 0.4, f1 0.2, train_f2 1.5, f2 0.375, reached 0.25; gaps 0.2 and 1.125.
+  EXPECT_EQ(study::generalisation_gap_csv(d),
+            "generation,train_f1,validation_f1,train_f2,validation_f2,gap_f1,gap_f2,validation_reached\n"
+            "10,0.4,0.2,1.5,0.375,0.2,1.125,0.25\n"
+            "20,0.6,0.5,3,1,0.09999999999999998,2,1\n");
+  EXPECT_NE(evonav::testing::input_error([&] { study::generalisation_gap_csv(fresh("nogap")); })
+                .find("the run has no validation_mazes"),
+            std::string::npos);
+}

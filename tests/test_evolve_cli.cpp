@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -234,4 +235,34 @@ TEST(EvolveCli, BadConfigFieldsAreNamed) {
     EXPECT_NE(r.err.find(expect), std::string::npos) << text << " -> " << r.err;
     EXPECT_FALSE(fs::exists(d)) << "a refused config left a run folder behind";
   }
+}
+
+TEST(EvolveCli, SeveralMazesFillTrainingMazesAndValidationDrawsTheGap) {
+  const std::string training = evonav::testing::source("mazes/training.json");
+  const std::string cross = evonav::testing::source("mazes/suite/cross.json");
+  const auto two = fresh("two_mazes");
+  const std::string base = "evolve --controller ffnc --generations 1+2 --quiet --threads 2";
+  ASSERT_EQ(run_evonav(base + " --maze " + training + " --maze " + cross + " --out " + two).exit_code, 0);
+  const auto config = nlohmann::json::parse(slurp(two + "/config.json"));
+  ASSERT_EQ(config["training_mazes"]["mazes"].size(), 2u);
+  EXPECT_EQ(config["training_mazes"]["mazes"][1]["path"], cross);
+  EXPECT_EQ(config["mazes_per_evaluation"], 0);
+  EXPECT_EQ(config["maze_schedule"], "fixed");
+  EXPECT_EQ(config["aggregate"], "mean");
+  // One --maze keeps maze_file and none of the new fields.
+  const auto one = fresh("one_maze");
+  ASSERT_EQ(run_evonav(base + " --maze " + training + " --out " + one).exit_code, 0);
+  EXPECT_FALSE(nlohmann::json::parse(slurp(one + "/config.json")).contains("training_mazes"));
+  // Validation on the other maze: validation.csv and figures/gap.csv.
+  const auto validated = fresh("validated");
+  const auto cfg_dir = fresh("validated_config");
+  fs::create_directories(cfg_dir);
+  const auto cfg = cfg_dir + "/c.json";
+  evonav::io::write_file_atomic(cfg, nlohmann::json{{"maze_file", training},
+                                            {"validation_mazes", {cross}},
+                                            {"validation_every", 1}}.dump());
+  ASSERT_EQ(run_evonav(base + " --config " + cfg + " --out " + validated).exit_code, 0);
+  EXPECT_TRUE(fs::exists(validated + "/validation.csv"));
+  const auto gap = slurp(validated + "/figures/gap.csv");
+  EXPECT_EQ(std::count(gap.begin(), gap.end(), '\n'), 1 + 3);  // header + generations 1, 2, 3
 }

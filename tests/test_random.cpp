@@ -67,3 +67,23 @@ TEST(Random, NormalHasMeanZeroAndUnitSpread) {
   EXPECT_NEAR(mean, 0.0, 5 / std::sqrt(n));
   EXPECT_NEAR(sd, 1.0, 5 / std::sqrt(2.0 * n));
 }
+
+TEST(Random, NormalHasTheNormalsShareInEveryBandAndTail) {
+  // The ziggurat's layers, its wedges and its tail beyond R = 3.44: the share of 10^6 draws in each band against
+  // Phi, within 5 binomial standard deviations. Phi(b) - Phi(a) = (erf(b / sqrt 2) - erf(a / sqrt 2)) / 2.
+  Rng r(12);
+  const int n = 1000000;
+  const std::vector<double> edges = {-1e9, -3.5, -3.0, -2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 3.0, 3.5, 1e9};
+  std::vector<int> count(edges.size() - 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const double z = r.normal();
+    for (std::size_t b = 0; b + 1 < edges.size(); ++b) {
+      if (z >= edges[b] && z < edges[b + 1]) ++count[b];
+    }
+  }
+  for (std::size_t b = 0; b + 1 < edges.size(); ++b) {
+    const double p = (std::erf(edges[b + 1] / std::sqrt(2.0)) - std::erf(edges[b] / std::sqrt(2.0))) / 2;
+    EXPECT_NEAR(count[b] / static_cast<double>(n), p, 5 * std::sqrt(p * (1 - p) / n) + 1e-6)
+        << "[" << edges[b] << ", " << edges[b + 1] << ")";
+  }
+}

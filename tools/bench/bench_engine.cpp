@@ -7,6 +7,7 @@
 #include "engine/targets.hpp"
 #include "engine/world.hpp"
 #include "io/lanes.hpp"
+#include "io/random.hpp"
 #include "mazes/maze.hpp"
 
 #include <benchmark/benchmark.h>
@@ -70,30 +71,43 @@ class WallFollower final : public controllers::Controller {
 };
 
 // Control steps of whole episodes (run_episode, 200 steps or a collision) without noise, with every noise channel at
-// 0 but a seed given, and with every channel on (range(0): 0 none, 1 zero, 2 on); counters: ns per step.
+// 0 but a seed given, with every channel on, and with the sensor channels only (range(0): 0 none, 1 zero, 2 on,
+// 3 sensors); counters: ns per step. range(1):
+// 0 the wall follower (whose path the noise changes, and with it the walls near the robot), 1 a robot spinning on its
+// start (the same place whatever the noise: the noise's own cost).
 void BM_EpisodeStepNoise(benchmark::State& state) {
   const auto maze = mazes::load_maze(EVONAV_SOURCE_DIR "/mazes/training.json");
   engine::RobotSpec spec;
-  if (state.range(0) == 2) {
+  if (state.range(0) >= 2) {
     spec.ir_noise_sd = spec.target_noise_sd = 0.02;
     spec.ir_dropout = 0.01;
-    spec.wheel_noise_sd = 0.05;
+    spec.wheel_noise_sd = state.range(0) == 2 ? 0.05 : 0.0;
   }
   engine::World world(maze, spec);
-  WallFollower c;
+  WallFollower follower;
+  controllers::ConstantController spinner(0.2, -0.2);
+  controllers::Controller& c = state.range(1) == 0 ? static_cast<controllers::Controller&>(follower) : spinner;
   engine::EpisodeOptions o;
   o.max_steps = 200;
   long long steps = 0;
-  std::uint64_t seed = 0;
+  std::uint64_t episode = 0;
   for (auto _ : state) {
-    if (state.range(0) > 0) o.noise_seed = ++seed;
-    const auto& s = maze.starts[seed % 4];
+    const auto& s = maze.starts[++episode % 4];
+    if (state.range(0) > 0) o.noise_seed = episode;
     steps += engine::run_episode(world, {s.position.x, s.position.y, s.heading}, c, o).steps;
   }
   state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate |
                                                                                       benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_EpisodeStepNoise)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(BM_EpisodeStepNoise)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+
+// One standard normal (io::Rng::normal, the ziggurat), the noise's unit of work: a step with every channel on draws
+// 18 of them and 8 uniforms.
+void BM_Normal(benchmark::State& state) {
+  io::Rng rng(1);
+  for (auto _ : state) benchmark::DoNotOptimize(rng.normal());
+}
+BENCHMARK(BM_Normal);
 
 void BM_ControlStepBreakdown(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
