@@ -325,3 +325,23 @@ TEST(Experiment, TheReportsCommandIsTheOneThatRan) {
             std::string::npos)
       << slurp(q + "/report.md").substr(0, 600);
 }
+
+TEST(Experiment, TheGeneralisePresetIsThePaperUnderTheRecommendedTrainingRegime) {
+  const auto g = study::experiment_preset("generalise"), p = study::experiment_preset("paper");
+  EXPECT_EQ(g.run.mazes_per_evaluation, 4);
+  EXPECT_EQ(g.run.maze_schedule, evolution::MazeSchedule::rotate);
+  EXPECT_EQ(g.run.maze_rotate_every, 10);
+  EXPECT_EQ(g.run.aggregate, evolution::Aggregate::mean);
+  EXPECT_EQ(g.run.start_poses, evolution::StartPoses::random);
+  EXPECT_FALSE(g.run.robot.noisy());
+  EXPECT_TRUE(g.run.validation_mazes.empty());
+  EXPECT_EQ(g.runs, p.runs);  // the paper's budget otherwise
+  EXPECT_EQ(g.run.generations(), p.run.generations());
+  EXPECT_EQ(g.run.population, p.run.population);
+  // The paper preset keeps the paper's single maze and fixed starts.
+  EXPECT_TRUE(p.run.training_mazes.empty());
+  EXPECT_EQ(p.run.start_poses, evolution::StartPoses::fixed);
+  EXPECT_NE(evonav::testing::input_error([] { study::experiment_preset("robust"); })
+                .find("allowed: paper, quick, tiny, generalise"),
+            std::string::npos);
+}

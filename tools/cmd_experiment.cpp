@@ -149,7 +149,9 @@ void add_experiment_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd =
       app.add_subcommand("experiment", "Run the paper's whole study and write report.md with tables and figures");
-  cmd->add_option("--preset", a->preset, "paper (the paper's numbers), quick (about a minute) or tiny")
+  cmd->add_option("--preset", a->preset,
+                  "paper (the paper's numbers), quick (about a minute), tiny, or generalise (the paper's budget on 4 "
+                  "of 20 generated mazes at a time, rotating, from random starts: docs/generalisation/REPORT.md)")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "experiment folder (re-running on it continues)")->required();
   cmd->add_option("--runs", a->runs, "runs per case (paper: 30)");

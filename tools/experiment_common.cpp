@@ -4,12 +4,14 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/study/figure_plan.hpp"
 #include "io/files.hpp"
+#include "io/json_fields.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/renderer.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -21,6 +23,13 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
   auto c = study::experiment_preset(preset);
   c.run.maze_file = default_maze("training");
   c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
+  if (preset == "generalise") {  // the bundled set's train split
+    const nlohmann::json j = {{"training_mazes", default_maze("sets/generalisation") + ":train"}};
+    c.run.training_mazes = evolution::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes",
+                                                     c.run.robot.radius);
+    c.run.maze = c.run.training_mazes.mazes.front();
+    c.run.maze_file = evolution::maze_ref(c.run.training_mazes, 0);
+  }
   c.testing_maze_file = default_maze("testing");
   c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   if (suite) {

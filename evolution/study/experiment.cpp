@@ -56,7 +56,18 @@ ExperimentConfig experiment_preset(const std::string& name) {
     c.adaptation_runs = 1;
     return c;
   }
-  throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny)", name));
+  if (name == "generalise") {
+    // The regime docs/generalisation/REPORT.md recommends (R1, chosen on validation by the pre-registered rule): K = 4
+    // of the 20 training mazes of mazes/sets/generalisation.json, a new sample every 10 generations, objectives
+    // averaged, random start poses. The mazes themselves are loaded by the caller (they are bundled data).
+    c.run.mazes_per_evaluation = 4;
+    c.run.maze_schedule = evolution::MazeSchedule::rotate;
+    c.run.maze_rotate_every = 10;
+    c.run.aggregate = evolution::Aggregate::mean;
+    c.run.start_poses = evolution::StartPoses::random;
+    return c;
+  }
+  throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny, generalise)", name));
 }
 
 nlohmann::json to_json(const ExperimentConfig& c) {

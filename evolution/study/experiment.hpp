@@ -51,7 +51,9 @@ struct ExperimentConfig {
   std::vector<evolution::Mode> adaptation_modes = {evolution::Mode::soop_f2, evolution::Mode::moop};
 };
 
-// "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests). Throws InputError otherwise.
+// "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests), "generalise" (the paper's budget
+// under the training regime the generalisation study recommends; its training mazes are the caller's to load).
+// Throws InputError otherwise.
 ExperimentConfig experiment_preset(const std::string& name);
 // The mazes of a set split (evolution/training.hpp), as the test and the experiment's suite_set load them.
 using evolution::load_set_split;
