@@ -78,7 +78,7 @@ def spearman(x, y):
 
 
 def pct(v):
-    return f"{100 * v:.1f}%"
+    return f"{100 * v:.2f}%"
 
 
 def main(out):
