@@ -167,3 +167,20 @@ TEST(Study, TinyPlanEndToEndAndAResumeGivesTheSameBytes) {
     EXPECT_EQ(b.at(name), bytes) << name;
   }
 }
+
+TEST(Study, TheGapTableListsTheVariantsThatValidate) {
+  study::StudyPlan plan;
+  study::VariantResult plain, validated;
+  plain.label = "R0";
+  validated.label = "R3";
+  validated.gaps["ffnc-moop"] = {{1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}, {0.0, 0.5, 1.0}};
+  const auto without = study::study_markdown(plan, {plain});
+  EXPECT_EQ(without.find("Generalisation gap"), std::string::npos);
+  const auto with = study::study_markdown(plan, {plain, validated});
+  // Medians [q1, q3] of three runs (R's type 7): 2 [1.5, 2.5], 0.2 [0.15, 0.25], 0.5 [0.25, 0.75].
+  EXPECT_NE(with.find("| R3 | ffnc-moop | 3 | 2.000 [1.500, 2.500] | 0.200 [0.150, 0.250] | 0.500 [0.250, 0.750] |"),
+            std::string::npos)
+      << with;
+  const auto gap_section = with.substr(with.find("## Generalisation gap"));
+  EXPECT_EQ(gap_section.find("| R0 |"), std::string::npos);  // R0's runs do not validate
+}

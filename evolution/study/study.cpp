@@ -2,8 +2,10 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/run.hpp"
+#include "evolution/study/compare.hpp"
 #include "evolution/study/report.hpp"
 #include "evolution/study/statistics.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
@@ -300,6 +302,15 @@ std::vector<VariantResult> analyse_study(const StudyPlan& p, const std::string& 
       n += row.trials;
       k += row.reached;
     }
+    for (const auto& run : training_runs(v.config, vdir)) {
+      if (!fs::exists(fs::path(run.dir) / "validation.csv")) continue;
+      const io::CsvTable gap(generalisation_gap_csv(run.dir), run.dir + ": gap");
+      if (gap.rows() == 0) continue;
+      auto& g = r.gaps[run.case_name];
+      g.gap_f2.push_back(gap.number(gap.rows() - 1, gap.column("gap_f2")));
+      g.validation_f2.push_back(gap.number(gap.rows() - 1, gap.column("validation_f2")));
+      g.validation_reached.push_back(gap.number(gap.rows() - 1, gap.column("validation_reached")));
+    }
     rows.push_back(std::move(r));
   }
   // Holm across the variants, one family per finding.
@@ -364,6 +375,30 @@ std::string study_csv(const std::vector<VariantResult>& rows) {
   }
   return csv;
 }
+
+namespace {
+
+// The generalisation gap of the variants whose runs validate (empty when none does).
+std::string gap_markdown(const std::vector<VariantResult>& rows) {
+  std::string md;
+  const auto mq = [](const std::vector<double>& v) {
+    return fmt::format("{:.3f} [{:.3f}, {:.3f}]", median(v), quantile(v, 0.25), quantile(v, 0.75));
+  };
+  for (const auto& r : rows) {
+    for (const auto& [case_name, g] : r.gaps) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.label, case_name, g.gap_f2.size(), mq(g.gap_f2),
+                        mq(g.validation_f2), mq(g.validation_reached));
+    }
+  }
+  if (md.empty()) return md;
+  return "\n## Generalisation gap (variants with validation)\n\nEach run's last validation: the validated members' "
+         "mean training F2 minus their mean F2 on the validation mazes (the gap), their validation F2 and the share of "
+         "validation episodes that reached a target; medians [q1, q3] over the runs.\n\n"
+         "| variant | case | runs | F2 gap | validation F2 | validation reach |\n|---|---|---|---|---|---|\n" +
+         md;
+}
+
+}  // namespace
 
 std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>& rows) {
   const auto cell = [](const MetricRow& m) {
@@ -432,6 +467,7 @@ std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>&
                       pct(pooled(r->reach, "cpnc")), pct(pooled(r->reach, "ffnc")), pct(pooled(r->suite, "cpnc")),
                       pct(pooled(r->suite, "ffnc")));
   }
+  md += gap_markdown(rows);
   md += "\nEvery variant's own report: `variants/LABEL/report.md`; the numbers above: `study.csv`.\n";
   return md;
 }

@@ -87,6 +87,12 @@ struct VariantResult {
   std::map<std::string, std::pair<int, int>> reach;  // case -> (tested, reached) in the testing maze
   std::map<std::string, std::pair<int, int>> suite;  // case -> (trials, reached) over the suite's mazes
   Verdicts verdicts;
+  // Runs with validation_mazes: per case, each run's last validation (compare.hpp's gap table): the validated
+  // members' mean training F2 minus their mean validation F2, and their validation F2 and reach.
+  struct Gap {
+    std::vector<double> gap_f2, validation_f2, validation_reached;
+  };
+  std::map<std::string, Gap> gaps;
 };
 
 // Rank-biserial correlation of a rank-sum test: 2U / (nx ny) - 1, in [-1, 1]; positive when x tends higher.
