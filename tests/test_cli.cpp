@@ -65,6 +65,20 @@ TEST(Cli, DriveWritesCsvWithEventsAndScores) {
   EXPECT_NE(rows.back().find("end=collision"), std::string::npos);
 }
 
+TEST(Cli, DriveUnderNoiseIsAFunctionOfItsNoiseSeed) {
+  const auto robot = ::testing::TempDir() + "evonav_noisy_robot.json";
+  std::ofstream(robot) << R"({"wheel_noise_sd": 0.1, "ir_noise_sd": 0.05})";
+  const std::string cmd = "drive --maze " + kTraining + " --start 0 --wheels 0.5,0.4 --robot " + robot;
+  const auto a = run_evonav(cmd + " --noise-seed 1"), b = run_evonav(cmd + " --noise-seed 1"),
+             c = run_evonav(cmd + " --noise-seed 2"), quiet = run_evonav("drive --maze " + kTraining +
+                                                                           " --start 0 --wheels 0.5,0.4 --noise-seed 2");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+  EXPECT_NE(a.out, quiet.out);
+  EXPECT_EQ(quiet.out, run_evonav("drive --maze " + kTraining + " --start 0 --wheels 0.5,0.4").out);  // no noise
+}
+
 TEST(Cli, DriveToFileReportsWhereItWent) {
   const std::string out = ::testing::TempDir() + "drive_out.csv";
   const auto r = run_evonav("drive --maze " + kTraining + " --start 2 --wheels 0.5,0.4 --steps 20 --out " + out);

@@ -21,6 +21,7 @@ struct Args {
   std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact;
   int start = -1;
   long long steps = 200;
+  std::uint64_t noise_seed = 0;
   bool learn = false;
 };
 
@@ -56,6 +57,7 @@ int run(const Args& a) {
   options.max_steps = static_cast<int>(a.steps);
   options.record = true;
   options.learn = a.learn;
+  options.noise_seed = a.noise_seed;  // used only by a robot with noise
   if (!a.on_contact.empty()) options.on_contact = option_choice(engine::kOnContactNames, a.on_contact, "--on-contact");
   if (g.params.alpha_schedule == controllers::AlphaSchedule::lifetime) {  // A23: the life's step count
     options.learn_step_offset = static_cast<int>(std::min<long long>(g.learning_steps, 1'000'000'000));
@@ -112,6 +114,8 @@ void add_drive_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
   cmd->add_option("--on-contact", a->on_contact,
                   "end (SPEC 2) or stop: a blocked step stays in place (A29); default: the genome's own, else end")
+      ->capture_default_str();
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the episode's noise stream (a robot with noise only)")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "write the CSV to this file instead of standard output");
   bind(cmd, runner, a, check, run);

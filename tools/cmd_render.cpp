@@ -29,6 +29,7 @@ struct Args {
   std::vector<std::string> genomes, labels;
   int start = -1, every = 10;
   long long steps = 200;
+  std::uint64_t noise_seed = 0;
   double scale = 10.0;
   bool learn = false, rays = false, until_touch = false;
 };
@@ -83,12 +84,14 @@ int run(const Args& a) {
     options.max_steps = static_cast<int>(a.steps);
     options.stop_on_touch = a.until_touch;
     options.record = true;
+    options.noise_seed = a.noise_seed;  // used only by a robot with noise
     const engine::SensorArray sensors(grobot);
     render::PathSpec p;
     p.label = a.labels.empty() ? describe(g) : a.labels[i];
     if (test_learn) {
       // An Interact #a of the training episode's length and rules (SPEC 4).
-      const auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+      auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+      learn.noise_seed = a.noise_seed;
       p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
     } else {
       p.episode =
@@ -136,6 +139,8 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--start", a->start, "index of a start pose of the maze (default: the genome's own start, else 0)");
   cmd->add_option("--pose", a->pose, "start pose X,Y,HEADING_DEG instead of --start");
   cmd->add_option("--steps", a->steps, "step budget")->capture_default_str();
+  cmd->add_option("--noise-seed", a->noise_seed, "seed of the episodes' noise stream (robots with noise only)")
+      ->capture_default_str();
   cmd->add_flag("--until-touch", a->until_touch, "stop at the first target touched (test-maze evaluation, SPEC 4)");
   cmd->add_flag("--learn", a->learn,
                 "run Interact #a (learning) before the drawn episode; without it a Baldwinian genome still learns "
