@@ -187,7 +187,7 @@ void Evolution::enter(int generation) {
   const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
-  const auto mazes = config_.training_set();
+  const auto& mazes = evaluator_.mazes();  // the training set
   sample_ = maze_sample(config_.maze_schedule, static_cast<int>(mazes.size()), config_.mazes_per_evaluation_or_all(),
                         config_.seed, epoch);
   poses_.clear();

@@ -40,6 +40,12 @@ struct Args {
 
 double parse_number(const std::string& text, const std::string& what) { return parse_numbers(text, what, 1).front(); }
 
+// The setting of noise channel `name` (ir, target, wheel, dropout), or nullptr for another name.
+double* noise_channel(engine::RobotNoise& n, const std::string& name) {
+  return name == "ir" ? &n.ir : name == "target" ? &n.target : name == "wheel" ? &n.wheel
+                                : name == "dropout" ? &n.dropout : nullptr;
+}
+
 // --noise: "none", or channel=sigma pairs (ir, target, wheel, dropout) joined by commas; channels not named are 0.
 engine::RobotNoise parse_noise(const std::string& text) {
   engine::RobotNoise n;
@@ -50,8 +56,7 @@ engine::RobotNoise parse_noise(const std::string& text) {
     const auto item = text.substr(at, end - at);
     const auto eq = item.find('=');
     const auto name = item.substr(0, eq);
-    double* slot = name == "ir" ? &n.ir : name == "target" ? &n.target : name == "wheel" ? &n.wheel
-                                                         : name == "dropout" ? &n.dropout : nullptr;
+    double* slot = noise_channel(n, name);
     if (eq == std::string::npos || slot == nullptr) {
       throw InputError(fmt::format("--noise {}: '{}' is not CHANNEL=SIGMA (channels: ir, target, wheel, dropout; or "
                                    "'none')",
@@ -77,8 +82,9 @@ Sweep parse_sweep(const std::string& text) {
   s.channel = text.substr(0, eq);
   const auto range = eq == std::string::npos ? "" : text.substr(eq + 1);
   const auto c1 = range.find(':'), c2 = range.find(':', c1 == std::string::npos ? c1 : c1 + 1);
+  engine::RobotNoise probe;
   if (eq == std::string::npos || c1 == std::string::npos || c2 == std::string::npos ||
-      (s.channel != "ir" && s.channel != "target" && s.channel != "wheel" && s.channel != "dropout")) {
+      noise_channel(probe, s.channel) == nullptr) {
     throw InputError(fmt::format(
         "--noise-sweep {}: expected CHANNEL=LO:HI:N with CHANNEL one of ir, target, wheel, dropout (e.g. ir=0:0.1:5)",
         text));
@@ -220,20 +226,20 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
 }
 
 // Reach against a value of each trial per kind: figures/NAME-KIND.csv, its gnuplot script and PNG.
-void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes, const std::vector<study::Trial>& trials,
-                   const std::vector<double>& values, const std::string& name, const std::string& column,
-                   const std::string& xlabel) {
+// A figure of bands per kind: figures/NAME-KIND.csv (x,share,wilson_low,wilson_high), its gnuplot script and PNG.
+void draw_bands(const Args& a, const std::string& name, const std::string& title, const std::string& xlabel,
+                const std::vector<std::pair<std::string, std::string>>& per_kind) {
   const auto dir = fs::path(a.out) / "figures";
   fs::create_directories(dir);
   render::ChartSpec spec;
   spec.kind = render::ChartKind::bands;
-  spec.title = "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)";
-  spec.xlabel = xlabel + ", median of each bin";
+  spec.title = title;
+  spec.xlabel = xlabel;
   spec.ylabel = "share of trials that reach the target";
   spec.png = name + ".png";
   static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
   int i = 0;
-  for (const auto& [kind, csv] : study::reach_by_value(genomes, trials, values, column)) {
+  for (const auto& [kind, csv] : per_kind) {
     const auto file = name + "-" + kind + ".csv";
     write_file_atomic((dir / file).string(), csv);
     spec.series.push_back({file, kind, colours[i++ % 5], ""});
@@ -241,6 +247,14 @@ void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes
   const auto script = (dir / (name + ".gp")).string();
   render::write_chart_script(spec, script);
   if (render::gnuplot_available()) render::run_gnuplot(script);
+}
+
+// Reach against a value of each trial per kind (8 bins of equal count).
+void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes, const std::vector<study::Trial>& trials,
+                   const std::vector<double>& values, const std::string& name, const std::string& column,
+                   const std::string& xlabel) {
+  draw_bands(a, name, "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)",
+             xlabel + ", median of each bin", study::reach_by_value(genomes, trials, values, column));
 }
 
 // trials.csv, summary.csv and summary.md (grouped by family and difficulty when the mazes carry their measures) and
@@ -294,9 +308,7 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
     study::TrialOptions level = options;
     auto noise = options.noise.value_or(engine::RobotNoise{});
     const double sigma = sweep.levels[k];
-    (sweep.channel == "ir" ? noise.ir : sweep.channel == "target" ? noise.target
-                                      : sweep.channel == "wheel"  ? noise.wheel
-                                                                  : noise.dropout) = sigma;
+    *noise_channel(noise, sweep.channel) = sigma;
     level.noise = noise;
     std::vector<study::Trial> trials;
     try {
@@ -317,24 +329,8 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
     }
   }
   write_file_atomic((fs::path(a.out) / "sweep.csv").string(), csv);
-  const auto dir = fs::path(a.out) / "figures";
-  fs::create_directories(dir);
-  render::ChartSpec spec;
-  spec.kind = render::ChartKind::bands;
-  spec.title = fmt::format("Reach share against {} noise (95% Wilson bands)", sweep.channel);
-  spec.xlabel = sweep.channel + " noise";
-  spec.ylabel = "share of trials that reach the target";
-  spec.png = "reach-vs-noise.png";
-  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
-  int i = 0;
-  for (const auto& [kind, series] : by_kind) {
-    const auto file = "reach-vs-noise-" + kind + ".csv";
-    write_file_atomic((dir / file).string(), series);
-    spec.series.push_back({file, kind, colours[i++ % 5], ""});
-  }
-  const auto script = (dir / "reach-vs-noise.gp").string();
-  render::write_chart_script(spec, script);
-  if (render::gnuplot_available()) render::run_gnuplot(script);
+  draw_bands(a, "reach-vs-noise", fmt::format("Reach share against {} noise (95% Wilson bands)", sweep.channel),
+             sweep.channel + " noise", {by_kind.begin(), by_kind.end()});
   return md + "\n![reach against the noise](figures/reach-vs-noise.png)\n";
 }
 
