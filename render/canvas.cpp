@@ -165,6 +165,30 @@ void Canvas::star(Vec2 c, double r, Rgb col) {
   glEnd();
 }
 
+void Canvas::wedge(Vec2 apex, double r, double from, double to, Rgb col, double alpha) {
+  const int n = std::clamp(static_cast<int>(r * (to - from) * ss_), 4, 96);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColor4f(col.r, col.g, col.b, static_cast<float>(std::clamp(alpha, 0.0, 1.0)));
+  glBegin(GL_TRIANGLE_FAN);
+  glVertex2d(apex.x, apex.y);
+  for (int i = 0; i <= n; ++i) {
+    const double a = from + (to - from) * i / n;
+    glVertex2d(apex.x + r * std::cos(a), apex.y + r * std::sin(a));
+  }
+  glEnd();
+  glDisable(GL_BLEND);
+}
+
+void Canvas::clip(Vec2 lo, Vec2 hi) {
+  const int x0 = static_cast<int>(std::floor(lo.x * ss_)), y0 = static_cast<int>(std::floor(lo.y * ss_));
+  const int x1 = static_cast<int>(std::ceil(hi.x * ss_)), y1 = static_cast<int>(std::ceil(hi.y * ss_));
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+}
+
+void Canvas::unclip() { glDisable(GL_SCISSOR_TEST); }
+
 void Canvas::cross(Vec2 c, double h, double w, Rgb col) {
   line({c.x - h, c.y - h}, {c.x + h, c.y + h}, w, col);
   line({c.x - h, c.y + h}, {c.x + h, c.y - h}, w, col);

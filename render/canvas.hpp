@@ -41,6 +41,12 @@ class Canvas {
   void triangle(Vec2 a, Vec2 b, Vec2 c, Rgb colour);
   void star(Vec2 centre, double radius, Rgb c);
   void cross(Vec2 centre, double half, double width, Rgb c);
+  // A circular sector from angle `from` to `to` (radians, counter-clockwise), blended over what is drawn with
+  // opacity `alpha` in [0, 1].
+  void wedge(Vec2 apex, double radius, double from, double to, Rgb c, double alpha);
+  // Until unclip(), draws only inside the rectangle lo..hi (image pixels).
+  void clip(Vec2 lo, Vec2 hi);
+  void unclip();
   // Text with its baseline-left corner at (x, y); `size` is the cap height in pixels (built-in stb_easy_font).
   void text(Vec2 at, const std::string& s, double size, Rgb c);
   static double text_width(const std::string& s, double size);

@@ -2,19 +2,14 @@
 
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/process.hpp"
 
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <filesystem>
 #include <vector>
-
-extern char** environ;
 
 namespace evonav::render {
 
@@ -89,35 +84,7 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   io::write_file_atomic(script_path, s);
 }
 
-namespace {
-
-// Runs `argv` (searched on PATH) in `dir` without a shell, its output to /dev/null, and waits for it. Returns its
-// exit code, or -1 if it could not start, or 128 + the signal that killed it.
-int run_program(const std::vector<std::string>& argv, const std::string& dir) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
-
-bool gnuplot_available() { return run_program({"gnuplot", "-e", "set terminal pngcairo"}, "") == 0; }
+bool gnuplot_available() { return io::run_program({"gnuplot", "-e", "set terminal pngcairo"}, "") == 0; }
 
 bool run_gnuplot(const std::string& script_path) {
   // No shell: an argument vector, in the script's folder; the PNG is written under a temporary name and renamed
@@ -129,7 +96,7 @@ bool run_gnuplot(const std::string& script_path) {
   if (at == std::string::npos) return false;
   const std::string png = script.substr(at + 7, script.find('\'', at + 7) - at - 7);
   const std::string tmp = png + ".tmp-" + std::to_string(::getpid());
-  const int rc = run_program({"gnuplot", "-e", "out='" + tmp + "'", p.filename().string()}, dir.string());
+  const int rc = io::run_program({"gnuplot", "-e", "out='" + tmp + "'", p.filename().string()}, dir.string());
   std::error_code ec;
   if (rc != 0) {
     fs::remove(dir / tmp, ec);

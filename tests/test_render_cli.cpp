@@ -1,5 +1,6 @@
 // `evonav render` and `evonav maze render` end to end, with DISPLAY unset.
 #include "evolution/genome_file.hpp"
+#include "render/gif.hpp"
 #include "render/png.hpp"
 
 #include "test_util.hpp"
@@ -72,4 +73,59 @@ TEST(RenderCli, BadInputExits2AndLeavesNoPng) {
     EXPECT_NE(r.err.find(expect), std::string::npos) << args << " -> " << r.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
+}
+
+TEST(RenderCli, AnimateWritesAGifWithoutAPngAndMatchesTheSteps) {
+  const auto gif = ::testing::TempDir() + "evonav_rcli_anim.gif";
+  fs::remove(gif);
+  const auto r = run_evonav("render --maze " + source("mazes/training.json") + " --genome " + genome("cpnc") +
+                                " --steps 30 --animate " + gif + " --frame-every 10 --fps 4 --size 480x300",
+                            "env -u DISPLAY");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto frames = evonav::render::read_gif(gif);
+  ASSERT_FALSE(frames.frames.empty());
+  EXPECT_EQ(frames.frames.front().width, 480);
+  EXPECT_EQ(frames.frames.front().height, 300);
+  EXPECT_EQ(frames.delays_cs.front(), 25);
+  // 30 steps unless a collision ended it sooner: steps 0, 10, 20 and the last.
+  EXPECT_LE(frames.frames.size(), 4u);
+  EXPECT_NE(r.err.find(std::to_string(frames.frames.size()) + " frames"), std::string::npos) << r.err;
+}
+
+TEST(RenderCli, BadAnimationOptionsExit2AndLeaveNothing) {
+  const auto gif = ::testing::TempDir() + "evonav_rcli_bad.gif";
+  fs::remove(gif);
+  const std::string base = "render --maze " + source("mazes/training.json") + " --genome " + genome("cpnc");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {base, "give --out PNG, --animate GIF|MP4, or both"},
+      {base + " --animate " + gif + " --size 100x100", "--size 100x100: allowed WIDTHxHEIGHT from 400x240"},
+      {base + " --animate " + gif + " --size wide", "--size wide"},
+      {base + " --animate " + gif + " --fps 0", "--fps 0: allowed 1..50"},
+      {base + " --animate " + gif + " --frame-every 0", "--frame-every 0: allowed"},
+      {base + " --genome " + genome("ffnc") + " --animate " + gif, "--animate draws one episode"},
+      {base + " --animate " + ::testing::TempDir() + "evonav_rcli_bad.avi", "an animation is a .gif or a .mp4"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const auto r = run_evonav(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << args << " -> " << r.err;
+    EXPECT_FALSE(fs::exists(gif)) << args;
+  }
+}
+
+TEST(RenderCli, TestAnimatesItsFiguredTrials) {
+  const auto out = ::testing::TempDir() + "evonav_rcli_test_anim";
+  fs::remove_all(out);
+  const auto r = run_evonav("test --genomes " + genome("ffnc") + " --maze " + source("mazes/testing.json") +
+                            " --steps 40 --figures --animate --frame-every 20 --no-panel --size 320x200 --quiet --out " +
+                            out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto gif = out + "/figures/0000-evonav_rcli_ffnc-testing-0.gif";
+  ASSERT_TRUE(fs::exists(gif));
+  EXPECT_EQ(evonav::render::read_gif(gif).frames.front().width, 320);
+  const auto bad = run_evonav("test --genomes " + genome("ffnc") + " --maze " + source("mazes/testing.json") +
+                              " --animate --out " + out + "-bad");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--animate goes with --figures"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out + "-bad"));
 }

@@ -25,9 +25,11 @@ std::string describe(const evolution::Genome& g) {
 }
 
 struct Args {
-  std::string maze, pose, out, colour = "time", title, robot, test_learn, training_maze;
+  std::string maze, pose, out, colour = "time", title, robot, test_learn, training_maze, animate, size = "720x400";
   std::vector<std::string> genomes, labels;
-  int start = -1, every = 10;
+  int start = -1, every = 10, frame_every = 1;
+  double fps = 10.0;
+  bool panel = true;
   long long steps = 200;
   std::uint64_t noise_seed = 0;
   double scale = 10.0;
@@ -43,6 +45,13 @@ void check(const Args& a) {
   if (a.steps < 1 || a.steps > 1'000'000) throw InputError(fmt::format("--steps {}: allowed 1..1000000", a.steps));
   if (!a.labels.empty() && a.labels.size() != a.genomes.size()) {
     throw InputError(fmt::format("--label given {} times for {} --genome files", a.labels.size(), a.genomes.size()));
+  }
+  if (a.out.empty() && a.animate.empty()) throw InputError("give --out PNG, --animate GIF|MP4, or both");
+  if (!a.animate.empty()) {
+    if (a.genomes.size() > 1) {
+      throw InputError(fmt::format("--animate draws one episode: give one --genome (given {})", a.genomes.size()));
+    }
+    animation_options(a.size, a.frame_every, a.fps, a.panel);
   }
   if (!a.test_learn.empty()) {
     if (a.learn) throw InputError("give at most one of --learn and --test-learn");
@@ -123,8 +132,18 @@ int run(const Args& a) {
                                            start.heading * 180 / std::numbers::pi, a.learn ? ", after Interact #a" : "")
                              : a.title;
   fo.caption = caption;
-  draw_paths(maze, paths, fo, a.out);
-  std::cerr << fmt::format("evonav render: {} written ({})\n", a.out, caption);
+  if (!a.out.empty()) {
+    draw_paths(maze, paths, fo, a.out);
+    std::cerr << fmt::format("evonav render: {} written ({})\n", a.out, caption);
+  }
+  if (!a.animate.empty()) {
+    const auto& g = genomes.front();
+    render::AnimationSpec spec{paths.front().episode, robot_of(g), static_cast<int>(a.steps),
+                               fmt::format("{} - {} maze", paths.front().label, maze.name)};
+    draw_animation(maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel), a.animate);
+    std::cerr << fmt::format("evonav render: {} written ({} frames)\n", a.animate,
+                             render::animation_steps(paths.front().episode.steps, a.frame_every).size());
+  }
   return 0;
 }
 
@@ -158,7 +177,9 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--scale", a->scale, "pixels per cm")->capture_default_str();
   cmd->add_option("--title", a->title, "title line above the figure");
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: the robot each genome was evolved with");
-  cmd->add_option("--out", a->out, "PNG file to write")->required();
+  cmd->add_option("--out", a->out, "PNG file to write (optional with --animate)");
+  cmd->add_option("--animate", a->animate, "also write an animation of the episode: OUT.gif (giflib) or OUT.mp4 (ffmpeg)");
+  add_animation_options(cmd, a->frame_every, a->fps, a->size, a->panel);
   bind(cmd, runner, a, check, run);
 }
 

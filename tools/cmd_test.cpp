@@ -31,9 +31,11 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::vector<std::string> genomes, mazes, maze_sets;
-  std::string pose, learn = "none", robot, config, training_maze, out, noise, noise_sweep;
+  std::string pose, learn = "none", robot, config, training_maze, out, noise, noise_sweep, size = "720x400";
   std::uint64_t seed = 1;
-  int start = -1, threads = 0, figures_max = 24;
+  int start = -1, threads = 0, figures_max = 24, frame_every = 1;
+  double fps = 10.0;
+  bool animate = false, panel = true;
   long long steps = 500;
   bool figures = false, quiet = false, ood = false;
 };
@@ -111,6 +113,8 @@ void check(const Args& a) {
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
   if (a.mazes.empty() && a.maze_sets.empty()) throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
+  if (a.animate && !a.figures) throw InputError("--animate goes with --figures (it animates the figured trials)");
+  if (a.animate) animation_options(a.size, a.frame_every, a.fps, a.panel);
   if (a.figures_max < 0 || a.figures_max > 100000)
     throw InputError(fmt::format("--figures-max {}: allowed 0..100000", a.figures_max));
   for (const auto& s : a.maze_sets) mazes::parse_set_spec(s, "--maze-set");
@@ -140,8 +144,14 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
     fo.title = fmt::format("{} in {} from start {}", g.file, mazes[t.maze].file, t.start);
     fo.caption = fmt::format("F1 {:.3f}  F2 {:.3f}  {} steps  end {}", t.episode.f1, t.episode.f2, t.episode.steps,
                              engine::to_string(t.episode.end));
-    const auto name = fmt::format("{:04}-{}-{}-{}.png", i, stem(g.file), stem(mazes[t.maze].file), t.start);
-    draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / name).string());
+    const auto name = fmt::format("{:04}-{}-{}-{}", i, stem(g.file), stem(mazes[t.maze].file), t.start);
+    draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / (name + ".png")).string());
+    if (a.animate) {
+      const render::AnimationSpec spec{t.episode, study::trial_environment(g.genome, options).robot, options.steps,
+                                       fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
+      draw_animation(mazes[t.maze].maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel),
+                     (fs::path(a.out) / "figures" / (name + ".gif")).string());
+    }
   }
   return true;
 }
@@ -437,6 +447,8 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "run config file: its robot and episode readings override the genomes' own environments");
   cmd->add_flag("--figures", a->figures, "draw path figures of the first trials under OUT/figures (see --figures-max)");
   cmd->add_option("--figures-max", a->figures_max, "most path figures --figures draws")->capture_default_str();
+  cmd->add_flag("--animate", a->animate, "with --figures: an animated GIF of each figured trial beside its PNG");
+  add_animation_options(cmd, a->frame_every, a->fps, a->size, a->panel);
   cmd->add_flag("--ood", a->ood,
                 "measure how far each trial's inputs lie from the genome's training inputs (ood_median, ood_p90, "
                 "qe_ratio columns; needs each genome's training maze)");
