@@ -139,5 +139,6 @@ void add_experiment_command(CLI::App& app, Runner& run);
 void add_test_command(CLI::App& app, Runner& run);
 void add_study_command(CLI::App& app, Runner& run);
 void add_compare_command(CLI::App& app, Runner& run);
+void add_view_command(CLI::App& app, Runner& run);
 
 }  // namespace evonav::tools

@@ -2,6 +2,7 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/analysis.hpp"
+#include "evolution/study/episode_views.hpp"
 #include "evolution/study/figure_plan.hpp"
 #include "evolution/study/report.hpp"
 #include "render/charts.hpp"
@@ -137,7 +138,11 @@ int run(const Args& a) {
   line.done();
   extras.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto report = (fs::path(a.out) / "report.md").string();
-  io::write_file_atomic(report, study::report_markdown(c, results, extras));
+  const auto md = study::report_markdown(c, results, extras);
+  io::write_file_atomic(report, md);
+  if (!a.quiet) line.show("[analysis] report.html");
+  study::write_report_html(a.out, md, "evonav experiment", study::experiment_viewer(c, a.out, results));
+  line.done();
   if (!a.quiet)
     std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
   return 0;

@@ -2,6 +2,7 @@
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/study/episode_views.hpp"
 #include "evolution/study/trials.hpp"
 #include "evolution/study/wire.hpp"
 #include "io/files.hpp"
@@ -410,6 +411,8 @@ int run(const Args& a) {
     const auto summary = (fs::path(a.out) / "summary.md").string();
     write_file_atomic(summary, io::read_text_file(summary) + "\n" + *md);
   }
+  study::write_report_html(a.out, io::read_text_file((fs::path(a.out) / "summary.md").string()), "evonav test",
+                           study::trial_viewer(genomes, mazes, options));
   fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;

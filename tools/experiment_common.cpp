@@ -55,18 +55,9 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
     each(i, r.path_figures.size());
     const auto& pf = r.path_figures[i];
     const auto g = evolution::load_genome((fs::path(out) / pf.genome_file).string());
-    const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
-    engine::EpisodeOptions o = c.run.episode_options();
-    o.record = true;
-    o.max_steps = pf.testing ? c.test_steps : c.run.episode.max_steps;
-    o.stop_on_touch = pf.testing;
-    const auto start = evolution::start_pose(maze, pf.start);
     render::PathSpec p;
     p.label = g.origin ? g.origin->run : g.kind;
-    // Training figures replay the scored episode; the test is the generalisation test's episode (A26).
-    p.episode = pf.testing ? evolution::test_genome(g, maze, start, o, c.run.maze, c.run.episode_options(), c.run.robot,
-                                                    c.test_learn)
-                           : evolution::run_genome(g, maze, c.run.robot, start, o, evolution::scored_after_learning(g));
+    p.episode = study::path_figure_episode(c, out, pf);
     p.colour = g.kind_ref().learns() && pf.testing ? render::PathColour::klass : render::PathColour::time;
     if (p.colour == render::PathColour::klass && p.episode.trajectory.back().controller_class < 0)
       p.colour = render::PathColour::time;
@@ -76,7 +67,7 @@ void draw_path_figures(const study::ExperimentConfig& c, const study::Experiment
     fo.caption = fmt::format("{} (start {}): F1 {:.3f}  F2 {:.3f}  {} steps  end {}", p.label, pf.start, p.episode.f1,
                              p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
     io::make_own_folder((fs::path(out) / "figures").string());
-    draw_paths(maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
+    draw_paths(pf.testing ? c.testing_maze : c.run.maze, {p}, fo, (fs::path(out) / "figures" / pf.file).string());
     figures.push_back({"figures/" + pf.file, pf.title + " - " + fo.caption, true});
   }
 }

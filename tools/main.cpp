@@ -37,6 +37,7 @@ void add_commands(CLI::App& app, evonav::tools::Runner& run) {
   add_test_command(app, run);
   add_study_command(app, run);
   add_compare_command(app, run);
+  add_view_command(app, run);
 }
 
 int run_command(int argc, char** argv) {

@@ -161,6 +161,26 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
   return candidates;
 }
 
+TrialOptions generalisation_options(const ExperimentConfig& c) {
+  TrialOptions options;
+  options.steps = c.test_steps;
+  options.learn = c.test_learn;
+  options.training_maze = c.run.maze;
+  return options;
+}
+
+engine::EpisodeResult path_figure_episode(const ExperimentConfig& c, const std::string& out, const PathFigure& pf) {
+  const auto g = load_genome((fs::path(out) / pf.genome_file).string());
+  const auto& maze = pf.testing ? c.testing_maze : c.run.maze;
+  engine::EpisodeOptions o = c.run.episode_options();
+  o.record = true;
+  o.max_steps = pf.testing ? c.test_steps : c.run.episode.max_steps;
+  o.stop_on_touch = pf.testing;
+  const auto start = start_pose(maze, pf.start);
+  return pf.testing ? test_genome(g, maze, start, o, c.run.maze, c.run.episode_options(), c.run.robot, c.test_learn)
+                    : run_genome(g, maze, c.run.robot, start, o, scored_after_learning(g));
+}
+
 std::vector<TestedController> generalisation_test(const ExperimentConfig& c, const std::string& out,
                                                   const std::vector<Candidate>& candidates,
                                                   std::vector<ReachRow>* maze_reach) {
@@ -170,11 +190,7 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
   for (const auto& cand : candidates) genomes.push_back({cand.genome_file, cand.genome});
   std::vector<TrialMaze> mazes{{c.testing_maze_file, c.testing_maze, {0}, std::nullopt}};
   for (std::size_t i = 0; i < c.suite.size(); ++i) mazes.push_back({c.suite_files[i], c.suite[i], {}, std::nullopt});
-  TrialOptions options;
-  options.steps = c.test_steps;
-  options.learn = c.test_learn;
-  options.training_maze = c.run.maze;
-  const auto trials = run_trials(genomes, mazes, options);
+  const auto trials = run_trials(genomes, mazes, generalisation_options(c));
   const auto rows = reach_summary(genomes, mazes, trials);
   write((fs::path(out) / "tables" / "suite.csv").string(), reach_csv(rows));
   if (maze_reach) *maze_reach = rows;

@@ -82,6 +82,12 @@ using AnalysisProgress = std::function<void(const std::string& step)>;
 std::map<evolution::Mode, CaseTable> analyse_table1(const ExperimentConfig& c, const std::string& out);
 // Combined fronts (moop) and the best of each soop run, saved under OUT/genomes: the controllers to test.
 std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::string& out);
+// The options of the experiment's generalisation test: SPEC 4's budget, learning as A26 says.
+TrialOptions generalisation_options(const ExperimentConfig& c);
+// The episode a path figure draws, with its trajectory: training figures replay the scored episode, testing ones
+// are the generalisation test's episode (A26).
+engine::EpisodeResult path_figure_episode(const ExperimentConfig& c, const std::string& out, const PathFigure& pf);
+
 // The generalisation test (SPEC 4, A26) of every candidate, with its clustering figures; writes the tables.
 // `maze_reach` (optional) receives the reach per case and maze.
 std::vector<TestedController> generalisation_test(const ExperimentConfig& c, const std::string& out,

@@ -3,6 +3,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/compare.hpp"
+#include "evolution/study/episode_views.hpp"
 #include "evolution/study/report.hpp"
 #include "evolution/study/statistics.hpp"
 #include "io/csv.hpp"
@@ -285,7 +286,9 @@ std::vector<VariantResult> analyse_study(const StudyPlan& p, const std::string& 
     ReportExtras extras;
     extras.command = fmt::format("evonav study (variant {})", v.label);
     if (on_variant) on_variant(v, vdir, res, extras);
-    io::write_file_atomic((fs::path(vdir) / "report.md").string(), report_markdown(v.config, res, extras));
+    const auto md = report_markdown(v.config, res, extras);
+    io::write_file_atomic((fs::path(vdir) / "report.md").string(), md);
+    write_report_html(vdir, md, "evonav study variant " + v.label, experiment_viewer(v.config, vdir, res));
     VariantResult r;
     r.label = v.label;
     if (res.table1.count(Mode::moop)) r.s = metric_row(res.table1.at(Mode::moop));
@@ -331,7 +334,9 @@ std::vector<VariantResult> analyse_study(const StudyPlan& p, const std::string& 
   }
   if (should_stop && should_stop()) throw Interrupted("study analysis");
   io::write_file_atomic((fs::path(dir) / "study.csv").string(), study_csv(rows));
-  io::write_file_atomic((fs::path(dir) / "study.md").string(), study_markdown(p, rows));
+  const auto md = study_markdown(p, rows);
+  io::write_file_atomic((fs::path(dir) / "study.md").string(), md);
+  write_report_html(dir, md, "evonav study", {});
   return rows;
 }
 
