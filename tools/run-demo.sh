@@ -6,4 +6,4 @@ cd "$(dirname "$0")/.."
 bash tools/setup.sh build evonav evonav_render  # the command line and its renderer: no tests, no benchmarks
 out=${EVONAV_DEMO_OUT:-demo/experiment}
 build/tools/evonav experiment --preset quick --out "$out"
-echo "demo: report in $out/report.md (figures in $out/figures/, tables in $out/tables/)"
+echo "demo: report in $out/report.md and $out/report.html (figures in $out/figures/, tables in $out/tables/)"

@@ -59,7 +59,7 @@ R"EVONAV(
   }
 
   const data = window.EVONAV_DATA;
-  if (!data || !data.episodes.length) { window.evonavReady = true; return; }
+  if (!data || !data.episodes.length) { window.evonavReadyAt = performance.now(); window.evonavReady = true; return; }
 
   function decode(e) {
     if (e.steps_view) return e.steps_view;
@@ -249,6 +249,7 @@ R"EVONAV(
     img.parentNode.appendChild(b);
   });
   choose(0);
+  window.evonavReadyAt = performance.now();  // ms since navigation began
   window.evonavReady = true;
 })();
 </script>
