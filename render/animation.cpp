@@ -178,18 +178,38 @@ void write_gif(const mazes::Maze& maze, const AnimationSpec& spec, const Animati
 
 void write_mp4(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o, const std::string& path) {
   if (!ffmpeg_available()) {
-    throw io::InputError(fmt::format(
-        "{}: an MP4 needs the ffmpeg program, which is not installed (Debian: apt-get install ffmpeg); "
-        "a .gif needs nothing more",
-        path));
+    throw io::InputError(
+        fmt::format("{}: an MP4 needs the ffmpeg program, which is not installed (Debian: apt-get install ffmpeg); "
+                    "a .gif needs nothing more",
+                    path));
   }
   namespace fs = std::filesystem;
   const fs::path target(path);
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + ".mp4";
-  io::ProgramInput ffmpeg({"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
-                           "-video_size", fmt::format("{}x{}", o.width, o.height), "-framerate", fmt::format("{}", o.fps),
-                           "-i", "pipe:0", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
-                           "yuv420p", "-movflags", "+faststart", tmp});
+  io::ProgramInput ffmpeg({"ffmpeg",
+                           "-hide_banner",
+                           "-loglevel",
+                           "error",
+                           "-y",
+                           "-f",
+                           "rawvideo",
+                           "-pix_fmt",
+                           "rgb24",
+                           "-video_size",
+                           fmt::format("{}x{}", o.width, o.height),
+                           "-framerate",
+                           fmt::format("{}", o.fps),
+                           "-i",
+                           "pipe:0",
+                           "-vf",
+                           "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                           "-c:v",
+                           "libx264",
+                           "-pix_fmt",
+                           "yuv420p",
+                           "-movflags",
+                           "+faststart",
+                           tmp});
   bool fed = true;
   for (int s : animation_steps(static_cast<int>(spec.episode.trajectory.size()) - 1, o.frame_every)) {
     const Image im = animation_frame(maze, spec, o, s);

@@ -3,8 +3,8 @@
 #include "io/json_fields.hpp"
 #include "render/painter.hpp"
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <gif_lib.h>
 #include <unistd.h>
 
@@ -122,8 +122,8 @@ GifWriter::~GifWriter() {
 void GifWriter::add(const Image& frame) {
   State& s = *s_;
   if (frame.width != s.width || frame.height != s.height) {
-    throw std::invalid_argument(fmt::format("GIF frame of {}x{} in an animation of {}x{}", frame.width, frame.height,
-                                            s.width, s.height));
+    throw std::invalid_argument(
+        fmt::format("GIF frame of {}x{} in an animation of {}x{}", frame.width, frame.height, s.width, s.height));
   }
   const auto& table = lookup();
   std::vector<std::uint8_t> index(static_cast<std::size_t>(s.width) * s.height);

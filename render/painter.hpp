@@ -16,7 +16,8 @@
 namespace evonav::render {
 
 inline constexpr double kPi = std::numbers::pi;
-inline const Rgb kInk{0.08f, 0.08f, 0.1f}, kGrid{0.9f, 0.9f, 0.9f}, kSolid{0.38f, 0.38f, 0.42f}, kMuted{0.45f, 0.45f, 0.45f};
+inline const Rgb kInk{0.08f, 0.08f, 0.1f}, kGrid{0.9f, 0.9f, 0.9f}, kSolid{0.38f, 0.38f, 0.42f},
+    kMuted{0.45f, 0.45f, 0.45f};
 inline const Rgb kTarget{0.85f, 0.33f, 0.1f}, kConsumed{0.62f, 0.62f, 0.62f}, kCollision{0.84f, 0.1f, 0.11f};
 inline const Rgb kReached{0.95f, 0.7f, 0.05f}, kRay{0.9f, 0.45f, 0.45f};
 

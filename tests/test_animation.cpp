@@ -175,8 +175,9 @@ TEST(Animation, OtherExtensionsAndUnwritablePathsLeaveNothing) {
   const auto maze = empty_arena();
   const auto spec = straight(3);
   const auto o = no_panel();
-  EXPECT_NE(evonav::testing::input_error([&] { render::write_animation(maze, spec, o, out("x.png")); })
-                .find("an animation is a .gif or a .mp4 file"),
+  EXPECT_NE(evonav::testing::input_error([&] {
+              render::write_animation(maze, spec, o, out("x.png"));
+            }).find("an animation is a .gif or a .mp4 file"),
             std::string::npos);
   const std::string missing = out("no-such-folder") + "/x.gif";
   EXPECT_NE(evonav::testing::input_error([&] { render::write_animation(maze, spec, o, missing); }).find(missing),

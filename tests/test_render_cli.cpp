@@ -116,9 +116,9 @@ TEST(RenderCli, BadAnimationOptionsExit2AndLeaveNothing) {
 TEST(RenderCli, TestAnimatesItsFiguredTrials) {
   const auto out = ::testing::TempDir() + "evonav_rcli_test_anim";
   fs::remove_all(out);
-  const auto r = run_evonav("test --genomes " + genome("ffnc") + " --maze " + source("mazes/testing.json") +
-                            " --steps 40 --figures --animate --frame-every 20 --no-panel --size 320x200 --quiet --out " +
-                            out);
+  const auto r =
+      run_evonav("test --genomes " + genome("ffnc") + " --maze " + source("mazes/testing.json") +
+                 " --steps 40 --figures --animate --frame-every 20 --no-panel --size 320x200 --quiet --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto gif = out + "/figures/0000-evonav_rcli_ffnc-testing-0.gif";
   ASSERT_TRUE(fs::exists(gif));

@@ -2,6 +2,7 @@
 // plan end to end, and a resumed study equal to an uninterrupted one.
 #include "evolution/run.hpp"
 #include "evolution/study/study.hpp"
+#include "evolution/study/viewer.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -152,6 +153,12 @@ TEST(Study, TinyPlanEndToEndAndAResumeGivesTheSameBytes) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(slurp(whole + "/study.md").find("| ring |"), std::string::npos);
   EXPECT_TRUE(fs::exists(whole + "/variants/ring/report.md"));
+  // The pages: the study's tables, and each variant's with its tested controllers to replay.
+  EXPECT_NE(slurp(whole + "/report.html").find("<td>ring</td>"), std::string::npos);
+  EXPECT_FALSE(fs::exists(whole + "/report-data.js"));
+  const auto counts = study::report_data_counts(whole + "/variants/ring");
+  ASSERT_TRUE(counts.has_value());
+  EXPECT_GE(counts->first, 2u);
 
   // Stopped after a few generations, then continued: the same files.
   int polls = 0;

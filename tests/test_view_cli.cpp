@@ -30,9 +30,8 @@ TEST(ViewCli, TestWritesAPageWithEveryTrialAndViewRewritesIt) {
   const auto genomes = fresh("genomes");
   fs::create_directories(genomes);
   for (const auto* kind : {"cpnc", "ffnc"}) {
-    ASSERT_EQ(run_evonav(fmt::format("genome random --kind {} --seed 5 --out {}/{}.json", kind, genomes, kind))
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        run_evonav(fmt::format("genome random --kind {} --seed 5 --out {}/{}.json", kind, genomes, kind)).exit_code, 0);
   }
   const auto r = run_evonav("test --genomes " + genomes + " --maze " + source("mazes/testing.json") + " --maze " +
                             source("mazes/training.json") + " --steps 60 --quiet --out " + out);
@@ -51,8 +50,8 @@ TEST(ViewCli, TestWritesAPageWithEveryTrialAndViewRewritesIt) {
 
 TEST(ViewCli, RunFolderGetsAPageOfItsFront) {
   const auto run = fresh("run");
-  ASSERT_EQ(run_evonav("evolve --controller ffnc --mode moop --seed 3 --generations 2+2 --quiet --out " + run).exit_code,
-            0);
+  ASSERT_EQ(
+      run_evonav("evolve --controller ffnc --mode moop --seed 3 --generations 2+2 --quiet --out " + run).exit_code, 0);
   const auto v = run_evonav("view " + run);
   ASSERT_EQ(v.exit_code, 0) << v.err;
   const auto front = evonav::io::read_json_file(run + "/front.json").at("individuals").size();

@@ -178,7 +178,8 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--title", a->title, "title line above the figure");
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: the robot each genome was evolved with");
   cmd->add_option("--out", a->out, "PNG file to write (optional with --animate)");
-  cmd->add_option("--animate", a->animate, "also write an animation of the episode: OUT.gif (giflib) or OUT.mp4 (ffmpeg)");
+  cmd->add_option("--animate", a->animate,
+                  "also write an animation of the episode: OUT.gif (giflib) or OUT.mp4 (ffmpeg)");
   add_animation_options(cmd, a->frame_every, a->fps, a->size, a->panel);
   bind(cmd, runner, a, check, run);
 }

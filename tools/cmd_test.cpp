@@ -45,8 +45,11 @@ double parse_number(const std::string& text, const std::string& what) { return p
 
 // The setting of noise channel `name` (ir, target, wheel, dropout), or nullptr for another name.
 double* noise_channel(engine::RobotNoise& n, const std::string& name) {
-  return name == "ir" ? &n.ir : name == "target" ? &n.target : name == "wheel" ? &n.wheel
-                                : name == "dropout" ? &n.dropout : nullptr;
+  return name == "ir"        ? &n.ir
+         : name == "target"  ? &n.target
+         : name == "wheel"   ? &n.wheel
+         : name == "dropout" ? &n.dropout
+                             : nullptr;
 }
 
 // --noise: "none", or channel=sigma pairs (ir, target, wheel, dropout) joined by commas; channels not named are 0.
@@ -61,9 +64,10 @@ engine::RobotNoise parse_noise(const std::string& text) {
     const auto name = item.substr(0, eq);
     double* slot = noise_channel(n, name);
     if (eq == std::string::npos || slot == nullptr) {
-      throw InputError(fmt::format("--noise {}: '{}' is not CHANNEL=SIGMA (channels: ir, target, wheel, dropout; or "
-                                   "'none')",
-                                   text, item));
+      throw InputError(
+          fmt::format("--noise {}: '{}' is not CHANNEL=SIGMA (channels: ir, target, wheel, dropout; or "
+                      "'none')",
+                      text, item));
     }
     *slot = parse_number(item.substr(eq + 1), fmt::format("--noise {}", name));
     if (!(*slot >= 0.0 && *slot <= 1.0)) {
@@ -113,7 +117,8 @@ void check(const Args& a) {
   if (!a.pose.empty()) parse_pose(a.pose, "--pose");
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
-  if (a.mazes.empty() && a.maze_sets.empty()) throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
+  if (a.mazes.empty() && a.maze_sets.empty())
+    throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
   if (a.animate && !a.figures) throw InputError("--animate goes with --figures (it animates the figured trials)");
   if (a.animate) animation_options(a.size, a.frame_every, a.fps, a.panel);
   if (a.figures_max < 0 || a.figures_max > 100000)
@@ -148,8 +153,9 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
     const auto name = fmt::format("{:04}-{}-{}-{}", i, stem(g.file), stem(mazes[t.maze].file), t.start);
     draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / (name + ".png")).string());
     if (a.animate) {
-      const render::AnimationSpec spec{t.episode, study::trial_environment(g.genome, options).robot, options.steps,
-                                       fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
+      const render::AnimationSpec spec{
+          t.episode, study::trial_environment(g.genome, options).robot, options.steps,
+          fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
       draw_animation(mazes[t.maze].maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel),
                      (fs::path(a.out) / "figures" / (name + ".gif")).string());
     }
@@ -261,9 +267,9 @@ void draw_bands(const Args& a, const std::string& name, const std::string& title
 }
 
 // Reach against a value of each trial per kind (8 bins of equal count).
-void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes, const std::vector<study::Trial>& trials,
-                   const std::vector<double>& values, const std::string& name, const std::string& column,
-                   const std::string& xlabel) {
+void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                   const std::vector<study::Trial>& trials, const std::vector<double>& values, const std::string& name,
+                   const std::string& column, const std::string& xlabel) {
   draw_bands(a, name, "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)",
              xlabel + ", median of each bin", study::reach_by_value(genomes, trials, values, column));
 }
@@ -278,7 +284,8 @@ void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes
       "# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, learning before the test: "
       "{}.{}\n\n",
       genomes.size(), mazes.size(), trials.size(), a.steps, a.learn,
-      a.figures ? fmt::format(" Path figures of the first {} trials in figures/.", std::min<std::size_t>(trials.size(), a.figures_max))
+      a.figures ? fmt::format(" Path figures of the first {} trials in figures/.",
+                              std::min<std::size_t>(trials.size(), a.figures_max))
                 : "");
   if (measured) {
     const auto groups = study::grouped_reach(genomes, mazes, trials);
@@ -312,9 +319,10 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
   const auto sweep = parse_sweep(a.noise_sweep);
   std::string csv = "channel,sigma,kind,trials,reached,share,wilson_low,wilson_high\n";
   std::map<std::string, std::string> by_kind;  // kind -> its series CSV
-  std::string md = fmt::format("## Reach against {} noise\n\n| sigma | kind | trials | reached | share [95% Wilson] |\n"
-                               "|---|---|---|---|---|\n",
-                               sweep.channel);
+  std::string md = fmt::format(
+      "## Reach against {} noise\n\n| sigma | kind | trials | reached | share [95% Wilson] |\n"
+      "|---|---|---|---|---|\n",
+      sweep.channel);
   for (std::size_t k = 0; k < sweep.levels.size(); ++k) {
     study::TrialOptions level = options;
     auto noise = options.noise.value_or(engine::RobotNoise{});
@@ -336,7 +344,8 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
       auto& series = by_kind[kind];
       if (series.empty()) series = "sigma,share,wilson_low,wilson_high\n";
       series += fmt::format("{},{},{},{}\n", io::number(sigma), io::number(share), io::number(lo), io::number(hi));
-      md += fmt::format("| {} | {} | {} | {} | {:.3f} [{:.3f}, {:.3f}] |\n", io::number(sigma), kind, n, r, share, lo, hi);
+      md += fmt::format("| {} | {} | {} | {} | {:.3f} [{:.3f}, {:.3f}] |\n", io::number(sigma), kind, n, r, share, lo,
+                        hi);
     }
   }
   write_file_atomic((fs::path(a.out) / "sweep.csv").string(), csv);

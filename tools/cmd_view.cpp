@@ -55,7 +55,8 @@ int run(const Args& a) {
       }
       std::sort(variants.begin(), variants.end());
       for (const auto& v : variants) {
-        pages.push_back(page_of_report(v.string(), "report.md", "evonav study variant " + v.filename().string(), a.quiet));
+        pages.push_back(
+            page_of_report(v.string(), "report.md", "evonav study variant " + v.filename().string(), a.quiet));
       }
     }
   } else if (fs::is_regular_file(dir / "report.md")) {

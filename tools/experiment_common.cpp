@@ -25,8 +25,8 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
   c.run.maze = mazes::load_maze(c.run.maze_file, c.run.robot.radius);
   if (preset == "generalise") {  // the bundled set's train split
     const nlohmann::json j = {{"training_mazes", default_maze("sets/generalisation") + ":train"}};
-    c.run.training_mazes = evolution::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes",
-                                                     c.run.robot.radius);
+    c.run.training_mazes =
+        evolution::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes", c.run.robot.radius);
     c.run.maze = c.run.training_mazes.mazes.front();
     c.run.maze_file = evolution::maze_ref(c.run.training_mazes, 0);
   }

@@ -1,7 +1,7 @@
 #include "tools/renderer.hpp"
 
-#include "render/plugin.hpp"
 #include "io/json_fields.hpp"
+#include "render/plugin.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>

@@ -100,10 +100,10 @@ RunView run_viewer(const std::string& run_dir) {
   const auto genomes = collect_trial_genomes(run_dir);
   RunView v;
   v.data.mazes.emplace(c.maze_file, c.maze);
-  v.markdown = fmt::format("# evonav run {}\n\n{} controllers, mode {}, seed {}, training maze `{}`. Each is replayed "
-                           "in the viewer from its own start, as it was scored.\n\n",
-                           fs::path(run_dir).filename().string(), c.controller, evolution::to_string(c.mode), c.seed,
-                           c.maze_file);
+  v.markdown = fmt::format(
+      "# evonav run {}\n\n{} controllers, mode {}, seed {}, training maze `{}`. Each is replayed "
+      "in the viewer from its own start, as it was scored.\n\n",
+      fs::path(run_dir).filename().string(), c.controller, evolution::to_string(c.mode), c.seed, c.maze_file);
   v.markdown += "| controller | F1 | F2 | start | episode F1 | episode F2 | end |\n|---|---|---|---|---|---|---|\n";
   for (const auto& g : genomes) {
     const int start = g.genome.origin && g.genome.origin->start >= 0 ? g.genome.origin->start : 0;

@@ -151,8 +151,8 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = (bytes[i] << 16) | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) |
-                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    const std::uint32_t n =
+        (bytes[i] << 16) | (i + 1 < bytes.size() ? bytes[i + 1] << 8 : 0) | (i + 2 < bytes.size() ? bytes[i + 2] : 0);
     out += k[(n >> 18) & 63];
     out += k[(n >> 12) & 63];
     out += i + 1 < bytes.size() ? k[(n >> 6) & 63] : '=';
@@ -211,8 +211,8 @@ json maze_json(const mazes::Maze& m) {
   for (const auto& b : m.boxes) boxes.push_back({b.lo.x, b.lo.y, b.hi.x, b.hi.y});
   for (const auto& c : m.circles) circles.push_back({c.centre.x, c.centre.y, c.radius});
   for (const auto& t : m.targets) targets.push_back({t.x, t.y});
-  return {{"width", m.width},   {"height", m.height},   {"segments", segments},
-          {"boxes", boxes},     {"circles", circles},   {"targets", targets}};
+  return {{"width", m.width}, {"height", m.height}, {"segments", segments},
+          {"boxes", boxes},   {"circles", circles}, {"targets", targets}};
 }
 
 std::size_t steps_in(const ViewerData& d) {
@@ -294,17 +294,19 @@ std::string report_html(const std::string& markdown, const std::string& title, s
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   page += "<title>" + escape(title) + "</title>\n" + kPageParts[0] + "</head>\n<body>\n<main>\n";
   if (episodes > 0) {
-    page += "<section id=\"viewer\">\n<div class=\"controls\"><label>episode <select id=\"viewer-episode\"></select>"
-            "</label>\n<button id=\"viewer-back\">&#9664; step</button><button id=\"viewer-play\">play</button>"
-            "<button id=\"viewer-pause\">pause</button><button id=\"viewer-step\">step &#9654;</button>\n"
-            "<label>speed <select id=\"viewer-speed\"><option>5</option><option selected>20</option>"
-            "<option>60</option></select> steps/s</label></div>\n"
-            "<div class=\"controls\"><input type=\"range\" id=\"viewer-scrub\" min=\"0\" max=\"0\" value=\"0\"></div>\n"
-            "<canvas id=\"viewer-canvas\" width=\"720\" height=\"400\"></canvas>\n"
-            "<div id=\"viewer-readout\" class=\"note\"></div>\n";
-    page += fmt::format("<p class=\"note\">{} episodes{}. Frame k shows the pose after step k with what the robot "
-                        "sensed there and did next.</p>\n</section>\n",
-                        episodes, left_out ? fmt::format("; {} more left out (the page's size limit)", left_out) : "");
+    page +=
+        "<section id=\"viewer\">\n<div class=\"controls\"><label>episode <select id=\"viewer-episode\"></select>"
+        "</label>\n<button id=\"viewer-back\">&#9664; step</button><button id=\"viewer-play\">play</button>"
+        "<button id=\"viewer-pause\">pause</button><button id=\"viewer-step\">step &#9654;</button>\n"
+        "<label>speed <select id=\"viewer-speed\"><option>5</option><option selected>20</option>"
+        "<option>60</option></select> steps/s</label></div>\n"
+        "<div class=\"controls\"><input type=\"range\" id=\"viewer-scrub\" min=\"0\" max=\"0\" value=\"0\"></div>\n"
+        "<canvas id=\"viewer-canvas\" width=\"720\" height=\"400\"></canvas>\n"
+        "<div id=\"viewer-readout\" class=\"note\"></div>\n";
+    page += fmt::format(
+        "<p class=\"note\">{} episodes{}. Frame k shows the pose after step k with what the robot "
+        "sensed there and did next.</p>\n</section>\n",
+        episodes, left_out ? fmt::format("; {} more left out (the page's size limit)", left_out) : "");
   }
   page += markdown_html(markdown);
   page += "</main>\n";
