@@ -168,15 +168,19 @@ bool ffmpeg_available() { return io::run_program({"ffmpeg", "-hide_banner", "-ve
 
 namespace {
 
-void write_gif(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o, const std::string& path) {
+bool stopped(const AnimationOptions& o) { return o.should_stop && o.should_stop(); }
+
+bool write_gif(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o, const std::string& path) {
   GifWriter gif(path, o.width, o.height, std::max(2, static_cast<int>(std::lround(100.0 / o.fps))));
   for (int s : animation_steps(static_cast<int>(spec.episode.trajectory.size()) - 1, o.frame_every)) {
+    if (stopped(o)) return false;  // the writer removes its temporary file
     gif.add(animation_frame(maze, spec, o, s));
   }
   gif.finish();
+  return true;
 }
 
-void write_mp4(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o, const std::string& path) {
+bool write_mp4(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o, const std::string& path) {
   if (!ffmpeg_available()) {
     throw io::InputError(
         fmt::format("{}: an MP4 needs the ffmpeg program, which is not installed (Debian: apt-get install ffmpeg); "
@@ -212,11 +216,16 @@ void write_mp4(const mazes::Maze& maze, const AnimationSpec& spec, const Animati
                            tmp});
   bool fed = true;
   for (int s : animation_steps(static_cast<int>(spec.episode.trajectory.size()) - 1, o.frame_every)) {
+    if (stopped(o)) break;
     const Image im = animation_frame(maze, spec, o, s);
     if (!(fed = ffmpeg.write(im.rgb.data(), im.rgb.size()))) break;
   }
   const int rc = ffmpeg.finish();
   std::error_code ec;
+  if (stopped(o)) {  // a signal to the process group also stops ffmpeg
+    fs::remove(tmp, ec);
+    return false;
+  }
   if (!fed || rc != 0) {
     fs::remove(tmp, ec);
     throw io::InputError(fmt::format("{}: ffmpeg failed (exit {}); no file written", path, rc));
@@ -226,11 +235,12 @@ void write_mp4(const mazes::Maze& maze, const AnimationSpec& spec, const Animati
     fs::remove(tmp, ec);
     throw io::InputError(fmt::format("{}: cannot write the file", path));
   }
+  return true;
 }
 
 }  // namespace
 
-void write_animation(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o,
+bool write_animation(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& o,
                      const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (spec.episode.trajectory.empty()) throw std::invalid_argument("animation: the episode has no trajectory");

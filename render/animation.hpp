@@ -16,6 +16,7 @@
 #include "render/png.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct AnimationOptions {
   double fps = 10.0;
   int width = 720, height = 400;
   bool panel = true;
+  std::function<bool()> should_stop;  // polled between frames (a signal): true abandons the file
 };
 
 // The steps that get a frame: 0, every, 2 every, ... and the last step. (Inline: the command line, which opens the
@@ -48,9 +50,10 @@ Frame animation_frame_geometry(const mazes::Maze& maze, const AnimationOptions& 
 // The frame at `step` (0 .. trajectory size - 1).
 Image animation_frame(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& options, int step);
 
-// Writes the animation to `path`: a .gif or a .mp4, by its extension. No file is left if anything fails. Throws
-// io::InputError for another extension, an unwritable path, or (MP4) when ffmpeg is missing or fails.
-void write_animation(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& options,
+// Writes the animation to `path`: a .gif or a .mp4, by its extension. No file is left if anything fails, or when
+// `should_stop` said so (then it returns false). Throws io::InputError for another extension, an unwritable path,
+// or (MP4) when ffmpeg is missing or fails.
+bool write_animation(const mazes::Maze& maze, const AnimationSpec& spec, const AnimationOptions& options,
                      const std::string& path);
 
 // Whether the ffmpeg program can be started.

@@ -15,7 +15,7 @@ void evonav_render_sheet(const std::vector<evonav::mazes::Maze>& mazes, const st
   evonav::render::render_sheet(mazes, labels, columns, cell_px, title, png_path);
 }
 
-void evonav_render_animation(const evonav::mazes::Maze& maze, const evonav::render::AnimationSpec& spec,
+bool evonav_render_animation(const evonav::mazes::Maze& maze, const evonav::render::AnimationSpec& spec,
                              const evonav::render::AnimationOptions& options, const std::string& path) {
-  evonav::render::write_animation(maze, spec, options, path);
+  return evonav::render::write_animation(maze, spec, options, path);
 }

@@ -14,6 +14,6 @@ void evonav_render_maze(const evonav::mazes::Maze& maze, const evonav::render::F
                         const std::string& png_path);
 void evonav_render_sheet(const std::vector<evonav::mazes::Maze>& mazes, const std::vector<std::string>& labels,
                          int columns, int cell_px, const std::string& title, const std::string& png_path);
-void evonav_render_animation(const evonav::mazes::Maze& maze, const evonav::render::AnimationSpec& spec,
+bool evonav_render_animation(const evonav::mazes::Maze& maze, const evonav::render::AnimationSpec& spec,
                              const evonav::render::AnimationOptions& options, const std::string& path);
 }

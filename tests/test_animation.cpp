@@ -217,3 +217,20 @@ TEST(Animation, Mp4ThroughFfmpeg) {
     EXPECT_EQ(e.path().string().find("straight.mp4.tmp"), std::string::npos) << e.path();
   }
 }
+
+TEST(Animation, AStopBetweenFramesLeavesNoFile) {
+  const auto maze = empty_arena();
+  const auto spec = straight(20);
+  for (const char* ext : {".gif", ".mp4"}) {
+    if (std::string(ext) == ".mp4" && !render::ffmpeg_available()) continue;
+    auto o = no_panel();
+    int polls = 0;
+    o.should_stop = [&] { return ++polls > 3; };
+    const auto dir = out(std::string("stopped") + (ext + 1));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    EXPECT_FALSE(render::write_animation(maze, spec, o, dir + "/a" + ext)) << ext;
+    EXPECT_GT(polls, 3);
+    EXPECT_TRUE(fs::is_empty(dir)) << ext << ": a stopped animation leaves nothing, no temporary file either";
+  }
+}

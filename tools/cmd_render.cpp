@@ -140,7 +140,11 @@ int run(const Args& a) {
     const auto& g = genomes.front();
     render::AnimationSpec spec{paths.front().episode, robot_of(g), static_cast<int>(a.steps),
                                fmt::format("{} - {} maze", paths.front().label, maze.name)};
-    draw_animation(maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel), a.animate);
+    install_stop_signals();
+    if (!draw_animation(maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel), a.animate)) {
+      std::cerr << fmt::format("evonav render: stopped by {}; {} not written\n", stop_signal_name(), a.animate);
+      return stop_exit_code();
+    }
     std::cerr << fmt::format("evonav render: {} written ({} frames)\n", a.animate,
                              render::animation_steps(paths.front().episode.steps, a.frame_every).size());
   }

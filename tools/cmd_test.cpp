@@ -156,8 +156,9 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
       const render::AnimationSpec spec{
           t.episode, study::trial_environment(g.genome, options).robot, options.steps,
           fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
-      draw_animation(mazes[t.maze].maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel),
-                     (fs::path(a.out) / "figures" / (name + ".gif")).string());
+      if (!draw_animation(mazes[t.maze].maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel),
+                          (fs::path(a.out) / "figures" / (name + ".gif")).string()))
+        return false;
     }
   }
   return true;

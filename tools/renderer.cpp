@@ -2,6 +2,7 @@
 
 #include "io/json_fields.hpp"
 #include "render/plugin.hpp"
+#include "tools/cli_common.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
@@ -95,12 +96,13 @@ render::AnimationOptions animation_options(const std::string& size, int frame_ev
   o.frame_every = frame_every;
   o.fps = fps;
   o.panel = panel;
+  o.should_stop = [] { return stop_signal() != 0; };  // the command's stop signals (install_stop_signals)
   return o;
 }
 
-void draw_animation(const mazes::Maze& maze, const render::AnimationSpec& spec, const render::AnimationOptions& options,
+bool draw_animation(const mazes::Maze& maze, const render::AnimationSpec& spec, const render::AnimationOptions& options,
                     const std::string& path) {
-  entry<decltype(evonav_render_animation)>("evonav_render_animation")(maze, spec, options, path);
+  return entry<decltype(evonav_render_animation)>("evonav_render_animation")(maze, spec, options, path);
 }
 
 }  // namespace evonav::tools

@@ -22,7 +22,8 @@ void add_animation_options(CLI::App* cmd, int& frame_every, double& fps, std::st
 // Checks them (io::InputError naming the option and the allowed range) and returns them.
 render::AnimationOptions animation_options(const std::string& size, int frame_every, double fps, bool panel);
 
-void draw_animation(const mazes::Maze& maze, const render::AnimationSpec& spec, const render::AnimationOptions& options,
+// False when a stop signal abandoned it (no file is left).
+bool draw_animation(const mazes::Maze& maze, const render::AnimationSpec& spec, const render::AnimationOptions& options,
                     const std::string& path);
 
 }  // namespace evonav::tools
