@@ -82,9 +82,10 @@ std::map<std::string, std::string> tree(const std::string& dir) {
     if (!e.is_regular_file()) continue;
     const auto rel = fs::relative(e.path(), dir).string();
     std::string text = slurp(e.path().string());
-    if (rel == "report.md") {
+    if (rel == "report.md" || rel == "report.html") {
       text = std::regex_replace(text, std::regex("wall time [0-9.]+ s"), "wall time");
       text = std::regex_replace(text, std::regex("Command: `[^`]*`"), "Command");
+      text = std::regex_replace(text, std::regex("Command: <code>[^<]*</code>"), "Command");
     }
     files[rel] = text;
   }
@@ -344,7 +345,11 @@ TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ::kill(job, SIGTERM);
+  // SIGTERM to every rank, as a cluster's scheduler stops a job (scancel signals all its tasks): whether mpirun
+  // forwards a signal it receives to the ranks differs between installations.
+  for (int rank = 0; rank < 3; ++rank) {
+    if (const pid_t pid = rank_pid(d, rank)) ::kill(pid, SIGTERM);
+  }
   const int code = wait_exit(job);
   if (code == 0) GTEST_SKIP() << "the job finished before the signal";
   // The signal lands during the runs, or on a fast machine after them, in the analysis: either stage stops the job

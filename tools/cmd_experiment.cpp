@@ -113,6 +113,7 @@ int run(const Args& a) {
   };
   study::ExperimentResults results;
   study::ReportExtras extras;
+  study::ViewerData viewer;
   try {
     results = study::analyse_experiment(c, a.out, step, should_stop);
     extras.threads = a.threads == 0 ? static_cast<int>(std::thread::hardware_concurrency()) : a.threads;
@@ -131,6 +132,9 @@ int run(const Args& a) {
       // A Ctrl-C to the process group also kills a gnuplot in flight: that chart failed, and the command stops.
       if (should_stop()) throw study::Interrupted("figures");
     }
+    step("episodes of report.html");
+    viewer = study::experiment_viewer(c, a.out, results);
+    if (should_stop()) throw study::Interrupted("report.html");
   } catch (const study::Interrupted&) {
     line.done();
     return interrupted("analysis");
@@ -140,9 +144,7 @@ int run(const Args& a) {
   const auto report = (fs::path(a.out) / "report.md").string();
   const auto md = study::report_markdown(c, results, extras);
   io::write_file_atomic(report, md);
-  if (!a.quiet) line.show("[analysis] report.html");
-  study::write_report_html(a.out, md, "evonav experiment", study::experiment_viewer(c, a.out, results));
-  line.done();
+  study::write_report_html(a.out, md, "evonav experiment", viewer);
   if (!a.quiet)
     std::cerr << fmt::format("evonav experiment: done in {:.1f} s; report: {}\n", extras.wall_seconds, report);
   return 0;

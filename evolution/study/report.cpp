@@ -161,7 +161,7 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
   if (r.maze_reach.size() > r.reached.size()) {
     md +=
         "\n### The generalisation suite\n\nThe same controllers, frozen in the same way, from every start of each maze "
-        "of the suite (mazes/suite, issue 16), beside the testing maze; 95% Wilson intervals.\n\n";
+        "of the suite (mazes/suite), beside the testing maze; 95% Wilson intervals.\n\n";
     md += reach_markdown(r.maze_reach);
     md += "\nAs a table: `tables/suite.csv`.\n";
   }
