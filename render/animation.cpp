@@ -159,7 +159,11 @@ Image animation_frame(const mazes::Maze& maze, const AnimationSpec& spec, const 
   c.ring(centre, r, 1.6, kInk);
   c.line(centre, centre + r * Vec2{std::cos(pose.heading), std::sin(pose.heading)}, 2.0, kInk);
   if (!sensed && spec.episode.end == engine::EndReason::collision) c.cross(centre, 7, 3, kCollision);
-  if (!spec.title.empty()) c.text({kMargin, f.height - 18.0}, spec.title, 12, kInk);
+  if (!spec.title.empty()) {  // stops at the panel
+    c.clip({0, f.height - kTitle}, {f.width - (o.panel ? kPanel : 0.0) - 4, static_cast<double>(f.height)});
+    c.text({kMargin, f.height - 18.0}, spec.title, 12, kInk);
+    c.unclip();
+  }
   if (o.panel) side_panel(c, spec, step, f.height);
   return {f.width, f.height, c.pixels()};
 }

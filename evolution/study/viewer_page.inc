@@ -29,6 +29,14 @@ R"EVONAV(
   const kW = 720, kH = 400, kPanel = 210, kTitle = 24, kMargin = 12, kRecord = 46;
   const kCategorical = ["#1f78b5", "#d62728", "#2ca12c", "#9467bd", "#ff7f0d", "#8c564a", "#e377c2", "#7f7f7f",
                         "#bdbd21", "#17bfcf", "#000080", "#800000"];
+  // The figures' time palette (viridis, stopping at light green), as render/figure.cpp samples it.
+  const kViridis = [[68, 1, 84], [72, 36, 117], [65, 68, 135], [53, 95, 141], [42, 120, 142], [33, 145, 140],
+                    [34, 168, 132], [68, 191, 112], [122, 209, 81]];
+  function viridis(t) {
+    const x = Math.min(1, Math.max(0, t)) * 8, i = Math.min(7, Math.floor(x)), f = x - i;
+    const c = kViridis[i].map((v, k) => Math.round(v + (kViridis[i + 1][k] - v) * f));
+    return `rgb(${c[0]},${c[1]},${c[2]})`;
+  }
   const $ = (id) => document.getElementById(id);
 
   // Sortable tables: a click on a header sorts by that column (numbers as numbers), again for the other way.
@@ -198,7 +206,7 @@ R"EVONAV(
     ctx.lineWidth = Math.max(2, 0.3 * g.s); ctx.lineCap = "round";
     for (let i = 0; i < step; ++i) {
       const c = steps[i + 1].cls;
-      ctx.strokeStyle = c >= 0 ? kCategorical[c % 12] : `hsl(${260 - 170 * (i + 1) / Math.max(1, steps.length - 1)},60%,42%)`;
+      ctx.strokeStyle = c >= 0 ? kCategorical[c % 12] : viridis((i + 1) / Math.max(1, steps.length - 1));
       ctx.beginPath(); ctx.moveTo(g.px(steps[i].x), g.py(steps[i].y)); ctx.lineTo(g.px(steps[i + 1].x), g.py(steps[i + 1].y)); ctx.stroke();
     }
     if (next) drawSenses(e, g, p, next.inputs, true);
@@ -206,7 +214,9 @@ R"EVONAV(
     ctx.beginPath(); ctx.arc(cx, cy, r, 0, 2 * Math.PI); ctx.fillStyle = "rgb(180,205,245)"; ctx.fill();
     ctx.lineWidth = 1.5; ctx.strokeStyle = "#141419"; ctx.stroke();
     ctx.beginPath(); ctx.moveTo(cx, cy); ctx.lineTo(cx + r * Math.cos(p.h), cy - r * Math.sin(p.h)); ctx.lineWidth = 2; ctx.stroke();
+    ctx.save(); ctx.beginPath(); ctx.rect(0, 0, kW - kPanel - 4, kTitle); ctx.clip();  // the title stops at the panel
     ctx.fillStyle = "#141419"; ctx.font = "13px sans-serif"; ctx.fillText(e.label, kMargin, 17);
+    ctx.restore();
     const now = drawPanel(e, steps, step);
     scrub.max = String(steps.length - 1); scrub.value = String(step);
     $("viewer-readout").textContent = `${e.group} | ${e.label} | step ${step} of ${steps.length - 1} | ` +
