@@ -7,10 +7,11 @@
 #include "mazes/cspace.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -47,6 +48,20 @@ SetMazes load_set_split(const std::string& spec, double radius, const std::strin
   }
   for (const auto& e : entries) out.labels.push_back(e.label());
   return out;
+}
+
+std::string resolve_maze_ref(const std::string& ref, const std::string& near_file) {
+  namespace fs = std::filesystem;
+  const bool set_ref = ref.rfind('#') != std::string::npos && ref.find(':') != std::string::npos;
+  const std::string file = set_ref ? ref.substr(0, ref.find(':')) : ref;
+  const std::string rest = set_ref ? ref.substr(ref.find(':')) : "";
+  std::error_code ec;
+  if (file.empty() || fs::path(file).is_absolute() || fs::exists(file, ec)) return ref;
+  for (auto dir = fs::absolute(near_file, ec).parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / file, ec)) return (dir / file).lexically_normal().string() + rest;
+    if (dir == dir.root_path()) break;
+  }
+  return ref;
 }
 
 mazes::Maze load_maze_ref(const std::string& ref, double radius) {
@@ -96,7 +111,8 @@ MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double 
     const io::JsonFields o = f.object(key);
     o.only({"set", "mazes"});
     const auto& items = o.require("mazes");
-    if (!items.is_array() || items.empty()) o.fail("mazes", "expected a non-empty array of {\"path\"|\"label\", \"sha256\"}");
+    if (!items.is_array() || items.empty())
+      o.fail("mazes", "expected a non-empty array of {\"path\"|\"label\", \"sha256\"}");
     std::map<std::string, std::size_t> by_label;
     SetMazes split;
     if (o.has("set")) {
@@ -184,7 +200,7 @@ std::vector<int> maze_sample(MazeSchedule schedule, int n, int k, std::uint64_t 
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr int kBatch = 16;      // candidate poses per reachability check
+constexpr int kBatch = 16;       // candidate poses per reachability check
 constexpr int kMaxDraws = 4096;  // per maze and epoch
 // Candidates stand this far beyond the radius from every wall, so that Box2D's contact skin never sees a touch.
 constexpr double kStartMargin = 0.1;
@@ -234,8 +250,8 @@ std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, 
   const double lo_y = how.radius, hi_y = maze.height - how.radius;
   for (int drawn = 0; static_cast<int>(out.size()) < slots; drawn += kBatch) {
     if (drawn >= kMaxDraws) {
-      throw std::runtime_error(fmt::format("maze '{}': no free start that reaches every target in {} random draws",
-                                           maze.name, kMaxDraws));
+      throw std::runtime_error(
+          fmt::format("maze '{}': no free start that reaches every target in {} random draws", maze.name, kMaxDraws));
     }
     std::vector<mazes::Vec2> points;
     std::vector<double> headings;

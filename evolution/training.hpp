@@ -74,6 +74,10 @@ struct SetMazes {
 SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
 // The maze a genome's environment names: a file, or "SETFILE:SPLIT#LABEL" for a maze of a set split (what a run on a
 // set's mazes records as its first training maze). Throws io::InputError naming the reference.
+// `ref` (a maze file or SETFILE:SPLIT#LABEL) as found from here: as written when that exists (or is absolute), else
+// beside `near_file` or in the nearest folder above it that holds it (a genome file's recorded training maze is
+// relative to where its run was started). Unchanged when found nowhere, so that the reader's error names it.
+std::string resolve_maze_ref(const std::string& ref, const std::string& near_file);
 mazes::Maze load_maze_ref(const std::string& ref, double radius);
 // The reference of maze i of a list: its file, or "SETFILE:SPLIT#LABEL".
 std::string maze_ref(const MazeList& list, std::size_t i);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace evonav::io {
@@ -121,8 +122,36 @@ void JsonFields::only(std::initializer_list<const char*> known) const {
       ok = ok || key == k;
       allowed += allowed.empty() ? k : std::string(", ") + k;
     }
-    if (!ok) fail(key, fmt::format("unknown field (allowed: {})", allowed));
+    if (!ok) {
+      fail(key, fmt::format("unknown field{} (allowed: {})", did_you_mean(key, {known.begin(), known.end()}), allowed));
+    }
   }
+}
+
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& allowed) {
+  // Optimal string alignment distance, row by row.
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+    return d[a.size()][b.size()];
+  };
+  std::string best;
+  std::size_t best_d = static_cast<std::size_t>(-1);
+  for (const auto& k : allowed) {
+    const auto dk = distance(name, k);
+    if (dk < best_d) best_d = dk, best = k;
+  }
+  const std::size_t limit = std::max<std::size_t>(1, name.size() / 3);
+  return !best.empty() && best_d <= limit && best_d < name.size() ? fmt::format(" (did you mean '{}'?)", best) : "";
 }
 
 }  // namespace evonav::io

@@ -10,8 +10,14 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace evonav::io {
+
+// " (did you mean 'X'?)" for the allowed name nearest to `name` in edits (insertions, deletions, substitutions and
+// swaps of neighbours), when it is near enough to be a typo of it (at most a third of its letters, at least one);
+// else "".
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& allowed);
 
 // Bad user input (file, field or value). The CLI reports what() and exits with code 2.
 class InputError : public std::runtime_error {

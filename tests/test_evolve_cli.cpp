@@ -206,7 +206,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x",
                   "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2)"},
         BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
-        BadEvolve{"bad_generations", "evolve --generations 300 --out /tmp/evonav_x", "expected P1+P2"},
+        BadEvolve{"bad_generations", "evolve --generations 30x --out /tmp/evonav_x",
+                  "'30x' is not a non-negative integer"},
+        BadEvolve{"bad_set", "evolve --set population --out /tmp/evonav_x", "--set 'population': expected KEY=VALUE"},
+        BadEvolve{"set_typo", "evolve --set populaton=4 --out /tmp/evonav_x",
+                  "populaton: unknown field (did you mean 'population'?)"},
+        BadEvolve{"set_nested_typo", "evolve --set params.neuron=4 --out /tmp/evonav_x",
+                  "params.neuron: unknown field (did you mean 'neurons'?)"},
+        BadEvolve{"set_range", "evolve --population 1 --out /tmp/evonav_x", "population: 1 is out of range"},
+        BadEvolve{"resume_and_set", "evolve --resume /tmp/evonav_x --set seed=3", "--resume takes"},
         BadEvolve{"zero_generations", "evolve --generations 0+0 --out /tmp/evonav_x", "at least one"},
         BadEvolve{"threads", "evolve --threads -1 --out /tmp/evonav_x", "--threads -1"},
         BadEvolve{"resume_and_seed", "evolve --resume /tmp/evonav_x --seed 3", "--resume takes"},
@@ -214,6 +222,33 @@ INSTANTIATE_TEST_SUITE_P(
         BadEvolve{"missing_config", "evolve --config /nonexistent.json --out /tmp/evonav_x", "cannot open"},
         BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(EvolveCli, SettingsFromFlagsAndSetByDottedPath) {
+  const auto d = fresh("set");
+  const auto r = run_evonav(
+      "evolve --controller ffnc --generations 3 --population 16 --neurons 5 --set "
+      "robot.ir_range=4 --set mode=soop-f1 --set params.alpha0=0.25 --quiet --out " +
+      d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto c = evonav::io::read_json_file(d + "/config.json");
+  EXPECT_EQ(c["generations_phase1"], 50);  // a single number: phase 2 only, phase 1 as configured
+  EXPECT_EQ(c["generations_phase2"], 3);
+  EXPECT_EQ(c["population"], 16);
+  EXPECT_EQ(c["params"]["neurons"], 5);
+  EXPECT_EQ(c["params"]["alpha0"], 0.25);
+  EXPECT_EQ(c["robot"]["ir_range"], 4.0);
+  EXPECT_EQ(c["mode"], "soop-f1");  // a value that is not JSON is a string
+  // --set comes after --config: it wins over the file.
+  const std::string cfg = ::testing::TempDir() + "evolve_set_cfg.json";
+  std::ofstream(cfg) << R"({"population": 10, "groups": 2, "generations_phase1": 1, "generations_phase2": 1})";
+  const auto e = fresh("set-cfg");
+  ASSERT_EQ(run_evonav("evolve --config " + cfg + " --set population=12 --quiet --out " + e).exit_code, 0);
+  EXPECT_EQ(evonav::io::read_json_file(e + "/config.json")["population"], 12);
+  // A refused --set leaves no run folder.
+  const auto bad = fresh("set-bad");
+  EXPECT_EQ(run_evonav("evolve --set robot.ir_rangee=4 --out " + bad).exit_code, 2);
+  EXPECT_FALSE(fs::exists(bad));
+}
 
 TEST(EvolveCli, BadConfigFieldsAreNamed) {
   const std::string cfg = ::testing::TempDir() + "evolve_bad_cfg.json";
@@ -258,9 +293,8 @@ TEST(EvolveCli, SeveralMazesFillTrainingMazesAndValidationDrawsTheGap) {
   const auto cfg_dir = fresh("validated_config");
   fs::create_directories(cfg_dir);
   const auto cfg = cfg_dir + "/c.json";
-  evonav::io::write_file_atomic(cfg, nlohmann::json{{"maze_file", training},
-                                            {"validation_mazes", {cross}},
-                                            {"validation_every", 1}}.dump());
+  evonav::io::write_file_atomic(
+      cfg, nlohmann::json{{"maze_file", training}, {"validation_mazes", {cross}}, {"validation_every", 1}}.dump());
   ASSERT_EQ(run_evonav(base + " --config " + cfg + " --out " + validated).exit_code, 0);
   EXPECT_TRUE(fs::exists(validated + "/validation.csv"));
   const auto gap = slurp(validated + "/figures/gap.csv");

@@ -133,3 +133,14 @@ TEST(Io, WritesNeverFollowALinkEvonavDidNotMake) {
   EXPECT_EQ(io::first_link_below((dir / "out").string(), (dir / "out" / "none" / "x").string()), "");
   fs::remove_all(dir);
 }
+
+TEST(Io, DidYouMeanSuggestsTheNearestNameOfATypo) {
+  const std::vector<std::string> names = {"population", "groups", "neurons", "eta_c", "eta_m", "seed"};
+  EXPECT_EQ(io::did_you_mean("populaton", names), " (did you mean 'population'?)");   // a deletion
+  EXPECT_EQ(io::did_you_mean("poplutaion", names), " (did you mean 'population'?)");  // two swaps
+  EXPECT_EQ(io::did_you_mean("neuron", names), " (did you mean 'neurons'?)");
+  EXPECT_EQ(io::did_you_mean("sede", names), " (did you mean 'seed'?)");  // a swap of neighbours
+  EXPECT_EQ(io::did_you_mean("colour", names), "");                       // nothing near
+  EXPECT_EQ(io::did_you_mean("x", {"y"}), "");  // a one-letter name is never a typo of another one-letter name
+  EXPECT_EQ(io::did_you_mean("eta_x", names), " (did you mean 'eta_c'?)");  // a tie: the first
+}

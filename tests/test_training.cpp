@@ -80,9 +80,9 @@ EvolutionConfig several(const std::string& controller = "ffnc") {
   return c;
 }
 
-const std::vector<std::string> kRunFiles = {"config.json",  "generations.csv", "summary.csv",     "population.json",
-                                            "front.json",   "best_f1.json",    "best_f2.json",    "checkpoint.json",
-                                            "manifest.json"};
+const std::vector<std::string> kRunFiles = {"config.json",     "generations.csv", "summary.csv",
+                                            "population.json", "front.json",      "best_f1.json",
+                                            "best_f2.json",    "checkpoint.json", "manifest.json"};
 
 void expect_same_files(const std::string& a, const std::string& b, std::vector<std::string> files = kRunFiles) {
   for (const auto& f : files) {
@@ -144,7 +144,8 @@ TEST(Training, RandomStartsAreFreeReachingAndDrawnInStreamOrder) {
   std::vector<mazes::Vec2> points;
   std::vector<double> headings;
   for (int d = 0; d < 16; ++d) {
-    points.push_back({rng.uniform(how.radius, maze.width - how.radius), rng.uniform(how.radius, maze.height - how.radius)});
+    points.push_back(
+        {rng.uniform(how.radius, maze.width - how.radius), rng.uniform(how.radius, maze.height - how.radius)});
     headings.push_back(rng.uniform(-90, 90) * std::numbers::pi / 180);
   }
   const auto ok = mazes::reachable_points(maze, points, {how.radius + 0.1, how.touch_radius});
@@ -301,7 +302,7 @@ TEST(Training, ValidationCsvAndTheValidationChampion) {
         best_member = csv.cell(i, 1);
       }
     }
-    EXPECT_EQ(generations, (std::set<int>{2, 4, 6}));  // every 2 generations, and the last
+    EXPECT_EQ(generations, (std::set<int>{2, 4, 6}));      // every 2 generations, and the last
     if (mode == Mode::soop_f2) EXPECT_EQ(csv.rows(), 3u);  // the best member at each
     // best_f2.json is the member with the best validation F2; its validation F2 replays from the genome.
     const auto g = load_genome((fs::path(d) / "best_f2.json").string());
@@ -348,8 +349,8 @@ TEST(Training, EarlyStopEndsTheRunAfterPatienceValidationsWithoutABetterChampion
 
 TEST(Training, ConfigRecordsEveryMazeWithItsHashAndOneMazeKeepsItsBytes) {
   const auto files = grid_files(maze_dir(), 0, 3);
-  const json j = {{"training_mazes", files}, {"mazes_per_evaluation", 2}, {"maze_schedule", "rotate"},
-                  {"start_poses", "random"}};
+  const json j = {
+      {"training_mazes", files}, {"mazes_per_evaluation", 2}, {"maze_schedule", "rotate"}, {"start_poses", "random"}};
   const auto c = config_from_json(j, "c.json");
   ASSERT_EQ(c.training_mazes.size(), 3u);
   EXPECT_EQ(c.maze_file, files[0]);
@@ -379,15 +380,32 @@ TEST(Training, BadTrainingInputIsNamed) {
   EXPECT_NE(message({{"training_mazes", files}, {"mazes_per_evaluation", 4}})
                 .find("mazes_per_evaluation: 4 is out of range (allowed: 0 for all, or 1 to the 3 training mazes)"),
             std::string::npos);
-  EXPECT_NE(message({{"training_mazes", files}, {"maze_schedule", "weekly"}}).find("maze_schedule: 'weekly' is unknown"),
-            std::string::npos);
+  EXPECT_NE(
+      message({{"training_mazes", files}, {"maze_schedule", "weekly"}}).find("maze_schedule: 'weekly' is unknown"),
+      std::string::npos);
   EXPECT_NE(message({{"training_mazes", {"no/such.json"}}}).find("no/such.json"), std::string::npos);
-  EXPECT_NE(message({{"robot", {{"ir_noise_sd", -0.1}}}}).find("ir_noise_sd: -0.1 is out of range"),
-            std::string::npos);
+  EXPECT_NE(message({{"robot", {{"ir_noise_sd", -0.1}}}}).find("ir_noise_sd: -0.1 is out of range"), std::string::npos);
   // A validation maze with the layout of a training maze is refused, naming both.
   const auto overlap = message({{"training_mazes", files}, {"validation_mazes", {files[2]}}});
   EXPECT_NE(overlap.find("validation maze " + files[2] + " has the layout of training maze 2"), std::string::npos)
       << overlap;
   const auto champion = message({{"training_mazes", files}, {"champion", "validation"}});
   EXPECT_NE(champion.find("champion: 'validation' needs validation_mazes"), std::string::npos) << champion;
+}
+
+TEST(Training, ARecordedMazePathResolvesNearTheGenomeFile) {
+  const auto root = fs::path(::testing::TempDir()) / "evonav_resolve";
+  fs::remove_all(root);
+  fs::create_directories(root / "mazes");
+  fs::create_directories(root / "runs" / "r1");
+  std::ofstream(root / "mazes" / "m.json") << "{}";
+  const std::string genome = (root / "runs" / "r1" / "best_f1.json").string();
+  // Relative to where the run started (an ancestor of the genome file), not to here.
+  EXPECT_EQ(evolution::resolve_maze_ref("mazes/m.json", genome), (root / "mazes" / "m.json").string());
+  EXPECT_EQ(evolution::resolve_maze_ref("mazes/m.json:test#maze-0003", genome),
+            (root / "mazes" / "m.json").string() + ":test#maze-0003");
+  EXPECT_EQ(evolution::resolve_maze_ref("/abs/none.json", genome), "/abs/none.json");    // absolute: as is
+  EXPECT_EQ(evolution::resolve_maze_ref("mazes/none.json", genome), "mazes/none.json");  // nowhere: as is
+  std::ofstream(root / "runs" / "r1" / "near.json") << "{}";
+  EXPECT_EQ(evolution::resolve_maze_ref("near.json", genome), (root / "runs" / "r1" / "near.json").string());
 }

@@ -223,8 +223,9 @@ TEST(Trials, NoiseIsTheSameAtOneAndTwoThreadsAndNoneIsTheNoiselessTest) {
   ASSERT_EQ(run_evonav(cmd + noise + " --threads 1 --out " + d + "/one").exit_code, 0);
   ASSERT_EQ(run_evonav(cmd + noise + " --threads 2 --out " + d + "/two").exit_code, 0);
   EXPECT_EQ(slurp(d + "/one/trials.csv"), slurp(d + "/two/trials.csv"));
-  ASSERT_EQ(run_evonav(cmd + " --noise ir=0.05,target=0.05,wheel=0.1,dropout=0.05 --seed 6 --out " + d + "/six").exit_code,
-            0);
+  ASSERT_EQ(
+      run_evonav(cmd + " --noise ir=0.05,target=0.05,wheel=0.1,dropout=0.05 --seed 6 --out " + d + "/six").exit_code,
+      0);
   EXPECT_NE(slurp(d + "/one/trials.csv"), slurp(d + "/six/trials.csv"));  // another seed, other noise
   ASSERT_EQ(run_evonav(cmd + " --out " + d + "/quiet").exit_code, 0);
   ASSERT_EQ(run_evonav(cmd + " --noise none --seed 9 --out " + d + "/none").exit_code, 0);
@@ -306,4 +307,60 @@ TEST(Trials, RunFoldersAndPopulationFilesAreGenomes) {
                             " --quiet --out " + d + "/t");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(io::read_csv(d + "/t/trials.csv").rows(), members + 2);
+}
+
+TEST(Trials, ReachByRunKeepsTwoSeedsOfACaseApart) {
+  const auto genome = [](const std::string& run, std::uint64_t seed) {
+    evolution::Genome g;
+    g.kind = "ffnc";
+    g.origin = evolution::Origin{run, "ffnc-moop", 10, seed, 0};
+    return g;
+  };
+  const std::vector<study::TrialGenome> genomes = {
+      {"a.json", genome("run", 3)}, {"b.json", genome("run", 4)}, {"c.json", genome("run", 4)}};
+  std::vector<study::Trial> trials(6);
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    trials[i].genome = i / 2;
+    trials[i].episode.end = i == 3 || i == 4 ? engine::EndReason::reached : engine::EndReason::budget;
+  }
+  const auto rows = study::reach_by_run(genomes, trials);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].run, "run (seed 3)");
+  EXPECT_EQ(rows[0].trials, 2);
+  EXPECT_EQ(rows[0].reached, 0);
+  EXPECT_EQ(rows[1].run, "run (seed 4)");
+  EXPECT_EQ(rows[1].trials, 4);
+  EXPECT_EQ(rows[1].reached, 2);
+  const auto [lo, hi] = study::wilson_interval(2, 4);
+  EXPECT_DOUBLE_EQ(rows[1].low, lo);
+  EXPECT_DOUBLE_EQ(rows[1].high, hi);
+  EXPECT_TRUE(study::cases_span_runs(rows));
+  EXPECT_FALSE(study::cases_span_runs({rows[0]}));
+  EXPECT_NE(study::run_reach_markdown(rows).find("| ffnc-moop | run (seed 4) | 4 | 2 | 50.0% |"), std::string::npos);
+}
+
+TEST(Trials, TestTablesRunsApartAndFindsTheTrainingMazeFromAnyFolder) {
+  const auto d = dir("by-run");
+  fs::create_directories(d + "/work/mazes");
+  fs::copy_file(evonav::testing::source("mazes/training.json"), d + "/work/mazes/training.json");
+  // Two runs of one case, started in d/work with a relative maze path.
+  for (int seed : {3, 4}) {
+    const auto r = run_evonav(fmt::format("evolve --controller cpnc --mode soop-f1 --generations 1+1 --seed {} --maze "
+                                          "mazes/training.json --quiet --out runs/s{}",
+                                          seed, seed),
+                              "cd " + d + "/work &&");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  // Tested from another folder, learning first in each genome's own training maze: found beside the runs.
+  const auto out = d + "/test";
+  const auto t =
+      run_evonav("test --genomes " + d + "/work/runs/s3 --genomes " + d + "/work/runs/s4 --maze " +
+                     evonav::testing::source("mazes/testing.json") + " --learn training --quiet --out " + out,
+                 "cd / &&");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto md = slurp(out + "/summary.md");
+  EXPECT_NE(md.find("## By run"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cpnc-soop-f1 | run (seed 3) | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cpnc-soop-f1 | run (seed 4) | 2 |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(out + "/summary-runs.csv"));
 }

@@ -199,14 +199,53 @@ std::pair<int, int> parse_generations(const std::string& text) {
   const auto plus = text.find('+');
   const auto bad = [&] {
     return InputError(
-        fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250)", text));
+        fmt::format("--generations '{}': expected P1+P2 (phase-1 and phase-2 generations, e.g. 50+250) or N (N phase-2 "
+                    "generations, phase 1 as configured)",
+                    text));
   };
-  if (plus == std::string::npos) throw bad();
+  if (plus == std::string::npos) {
+    const auto n = parse_indices(text, "--generations");
+    if (n.size() != 1) throw bad();
+    if (n[0] < 1) throw InputError(fmt::format("--generations '{}': needs at least one generation", text));
+    return {-1, n[0]};
+  }
   const auto p1 = parse_indices(text.substr(0, plus), "--generations");
   const auto p2 = parse_indices(text.substr(plus + 1), "--generations");
   if (p1.size() != 1 || p2.size() != 1) throw bad();
   if (p1[0] + p2[0] < 1) throw InputError(fmt::format("--generations '{}': needs at least one generation", text));
   return {p1[0], p2[0]};
+}
+
+void set_field(nlohmann::json& j, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError(
+        fmt::format("--set '{}': expected KEY=VALUE, KEY a config field by dotted path (e.g. "
+                    "robot.ir_range=4, params.neurons=12)",
+                    assignment));
+  }
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  // A value that reads as JSON (a number, true/false, null, an array or object, a quoted string) is that; anything
+  // else is a string, so mode=soop-f1 needs no quotes.
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;
+  nlohmann::json* at = &j;
+  std::size_t from = 0;
+  while (true) {
+    const auto dot = key.find('.', from);
+    const std::string part = key.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (part.empty()) throw InputError(fmt::format("--set '{}': empty field name in '{}'", assignment, key));
+    if (!at->is_object()) {
+      throw InputError(fmt::format("--set '{}': {} is not an object", assignment, key.substr(0, from - 1)));
+    }
+    if (dot == std::string::npos) {
+      (*at)[part] = value;
+      return;
+    }
+    at = &(*at)[part];
+    if (at->is_null()) *at = nlohmann::json::object();
+    from = dot + 1;
+  }
 }
 
 }  // namespace evonav::tools

@@ -60,8 +60,10 @@ int stop_exit_code();
 std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command);
 // Limits oneTBB to `threads` workers (0 = all cores) for the lifetime of the returned object.
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
-// "P1+P2" -> phase-1 and phase-2 generations.
+// --generations: "P1+P2", or "N" for N phase-2 generations with phase 1 as configured (P1 returned as -1).
 std::pair<int, int> parse_generations(const std::string& text);
+// --set KEY=VALUE into a config's JSON, KEY a dotted path (robot.ir_range); the config's reader checks the field.
+void set_field(nlohmann::json& j, const std::string& assignment);
 
 // One progress line: on a terminal rewritten in place and cleared to its end; into a file or pipe (a log), a plain
 // line at most every 30 seconds; nothing when quiet.

@@ -28,8 +28,9 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::string controller, mode, out, generations, config, resume;
-  std::vector<std::string> maze;
+  std::vector<std::string> maze, set;
   std::optional<std::uint64_t> seed;
+  std::optional<int> population, neurons;
   int threads = 0;
   double checkpoint_every = 5.0;
   bool quiet = false;
@@ -37,8 +38,9 @@ struct Args {
 
 void check(const Args& a) {
   const bool resuming = !a.resume.empty();
-  if (resuming && (!a.out.empty() || !a.config.empty() || !a.controller.empty() || !a.mode.empty() ||
-                   !a.generations.empty() || !a.maze.empty() || a.seed.has_value())) {
+  if (resuming &&
+      (!a.out.empty() || !a.config.empty() || !a.controller.empty() || !a.mode.empty() || !a.generations.empty() ||
+       !a.maze.empty() || a.seed.has_value() || !a.set.empty() || a.population || a.neurons)) {
     throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
   }
   if (!resuming && a.out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
@@ -87,9 +89,13 @@ int run(const Args& a) {
     if (a.seed.has_value()) j["seed"] = *a.seed;
     if (!a.generations.empty()) {
       const auto [p1, p2] = parse_generations(a.generations);
-      j["generations_phase1"] = p1;
+      if (p1 >= 0) j["generations_phase1"] = p1;
       j["generations_phase2"] = p2;
     }
+    if (a.population) j["population"] = *a.population;
+    if (a.neurons) j["params"]["neurons"] = *a.neurons;
+    for (const auto& s : a.set) set_field(j, s);
+    if (!a.set.empty() || a.population || a.neurons) source = a.config.empty() ? "--set" : a.config + " with --set";
     if (a.maze.size() == 1) {  // one maze: the paper's maze_file, with the same bytes and hash
       j.erase("maze");
       j["maze_file"] = a.maze.front();
@@ -163,7 +169,14 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--mode", a->mode, "moop, soop-f1 or soop-f2 (default moop)");
   cmd->add_option("--seed", a->seed, "run seed (default 1)");
   cmd->add_option("--out", a->out, "run folder to create");
-  cmd->add_option("--generations", a->generations, "phase-1 + phase-2 generations, e.g. 50+250 (default)");
+  cmd->add_option("--generations", a->generations,
+                  "phase-1 + phase-2 generations, e.g. 50+250 (default); a single N: N phase-2 generations, phase 1 "
+                  "as configured");
+  cmd->add_option("--population", a->population, "population size (the config's population)");
+  cmd->add_option("--neurons", a->neurons, "Kohonen / hidden neurons (the config's params.neurons)");
+  cmd->add_option("--set", a->set,
+                  "KEY=VALUE: any config field by dotted path, e.g. --set robot.ir_range=4 --set params.alpha0=0.3 "
+                  "(repeatable; after --config and the other flags)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
   cmd->add_option("--maze", a->maze,

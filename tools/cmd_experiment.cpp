@@ -54,8 +54,11 @@ study::ExperimentConfig experiment_config(const Args& a) {
   if (!a.config.empty()) c = study::experiment_from_json(io::read_json_file(a.config), a.config, c);
   if (!a.maze_set.empty()) c = study::experiment_from_json({{"suite_set", a.maze_set}}, "--maze-set", c);
   if (a.runs != 0) c.runs = a.runs;
-  if (!a.generations.empty())
-    std::tie(c.run.generations_phase1, c.run.generations_phase2) = parse_generations(a.generations);
+  if (!a.generations.empty()) {
+    const auto [p1, p2] = parse_generations(a.generations);
+    if (p1 >= 0) c.run.generations_phase1 = p1;
+    c.run.generations_phase2 = p2;
+  }
   if (a.seed) c.seed = *a.seed;
   if (a.adaptation_runs >= 0) c.adaptation_runs = a.adaptation_runs;
   evolution::validate(c.run, "experiment run template");

@@ -308,6 +308,13 @@ void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes
     write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
     md += study::reach_markdown(rows);
   }
+  // A case of several runs (two seeds of one cpnc-moop, say) gets a table by run as well.
+  const auto by_run = study::reach_by_run(genomes, trials);
+  if (study::cases_span_runs(by_run)) {
+    write_file_atomic((fs::path(a.out) / "summary-runs.csv").string(), study::run_reach_csv(by_run));
+    md += "\n## By run\n\nEvery maze together, per case and run (a genome's run and seed, from its origin).\n\n" +
+          study::run_reach_markdown(by_run);
+  }
   write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
   write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
 }

@@ -2,8 +2,8 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/training.hpp"
 #include "evolution/study/statistics.hpp"
+#include "evolution/training.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
@@ -98,25 +98,29 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
   }
   // The training mazes TestLearn::training and the OOD references need, read once per file.
   const bool own_training = (options.learn == evolution::TestLearn::training || options.ood) && !options.training_maze;
+  // A genome's training maze is found as its file names it, else beside the genome file or in a folder above it.
   std::map<std::string, mazes::Maze> training;
+  std::vector<std::string> training_ref(genomes.size());
   if (own_training) {
-    for (const auto& tg : genomes) {
+    for (std::size_t gi = 0; gi < genomes.size(); ++gi) {
+      const auto& tg = genomes[gi];
       const auto e = trial_environment(tg.genome, options);
       if (e.training_maze.empty()) {
         throw InputError(fmt::format("{}: names no training maze for {} (give --training-maze)", tg.file,
                                      options.ood ? "the OOD measure" : "--learn training"));
       }
-      if (!training.count(e.training_maze))
-        training.emplace(e.training_maze, evolution::load_maze_ref(e.training_maze, e.robot.radius));
+      training_ref[gi] = evolution::resolve_maze_ref(e.training_maze, tg.file.substr(0, tg.file.rfind('#')));
+      if (!training.count(training_ref[gi]))
+        training.emplace(training_ref[gi], evolution::load_maze_ref(training_ref[gi], e.robot.radius));
     }
   }
-  const auto training_of = [&](const Environment& env) -> const mazes::Maze& {
-    return options.training_maze ? *options.training_maze : training.at(env.training_maze);
+  const auto training_of = [&](std::size_t gi) -> const mazes::Maze& {
+    return options.training_maze ? *options.training_maze : training.at(training_ref[gi]);
   };
   std::vector<OodReference> references(options.ood ? genomes.size() : 0);
   tbb::parallel_for(std::size_t{0}, references.size(), [&](std::size_t gi) {
     const auto env = trial_environment(genomes[gi].genome, options);
-    references[gi] = ood_reference(genomes[gi].genome, env, training_of(env));
+    references[gi] = ood_reference(genomes[gi].genome, env, training_of(gi));
   });
   std::vector<Trial> trials(jobs.size());
   std::atomic<int> done{0};
@@ -146,7 +150,7 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
     if (options.ood) test.inputs = &inputs;
     const engine::Pose start = m.pose ? *m.pose : evolution::start_pose(m.maze, job.start);
     const mazes::Maze& train =
-        options.training_maze || options.learn == evolution::TestLearn::training ? training_of(env) : m.maze;
+        options.training_maze || options.learn == evolution::TestLearn::training ? training_of(job.genome) : m.maze;
     Trial& t = trials[i];
     t.genome = job.genome;
     t.maze = job.maze;
@@ -349,6 +353,51 @@ std::string reach_markdown(const std::vector<ReachRow>& rows) {
   for (const auto& r : rows) {
     md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.maze, r.trials,
                       r.reached, r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
+  }
+  return md;
+}
+
+std::vector<RunReachRow> reach_by_run(const std::vector<TrialGenome>& genomes, const std::vector<Trial>& trials) {
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> counts;
+  for (const auto& t : trials) {
+    const auto& g = genomes[t.genome];
+    const std::string run =
+        g.genome.origin ? fmt::format("{} (seed {})", g.genome.origin->run, g.genome.origin->seed) : "genome " + g.file;
+    auto& [n, r] = counts[{case_of(g.genome), run}];
+    ++n;
+    r += t.reached() ? 1 : 0;
+  }
+  std::vector<RunReachRow> rows;
+  for (const auto& [key, nr] : counts) {
+    RunReachRow row{key.first, key.second, nr.first, nr.second};
+    std::tie(row.low, row.high) = wilson_interval(nr.second, nr.first);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+bool cases_span_runs(const std::vector<RunReachRow>& rows) {
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].case_name == rows[i - 1].case_name) return true;  // sorted by case, then run
+  }
+  return false;
+}
+
+std::string run_reach_csv(const std::vector<RunReachRow>& rows) {
+  std::string csv = "case,run,trials,reached,share,wilson_low,wilson_high\n";
+  for (const auto& r : rows) {
+    csv +=
+        fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.run), r.trials, r.reached,
+                    number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
+  }
+  return csv;
+}
+
+std::string run_reach_markdown(const std::vector<RunReachRow>& rows) {
+  std::string md = "| case | run | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
+  for (const auto& r : rows) {
+    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.run, r.trials, r.reached,
+                      r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
   }
   return md;
 }

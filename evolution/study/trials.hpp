@@ -103,6 +103,19 @@ std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, con
 std::string reach_csv(const std::vector<ReachRow>& rows);
 std::string reach_markdown(const std::vector<ReachRow>& rows);
 
+// Reach per (case, run) over every maze: a genome's run is its origin's run name with its seed ("run (seed 4)"),
+// or "genome FILE" when it has no origin, so that two runs of one case with different seeds stay apart.
+struct RunReachRow {
+  std::string case_name, run;
+  int trials = 0, reached = 0;
+  double low = 0, high = 0;
+};
+std::vector<RunReachRow> reach_by_run(const std::vector<TrialGenome>& genomes, const std::vector<Trial>& trials);
+// Whether some case holds genomes of more than one run (then a summary by run says more than one by case).
+bool cases_span_runs(const std::vector<RunReachRow>& rows);
+std::string run_reach_csv(const std::vector<RunReachRow>& rows);
+std::string run_reach_markdown(const std::vector<RunReachRow>& rows);
+
 // Reach over a distribution of mazes, when the mazes carry their measures (mazes::Maze::measures): rows grouped
 //   by "case"                  every maze together,
 //   by "family"                the maze's generator family ("file" for a maze without one),
