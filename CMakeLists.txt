@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(evonav VERSION 0.1.0 LANGUAGES CXX)
+project(evonav VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -61,3 +61,5 @@ if(EVONAV_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+include(cmake/install.cmake)

@@ -99,3 +99,9 @@ endif()
 # standard library; under CI=true a missing browser fails.
 add_test(NAME browser.report COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/browser)
 set_tests_properties(browser.report PROPERTIES ENVIRONMENT "EVONAV_BINARY=$<TARGET_FILE:evonav>" LABELS browser)
+
+# The installed package as other projects see it (cmake --install, find_package, pkg-config, Python), and the .deb.
+add_test(NAME install.consumer COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/install-test.sh ${PROJECT_SOURCE_DIR}
+                                       ${PROJECT_BINARY_DIR})
+add_test(NAME install.deb COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/deb-test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.consumer install.deb PROPERTIES LABELS install)

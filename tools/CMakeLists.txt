@@ -3,7 +3,7 @@ add_executable(evonav main.cpp cli_common.cpp cmd_sense.cpp cmd_drive.cpp cmd_ge
                       cmd_maze_generate.cpp cmd_maze_set.cpp cmd_compare.cpp cmd_view.cpp
                       cmd_experiment.cpp experiment_common.cpp cmd_test.cpp cmd_study.cpp renderer.cpp mpi.cpp)
 target_include_directories(evonav PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(evonav PRIVATE EVONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 target_link_libraries(evonav PRIVATE evonav_study evonav_evolution evonav_charts evonav_engine evonav_mazes CLI11::CLI11 TBB::tbb fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # The renderer is opened at run time (tools/renderer.cpp), not linked: build it with evonav and find it by run path.
 add_dependencies(evonav evonav_render)

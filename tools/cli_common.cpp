@@ -139,7 +139,13 @@ engine::Pose choose_start(const mazes::Maze& maze, const engine::RobotSpec& robo
 std::string default_maze(const std::string& name) {
   const std::string local = "mazes/" + name + ".json";
   if (std::filesystem::exists(local)) return local;
-  return std::string(EVONAV_SOURCE_DIR) + "/" + local;
+  // The bundled mazes beside the binary: PREFIX/share/evonav/mazes when installed; in a build tree BUILD/share/evonav
+  // links to the source's mazes, and the path is given through the link as the source's own.
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const auto bundled = exe.parent_path().parent_path() / "share" / "evonav" / local;
+  if (!ec && std::filesystem::exists(bundled, ec)) return std::filesystem::canonical(bundled, ec).string();
+  return local;  // not found: the reader's error names it
 }
 
 namespace {
