@@ -183,7 +183,19 @@ TEST(Experiment, RunSeedsDifferAcrossRunsAndCases) {
 TEST(Experiment, BadOptionsAreRefused) {
   EXPECT_EQ(run_evonav("experiment --preset huge --out /tmp/evonav_x").exit_code, 2);
   EXPECT_EQ(run_evonav("experiment --preset tiny --runs -3 --out /tmp/evonav_x").exit_code, 2);
-  EXPECT_EQ(run_evonav("experiment --preset tiny --generations 3 --out /tmp/evonav_x").exit_code, 2);
+  EXPECT_EQ(run_evonav("experiment --preset tiny --generations 3x --out /tmp/evonav_x").exit_code, 2);
+  EXPECT_EQ(run_evonav("experiment --preset tiny --generations 0 --out /tmp/evonav_x").exit_code, 2);
+}
+
+TEST(Experiment, OneGenerationsNumberSetsPhaseTwoOnly) {
+  const auto d = ::testing::TempDir() + "evonav_exp_gen";
+  fs::remove_all(d);
+  ASSERT_EQ(run_evonav("experiment --preset tiny --generations 4 --adaptation-runs 0 --no-figures --quiet --out " + d)
+                .exit_code,
+            0);
+  const auto j = io::read_json_file(d + "/experiment.json");
+  EXPECT_EQ(j["run"]["generations_phase1"], study::experiment_preset("tiny").run.generations_phase1);
+  EXPECT_EQ(j["run"]["generations_phase2"], 4);
 }
 
 TEST(Experiment, QuickPresetSmoke) {
