@@ -146,4 +146,16 @@ mazes::Maze maze_arg(const py::object& m, const engine::RobotSpec& robot) {
   return m.cast<mazes::Maze>();
 }
 
+std::optional<evolution::Objectives> objectives_arg(const py::object& v) {
+  if (v.is_none()) return std::nullopt;
+  const auto pair = v.cast<std::vector<double>>();
+  if (pair.size() != 2 || !std::isfinite(pair[0]) || !std::isfinite(pair[1])) {
+    throw std::invalid_argument("objectives: give (F1, F2), two finite numbers, or None");
+  }
+  evolution::Objectives o;
+  o.f1 = pair[0];
+  o.f2 = pair[1];
+  return o;
+}
+
 }  // namespace evonav::python

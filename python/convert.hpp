@@ -17,6 +17,7 @@
 
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,9 +86,16 @@ void bind_maze(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_controller(py::module_& m);
 void bind_genome(py::module_& m);
-void bind_episodes(py::module_& m);  // EpisodeResult, run_episode, evaluate
+void bind_episodes(py::module_& m);  // EpisodeResult, run_episode
+void bind_outside(py::module_& m);   // gene_count, gene_bounds, Genome.from_genes, evaluate
+void bind_evaluate(py::module_& m);
+
+// Every genome runs under `set` (the first genome's robot and readings, or `robot`): else std::invalid_argument.
+void check_same_setting(const std::vector<Genome>& genomes, const Setting& set, const py::object& robot);
+// (F1, F2) from a pair of finite numbers, or nothing from None.
+std::optional<evolution::Objectives> objectives_arg(const py::object& v);
 void bind_maze_env(py::module_& m);
-void bind_maze_tools(py::module_& m);  // generate_maze, maze_families, MazeSet
+void bind_maze_tools(py::module_& m);                  // generate_maze, maze_families, MazeSet
 void add_maze_methods(py::class_<mazes::Maze>& maze);  // Maze.check, to_text, generator, measures
 
 }  // namespace evonav::python

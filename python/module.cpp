@@ -142,11 +142,14 @@ void bind_genome(py::module_& m) {
       .def_property_readonly("kind", [](const Genome& g) { return g.g.kind; })
       .def_property_readonly("params",
                              [](const Genome& g) { return from_json_value(evolution::params_to_json(g.g.params)); })
-      .def_property_readonly("objectives",
-                             [](const Genome& g) -> py::object {
-                               if (!g.g.objectives) return py::none();
-                               return py::make_tuple(g.g.objectives->f1, g.g.objectives->f2);
-                             })
+      .def_property(
+          "objectives",
+          [](const Genome& g) -> py::object {
+            if (!g.g.objectives) return py::none();
+            return py::make_tuple(g.g.objectives->f1, g.g.objectives->f2);
+          },
+          [](Genome& g, const py::object& v) { g.g.objectives = objectives_arg(v); },
+          "(F1, F2) as evaluated, or None; set it (e.g. from evaluate) so that save() records it")
       .def_property_readonly("origin",
                              [](const Genome& g) -> py::object {
                                if (!g.g.origin) return py::none();
@@ -225,69 +228,6 @@ void bind_episodes(py::module_& m) {
       "One episode of the genome's controller, as `evonav drive --genome` (learn=True runs it as Interact #a), under "
       "the robot and episode readings the genome records unless robot/options say otherwise; steps=None: the "
       "genome's recorded max_steps (SPEC's 200 without a record)");
-
-  m.def(
-      "evaluate",
-      [](const std::vector<Genome>& genomes, const py::object& maze_obj, const std::vector<int>& starts,
-         const py::object& steps, bool learn, int threads, const py::object& robot, const std::string& aggregate,
-         std::uint64_t seed) {
-        const Setting set = setting_of(genomes.empty() ? nullptr : &genomes.front().g, robot);
-        check_same_setting(genomes, set, robot);
-        std::vector<mazes::Maze> maze_list;
-        if (py::isinstance<py::list>(maze_obj) || py::isinstance<py::tuple>(maze_obj)) {
-          for (const auto& m : maze_obj) maze_list.push_back(maze_arg(py::reinterpret_borrow<py::object>(m), set.robot));
-          if (maze_list.empty()) throw std::invalid_argument("maze: give a maze, or a non-empty list of mazes");
-        } else {
-          maze_list.push_back(maze_arg(maze_obj, set.robot));
-        }
-        if (starts.empty()) throw std::invalid_argument("starts: give at least one start index");
-        for (const auto& maze : maze_list) {
-          for (int s : starts) start_of(maze, s, py::none());
-        }
-        if (threads < 0 || threads > 1024)
-          throw std::invalid_argument(fmt::format("threads = {}: allowed 0..1024", threads));
-        const auto how = io::value_of(evolution::kAggregateNames, aggregate, "aggregate");
-        const auto o = options_from(set.options, steps, py::none());
-        std::vector<evolution::EvalEpisode> episodes;
-        if (maze_list.size() > 1) {
-          for (std::size_t m = 0; m < maze_list.size(); ++m) {
-            for (int s : starts) {
-              episodes.push_back({static_cast<int>(m), s, evolution::start_pose(maze_list[m], s)});
-            }
-          }
-        }
-        py::array_t<double> out({genomes.size(), std::size_t{2}});
-        std::vector<double> f(genomes.size() * 2);
-        {
-          py::gil_scoped_release release;
-          const evolution::Evaluator ev(maze_list, set.robot, o, how);
-          tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
-          arena.execute([&] {
-            // learn=True: Interact #a then #b from each start, as in evolution; learn=False: the frozen episodes only.
-            tbb::parallel_for(std::size_t{0}, genomes.size(), [&](std::size_t i) {
-              const auto& g = genomes[i].g;
-              evolution::EvalRequest req{g.genes, starts, starts.front()};
-              req.learn = learn;
-              req.learning_steps = g.learning_steps;
-              req.episodes = episodes;
-              if (set.robot.noisy()) req.noise_seed = io::stream_seed(seed, "noise", 0, i);
-              const auto e = ev.evaluate(g.kind_ref(), g.params, req);
-              f[2 * i] = e.f1;
-              f[2 * i + 1] = e.f2;
-            });
-          });
-        }
-        std::copy(f.begin(), f.end(), out.mutable_data());
-        return out;
-      },
-      py::arg("genomes"), py::arg("maze"), py::arg("starts") = std::vector<int>{0}, py::arg("steps") = py::none(),
-      py::arg("learn") = true, py::arg("threads") = 0, py::arg("robot") = py::none(), py::arg("aggregate") = "mean",
-      py::arg("seed") = 0,
-      "F1, F2 of each genome as an (n, 2) array: the mean over `starts`; learn=True runs Interact #a then #b for "
-      "learning kinds, as evolution does. `maze` may be a list of mazes: each maze's value is the mean over its starts, "
-      "then `aggregate` ('mean' or 'min') over the mazes, as a run's training_mazes. With a noisy robot, genome i "
-      "draws from stream_seed(seed, 'noise', 0, i). The genomes' recorded robot and readings apply (they must agree) "
-      "unless robot= is given; steps=None: their recorded max_steps. The same bytes at any thread count.");
 }
 
 }  // namespace evonav::python
@@ -312,6 +252,7 @@ PYBIND11_MODULE(evonav, m) {
   bind_controller(m);
   bind_genome(m);
   bind_episodes(m);
+  bind_outside(m);
   bind_maze_env(m);
   bind_maze_tools(m);
 }
