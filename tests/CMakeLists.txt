@@ -90,7 +90,12 @@ if(TARGET evonav_python)
   add_test(NAME python.example_plot_trajectory
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/plot_trajectory.py --out ${CMAKE_CURRENT_BINARY_DIR}/example_path.png)
   add_test(NAME python.example_random_env COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/random_env.py --episodes 2)
-  foreach(t python.pytest python.example_es_ffnc python.example_plot_trajectory python.example_random_env)
+  # DEAP's NSGA-II over evonav.evaluate (python3-deap, which tools/setup.sh installs for the tests).
+  add_test(NAME python.example_deap_nsga2
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/deap_nsga2.py --kind cpnc --population 16
+                   --generations 3 --out ${CMAKE_CURRENT_BINARY_DIR}/deap_best_f2.json)
+  foreach(t python.pytest python.example_es_ffnc python.example_plot_trajectory python.example_random_env
+            python.example_deap_nsga2)
     set_tests_properties(${t} PROPERTIES ENVIRONMENT "${EVONAV_PY_ENV}" LABELS python)
   endforeach()
 endif()
