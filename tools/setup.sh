@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages evonav needs (when run as root or with sudo) and builds it in Release.
 # Usage: tools/setup.sh [BUILD_DIR [TARGET...]]   (default: build, every target)
 # With EVONAV_SETUP_TESTS=1 it also installs what only the tests use: ffmpeg (MP4 animations) and Chromium with its
-# driver (the HTML report's tests in a real browser), and DEAP (the example of an outside optimiser).
+# driver (the HTML report's tests in a real browser), and DEAP and pagmo2 (the examples of outside optimisers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -14,7 +14,7 @@ pkgs=(build-essential cmake pkg-config git
       libbenchmark-dev gnuplot-nox
       pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
       libopenmpi-dev openmpi-bin)
-if [ "${EVONAV_SETUP_TESTS:-0}" = 1 ]; then pkgs+=(ffmpeg chromium chromium-driver python3-deap); fi
+if [ "${EVONAV_SETUP_TESTS:-0}" = 1 ]; then pkgs+=(ffmpeg chromium chromium-driver python3-deap libpagmo-dev); fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -3,6 +3,7 @@
 #  - the files where they belong, and no path of the source or build tree inside the installed programs;
 #  - the installed command line from another folder: its version, its bundled mazes and its renderer plug-in;
 #  - examples/cpp-consumer built with find_package(evonav) and with pkg-config, its episode equal to `evonav drive`;
+#  - examples/pagmo (pagmo2's nsga2 and moead on evonav's problem) built against it, on a tiny budget;
 #  - `import evonav` from the installed Python package.
 # Usage: install-test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -56,6 +57,15 @@ for wheels in "0.5 0.3" "0.2 0.2" "-0.1 0.4"; do
     [ "$got" = "$expect" ] || fail "$c $wheels: '$got', evonav drive: '$expect'"
   done
 done
+
+# pagmo2 as an outside client (Debian's libpagmo-dev, which tools/setup.sh installs for the tests): its nsga2 and
+# moead and evonav's own NSGA-II on a tiny budget, each final front with a positive hypervolume.
+cmake -S "$src/examples/pagmo" -B pagmo -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build pagmo -j2 >/dev/null
+pagmo/pagmo-evonav "$maze" --population 16 --generations 52 --seeds 1 > pagmo.csv
+[ "$(wc -l < pagmo.csv)" = 4 ] || fail "pagmo example: $(cat pagmo.csv)"
+awk -F, 'NR > 1 && !($3 > 0 && $4 == 16 + 52 * 16) { bad = 1 } END { exit bad }' pagmo.csv ||
+  fail "pagmo example: a front without hypervolume, or another budget: $(cat pagmo.csv)"
 
 PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 - "$maze" <<'PY'
 import sys
