@@ -59,11 +59,11 @@ for wheels in "0.5 0.3" "0.2 0.2" "-0.1 0.4"; do
 done
 
 # pagmo2 as an outside client (Debian's libpagmo-dev, which tools/setup.sh installs for the tests): its nsga2 and
-# moead and evonav's own NSGA-II on a tiny budget, each final front with a positive hypervolume.
+# moead and evonav's own NSGA-II (both ways) on a tiny budget, each final front with a positive hypervolume.
 cmake -S "$src/examples/pagmo" -B pagmo -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build pagmo -j2 >/dev/null
 pagmo/pagmo-evonav "$maze" --population 16 --generations 52 --seeds 1 > pagmo.csv
-[ "$(wc -l < pagmo.csv)" = 4 ] || fail "pagmo example: $(cat pagmo.csv)"
+[ "$(wc -l < pagmo.csv)" = 5 ] || fail "pagmo example: $(cat pagmo.csv)"
 awk -F, 'NR > 1 && !($3 > 0 && $4 == 16 + 52 * 16) { bad = 1 } END { exit bad }' pagmo.csv ||
   fail "pagmo example: a front without hypervolume, or another budget: $(cat pagmo.csv)"
 
