@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
 
 add_compile_definitions(EVONAV_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)  # before the layers: their installed include folder is ${CMAKE_INSTALL_INCLUDEDIR}/evonav
 
 add_subdirectory(io)
 add_subdirectory(mazes)

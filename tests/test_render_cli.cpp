@@ -129,3 +129,28 @@ TEST(RenderCli, TestAnimatesItsFiguredTrials) {
   EXPECT_NE(bad.err.find("--animate goes with --figures"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(out + "-bad"));
 }
+
+TEST(RenderCli, TestLearnTrainingUsesTheGenomesOwnTrainingMazeFromAnyFolder) {
+  const auto d = ::testing::TempDir() + "evonav_rcli_own";
+  fs::remove_all(d);
+  fs::create_directories(d + "/work/mazes");
+  fs::copy_file(source("mazes/suite/cross.json"), d + "/work/mazes/mine.json");
+  ASSERT_EQ(run_evonav("evolve --controller cpnc --mode soop-f2 --generations 1+1 --seed 2 --maze mazes/mine.json "
+                       "--quiet --out run",
+                       "cd " + d + "/work &&")
+                .exit_code,
+            0);
+  const std::string args = "render --maze " + source("mazes/testing.json") + " --genome " + d +
+                           "/work/run/best_f2.json --test-learn training --steps 100 --out ";
+  const auto own = run_evonav(args + d + "/own.png", "cd / &&");
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  ASSERT_EQ(run_evonav(args + d + "/given.png --training-maze " + d + "/work/mazes/mine.json").exit_code, 0);
+  // The recorded maze (mazes/mine.json, relative to where the run started) was found and learnt in.
+  EXPECT_EQ(evonav::testing::slurp(d + "/own.png"), evonav::testing::slurp(d + "/given.png"));
+  // Without it, the command says so rather than learning in another maze.
+  fs::remove(d + "/work/mazes/mine.json");
+  const auto gone = run_evonav(args + d + "/gone.png", "cd / &&");
+  EXPECT_EQ(gone.exit_code, 2);
+  EXPECT_NE(gone.err.find("mazes/mine.json"), std::string::npos) << gone.err;
+  EXPECT_FALSE(fs::exists(d + "/gone.png"));
+}

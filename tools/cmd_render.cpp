@@ -4,6 +4,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/training.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/renderer.hpp"
@@ -71,10 +72,16 @@ int run(const Args& a) {
   const auto maze = load_maze_for(a.maze, robot);
   std::optional<evolution::TestLearn> test_learn;
   if (!a.test_learn.empty()) test_learn = option_choice(evolution::kTestLearnNames, a.test_learn, "--test-learn");
-  // The training maze is read only when the test's learning happens there.
-  const auto training = test_learn == evolution::TestLearn::training
-                            ? load_maze_for(a.training_maze.empty() ? default_maze("training") : a.training_maze, robot)
-                            : maze;
+  // The training maze is read only when the test's learning happens there: --training-maze, else the one the first
+  // genome records (found as `test` finds it), else the bundled one.
+  const auto training_ref = [&]() -> std::string {
+    if (!a.training_maze.empty()) return a.training_maze;
+    const auto& env = genomes.front().environment;
+    if (env && !env->training_maze.empty()) return evolution::resolve_maze_ref(env->training_maze, a.genomes.front());
+    return default_maze("training");
+  };
+  const auto training =
+      test_learn == evolution::TestLearn::training ? evolution::load_maze_ref(training_ref(), robot.radius) : maze;
   // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
   int start_index = a.start;
   if (a.pose.empty() && start_index < 0) {
@@ -172,8 +179,9 @@ void add_render_command(CLI::App& app, Runner& runner) {
       "--test-learn", a->test_learn,
       "as the generalisation test (A26): none (frozen as stored), training (an Interact #a in the "
       "training maze from the genome's own start, then frozen) or testing (an Interact #a in --maze first)");
-  cmd->add_option("--training-maze", a->training_maze,
-                  "training maze for --test-learn training (default: the bundled one)");
+  cmd->add_option(
+      "--training-maze", a->training_maze,
+      "training maze for --test-learn training (default: the one the genome records, else the bundled one)");
   cmd->add_option("--colour", a->colour, "path colour: time (sequential palette) or class (CPNC Kohonen winner)")
       ->capture_default_str();
   cmd->add_flag("--rays", a->rays, "draw the IR fans at the poses where the robot body is drawn");
