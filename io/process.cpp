@@ -33,38 +33,46 @@ int wait_for(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-}  // namespace
-
-int run_program(const std::vector<std::string>& argv, const std::string& dir) {
+// Starts `argv` (searched on PATH) in `dir` (empty: here) with its standard input from `input` (-1: /dev/null) and
+// its output on /dev/null. Returns the pid, or -1 with errno set.
+pid_t start(const std::vector<std::string>& argv, int input, const std::string& dir) {
   auto args = arg_vector(argv);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  if (input >= 0) {
+    posix_spawn_file_actions_adddup2(&fa, input, 0);
+  } else {
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  }
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
   if (!dir.empty()) posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
-  return rc != 0 ? -1 : wait_for(pid);
+  if (rc != 0) {
+    errno = rc;
+    return -1;
+  }
+  return pid;
+}
+
+}  // namespace
+
+int run_program(const std::vector<std::string>& argv, const std::string& dir) {
+  const pid_t pid = start(argv, -1, dir);
+  return pid < 0 ? -1 : wait_for(pid);
 }
 
 ProgramInput::ProgramInput(const std::vector<std::string>& argv) {
   int p[2];
   if (::pipe2(p, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe: " + std::string(std::strerror(errno)));
-  auto args = arg_vector(argv);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, p[0], 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = start(argv, p[0], "");
+  const int error = errno;
   ::close(p[0]);
-  if (rc != 0) {
+  if (pid < 0) {
     ::close(p[1]);
-    throw std::runtime_error("cannot start " + argv.front() + ": " + std::strerror(rc));
+    throw std::runtime_error("cannot start " + argv.front() + ": " + std::strerror(error));
   }
   fd_ = p[1];
   pid_ = pid;

@@ -19,17 +19,6 @@ namespace {
 constexpr double kPanel = 210, kTitle = 24, kMargin = 12;
 const Rgb kIrBar{0.12f, 0.47f, 0.71f}, kBarBack{0.93f, 0.93f, 0.93f};
 
-std::vector<bool> consumed_by(const mazes::Maze& maze, const std::vector<engine::StepRecord>& t, int step) {
-  std::vector<bool> consumed(maze.targets.size(), false);
-  for (int i = 1; i <= step; ++i) {
-    if (t[i].reappeared) std::fill(consumed.begin(), consumed.end(), false);
-    for (int k : t[i].touched) {
-      if (!t[i].reappeared) consumed[k] = true;
-    }
-  }
-  return consumed;
-}
-
 Rgb trail_colour(const std::vector<engine::StepRecord>& t, int i) {
   const int k = t[i].controller_class;
   return k >= 0 ? categorical(k) : sequential(static_cast<double>(i) / std::max<std::size_t>(1, t.size() - 1));

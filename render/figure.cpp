@@ -26,17 +26,6 @@ Rgb path_colour(const PathSpec& p, std::size_t index, int step, int steps) {
   return kInk;
 }
 
-std::vector<bool> consumed_at_end(const mazes::Maze& maze, const engine::EpisodeResult& e) {
-  std::vector<bool> consumed(maze.targets.size(), false);
-  for (const auto& s : e.trajectory) {
-    if (s.reappeared) std::fill(consumed.begin(), consumed.end(), false);
-    for (int t : s.touched) {
-      if (!s.reappeared) consumed[t] = true;
-    }
-  }
-  return consumed;
-}
-
 }  // namespace
 
 Rgb sequential(double t) {
@@ -124,7 +113,9 @@ Frame render_paths(const mazes::Maze& maze, const std::vector<PathSpec>& paths, 
   Painter p{c, f, maze, o};
   p.grid_and_axes();
   p.obstacles();
-  p.targets(paths.empty() ? std::vector<bool>(maze.targets.size(), false) : consumed_at_end(maze, paths[0].episode),
+  p.targets(paths.empty() ? std::vector<bool>(maze.targets.size(), false)
+                          : consumed_by(maze, paths[0].episode.trajectory,
+                                        static_cast<int>(paths[0].episode.trajectory.size()) - 1),
             false);
 
   std::set<int> classes;

@@ -26,6 +26,18 @@ inline Rgb mix(Rgb a, Rgb b, double t) {
           static_cast<float>(a.b + (b.b - a.b) * t)};
 }
 
+// Which targets are consumed after step `step` of trajectory `t` (all present again after a reappearance).
+inline std::vector<bool> consumed_by(const mazes::Maze& maze, const std::vector<engine::StepRecord>& t, int step) {
+  std::vector<bool> consumed(maze.targets.size(), false);
+  for (int i = 1; i <= step; ++i) {
+    if (t[i].reappeared) std::fill(consumed.begin(), consumed.end(), false);
+    for (int k : t[i].touched) {
+      if (!t[i].reappeared) consumed[k] = true;
+    }
+  }
+  return consumed;
+}
+
 struct Painter {
   Canvas& c;
   const Frame& f;

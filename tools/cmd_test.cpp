@@ -138,6 +138,8 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
                         const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials,
                         const study::TrialOptions& options) {
   io::make_own_folder((fs::path(a.out) / "figures").string());
+  const auto animation =
+      a.animate ? animation_options(a.size, a.frame_every, a.fps, a.panel) : render::AnimationOptions{};
   for (std::size_t i = 0; i < trials.size() && i < static_cast<std::size_t>(a.figures_max); ++i) {
     if (stop_signal() != 0) return false;
     const auto& t = trials[i];
@@ -156,7 +158,7 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
       const render::AnimationSpec spec{
           t.episode, study::trial_environment(g.genome, options).robot, options.steps,
           fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
-      if (!draw_animation(mazes[t.maze].maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel),
+      if (!draw_animation(mazes[t.maze].maze, spec, animation,
                           (fs::path(a.out) / "figures" / (name + ".gif")).string()))
         return false;
     }

@@ -44,11 +44,14 @@ ViewerData trial_viewer(const std::vector<TrialGenome>& genomes, const std::vect
   const std::size_t quota = std::max<std::size_t>(1, kViewerMaxTrials / genomes.size());
   TrialOptions recorded = options;
   recorded.record = true;
+  recorded.ood = false;  // the page shows no OOD measure
   recorded.on_progress = nullptr;
   recorded.run_units = nullptr;
-  for (std::size_t g = 0; g < genomes.size() && data.episodes.size() < kViewerMaxTrials; ++g) {
-    recorded.first = g * per;
-    recorded.count = std::min(per, quota);
+  // Every trial in one run when they all fit (the training mazes read once), else each genome's first `quota`.
+  const bool all = per <= quota;
+  for (std::size_t g = 0; g < (all ? 1 : genomes.size()) && data.episodes.size() < kViewerMaxTrials; ++g) {
+    recorded.first = all ? 0 : g * per;
+    recorded.count = all ? per * genomes.size() : quota;
     for (const auto& t : run_trials(genomes, mazes, recorded)) {
       data.mazes.emplace(mazes[t.maze].file, mazes[t.maze].maze);
       add_episode(data, trial_episode(genomes[t.genome], mazes[t.maze], t, options));

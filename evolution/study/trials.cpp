@@ -338,22 +338,38 @@ std::vector<ReachRow> reach_summary(const std::vector<TrialGenome>& genomes, con
   return rows;
 }
 
+namespace {
+
+// A reach table's header and rows: the case, a second column (maze or run), trials, reached, share and the Wilson
+// interval, as CSV and as markdown.
+std::string reach_csv_header(const std::string& second) {
+  return "case," + second + ",trials,reached,share,wilson_low,wilson_high\n";
+}
+std::string reach_csv_line(const std::string& case_name, const std::string& second, int trials, int reached, double low,
+                           double high) {
+  return fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(case_name), io::csv_cell(second), trials, reached,
+                     number(trials ? static_cast<double>(reached) / trials : 0.0), number(low), number(high));
+}
+std::string reach_md_header(const std::string& second) {
+  return "| case | " + second + " | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
+}
+std::string reach_md_line(const std::string& case_name, const std::string& second, int trials, int reached, double low,
+                          double high) {
+  return fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", case_name, second, trials, reached,
+                     trials ? 100.0 * reached / trials : 0.0, 100.0 * low, 100.0 * high);
+}
+
+}  // namespace
+
 std::string reach_csv(const std::vector<ReachRow>& rows) {
-  std::string csv = "case,maze,trials,reached,share,wilson_low,wilson_high\n";
-  for (const auto& r : rows) {
-    csv +=
-        fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.maze), r.trials, r.reached,
-                    number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
-  }
+  std::string csv = reach_csv_header("maze");
+  for (const auto& r : rows) csv += reach_csv_line(r.case_name, r.maze, r.trials, r.reached, r.low, r.high);
   return csv;
 }
 
 std::string reach_markdown(const std::vector<ReachRow>& rows) {
-  std::string md = "| case | maze | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
-  for (const auto& r : rows) {
-    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.maze, r.trials,
-                      r.reached, r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
-  }
+  std::string md = reach_md_header("maze");
+  for (const auto& r : rows) md += reach_md_line(r.case_name, r.maze, r.trials, r.reached, r.low, r.high);
   return md;
 }
 
@@ -384,21 +400,14 @@ bool cases_span_runs(const std::vector<RunReachRow>& rows) {
 }
 
 std::string run_reach_csv(const std::vector<RunReachRow>& rows) {
-  std::string csv = "case,run,trials,reached,share,wilson_low,wilson_high\n";
-  for (const auto& r : rows) {
-    csv +=
-        fmt::format("{},{},{},{},{},{},{}\n", io::csv_cell(r.case_name), io::csv_cell(r.run), r.trials, r.reached,
-                    number(r.trials ? static_cast<double>(r.reached) / r.trials : 0.0), number(r.low), number(r.high));
-  }
+  std::string csv = reach_csv_header("run");
+  for (const auto& r : rows) csv += reach_csv_line(r.case_name, r.run, r.trials, r.reached, r.low, r.high);
   return csv;
 }
 
 std::string run_reach_markdown(const std::vector<RunReachRow>& rows) {
-  std::string md = "| case | run | trials | reached | share | 95% Wilson interval |\n|---|---|---:|---:|---:|---|\n";
-  for (const auto& r : rows) {
-    md += fmt::format("| {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.case_name, r.run, r.trials, r.reached,
-                      r.trials ? 100.0 * r.reached / r.trials : 0.0, 100.0 * r.low, 100.0 * r.high);
-  }
+  std::string md = reach_md_header("run");
+  for (const auto& r : rows) md += reach_md_line(r.case_name, r.run, r.trials, r.reached, r.low, r.high);
   return md;
 }
 
