@@ -9,7 +9,7 @@ build=${1:-build}
 shift || true
 targets=("$@")
 pkgs=(build-essential cmake pkg-config git
-      libbox2d-dev libeigen3-dev libosmesa6-dev libpng-dev
+      libbox2d-dev libeigen3-dev libosmesa6-dev libpng-dev libgif-dev
       libgtest-dev libgmock-dev libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev libstb-dev
       libbenchmark-dev gnuplot-nox
       pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
