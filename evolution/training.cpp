@@ -133,8 +133,12 @@ MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double 
         add(list, label, split.mazes[it->second]);
       }
       if (m.has("sha256") && m.string("sha256") != list.sha256.back()) {
-        m.fail("sha256", fmt::format("{} has changed since the run recorded it (its SHA-256 is now {})",
-                                     list.sources.back(), list.sha256.back()));
+        m.fail("sha256", fmt::format("{} has changed since the run recorded it (its SHA-256 is now {}){}",
+                                     list.sources.back(), list.sha256.back(),
+                                     list.set.empty() ? ""
+                                                      : "; a generated maze's file records its measures, which "
+                                                        "this evonav makes anew (min_clearance_cm, turns): use the "
+                                                        "evonav that made the run for this folder"));
       }
     }
     return list;

@@ -10,6 +10,9 @@
 //  - the points on one circle joined by the arcs between them;
 //  - each straight piece kept only when it keeps a distance of at least r from every wall, and each arc only when
 //    no point of it, sampled every 0.5 degrees, comes closer than r.
+//  - each arc also tested once between every two angles where its circle crosses another grown boundary, so that a
+//    crossing thinner than the samples blocks it too;
+//  - each target a region, every free centre position within the touch radius (mazes/tangent_graph.hpp).
 // Dijkstra's algorithm on the graph gives the geodesic; reachability is decided exactly up to 1e-7 cm, so a door
 // 0.1 cm wider than the robot's diameter is passable and one 0.1 cm narrower is not.
 #pragma once
@@ -26,17 +29,23 @@ struct CheckOptions {
   double radius = kDefaultClearance;  // the robot's radius (SPEC 2)
   double touch_radius = -1.0;         // A5: a target is touched within this distance of the centre; < 0: the radius
   double turn_threshold_deg = 20.0;   // a bend of the shortest path of at least this angle counts as a turn
+  // Which pairs get min_clearance_cm (the rest keep 0): every pair, start 0 to target 0 only (the maze's own
+  // measure), or none.
+  enum class Clearances { every_pair, first_pair, none } clearances = Clearances::every_pair;
 };
 
 // One start and one target.
 struct PathCheck {
   int start = 0, target = 0;
   bool reachable = false;
-  // Length of the centre's shortest path from the start to the first point where the robot touches the target: the
-  // geodesic to the target less the touch radius (0 when the start already touches it).
+  // Length of the centre's shortest path from the start to the touch region: every centre position the robot may
+  // take within the touch radius of the target (0 when the start already touches it). A target in a pocket narrower
+  // than the robot is reachable when the robot can touch it from the mouth.
   double shortest_path_cm = 0.0;
-  // The narrowest wall-to-wall gap the path crosses: the least width, over points every 0.5 cm along the path, of
-  // the free chord through the point at right angles to the path.
+  // The narrowest gap on the way: twice the largest clearance (distance from the centre to the nearest wall) that
+  // some way from the start to the touch region keeps all the way, the widest way's narrowest point. A door of width w
+  // gives w from any approach; the start's and the touch point's own clearance take part, so a start 4 cm from a
+  // wall gives at most 8. Decided by bisection on the radius of a disc that must still get through (to 1e-7 cm).
   double min_clearance_cm = 0.0;
   int turns = 0;               // bends of at least turn_threshold_deg (a bend is the turn made around one circle)
   bool line_of_sight = false;  // no wall, box or disc meets the straight line from the start to the target

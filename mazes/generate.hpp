@@ -1,7 +1,8 @@
 // Seeded maze families. generate_maze(family, seed, params) gives the same maze, to the byte, on any machine and at
 // any thread count: every draw comes from the project's xoshiro streams (io/random.hpp) as integers, and every
 // coordinate is an integer number of millimetres. A maze is kept only when every target is reachable from every
-// start (mazes/cspace.hpp); otherwise the next sub-seed of the same seed is tried, up to kGenerateTries times.
+// start (mazes/cspace.hpp) and every start is at least kMinStartPathCm of shortest path from every target; otherwise
+// the next sub-seed of the same seed is tried, up to kGenerateTries times.
 //
 //   grid       a perfect maze on a grid of cells (depth-first search), corridors one cell wide, optional loops
 //   rooms      a grid of rooms of jittered sizes, joined by doorways (a spanning tree, and optional extra doors)
@@ -45,6 +46,9 @@ MazeParams resolve_params(const FamilyInfo& family, const MazeParams& given);
 
 // Tries per seed before giving up.
 inline constexpr int kGenerateTries = 20;
+// The least shortest path (cm, to the touch region) from any start to any target of a generated maze: more than a
+// grid cell of the default 12 cm, so that no episode starts beside its target and is won at once.
+inline constexpr double kMinStartPathCm = 20.0;
 
 struct Generated {
   Maze maze;

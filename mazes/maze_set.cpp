@@ -122,6 +122,19 @@ MazeSet load_maze_set(const std::string& path) {
   } else {
     set.parts.push_back(read_part(f, dir));
   }
+  // A label names one maze (genomes cite mazes as SETFILE:SPLIT#LABEL): two parts may not give the same one.
+  std::map<std::string, std::size_t> owner;
+  for (std::size_t i = 0; i < set.parts.size(); ++i) {
+    for (const auto& [n, entries] : set.parts[i].splits) {
+      for (const auto& e : entries) {
+        const auto [pos, fresh] = owner.emplace(e.label(), i);
+        if (!fresh && pos->second != i)
+          throw InputError(fmt::format("{}: parts[{}] and parts[{}] both give a maze labelled '{}'; a label names one "
+                                       "maze: give the parts of one family disjoint seed ranges",
+                                       path, pos->second, i, e.label()));
+      }
+    }
+  }
   for (const auto& p : set.parts) {
     for (const auto& [n, e] : p.splits) {
       if (std::find(set.split_names.begin(), set.split_names.end(), n) == set.split_names.end())

@@ -157,6 +157,16 @@ std::vector<Bad> cases() {
            file("g8.json",
                 R"({"kind": "ffnc", "params": {"neurons": 1}, "genes": [0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]})"),
        "kind 'ffnc' has no Kohonen classes"},
+      {"generate_negative_seed", "maze generate --family grid --seed -1 --out {OUT}",
+       "--seed -1: allowed whole numbers 0 to 18446744073709551615"},
+      {"generate_seed_wraps", "maze generate --family grid --seed 18446744073709551614 --count 3 --out {OUT}",
+       "--seed 18446744073709551614 with --count 3: the last seed would pass 18446744073709551615"},
+      {"set_labels_collide",
+       "maze set --split train --out {OUT} " +
+           file("set1.json", R"({"name": "s", "parts": [
+             {"family": "grid", "splits": {"train": [0, 2]}},
+             {"family": "grid", "params": {"cell": 15}, "splits": {"train": [1, 3]}}]})"),
+       "set1.json: parts[0] and parts[1] both give a maze labelled 'grid-1'"},
   };
   return v;
 }

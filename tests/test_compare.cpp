@@ -101,7 +101,7 @@ TEST(Compare, TestFoldersCompareEachControllersReachShare) {
   // U of A by hand: pairs (a, b) with a > b count 1, ties 1/2: 0.1 beats 0, 0 and ties 0.1 twice: 3; 0.2, 0.3,
   // 0.4 beat 4 each: 12; total 15.
   EXPECT_DOUBLE_EQ(c.rows[0].w, 15.0);
-  EXPECT_FALSE(c.rows[0].exact);  // ties: the normal approximation
+  EXPECT_TRUE(c.rows[0].exact);  // small samples: exact, ties and all
   ASSERT_EQ(c.reach.size(), 1u);
   EXPECT_EQ(c.reach[0].reached_a, 10);
   EXPECT_EQ(c.reach[0].trials_a, 40);
@@ -109,6 +109,21 @@ TEST(Compare, TestFoldersCompareEachControllersReachShare) {
   const auto per = study::controller_reach(a + "/trials.csv");
   ASSERT_EQ(per.size(), 4u);
   EXPECT_DOUBLE_EQ(per[2].share(), 0.3);
+}
+
+TEST(Compare, HeavilyTiedSmallSamplesGetTheExactP) {
+  // 3 controllers that each reach 5 of 10 mazes against 15 that reach none. Mid-ranks: the 15 zeros 8 each, the
+  // three 17 each. Of the C(18, 3) = 816 ways to give A three places, only the top three give A's rank sum 51, so
+  // the exact two-sided p is 2 / 816 = 0.00245. The normal approximation says 5.9e-05, 40 times smaller.
+  const auto a = test_folder("heavy-a", "cpnc-moop", {5, 5, 5}, 10);
+  const auto b = test_folder("heavy-b", "ffnc-moop", std::vector<int>(15, 0), 10);
+  const auto c = study::compare_folders(a, b);
+  ASSERT_EQ(c.rows.size(), 1u);
+  EXPECT_TRUE(c.rows[0].exact);
+  EXPECT_NEAR(c.rows[0].p, 2.0 / 816.0, 1e-15);
+  const auto md = study::comparison_markdown(c);
+  EXPECT_NE(md.find("| 45 | 0.002451 (exact) |"), std::string::npos) << md;  // U = 3 x 15
+  EXPECT_NE(md.find("p: exact where both sides have at most 49 values"), std::string::npos) << md;
 }
 
 TEST(Compare, FoldersOfOtherKindsOrWithoutSharedCasesAreNamed) {

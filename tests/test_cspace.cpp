@@ -151,6 +151,71 @@ TEST(Cspace, SealedStartAndTargetBehindAGap) {
   EXPECT_NEAR(open.pair(0, 1).min_clearance_cm, 8.0, 1e-6);
 }
 
+TEST(Cspace, ATargetInAPocketNarrowerThanTheRobotIsReachedByTouch) {
+  // A pocket x in [40, 45], y in [26.5, 33.5] whose mouth at x = 45 is 32.6 - 27.4 = 5.2 cm, narrower than the robot.
+  auto m = arena(80, 60,
+                 {{{40, 26.5}, {40, 33.5}}, {{40, 33.5}, {45, 33.5}}, {{40, 26.5}, {45, 26.5}}, {{45, 33.5}, {45, 32.6}},
+                  {{45, 26.5}, {45, 27.4}}},
+                 {{44, 30}});
+  m.starts = {{{70, 30}, std::numbers::pi}};
+  const auto c = mazes::check_maze(m);
+  ASSERT_TRUE(c.reachable()) << mazes::unreachable_message(c);
+  const auto& p = c.pair(0, 0);
+  // Driving along y = 30 the robot touches the target with its centre at x = 44 + r = 46.75, where the mouth's
+  // jambs (45, 32.6) and (45, 27.4) are hypot(1.75, 2.6) = 3.13 cm > r away.
+  const double touch_x = 44 + r;
+  ASSERT_GT(std::hypot(touch_x - 45, 2.6), r);
+  EXPECT_NEAR(p.shortest_path_cm, 70 - touch_x, 1e-9);  // 23.25
+  EXPECT_EQ(p.turns, 0);
+  EXPECT_NEAR(p.path.back().x, touch_x, 1e-9);
+  // The widest way is capped where it touches: the centre at (46.75, 30) is 3.13 cm from the jambs.
+  EXPECT_NEAR(p.min_clearance_cm, 2 * std::hypot(touch_x - 45, 2.6), 1e-5);
+  // Random starts are checked by the same rule: a point outside the pocket reaches the target by touch.
+  EXPECT_EQ(mazes::reachable_points(m, {{70, 30}, {60, 10}}), (std::vector<bool>{true, true}));
+}
+
+TEST(Cspace, ATargetBehindAWallEndIsEnteredAtTheTouchCircleCorner) {
+  // A wall along y = 30 from x = 0 to 50; the target (48, 27) sits under its end, 3 cm below it: its touch circle is
+  // cut by the wall's grown boundary (y = 30 - r). From (48, 50) above the wall the centre rounds the wall end's
+  // circle and enters the touch disc where that circle meets the touch circle, not on the way to the target's centre.
+  auto m = arena(100, 60, {{{0, 30}, {50, 30}}}, {{48, 27}});
+  m.starts = {{{48, 50}, 0.0}};
+  const auto c = mazes::check_maze(m);
+  ASSERT_TRUE(c.reachable());
+  // The corner: on the circle of radius r round (50, 30) and at r from (48, 27), on the far side from the wall.
+  const Vec2 e{50, 30}, t{48, 27};
+  const double d = std::hypot(2, 3), a = d / 2, h = std::sqrt(r * r - a * a);
+  const Vec2 mid{(e.x + t.x) / 2, (e.y + t.y) / 2}, n{3 / d, -2 / d};  // normal of e-t, pointing right and down
+  const Vec2 corner{mid.x + h * n.x, mid.y + h * n.y};
+  // The way: the tangent from the start to the end's circle, then its arc to the corner.
+  const double ds = std::hypot(48 - 50, 50 - 30);
+  const double ts = std::atan2(50 - 30, 48 - 50) - std::acos(r / ds);  // tangent point's angle, on the right side
+  const double tc = std::atan2(corner.y - 30, corner.x - 50);
+  const double expect = tangent(ds, r) + r * std::abs(std::remainder(ts - tc, 2 * std::numbers::pi));
+  EXPECT_NEAR(c.pair(0, 0).shortest_path_cm, expect, 1e-6);
+  EXPECT_NEAR(c.pair(0, 0).path.back().x, corner.x, 1e-6);
+  EXPECT_NEAR(c.pair(0, 0).path.back().y, corner.y, 1e-6);
+}
+
+TEST(Cspace, ADoorCrossedAtAnAngleIsItsWidthFromEveryApproach) {
+  // A 10 cm door in a wall at x = 50 (y in [25, 35]); starts far from it on both sides of its axis.
+  auto m = arena(100, 60, {{{50, 0}, {50, 25}}, {{50, 35}, {50, 60}}}, {{90, 8}});
+  m.starts = {{{10, 52}, 0.0}, {{10, 8}, 0.0}, {{20, 40}, 0.0}, {{10, 30}, 0.0}};
+  const auto c = mazes::check_maze(m);
+  ASSERT_TRUE(c.reachable());
+  // Every start and the target's touch region keep more than 8 cm from the walls, so the door is the narrowest point:
+  // a disc wider than 10 cm cannot pass between the jambs (50, 25) and (50, 35).
+  for (int s = 0; s < 4; ++s) EXPECT_NEAR(c.pair(s, 0).min_clearance_cm, 10.0, 1e-6) << "start " << s;
+  // The maze's own measure is that of start 0.
+  EXPECT_NEAR(mazes::measures_of(c, r).min_clearance_cm, 10.0, 1e-6);
+  // A start in a corridor narrower than the door: the corridor is the narrowest point.
+  auto corridor = m;
+  corridor.segments.push_back({{0, 44}, {30, 44}});
+  corridor.segments.push_back({{0, 52}, {30, 52}});
+  corridor.starts = {{{10, 48}, 0.0}};
+  EXPECT_NEAR(mazes::check_maze(corridor).pair(0, 0).min_clearance_cm, 8.0, 1e-6);
+}
+
 TEST(Cspace, TheBundledMazesAreReachable) {
   for (const auto* f : {"mazes/training.json", "mazes/testing.json"}) {
     const auto c = mazes::check_maze(mazes::load_maze(evonav::testing::source(f)));

@@ -9,7 +9,9 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <cmath>
+#include <mutex>
 
 using namespace evonav;
 using evonav::testing::input_error;
@@ -64,6 +66,27 @@ TEST(Generate, EveryMazeOfTwoHundredSeedsLoadsAndIsReachable) {
       EXPECT_EQ(back.measures->wall_count, c.wall_count);
     }
     EXPECT_LT(retried, 100) << f << ": most seeds needed a retry";
+  }
+}
+
+TEST(Generate, EveryStartIsAtLeastTheLeastPathFromEveryTarget) {
+  // Two starts and two targets, where a second start could fall beside a target; 1,000 seeds of every family.
+  for (const auto& f : family_names()) {
+    std::atomic<int> close{0};
+    double least = 1e9;
+    std::mutex m;
+    tbb::parallel_for(0, 1000, [&](int seed) {
+      const auto g = mazes::generate_maze(f, seed, {{"starts", 2}, {"targets", 2}});
+      mazes::CheckOptions o;
+      o.clearances = mazes::CheckOptions::Clearances::none;
+      for (const auto& p : mazes::check_maze(g.maze, o).pairs) {
+        if (p.shortest_path_cm < mazes::kMinStartPathCm) ++close;
+        std::lock_guard lock(m);
+        least = std::min(least, p.shortest_path_cm);
+      }
+    });
+    EXPECT_EQ(close.load(), 0) << f;
+    EXPECT_GE(least, 20.0) << f;
   }
 }
 

@@ -57,6 +57,28 @@ TEST(MazeCli, CheckPrintsTheFieldsAsJson) {
   EXPECT_EQ(a[1]["pairs"].size(), 4u * 13u);  // every start and target of the training maze
 }
 
+TEST(MazeCli, ATargetTouchedThroughAPocketsMouthIsReachable) {
+  // tests/mazes/touch-pocket.json: the target (44, 30) in a pocket whose 5.2 cm mouth the robot cannot enter; from
+  // (70, 30) it drives along y = 30 and touches the target with its centre at x = 44 + 2.75.
+  const auto r = run_evonav("maze check --json " + source("tests/mazes/touch-pocket.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_TRUE(j["reachable"].get<bool>());
+  EXPECT_NEAR(j["shortest_path_cm"].get<double>(), 70 - (44 + 2.75), 1e-9);
+  EXPECT_EQ(j["turns"], 0);
+}
+
+TEST(MazeCli, ADoorCrossedAtAnAngleGivesItsWidth) {
+  // tests/mazes/diagonal-door.json: a 10 cm door (y in [25, 35] of the wall x = 50), reached diagonally from three
+  // starts; each start and the target keep more than 5 cm from every wall, so the door is the narrowest point.
+  const auto r = run_evonav("maze check --json " + source("tests/mazes/diagonal-door.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_NEAR(j["min_clearance_cm"].get<double>(), 35.0 - 25.0, 1e-6);
+  ASSERT_EQ(j["pairs"].size(), 3u);
+  for (const auto& p : j["pairs"]) EXPECT_NEAR(p["min_clearance_cm"].get<double>(), 10.0, 1e-6) << p.dump();
+}
+
 TEST(MazeCli, TheRobotSpecsTouchRadiusShortensThePath) {
   fs::create_directories(kDir);
   const auto robot = kDir + "touch5.json";

@@ -61,13 +61,43 @@ TEST(Statistics, NormalApproximationWithTiesByHand) {
   // x = {1, 2, 2, 3}, y = {2, 3, 4, 5}. Ranks: 1 -> 1; 2,2,2 -> 3; 3,3 -> 5.5; 4 -> 7; 5 -> 8.
   // R_x = 1 + 3 + 3 + 5.5 = 12.5, U = 12.5 - 10 = 2.5. Ties: t = 3 and t = 2: sum(t^3 - t) = 24 + 6 = 30.
   // var = 4*4/12 * (9 - 30 / (8 * 7)) = 16/12 * 8.4642857 = 11.2857143; z = (2.5 - 8 + 0.5) / sqrt(var).
-  const auto r = wilcoxon_rank_sum({1, 2, 2, 3}, {2, 3, 4, 5});
+  const auto r = wilcoxon_rank_sum({1, 2, 2, 3}, {2, 3, 4, 5}, /*exact_limit=*/3);
   EXPECT_FALSE(r.exact);
   EXPECT_DOUBLE_EQ(r.w, 2.5);
   const double var = 16.0 / 12.0 * (9.0 - 30.0 / 56.0);
   const double z = (2.5 - 8.0 + 0.5) / std::sqrt(var);
   EXPECT_NEAR(r.z, z, 1e-12);
   EXPECT_NEAR(r.p, std::erfc(std::abs(z) / std::sqrt(2.0)), 1e-12);
+}
+
+TEST(Statistics, ExactRankSumWithTiesByHand) {
+  // x = {1, 1, 1}, y = {2, 2, 3}: mid-ranks 2, 2, 2 | 4.5, 4.5 | 6. x's rank sum 6 is the least of the C(6, 3) = 20
+  // ways to pick three of them, and only {2, 2, 2} gives it: the lower tail is 1/20, so p = 2/20.
+  const auto r = wilcoxon_rank_sum({1, 1, 1}, {2, 2, 3});
+  EXPECT_TRUE(r.exact);
+  EXPECT_DOUBLE_EQ(r.w, 0.0);
+  EXPECT_NEAR(r.p, 0.1, 1e-15);
+}
+
+TEST(Statistics, ExactRankSumWithTiesMatchesEveryPermutation) {
+  // x = {1, 2, 2, 3}, y = {2, 3, 4, 5}: mid-ranks 1 | 3 3 3 | 5.5 5.5 | 7 | 8, x's sum 12.5. Every one of the
+  // C(8, 4) = 70 ways to pick x's four places, counted here one by one.
+  const std::vector<double> ranks = {1, 3, 3, 3, 5.5, 5.5, 7, 8};
+  int le = 0, ge = 0, all = 0;
+  for (int mask = 0; mask < 256; ++mask) {
+    if (__builtin_popcount(mask) != 4) continue;
+    double sum = 0;
+    for (int k = 0; k < 8; ++k) sum += (mask >> k & 1) ? ranks[k] : 0.0;
+    ++all;
+    le += sum <= 12.5 ? 1 : 0;
+    ge += sum >= 12.5 ? 1 : 0;
+  }
+  ASSERT_EQ(all, 70);
+  const auto r = wilcoxon_rank_sum({1, 2, 2, 3}, {2, 3, 4, 5});
+  EXPECT_TRUE(r.exact);
+  EXPECT_NEAR(r.p, std::min(1.0, 2.0 * std::min(le, ge) / 70.0), 1e-15);
+  // The normal approximation of the same data differs: it is what a larger sample gets.
+  EXPECT_GT(std::abs(r.p - wilcoxon_rank_sum({1, 2, 2, 3}, {2, 3, 4, 5}, 3).p), 1e-3);
 }
 
 TEST(Statistics, LargeSamplesUseTheNormalApproximation) {

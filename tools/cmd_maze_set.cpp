@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace evonav::tools {
@@ -41,6 +42,16 @@ int run(const Args& a) {
     return 0;
   }
   const auto m = study::load_set_split(a.file + ":" + a.split, robot.radius, "maze set");
+  // One file per maze: two mazes that would take one file name (two maze files of one name in other folders) are
+  // refused before anything is written.
+  std::map<std::string, std::string> names;
+  for (const auto& label : m.labels) {
+    const auto name = fs::path(label).stem().string() + ".json";
+    const auto [pos, fresh] = names.emplace(name, label);
+    if (!fresh)
+      throw InputError(fmt::format("{}: split '{}': mazes {} and {} would both be written as {}; rename one", a.file,
+                                   a.split, pos->second, label, name));
+  }
   const auto lock = lock_out(a.out, "maze set");
   for (std::size_t i = 0; i < m.mazes.size(); ++i) {
     const auto name = fs::path(m.labels[i]).stem().string() + ".json";

@@ -236,8 +236,10 @@ std::string comparison_markdown(const Comparison& c) {
   md += "| case | quantity | A | B | W | p |\n|---|---|---|---|---|---|\n";
   for (const auto& r : c.rows) {
     md += fmt::format("| {} | {} | {} | {} | {} | {:.4g}{} |\n", r.group, r.quantity, side_text(r.a), side_text(r.b),
-                      io::number(r.w), r.p, r.exact ? " (exact)" : "");
+                      io::number(r.w), r.p, r.exact ? " (exact)" : " (normal approx.)");
   }
+  md += "\np: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
+        "kept as mid-ranks); otherwise the normal approximation with tie and continuity corrections.\n";
   if (!c.reach.empty()) {
     md += "\nReach, pooled over the trials (95% Wilson interval):\n\n| case | maze | A | B |\n|---|---|---|---|\n";
     for (const auto& r : c.reach) {

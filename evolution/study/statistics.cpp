@@ -63,6 +63,20 @@ std::vector<double> u_distribution(int m, int n) {
   return f[m][n];
 }
 
+// With ties: the number of ways to pick m of the doubled mid-ranks `r2` (whole numbers) with each doubled sum s.
+std::vector<double> tied_sum_distribution(const std::vector<long>& r2, int m) {
+  long total = 0;
+  for (long r : r2) total += r;
+  std::vector<std::vector<double>> f(m + 1, std::vector<double>(static_cast<std::size_t>(total) + 1, 0.0));
+  f[0][0] = 1.0;
+  for (long r : r2) {  // each value in turn: in the sample or not
+    for (int k = m; k >= 1; --k) {
+      for (long s = total; s >= r; --s) f[k][s] += f[k - 1][s - r];
+    }
+  }
+  return f[m];
+}
+
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
 }  // namespace
@@ -94,6 +108,20 @@ RankSum wilcoxon_rank_sum(const std::vector<double>& x, const std::vector<double
   }
   RankSum res;
   res.w = rx - nx * (nx + 1) / 2.0;
+  if (ties && nx <= exact_limit && ny <= exact_limit) {
+    // The permutation distribution of x's rank sum over every way to pick nx of the n mid-ranks (doubled, so whole).
+    std::vector<long> r2(n);
+    for (int k = 0; k < n; ++k) r2[k] = std::lround(2 * rank[k]);
+    const auto counts = tied_sum_distribution(r2, nx);
+    const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
+    const long obs = std::lround(2 * rx);
+    double le = 0.0, ge = 0.0;
+    for (long s = 0; s < static_cast<long>(counts.size()); ++s) (s <= obs ? le : ge) += counts[s];
+    ge += counts[obs];
+    res.p = std::min(1.0, 2.0 * std::min(le, ge) / total);
+    res.exact = true;
+    return res;
+  }
   if (!ties && nx <= exact_limit && ny <= exact_limit) {
     const auto counts = u_distribution(nx, ny);
     const double total = std::accumulate(counts.begin(), counts.end(), 0.0);

@@ -18,9 +18,11 @@ struct BoxStats {
 };
 BoxStats box_stats(const std::vector<double>& v);
 
-// Two-sided Wilcoxon rank-sum (Mann-Whitney U) test of x against y. Ties get average ranks. Exact p-value
-// (the permutation distribution of the rank sum) when there are no ties and both samples have at most
-// `exact_limit` values; otherwise the normal approximation with tie correction and continuity correction.
+// Two-sided Wilcoxon rank-sum (Mann-Whitney U) test of x against y. Ties get average ranks. Exact p-value when both
+// samples have at most `exact_limit` values: twice the smaller tail of the permutation distribution of x's rank sum,
+// over every way to split the n values into samples of nx and ny (with ties, of the mid-ranks as they are, so heavy
+// ties no longer lean on the normal curve). Larger samples: the normal approximation with tie correction and
+// continuity correction.
 struct RankSum {
   double w = 0;  // rank sum of x minus nx (nx + 1) / 2, i.e. the Mann-Whitney U of x (R's W)
   double p = 1;  // two-sided p-value
