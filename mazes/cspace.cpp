@@ -9,7 +9,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <stdexcept>
 
 namespace evonav::mazes {
@@ -17,7 +16,9 @@ namespace evonav::mazes {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-using Graph = TangentGraph;
+
+// A5: the touch radius of a check, the robot's radius when none is given.
+double touch_of(const CheckOptions& o) { return o.touch_radius < 0 ? o.radius : o.touch_radius; }
 
 bool line_of_sight(const Maze& m, Vec2 a, Vec2 b) {
   const Segment s{a, b};
@@ -34,7 +35,7 @@ bool line_of_sight(const Maze& m, Vec2 a, Vec2 b) {
 }
 
 // The path from the source to node `to` as a polyline, with its bends (the sweep of each arc).
-void trace(const Graph& g, int to, const std::vector<int>& from, const std::vector<double>& sweep,
+void trace(const TangentGraph& g, int to, const std::vector<int>& from, const std::vector<double>& sweep,
            std::vector<Vec2>& path, std::vector<double>& bends) {
   std::vector<int> chain;
   for (int v = to; v >= 0; v = from[v]) chain.push_back(v);
@@ -81,7 +82,7 @@ void cut_end(std::vector<Vec2>& path, double cut) {
 
 // Whether a disc of radius c can go from `start` to within `touch` of `target` without entering a wall.
 bool passes(const Maze& maze, Vec2 start, Vec2 target, double touch, double c) {
-  Graph g(maze, c);
+  TangentGraph g(maze, c);
   const int s = g.add_point(start), t = g.add_target(target, touch);
   if (!g.free_point(start)) return false;
   g.build();
@@ -106,7 +107,7 @@ std::vector<double> closing_radii(const Maze& maze) {
     const auto& b = maze.boxes[i];
     const Vec2 k[4] = {b.lo, {b.hi.x, b.lo.y}, b.hi, {b.lo.x, b.hi.y}};
     for (std::size_t j = i + 1; j < maze.boxes.size(); ++j) {
-      double d = std::numeric_limits<double>::infinity();
+      double d = kInf;
       for (int e = 0; e < 4; ++e) d = std::min(d, distance_segment_to_box({k[e], k[(e + 1) % 4]}, maze.boxes[j]));
       out.push_back(d / 2);
     }
@@ -128,7 +129,7 @@ std::vector<double> closing_radii(const Maze& maze) {
 // first over the radii at which a gap closes (exact where a gap is the narrowest point, as a door is), then, where
 // the start or the touch region is narrower than the next gap, by bisection to 1e-7 cm.
 double widest_clearance(const Maze& maze, Vec2 start, Vec2 target, double touch, double r) {
-  double lo = r, hi = Graph(maze, r).clearance(start);
+  double lo = r, hi = TangentGraph(maze, r).clearance(start);
   if (hi <= lo) return 2 * lo;
   if (passes(maze, start, target, touch, hi)) return 2 * hi;
   std::vector<double> radii;
@@ -189,8 +190,8 @@ const PathCheck& MazeCheck::pair(int start, int target) const {
 
 MazeCheck check_maze(const Maze& maze, const CheckOptions& options) {
   const double r = options.radius;
-  const double touch = options.touch_radius < 0 ? r : options.touch_radius;
-  Graph g(maze, r);
+  const double touch = touch_of(options);
+  TangentGraph g(maze, r);
   std::vector<int> starts, targets;
   for (const auto& s : maze.starts) starts.push_back(g.add_point(s.position));
   for (const auto& t : maze.targets) targets.push_back(g.add_target(t, touch));
@@ -215,8 +216,7 @@ MazeCheck check_maze(const Maze& maze, const CheckOptions& options) {
         cut_end(p.path, touch);
         const double threshold = options.turn_threshold_deg * std::numbers::pi / 180.0;
         for (double b : bends) p.turns += std::abs(b) >= threshold ? 1 : 0;
-        using C = CheckOptions::Clearances;
-        if (options.clearances == C::every_pair || (options.clearances == C::first_pair && si == 0 && ti == 0))
+        if (options.clearances == CheckOptions::Clearances::every_pair)
           p.min_clearance_cm = widest_clearance(maze, maze.starts[si].position, maze.targets[ti], touch, r);
       }
       out.pairs.push_back(std::move(p));
@@ -237,8 +237,8 @@ MazeCheck check_maze(const Maze& maze, const CheckOptions& options) {
 }
 
 std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& points, const CheckOptions& options) {
-  const double touch = options.touch_radius < 0 ? options.radius : options.touch_radius;
-  Graph g(maze, options.radius);
+  const double touch = touch_of(options);
+  TangentGraph g(maze, options.radius);
   std::vector<int> nodes, targets;
   for (const auto& p : points) nodes.push_back(g.add_point(p));
   for (const auto& t : maze.targets) targets.push_back(g.add_target(t, touch));
@@ -252,6 +252,11 @@ std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& po
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = out[i] && std::isfinite(dist[nodes[i]]);
   }
   return out;
+}
+
+double min_clearance(const Maze& maze, int start, int target, const CheckOptions& options) {
+  return widest_clearance(maze, maze.starts.at(start).position, maze.targets.at(target), touch_of(options),
+                          options.radius);
 }
 
 Measures measures_of(const MazeCheck& check, double radius) {

@@ -29,9 +29,8 @@ struct CheckOptions {
   double radius = kDefaultClearance;  // the robot's radius (SPEC 2)
   double touch_radius = -1.0;         // A5: a target is touched within this distance of the centre; < 0: the radius
   double turn_threshold_deg = 20.0;   // a bend of the shortest path of at least this angle counts as a turn
-  // Which pairs get min_clearance_cm (the rest keep 0): every pair, start 0 to target 0 only (the maze's own
-  // measure), or none.
-  enum class Clearances { every_pair, first_pair, none } clearances = Clearances::every_pair;
+  // Whether the pairs get min_clearance_cm (none: they keep 0, and min_clearance gives one pair's on demand).
+  enum class Clearances { every_pair, none } clearances = Clearances::every_pair;
 };
 
 // One start and one target.
@@ -67,6 +66,8 @@ MazeCheck check_maze(const Maze& maze, const CheckOptions& options = {});
 // For each point, whether the robot's centre may stand there (at least the radius from every wall) and reach every
 // target of the maze from it: one tangent graph and one Dijkstra per target for all the points (random starts).
 std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& points, const CheckOptions& options = {});
+// min_clearance_cm of one reachable start and target, as check_maze gives it.
+double min_clearance(const Maze& maze, int start, int target, const CheckOptions& options = {});
 // The measures a maze file records: those of start 0 to target 0, reachability over every pair.
 Measures measures_of(const MazeCheck& check, double radius);
 

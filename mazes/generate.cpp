@@ -160,7 +160,7 @@ Generated generate_maze(const std::string& name, std::uint64_t seed, const MazeP
     }
     CheckOptions o;
     o.radius = radius;
-    o.clearances = CheckOptions::Clearances::first_pair;  // the file records the measures of start 0 and target 0
+    o.clearances = CheckOptions::Clearances::none;  // made below for the maze that is kept
     const auto check = check_maze(m, o);
     if (!check.reachable()) continue;
     const bool apart = std::all_of(check.pairs.begin(), check.pairs.end(), [](const PathCheck& c) {
@@ -168,6 +168,7 @@ Generated generate_maze(const std::string& name, std::uint64_t seed, const MazeP
     });
     if (!apart) continue;  // a start beside a target: an episode won at once
     m.measures = measures_of(check, radius);
+    m.measures->min_clearance_cm = min_clearance(m, 0, 0, o);  // the file records start 0 and target 0
     return {std::move(m), attempt};
   }
   std::string given;

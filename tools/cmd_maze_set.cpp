@@ -44,19 +44,18 @@ int run(const Args& a) {
   const auto m = study::load_set_split(a.file + ":" + a.split, robot.radius, "maze set");
   // One file per maze: two mazes that would take one file name (two maze files of one name in other folders) are
   // refused before anything is written.
-  std::map<std::string, std::string> names;
+  std::map<std::string, std::string> label_of;
+  std::vector<std::string> names;
   for (const auto& label : m.labels) {
-    const auto name = fs::path(label).stem().string() + ".json";
-    const auto [pos, fresh] = names.emplace(name, label);
+    names.push_back(fs::path(label).stem().string() + ".json");
+    const auto [pos, fresh] = label_of.emplace(names.back(), label);
     if (!fresh)
       throw InputError(fmt::format("{}: split '{}': mazes {} and {} would both be written as {}; rename one", a.file,
-                                   a.split, pos->second, label, name));
+                                   a.split, pos->second, label, names.back()));
   }
   const auto lock = lock_out(a.out, "maze set");
-  for (std::size_t i = 0; i < m.mazes.size(); ++i) {
-    const auto name = fs::path(m.labels[i]).stem().string() + ".json";
-    write_file_atomic((fs::path(a.out) / name).string(), mazes::maze_text(m.mazes[i]));
-  }
+  for (std::size_t i = 0; i < m.mazes.size(); ++i)
+    write_file_atomic((fs::path(a.out) / names[i]).string(), mazes::maze_text(m.mazes[i]));
   std::cerr << fmt::format("evonav maze set: {} mazes of split '{}' of '{}' in {}\n", m.mazes.size(), a.split, set.name,
                            a.out);
   return 0;
