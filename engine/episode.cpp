@@ -92,6 +92,11 @@ void EpisodeStepper::reset(const Pose& start) {
   parts_->noise = io::Rng(options_.noise_seed);
 }
 
+void EpisodeStepper::reset(const Pose& start, std::uint64_t noise_seed) {
+  options_.noise_seed = noise_seed;
+  reset(start);
+}
+
 const controllers::Inputs& EpisodeStepper::sense() {
   parts_->sensors.read(world_, parts_->targets, x_);
   if (world_.spec().sensor_noise()) add_sensor_noise(world_.spec(), parts_->noise, x_);

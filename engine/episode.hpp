@@ -142,6 +142,8 @@ class EpisodeStepper {
   ~EpisodeStepper();
   // Places the robot at `start` with every target present. Throws std::invalid_argument for a start touching a wall.
   void reset(const Pose& start);
+  // The same, with the episode's noise drawn from `noise_seed` (EpisodeOptions::noise_seed) from now on.
+  void reset(const Pose& start, std::uint64_t noise_seed);
   // The 16 sensor values at the current pose; the next advance() scores I from them.
   const controllers::Inputs& sense();
   struct Step {

@@ -42,9 +42,9 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
   }
 }
 
-void read_training(const JsonFields& f, EvolutionConfig& c) {
+void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& near_file) {
   if (f.has("training_mazes")) {
-    c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius);
+    c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius, near_file);
     c.maze = c.training_mazes.mazes.front();
     c.maze_file = maze_ref(c.training_mazes, 0);
   }
@@ -57,11 +57,14 @@ void read_training(const JsonFields& f, EvolutionConfig& c) {
   c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
   c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
   c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
-  if (f.has("validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius);
+  if (f.has("validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
 }
+
+EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
+                             const std::string& near_file);
 
 }  // namespace
 
@@ -94,6 +97,17 @@ nlohmann::json to_json(const EvolutionConfig& c) {
 }
 
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig c) {
+  return parse_config(j, file, std::move(c), "");
+}
+
+EvolutionConfig config_from_file(const std::string& path) {
+  return parse_config(io::read_json_file(path), path, EvolutionConfig{}, path);
+}
+
+namespace {
+
+EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
+                             const std::string& near_file) {
   const JsonFields f(j, file);
   f.only({"controller",
           "mode",
@@ -164,9 +178,14 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
     c.maze_file = f.string_or("maze_file", c.maze_file);
   } else if (f.has("maze_file") || (c.maze.name.empty() && !f.has("training_mazes"))) {
     c.maze_file = f.path_or("maze_file", c.maze_file);
-    c.maze = mazes::load_maze(c.maze_file, c.robot.radius);
+    try {
+      c.maze = mazes::load_maze(resolve_path(c.maze_file, near_file), c.robot.radius);
+    } catch (const InputError& e) {
+      if (near_file.empty()) throw;
+      throw InputError(fmt::format("{}: {}", f.field("maze_file"), e.what()));
+    }
   }
-  read_training(f, c);
+  read_training(f, c, near_file);
   if (f.has("initial")) {
     const auto& init = f.require("initial");
     if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");
@@ -183,6 +202,8 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
   validate(c, file);
   return c;
 }
+
+}  // namespace
 
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file) {
   const EvolutionConfig defaults;

@@ -43,7 +43,13 @@ struct Genome {
   std::string kind;
   controllers::ControllerParams params;
   std::vector<double> genes;
-  std::optional<Objectives> objectives;
+  std::optional<Objectives> objectives;  // as scored in training (the run's training mazes)
+  // A champion chosen on validation mazes (champion: validation): the validation objectives that chose it, and the
+  // share of its validation episodes that reached a target.
+  struct Validation {
+    double f1 = 0.0, f2 = 0.0, reached = 0.0;
+  };
+  std::optional<Validation> validation;
   std::optional<Origin> origin;
   // A23 lifetime: Kohonen learning steps the genome has already lived through (0 for a new genome).
   long long learning_steps = 0;

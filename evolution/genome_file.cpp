@@ -48,6 +48,9 @@ nlohmann::json to_json(const Genome& g) {
     j["objectives"] = {{"f1", g.objectives->f1}, {"f2", g.objectives->f2}};
     for (const auto& [name, v] : g.objectives->extra) j["objectives"][name] = v;
   }
+  if (g.validation) {
+    j["validation_objectives"] = {{"f1", g.validation->f1}, {"f2", g.validation->f2}, {"reached", g.validation->reached}};
+  }
   if (g.learning_steps > 0) j["learning_steps"] = g.learning_steps;
   if (g.origin) {
     j["origin"] = {{"run", g.origin->run},
@@ -115,7 +118,8 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
 
 Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
-  f.only({"kind", "params", "slope", "genes", "objectives", "origin", "learning_steps", "environment"});
+  f.only({"kind", "params", "slope", "genes", "objectives", "validation_objectives", "origin", "learning_steps",
+          "environment"});
   Genome g;
   g.kind = f.string("kind");
   if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
@@ -146,6 +150,12 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
       g.objectives->extra[name] = o.number(name, -big, big);
     }
   }
+  if (f.has("validation_objectives")) {
+    const JsonFields v = f.object("validation_objectives");
+    v.only({"f1", "f2", "reached"});
+    const double big = std::numeric_limits<double>::max();
+    g.validation = Genome::Validation{v.number("f1", -big, big), v.number("f2", -big, big), v.number("reached", 0.0, 1.0)};
+  }
   if (f.has("origin")) {
     const JsonFields o = f.object("origin");
     o.only({"run", "case", "generation", "seed", "start"});
@@ -169,7 +179,8 @@ std::string genome_text(const Genome& g) {
   std::string out = "{\n";
   bool first = true;
   for (const char* key :
-       {"kind", "params", "slope", "objectives", "origin", "learning_steps", "environment", "genes"}) {
+       {"kind", "params", "slope", "objectives", "validation_objectives", "origin", "learning_steps", "environment",
+        "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

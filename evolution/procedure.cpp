@@ -1,6 +1,7 @@
 #include "evolution/procedure.hpp"
 
 #include "engine/objectives.hpp"
+#include "evolution/epochs.hpp"
 #include "evolution/initialise.hpp"
 #include "evolution/nsga2.hpp"
 #include "io/files.hpp"
@@ -181,21 +182,15 @@ void Evolution::forget_all_but_members() {
   memo_ = std::move(kept);
 }
 
-bool Evolution::plain() const { return config_.training_mazes.empty() && !config_.start_sampling().varied(); }
+bool Evolution::plain() const { return plain_run(config_); }
 
 void Evolution::enter(int generation) {
   const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
-  const auto& mazes = evaluator_.mazes();  // the training set
-  sample_ = maze_sample(config_.maze_schedule, static_cast<int>(mazes.size()), config_.mazes_per_evaluation_or_all(),
-                        config_.seed, epoch);
-  poses_.clear();
-  if (plain()) return;
-  for (const int m : sample_) {
-    poses_.push_back(slot_poses(mazes[static_cast<std::size_t>(m)], m, config_.start_slots(), config_.start_sampling(),
-                                config_.seed, epoch));
-  }
+  auto sample = epoch_sample(config_, epoch);
+  sample_ = std::move(sample.mazes);
+  poses_ = std::move(sample.poses);
 }
 
 EvalRequest Evolution::request_for(const Individual& ind) const {

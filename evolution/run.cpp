@@ -192,7 +192,10 @@ void write_final(const std::string& dir, const Evolution& evo) {
   }
   if (by_validation) {  // the validation front: every validated member no other beat on both validation objectives
     std::vector<Genome> front;
-    for (const auto* v : evo.validated_front()) front.push_back(evo.genome_of(v->member, v->generation));
+    for (const auto* v : evo.validated_front()) {
+      front.push_back(evo.genome_of(v->member, v->generation));
+      front.back().validation = Genome::Validation{v->f1, v->f2, v->reached};
+    }
     io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, front));
   } else {
     io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
@@ -203,6 +206,7 @@ void write_final(const std::string& dir, const Evolution& evo) {
     if (by_validation) {
       const auto& v = evo.validated_best(f2);
       g = evo.genome_of(v.member, v.generation);
+      g.validation = Genome::Validation{v.f1, v.f2, v.reached};
     } else {
       g = evo.genome_of(evo.population()[evo.best(f2)]);
     }
@@ -399,7 +403,7 @@ bool run_complete(const std::string& dir) {
 
 EvolutionConfig load_run_config(const std::string& dir) {
   const auto path = path_in(dir, "config.json");
-  return config_from_json(io::read_json_file(path), path);
+  return config_from_file(path);
 }
 
 bool start_run(const std::string& dir, const EvolutionConfig& config, const RunHooks& hooks) {

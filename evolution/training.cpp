@@ -29,7 +29,12 @@ mazes::ForEach parallel_each() {
 
 SetMazes load_set_split(const std::string& spec, double radius, const std::string& where) {
   const auto [file, split] = mazes::parse_set_spec(spec, where);
-  const auto set = mazes::load_maze_set(file);
+  mazes::MazeSet set;
+  try {
+    set = mazes::load_maze_set(file);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
   const auto entries = set.entries(split);
   const auto parallel = parallel_each();
   mazes::check_overlap(set, parallel, radius);
@@ -50,18 +55,27 @@ SetMazes load_set_split(const std::string& spec, double radius, const std::strin
   return out;
 }
 
-std::string resolve_maze_ref(const std::string& ref, const std::string& near_file) {
+std::string resolve_path(const std::string& file, const std::string& near_file) {
   namespace fs = std::filesystem;
-  const bool set_ref = ref.rfind('#') != std::string::npos && ref.find(':') != std::string::npos;
-  const std::string file = set_ref ? ref.substr(0, ref.find(':')) : ref;
-  const std::string rest = set_ref ? ref.substr(ref.find(':')) : "";
   std::error_code ec;
-  if (file.empty() || fs::path(file).is_absolute() || fs::exists(file, ec)) return ref;
+  if (file.empty() || near_file.empty() || fs::path(file).is_absolute() || fs::exists(file, ec)) return file;
   for (auto dir = fs::absolute(near_file, ec).parent_path(); !dir.empty(); dir = dir.parent_path()) {
-    if (fs::exists(dir / file, ec)) return (dir / file).lexically_normal().string() + rest;
+    if (fs::exists(dir / file, ec)) return (dir / file).lexically_normal().string();
     if (dir == dir.root_path()) break;
   }
-  return ref;
+  return file;
+}
+
+std::string resolve_maze_ref(const std::string& ref, const std::string& near_file) {
+  const bool set_ref = ref.rfind('#') != std::string::npos && ref.find(':') != std::string::npos;
+  if (!set_ref) return resolve_path(ref, near_file);
+  return resolve_path(ref.substr(0, ref.find(':')), near_file) + ref.substr(ref.find(':'));
+}
+
+std::string resolve_set_spec(const std::string& spec, const std::string& near_file) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos) return spec;
+  return resolve_path(spec.substr(0, colon), near_file) + spec.substr(colon);
 }
 
 mazes::Maze load_maze_ref(const std::string& ref, double radius) {
@@ -97,13 +111,27 @@ MazeList maze_list_of_files(const std::vector<std::string>& files, double radius
   return list;
 }
 
-MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius) {
+namespace {
+
+mazes::Maze load_listed_maze(const std::string& path, double radius, const std::string& near_file,
+                             const std::string& where) {
+  try {
+    return mazes::load_maze(resolve_path(path, near_file), radius);
+  } catch (const InputError& e) {
+    if (near_file.empty()) throw;
+    throw InputError(fmt::format("{}: {}", where, e.what()));
+  }
+}
+
+}  // namespace
+
+MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius, const std::string& near_file) {
   const auto& v = f.require(key);
   MazeList list;
   const std::string where = f.field(key);
   if (v.is_string()) {  // "SETFILE:SPLIT"
     list.set = v.get<std::string>();
-    auto split = load_set_split(list.set, radius, where);
+    auto split = load_set_split(resolve_set_spec(list.set, near_file), radius, where);
     for (std::size_t i = 0; i < split.mazes.size(); ++i) add(list, split.labels[i], std::move(split.mazes[i]));
     return list;
   }
@@ -117,7 +145,7 @@ MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double 
     SetMazes split;
     if (o.has("set")) {
       list.set = o.string("set");
-      split = load_set_split(list.set, radius, o.field("set"));
+      split = load_set_split(resolve_set_spec(list.set, near_file), radius, o.field("set"));
       for (std::size_t i = 0; i < split.labels.size(); ++i) by_label[split.labels[i]] = i;
     }
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -125,7 +153,7 @@ MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double 
       m.only({"path", "label", "sha256"});
       if (list.set.empty()) {
         const auto path = m.path("path");
-        add(list, path, mazes::load_maze(path, radius));
+        add(list, path, load_listed_maze(path, radius, near_file, m.field("path")));
       } else {
         const auto label = m.string("label");
         const auto it = by_label.find(label);
@@ -151,7 +179,10 @@ MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double 
     }
     files.push_back(v[i].get<std::string>());
   }
-  return maze_list_of_files(files, radius);
+  if (near_file.empty()) return maze_list_of_files(files, radius);
+  for (std::size_t i = 0; i < files.size(); ++i)
+    add(list, files[i], load_listed_maze(files[i], radius, near_file, fmt::format("{}[{}]", where, i)));
+  return list;
 }
 
 nlohmann::json to_json(const MazeList& list) {

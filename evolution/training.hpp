@@ -78,6 +78,9 @@ SetMazes load_set_split(const std::string& spec, double radius, const std::strin
 // beside `near_file` or in the nearest folder above it that holds it (a genome file's recorded training maze is
 // relative to where its run was started). Unchanged when found nowhere, so that the reader's error names it.
 std::string resolve_maze_ref(const std::string& ref, const std::string& near_file);
+// The same for a plain file and for "SETFILE:SPLIT" (its file part); an empty `near_file` leaves `file` as it is.
+std::string resolve_path(const std::string& file, const std::string& near_file);
+std::string resolve_set_spec(const std::string& spec, const std::string& near_file);
 mazes::Maze load_maze_ref(const std::string& ref, double radius);
 // The reference of maze i of a list: its file, or "SETFILE:SPLIT#LABEL".
 std::string maze_ref(const MazeList& list, std::size_t i);
@@ -86,8 +89,11 @@ mazes::ForEach parallel_each();
 
 // Reads field `key` of `f`: a string "SETFILE:SPLIT", an array of maze files, or the array of {"path"|"label",
 // "sha256"} objects that to_json writes (with "set" beside it for a split). Mazes are loaded for `radius`; a recorded
-// SHA-256 that the maze no longer has is an error naming the maze. Throws io::InputError naming the field.
-MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius);
+// SHA-256 that the maze no longer has is an error naming the maze. Throws io::InputError naming the field. With
+// `near_file` (a run's config.json), relative paths that do not exist from here are found beside it or in a folder
+// above it (resolve_path); the list keeps them as written.
+MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius,
+                        const std::string& near_file = "");
 // Files given on the command line, in order.
 MazeList maze_list_of_files(const std::vector<std::string>& files, double radius);
 // {"set": ..., "mazes": [{"label"|"path", "sha256"}, ...]} (set only for a split).

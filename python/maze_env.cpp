@@ -2,6 +2,7 @@
 #include "python/convert.hpp"
 
 #include "engine/world.hpp"
+#include "io/random.hpp"
 
 #include <fmt/format.h>
 
@@ -30,12 +31,20 @@ class MazeEnv {
     stepper_ = std::make_unique<engine::EpisodeStepper>(*world_, options);
   }
   py::tuple reset(const py::object& seed, const py::object& options) {
-    // The environment draws no random numbers; a seed is accepted (Gymnasium passes one) if it is one.
+    // Gymnasium's convention: reset(seed=s) picks the episode's noise stream, and a reset without a seed goes on to
+    // the next stream of the last seed (0 until one is given).
     if (!seed.is_none() &&
         (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed) || seed.cast<py::int_>() < py::int_(0))) {
       throw std::invalid_argument(
           fmt::format("seed: expected None or a non-negative integer, got {}", py::repr(seed).cast<std::string>()));
     }
+    if (!seed.is_none()) {
+      seed_ = seed.cast<std::uint64_t>();
+      episode_ = 0;
+    } else if (started_) {
+      ++episode_;
+    }
+    int start = start_;
     engine::Pose p = evolution::start_pose(maze_, start_);
     if (!options.is_none()) {
       if (!py::isinstance<py::dict>(options))
@@ -48,15 +57,19 @@ class MazeEnv {
       }
       if (d.contains("pose") && d.contains("start"))
         throw std::invalid_argument("options: give pose or start, not both");
-      if (d.contains("pose")) p = pose_from(d["pose"].cast<py::sequence>());
+      if (d.contains("pose")) {
+        p = pose_from(d["pose"].cast<py::sequence>());
+        start = 0;
+      }
       if (d.contains("start")) {
         if (!py::isinstance<py::int_>(d["start"]) || py::isinstance<py::bool_>(d["start"])) {
           throw std::invalid_argument("options: start: expected a start index (int)");
         }
-        p = start_of(maze_, d["start"].cast<int>(), py::none());
+        start = d["start"].cast<int>();
+        p = start_of(maze_, start, py::none());
       }
     }
-    stepper_->reset(p);
+    stepper_->reset(p, noise_seed(start));
     started_ = true;
     const auto& x = stepper_->sense();
     return py::make_tuple(vector_array(x.data(), x.size()), info());
@@ -105,6 +118,15 @@ class MazeEnv {
   }
 
  private:
+  // The noise stream of the episode: the first after reset(seed=s) is the one evaluate([g], maze, starts=[k],
+  // seed=s) scores genome 0 from start k with (its stream ("noise", 0, 0), then ("scored", maze 0, k)); each reset
+  // after it without a seed takes stream ("reset", n) of s for its n-th episode.
+  std::uint64_t noise_seed(int start) const {
+    if (episode_ == 0) {
+      return io::stream_seed(io::stream_seed(seed_, "noise", 0, 0), "scored", 0, static_cast<std::uint64_t>(start));
+    }
+    return io::stream_seed(seed_, "reset", static_cast<std::uint64_t>(episode_));
+  }
   py::dict info() const {
     py::dict d;
     const auto& p = world_->pose();
@@ -117,6 +139,8 @@ class MazeEnv {
   int start_, max_steps_;
   bool f2_;
   bool started_ = false;
+  std::uint64_t seed_ = 0;
+  long long episode_ = 0;  // episodes since the last seeded reset
   std::unique_ptr<engine::World> world_;
   std::unique_ptr<engine::EpisodeStepper> stepper_;
 };

@@ -13,6 +13,7 @@
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/mpi.hpp"
+#include "tools/noise_options.hpp"
 #include "tools/renderer.hpp"
 
 #include <fmt/format.h>
@@ -40,71 +41,6 @@ struct Args {
   long long steps = 500;
   bool figures = false, quiet = false, ood = false;
 };
-
-double parse_number(const std::string& text, const std::string& what) { return parse_numbers(text, what, 1).front(); }
-
-// The setting of noise channel `name` (ir, target, wheel, dropout), or nullptr for another name.
-double* noise_channel(engine::RobotNoise& n, const std::string& name) {
-  return name == "ir"        ? &n.ir
-         : name == "target"  ? &n.target
-         : name == "wheel"   ? &n.wheel
-         : name == "dropout" ? &n.dropout
-                             : nullptr;
-}
-
-// --noise: "none", or channel=sigma pairs (ir, target, wheel, dropout) joined by commas; channels not named are 0.
-engine::RobotNoise parse_noise(const std::string& text) {
-  engine::RobotNoise n;
-  if (text == "none") return n;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const auto end = std::min(text.find(',', at), text.size());
-    const auto item = text.substr(at, end - at);
-    const auto eq = item.find('=');
-    const auto name = item.substr(0, eq);
-    double* slot = noise_channel(n, name);
-    if (eq == std::string::npos || slot == nullptr) {
-      throw InputError(
-          fmt::format("--noise {}: '{}' is not CHANNEL=SIGMA (channels: ir, target, wheel, dropout; or "
-                      "'none')",
-                      text, item));
-    }
-    *slot = parse_number(item.substr(eq + 1), fmt::format("--noise {}", name));
-    if (!(*slot >= 0.0 && *slot <= 1.0)) {
-      throw InputError(fmt::format("--noise {}: {} is out of range (allowed 0..1)", name, *slot));
-    }
-    at = end + 1;
-  }
-  return n;
-}
-
-// --noise-sweep CHANNEL=LO:HI:N: N levels of one channel from LO to HI, evenly spaced.
-struct Sweep {
-  std::string channel;
-  std::vector<double> levels;
-};
-Sweep parse_sweep(const std::string& text) {
-  const auto eq = text.find('=');
-  Sweep s;
-  s.channel = text.substr(0, eq);
-  const auto range = eq == std::string::npos ? "" : text.substr(eq + 1);
-  const auto c1 = range.find(':'), c2 = range.find(':', c1 == std::string::npos ? c1 : c1 + 1);
-  engine::RobotNoise probe;
-  if (eq == std::string::npos || c1 == std::string::npos || c2 == std::string::npos ||
-      noise_channel(probe, s.channel) == nullptr) {
-    throw InputError(fmt::format(
-        "--noise-sweep {}: expected CHANNEL=LO:HI:N with CHANNEL one of ir, target, wheel, dropout (e.g. ir=0:0.1:5)",
-        text));
-  }
-  const double lo = parse_number(range.substr(0, c1), "--noise-sweep LO");
-  const double hi = parse_number(range.substr(c1 + 1, c2 - c1 - 1), "--noise-sweep HI");
-  const double n = parse_number(range.substr(c2 + 1), "--noise-sweep N");
-  if (!(lo >= 0.0 && hi <= 1.0 && lo <= hi) || n < 2 || n > 100 || n != std::floor(n)) {
-    throw InputError(fmt::format("--noise-sweep {}: allowed 0 <= LO <= HI <= 1 and N a whole number in 2..100", text));
-  }
-  for (int i = 0; i < static_cast<int>(n); ++i) s.levels.push_back(lo + (hi - lo) * i / (n - 1));
-  return s;
-}
 
 // Trials per block of work kept on disk (OUT/.partial), so that an interrupted test goes on where it stopped: about
 // a fiftieth of the test, from 256 to 4096 trials.
@@ -290,6 +226,7 @@ void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes
       a.figures ? fmt::format(" Path figures of the first {} trials in figures/.",
                               std::min<std::size_t>(trials.size(), a.figures_max))
                 : "");
+  md += study::training_note(mazes, trials);
   if (measured) {
     const auto groups = study::grouped_reach(genomes, mazes, trials);
     write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
@@ -375,7 +312,7 @@ int run(const Args& a) {
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
   if (!a.config.empty()) {
     options.environment =
-        evolution::environment_of(evolution::config_from_json(io::read_json_file(a.config), a.config));
+        evolution::environment_of(evolution::config_from_file(a.config));
   }
   if (!a.training_maze.empty())
     options.training_maze =
@@ -388,6 +325,10 @@ int run(const Args& a) {
   double radius = 0.0;
   for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);
   const auto mazes = test_mazes(a, radius);
+  study::check_distinct(mazes);
+  study::load_training_mazes(genomes, options);  // every input read before OUT is made
+  const auto trained = study::training_overlap(genomes, mazes);
+  for (const auto& w : study::training_warnings(genomes, mazes, trained)) std::cerr << "evonav test: warning: " << w << "\n";
   const auto lock = lock_out(a.out, "test");  // removes OUT again if it made it and nothing was written
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
@@ -403,6 +344,7 @@ int run(const Args& a) {
     return stop_exit_code();
   }
   line.done();
+  for (auto& t : trials) t.training_maze = trained[t.genome][t.maze];
   fs::create_directories(a.out);
   if (a.figures) {
     // The figured trials again, with their trajectories.

@@ -1,6 +1,7 @@
 #include "evolution/study/episode_views.hpp"
 
 #include "evolution/config_file.hpp"
+#include "evolution/epochs.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "io/files.hpp"
@@ -8,7 +9,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
+#include <numbers>
 
 namespace evonav::study {
 
@@ -94,38 +98,92 @@ ViewerData experiment_viewer(const ExperimentConfig& c, const std::string& out, 
   return data;
 }
 
+namespace {
+
+// A maze of a run's training list by index, and the name the page gives it.
+const mazes::Maze& training_maze(const evolution::EvolutionConfig& c, int m) {
+  return c.training_mazes.empty() ? c.maze : c.training_mazes.mazes[static_cast<std::size_t>(m)];
+}
+std::string training_name(const evolution::EvolutionConfig& c, int m) {
+  return c.training_mazes.empty() ? c.maze_file : c.training_mazes.sources[static_cast<std::size_t>(m)];
+}
+
+// One controller's scored episodes replayed into `v`; returns the replayed F1 and F2, taken over the mazes as the
+// run takes them (mean over a maze's episodes, then the run's aggregate over the mazes).
+std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, const TrialGenome& g, RunView& v) {
+  const int generation = g.genome.origin && g.genome.origin->generation >= 1 ? g.genome.origin->generation
+                                                                           : c.generations();
+  const int slot = g.genome.origin ? std::max(0, g.genome.origin->start) : 0;
+  const bool varied = !evolution::plain_run(c) && c.start_sampling().varied();
+  auto options = c.episode_options();
+  options.record = true;
+  std::map<int, std::vector<std::pair<double, double>>> by_maze;
+  for (const auto& ep : evolution::scored_episodes(c, generation, slot)) {
+    ViewerEpisode e;
+    e.group = fs::path(g.file).filename().string();
+    e.maze = training_name(c, ep.maze);
+    e.robot = c.robot;
+    e.max_steps = options.max_steps;
+    e.episode = evolution::run_genome(g.genome, training_maze(c, ep.maze), c.robot, ep.pose, options,
+                                      evolution::scored_after_learning(g.genome));
+    e.label = fmt::format("{} | generation {} | {} from start slot {}{} | F1 {:.3f} F2 {:.3f}", e.group, generation,
+                          e.maze, ep.slot,
+                          varied ? fmt::format(" (drawn pose {:.1f}, {:.1f}, {:.0f} deg)", ep.pose.x, ep.pose.y,
+                                               ep.pose.heading * 180.0 / std::numbers::pi)
+                                 : "",
+                          e.episode.f1, e.episode.f2);
+    by_maze[ep.maze].push_back({e.episode.f1, e.episode.f2});
+    v.data.mazes.emplace(e.maze, training_maze(c, ep.maze));
+    add_episode(v.data, std::move(e));
+  }
+  std::vector<std::pair<double, double>> means;
+  for (const auto& [m, eps] : by_maze) {
+    double f1 = 0.0, f2 = 0.0;
+    for (const auto& [a, b] : eps) f1 += a / eps.size(), f2 += b / eps.size();
+    means.push_back({f1, f2});
+  }
+  double f1 = c.aggregate == evolution::Aggregate::min ? means.front().first : 0.0;
+  double f2 = c.aggregate == evolution::Aggregate::min ? means.front().second : 0.0;
+  for (const auto& [a, b] : means) {
+    if (c.aggregate == evolution::Aggregate::min) {
+      f1 = std::min(f1, a), f2 = std::min(f2, b);
+    } else {
+      f1 += a / means.size(), f2 += b / means.size();
+    }
+  }
+  return {f1, f2};
+}
+
+}  // namespace
+
 RunView run_viewer(const std::string& run_dir) {
   const auto config_file = (fs::path(run_dir) / "config.json").string();
   if (!fs::is_regular_file(config_file) || !fs::is_regular_file(fs::path(run_dir) / "front.json")) {
     throw io::InputError(fmt::format("{}: not a run folder (it needs config.json and front.json)", run_dir));
   }
-  const auto c = evolution::config_from_json(io::read_json_file(config_file), config_file);
+  const auto c = evolution::config_from_file(config_file);
   const auto genomes = collect_trial_genomes(run_dir);
   RunView v;
-  v.data.mazes.emplace(c.maze_file, c.maze);
   v.markdown = fmt::format(
-      "# evonav run {}\n\n{} controllers, mode {}, seed {}, training maze `{}`. Each is replayed "
-      "in the viewer from its own start, as it was scored.\n\n",
-      fs::path(run_dir).filename().string(), c.controller, evolution::to_string(c.mode), c.seed, c.maze_file);
-  v.markdown += "| controller | F1 | F2 | start | episode F1 | episode F2 | end |\n|---|---|---|---|---|---|---|\n";
+      "# evonav run {}\n\n{} controllers, mode {}, seed {}. Each is replayed in the episodes its recorded training "
+      "objectives came from: the mazes that the sample epoch of its generation drew, from its start slot{}{}. The "
+      "replayed F1 and F2 are taken over those episodes as the run takes them ({} over the mazes).{}\n\n",
+      fs::path(run_dir).filename().string(), c.controller, evolution::to_string(c.mode), c.seed,
+      c.starts == evolution::StartAssignment::all ? " (every slot, starts: all)" : "",
+      c.start_sampling().varied() ? ", at the poses drawn for that epoch" : "",
+      io::name_of(evolution::kAggregateNames, c.aggregate),
+      c.robot.noisy() ? " The robot is noisy: the replays draw their own noise, not the streams the run scored with, "
+                        "so their objectives differ from the recorded ones."
+                      : "");
+  v.markdown += "| controller | generation | training F1 | training F2 | validation F2 | replayed F1 | replayed F2 |\n"
+                "|---|---|---|---|---|---|---|\n";
   for (const auto& g : genomes) {
-    const int start = g.genome.origin && g.genome.origin->start >= 0 ? g.genome.origin->start : 0;
-    auto options = c.episode_options();
-    options.record = true;
-    ViewerEpisode e;
-    e.group = fs::path(run_dir).filename().string();
-    e.maze = c.maze_file;
-    e.robot = c.robot;
-    e.max_steps = options.max_steps;
-    e.episode = evolution::run_genome(g.genome, c.maze, c.robot, evolution::start_pose(c.maze, start), options,
-                                      evolution::scored_after_learning(g.genome));
-    const auto name = fs::path(g.file).filename().string();
-    e.label = fmt::format("{} | start {} | F1 {:.3f} F2 {:.3f}", name, start, e.episode.f1, e.episode.f2);
-    const double f1 = g.genome.objectives ? g.genome.objectives->f1 : e.episode.f1;
-    const double f2 = g.genome.objectives ? g.genome.objectives->f2 : e.episode.f2;
-    v.markdown += fmt::format("| {} | {:.3f} | {:.3f} | {} | {:.3f} | {:.3f} | {} |\n", name, f1, f2, start,
-                              e.episode.f1, e.episode.f2, engine::to_string(e.episode.end));
-    add_episode(v.data, std::move(e));
+    const auto [f1, f2] = replay_scored(c, g, v);
+    const auto& o = g.genome.objectives;
+    v.markdown += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.3f} |\n", fs::path(g.file).filename().string(),
+                              g.genome.origin ? std::to_string(g.genome.origin->generation) : "",
+                              o ? fmt::format("{:.3f}", o->f1) : "", o ? fmt::format("{:.3f}", o->f2) : "",
+                              g.genome.validation ? fmt::format("{:.3f}", g.genome.validation->f2) : "", f1, f2);
   }
   return v;
 }

@@ -38,20 +38,27 @@ double squared_within(const controllers::Inputs& x, const controllers::Inputs& y
 
 }  // namespace
 
-OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env, const mazes::Maze& training,
-                           std::size_t size) {
+OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env,
+                           const std::vector<ReferenceEpisode>& episodes, std::size_t size) {
   engine::EpisodeOptions o(env.episode);
   std::vector<controllers::Inputs> all;
   o.inputs = &all;
   OodReference ref;
-  for (int s = 0; s < static_cast<int>(training.starts.size()); ++s) {
-    const auto e = evolution::run_genome(g, training, env.robot, evolution::start_pose(training, s), o,
-                                         evolution::scored_after_learning(g));
-    ref.training_qe += e.quantisation_error / training.starts.size();
+  for (const auto& ep : episodes) {
+    const auto e = evolution::run_genome(g, *ep.maze, env.robot, ep.pose, o, evolution::scored_after_learning(g));
+    ref.training_qe += e.quantisation_error / episodes.size();
   }
   for (std::size_t i : spread(all.size(), size)) ref.sample.push_back(all[i]);
   ref.index();
   return ref;
+}
+
+OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env, const mazes::Maze& training,
+                           std::size_t size) {
+  std::vector<ReferenceEpisode> episodes;
+  for (int s = 0; s < static_cast<int>(training.starts.size()); ++s)
+    episodes.push_back({&training, evolution::start_pose(training, s)});
+  return ood_reference(g, env, episodes, size);
 }
 
 void OodReference::index() {

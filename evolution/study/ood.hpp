@@ -1,8 +1,11 @@
 // How far a test trial's sensor inputs lie from what the controller saw in training (an out-of-distribution measure).
 //
 // The reference of a genome is a sample of the 16-value input vectors of its own training episodes, replayed from
-// its genome file and recorded environment: one scored episode from every start of its training maze (after the
-// Interact #a it was scored after, A12), the same every time. Of those inputs, `size` are kept at evenly spaced
+// its genome file and recorded environment (each scored episode after the Interact #a it was scored after, A12),
+// the same every time. For a genome of a run folder, those are the episodes of the sample epoch of the generation it
+// was recorded at (its origin's, else the run's last): every training maze that epoch drew, from every start slot,
+// at the poses drawn for them (evolution/epochs.hpp). For a genome file on its own, they are one episode from every
+// start of the training maze its environment names. Of those inputs, `size` are kept at evenly spaced
 // places (all of them when fewer). A trial is measured at up to 64 of its inputs, at evenly spaced steps: the
 // Euclidean distance from each to its nearest reference vector, of which the median and the 90th percentile (linear
 // between order statistics) are reported. For a CPNC, the trial's quantisation error (mean distance from an input
@@ -34,6 +37,14 @@ struct OodMeasure {
 inline constexpr std::size_t kOodSample = 1024;
 inline constexpr std::size_t kOodPoints = 64;
 
+// A training episode of the reference: a maze and the pose it starts from.
+struct ReferenceEpisode {
+  const mazes::Maze* maze = nullptr;
+  engine::Pose pose;
+};
+OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env,
+                           const std::vector<ReferenceEpisode>& episodes, std::size_t size = kOodSample);
+// The episodes from every start of `training`.
 OodReference ood_reference(const evolution::Genome& g, const evolution::Environment& env, const mazes::Maze& training,
                            std::size_t size = kOodSample);
 // The distance from x to its nearest vector of the sample (infinity for an empty sample).

@@ -9,6 +9,7 @@
 
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/study/interrupted.hpp"
@@ -17,6 +18,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,10 @@ namespace evonav::study {
 struct TrialGenome {
   std::string file;  // as named in trials.csv
   evolution::Genome genome;
+  // The config of the run the genome belongs to (its file lies in a run folder, or it is a member of a run's
+  // population or front), for its training mazes and starts; nullptr for a genome file on its own.
+  std::shared_ptr<const evolution::EvolutionConfig> run = nullptr;
+  std::string run_file;  // that run's config.json
 };
 
 struct TrialMaze {
@@ -40,6 +46,7 @@ struct Trial {
   std::string start;                 // "0", "1", ... or "x,y,heading_deg"
   engine::EpisodeResult episode;
   std::optional<OodMeasure> ood;  // with TrialOptions::ood
+  bool training_maze = false;     // the maze is one the genome was trained on (training_overlap)
   bool reached() const { return episode.end == engine::EndReason::reached; }
 };
 
@@ -76,6 +83,31 @@ evolution::Environment trial_environment(const evolution::Genome& g, const Trial
 // indices throw io::InputError before any trial runs.
 std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                               const TrialOptions& options);
+
+// The training mazes that TestLearn::training and the OOD measure need, per genome, each file read once: none with
+// TrialOptions::training_maze; for the OOD measure of a genome of a run folder, none (its run's mazes serve). A
+// genome's maze is found as its environment names it, else beside the genome file or in a folder above it. Throws
+// io::InputError naming the genome and the maze, so that a test can check its inputs before it writes anything.
+struct TrainingMazes {
+  std::vector<std::string> refs;  // per genome: its training maze's reference (empty when not needed)
+  std::map<std::string, mazes::Maze> mazes;
+  const mazes::Maze& of(std::size_t genome, const TrialOptions& options) const;
+};
+TrainingMazes load_training_mazes(const std::vector<TrialGenome>& genomes, const TrialOptions& options);
+
+// Refuses (io::InputError naming both) two mazes with the same walls (mazes::geometry_hash), so that no maze is
+// counted twice in a share.
+void check_distinct(const std::vector<TrialMaze>& mazes);
+// [genome][maze]: whether the tested maze is one the genome was trained on (by geometry hash): its run's training
+// list when it belongs to a run folder, else the training maze its environment names (when that can be read).
+std::vector<std::vector<bool>> training_overlap(const std::vector<TrialGenome>& genomes,
+                                                const std::vector<TrialMaze>& mazes);
+
+// One line per tested maze that a tested genome was trained on, naming the maze and the genomes.
+std::vector<std::string> training_warnings(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
+                                           const std::vector<std::vector<bool>>& trained);
+// A summary's paragraph on the trials marked Trial::training_maze, or "" when there are none.
+std::string training_note(const std::vector<TrialMaze>& mazes, const std::vector<Trial>& trials);
 
 // How many trials run_trials makes of these inputs (every genome x maze x start).
 std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes);

@@ -82,7 +82,11 @@ engine::EpisodeResult episode_of(const nlohmann::json& j) {
 std::string trial_job_message(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                               const TrialOptions& o, int threads) {
   nlohmann::json j;
-  for (const auto& g : genomes) j["genomes"].push_back({{"file", g.file}, {"genome", evolution::to_json(g.genome)}});
+  for (const auto& g : genomes) {
+    nlohmann::json gj = {{"file", g.file}, {"genome", evolution::to_json(g.genome)}};
+    if (o.ood && g.run) gj["run_config"] = g.run_file;  // the OOD reference replays its run's episodes
+    j["genomes"].push_back(gj);
+  }
   for (const auto& m : mazes) {
     nlohmann::json mj = {{"file", m.file}, {"maze", mazes::to_json(m.maze)}, {"starts", m.starts}};
     if (m.pose) mj["pose"] = pose_json(*m.pose);
@@ -105,7 +109,12 @@ TrialJob trial_job_of(const std::string& message) {
   const auto j = io::parse_json(message, "trial job");
   TrialJob job;
   for (const auto& g : j.at("genomes")) {
-    job.genomes.push_back({g.at("file").get<std::string>(), evolution::genome_from_json(g.at("genome"), "trial job")});
+    TrialGenome tg{g.at("file").get<std::string>(), evolution::genome_from_json(g.at("genome"), "trial job")};
+    if (g.contains("run_config")) {
+      tg.run_file = g.at("run_config").get<std::string>();
+      tg.run = std::make_shared<const evolution::EvolutionConfig>(evolution::config_from_file(tg.run_file));
+    }
+    job.genomes.push_back(std::move(tg));
   }
   for (const auto& m : j.at("mazes")) {
     TrialMaze tm{m.at("file").get<std::string>(), mazes::parse_maze(m.at("maze"), "trial job", 0.0),

@@ -331,3 +331,30 @@ def test_evaluate_under_noise_is_a_function_of_its_seed():
     assert evonav.evaluate(genomes, m, steps=100, robot=loud, seed=4).tobytes() != one.tobytes()
     quiet = evonav.evaluate(genomes, m, steps=100)
     assert evonav.evaluate(genomes, m, steps=100, robot=evonav.Robot(), seed=9).tobytes() == quiet.tobytes()
+
+
+def test_maze_env_reset_seed_picks_the_noise_stream_of_evaluate():
+    loud = evonav.Robot({"ir_noise_sd": 0.05, "wheel_noise_sd": 0.05, "target_noise_sd": 0.05})
+    g = evonav.Genome.random("ffnc", 11)
+    env = evonav.MazeEnv(TRAINING, robot=loud, start=1, max_steps=120, reward="f2", genome=g)
+
+    def episode(**reset):
+        c = g.controller()
+        obs, _ = env.reset(**reset)
+        total, done, seen = 0.0, False, [obs.copy()]
+        while not done:
+            obs, reward, terminated, truncated, _ = env.step(c.act(obs)["wheels"])
+            total += reward
+            seen.append(obs.copy())
+            done = terminated or truncated
+        return total, np.array(seen)
+
+    f2, first = episode(seed=5)
+    scored = evonav.evaluate([g], TRAINING, starts=[1], steps=120, robot=loud, seed=5)
+    assert f2 == pytest.approx(scored[0][1], rel=1e-12)
+    again, same = episode(seed=5)  # the same seed, the same stream
+    assert again == f2 and np.array_equal(first, same)
+    _, later = episode()  # no seed: the next stream, not the same one
+    assert not np.array_equal(later[:5], first[:5])
+    other = evonav.evaluate([g], TRAINING, starts=[1], steps=120, robot=loud, seed=6)
+    assert episode(seed=6)[0] == pytest.approx(other[0][1], rel=1e-12)

@@ -1,0 +1,41 @@
+#include "evolution/epochs.hpp"
+
+namespace evonav::evolution {
+
+bool plain_run(const EvolutionConfig& c) { return c.training_mazes.empty() && !c.start_sampling().varied(); }
+
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch) {
+  EpochSample s;
+  const std::vector<mazes::Maze> one = c.training_mazes.empty() ? std::vector<mazes::Maze>{c.maze}
+                                                                : std::vector<mazes::Maze>{};
+  const auto& mazes = c.training_mazes.empty() ? one : c.training_mazes.mazes;
+  s.mazes = maze_sample(c.maze_schedule, static_cast<int>(mazes.size()), c.mazes_per_evaluation_or_all(), c.seed, epoch);
+  if (plain_run(c)) return s;
+  for (const int m : s.mazes) {
+    s.poses.push_back(slot_poses(mazes[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed,
+                                 epoch));
+  }
+  return s;
+}
+
+std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot) {
+  const int slots = c.start_slots();
+  std::vector<int> which;
+  if (c.starts == StartAssignment::all || slot < 0) {
+    for (int s = 0; s < slots; ++s) which.push_back(s);
+  } else {
+    which.push_back(slot % slots);
+  }
+  std::vector<EvalEpisode> out;
+  if (plain_run(c)) {
+    for (const int s : which) out.push_back({0, s, start_pose(c.maze, s)});
+    return out;
+  }
+  const auto sample = epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation));
+  for (std::size_t k = 0; k < sample.mazes.size(); ++k) {
+    for (const int s : which) out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
+  }
+  return out;
+}
+
+}  // namespace evonav::evolution

@@ -1,0 +1,28 @@
+// The episodes a run scores its individuals in, by generation: the sample epoch's mazes of the training list and
+// the poses of their start slots (training.hpp gives the rules). Evolution draws them here, and so do the tools that
+// replay what a genome was scored on (the viewer) or measure what it saw in training (the OOD reference).
+#pragma once
+
+#include "engine/pose.hpp"
+#include "evolution/config.hpp"
+#include "evolution/evaluate.hpp"
+
+#include <vector>
+
+namespace evonav::evolution {
+
+// Whether a run scores in its one maze from that maze's fixed starts (no training list, no drawn or jittered poses).
+bool plain_run(const EvolutionConfig& c);
+
+struct EpochSample {
+  std::vector<int> mazes;                         // indices into the training list (EvolutionConfig::training_set)
+  std::vector<std::vector<engine::Pose>> poses;   // per maze of the sample, per start slot (empty for a plain run)
+};
+// The mazes and slot poses of sample epoch `epoch` of a run.
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch);
+
+// The episodes of generation `generation` (1-based) for an individual of start slot `slot`: one per maze of the
+// epoch, from that slot, or from every slot with `starts: all` or `slot` < 0. A plain run's are its maze's starts.
+std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot);
+
+}  // namespace evonav::evolution
