@@ -59,6 +59,37 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c) {
   return out;
 }
 
+std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
+  const EvolutionConfig d;
+  std::vector<std::string> out;
+  const auto note = [&](bool set, bool applies, const std::string& what, const std::string& why) {
+    if (set && !applies) out.push_back(what + " has no effect: " + why);
+  };
+  const bool several = c.training_mazes.size() > 1;
+  note(c.maze_schedule != d.maze_schedule, several,
+       fmt::format("maze_schedule={}", io::name_of(kMazeScheduleNames, c.maze_schedule)),
+       "the run trains on one maze (give training_mazes)");
+  note(c.mazes_per_evaluation != d.mazes_per_evaluation, several,
+       fmt::format("mazes_per_evaluation={}", c.mazes_per_evaluation), "the run trains on one maze");
+  note(c.maze_rotate_every != d.maze_rotate_every, several && c.maze_schedule == MazeSchedule::rotate,
+       fmt::format("maze_rotate_every={}", c.maze_rotate_every), "it counts only with maze_schedule=rotate");
+  note(c.aggregate != d.aggregate, several && c.mazes_per_evaluation_or_all() > 1,
+       fmt::format("aggregate={}", io::name_of(kAggregateNames, c.aggregate)),
+       "an evaluation uses one maze, so there is nothing to aggregate");
+  note(c.start_heading_min_deg != d.start_heading_min_deg || c.start_heading_max_deg != d.start_heading_max_deg,
+       c.start_poses == StartPoses::random, "start_heading_min_deg/max_deg", "they count only with start_poses=random");
+  note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed,
+       "start_jitter_cm/deg", "start_poses=random draws every pose anew");
+  const bool validated = !c.validation_mazes.empty();
+  note(c.validation_every != d.validation_every, validated, fmt::format("validation_every={}", c.validation_every),
+       "the run has no validation_mazes");
+  note(c.champion != d.champion, validated, fmt::format("champion={}", io::name_of(kChampionNames, c.champion)),
+       "the run has no validation_mazes");
+  note(c.early_stop_patience != d.early_stop_patience, validated,
+       fmt::format("early_stop_patience={}", c.early_stop_patience), "the run has no validation_mazes");
+  return out;
+}
+
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *

@@ -88,6 +88,10 @@ inline Mode mode_from_string(const std::string& s) { return io::value_of(kModeNa
 // The config's objectives besides F1 and F2, in order (what Evaluation::extra and Individual::extra hold).
 std::vector<std::string> extra_objectives(const EvolutionConfig& c);
 
+// A line per setting that is not its default but cannot change this run ("maze_schedule=rotate has no effect: the
+// run trains on one maze"), for a warning: study plans share configs between kinds, so such settings are allowed.
+std::vector<std::string> inapplicable_settings(const EvolutionConfig& c);
+
 // Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
 double estimated_steps(const EvolutionConfig& c);
 // Resource guards: a run above this many control steps (days of CPU) or this much memory is refused up front.

@@ -42,8 +42,13 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
   }
 }
 
+// An empty array stands for no list (what `config defaults` prints), so that its output reads back.
+bool listed(const JsonFields& f, const std::string& key) {
+  return f.has(key) && !(f.require(key).is_array() && f.require(key).empty());
+}
+
 void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& near_file) {
-  if (f.has("training_mazes")) {
+  if (listed(f, "training_mazes")) {
     c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius, near_file);
     c.maze = c.training_mazes.mazes.front();
     c.maze_file = maze_ref(c.training_mazes, 0);
@@ -57,7 +62,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
   c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
   c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
-  if (f.has("validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
+  if (listed(f, "validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
@@ -93,6 +98,28 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["robot"] = engine::to_json(c.robot);
   if (!c.initial.empty()) j["initial"] = c.initial;
   put_training(j, c);
+  return j;
+}
+
+nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
+  nlohmann::json j = to_json(c);
+  put_readings(j, c.episode, true);
+  if (!j.contains("objectives")) j["objectives"] = {"f1", "f2"};
+  j["training_mazes"] = c.training_mazes.empty() ? nlohmann::json::array() : to_json(c.training_mazes);
+  j["mazes_per_evaluation"] = c.mazes_per_evaluation;
+  j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
+  j["maze_rotate_every"] = c.maze_rotate_every;
+  j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
+  j["start_poses"] = io::name_of(kStartPosesNames, c.start_poses);
+  j["start_heading_min_deg"] = c.start_heading_min_deg;
+  j["start_heading_max_deg"] = c.start_heading_max_deg;
+  j["start_jitter_cm"] = c.start_jitter_cm;
+  j["start_jitter_deg"] = c.start_jitter_deg;
+  j["validation_mazes"] = c.validation_mazes.empty() ? nlohmann::json::array() : to_json(c.validation_mazes);
+  j["validation_every"] = c.validation_every;
+  j["champion"] = io::name_of(kChampionNames, c.champion);
+  j["early_stop_patience"] = c.early_stop_patience;
+  if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
   return j;
 }
 
@@ -176,7 +203,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
   if (f.has("maze")) {
     c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
     c.maze_file = f.string_or("maze_file", c.maze_file);
-  } else if (f.has("maze_file") || (c.maze.name.empty() && !f.has("training_mazes"))) {
+  } else if (f.has("maze_file") || (c.maze.name.empty() && !listed(f, "training_mazes"))) {
     c.maze_file = f.path_or("maze_file", c.maze_file);
     try {
       c.maze = mazes::load_maze(resolve_path(c.maze_file, near_file), c.robot.radius);

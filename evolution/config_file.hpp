@@ -16,6 +16,9 @@ namespace evonav::evolution {
 
 // The whole config as JSON (the maze embedded under "maze").
 nlohmann::json to_json(const EvolutionConfig& c);
+// The same with every field, also those to_json leaves out at their defaults (training beyond one maze, the
+// objectives, f1_speed), an empty list standing for none; it reads back to the same config.
+nlohmann::json to_json_with_every_field(const EvolutionConfig& c);
 // Applies the fields present in `j` on top of `base`; validates everything. `file` names the source in messages.
 // A "maze" object is used as is; otherwise "maze_file" is loaded.
 EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& file, EvolutionConfig base);

@@ -6,6 +6,8 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -118,6 +120,13 @@ controllers::ControllerParams params_from_json(const nlohmann::json& j, const st
 
 Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   const JsonFields f(j, file);
+  if (j.is_object() && j.contains("individuals") && j.at("individuals").is_array()) {
+    const auto n = j.at("individuals").size();
+    throw InputError(fmt::format(
+        "{}: a population file ({} genomes), not a genome file: name one member as {}#K (K = 0..{}), or give the "
+        "whole file to `evonav test --genomes`",
+        file, n, file, n == 0 ? 0 : n - 1));
+  }
   f.only({"kind", "params", "slope", "genes", "objectives", "validation_objectives", "origin", "learning_steps",
           "environment"});
   Genome g;
@@ -171,7 +180,24 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   return g;
 }
 
-Genome load_genome(const std::string& path) { return genome_from_json(io::read_json_file(path), path); }
+Genome load_genome(const std::string& path) {
+  const auto hash = path.rfind('#');
+  const bool member = hash != std::string::npos && hash + 1 < path.size() &&
+                      path.find_first_not_of("0123456789", hash + 1) == std::string::npos &&
+                      !std::filesystem::exists(path);
+  if (!member) return genome_from_json(io::read_json_file(path), path);
+  const auto file = path.substr(0, hash);
+  const auto j = io::read_json_file(file);
+  if (!j.is_object() || !j.contains("individuals") || !j.at("individuals").is_array())
+    throw InputError(fmt::format("{}: not a population file (no \"individuals\" array), so {} names no member", file, path));
+  const auto& all = j.at("individuals");
+  const auto k = std::stoull(path.substr(hash + 1));
+  if (k >= all.size()) {
+    throw InputError(fmt::format("{}: member {} does not exist (the file has {} genomes, 0..{})", path, k, all.size(),
+                                 all.empty() ? 0 : all.size() - 1));
+  }
+  return genome_from_json(all[k], fmt::format("{}: individuals[{}]", file, k));
+}
 
 std::string genome_text(const Genome& g) {
   // One field per line in a fixed, readable order; each value compact.

@@ -22,6 +22,8 @@ nlohmann::json params_to_json(const controllers::ControllerParams& p);
 Genome genome_from_json(const nlohmann::json& j, const std::string& file);
 controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
                                                const std::string& where);
+// A genome file, or member K of a population.json or front.json named FILE#K. A population file given whole is an
+// io::InputError that says how to name a member.
 Genome load_genome(const std::string& path);
 // A genome file's "environment" object.
 nlohmann::json to_json(const Environment& e);

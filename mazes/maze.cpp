@@ -141,6 +141,12 @@ Measures parse_measures(const JsonFields& f) {
 
 Maze parse_maze(const nlohmann::json& root, const std::string& file, double min_clearance) {
   const JsonFields f(root, file);
+  if (root.is_object() && (root.contains("parts") || root.contains("splits"))) {
+    throw InputError(fmt::format(
+        "{}: a maze set file, not a maze: name a split of it as {}:SPLIT (--maze-set; a run's training_mazes) or one "
+        "of its mazes as {}:SPLIT#LABEL (e.g. {}:test#grid-2000)",
+        file, file, file, file));
+  }
   f.only({"format", "name", "size", "segments", "boxes", "circles", "targets", "starts", "comment", "generator",
           "measures"});
   if (f.has("format")) f.integer("format", kMazeFormat, kMazeFormat);

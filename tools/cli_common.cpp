@@ -1,5 +1,6 @@
 #include "tools/cli_common.hpp"
 
+#include "evolution/training.hpp"
 #include "mazes/cspace.hpp"
 #include "tools/mpi.hpp"
 
@@ -83,7 +84,7 @@ engine::RobotSpec load_robot(const std::string& path) {
 }
 
 mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot) {
-  return mazes::load_maze(path, robot.radius);
+  return evolution::load_maze_ref(path, robot.radius);  // a file, or SETFILE:SPLIT#LABEL
 }
 
 void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, double radius, const std::string& command) {

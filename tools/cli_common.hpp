@@ -37,7 +37,8 @@ engine::Pose parse_pose(const std::string& text, const std::string& what);
 // Comma-separated non-negative integers.
 std::vector<int> parse_indices(const std::string& text, const std::string& what);
 
-// Loads the robot spec (defaults when path is empty) and the maze validated for that robot's radius.
+// Loads the robot spec (defaults when path is empty) and the maze validated for that robot's radius: a maze file, or
+// a maze of a set split as SETFILE:SPLIT#LABEL (as genomes record their training mazes).
 engine::RobotSpec load_robot(const std::string& path);
 mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot);
 // Warns on stderr ("evonav COMMAND: warning: FILE: target 1 cannot be reached ...") when a maze has an unreachable

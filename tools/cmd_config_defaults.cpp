@@ -1,4 +1,5 @@
-// `evonav config defaults`: the full default evolution config as JSON (every number and switch of SPEC 6, 10).
+// `evonav config defaults`: the full default evolution config as JSON (every number and switch of SPEC 6, 10, and
+// every field of training beyond one maze).
 #include "evolution/config_file.hpp"
 #include "tools/cli_common.hpp"
 
@@ -17,7 +18,7 @@ void check(const Args&) {}
 
 int run(const Args&) {
   const evolution::EvolutionConfig defaults;
-  auto j = evolution::to_json(defaults);
+  auto j = evolution::to_json_with_every_field(defaults);
   j["robot"] = engine::to_json(defaults.robot, true);  // the noise fields too, at 0
   std::cout << j.dump(2) << "\n";
   return 0;

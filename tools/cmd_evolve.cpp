@@ -4,6 +4,7 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/compare.hpp"
+#include "mazes/maze_set.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
 
@@ -29,6 +30,7 @@ namespace fs = std::filesystem;
 struct Args {
   std::string controller, mode, out, generations, config, resume;
   std::vector<std::string> maze, set;
+  std::string maze_set;
   std::optional<std::uint64_t> seed;
   std::optional<int> population, neurons;
   int threads = 0;
@@ -40,11 +42,13 @@ void check(const Args& a) {
   const bool resuming = !a.resume.empty();
   if (resuming &&
       (!a.out.empty() || !a.config.empty() || !a.controller.empty() || !a.mode.empty() || !a.generations.empty() ||
-       !a.maze.empty() || a.seed.has_value() || !a.set.empty() || a.population || a.neurons)) {
+       !a.maze.empty() || !a.maze_set.empty() || a.seed.has_value() || !a.set.empty() || a.population || a.neurons)) {
     throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
   }
   if (!resuming && a.out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
   if (!a.generations.empty()) parse_generations(a.generations);
+  if (!a.maze.empty() && !a.maze_set.empty()) throw InputError("give --maze or --maze-set, not both");
+  if (!a.maze_set.empty()) mazes::parse_set_spec(a.maze_set, "--maze-set");
   if (!(a.checkpoint_every >= 0.0 && a.checkpoint_every <= 86400.0)) {
     throw InputError(fmt::format("--checkpoint-every {}: allowed 0..86400 seconds", a.checkpoint_every));
   }
@@ -68,59 +72,66 @@ void draw_gap(const std::string& dir) {
   if (render::gnuplot_available()) render::run_gnuplot(script);
 }
 
+// The config of a new run: --config, then the flags, then --set, then the mazes; warnings for what cannot apply.
+evolution::EvolutionConfig new_config(const Args& a) {
+  nlohmann::json j = nlohmann::json::object();
+  std::string source = "command line";
+  if (!a.config.empty()) {
+    j = io::read_json_file(a.config);
+    source = a.config;
+  }
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
+  if (!a.controller.empty()) j["controller"] = a.controller;
+  if (!a.mode.empty()) j["mode"] = a.mode;
+  if (a.seed.has_value()) j["seed"] = *a.seed;
+  if (!a.generations.empty()) {
+    const auto [p1, p2] = parse_generations(a.generations);
+    if (p1 >= 0) j["generations_phase1"] = p1;
+    j["generations_phase2"] = p2;
+  }
+  if (a.population) j["population"] = *a.population;
+  if (a.neurons) j["params"]["neurons"] = *a.neurons;
+  for (const auto& s : a.set) set_field(j, s);
+  if (!a.set.empty() || a.population || a.neurons) source = a.config.empty() ? "--set" : a.config + " with --set";
+  if (a.maze.size() == 1) {  // one maze: the paper's maze_file, with the same bytes and hash
+    j.erase("maze");
+    j["maze_file"] = a.maze.front();
+  } else if (a.maze.size() > 1) {  // several: trained on all of them in every evaluation, the mean of each objective
+    j.erase("maze");
+    j.erase("maze_file");
+    j["training_mazes"] = a.maze;
+    j["mazes_per_evaluation"] = 0;
+    j["maze_schedule"] = "fixed";
+    j["aggregate"] = "mean";
+  } else if (!a.maze_set.empty()) {  // a set split, sampled as the config says
+    j.erase("maze");
+    j.erase("maze_file");
+    j["training_mazes"] = a.maze_set;
+  }
+  if (!j.contains("maze") && !j.contains("maze_file") && !j.contains("training_mazes")) {
+    j["maze_file"] = default_maze("training");
+  }
+  auto config = evolution::config_from_json(j, source);
+  if (config.training_mazes.empty()) {
+    warn_if_unreachable(config.maze, config.maze_file.empty() ? source : config.maze_file, config.robot.radius,
+                        "evolve");
+  } else {
+    for (std::size_t i = 0; i < config.training_mazes.size(); ++i) {
+      warn_if_unreachable(config.training_mazes.mazes[i], config.training_mazes.sources[i], config.robot.radius,
+                          "evolve");
+    }
+  }
+  for (const auto& w : evolution::inapplicable_settings(config)) std::cerr << "evonav evolve: warning: " << w << "\n";
+  return config;
+}
+
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   const bool resuming = !a.resume.empty();
-  evolution::EvolutionConfig config;
-  std::string dir = resuming ? a.resume : a.out;
-  if (resuming) {
-    if (!evolution::has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
-    config = evolution::load_run_config(dir);
-  } else {
-    nlohmann::json j = nlohmann::json::object();
-    std::string source = "command line";
-    if (!a.config.empty()) {
-      j = io::read_json_file(a.config);
-      source = a.config;
-    }
-    if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
-    if (!a.controller.empty()) j["controller"] = a.controller;
-    if (!a.mode.empty()) j["mode"] = a.mode;
-    if (a.seed.has_value()) j["seed"] = *a.seed;
-    if (!a.generations.empty()) {
-      const auto [p1, p2] = parse_generations(a.generations);
-      if (p1 >= 0) j["generations_phase1"] = p1;
-      j["generations_phase2"] = p2;
-    }
-    if (a.population) j["population"] = *a.population;
-    if (a.neurons) j["params"]["neurons"] = *a.neurons;
-    for (const auto& s : a.set) set_field(j, s);
-    if (!a.set.empty() || a.population || a.neurons) source = a.config.empty() ? "--set" : a.config + " with --set";
-    if (a.maze.size() == 1) {  // one maze: the paper's maze_file, with the same bytes and hash
-      j.erase("maze");
-      j["maze_file"] = a.maze.front();
-    } else if (a.maze.size() > 1) {  // several: trained on all of them in every evaluation, the mean of each objective
-      j.erase("maze");
-      j.erase("maze_file");
-      j["training_mazes"] = a.maze;
-      j["mazes_per_evaluation"] = 0;
-      j["maze_schedule"] = "fixed";
-      j["aggregate"] = "mean";
-    }
-    if (!j.contains("maze") && !j.contains("maze_file") && !j.contains("training_mazes")) {
-      j["maze_file"] = default_maze("training");
-    }
-    config = evolution::config_from_json(j, source);
-    if (config.training_mazes.empty()) {
-      warn_if_unreachable(config.maze, config.maze_file.empty() ? source : config.maze_file, config.robot.radius,
-                          "evolve");
-    } else {
-      for (std::size_t i = 0; i < config.training_mazes.size(); ++i) {
-        warn_if_unreachable(config.training_mazes.mazes[i], config.training_mazes.sources[i], config.robot.radius,
-                            "evolve");
-      }
-    }
-  }
+  const std::string dir = resuming ? a.resume : a.out;
+  if (resuming && !evolution::has_run(dir))
+    throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
+  const evolution::EvolutionConfig config = resuming ? evolution::load_run_config(dir) : new_config(a);
 
   ProgressLine line(::isatty(2) != 0, a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
@@ -182,6 +193,9 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--maze", a->maze,
                   "maze file (default mazes/training.json); repeat it to train on several mazes at once (every one in "
                   "each evaluation, objectives averaged)");
+  cmd->add_option("--maze-set", a->maze_set,
+                  "train on the mazes of a set split, SETFILE:SPLIT (the config's training_mazes; sampled by "
+                  "mazes_per_evaluation and maze_schedule)");
   cmd->add_option("--resume", a->resume, "continue the interrupted run in this folder");
   cmd->add_option("--checkpoint-every", a->checkpoint_every,
                   "seconds between checkpoints (0: every generation); a kill loses at most this much work, which "

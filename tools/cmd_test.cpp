@@ -36,6 +36,7 @@ struct Args {
   std::string pose, learn = "none", robot, config, training_maze, out, noise, noise_sweep, size = "720x400";
   std::uint64_t seed = 1;
   int start = -1, threads = 0, figures_max = 24, frame_every = 1;
+  long long viewer_steps = 0;
   double fps = 10.0;
   bool animate = false, panel = true;
   long long steps = 500;
@@ -57,6 +58,8 @@ void check(const Args& a) {
     throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
   if (a.animate && !a.figures) throw InputError("--animate goes with --figures (it animates the figured trials)");
   if (a.animate) animation_options(a.size, a.frame_every, a.fps, a.panel);
+  if (a.viewer_steps < 0 || a.viewer_steps > 10'000'000)
+    throw InputError(fmt::format("--viewer-steps {}: allowed 0..10000000", a.viewer_steps));
   if (a.figures_max < 0 || a.figures_max > 100000)
     throw InputError(fmt::format("--figures-max {}: allowed 0..100000", a.figures_max));
   for (const auto& s : a.maze_sets) mazes::parse_set_spec(s, "--maze-set");
@@ -373,7 +376,7 @@ int run(const Args& a) {
     write_file_atomic(summary, io::read_text_file(summary) + "\n" + *md);
   }
   study::write_report_html(a.out, io::read_text_file((fs::path(a.out) / "summary.md").string()), "evonav test",
-                           study::trial_viewer(genomes, mazes, options));
+                           study::trial_viewer(genomes, mazes, options, static_cast<std::size_t>(a.viewer_steps)));
   fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;
@@ -423,6 +426,10 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "test again at N levels of one channel, CHANNEL=LO:HI:N (e.g. ir=0:0.1:5): sweep.csv and "
                   "figures/reach-vs-noise.png");
   cmd->add_option("--seed", a->seed, "seed of the trials' noise streams")->capture_default_str();
+  cmd->add_option("--viewer-steps", a->viewer_steps,
+                  "trajectory steps report.html replays, about 60 bytes each in report-data.js (0: the default "
+                  "30000, under 2 MB; the page holds at most 600 trials)")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");
   cmd->add_option("--out", a->out, "folder for trials.csv, summary.csv and summary.md")->required();

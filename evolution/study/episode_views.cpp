@@ -41,11 +41,14 @@ ViewerEpisode trial_episode(const TrialGenome& g, const TrialMaze& m, const Tria
 }  // namespace
 
 ViewerData trial_viewer(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
-                        const TrialOptions& options) {
+                        const TrialOptions& options, std::size_t max_steps) {
   ViewerData data;
+  data.max_steps = max_steps > 0 ? max_steps : kViewerMaxSteps;
   if (genomes.empty()) return data;
   const std::size_t per = trial_count(genomes, mazes) / genomes.size();  // each genome's trials are contiguous
-  const std::size_t quota = std::max<std::size_t>(1, kViewerMaxTrials / genomes.size());
+  // As many whole trials as the page's steps hold, shared out over the genomes.
+  const std::size_t fit = std::min(kViewerMaxTrials, data.max_steps / (static_cast<std::size_t>(std::max(1, options.steps)) + 1));  // + the start pose
+  const std::size_t quota = std::max<std::size_t>(1, fit / genomes.size());
   TrialOptions recorded = options;
   recorded.record = true;
   recorded.ood = false;  // the page shows no OOD measure

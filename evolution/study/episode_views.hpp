@@ -15,9 +15,10 @@ namespace evonav::study {
 // The most trials of a test the page replays, shared out over the genomes (each genome's first trials).
 inline constexpr std::size_t kViewerMaxTrials = 600;
 
-// The trials of a test, run again with their trajectories (at most kViewerMaxTrials), grouped by case.
+// The trials of a test, run again with their trajectories, grouped by case: at most kViewerMaxTrials, and as many
+// as `max_steps` trajectory entries hold at the test's step budget (0: kViewerMaxSteps), each genome's first ones.
 ViewerData trial_viewer(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
-                        const TrialOptions& options);
+                        const TrialOptions& options, std::size_t max_steps = 0);
 
 // An experiment's (or a study variant's): its path figures (group "figures"), then every tested controller in the
 // testing maze (grouped by case), as the generalisation test ran them.

@@ -224,7 +224,8 @@ std::size_t steps_in(const ViewerData& d) {
 }  // namespace
 
 void add_episode(ViewerData& data, ViewerEpisode e) {
-  if (e.episode.trajectory.empty() || steps_in(data) + e.episode.trajectory.size() > kViewerMaxSteps) {
+  const std::size_t limit = data.max_steps > 0 ? data.max_steps : kViewerMaxSteps;
+  if (e.episode.trajectory.empty() || steps_in(data) + e.episode.trajectory.size() > limit) {
     ++data.left_out;
     return;
   }
@@ -306,7 +307,7 @@ std::string report_html(const std::string& markdown, const std::string& title, s
     page += fmt::format(
         "<p class=\"note\">{} episodes{}. Frame k shows the pose after step k with what the robot "
         "sensed there and did next.</p>\n</section>\n",
-        episodes, left_out ? fmt::format("; {} more left out (the page's size limit)", left_out) : "");
+        episodes, left_out ? fmt::format("; {} more left out (the page's size limit; `evonav test --viewer-steps N` carries more)", left_out) : "");
   }
   page += markdown_html(markdown);
   page += "</main>\n";

@@ -38,10 +38,13 @@ struct ViewerData {
   std::map<std::string, mazes::Maze> mazes;
   std::vector<ViewerEpisode> episodes;
   std::size_t left_out = 0;  // episodes not included (over the size limit)
+  std::size_t max_steps = 0;  // the most trajectory entries the page carries (0: kViewerMaxSteps)
 };
 
-// The most trajectory entries a page carries (about 19 MB of data): episodes past it are counted in left_out.
-inline constexpr std::size_t kViewerMaxSteps = 300'000;
+// The most trajectory entries a page carries by default: about 60 bytes each in report-data.js, so that the file
+// stays under 2 MB (60 trials of 500 steps). Episodes past it are counted in left_out. `test --viewer-steps` and
+// ViewerData::max_steps take more.
+inline constexpr std::size_t kViewerMaxSteps = 30'000;
 // Adds `e` unless the page is full.
 void add_episode(ViewerData& data, ViewerEpisode e);
 
