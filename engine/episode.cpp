@@ -118,7 +118,8 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
   const double ramp_left = s.wheel_left, ramp_right = s.wheel_right;
   if (spec.wheel_noise_sd > 0.0) {
     auto& rng = parts_->noise;
-    s.wheel_left = std::clamp(s.wheel_left * (1.0 + spec.wheel_noise_sd * rng.normal()), -spec.max_wheel, spec.max_wheel);
+    s.wheel_left =
+        std::clamp(s.wheel_left * (1.0 + spec.wheel_noise_sd * rng.normal()), -spec.max_wheel, spec.max_wheel);
     s.wheel_right =
         std::clamp(s.wheel_right * (1.0 + spec.wheel_noise_sd * rng.normal()), -spec.max_wheel, spec.max_wheel);
   }

@@ -78,8 +78,8 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
        "an evaluation uses one maze, so there is nothing to aggregate");
   note(c.start_heading_min_deg != d.start_heading_min_deg || c.start_heading_max_deg != d.start_heading_max_deg,
        c.start_poses == StartPoses::random, "start_heading_min_deg/max_deg", "they count only with start_poses=random");
-  note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed,
-       "start_jitter_cm/deg", "start_poses=random draws every pose anew");
+  note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed, "start_jitter_cm/deg",
+       "start_poses=random draws every pose anew");
   const bool validated = !c.validation_mazes.empty();
   note(c.validation_every != d.validation_every, validated, fmt::format("validation_every={}", c.validation_every),
        "the run has no validation_mazes");
@@ -122,9 +122,10 @@ void validate(const EvolutionConfig& c, const std::string& where) {
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
   const int n = c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
   if (c.mazes_per_evaluation < 0 || c.mazes_per_evaluation > n) {
-    throw InputError(fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
-                                 "training maze{})",
-                                 where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
+    throw InputError(
+        fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
+                    "training maze{})",
+                    where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
   }
   for (std::size_t i = 0; i < c.training_mazes.size(); ++i) {
     if (c.training_mazes.mazes[i].starts.empty() && c.start_poses == StartPoses::fixed) {

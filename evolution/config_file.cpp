@@ -62,7 +62,8 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
   c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
   c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
-  if (listed(f, "validation_mazes")) c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
+  if (listed(f, "validation_mazes"))
+    c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
@@ -70,6 +71,64 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
 
 EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
                              const std::string& near_file);
+
+// Every field a config file may hold.
+constexpr std::initializer_list<const char*> kConfigFields = {"controller",
+                                                              "mode",
+                                                              "params",
+                                                              "population",
+                                                              "groups",
+                                                              "generations_phase1",
+                                                              "generations_phase2",
+                                                              "crossover_phase1",
+                                                              "crossover_phase2",
+                                                              "eta_c",
+                                                              "eta_m",
+                                                              "mutation_probability",
+                                                              "max_steps",
+                                                              "target_score",
+                                                              "objectives",
+                                                              "starts",
+                                                              "reevaluate_survivors",
+                                                              "on_contact",
+                                                              "f1_speed",
+                                                              "seed",
+                                                              "name",
+                                                              "maze_file",
+                                                              "maze",
+                                                              "robot",
+                                                              "version",
+                                                              "initial",
+                                                              "training_mazes",
+                                                              "mazes_per_evaluation",
+                                                              "maze_schedule",
+                                                              "maze_rotate_every",
+                                                              "aggregate",
+                                                              "start_poses",
+                                                              "start_heading_min_deg",
+                                                              "start_heading_max_deg",
+                                                              "start_jitter_cm",
+                                                              "start_jitter_deg",
+                                                              "validation_mazes",
+                                                              "validation_every",
+                                                              "champion",
+                                                              "early_stop_patience",
+                                                              "comment"};
+
+// "initial": gene arrays the first population starts from.
+void read_initial(const JsonFields& f, const std::string& file, EvolutionConfig& c) {
+  const auto& init = f.require("initial");
+  if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");
+  c.initial.clear();
+  for (std::size_t i = 0; i < init.size(); ++i) {
+    if (!init[i].is_array()) f.fail("initial", fmt::format("member {} is not an array of genes", i));
+    std::vector<double> genes;
+    for (std::size_t k = 0; k < init[i].size(); ++k) {
+      genes.push_back(io::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
+    }
+    c.initial.push_back(std::move(genes));
+  }
+}
 
 }  // namespace
 
@@ -136,47 +195,7 @@ namespace {
 EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
                              const std::string& near_file) {
   const JsonFields f(j, file);
-  f.only({"controller",
-          "mode",
-          "params",
-          "population",
-          "groups",
-          "generations_phase1",
-          "generations_phase2",
-          "crossover_phase1",
-          "crossover_phase2",
-          "eta_c",
-          "eta_m",
-          "mutation_probability",
-          "max_steps",
-          "target_score",
-          "objectives",
-          "starts",
-          "reevaluate_survivors",
-          "on_contact",
-          "f1_speed",
-          "seed",
-          "name",
-          "maze_file",
-          "maze",
-          "robot",
-          "version",
-          "initial",
-          "training_mazes",
-          "mazes_per_evaluation",
-          "maze_schedule",
-          "maze_rotate_every",
-          "aggregate",
-          "start_poses",
-          "start_heading_min_deg",
-          "start_heading_max_deg",
-          "start_jitter_cm",
-          "start_jitter_deg",
-          "validation_mazes",
-          "validation_every",
-          "champion",
-          "early_stop_patience",
-          "comment"});
+  f.only(kConfigFields);
   c.controller = f.string_or("controller", c.controller);
   c.mode = f.choice("mode", kModeNames, c.mode);
   if (f.has("params")) {
@@ -213,19 +232,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
     }
   }
   read_training(f, c, near_file);
-  if (f.has("initial")) {
-    const auto& init = f.require("initial");
-    if (!init.is_array()) f.fail("initial", "expected an array of gene arrays");
-    c.initial.clear();
-    for (std::size_t i = 0; i < init.size(); ++i) {
-      if (!init[i].is_array()) f.fail("initial", fmt::format("member {} is not an array of genes", i));
-      std::vector<double> genes;
-      for (std::size_t k = 0; k < init[i].size(); ++k) {
-        genes.push_back(io::finite_number(init[i][k], fmt::format("{}: initial[{}][{}]", file, i, k)));
-      }
-      c.initial.push_back(std::move(genes));
-    }
-  }
+  if (f.has("initial")) read_initial(f, file, c);
   validate(c, file);
   return c;
 }

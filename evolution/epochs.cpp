@@ -6,14 +6,15 @@ bool plain_run(const EvolutionConfig& c) { return c.training_mazes.empty() && !c
 
 EpochSample epoch_sample(const EvolutionConfig& c, int epoch) {
   EpochSample s;
-  const std::vector<mazes::Maze> one = c.training_mazes.empty() ? std::vector<mazes::Maze>{c.maze}
-                                                                : std::vector<mazes::Maze>{};
+  const std::vector<mazes::Maze> one =
+      c.training_mazes.empty() ? std::vector<mazes::Maze>{c.maze} : std::vector<mazes::Maze>{};
   const auto& mazes = c.training_mazes.empty() ? one : c.training_mazes.mazes;
-  s.mazes = maze_sample(c.maze_schedule, static_cast<int>(mazes.size()), c.mazes_per_evaluation_or_all(), c.seed, epoch);
+  s.mazes =
+      maze_sample(c.maze_schedule, static_cast<int>(mazes.size()), c.mazes_per_evaluation_or_all(), c.seed, epoch);
   if (plain_run(c)) return s;
   for (const int m : s.mazes) {
-    s.poses.push_back(slot_poses(mazes[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed,
-                                 epoch));
+    s.poses.push_back(
+        slot_poses(mazes[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed, epoch));
   }
   return s;
 }

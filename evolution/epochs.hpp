@@ -15,8 +15,8 @@ namespace evonav::evolution {
 bool plain_run(const EvolutionConfig& c);
 
 struct EpochSample {
-  std::vector<int> mazes;                         // indices into the training list (EvolutionConfig::training_set)
-  std::vector<std::vector<engine::Pose>> poses;   // per maze of the sample, per start slot (empty for a plain run)
+  std::vector<int> mazes;                        // indices into the training list (EvolutionConfig::training_set)
+  std::vector<std::vector<engine::Pose>> poses;  // per maze of the sample, per start slot (empty for a plain run)
 };
 // The mazes and slot poses of sample epoch `epoch` of a run.
 EpochSample epoch_sample(const EvolutionConfig& c, int epoch);

@@ -51,7 +51,8 @@ nlohmann::json to_json(const Genome& g) {
     for (const auto& [name, v] : g.objectives->extra) j["objectives"][name] = v;
   }
   if (g.validation) {
-    j["validation_objectives"] = {{"f1", g.validation->f1}, {"f2", g.validation->f2}, {"reached", g.validation->reached}};
+    j["validation_objectives"] = {
+        {"f1", g.validation->f1}, {"f2", g.validation->f2}, {"reached", g.validation->reached}};
   }
   if (g.learning_steps > 0) j["learning_steps"] = g.learning_steps;
   if (g.origin) {
@@ -163,7 +164,8 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
     const JsonFields v = f.object("validation_objectives");
     v.only({"f1", "f2", "reached"});
     const double big = std::numeric_limits<double>::max();
-    g.validation = Genome::Validation{v.number("f1", -big, big), v.number("f2", -big, big), v.number("reached", 0.0, 1.0)};
+    g.validation =
+        Genome::Validation{v.number("f1", -big, big), v.number("f2", -big, big), v.number("reached", 0.0, 1.0)};
   }
   if (f.has("origin")) {
     const JsonFields o = f.object("origin");
@@ -189,7 +191,8 @@ Genome load_genome(const std::string& path) {
   const auto file = path.substr(0, hash);
   const auto j = io::read_json_file(file);
   if (!j.is_object() || !j.contains("individuals") || !j.at("individuals").is_array())
-    throw InputError(fmt::format("{}: not a population file (no \"individuals\" array), so {} names no member", file, path));
+    throw InputError(
+        fmt::format("{}: not a population file (no \"individuals\" array), so {} names no member", file, path));
   const auto& all = j.at("individuals");
   const auto k = std::stoull(path.substr(hash + 1));
   if (k >= all.size()) {
@@ -204,9 +207,8 @@ std::string genome_text(const Genome& g) {
   const nlohmann::json j = to_json(g);
   std::string out = "{\n";
   bool first = true;
-  for (const char* key :
-       {"kind", "params", "slope", "objectives", "validation_objectives", "origin", "learning_steps", "environment",
-        "genes"}) {
+  for (const char* key : {"kind", "params", "slope", "objectives", "validation_objectives", "origin", "learning_steps",
+                          "environment", "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

@@ -3,6 +3,7 @@
 #include "evolution/checkpoint.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/run_files.hpp"
 
 #include "io/csv.hpp"
 #include "io/files.hpp"
@@ -83,22 +84,6 @@ bool has_clustering_columns(const std::string& summary_csv) {
   return text.substr(0, text.find('\n') + 1) != kSummaryHeaderV1;
 }
 
-std::string genomes_text(const Evolution& evo, const std::vector<Genome>& genomes) {
-  std::string out = fmt::format("{{\"generation\": {}, \"case\": \"{}\", \"individuals\": [\n", evo.generation(),
-                                evo.config().case_name());
-  for (std::size_t i = 0; i < genomes.size(); ++i) {
-    out += to_json(genomes[i]).dump();
-    out += i + 1 < genomes.size() ? ",\n" : "\n";
-  }
-  return out + "]}\n";
-}
-
-std::string genomes_text(const Evolution& evo, const std::vector<int>& members) {
-  std::vector<Genome> genomes;
-  for (const int m : members) genomes.push_back(evo.genome_of(evo.population()[static_cast<std::size_t>(m)]));
-  return genomes_text(evo, genomes);
-}
-
 // A CSV file a run appends to, hashed as it grows (the checkpoint and the manifest record its digest without
 // reading it again). Rows wait in memory until the next checkpoint or 1 MiB, so that a generation costs no file
 // operation (1.6% of a run, on the serial path). A kill loses only rows after the last checkpoint, which
@@ -171,50 +156,6 @@ void write_manifest(const std::string& dir, Logs& logs, bool validated) {
   io::write_file_atomic(path_in(dir, "manifest.json"), manifest.dump(1) + "\n");
 }
 
-// RUN/validation.csv: generation,member,train_f1,train_f2,f1,f2,reached (f1, f2 and reached on the validation mazes).
-std::string validation_text(const EvolutionState& s) {
-  std::string out = "generation,member,train_f1,train_f2,f1,f2,reached\n";
-  for (const auto& r : s.validation) {
-    out += fmt::format("{},{},{},{},{},{},{}\n", r.generation, r.id, io::number(r.train_f1),
-                       io::number(r.train_f2), io::number(r.f1), io::number(r.f2),
-                       io::number(r.reached));
-  }
-  return out;
-}
-
-void write_final(const std::string& dir, const Evolution& evo) {
-  std::vector<int> all(evo.population().size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
-  const bool by_validation = evo.config().champion == Champion::validation;
-  if (!evo.config().validation_mazes.empty()) {
-    io::write_file_atomic(path_in(dir, "validation.csv"), validation_text(evo.state()));
-  }
-  if (by_validation) {  // the validation front: every validated member no other beat on both validation objectives
-    std::vector<Genome> front;
-    for (const auto* v : evo.validated_front()) {
-      front.push_back(evo.genome_of(v->member, v->generation));
-      front.back().validation = Genome::Validation{v->f1, v->f2, v->reached};
-    }
-    io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, front));
-  } else {
-    io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
-  }
-  // Standalone genome files carry the run's environment (population.json and front.json have config.json beside them).
-  for (const bool f2 : {false, true}) {
-    Genome g;
-    if (by_validation) {
-      const auto& v = evo.validated_best(f2);
-      g = evo.genome_of(v.member, v.generation);
-      g.validation = Genome::Validation{v.f1, v.f2, v.reached};
-    } else {
-      g = evo.genome_of(evo.population()[evo.best(f2)]);
-    }
-    g.environment = environment_of(evo.config());
-    save_genome(path_in(dir, f2 ? "best_f2.json" : "best_f1.json"), g);
-  }
-}
-
 // A task group that waits for its tasks when it goes out of scope (after an error elsewhere, whose report wins).
 // Its context is isolated, so an error in another run beside this one cannot cancel a generation's logging.
 struct Background {
@@ -258,7 +199,8 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
   }
   logging.wait();
   write_final(dir, evo);
-  write_manifest(dir, logs, !evo.config().validation_mazes.empty());  // before the checkpoint that says complete, which it backs
+  write_manifest(dir, logs,
+                 !evo.config().validation_mazes.empty());  // before the checkpoint that says complete, which it backs
   write_checkpoint(dir, evo, logs, true);
   return true;
 }

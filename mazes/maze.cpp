@@ -249,8 +249,8 @@ std::string maze_text(const Maze& m) {
   const auto j = to_json(m);
   std::string out = "{";
   bool first = true;
-  for (const char* key : {"format", "name", "size", "segments", "boxes", "circles", "targets", "starts", "generator",
-                          "measures"}) {
+  for (const char* key :
+       {"format", "name", "size", "segments", "boxes", "circles", "targets", "starts", "generator", "measures"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{}\n  \"{}\": ", first ? "" : ",", key);
     first = false;

@@ -161,12 +161,27 @@ std::vector<Bad> cases() {
        "--seed -1: allowed whole numbers 0 to 18446744073709551615"},
       {"generate_seed_wraps", "maze generate --family grid --seed 18446744073709551614 --count 3 --out {OUT}",
        "--seed 18446744073709551614 with --count 3: the last seed would pass 18446744073709551615"},
-      {"set_labels_collide",
-       "maze set --split train --out {OUT} " +
-           file("set1.json", R"({"name": "s", "parts": [
+      {"set_labels_collide", "maze set --split train --out {OUT} " + file("set1.json", R"({"name": "s", "parts": [
              {"family": "grid", "splits": {"train": [0, 2]}},
              {"family": "grid", "params": {"cell": 15}, "splits": {"train": [1, 3]}}]})"),
        "set1.json: parts[0] and parts[1] both give a maze labelled 'grid-1'"},
+      {"evolve_maze_is_a_set",
+       "evolve --generations 1+1 --out {OUT} --maze " +
+           file("set2.json", R"({"name": "s", "parts": [{"family": "grid", "splits": {"train": [0, 2]}}]})"),
+       "set2.json: a maze set file, not a maze: name a split of it as"},
+      {"render_genome_is_a_population",
+       "render --maze " + T + " --out {OUT} --genome " +
+           file("pop.json", R"({"generation": 1, "case": "ffnc-moop", "individuals": [
+             {"kind": "ffnc", "genes": [0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1]}]})"),
+       "pop.json: a population file (1 genomes), not a genome file: name one member as"},
+      {"render_population_member_out_of_range", "render --maze " + T + " --out {OUT} --genome " + kDir + "pop.json#3",
+       "pop.json#3: member 3 does not exist (the file has 1 genomes, 0..0)"},
+      {"test_noise_unknown_channel", "test --genomes " + kDir + "g8.json --maze " + T + " --noise irr=0.1 --out {OUT}",
+       "--noise irr=0.1: unknown channel 'irr' (did you mean 'ir'?)"},
+      {"test_maze_given_twice", "test --genomes " + kDir + "g8.json --maze " + T + " --maze " + T + " --out {OUT}",
+       "is given twice; a test counts each maze once"},
+      {"evolve_maze_and_maze_set", "evolve --maze " + T + " --maze-set " + kDir + "set2.json:train --out {OUT}",
+       "give --maze or --maze-set, not both"},
   };
   return v;
 }

@@ -3,6 +3,7 @@
 // config's bad input.
 #include "evolution/checkpoint.hpp"
 #include "evolution/config_file.hpp"
+#include "evolution/epochs.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
@@ -376,7 +377,10 @@ TEST(Training, ConfigRecordsEveryMazeWithItsHashAndOneMazeKeepsItsBytes) {
 TEST(Training, BadTrainingInputIsNamed) {
   const auto files = grid_files(maze_dir(), 0, 3);
   const auto message = [](const json& j) { return input_error([&] { config_from_json(j, "c.json"); }); };
-  EXPECT_NE(message({{"training_mazes", json::array()}}).find("c.json: training_mazes: expected"), std::string::npos);
+  // An empty list stands for none (as `config defaults` prints it); an empty object or a wrong type is refused.
+  EXPECT_TRUE(config_from_json({{"training_mazes", json::array()}, {"maze_file", files.front()}}, "c.json")
+                  .training_mazes.empty());
+  EXPECT_NE(message({{"training_mazes", 3}}).find("c.json: training_mazes: expected"), std::string::npos);
   EXPECT_NE(message({{"training_mazes", files}, {"mazes_per_evaluation", 4}})
                 .find("mazes_per_evaluation: 4 is out of range (allowed: 0 for all, or 1 to the 3 training mazes)"),
             std::string::npos);
@@ -408,4 +412,60 @@ TEST(Training, ARecordedMazePathResolvesNearTheGenomeFile) {
   EXPECT_EQ(evolution::resolve_maze_ref("mazes/none.json", genome), "mazes/none.json");  // nowhere: as is
   std::ofstream(root / "runs" / "r1" / "near.json") << "{}";
   EXPECT_EQ(evolution::resolve_maze_ref("near.json", genome), (root / "runs" / "r1" / "near.json").string());
+}
+
+TEST(Training, ConfigDefaultsListEveryFieldAndReadBackToTheSameHash) {
+  EvolutionConfig defaults;
+  defaults.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));  // embedded, as in config.json
+  const auto every = to_json_with_every_field(defaults);
+  for (const char* k :
+       {"training_mazes", "mazes_per_evaluation", "maze_schedule", "maze_rotate_every", "aggregate", "start_poses",
+        "start_heading_min_deg", "start_heading_max_deg", "start_jitter_cm", "start_jitter_deg", "validation_mazes",
+        "validation_every", "champion", "early_stop_patience", "objectives", "f1_speed", "initial"}) {
+    EXPECT_TRUE(every.contains(k)) << k;
+  }
+  EXPECT_EQ(config_hash(config_from_json(every, "defaults.json")), config_hash(defaults));
+}
+
+TEST(Training, SettingsThatCannotApplyAreNamed) {
+  EvolutionConfig c;
+  EXPECT_TRUE(inapplicable_settings(c).empty());
+  c.maze_schedule = MazeSchedule::rotate;
+  c.champion = Champion::validation;
+  const auto w = inapplicable_settings(c);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], "maze_schedule=rotate has no effect: the run trains on one maze (give training_mazes)");
+  EXPECT_EQ(w[1], "champion=validation has no effect: the run has no validation_mazes");
+}
+
+TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
+  EvolutionConfig c;
+  c.training_mazes = maze_list_of_files(grid_files(maze_dir(), 0, 3), c.robot.radius);
+  c.mazes_per_evaluation = 2;
+  c.maze_schedule = MazeSchedule::per_generation;
+  c.start_poses = StartPoses::random;
+  c.groups = 3;
+  for (const int generation : {1, 7}) {
+    const auto mazes = maze_sample(c.maze_schedule, 3, 2, c.seed, generation - 1);
+    const auto all = scored_episodes(c, generation, -1);
+    ASSERT_EQ(all.size(), 2u * 3u);
+    const auto own = scored_episodes(c, generation, 4);  // slot 4 mod 3 slots
+    ASSERT_EQ(own.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const int m = mazes[k];
+      const auto poses = slot_poses(c.training_mazes.mazes[static_cast<std::size_t>(m)], m, 3, c.start_sampling(),
+                                    c.seed, generation - 1);
+      EXPECT_EQ(own[k].maze, m);
+      EXPECT_EQ(own[k].slot, 1);
+      EXPECT_EQ(own[k].pose.x, poses[1].x);
+      EXPECT_EQ(own[k].pose.heading, poses[1].heading);
+      for (int s = 0; s < 3; ++s) EXPECT_EQ(all[k * 3 + static_cast<std::size_t>(s)].pose.y, poses[s].y);
+    }
+  }
+  // A one-maze run from fixed starts: its maze's starts.
+  EvolutionConfig paper;
+  paper.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  const auto plain = scored_episodes(paper, 300, -1);
+  ASSERT_EQ(plain.size(), paper.maze.starts.size());
+  EXPECT_EQ(plain[2].pose.x, start_pose(paper.maze, 2).x);
 }

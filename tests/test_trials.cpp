@@ -3,6 +3,7 @@
 #include "controllers/layout.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/trials.hpp"
+#include "evolution/study/viewer.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 
@@ -363,4 +364,116 @@ TEST(Trials, TestTablesRunsApartAndFindsTheTrainingMazeFromAnyFolder) {
   EXPECT_NE(md.find("| cpnc-soop-f1 | run (seed 3) | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| cpnc-soop-f1 | run (seed 4) | 2 |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out + "/summary-runs.csv"));
+}
+
+namespace {
+
+// A set of four small grid mazes for training, two for validation and three for testing.
+std::string small_set(const std::string& d) {
+  io::write_file_atomic(d + "/myset.json", R"({"name": "myset", "parts": [{"family": "grid", "params": {"cell": 12},
+    "splits": {"train": [0, 3], "validation": [100, 101], "test": [200, 202]}}]})");
+  return d + "/myset.json";
+}
+
+}  // namespace
+
+TEST(Trials, ARunOnASetIsTestedFromAnyFolderAndAMissingSetIsNamedWithWhoNeedsIt) {
+  const auto d = dir("set-run");
+  fs::create_directories(d + "/lab");
+  small_set(d + "/lab");
+  const auto r = run_evonav(
+      "evolve --controller ffnc --mode moop --generations 1+1 --population 8 --maze-set myset.json:train --set "
+      "start_poses=random --quiet --out run-ffnc",
+      "cd " + d + "/lab &&");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto t = run_evonav(
+      "test --genomes " + d + "/lab/run-ffnc --maze-set " + d + "/lab/myset.json:test --quiet --out " + d + "/t1",
+      "cd / &&");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  fs::rename(d + "/lab/myset.json", d + "/lab/moved.json");
+  const auto m = run_evonav("test --genomes " + d + "/lab/run-ffnc --maze " +
+                                evonav::testing::source("mazes/testing.json") + " --quiet --out " + d + "/t2",
+                            "cd / &&");
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("run-ffnc/config.json: training_mazes.set: myset.json: cannot open file"), std::string::npos)
+      << m.err;
+  EXPECT_FALSE(fs::exists(d + "/t2"));
+}
+
+TEST(Trials, MazesOfOneLayoutAreRefusedAndTrainingMazesAreWarnedAboutAndMarked) {
+  const auto d = dir("overlap");
+  const auto set = small_set(d);
+  const auto r = run_evonav("evolve --controller ffnc --mode moop --generations 1+1 --population 8 --maze-set " + set +
+                            ":train --quiet --out " + d + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The same walls under two names: a maze file written from the set, beside the set's split.
+  ASSERT_EQ(run_evonav("maze set --split test --out " + d + "/files " + set).exit_code, 0);
+  const auto same = run_evonav("test --genomes " + d + "/run --maze-set " + set + ":test --maze " + d +
+                               "/files/grid-201.json --quiet --out " + d + "/t0");
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_NE(same.err.find("mazes '" + d + "/files/grid-201.json' and 'grid-201' are one maze"), std::string::npos)
+      << same.err;
+  EXPECT_FALSE(fs::exists(d + "/t0"));
+  // Training and test mazes together: the four training mazes are named and their trials marked.
+  const auto t = run_evonav("test --genomes " + d + "/run --maze-set " + set + ":train --maze-set " + set +
+                            ":test --quiet --out " + d + "/t1");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  for (const char* label : {"grid-0", "grid-1", "grid-2", "grid-3"})
+    EXPECT_NE(t.err.find(fmt::format("warning: maze {} is a training maze of", label)), std::string::npos) << t.err;
+  EXPECT_EQ(t.err.find("maze grid-200 is a training maze"), std::string::npos) << t.err;
+  const auto csv = io::read_csv(d + "/t1/trials.csv");
+  const auto col = csv.column("training_maze");
+  std::size_t marked = 0;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    const auto maze = csv.cell(i, csv.column("maze"));
+    const bool train = maze.size() == 6;  // grid-0 .. grid-3, not grid-200 .. grid-202
+    EXPECT_EQ(csv.cell(i, col), train ? "1" : "0") << csv.cell(i, csv.column("maze"));
+    marked += train ? 1 : 0;
+  }
+  EXPECT_GT(marked, 0u);
+  EXPECT_LT(marked, csv.rows());
+  EXPECT_NE(slurp(d + "/t1/summary.md").find("4 of the 7 mazes are training mazes"), std::string::npos);
+  // A clean test keeps its columns.
+  const auto clean = run_evonav("test --genomes " + d + "/run --maze-set " + set + ":test --quiet --out " + d + "/t2");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(slurp(d + "/t2/trials.csv").find("training_maze"), std::string::npos);
+}
+
+TEST(Trials, AMissingTrainingMazeIsFoundBeforeTheOutputFolderIsMade) {
+  const auto d = dir("missing-training");
+  auto g = constant_forward();
+  g.environment = evolution::Environment{};
+  g.environment->training_maze = "nowhere/none.json";
+  evolution::save_genome(d + "/g.json", g);
+  io::write_file_atomic(d + "/open.json", mazes::maze_text(corridor(false)));
+  const auto r =
+      run_evonav("test --genomes " + d + "/g.json --maze " + d + "/open.json --learn training --out " + d + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("g.json: its training maze: nowhere/none.json: cannot open file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+}
+
+TEST(Trials, TheTestPageStaysUnderTwoMegabytesFor600TrialsOf500Steps) {
+  const auto d = dir("page-size");
+  // 600 members that stand still (every weight 0: both wheels sigmoid(0) - 0.5 = 0) for the whole 500 steps.
+  evolution::Genome still = constant_forward();
+  std::fill(still.genes.begin(), still.genes.end() - 1, 0.0);  // the slope (last gene) stays 5
+  nlohmann::json pop = {{"generation", 1}, {"case", "ffnc-moop"}, {"individuals", nlohmann::json::array()}};
+  for (int i = 0; i < 600; ++i) pop["individuals"].push_back(evolution::to_json(still));
+  io::write_file_atomic(d + "/population.json", pop.dump());
+  io::write_file_atomic(d + "/open.json", mazes::maze_text(corridor(false)));
+  const auto r = run_evonav("test --genomes " + d + "/population.json --maze " + d + "/open.json --out " + d + "/t");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto csv = io::read_csv(d + "/t/trials.csv");
+  ASSERT_EQ(csv.rows(), 600u);
+  EXPECT_EQ(csv.cell(0, csv.column("steps")), "500");
+  EXPECT_LE(fs::file_size(d + "/t/report-data.js"), 2'000'000u);
+  EXPECT_NE(r.err.find("report.html replays 59 of the 600 trials (--viewer-steps takes more)"), std::string::npos)
+      << r.err;
+  const auto more = run_evonav("test --genomes " + d + "/population.json --maze " + d +
+                               "/open.json --viewer-steps 60120 --quiet --out " + d + "/t2");
+  ASSERT_EQ(more.exit_code, 0) << more.err;
+  const auto counts = study::report_data_counts(d + "/t2");
+  ASSERT_TRUE(counts.has_value());
+  EXPECT_EQ(counts->first, 120u);
 }

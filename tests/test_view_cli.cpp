@@ -84,3 +84,42 @@ TEST(ViewCli, BadFoldersExit2) {
   EXPECT_NE(e.err.find("neither a run folder"), std::string::npos) << e.err;
   EXPECT_FALSE(fs::exists(empty + "/report.html"));
 }
+
+TEST(ViewCli, ARunOnASetFromRandomStartsIsReplayedInTheEpisodesItWasScoredOn) {
+  const auto d = fresh("set-run");
+  fs::create_directories(d);
+  evonav::io::write_file_atomic(d + "/myset.json", R"({"name": "myset", "parts": [{"family": "grid",
+    "params": {"cell": 12}, "splits": {"train": [0, 3], "validation": [100, 101]}}]})");
+  const auto run = d + "/run";
+  const auto r = run_evonav("evolve --controller ffnc --mode moop --generations 2+2 --population 8 --maze-set " + d +
+                            "/myset.json:train --set start_poses=random --set mazes_per_evaluation=2 --set "
+                            "maze_schedule=per_generation --set 'validation_mazes=\"" +
+                            d + "/myset.json:validation\"' --set champion=validation --quiet --out " + run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto v = run_evonav("view " + run);
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  const auto front = evonav::io::read_json_file(run + "/front.json").at("individuals");
+  const auto counts = evonav::study::report_data_counts(run);
+  ASSERT_TRUE(counts.has_value());
+  EXPECT_EQ(counts->first, 2 * front.size());  // two mazes per evaluation, from the member's own slot
+  const auto data = evonav::io::read_text_file(run + "/report-data.js");
+  EXPECT_NE(data.find("from start slot"), std::string::npos);
+  EXPECT_NE(data.find("drawn pose"), std::string::npos);
+  // The replayed objectives are the recorded training ones, and the validation ones stand beside them.
+  const auto html = evonav::io::read_text_file(run + "/report.html");
+  for (const auto& g : front) {
+    const auto f2 = fmt::format("{:.3f}", g.at("objectives").at("f2").get<double>());
+    EXPECT_NE(html.find("<td>" + f2 + "</td><td>" +
+                        fmt::format("{:.3f}", g.at("validation_objectives").at("f2").get<double>())),
+              std::string::npos)
+        << f2;
+    const auto f1 = fmt::format("{:.3f}", g.at("objectives").at("f1").get<double>());
+    EXPECT_NE(html.find("<td>" + f1 + "</td><td>" + f2 + "</td></tr>"), std::string::npos) << f1 << " " << f2;
+  }
+  const auto best = evonav::io::read_json_file(run + "/best_f2.json");
+  const auto validation = evonav::io::read_csv(run + "/validation.csv");
+  double top = -1.0;
+  for (std::size_t i = 0; i < validation.rows(); ++i)
+    top = std::max(top, std::stod(validation.cell(i, validation.column("f2"))));
+  EXPECT_DOUBLE_EQ(best.at("validation_objectives").at("f2").get<double>(), top);
+}

@@ -60,6 +60,44 @@ void check(const Args& a) {
   }
 }
 
+// The recorded episode of genome `i` from `start`, as a path of the figure (the colours of a figure of `count`).
+render::PathSpec path_of(const Args& a, std::size_t i, std::size_t count, const evolution::Genome& g,
+                         const engine::RobotSpec& grobot, const mazes::Maze& maze, const engine::Pose& start,
+                         const mazes::Maze& training, const std::optional<evolution::TestLearn>& test_learn) {
+  engine::EpisodeOptions options =
+      g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+  options.max_steps = static_cast<int>(a.steps);
+  options.stop_on_touch = a.until_touch;
+  options.record = true;
+  options.noise_seed = a.noise_seed;  // used only by a robot with noise
+  const engine::SensorArray sensors(grobot);
+  render::PathSpec p;
+  p.label = a.labels.empty() ? describe(g) : a.labels[i];
+  if (test_learn) {
+    // An Interact #a of the training episode's length and rules (SPEC 4).
+    auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
+    learn.noise_seed = a.noise_seed;
+    p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
+  } else {
+    p.episode = evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));
+  }
+  p.colour = count > 1 ? render::PathColour::solid
+                       : (a.colour == "class" ? render::PathColour::klass : render::PathColour::time);
+  if (a.colour == "class" && p.episode.trajectory.back().controller_class < 0) {
+    throw InputError(fmt::format("--colour class: {} is a {} genome, which has no classes", a.genomes[i], g.kind));
+  }
+  p.dashed = count > 1 && i % 2 == 1;
+  if (a.rays) {
+    const auto& t = p.episode.trajectory;
+    for (std::size_t s = 0; s < t.size(); ++s) {
+      if ((a.every > 0 && s % a.every == 0) || s + 1 == t.size()) {
+        for (const auto& r : sensors.ir_rays(t[s].pose)) p.rays.push_back(r);
+      }
+    }
+  }
+  return p;
+}
+
 int run(const Args& a) {
   std::vector<evolution::Genome> genomes;
   for (const auto& path : a.genomes) genomes.push_back(evolution::load_genome(path));
@@ -93,40 +131,7 @@ int run(const Args& a) {
   std::vector<render::PathSpec> paths;
   std::string caption;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
-    const auto& g = genomes[i];
-    const auto grobot = robot_of(g);
-    engine::EpisodeOptions options =
-        g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
-    options.max_steps = static_cast<int>(a.steps);
-    options.stop_on_touch = a.until_touch;
-    options.record = true;
-    options.noise_seed = a.noise_seed;  // used only by a robot with noise
-    const engine::SensorArray sensors(grobot);
-    render::PathSpec p;
-    p.label = a.labels.empty() ? describe(g) : a.labels[i];
-    if (test_learn) {
-      // An Interact #a of the training episode's length and rules (SPEC 4).
-      auto learn = g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
-      learn.noise_seed = a.noise_seed;
-      p.episode = evolution::test_genome(g, maze, start, options, training, learn, grobot, *test_learn);
-    } else {
-      p.episode =
-          evolution::run_genome(g, maze, grobot, start, options, a.learn || evolution::scored_after_learning(g));
-    }
-    p.colour = genomes.size() > 1 ? render::PathColour::solid
-                                  : (a.colour == "class" ? render::PathColour::klass : render::PathColour::time);
-    if (a.colour == "class" && p.episode.trajectory.back().controller_class < 0) {
-      throw InputError(fmt::format("--colour class: {} is a {} genome, which has no classes", a.genomes[i], g.kind));
-    }
-    p.dashed = genomes.size() > 1 && i % 2 == 1;
-    if (a.rays) {
-      const auto& t = p.episode.trajectory;
-      for (std::size_t s = 0; s < t.size(); ++s) {
-        if ((a.every > 0 && s % a.every == 0) || s + 1 == t.size()) {
-          for (const auto& r : sensors.ir_rays(t[s].pose)) p.rays.push_back(r);
-        }
-      }
-    }
+    auto p = path_of(a, i, genomes.size(), genomes[i], robot_of(genomes[i]), maze, start, training, test_learn);
     caption += fmt::format("{}{}: F1 {:.3f}  F2 {:.3f}  {} steps  end {}", caption.empty() ? "" : "   |   ", p.label,
                            p.episode.f1, p.episode.f2, p.episode.steps, engine::to_string(p.episode.end));
     paths.push_back(std::move(p));

@@ -5,6 +5,7 @@
 #include "evolution/study/episode_views.hpp"
 #include "evolution/study/trials.hpp"
 #include "evolution/study/wire.hpp"
+#include "evolution/training.hpp"
 #include "io/files.hpp"
 #include "io/sha256.hpp"
 #include "mazes/cspace.hpp"
@@ -15,6 +16,7 @@
 #include "tools/mpi.hpp"
 #include "tools/noise_options.hpp"
 #include "tools/renderer.hpp"
+#include "tools/test_charts.hpp"
 
 #include <fmt/format.h>
 
@@ -141,9 +143,9 @@ std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
   return mazes;
 }
 
-// Every trial, in blocks kept under OUT/.partial until the test is done: a block already there (of the same inputs)
-// is read back instead of run again. Throws study::Interrupted when a signal stopped it.
-// The trials, kept in blocks under OUT/.partial/PART (PART empty: the test's own; "sweep-K": level K of a sweep).
+// Every trial, in blocks kept under OUT/.partial/PART until the test is done (PART empty: the test's own; "sweep-K":
+// level K of a sweep): a block already there (of the same inputs) is read back instead of run again. Throws
+// study::Interrupted when a signal stopped it.
 std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::TrialGenome>& genomes,
                                    const std::vector<study::TrialMaze>& mazes, study::TrialOptions options,
                                    ProgressLine& line, const std::string& part = "") {
@@ -184,35 +186,11 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
   return trials;
 }
 
-// Reach against a value of each trial per kind: figures/NAME-KIND.csv, its gnuplot script and PNG.
-// A figure of bands per kind: figures/NAME-KIND.csv (x,share,wilson_low,wilson_high), its gnuplot script and PNG.
-void draw_bands(const Args& a, const std::string& name, const std::string& title, const std::string& xlabel,
-                const std::vector<std::pair<std::string, std::string>>& per_kind) {
-  const auto dir = fs::path(a.out) / "figures";
-  fs::create_directories(dir);
-  render::ChartSpec spec;
-  spec.kind = render::ChartKind::bands;
-  spec.title = title;
-  spec.xlabel = xlabel;
-  spec.ylabel = "share of trials that reach the target";
-  spec.png = name + ".png";
-  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
-  int i = 0;
-  for (const auto& [kind, csv] : per_kind) {
-    const auto file = name + "-" + kind + ".csv";
-    write_file_atomic((dir / file).string(), csv);
-    spec.series.push_back({file, kind, colours[i++ % 5], ""});
-  }
-  const auto script = (dir / (name + ".gp")).string();
-  render::write_chart_script(spec, script);
-  if (render::gnuplot_available()) render::run_gnuplot(script);
-}
-
 // Reach against a value of each trial per kind (8 bins of equal count).
 void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes,
                    const std::vector<study::Trial>& trials, const std::vector<double>& values, const std::string& name,
                    const std::string& column, const std::string& xlabel) {
-  draw_bands(a, name, "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)",
+  draw_bands(a.out, name, "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)",
              xlabel + ", median of each bin", study::reach_by_value(genomes, trials, values, column));
 }
 
@@ -299,13 +277,13 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
     }
   }
   write_file_atomic((fs::path(a.out) / "sweep.csv").string(), csv);
-  draw_bands(a, "reach-vs-noise", fmt::format("Reach share against {} noise (95% Wilson bands)", sweep.channel),
+  draw_bands(a.out, "reach-vs-noise", fmt::format("Reach share against {} noise (95% Wilson bands)", sweep.channel),
              sweep.channel + " noise", {by_kind.begin(), by_kind.end()});
   return md + "\n![reach against the noise](figures/reach-vs-noise.png)\n";
 }
 
-int run(const Args& a) {
-  const auto threads = limit_threads(a.threads);
+// The trial options of the flags: steps, learning, noise, and the robot, config and training maze they name.
+study::TrialOptions trial_options(const Args& a) {
   study::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
   options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
@@ -313,13 +291,30 @@ int run(const Args& a) {
   options.seed = a.seed;
   if (!a.noise.empty()) options.noise = parse_noise(a.noise);
   if (!a.robot.empty()) options.robot = load_robot(a.robot);
-  if (!a.config.empty()) {
-    options.environment =
-        evolution::environment_of(evolution::config_from_file(a.config));
-  }
-  if (!a.training_maze.empty())
+  if (!a.config.empty()) options.environment = evolution::environment_of(evolution::config_from_file(a.config));
+  if (!a.training_maze.empty()) {
     options.training_maze =
-        mazes::load_maze(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
+        evolution::load_maze_ref(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
+  }
+  return options;
+}
+
+// The first --figures-max trials again with their trajectories, drawn; false when a signal stopped the drawing.
+bool redraw_figures(const Args& a, const std::vector<study::TrialGenome>& genomes,
+                    const std::vector<study::TrialMaze>& mazes, std::size_t trials,
+                    const study::TrialOptions& options) {
+  study::TrialOptions drawn = options;
+  drawn.record = true;
+  drawn.first = 0;
+  drawn.count = std::min(trials, static_cast<std::size_t>(a.figures_max));
+  drawn.on_progress = nullptr;
+  drawn.run_units = nullptr;
+  return draw_trial_figures(a, genomes, mazes, study::run_trials(genomes, mazes, drawn), options);
+}
+
+int run(const Args& a) {
+  const auto threads = limit_threads(a.threads);
+  study::TrialOptions options = trial_options(a);
   std::vector<study::TrialGenome> genomes;
   for (const auto& p : a.genomes) {
     for (auto& g : study::collect_trial_genomes(p)) genomes.push_back(std::move(g));
@@ -331,7 +326,8 @@ int run(const Args& a) {
   study::check_distinct(mazes);
   study::load_training_mazes(genomes, options);  // every input read before OUT is made
   const auto trained = study::training_overlap(genomes, mazes);
-  for (const auto& w : study::training_warnings(genomes, mazes, trained)) std::cerr << "evonav test: warning: " << w << "\n";
+  for (const auto& w : study::training_warnings(genomes, mazes, trained))
+    std::cerr << "evonav test: warning: " << w << "\n";
   const auto lock = lock_out(a.out, "test");  // removes OUT again if it made it and nothing was written
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
@@ -349,19 +345,9 @@ int run(const Args& a) {
   line.done();
   for (auto& t : trials) t.training_maze = trained[t.genome][t.maze];
   fs::create_directories(a.out);
-  if (a.figures) {
-    // The figured trials again, with their trajectories.
-    study::TrialOptions drawn = options;
-    drawn.record = true;
-    drawn.first = 0;
-    drawn.count = std::min(trials.size(), static_cast<std::size_t>(a.figures_max));
-    drawn.on_progress = nullptr;
-    drawn.run_units = nullptr;
-    const auto recorded = study::run_trials(genomes, mazes, drawn);
-    if (!draw_trial_figures(a, genomes, mazes, recorded, options)) {
-      std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
-      return stop_exit_code();
-    }
+  if (a.figures && !redraw_figures(a, genomes, mazes, trials.size(), options)) {
+    std::cerr << "evonav test: interrupted while drawing; the figures drawn so far are kept.\n";
+    return stop_exit_code();
   }
   write_results(a, genomes, mazes, trials);
   if (!a.noise_sweep.empty()) {
@@ -375,8 +361,12 @@ int run(const Args& a) {
     const auto summary = (fs::path(a.out) / "summary.md").string();
     write_file_atomic(summary, io::read_text_file(summary) + "\n" + *md);
   }
-  study::write_report_html(a.out, io::read_text_file((fs::path(a.out) / "summary.md").string()), "evonav test",
-                           study::trial_viewer(genomes, mazes, options, static_cast<std::size_t>(a.viewer_steps)));
+  const auto viewer = study::trial_viewer(genomes, mazes, options, static_cast<std::size_t>(a.viewer_steps));
+  study::write_report_html(a.out, io::read_text_file((fs::path(a.out) / "summary.md").string()), "evonav test", viewer);
+  if (!a.quiet && viewer.episodes.size() < trials.size()) {
+    std::cerr << fmt::format("evonav test: report.html replays {} of the {} trials (--viewer-steps takes more)\n",
+                             viewer.episodes.size(), trials.size());
+  }
   fs::remove_all(fs::path(a.out) / ".partial");
   int reached = 0;
   for (const auto& t : trials) reached += t.reached() ? 1 : 0;
@@ -408,7 +398,8 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "maze) or testing (an Interact #a in the test maze)")
       ->capture_default_str();
   cmd->add_option("--training-maze", a->training_maze,
-                  "training maze for --learn training (default: the one each genome file names)");
+                  "training maze for --learn training and --ood, a file or SETFILE:SPLIT#LABEL (default: each "
+                  "genome's own)");
   cmd->add_option("--robot", a->robot, "robot spec file: overrides the robot each genome was evolved with");
   cmd->add_option("--config", a->config,
                   "run config file: its robot and episode readings override the genomes' own environments");
@@ -428,7 +419,7 @@ void add_test_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--seed", a->seed, "seed of the trials' noise streams")->capture_default_str();
   cmd->add_option("--viewer-steps", a->viewer_steps,
                   "trajectory steps report.html replays, about 60 bytes each in report-data.js (0: the default "
-                  "30000, under 2 MB; the page holds at most 600 trials)")
+                  "30000, under 2 MB; at most 600 trials)")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress line");

@@ -226,8 +226,8 @@ Comparison compare_folders(const std::string& a, const std::string& b) {
 }
 
 std::string comparison_markdown(const Comparison& c) {
-  std::string md = fmt::format("# {} against {}\n\nA = `{}`, B = `{}` ({} folders).\n\n", fs::path(c.a).filename().string(),
-                               fs::path(c.b).filename().string(), c.a, c.b, c.kind);
+  std::string md = fmt::format("# {} against {}\n\nA = `{}`, B = `{}` ({} folders).\n\n",
+                               fs::path(c.a).filename().string(), fs::path(c.b).filename().string(), c.a, c.b, c.kind);
   md += c.kind == "experiment"
             ? "Final value of each training run: median [q1, q3]; p: two-sided Wilcoxon rank-sum of A's runs against "
               "B's.\n\n"
@@ -238,8 +238,9 @@ std::string comparison_markdown(const Comparison& c) {
     md += fmt::format("| {} | {} | {} | {} | {} | {:.4g}{} |\n", r.group, r.quantity, side_text(r.a), side_text(r.b),
                       io::number(r.w), r.p, r.exact ? " (exact)" : " (normal approx.)");
   }
-  md += "\np: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
-        "kept as mid-ranks); otherwise the normal approximation with tie and continuity corrections.\n";
+  md +=
+      "\np: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
+      "kept as mid-ranks); otherwise the normal approximation with tie and continuity corrections.\n";
   if (!c.reach.empty()) {
     md += "\nReach, pooled over the trials (95% Wilson interval):\n\n| case | maze | A | B |\n|---|---|---|---|\n";
     for (const auto& r : c.reach) {

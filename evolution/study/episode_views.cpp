@@ -43,11 +43,13 @@ ViewerEpisode trial_episode(const TrialGenome& g, const TrialMaze& m, const Tria
 ViewerData trial_viewer(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                         const TrialOptions& options, std::size_t max_steps) {
   ViewerData data;
-  data.max_steps = max_steps > 0 ? max_steps : kViewerMaxSteps;
+  data.max_steps = max_steps > 0 ? max_steps : kTestViewerSteps;
   if (genomes.empty()) return data;
   const std::size_t per = trial_count(genomes, mazes) / genomes.size();  // each genome's trials are contiguous
   // As many whole trials as the page's steps hold, shared out over the genomes.
-  const std::size_t fit = std::min(kViewerMaxTrials, data.max_steps / (static_cast<std::size_t>(std::max(1, options.steps)) + 1));  // + the start pose
+  const std::size_t fit =
+      std::min(kViewerMaxTrials,
+               data.max_steps / (static_cast<std::size_t>(std::max(1, options.steps)) + 1));  // + the start pose
   const std::size_t quota = std::max<std::size_t>(1, fit / genomes.size());
   TrialOptions recorded = options;
   recorded.record = true;
@@ -114,8 +116,8 @@ std::string training_name(const evolution::EvolutionConfig& c, int m) {
 // One controller's scored episodes replayed into `v`; returns the replayed F1 and F2, taken over the mazes as the
 // run takes them (mean over a maze's episodes, then the run's aggregate over the mazes).
 std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, const TrialGenome& g, RunView& v) {
-  const int generation = g.genome.origin && g.genome.origin->generation >= 1 ? g.genome.origin->generation
-                                                                           : c.generations();
+  const int generation =
+      g.genome.origin && g.genome.origin->generation >= 1 ? g.genome.origin->generation : c.generations();
   const int slot = g.genome.origin ? std::max(0, g.genome.origin->start) : 0;
   const bool varied = !evolution::plain_run(c) && c.start_sampling().varied();
   auto options = c.episode_options();
@@ -178,8 +180,9 @@ RunView run_viewer(const std::string& run_dir) {
       c.robot.noisy() ? " The robot is noisy: the replays draw their own noise, not the streams the run scored with, "
                         "so their objectives differ from the recorded ones."
                       : "");
-  v.markdown += "| controller | generation | training F1 | training F2 | validation F2 | replayed F1 | replayed F2 |\n"
-                "|---|---|---|---|---|---|---|\n";
+  v.markdown +=
+      "| controller | generation | training F1 | training F2 | validation F2 | replayed F1 | replayed F2 |\n"
+      "|---|---|---|---|---|---|---|\n";
   for (const auto& g : genomes) {
     const auto [f1, f2] = replay_scored(c, g, v);
     const auto& o = g.genome.objectives;

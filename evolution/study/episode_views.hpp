@@ -14,9 +14,12 @@ namespace evonav::study {
 
 // The most trials of a test the page replays, shared out over the genomes (each genome's first trials).
 inline constexpr std::size_t kViewerMaxTrials = 600;
+// The trajectory entries a test's page carries by default (`test --viewer-steps`): report-data.js stays under 2 MB,
+// 59 trials of 500 steps.
+inline constexpr std::size_t kTestViewerSteps = 30'000;
 
 // The trials of a test, run again with their trajectories, grouped by case: at most kViewerMaxTrials, and as many
-// as `max_steps` trajectory entries hold at the test's step budget (0: kViewerMaxSteps), each genome's first ones.
+// as `max_steps` trajectory entries hold at the test's step budget (0: kTestViewerSteps), each genome's first ones.
 ViewerData trial_viewer(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                         const TrialOptions& options, std::size_t max_steps = 0);
 

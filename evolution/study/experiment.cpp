@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 namespace evonav::study {
@@ -97,6 +98,44 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   return j;
 }
 
+namespace {
+
+// The suite: suite_files (their mazes embedded under "suite", or loaded) or a set split (suite_set).
+void read_suite(const io::JsonFields& f, const std::string& file,
+                const std::function<std::vector<std::string>(const char*)>& strings, ExperimentConfig& c) {
+  if (f.has("suite_set") && f.has("suite_files") && !f.has("suite"))
+    f.fail("suite_set", "give suite_set or suite_files, not both");
+  if (f.has("suite_files")) {
+    c.suite_files = strings("suite_files");
+    for (std::size_t i = 0; i < c.suite_files.size(); ++i) {
+      if (c.suite_files[i].empty())
+        f.fail("suite_files", fmt::format("entry {} is an empty path (expected a maze file)", i));
+    }
+    c.suite.clear();
+    if (f.has("suite")) {
+      const auto& arr = f.require("suite");
+      if (!arr.is_array() || arr.size() != c.suite_files.size()) {
+        f.fail("suite", fmt::format("expected an array of {} mazes, one per suite_files entry", c.suite_files.size()));
+      }
+      for (std::size_t i = 0; i < arr.size(); ++i) {
+        c.suite.push_back(mazes::parse_maze(arr[i], fmt::format("{}: suite[{}]", file, i), c.run.robot.radius));
+      }
+    } else {
+      for (const auto& m : c.suite_files) c.suite.push_back(mazes::load_maze(m, c.run.robot.radius));
+    }
+  }
+  if (f.has("suite_set") && !f.has("suite")) {
+    c.suite_set = f.string("suite_set");
+    auto set = load_set_split(c.suite_set, c.run.robot.radius, f.field("suite_set"));
+    c.suite_files = std::move(set.labels);
+    c.suite = std::move(set.mazes);
+  } else if (f.has("suite_set")) {
+    c.suite_set = f.string("suite_set");  // its mazes are embedded
+  }
+}
+
+}  // namespace
+
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
   const io::JsonFields f(j, file);
   f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
@@ -140,35 +179,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   } else if (c.testing_maze.name.empty() || f.has("testing_maze_file")) {
     c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   }
-  if (f.has("suite_set") && f.has("suite_files") && !f.has("suite"))
-    f.fail("suite_set", "give suite_set or suite_files, not both");
-  if (f.has("suite_files")) {
-    c.suite_files = strings("suite_files");
-    for (std::size_t i = 0; i < c.suite_files.size(); ++i) {
-      if (c.suite_files[i].empty())
-        f.fail("suite_files", fmt::format("entry {} is an empty path (expected a maze file)", i));
-    }
-    c.suite.clear();
-    if (f.has("suite")) {
-      const auto& arr = f.require("suite");
-      if (!arr.is_array() || arr.size() != c.suite_files.size()) {
-        f.fail("suite", fmt::format("expected an array of {} mazes, one per suite_files entry", c.suite_files.size()));
-      }
-      for (std::size_t i = 0; i < arr.size(); ++i) {
-        c.suite.push_back(mazes::parse_maze(arr[i], fmt::format("{}: suite[{}]", file, i), c.run.robot.radius));
-      }
-    } else {
-      for (const auto& m : c.suite_files) c.suite.push_back(mazes::load_maze(m, c.run.robot.radius));
-    }
-  }
-  if (f.has("suite_set") && !f.has("suite")) {
-    c.suite_set = f.string("suite_set");
-    auto set = load_set_split(c.suite_set, c.run.robot.radius, f.field("suite_set"));
-    c.suite_files = std::move(set.labels);
-    c.suite = std::move(set.mazes);
-  } else if (f.has("suite_set")) {
-    c.suite_set = f.string("suite_set");  // its mazes are embedded
-  }
+  read_suite(f, file, strings, c);
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));

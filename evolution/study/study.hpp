@@ -112,4 +112,9 @@ std::vector<VariantResult> analyse_study(const StudyPlan& p, const std::string& 
 std::string study_csv(const std::vector<VariantResult>& rows);
 std::string study_markdown(const StudyPlan& p, const std::vector<VariantResult>& rows);
 
+// The trials and reached trials of a kind's cases ("cpnc" -> cpnc-moop and cpnc-soop-f2) pooled, and a share of
+// such a pair (0 for no trials).
+std::pair<int, int> pooled_reach(const std::map<std::string, std::pair<int, int>>& m, const std::string& kind);
+double reach_share(std::pair<int, int> nr);
+
 }  // namespace evonav::study

@@ -19,7 +19,8 @@ void check_distinct(const std::vector<TrialMaze>& mazes) {
   for (std::size_t i = 0; i < mazes.size(); ++i) {
     const auto [it, fresh] = seen.emplace(mazes::geometry_hash(mazes[i].maze), i);
     if (!fresh && mazes[it->second].file == mazes[i].file)
-      throw InputError(fmt::format("maze '{}' is given twice; a test counts each maze once: give it once", mazes[i].file));
+      throw InputError(
+          fmt::format("maze '{}' is given twice; a test counts each maze once: give it once", mazes[i].file));
     if (!fresh) {
       throw InputError(fmt::format(
           "mazes '{}' and '{}' are one maze (the same walls, by the geometry hash that maze sets use); a test counts "

@@ -28,7 +28,8 @@ bool is_run_folder(const fs::path& p) {
 std::shared_ptr<const evolution::EvolutionConfig> run_config_beside(const fs::path& file) {
   const auto dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   if (!is_run_folder(dir)) return nullptr;
-  return std::make_shared<const evolution::EvolutionConfig>(evolution::config_from_file((dir / "config.json").string()));
+  return std::make_shared<const evolution::EvolutionConfig>(
+      evolution::config_from_file((dir / "config.json").string()));
 }
 
 // A genome file, with the config of the run folder it lies in.

@@ -81,8 +81,8 @@ OodReference training_reference(std::size_t gi, const std::vector<TrialGenome>& 
   const auto env = trial_environment(tg.genome, options);
   if (!tg.run || options.training_maze) return ood_reference(tg.genome, env, training.of(gi, options));
   const auto& c = *tg.run;
-  const int generation = tg.genome.origin && tg.genome.origin->generation >= 1 ? tg.genome.origin->generation
-                                                                              : c.generations();
+  const int generation =
+      tg.genome.origin && tg.genome.origin->generation >= 1 ? tg.genome.origin->generation : c.generations();
   std::vector<ReferenceEpisode> episodes;
   for (const auto& e : evolution::scored_episodes(c, generation, -1)) {
     const auto& maze = c.training_mazes.empty() ? c.maze : c.training_mazes.mazes[static_cast<std::size_t>(e.maze)];
@@ -141,9 +141,8 @@ std::vector<Trial> run_trials(const std::vector<TrialGenome>& genomes, const std
   }
   const auto training = load_training_mazes(genomes, options);
   std::vector<OodReference> references(options.ood ? genomes.size() : 0);
-  tbb::parallel_for(std::size_t{0}, references.size(), [&](std::size_t gi) {
-    references[gi] = training_reference(gi, genomes, options, training);
-  });
+  tbb::parallel_for(std::size_t{0}, references.size(),
+                    [&](std::size_t gi) { references[gi] = training_reference(gi, genomes, options, training); });
   std::vector<Trial> trials(jobs.size());
   std::atomic<int> done{0};
   std::atomic<bool> stopped{false};

@@ -41,10 +41,9 @@ struct ViewerData {
   std::size_t max_steps = 0;  // the most trajectory entries the page carries (0: kViewerMaxSteps)
 };
 
-// The most trajectory entries a page carries by default: about 60 bytes each in report-data.js, so that the file
-// stays under 2 MB (60 trials of 500 steps). Episodes past it are counted in left_out. `test --viewer-steps` and
-// ViewerData::max_steps take more.
-inline constexpr std::size_t kViewerMaxSteps = 30'000;
+// The most trajectory entries a page carries unless ViewerData::max_steps says otherwise (about 60 bytes each in
+// report-data.js, so about 19 MB): episodes past it are counted in left_out.
+inline constexpr std::size_t kViewerMaxSteps = 300'000;
 // Adds `e` unless the page is full.
 void add_episode(ViewerData& data, ViewerEpisode e);
 

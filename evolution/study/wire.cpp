@@ -145,7 +145,8 @@ TrialJob trial_job_of(const std::string& message) {
 std::string trials_message(std::size_t first, const std::vector<Trial>& trials) {
   nlohmann::json j = {{"first", first}, {"trials", nlohmann::json::array()}};
   for (const auto& t : trials) {
-    nlohmann::json tj = {{"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}};
+    nlohmann::json tj = {
+        {"genome", t.genome}, {"maze", t.maze}, {"start", t.start}, {"episode", episode_json(t.episode)}};
     if (t.ood) tj["ood"] = {t.ood->median, t.ood->p90, t.ood->qe_ratio};
     j["trials"].push_back(tj);
   }

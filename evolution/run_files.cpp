@@ -1,0 +1,82 @@
+#include "evolution/run_files.hpp"
+
+#include "evolution/config_file.hpp"
+#include "evolution/genome_file.hpp"
+#include "io/files.hpp"
+#include "io/number.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+namespace evonav::evolution {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
+
+std::string genomes_text(const Evolution& evo, const std::vector<Genome>& genomes) {
+  std::string out = fmt::format("{{\"generation\": {}, \"case\": \"{}\", \"individuals\": [\n", evo.generation(),
+                                evo.config().case_name());
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    out += to_json(genomes[i]).dump();
+    out += i + 1 < genomes.size() ? ",\n" : "\n";
+  }
+  return out + "]}\n";
+}
+
+std::string genomes_text(const Evolution& evo, const std::vector<int>& members) {
+  std::vector<Genome> genomes;
+  for (const int m : members) genomes.push_back(evo.genome_of(evo.population()[static_cast<std::size_t>(m)]));
+  return genomes_text(evo, genomes);
+}
+
+// RUN/validation.csv: generation,member,train_f1,train_f2,f1,f2,reached (f1, f2 and reached on the validation mazes).
+std::string validation_text(const EvolutionState& s) {
+  std::string out = "generation,member,train_f1,train_f2,f1,f2,reached\n";
+  for (const auto& r : s.validation) {
+    out += fmt::format("{},{},{},{},{},{},{}\n", r.generation, r.id, io::number(r.train_f1), io::number(r.train_f2),
+                       io::number(r.f1), io::number(r.f2), io::number(r.reached));
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_final(const std::string& dir, const Evolution& evo) {
+  std::vector<int> all(evo.population().size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
+  const bool by_validation = evo.config().champion == Champion::validation;
+  if (!evo.config().validation_mazes.empty()) {
+    io::write_file_atomic(path_in(dir, "validation.csv"), validation_text(evo.state()));
+  }
+  if (by_validation) {  // the validation front: every validated member no other beat on both validation objectives
+    std::vector<Genome> front;
+    for (const auto* v : evo.validated_front()) {
+      front.push_back(evo.genome_of(v->member, v->generation));
+      front.back().validation = Genome::Validation{v->f1, v->f2, v->reached};
+    }
+    io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, front));
+  } else {
+    io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, evo.first_front()));
+  }
+  // Standalone genome files carry the run's environment (population.json and front.json have config.json beside them).
+  for (const bool f2 : {false, true}) {
+    Genome g;
+    if (by_validation) {
+      const auto& v = evo.validated_best(f2);
+      g = evo.genome_of(v.member, v.generation);
+      g.validation = Genome::Validation{v.f1, v.f2, v.reached};
+    } else {
+      g = evo.genome_of(evo.population()[evo.best(f2)]);
+    }
+    g.environment = environment_of(evo.config());
+    save_genome(path_in(dir, f2 ? "best_f2.json" : "best_f1.json"), g);
+  }
+}
+
+}  // namespace evonav::evolution

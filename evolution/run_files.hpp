@@ -1,0 +1,14 @@
+// The files a finished run leaves in its folder besides its logs: population.json, front.json, best_f1.json,
+// best_f2.json (each genome file with the run's environment) and validation.csv. With `champion: validation` the
+// front and the best files name the validated champions, each with the validation objectives that chose it.
+#pragma once
+
+#include "evolution/procedure.hpp"
+
+#include <string>
+
+namespace evonav::evolution {
+
+void write_final(const std::string& dir, const Evolution& evo);
+
+}  // namespace evonav::evolution
