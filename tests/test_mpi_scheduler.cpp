@@ -3,9 +3,13 @@
 // OpenMPI and libevonav_mpi.so are there, as the set-up script makes sure): a job of 3 processes writes the same
 // experiment folder as one process, also after SIGTERM or a killed worker and a relaunch with another N; a rank of
 // another build is refused.
+#include "evolution/config_file.hpp"
+#include "evolution/random.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/experiment.hpp"
 #include "evolution/study/mpi_scheduler.hpp"
+#include "evolution/study/wire.hpp"
+#include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
 
@@ -432,4 +436,27 @@ TEST(ClusterMpi, OtherCommandsRunWithoutMpirunOnly) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("under mpirun only 'experiment', 'study' and 'test' spread their work"), std::string::npos)
       << r.err;
+}
+
+TEST(MpiScheduler, ATrialJobOfTheOodMeasureCarriesEachGenomesRunConfig) {
+  // The OOD reference of a run's genome replays its run's episodes, so a worker reads the run's config.json too.
+  const auto dir = ::testing::TempDir() + "evonav_wire_run";
+  std::filesystem::create_directories(dir);
+  auto c = std::make_shared<evolution::EvolutionConfig>();
+  c->maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  c->seed = 17;
+  io::write_file_atomic(dir + "/config.json", evolution::to_json(*c).dump());
+  auto rng = evolution::stream(2, "wire");
+  const study::TrialGenome g{"front.json#0", evolution::random_genome("ffnc", {}, rng), c, dir + "/config.json"};
+  const std::vector<study::TrialMaze> mazes{{"m", c->maze, {0}, std::nullopt}};
+  study::TrialOptions o;
+  o.ood = true;
+  const auto job = study::trial_job_of(study::trial_job_message({g}, mazes, o, 1));
+  ASSERT_EQ(job.genomes.size(), 1u);
+  ASSERT_TRUE(job.genomes[0].run);
+  EXPECT_EQ(job.genomes[0].run_file, dir + "/config.json");
+  EXPECT_EQ(evolution::config_hash(*job.genomes[0].run), evolution::config_hash(*c));
+  // Without the OOD measure the run is not needed, and the message stays as it was.
+  o.ood = false;
+  EXPECT_FALSE(study::trial_job_of(study::trial_job_message({g}, mazes, o, 1)).genomes[0].run);
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 using evonav::testing::run_evonav;
 using evonav::testing::source;
@@ -153,4 +154,32 @@ TEST(RenderCli, TestLearnTrainingUsesTheGenomesOwnTrainingMazeFromAnyFolder) {
   EXPECT_EQ(gone.exit_code, 2);
   EXPECT_NE(gone.err.find("mazes/mine.json"), std::string::npos) << gone.err;
   EXPECT_FALSE(fs::exists(d + "/gone.png"));
+}
+
+TEST(RenderCli, AMazeOfASetSplitAndAMemberOfAPopulationFileAreNamedAsGenomesRecordThem) {
+  const auto dir = ::testing::TempDir() + "evonav_rcli_set";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir + "/s.json")
+      << R"({"name": "s", "parts": [{"family": "rooms", "splits": {"test": [2000, 2001]}}]})";
+  const auto g = evonav::evolution::load_genome(genome("ffnc"));
+  std::ofstream(dir + "/front.json") << "{\"generation\": 1, \"case\": \"ffnc-moop\", \"individuals\": ["
+                                     << evonav::evolution::to_json(g).dump() << "]}";
+  const auto out = png("set");
+  const auto r = run_evonav("render --maze '" + dir + "/s.json:test#rooms-2001' --genome " + dir + "/front.json#0" +
+                            " --steps 50 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out));
+  // The same maze as the set makes it, and the same episode as the genome file's: one figure's bytes.
+  ASSERT_EQ(run_evonav("maze set --split test --out " + dir + "/files " + dir + "/s.json").exit_code, 0);
+  const auto same = png("set-file");
+  ASSERT_EQ(run_evonav("render --maze " + dir + "/files/rooms-2001.json --genome " + genome("ffnc") +
+                       " --steps 50 --out " + same)
+                .exit_code,
+            0);
+  EXPECT_EQ(evonav::testing::slurp(out), evonav::testing::slurp(same));
+  const auto bad = run_evonav("render --maze '" + dir + "/s.json:test#rooms-7' --genome " + genome("ffnc") + " --out " +
+                              png("set-bad"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'rooms-7' is not a maze of"), std::string::npos) << bad.err;
 }

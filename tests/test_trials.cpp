@@ -1,7 +1,10 @@
 // `evonav test` and the trials behind it: hand-made genomes with outcomes computed from the geometry, the
 // environment a genome carries, the Wilson interval, and the files written.
 #include "controllers/layout.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/epochs.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/random.hpp"
 #include "evolution/study/trials.hpp"
 #include "evolution/study/viewer.hpp"
 #include "io/csv.hpp"
@@ -476,4 +479,50 @@ TEST(Trials, TheTestPageStaysUnderTwoMegabytesFor600TrialsOf500Steps) {
   const auto counts = study::report_data_counts(d + "/t2");
   ASSERT_TRUE(counts.has_value());
   EXPECT_EQ(counts->first, 120u);
+}
+
+TEST(Trials, TheOodReferenceOfARunsGenomeIsItsSampleEpochAtTheDrawnStarts) {
+  // A run on two mazes from random starts: its genome's reference replays both mazes from every drawn slot.
+  auto c = std::make_shared<evolution::EvolutionConfig>();
+  c->training_mazes = evolution::maze_list_of_files(
+      {evonav::testing::source("mazes/training.json"), evonav::testing::source("mazes/suite/cross.json")},
+      c->robot.radius);
+  c->maze = c->training_mazes.mazes.front();
+  c->start_poses = evolution::StartPoses::random;
+  c->groups = 2;
+  auto rng = evolution::stream(3, "ood-run");
+  auto g = evolution::random_genome("ffnc", {}, rng);
+  g.origin = evolution::Origin{"run", "ffnc-moop", 3, c->seed, 1};
+  g.environment = evolution::environment_of(*c);
+  const auto testing = mazes::load_maze(evonav::testing::source("mazes/testing.json"));
+  study::TrialOptions o;
+  o.ood = true;
+  o.steps = 300;
+  const std::vector<study::TrialMaze> mazes{{"testing", testing, {0}, std::nullopt}};
+  const auto trials = study::run_trials({{"g.json", g, c, ""}}, mazes, o);
+  ASSERT_EQ(trials.size(), 1u);
+  ASSERT_TRUE(trials[0].ood.has_value());
+  // The same by hand: the episodes of generation 3's epoch, every slot, and the test episode's own inputs.
+  std::vector<study::ReferenceEpisode> episodes;
+  for (const auto& e : evolution::scored_episodes(*c, 3, -1))
+    episodes.push_back({&c->training_mazes.mazes[static_cast<std::size_t>(e.maze)], e.pose});
+  ASSERT_EQ(episodes.size(), 4u);
+  EXPECT_NE(episodes[0].pose.x, evolution::start_pose(c->maze, 0).x);  // drawn, not the maze's fixed start
+  const auto ref = study::ood_reference(g, *g.environment, episodes);
+  engine::EpisodeOptions test(g.environment->episode);
+  test.max_steps = 300;
+  test.stop_on_touch = true;
+  std::vector<controllers::Inputs> inputs;
+  test.inputs = &inputs;
+  const auto e = evolution::run_genome(g, testing, c->robot, evolution::start_pose(testing, 0), test, false);
+  const auto want = study::ood_of(inputs, e.quantisation_error, ref);
+  EXPECT_EQ(trials[0].ood->median, want.median);
+  EXPECT_EQ(trials[0].ood->p90, want.p90);
+  // A genome file on its own is measured against every start of the maze its environment names: another reference.
+  const auto alone = study::run_trials({{evonav::testing::source("g.json"), g}}, mazes, [&] {
+    auto x = o;
+    x.training_maze = c->maze;
+    return x;
+  }());
+  EXPECT_NE(alone[0].ood->median, trials[0].ood->median);
 }
