@@ -90,6 +90,12 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
   return out;
 }
 
+long long episodes_per_evaluation(const EvolutionConfig& c) {
+  const auto* kind = controllers::KindRegistry::instance().find(c.controller);
+  return (kind && kind->learns() ? 2LL : 1LL) * (c.starts == StartAssignment::all ? c.start_slots() : 1) *
+         c.mazes_per_evaluation_or_all();
+}
+
 double estimated_steps(const EvolutionConfig& c) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   const double episodes = (kind && kind->learns() ? 2.0 : 1.0) *
@@ -143,6 +149,16 @@ void validate(const EvolutionConfig& c, const std::string& where) {
   }
   if (c.early_stop_patience > 0 && c.validation_mazes.empty()) {
     throw InputError(fmt::format("{}: early_stop_patience: needs validation_mazes", where));
+  }
+  const long long first = 2LL * c.population;  // generation 1: the random population and its offspring
+  if (c.budget_evaluations > 0 && c.budget_evaluations < first) {
+    throw InputError(fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
+                                 "(population {} and as many offspring)",
+                                 where, c.budget_evaluations, first, c.population));
+  }
+  if (c.budget_episodes > 0 && c.budget_episodes < first * episodes_per_evaluation(c)) {
+    throw InputError(fmt::format("{}: budget_episodes: {} is less than the first generation's {} episodes", where,
+                                 c.budget_episodes, first * episodes_per_evaluation(c)));
   }
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {

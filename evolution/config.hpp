@@ -61,11 +61,16 @@ struct EvolutionConfig {
   int validation_every = 10;
   Champion champion = Champion::train;
   int early_stop_patience = 0;
+  // A budget (0: none; else 1..10^12): the run ends before the first generation that would take its count of
+  // evaluations past budget_evaluations, or of training episodes past budget_episodes (episodes_per_evaluation).
+  long long budget_evaluations = 0;
+  long long budget_episodes = 0;
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;
 
   int generations() const { return generations_phase1 + generations_phase2; }
+  bool budgeted() const { return budget_evaluations > 0 || budget_episodes > 0; }
   // The mazes an evaluation chooses from: training_mazes, or `maze` alone.
   std::vector<mazes::Maze> training_set() const;
   int mazes_per_evaluation_or_all() const;
@@ -91,6 +96,10 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c);
 // A line per setting that is not its default but cannot change this run ("maze_schedule=rotate has no effect: the
 // run trains on one maze"), for a warning: study plans share configs between kinds, so such settings are allowed.
 std::vector<std::string> inapplicable_settings(const EvolutionConfig& c);
+
+// The training episodes one evaluation runs: an Interact #a and #b per maze and start for a learning kind, #b alone
+// otherwise, over the mazes_per_evaluation mazes and, with `starts: all`, every start slot. Validation is not counted.
+long long episodes_per_evaluation(const EvolutionConfig& c);
 
 // Control steps a run may simulate at most (population x evaluations x episodes x max_steps).
 double estimated_steps(const EvolutionConfig& c);

@@ -40,6 +40,8 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     j["champion"] = io::name_of(kChampionNames, c.champion);
     if (c.early_stop_patience > 0) j["early_stop_patience"] = c.early_stop_patience;
   }
+  if (c.budget_evaluations > 0) j["budget_evaluations"] = c.budget_evaluations;
+  if (c.budget_episodes > 0) j["budget_episodes"] = c.budget_episodes;
 }
 
 // An empty array stands for no list (what `config defaults` prints), so that its output reads back.
@@ -67,6 +69,12 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
+  constexpr long long kMaxBudget = 1'000'000'000'000LL;
+  // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
+  for (const auto& [key, slot] : {std::pair{"budget_evaluations", &c.budget_evaluations},
+                                  std::pair{"budget_episodes", &c.budget_episodes}}) {
+    if (f.has(key) && !f.require(key).is_null()) *slot = f.integer(key, 1, kMaxBudget);
+  }
 }
 
 EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
@@ -113,6 +121,8 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "validation_every",
                                                               "champion",
                                                               "early_stop_patience",
+                                                              "budget_evaluations",
+                                                              "budget_episodes",
                                                               "comment"};
 
 // "initial": gene arrays the first population starts from.
@@ -178,6 +188,9 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["validation_every"] = c.validation_every;
   j["champion"] = io::name_of(kChampionNames, c.champion);
   j["early_stop_patience"] = c.early_stop_patience;
+  // null for none (a budget in a file is 1..10^12).
+  j["budget_evaluations"] = c.budget_evaluations > 0 ? nlohmann::json(c.budget_evaluations) : nlohmann::json(nullptr);
+  j["budget_episodes"] = c.budget_episodes > 0 ? nlohmann::json(c.budget_episodes) : nlohmann::json(nullptr);
   if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
   return j;
 }

@@ -317,14 +317,31 @@ GenerationRecord Evolution::step() {
   state_.generation = generation;
   forget_all_but_members();
   rec.summary = summarise(generation);
-  if (validator_ && (generation % config_.validation_every == 0 || generation == config_.generations())) {
+  // Validated every validation_every generations and at the last, the one a budget ends the run at included.
+  const bool last = generation == config_.generations() || (config_.budgeted() && over_budget());
+  if (validator_ && (generation % config_.validation_every == 0 || last)) {
     run_validation(generation);
   }
   return rec;
 }
 
+long long Evolution::next_generation_evaluations() const {
+  const int next = state_.generation + 1;
+  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
+  const bool members = next == 1 || config_.reevaluate_survivors || epoch_of(next) != epoch_of(next - 1);
+  const auto n = static_cast<long long>(state_.population.size());
+  return n + (members ? n : 0);  // the offspring, and the members when they are evaluated again
+}
+
+bool Evolution::over_budget() const {
+  const long long next = state_.evaluations + next_generation_evaluations();
+  if (config_.budget_evaluations > 0 && next > config_.budget_evaluations) return true;
+  return config_.budget_episodes > 0 && next * episodes_per_evaluation(config_) > config_.budget_episodes;
+}
+
 bool Evolution::done() const {
   if (state_.generation >= config_.generations()) return true;
+  if (config_.budgeted() && over_budget()) return true;
   return config_.early_stop_patience > 0 && state_.validations_since_better >= config_.early_stop_patience;
 }
 
@@ -382,6 +399,7 @@ Summary Evolution::summarise(int generation) const {
   s.generation = generation;
   s.phase = phase_of(generation);
   s.evaluations = state_.evaluations;
+  if (config_.budgeted()) s.episodes = state_.evaluations * episodes_per_evaluation(config_);
   const auto& pop = state_.population;
   s.best_f1 = pop[best(false)].f1;
   s.best_f2 = pop[best(true)].f2;

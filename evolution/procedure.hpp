@@ -55,6 +55,7 @@ struct Summary {
   double mean_f1 = 0.0, mean_f2 = 0.0;
   double reached_fraction = 0.0;  // share of the population that touched a target in Interact #b
   long long evaluations = 0;      // cumulative
+  long long episodes = -1;        // cumulative training episodes (episodes_per_evaluation), for a budgeted run only
   // Medians over the population of its members' clustering figures (kinds with classes only).
   Clustering clustering;
   std::vector<double> best_extra, mean_extra;  // per objective besides F1 and F2 (best by its direction)
@@ -99,7 +100,12 @@ class Evolution {
   Evolution(EvolutionConfig config, EvolutionState state);
 
   // The last generation is run, or early_stop_patience validations in a row did not improve the champions.
+  // The run is over: its generations made, its early stop reached, or its budget unable to pay for one more
+  // generation (which is never started, so that a run never makes more evaluations or episodes than its budget).
   bool done() const;
+  // The evaluations the next generation will request: its offspring, and its members at generation 1, with A19 or
+  // when a new sample epoch begins.
+  long long next_generation_evaluations() const;
   int generation() const { return state_.generation; }
   int phase_of(int generation) const { return generation <= config_.generations_phase1 ? 1 : 2; }
   // Runs the next generation.
@@ -146,7 +152,8 @@ class Evolution {
   Summary summarise(int generation) const;
   // The sample epoch's mazes and start poses (training.hpp) for `generation`.
   void enter(int generation);
-  bool plain() const;  // one maze, its fixed starts: the requests of a one-maze run
+  bool plain() const;
+  bool over_budget() const;  // one maze, its fixed starts: the requests of a one-maze run
   // Evaluates the front (MOOP) or the best member (SOOP) on the validation mazes, and updates the champions.
   void run_validation(int generation);
 

@@ -49,6 +49,7 @@ std::string summary_header(const EvolutionConfig& c) {
   std::string h = kSummaryHeader;
   h.pop_back();
   for (const auto& n : extra_objectives(c)) h += fmt::format(",best_{},mean_{}", n, n);
+  if (c.budgeted()) h += ",episodes";  // only then, so that an unbudgeted run keeps its columns
   return h + "\n";
 }
 
@@ -76,6 +77,7 @@ std::string summary_text(const Summary& s, bool clustering_columns) {
   for (std::size_t k = 0; k < s.best_extra.size(); ++k) {
     row += fmt::format(",{},{}", io::number(s.best_extra[k]), io::number(s.mean_extra[k]));
   }
+  if (s.episodes >= 0) row += fmt::format(",{}", s.episodes);
   return row + "\n";
 }
 
@@ -233,7 +235,9 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
   const auto cp_path = path_in(dir, "checkpoint.json");
   const io::JsonFields cp(checkpoint, cp_path);
   const long long generation = cp.integer("generation", 0, std::numeric_limits<int>::max());
-  if (generation != config.generations()) {
+  // A run ends at its last generation, or before it at an early stop or its budget.
+  const bool early = config.early_stop_patience > 0 || config.budgeted();
+  if (generation != config.generations() && !(early && generation >= 1 && generation < config.generations())) {
     cp.fail("generation",
             fmt::format("{}, but the run is marked complete and has {} generations", generation, config.generations()));
   }
@@ -262,9 +266,9 @@ void verify_finished(const std::string& dir, const EvolutionConfig& config, cons
       }
     }
     const auto summary = io::read_csv(path_in(dir, "summary.csv"));
-    if (static_cast<int>(summary.rows()) != config.generations()) {
+    if (static_cast<long long>(summary.rows()) != generation) {
       damaged(path_in(dir, "summary.csv"),
-              fmt::format("holds {} generation rows, the run has {}", summary.rows(), config.generations()));
+              fmt::format("holds {} generation rows, the run has {}", summary.rows(), generation));
     }
     return;
   }

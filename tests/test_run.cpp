@@ -3,6 +3,7 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/lock.hpp"
@@ -400,4 +401,58 @@ TEST(Run, ACompleteFlagOrCheckpointOfTheWrongTypeIsNamed) {
   EXPECT_EQ(input_error([&] { resume_run(d); }), d + "/checkpoint.json: complete: expected true or false, got 1");
   io::write_file_atomic(d + "/checkpoint.json", "[]\n");
   EXPECT_EQ(input_error([&] { run_complete(d); }), d + "/checkpoint.json: (top level): expected an object, got array");
+}
+
+TEST(Run, ABudgetEndsTheRunBeforeTheGenerationThatWouldPassIt) {
+  // Population 8: generation 1 asks 16 evaluations (the random population and its offspring), each later one 8. With
+  // 45, generations 1..4 make 16, 24, 32, 40, and a fifth would make 48 > 45: four generations, 40 evaluations.
+  auto c = small();
+  c.budget_evaluations = 45;
+  const auto whole = fresh_dir("budget");
+  ASSERT_TRUE(start_run(whole, c));
+  const auto summary = evonav::io::read_csv(whole + "/summary.csv");
+  ASSERT_EQ(summary.rows(), 4u);
+  EXPECT_EQ(summary.cell(3, summary.column("evaluations")), "40");
+  // A CPNC learns: every evaluation is an Interact #a and #b, two episodes.
+  EXPECT_EQ(episodes_per_evaluation(c), 2);
+  EXPECT_EQ(summary.cell(3, summary.column("episodes")), "80");
+  EXPECT_EQ(lines(slurp(whole + "/generations.csv")) - 1, 40);  // a row per evaluation
+  EXPECT_TRUE(run_complete(whole));
+  EXPECT_TRUE(resume_run(whole));  // verified as finished, with its four generations
+  // The same end in episodes, and stopped and resumed on the way, to the same bytes.
+  auto e = small();
+  e.budget_episodes = 90;
+  const auto parts = fresh_dir("budget-parts");
+  int seen = 0;
+  RunHooks stop_at_2;
+  stop_at_2.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
+  stop_at_2.should_stop = [&] { return seen == 2; };
+  EXPECT_FALSE(start_run(parts, e, stop_at_2));
+  EXPECT_TRUE(resume_run(parts));
+  const auto by_episodes = evonav::io::read_csv(parts + "/summary.csv");
+  ASSERT_EQ(by_episodes.rows(), 4u);
+  EXPECT_EQ(by_episodes.cell(3, by_episodes.column("episodes")), "80");
+  const auto whole_e = fresh_dir("budget-episodes");
+  ASSERT_TRUE(start_run(whole_e, e));
+  expect_same_files(whole_e, parts);
+  // Without a budget the columns stay as they were.
+  const auto plain = fresh_dir("no-budget");
+  ASSERT_TRUE(start_run(plain, small()));
+  EXPECT_FALSE(evonav::io::read_csv(plain + "/summary.csv").has_column("episodes"));
+}
+
+TEST(Run, ABudgetOutOfRangeIsRefused) {
+  const auto message = [](const nlohmann::json& j) {
+    return input_error([&] { config_from_json(j, "c.json", small()); });
+  };
+  EXPECT_NE(message({{"budget_evaluations", 0}}).find("c.json: budget_evaluations: 0 is out of range, allowed [1, "
+                                                      "1000000000000]"),
+            std::string::npos);
+  EXPECT_NE(message({{"budget_episodes", 1000000000000000000LL}}).find("budget_episodes: 1000000000000000000 is out"),
+            std::string::npos);
+  EXPECT_NE(message({{"budget_evaluations", 1e18}}).find("budget_evaluations: expected an integer"), std::string::npos);
+  EXPECT_NE(message({{"budget_evaluations", 15}}).find("less than the first generation's 16 evaluations"),
+            std::string::npos);
+  EXPECT_NE(message({{"budget_episodes", 31}}).find("less than the first generation's 32 episodes"), std::string::npos);
+  EXPECT_EQ(config_from_json({{"budget_evaluations", nullptr}}, "c.json", small()).budget_evaluations, 0);
 }

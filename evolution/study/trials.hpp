@@ -31,7 +31,7 @@ struct TrialGenome {
   // The config of the run the genome belongs to (its file lies in a run folder, or it is a member of a run's
   // population or front), for its training mazes and starts; nullptr for a genome file on its own.
   std::shared_ptr<const evolution::EvolutionConfig> run = nullptr;
-  std::string run_file;  // that run's config.json
+  std::string run_file = {};  // that run's config.json
 };
 
 struct TrialMaze {
