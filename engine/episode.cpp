@@ -76,6 +76,17 @@ EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
                                            1.0 / (2.0 * world.spec().max_wheel)})) {  // A5, A27
   if (options.max_steps < 1)
     throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
+  geodesic_ =
+      std::any_of(options.extra.begin(), options.extra.end(), [](const Objective* o) { return o->needs_geodesic(); });
+}
+
+double EpisodeStepper::nearest_geodesic(mazes::Vec2 centre) const {
+  const auto& field = world_.distance_field();
+  double best = mazes::DistanceField::kInfinity;
+  for (int t = 0; t < parts_->targets.size(); ++t) {
+    if (parts_->targets.present(t)) best = std::min(best, field.distance(t, centre));
+  }
+  return best;
 }
 
 EpisodeStepper::~EpisodeStepper() = default;
@@ -86,6 +97,7 @@ void EpisodeStepper::reset(const Pose& start) {
   world_.place(start);
   parts_->targets.reset();
   extra_sums_.assign(options_.extra.size(), 0.0);
+  if (geodesic_) start_geodesic_ = nearest_geodesic(start.position());
   wheel_left_ = wheel_right_ = 0.0;
   steps_ = 0;
   done_ = false;
@@ -154,7 +166,15 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     s.touched = view.touched = targets.update(world_.pose().position());
     if (s.touched == 0) view.nearest_target = targets.nearest_distance_after_update();
     s.f2_term = f2_term(view);
-    for (std::size_t k = 0; k < options_.extra.size(); ++k) extra_sums_[k] += options_.extra[k]->step(view);
+    view.step = steps_;
+    if (geodesic_) {
+      view.geodesic = s.touched > 0 ? 0.0 : nearest_geodesic(world_.pose().position());
+      view.start_geodesic = start_geodesic_;
+    }
+    for (std::size_t k = 0; k < options_.extra.size(); ++k) {
+      const double term = options_.extra[k]->step(view);
+      extra_sums_[k] = options_.extra[k]->running_max() ? std::max(extra_sums_[k], term) : extra_sums_[k] + term;
+    }
     if (s.touched > 0 && options_.stop_on_touch) {
       s.end = EndReason::reached;
       s.done = done_ = true;

@@ -69,7 +69,7 @@ struct EpisodeOptions : EpisodeReadings {
   // When set, every step's 16 inputs are appended to it: what a measure of the inputs needs, at a fraction of the
   // cost of `record`.
   std::vector<controllers::Inputs>* inputs = nullptr;
-  int learn_step_offset = 0;   // A23 lifetime: learning step j of this episode is step offset + j of the life
+  int learn_step_offset = 0;  // A23 lifetime: learning step j of this episode is step offset + j of the life
   // The seed of this episode's noise stream, when the robot spec has noise (RobotSpec::noisy): the caller derives it
   // from what identifies the episode (run seed, generation, individual, maze, start), so an episode's noise is the
   // same on any thread. The sensors draw first, in sensor order, then the wheels, every step.
@@ -173,6 +173,9 @@ class EpisodeStepper {
   controllers::Inputs x_{};
   double wheel_left_ = 0.0, wheel_right_ = 0.0;  // A30 ramp: the speeds of the last step (0 at rest)
   std::vector<double> extra_sums_;
+  bool geodesic_ = false;  // some objective reads the geodesic distance
+  double start_geodesic_ = 0.0;
+  double nearest_geodesic(mazes::Vec2 centre) const;
   int steps_ = 0;
   bool done_ = false;
 };

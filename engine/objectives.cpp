@@ -26,6 +26,9 @@ class F2 final : public Objective {
 ObjectiveRegistry::ObjectiveRegistry() : Registry("objective") {
   add(std::make_unique<F1>());
   add(std::make_unique<F2>());
+  add(make_f2_geodesic());
+  add(make_progress());
+  add(make_reach());
 }
 
 ObjectiveRegistry& ObjectiveRegistry::instance() {

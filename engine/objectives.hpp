@@ -25,6 +25,11 @@ struct StepView {
   double moved = 0.0;                          // cm travelled by the centre
   int touched = 0;                             // targets touched by this step
   double nearest_target = 0.0;  // cm from the centre to the nearest present target after a step that touched none
+  int step = 0;                 // the step's index, 1-based
+  // With an objective that needs_geodesic(): the shortest path in the free configuration space from the centre to
+  // the touch disc of the nearest present target after the step (0 on a touch; infinity when none is reachable),
+  // and the same from the episode's start.
+  double geodesic = 0.0, start_geodesic = 0.0;
   const RobotSpec* robot = nullptr;
   const EpisodeOptions* options = nullptr;
 };
@@ -37,8 +42,13 @@ class Objective {
   virtual bool maximise() const { return true; }
   // The term of one step.
   virtual double step(const StepView& s) const = 0;
-  // The episode's value from the sum of its terms; F1 and F2 divide by the step budget (paper 3.4).
+  // The episode's value from the sum of its terms (the largest term when running_max()); F1 and F2 divide by the
+  // step budget (paper 3.4).
   virtual double value(double sum, int steps, const EpisodeOptions& options) const;
+  // Whether the episode keeps its largest term instead of the sum.
+  virtual bool running_max() const { return false; }
+  // Whether its terms read StepView::geodesic (the episode then looks the distance fields up every step).
+  virtual bool needs_geodesic() const { return false; }
 };
 
 // F1's term (paper 3.4): V (1 - sqrt(dV)) (1 - i) with wheel speeds scaled by 1 / (2 max_wheel). Inline: the
@@ -52,6 +62,12 @@ inline double f1_term(const StepView& s) {
 inline double f2_term(const StepView& s) {
   return s.touched > 0 ? s.options->target_score : 1.0 / (1.0 + s.nearest_target);
 }
+
+// The objectives that follow the maze, each in its own file: f2_geodesic (F2 with the geodesic distance),
+// progress (the share of the start's geodesic distance covered at the best point) and reach (a touch or none).
+std::unique_ptr<Objective> make_f2_geodesic();
+std::unique_ptr<Objective> make_progress();
+std::unique_ptr<Objective> make_reach();
 
 // Objectives by name. The built-in `f1` and `f2` are always present.
 class ObjectiveRegistry : public io::Registry<Objective> {

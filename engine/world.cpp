@@ -361,4 +361,9 @@ bool World::step(double wheel_left, double wheel_right) {
   return false;
 }
 
+const mazes::DistanceField& World::distance_field() const {
+  if (!field_) field_ = std::make_unique<mazes::DistanceField>(maze_, spec_.radius, spec_.touch_radius);
+  return *field_;
+}
+
 }  // namespace evonav::engine

@@ -16,6 +16,7 @@
 
 #include "engine/pose.hpp"
 #include "engine/robot.hpp"
+#include "mazes/distance_field.hpp"
 #include "mazes/maze.hpp"
 
 #include <memory>
@@ -48,6 +49,9 @@ class World {
   World& operator=(const World&) = delete;
 
   const mazes::Maze& maze() const { return maze_; }
+  // The maze's geodesic distance fields for this robot (mazes/distance_field.hpp), made on first use and kept for
+  // the world's life (a world serves one thread at a time).
+  const mazes::DistanceField& distance_field() const;
   const RobotSpec& spec() const { return spec_; }
 
   // Puts the robot at `pose` at rest. Throws std::invalid_argument if the disc would touch a wall.
@@ -91,6 +95,7 @@ class World {
 
   mazes::Maze maze_;
   RobotSpec spec_;
+  mutable std::unique_ptr<mazes::DistanceField> field_;
   std::unique_ptr<b2World> world_;
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;

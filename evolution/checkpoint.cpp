@@ -45,6 +45,7 @@ nlohmann::json to_json(const EvolutionState& s) {
                                 {"f2", c.f2},
                                 {"reached", c.reached},
                                 {"member", member_json(c.member)}});
+      if (!c.extra.empty()) j["champions"].back()["extra"] = c.extra;  // only then: other checkpoints keep their bytes
     }
     j["validations_since_better"] = s.validations_since_better;
   }
@@ -119,6 +120,12 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
       v.f2 = c.number("f2", -kHuge, kHuge);
       v.reached = c.number("reached", 0.0, 1.0);
       v.member = member_from(c.object("member"));
+      if (c.has("extra")) {
+        const auto& extra = c.require("extra");
+        if (!extra.is_array()) c.fail("extra", "expected an array of numbers");
+        for (std::size_t k = 0; k < extra.size(); ++k)
+          v.extra.push_back(io::finite_number(extra[k], fmt::format("{}: champions[{}].extra[{}]", file, i, k)));
+      }
       s.champions.push_back(std::move(v));
     }
     s.validations_since_better = static_cast<int>(f.integer("validations_since_better", 0, 1'000'000'000));

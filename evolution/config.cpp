@@ -22,6 +22,7 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2) {
     case Mode::moop: return {-f1, -f2};
     case Mode::soop_f1: return {-f1, 0.0};
     case Mode::soop_f2: return {0.0, -f2};
+    case Mode::soop: break;  // its objective is the config's, not F1 or F2 (Evolution::selection_objectives)
   }
   return {};
 }
@@ -144,6 +145,12 @@ void validate(const EvolutionConfig& c, const std::string& where) {
                                  c.start_heading_min_deg, c.start_heading_max_deg));
   }
   if (!c.validation_mazes.empty()) check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
+  if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
+    throw InputError(
+        fmt::format("{}: mode: 'soop' selects on one objective: give objectives as a list of one name "
+                    "(e.g. [\"f2_geodesic\"]), not {}",
+                    where, c.episode.objectives.size()));
+  }
   if (c.champion == Champion::validation && c.validation_mazes.empty()) {
     throw InputError(fmt::format("{}: champion: 'validation' needs validation_mazes", where));
   }
@@ -152,9 +159,10 @@ void validate(const EvolutionConfig& c, const std::string& where) {
   }
   const long long first = 2LL * c.population;  // generation 1: the random population and its offspring
   if (c.budget_evaluations > 0 && c.budget_evaluations < first) {
-    throw InputError(fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
-                                 "(population {} and as many offspring)",
-                                 where, c.budget_evaluations, first, c.population));
+    throw InputError(
+        fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
+                    "(population {} and as many offspring)",
+                    where, c.budget_evaluations, first, c.population));
   }
   if (c.budget_episodes > 0 && c.budget_episodes < first * episodes_per_evaluation(c)) {
     throw InputError(fmt::format("{}: budget_episodes: {} is less than the first generation's {} episodes", where,

@@ -15,9 +15,10 @@
 
 namespace evonav::evolution {
 
-enum class Mode { moop, soop_f1, soop_f2 };
-inline constexpr io::EnumNames<Mode, 3> kModeNames{
-    {{Mode::moop, "moop"}, {Mode::soop_f1, "soop-f1"}, {Mode::soop_f2, "soop-f2"}}};
+// soop: a single objective, the one entry of the config's `objectives` (f2_geodesic, progress, reach, ...).
+enum class Mode { moop, soop_f1, soop_f2, soop };
+inline constexpr io::EnumNames<Mode, 4> kModeNames{
+    {{Mode::moop, "moop"}, {Mode::soop_f1, "soop-f1"}, {Mode::soop_f2, "soop-f2"}, {Mode::soop, "soop"}}};
 // A15: where an individual is evaluated in phase 2.
 enum class StartAssignment { inherit, all };
 inline constexpr io::EnumNames<StartAssignment, 2> kStartAssignmentNames{

@@ -71,8 +71,8 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
-  for (const auto& [key, slot] : {std::pair{"budget_evaluations", &c.budget_evaluations},
-                                  std::pair{"budget_episodes", &c.budget_episodes}}) {
+  for (const auto& [key, slot] :
+       {std::pair{"budget_evaluations", &c.budget_evaluations}, std::pair{"budget_episodes", &c.budget_episodes}}) {
     if (f.has(key) && !f.require(key).is_null()) *slot = f.integer(key, 1, kMaxBudget);
   }
 }

@@ -104,7 +104,14 @@ std::vector<std::pair<int, int>> Evolution::groups(int phase) const {
   return out;
 }
 
+double Evolution::single_objective(double f1, double f2, const std::vector<double>& extra) const {
+  const auto& name = config_.episode.objectives.front();
+  const double v = name == "f1" ? f1 : name == "f2" ? f2 : extra.front();
+  return engine::ObjectiveRegistry::instance().get(name).maximise() ? v : -v;
+}
+
 Objs Evolution::selection_objectives(const Individual& ind) const {
+  if (config_.mode == Mode::soop) return {-single_objective(ind.f1, ind.f2, ind.extra), 0.0};
   const auto& names = config_.episode.objectives;
   if (config_.mode != Mode::moop || names.empty()) return evolution::selection_objectives(config_.mode, ind.f1, ind.f2);
   // MOOP over the config's objectives, each negated when larger is better (NSGA-II minimises).
@@ -350,6 +357,16 @@ std::vector<int> Evolution::first_front() const {
   for (const auto& ind : state_.population) objs.push_back({-ind.f1, -ind.f2});
   auto fronts = non_dominated_sort(objs);
   return fronts.empty() ? std::vector<int>{} : fronts[0];
+}
+
+int Evolution::best_by_objective() const {
+  int b = 0;
+  for (int i = 1; i < static_cast<int>(state_.population.size()); ++i) {
+    const auto& p = state_.population[i];
+    const auto& q = state_.population[b];
+    if (single_objective(p.f1, p.f2, p.extra) > single_objective(q.f1, q.f2, q.extra)) b = i;
+  }
+  return b;
 }
 
 int Evolution::best(bool f2) const {

@@ -80,6 +80,7 @@ struct Validated {
   Individual member;
   int generation = 0;
   double f1 = 0.0, f2 = 0.0, reached = 0.0;
+  std::vector<double> extra = {};  // the objectives besides F1 and F2 on the validation mazes
 };
 
 // Everything needed to continue a run bit-identically (with its config).
@@ -120,6 +121,10 @@ class Evolution {
   std::vector<int> first_front() const;
   // The member with the largest F1 (or F2); ties to the lowest index.
   int best(bool f2) const;
+  // mode soop: the index of the member best on its one objective (the first of ties).
+  int best_by_objective() const;
+  // The one objective of mode soop from an individual's scores, larger better (negated for a minimised one).
+  double single_objective(double f1, double f2, const std::vector<double>& extra) const;
   // A member as a genome file with objectives and origin (of generation `generation`, the current one by default).
   Genome genome_of(const Individual& ind, int generation = -1) const;
   // The validated champion with the best validation F1 (or F2) and the validation front (champion: validation).
@@ -162,8 +167,8 @@ class Evolution {
   Evaluator evaluator_;
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
-  int eval_generation_ = 1;               // the generation whose evaluations are being requested (noise streams)
-  std::vector<int> sample_;               // the epoch's mazes (indices into the training list)
+  int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
+  std::vector<int> sample_;  // the epoch's mazes (indices into the training list)
   std::vector<std::vector<engine::Pose>> poses_;  // per maze of the sample, per start slot
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation

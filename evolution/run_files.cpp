@@ -44,7 +44,23 @@ std::string validation_text(const EvolutionState& s) {
   return out;
 }
 
+// Mode soop: its champion on the one objective (the validated one with `champion: validation`).
+Genome single_best(const Evolution& evo) {
+  Genome g;
+  if (evo.config().champion == Champion::validation) {
+    const auto& v = evo.validated_best(true);  // a SOOP run keeps one champion
+    g = evo.genome_of(v.member, v.generation);
+    g.validation = Genome::Validation{v.f1, v.f2, v.reached};
+  } else {
+    g = evo.genome_of(evo.population()[static_cast<std::size_t>(evo.best_by_objective())]);
+  }
+  g.environment = environment_of(evo.config());
+  return g;
+}
+
 }  // namespace
+
+std::string single_best_file(const EvolutionConfig& c) { return "best_" + c.episode.objectives.front() + ".json"; }
 
 void write_final(const std::string& dir, const Evolution& evo) {
   std::vector<int> all(evo.population().size());
@@ -77,6 +93,8 @@ void write_final(const std::string& dir, const Evolution& evo) {
     g.environment = environment_of(evo.config());
     save_genome(path_in(dir, f2 ? "best_f2.json" : "best_f1.json"), g);
   }
+  if (evo.config().mode == Mode::soop)
+    save_genome(path_in(dir, single_best_file(evo.config()).c_str()), single_best(evo));
 }
 
 }  // namespace evonav::evolution

@@ -10,5 +10,7 @@
 namespace evonav::evolution {
 
 void write_final(const std::string& dir, const Evolution& evo);
+// Mode soop's champion file, best_OBJECTIVE.json (best_progress.json), beside best_f1.json and best_f2.json.
+std::string single_best_file(const EvolutionConfig& c);
 
 }  // namespace evonav::evolution

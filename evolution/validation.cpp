@@ -13,7 +13,7 @@ void Evolution::run_validation(int generation) {
   if (config_.mode == Mode::moop) {
     who = first_front();
   } else {
-    who = {best(config_.mode == Mode::soop_f2)};
+    who = {config_.mode == Mode::soop ? best_by_objective() : best(config_.mode == Mode::soop_f2)};
   }
   std::vector<EvalEpisode> episodes;  // every start of every validation maze, as the maze has it
   const auto& mazes = validator_->mazes();
@@ -36,9 +36,13 @@ void Evolution::run_validation(int generation) {
     const Individual& m = pop[static_cast<std::size_t>(who[k])];
     const Evaluation& e = results[k];
     state_.validation.push_back({generation, m.id, m.f1, m.f2, e.f1, e.f2, e.reached});
-    const Validated v{m, generation, e.f1, e.f2, e.reached};
+    const Validated v{m, generation, e.f1, e.f2, e.reached, e.extra};
     if (config_.mode != Mode::moop) {  // the one champion, by the mode's objective
-      const auto score = [this](const Validated& c) { return config_.mode == Mode::soop_f1 ? c.f1 : c.f2; };
+      const auto score = [this](const Validated& c) {
+        return config_.mode == Mode::soop      ? single_objective(c.f1, c.f2, c.extra)
+               : config_.mode == Mode::soop_f1 ? c.f1
+                                               : c.f2;
+      };
       if (champions.empty() || score(v) > score(champions.front())) {
         champions = {v};
         better = true;

@@ -116,7 +116,7 @@ TEST(Config, ErrorsNameTheFieldAndTheValue) {
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"population": 1})")),
             "c.json: population: 1 is out of range, allowed [2, 100000]");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"mode": "both"})")),
-            "c.json: mode: 'both' is unknown (allowed: moop, soop-f1, soop-f2)");
+            "c.json: mode: 'both' is unknown (allowed: moop, soop-f1, soop-f2, soop)");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"starts": "some"})")),
             "c.json: starts: 'some' is unknown (allowed: inherit, all)");
   EXPECT_EQ(error_of(nlohmann::json::parse(R"({"groups": 30})")),

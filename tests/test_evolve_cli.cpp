@@ -204,7 +204,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadEvolve{"no_out", "evolve --seed 1", "--out RUN"},
         BadEvolve{"bad_mode", "evolve --mode best --out /tmp/evonav_x",
-                  "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2)"},
+                  "mode: 'best' is unknown (allowed: moop, soop-f1, soop-f2, soop)"},
         BadEvolve{"bad_kind", "evolve --controller som --out /tmp/evonav_x", "unknown controller kind 'som'"},
         BadEvolve{"bad_generations", "evolve --generations 30x --out /tmp/evonav_x",
                   "'30x' is not a non-negative integer"},

@@ -11,6 +11,7 @@
 #include "evolution/study/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
+#include "mazes/distance_field.hpp"
 
 #include "test_util.hpp"
 
@@ -19,6 +20,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 using namespace evonav;
 namespace fs = std::filesystem;
@@ -65,13 +67,13 @@ TEST(Objectives, BuiltInsAndAddedOnesAreRegisteredOnceByName) {
   auto& registry = engine::ObjectiveRegistry::instance();
   EXPECT_EQ(registry.get("f1").name(), "f1");
   EXPECT_TRUE(registry.get("f2").maximise());
-  EXPECT_EQ(registry.known(), "f1, f2, travel");
+  EXPECT_EQ(registry.known(), "f1, f2, f2_geodesic, progress, reach, travel");
   EXPECT_THROW(registry.add(std::make_unique<Travel>()), std::invalid_argument);
   try {
     registry.get("energy");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown objective 'energy' (known: f1, f2, travel)");
+    EXPECT_STREQ(e.what(), "unknown objective 'energy' (known: f1, f2, f2_geodesic, progress, reach, travel)");
   }
 }
 
@@ -129,7 +131,7 @@ TEST(Objectives, TheConfigNamesThemAndThePaperPairKeepsTheHash) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(error({"f1", "energy"}), "c.json: objectives: unknown objective 'energy' (known: f1, f2, travel)");
+  EXPECT_EQ(error({"f1", "energy"}), "c.json: objectives: unknown objective 'energy' (known: f1, f2, f2_geodesic, progress, reach, travel)");
   EXPECT_EQ(error({"f1", "f1"}), "c.json: objectives: 'f1' is named twice");
   EXPECT_EQ(error(nlohmann::json::array()), "c.json: objectives: expected a non-empty array of objective names");
 }
@@ -185,4 +187,81 @@ TEST(Objectives, AThreeObjectiveRunEvolvesResumesAndTests) {
   EXPECT_EQ(trials[0].episode.extra[0].first, "travel");
   const auto csv = study::trials_csv({tg}, {tm}, trials);
   EXPECT_NE(csv.find(",path_length,travel\n"), std::string::npos) << csv.substr(0, 200);
+}
+
+namespace {
+
+// A scripted episode: both wheels at `wheel` from `start` until the episode ends, scored on f2_geodesic, progress
+// and reach (as EpisodeResult::extra), with its result.
+engine::EpisodeResult drive_straight(const mazes::Maze& m, engine::Pose start, double wheel, int max_steps) {
+  engine::World w(m, engine::RobotSpec{});
+  engine::EpisodeReadings readings;
+  readings.max_steps = max_steps;
+  readings.objectives = {"f1", "f2", "f2_geodesic", "progress", "reach"};
+  engine::EpisodeOptions o(readings);
+  o.stop_on_touch = true;
+  class Constant final : public controllers::Controller {
+   public:
+    explicit Constant(double v) : v_(v) {}
+    controllers::Wheels act(const controllers::Inputs&) override { return {v_, v_}; }
+
+   private:
+    double v_;
+  } c(wheel);
+  return engine::run_episode(w, start, c, o);
+}
+
+double extra(const engine::EpisodeResult& r, const std::string& name) {
+  for (const auto& [n, v] : r.extra) {
+    if (n == name) return v;
+  }
+  ADD_FAILURE() << name << " not scored";
+  return -1.0;
+}
+
+}  // namespace
+
+TEST(Objectives, ProgressAndF2GeodesicSeeTheWallThatF2DoesNot) {
+  // The L of test_distance_field: S = (10, 10), T = (50, 10) behind a wall at x = 30 that ends at y = 40. Driving
+  // straight at T hits the wall with the centre at x = 30 - r = 27.25. The geodesic from there is worked out as in
+  // that test: 70.43 cm of the start's 74.98, so the best progress is 1 - 70.43 / 74.98 = 0.061.
+  const auto m = evonav::testing::arena(60, 60, {{{30, 0}, {30, 40}}}, {{50, 10}});
+  const auto r = drive_straight(m, {10, 10, 0.0}, 0.5, 200);
+  EXPECT_EQ(r.end, engine::EndReason::collision);
+  const double r2 = 2.75, sc = std::hypot(20.0, 30.0),
+               start = 2 * std::sqrt(sc * sc - r2 * r2) +
+                       r2 * (2 * std::numbers::pi - 2 * std::atan(20.0 / 30.0) - 2 * std::acos(r2 / sc)) - r2;
+  const double pc = std::hypot(2.75, 30.0);
+  const double at_wall = std::sqrt(pc * pc - r2 * r2) + std::sqrt(sc * sc - r2 * r2) - r2 +
+                         r2 * (2 * std::numbers::pi - std::atan(2.75 / 30.0) - std::atan(20.0 / 30.0) -
+                               std::acos(r2 / pc) - std::acos(r2 / sc));
+  EXPECT_NEAR(1.0 - at_wall / start, 0.061, 0.001);
+  // Within the field's bounds (2.75% plus two half-centimetre cells each way, one cell short).
+  const double e = mazes::DistanceField::kDirectionError;
+  const double hi = 1.0 - (at_wall - 0.5) / (start * (1 + e) + 1.0),
+               lo = 1.0 - (at_wall * (1 + e) + 1.0) / (start - 0.5);
+  EXPECT_GE(extra(r, "progress"), lo);
+  EXPECT_LE(extra(r, "progress"), hi);
+  EXPECT_EQ(extra(r, "reach"), 0.0);
+  // F2 rewards the closeness through the wall; the geodesic term is smaller at every step.
+  EXPECT_GT(r.f2, 2.0 * extra(r, "f2_geodesic"));
+}
+
+TEST(Objectives, ATouchIsFullProgressAndAReachWithItsSpeedTieBreak) {
+  // Open ground, the target 30 cm ahead: the robot touches it when its centre is within r, after (30 - r) / step
+  // cm per step.
+  const auto m = evonav::testing::arena(100, 60, {}, {{50, 30}});
+  const auto r = drive_straight(m, {20, 30, 0.0}, 0.5, 200);
+  ASSERT_EQ(r.end, engine::EndReason::reached);
+  const double step_cm = engine::RobotSpec{}.max_step_distance();
+  EXPECT_EQ(r.first_touch_step, static_cast<int>(std::ceil((30.0 - 2.75) / step_cm - 1e-9)));
+  EXPECT_EQ(extra(r, "progress"), 1.0);
+  EXPECT_DOUBLE_EQ(extra(r, "reach"), 1.0 + 0.001 * (1.0 - r.first_touch_step / 200.0));
+  // In open ground the geodesic is the straight line less r: f2_geodesic is F2 with d shorter by about r.
+  EXPECT_GT(extra(r, "f2_geodesic"), r.f2);
+  // A slower drive touches later and ranks lower on reach, never below 1.
+  const auto slow = drive_straight(m, {20, 30, 0.0}, 0.3, 200);
+  ASSERT_EQ(slow.end, engine::EndReason::reached);
+  EXPECT_LT(extra(slow, "reach"), extra(r, "reach"));
+  EXPECT_GT(extra(slow, "reach"), 1.0);
 }

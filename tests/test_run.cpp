@@ -445,8 +445,9 @@ TEST(Run, ABudgetOutOfRangeIsRefused) {
   const auto message = [](const nlohmann::json& j) {
     return input_error([&] { config_from_json(j, "c.json", small()); });
   };
-  EXPECT_NE(message({{"budget_evaluations", 0}}).find("c.json: budget_evaluations: 0 is out of range, allowed [1, "
-                                                      "1000000000000]"),
+  EXPECT_NE(message({{"budget_evaluations", 0}})
+                .find("c.json: budget_evaluations: 0 is out of range, allowed [1, "
+                      "1000000000000]"),
             std::string::npos);
   EXPECT_NE(message({{"budget_episodes", 1000000000000000000LL}}).find("budget_episodes: 1000000000000000000 is out"),
             std::string::npos);
@@ -455,4 +456,24 @@ TEST(Run, ABudgetOutOfRangeIsRefused) {
             std::string::npos);
   EXPECT_NE(message({{"budget_episodes", 31}}).find("less than the first generation's 32 episodes"), std::string::npos);
   EXPECT_EQ(config_from_json({{"budget_evaluations", nullptr}}, "c.json", small()).budget_evaluations, 0);
+}
+
+TEST(Run, ASingleObjectiveRunSelectsOnItsObjectiveAndNamesItsChampion) {
+  auto c = small();
+  c.controller = "ffnc";
+  c.mode = Mode::soop;
+  c.episode.objectives = {"progress"};
+  const auto dir = fresh_dir("soop");
+  ASSERT_TRUE(start_run(dir, c));
+  // best_progress.json is the member of the last population with the most progress.
+  const auto pop = evonav::io::read_json_file(dir + "/population.json").at("individuals");
+  double most = -1.0;
+  for (const auto& m : pop) most = std::max(most, m.at("objectives").at("progress").get<double>());
+  const auto best = load_genome(dir + "/best_progress.json");
+  EXPECT_EQ(best.objectives->extra.at("progress"), most);
+  EXPECT_EQ(lines(slurp(dir + "/summary.csv")), c.generations() + 1);
+  // Without exactly one objective, soop is refused.
+  c.episode.objectives = {"f1", "progress"};
+  EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("mode: 'soop' selects on one objective"),
+            std::string::npos);
 }

@@ -147,10 +147,10 @@ int run(const Args& a) {
     const double eta = elapsed / done_here * (total - s.generation);
     const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
     const auto& c = evo.config();
-    const std::string budget =
-        c.budget_evaluations > 0 ? fmt::format(" | {}/{} evaluations", s.evaluations, c.budget_evaluations)
-        : c.budget_episodes > 0  ? fmt::format(" | {}/{} episodes", s.episodes, c.budget_episodes)
-                                 : "";
+    const std::string budget = c.budget_evaluations > 0
+                                   ? fmt::format(" | {}/{} evaluations", s.evaluations, c.budget_evaluations)
+                               : c.budget_episodes > 0 ? fmt::format(" | {}/{} episodes", s.episodes, c.budget_episodes)
+                                                       : "";
     line.show(fmt::format("{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s{} | ETA {}",
                           c.case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2, s.s_measure, rate, budget,
                           clock_text(eta)));

@@ -68,6 +68,10 @@ std::vector<TrialGenome> run_genomes(const fs::path& dir) {
                         ? config["mode"].get<std::string>()
                         : std::string();
   if (mode == "moop") return members_of(dir / "front.json");
+  if (mode == "soop") {  // its champion on the one objective
+    const auto& objectives = config.at("objectives");
+    return {genome_file(dir / ("best_" + objectives.at(0).get<std::string>() + ".json"))};
+  }
   std::vector<TrialGenome> out;
   for (const auto* f : {"best_f1.json", "best_f2.json"}) out.push_back(genome_file(dir / f));
   return out;
