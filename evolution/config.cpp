@@ -107,6 +107,38 @@ double estimated_steps(const EvolutionConfig& c) {
   return evaluations * episodes * c.episode.max_steps;
 }
 
+namespace {
+
+// The checks of what a run selects on and how long it may run: mode soop's one objective, validation's needs, the
+// budgets.
+void validate_selection(const EvolutionConfig& c, const std::string& where) {
+  if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
+    throw InputError(
+        fmt::format("{}: mode: 'soop' selects on one objective: give objectives as a list of one name "
+                    "(e.g. [\"f2_geodesic\"]), not {}",
+                    where, c.episode.objectives.size()));
+  }
+  if (c.champion == Champion::validation && c.validation_mazes.empty()) {
+    throw InputError(fmt::format("{}: champion: 'validation' needs validation_mazes", where));
+  }
+  if (c.early_stop_patience > 0 && c.validation_mazes.empty()) {
+    throw InputError(fmt::format("{}: early_stop_patience: needs validation_mazes", where));
+  }
+  const long long first = 2LL * c.population;  // generation 1: the random population and its offspring
+  if (c.budget_evaluations > 0 && c.budget_evaluations < first) {
+    throw InputError(
+        fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
+                    "(population {} and as many offspring)",
+                    where, c.budget_evaluations, first, c.population));
+  }
+  if (c.budget_episodes > 0 && c.budget_episodes < first * episodes_per_evaluation(c)) {
+    throw InputError(fmt::format("{}: budget_episodes: {} is less than the first generation's {} episodes", where,
+                                 c.budget_episodes, first * episodes_per_evaluation(c)));
+  }
+}
+
+}  // namespace
+
 void validate(const EvolutionConfig& c, const std::string& where) {
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   if (kind == nullptr) {
@@ -145,29 +177,7 @@ void validate(const EvolutionConfig& c, const std::string& where) {
                                  c.start_heading_min_deg, c.start_heading_max_deg));
   }
   if (!c.validation_mazes.empty()) check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
-  if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
-    throw InputError(
-        fmt::format("{}: mode: 'soop' selects on one objective: give objectives as a list of one name "
-                    "(e.g. [\"f2_geodesic\"]), not {}",
-                    where, c.episode.objectives.size()));
-  }
-  if (c.champion == Champion::validation && c.validation_mazes.empty()) {
-    throw InputError(fmt::format("{}: champion: 'validation' needs validation_mazes", where));
-  }
-  if (c.early_stop_patience > 0 && c.validation_mazes.empty()) {
-    throw InputError(fmt::format("{}: early_stop_patience: needs validation_mazes", where));
-  }
-  const long long first = 2LL * c.population;  // generation 1: the random population and its offspring
-  if (c.budget_evaluations > 0 && c.budget_evaluations < first) {
-    throw InputError(
-        fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
-                    "(population {} and as many offspring)",
-                    where, c.budget_evaluations, first, c.population));
-  }
-  if (c.budget_episodes > 0 && c.budget_episodes < first * episodes_per_evaluation(c)) {
-    throw InputError(fmt::format("{}: budget_episodes: {} is less than the first generation's {} episodes", where,
-                                 c.budget_episodes, first * episodes_per_evaluation(c)));
-  }
+  validate_selection(c, where);
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {
     throw InputError(
