@@ -33,7 +33,7 @@ std::vector<mazes::Maze> EvolutionConfig::training_set() const {
 
 int EvolutionConfig::mazes_per_evaluation_or_all() const {
   const int n = training_mazes.empty() ? 1 : static_cast<int>(training_mazes.size());
-  return mazes_per_evaluation > 0 ? mazes_per_evaluation : n;
+  return mazes_per_evaluation > 0 ? mazes_per_evaluation : n;  // fresh: its K (validate refuses 0)
 }
 
 int EvolutionConfig::start_slots() const {
@@ -66,7 +66,7 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
   const auto note = [&](bool set, bool applies, const std::string& what, const std::string& why) {
     if (set && !applies) out.push_back(what + " has no effect: " + why);
   };
-  const bool several = c.training_mazes.size() > 1;
+  const bool several = c.training_mazes.size() > 1 || !c.fresh_mazes.empty();
   note(c.maze_schedule != d.maze_schedule, several,
        fmt::format("maze_schedule={}", io::name_of(kMazeScheduleNames, c.maze_schedule)),
        "the run trains on one maze (give training_mazes)");
@@ -159,7 +159,18 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: generations_phase1 + generations_phase2 must be >= 1", where));
   }
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
-  const int n = c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
+  const bool fresh = c.maze_schedule == MazeSchedule::fresh;
+  if (fresh != !c.fresh_mazes.empty()) {
+    throw InputError(
+        fmt::format("{}: maze_schedule: 'fresh' goes with fresh_mazes, and fresh_mazes with 'fresh'", where));
+  }
+  if (fresh && !c.training_mazes.empty())
+    throw InputError(fmt::format("{}: fresh_mazes: give fresh_mazes or training_mazes, not both", where));
+  if (fresh && (c.mazes_per_evaluation < 1 || c.mazes_per_evaluation > 1000)) {
+    throw InputError(fmt::format("{}: mazes_per_evaluation: {} is out of range (fresh mazes: 1 to 1000 a generation)",
+                                 where, c.mazes_per_evaluation));
+  }
+  const int n = fresh ? 1000 : c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
   if (c.mazes_per_evaluation < 0 || c.mazes_per_evaluation > n) {
     throw InputError(
         fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "

@@ -5,6 +5,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/fresh.hpp"
 #include "evolution/training.hpp"
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
@@ -48,6 +49,9 @@ struct EvolutionConfig {
   // Training beyond one maze (training.hpp). With training_mazes empty, `maze` is the one training maze; otherwise
   // `maze` and `maze_file` are the list's first (the maze a genome's environment names).
   MazeList training_mazes;
+  // maze_schedule fresh: the sources its mazes are generated from (`maze` is then their first seed's maze, which
+  // gives the start slots and the genomes' environment, not a training maze unless a generation draws it).
+  std::vector<FreshSource> fresh_mazes;
   int mazes_per_evaluation = 0;  // K: training mazes per evaluation; 0 means all of them
   MazeSchedule maze_schedule = MazeSchedule::fixed;
   int maze_rotate_every = 10;  // generations per sample (rotate)

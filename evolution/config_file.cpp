@@ -20,6 +20,12 @@ namespace {
 
 // The fields of training beyond one maze, only when they are used, so that a one-maze run keeps its bytes and hash.
 void put_training(nlohmann::json& j, const EvolutionConfig& c) {
+  if (!c.fresh_mazes.empty()) {
+    j["fresh_mazes"] = to_json(c.fresh_mazes);
+    j["mazes_per_evaluation"] = c.mazes_per_evaluation;
+    j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
+    j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
+  }
   if (!c.training_mazes.empty()) {
     j["training_mazes"] = to_json(c.training_mazes);
     j["mazes_per_evaluation"] = c.mazes_per_evaluation;
@@ -54,6 +60,14 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
     c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius, near_file);
     c.maze = c.training_mazes.mazes.front();
     c.maze_file = maze_ref(c.training_mazes, 0);
+  }
+  if (listed(f, "fresh_mazes")) {
+    c.fresh_mazes = fresh_sources_from(f, "fresh_mazes");
+    if (c.maze.name.empty() || !f.has("maze")) {  // the first source's first seed stands for the run's maze
+      const auto& s = c.fresh_mazes.front();
+      c.maze = mazes::generate_maze(s.family, s.lo, s.params, c.robot.radius).maze;
+      c.maze_file = c.maze.name;
+    }
   }
   c.mazes_per_evaluation = static_cast<int>(f.integer_or("mazes_per_evaluation", c.mazes_per_evaluation, 0, 100000));
   c.maze_schedule = f.choice("maze_schedule", kMazeScheduleNames, c.maze_schedule);
@@ -108,6 +122,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "version",
                                                               "initial",
                                                               "training_mazes",
+                                                              "fresh_mazes",
                                                               "mazes_per_evaluation",
                                                               "maze_schedule",
                                                               "maze_rotate_every",
@@ -175,6 +190,7 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   put_readings(j, c.episode, true);
   if (!j.contains("objectives")) j["objectives"] = {"f1", "f2"};
   j["training_mazes"] = c.training_mazes.empty() ? nlohmann::json::array() : to_json(c.training_mazes);
+  j["fresh_mazes"] = to_json(c.fresh_mazes);
   j["mazes_per_evaluation"] = c.mazes_per_evaluation;
   j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
   j["maze_rotate_every"] = c.maze_rotate_every;
@@ -235,7 +251,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
   if (f.has("maze")) {
     c.maze = mazes::parse_maze(f.require("maze"), file + ": maze", c.robot.radius);
     c.maze_file = f.string_or("maze_file", c.maze_file);
-  } else if (f.has("maze_file") || (c.maze.name.empty() && !listed(f, "training_mazes"))) {
+  } else if (f.has("maze_file") || (c.maze.name.empty() && !listed(f, "training_mazes") && !listed(f, "fresh_mazes"))) {
     c.maze_file = f.path_or("maze_file", c.maze_file);
     try {
       c.maze = mazes::load_maze(resolve_path(c.maze_file, near_file), c.robot.radius);

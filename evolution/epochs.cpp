@@ -2,10 +2,25 @@
 
 namespace evonav::evolution {
 
-bool plain_run(const EvolutionConfig& c) { return c.training_mazes.empty() && !c.start_sampling().varied(); }
+bool plain_run(const EvolutionConfig& c) {
+  return c.training_mazes.empty() && c.fresh_mazes.empty() && !c.start_sampling().varied();
+}
 
-EpochSample epoch_sample(const EvolutionConfig& c, int epoch) {
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded) {
   EpochSample s;
+  if (!c.fresh_mazes.empty()) {
+    const auto own = excluded
+                         ? std::set<std::string>{}
+                         : fresh_exclusions(c.fresh_mazes, c.validation_mazes.mazes, c.robot.radius, "fresh_mazes");
+    s.made =
+        fresh_sample(c.fresh_mazes, c.mazes_per_evaluation, c.seed, epoch, excluded ? *excluded : own, c.robot.radius);
+    for (int m = 0; m < static_cast<int>(s.made.size()); ++m) {
+      s.mazes.push_back(m);
+      s.poses.push_back(
+          slot_poses(s.made[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed, epoch));
+    }
+    return s;
+  }
   const std::vector<mazes::Maze> one =
       c.training_mazes.empty() ? std::vector<mazes::Maze>{c.maze} : std::vector<mazes::Maze>{};
   const auto& mazes = c.training_mazes.empty() ? one : c.training_mazes.mazes;
@@ -17,6 +32,11 @@ EpochSample epoch_sample(const EvolutionConfig& c, int epoch) {
         slot_poses(mazes[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed, epoch));
   }
   return s;
+}
+
+std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation) {
+  if (c.fresh_mazes.empty()) return c.training_set();
+  return epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation)).made;
 }
 
 std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot) {

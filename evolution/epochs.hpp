@@ -7,6 +7,8 @@
 #include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 
+#include <set>
+#include <string>
 #include <vector>
 
 namespace evonav::evolution {
@@ -17,9 +19,13 @@ bool plain_run(const EvolutionConfig& c);
 struct EpochSample {
   std::vector<int> mazes;                        // indices into the training list (EvolutionConfig::training_set)
   std::vector<std::vector<engine::Pose>> poses;  // per maze of the sample, per start slot (empty for a plain run)
+  std::vector<mazes::Maze> made;                 // maze_schedule fresh: the epoch's mazes, which `mazes` index
 };
-// The mazes and slot poses of sample epoch `epoch` of a run.
-EpochSample epoch_sample(const EvolutionConfig& c, int epoch);
+// The mazes and slot poses of sample epoch `epoch` of a run. A fresh run's mazes are generated here, kept apart from
+// `excluded` (fresh_exclusions; worked out from the config when null).
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded = nullptr);
+// The mazes the episodes of generation `generation` index: the training set, or a fresh run's sample of it.
+std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation);
 
 // The episodes of generation `generation` (1-based) for an individual of start slot `slot`: one per maze of the
 // epoch, from that slot, or from every slot with `starts: all` or `slot` < 0. A plain run's are its maze's starts.

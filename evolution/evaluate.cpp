@@ -35,6 +35,12 @@ Evaluator::Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& ro
 
 Evaluator::~Evaluator() = default;
 
+void Evaluator::replace_mazes(std::vector<mazes::Maze> mazes) {
+  if (mazes.empty()) throw std::invalid_argument("an evaluator needs at least one maze");
+  mazes_ = std::move(mazes);
+  worlds_ = std::make_unique<Worlds>();  // the worlds of the mazes before go with them
+}
+
 engine::World& Evaluator::world(int maze) const {
   auto& worlds = worlds_->per_thread.local();
   if (worlds.empty()) worlds.resize(mazes_.size());

@@ -75,6 +75,9 @@ class Evaluator {
   Evaluation evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                       const EvalRequest& request) const;
 
+  // Evaluates in these mazes from now on (a fresh sample epoch); only between evaluations.
+  void replace_mazes(std::vector<mazes::Maze> mazes);
+
   const mazes::Maze& maze() const { return mazes_.front(); }
   const std::vector<mazes::Maze>& mazes() const { return mazes_; }
   const engine::EpisodeOptions& options() const { return options_; }

@@ -46,6 +46,10 @@ Evolution::Evolution(EvolutionConfig config)
       evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate) {
   validate(config_, "config");
   validator_ = make_validator(config_);
+  if (!config_.fresh_mazes.empty()) {
+    excluded_ =
+        fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
+  }
   const auto bounds = kind_->initial_bounds(config_.params);
   const int sampled = kind_->sampled_prototypes(config_.params);
   const auto gs = groups(1);
@@ -77,6 +81,10 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
       state_(std::move(state)) {
   validate(config_, "config");
   validator_ = make_validator(config_);
+  if (!config_.fresh_mazes.empty()) {
+    excluded_ =
+        fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
+  }
   const std::size_t genes = kind_->bounds(config_.params).size();
   if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
     throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
@@ -195,9 +203,14 @@ void Evolution::enter(int generation) {
   const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
-  auto sample = epoch_sample(config_, epoch);
+  auto sample = epoch_sample(config_, epoch, &excluded_);
   sample_ = std::move(sample.mazes);
   poses_ = std::move(sample.poses);
+  if (!sample.made.empty()) {
+    // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
+    evaluator_.replace_mazes(std::move(sample.made));
+    memo_.clear();
+  }
 }
 
 EvalRequest Evolution::request_for(const Individual& ind) const {

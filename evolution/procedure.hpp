@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace evonav::evolution {
@@ -157,8 +159,8 @@ class Evolution {
   Summary summarise(int generation) const;
   // The sample epoch's mazes and start poses (training.hpp) for `generation`.
   void enter(int generation);
-  bool plain() const;
-  bool over_budget() const;  // one maze, its fixed starts: the requests of a one-maze run
+  bool plain() const;        // one maze, its fixed starts: the requests of a one-maze run
+  bool over_budget() const;  // the next generation would pass a budget
   // Evaluates the front (MOOP) or the best member (SOOP) on the validation mazes, and updates the champions.
   void run_validation(int generation);
 
@@ -167,8 +169,9 @@ class Evolution {
   Evaluator evaluator_;
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
-  int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
-  std::vector<int> sample_;  // the epoch's mazes (indices into the training list)
+  int eval_generation_ = 1;         // the generation whose evaluations are being requested (noise streams)
+  std::vector<int> sample_;         // the epoch's mazes (indices into the training list)
+  std::set<std::string> excluded_;  // fresh: the geometry no fresh maze may have (fresh_exclusions)
   std::vector<std::vector<engine::Pose>> poses_;  // per maze of the sample, per start slot
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation

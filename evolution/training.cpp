@@ -213,7 +213,8 @@ int sample_epoch(MazeSchedule schedule, int rotate_every, int generation) {
   switch (schedule) {
     case MazeSchedule::fixed: return 0;
     case MazeSchedule::rotate: return (generation - 1) / std::max(1, rotate_every);
-    case MazeSchedule::per_generation: return generation - 1;
+    case MazeSchedule::per_generation:
+    case MazeSchedule::fresh: return generation - 1;
   }
   return 0;
 }
@@ -221,7 +222,7 @@ int sample_epoch(MazeSchedule schedule, int rotate_every, int generation) {
 std::vector<int> maze_sample(MazeSchedule schedule, int n, int k, std::uint64_t seed, int epoch) {
   std::vector<int> idx(static_cast<std::size_t>(n));
   std::iota(idx.begin(), idx.end(), 0);
-  if (schedule != MazeSchedule::fixed) {
+  if (schedule != MazeSchedule::fixed && schedule != MazeSchedule::fresh) {  // fresh: its own K mazes, in order
     io::Rng rng = io::stream(seed, "mazes", static_cast<std::uint64_t>(epoch));
     for (int i = 0; i < k; ++i) {
       const int j = i + static_cast<int>(rng.below(static_cast<std::uint64_t>(n - i)));

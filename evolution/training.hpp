@@ -36,10 +36,12 @@ class JsonFields;
 
 namespace evonav::evolution {
 
-enum class MazeSchedule { fixed, rotate, per_generation };
-inline constexpr io::EnumNames<MazeSchedule, 3> kMazeScheduleNames{{{MazeSchedule::fixed, "fixed"},
+// fresh: a new sample of generated mazes every generation (evolution/fresh.hpp).
+enum class MazeSchedule { fixed, rotate, per_generation, fresh };
+inline constexpr io::EnumNames<MazeSchedule, 4> kMazeScheduleNames{{{MazeSchedule::fixed, "fixed"},
                                                                      {MazeSchedule::rotate, "rotate"},
-                                                                     {MazeSchedule::per_generation, "per_generation"}}};
+                                                                     {MazeSchedule::per_generation, "per_generation"},
+                                                                     {MazeSchedule::fresh, "fresh"}}};
 // How an objective is taken over the mazes of an evaluation (each maze's value is the mean over its starts).
 enum class Aggregate { mean, min };
 inline constexpr io::EnumNames<Aggregate, 2> kAggregateNames{{{Aggregate::mean, "mean"}, {Aggregate::min, "min"}}};

@@ -32,19 +32,31 @@ MazeParams read_params(const JsonFields& f) {
   return p;
 }
 
-// The splits of one part: seed ranges of `family` (resolved params) or lists of files.
-MazeSet::Part read_part(const JsonFields& f, const std::string& dir) {
-  MazeSet::Part part;
+}  // namespace
+
+FamilySpec read_family_spec(const JsonFields& f) {
+  FamilySpec spec;
   if (f.has("family")) {
-    part.family = f.string("family");
+    spec.family = f.string("family");
     try {
-      part.params = resolve_params(maze_family(part.family), read_params(f));
+      spec.params = resolve_params(maze_family(spec.family), read_params(f));
     } catch (const InputError& e) {
       f.fail(f.has("params") ? "params" : "family", e.what());
     }
   } else if (f.has("params")) {
     f.fail("params", "params need a family");
   }
+  return spec;
+}
+
+namespace {
+
+// The splits of one part: seed ranges of `family` (resolved params) or lists of files.
+MazeSet::Part read_part(const JsonFields& f, const std::string& dir) {
+  MazeSet::Part part;
+  auto spec = read_family_spec(f);
+  part.family = std::move(spec.family);
+  part.params = std::move(spec.params);
   const auto& splits = f.require("splits");
   if (!splits.is_object() || splits.empty()) f.fail("splits", "expected an object of split names");
   const JsonFields sf = f.object("splits");
@@ -57,19 +69,22 @@ MazeSet::Part read_part(const JsonFields& f, const std::string& dir) {
       const auto& hi = v[1];
       if (!lo.is_number_unsigned() || !hi.is_number_unsigned() || hi.get<std::uint64_t>() < lo.get<std::uint64_t>() ||
           hi.get<std::uint64_t>() - lo.get<std::uint64_t>() >= kMaxSplit) {
-        throw InputError(fmt::format("{}: {}: expected [FIRST, LAST], whole seeds with FIRST <= LAST and at most {} "
-                                     "mazes",
-                                     where, v.dump(), kMaxSplit));
+        throw InputError(
+            fmt::format("{}: {}: expected [FIRST, LAST], whole seeds with FIRST <= LAST and at most {} "
+                        "mazes",
+                        where, v.dump(), kMaxSplit));
       }
       for (auto s = lo.get<std::uint64_t>();; ++s) {
         entries.push_back({part.family, part.params, s, ""});
         if (s == hi.get<std::uint64_t>()) break;
       }
-    } else if (v.is_array() && !v.empty() && std::all_of(v.begin(), v.end(), [](const auto& x) { return x.is_string(); })) {
+    } else if (v.is_array() && !v.empty() &&
+               std::all_of(v.begin(), v.end(), [](const auto& x) { return x.is_string(); })) {
       for (const auto& x : v) {
         const auto path = fs::path(x.get<std::string>()).is_absolute() ? fs::path(x.get<std::string>())
-                                                                          : fs::path(dir) / x.get<std::string>();
-        if (!fs::is_regular_file(path)) throw InputError(fmt::format("{}: {}: no such maze file", where, path.string()));
+                                                                       : fs::path(dir) / x.get<std::string>();
+        if (!fs::is_regular_file(path))
+          throw InputError(fmt::format("{}: {}: no such maze file", where, path.string()));
         entries.push_back({"", {}, 0, path.lexically_normal().string()});
       }
     } else {
@@ -111,7 +126,8 @@ MazeSet load_maze_set(const std::string& path) {
   set.name = f.string("name");
   const auto dir = fs::path(path).parent_path().string();
   if (f.has("parts")) {
-    if (f.has("family") || f.has("splits") || f.has("params")) f.fail("parts", "give parts, or family and splits, not both");
+    if (f.has("family") || f.has("splits") || f.has("params"))
+      f.fail("parts", "give parts, or family and splits, not both");
     const auto& parts = f.require("parts");
     if (!parts.is_array() || parts.empty()) f.fail("parts", "expected a non-empty array");
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -129,9 +145,10 @@ MazeSet load_maze_set(const std::string& path) {
       for (const auto& e : entries) {
         const auto [pos, fresh] = owner.emplace(e.label(), i);
         if (!fresh && pos->second != i)
-          throw InputError(fmt::format("{}: parts[{}] and parts[{}] both give a maze labelled '{}'; a label names one "
-                                       "maze: give the parts of one family disjoint seed ranges",
-                                       path, pos->second, i, e.label()));
+          throw InputError(
+              fmt::format("{}: parts[{}] and parts[{}] both give a maze labelled '{}'; a label names one "
+                          "maze: give the parts of one family disjoint seed ranges",
+                          path, pos->second, i, e.label()));
       }
     }
   }
@@ -244,9 +261,10 @@ void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
   for (const auto& it : items) {
     const auto [pos, fresh] = first.emplace(it.hash, &it);
     if (!fresh && pos->second->split != it.split) {
-      throw InputError(fmt::format("{}: maze {} ({}) and maze {} ({}) have the same walls; a maze may be in one split "
-                                   "only",
-                                   set.file, pos->second->label, pos->second->split, it.label, it.split));
+      throw InputError(
+          fmt::format("{}: maze {} ({}) and maze {} ({}) have the same walls; a maze may be in one split "
+                      "only",
+                      set.file, pos->second->label, pos->second->split, it.label, it.split));
     }
   }
 }

@@ -18,6 +18,10 @@
 #include <string>
 #include <vector>
 
+namespace evonav::io {
+class JsonFields;
+}
+
 namespace evonav::mazes {
 
 // One maze of a split: generated (family, params, seed) or a file.
@@ -49,6 +53,14 @@ MazeSet load_maze_set(const std::string& path);
 
 // The maze of an entry: generated, or loaded and validated for `radius`.
 Maze make_entry(const SetEntry& e, double radius = kDefaultClearance);
+
+// A generator family and its parameters as a set part gives them: "family" (empty when absent) and "params",
+// resolved (every parameter, checked). Throws InputError naming the field.
+struct FamilySpec {
+  std::string family;
+  MazeParams params;
+};
+FamilySpec read_family_spec(const io::JsonFields& f);
 
 // Geometry hash of a maze: SHA-256 of its canonical arena and walls.
 std::string geometry_hash(const Maze& m);

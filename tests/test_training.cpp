@@ -469,3 +469,99 @@ TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
   ASSERT_EQ(plain.size(), paper.maze.starts.size());
   EXPECT_EQ(plain[2].pose.x, start_pose(paper.maze, 2).x);
 }
+
+namespace {
+
+// A fresh run's config from JSON: grid mazes of seeds 500..899, K of them a generation.
+EvolutionConfig fresh_config(int k, const json& extra = json::object()) {
+  json j = {{"controller", "ffnc"},
+            {"population", 8},
+            {"groups", 2},
+            {"generations_phase1", 2},
+            {"generations_phase2", 3},
+            {"max_steps", 60},
+            {"maze_schedule", "fresh"},
+            {"mazes_per_evaluation", k},
+            {"fresh_mazes", {{"family", "grid"}, {"seeds", {500, 899}}}}};
+  j.update(extra);
+  return config_from_json(j, "fresh.json");
+}
+
+}  // namespace
+
+TEST(Training, FreshMazesAreANewSampleEachGenerationFromTheRunSeed) {
+  const auto c = fresh_config(3);
+  EXPECT_EQ(c.maze.name, "grid-500");  // the first seed's maze stands for the run's maze
+  const auto a = fresh_sample(c.fresh_mazes, 3, c.seed, 0, {}, c.robot.radius);
+  const auto again = fresh_sample(c.fresh_mazes, 3, c.seed, 0, {}, c.robot.radius);
+  const auto next = fresh_sample(c.fresh_mazes, 3, c.seed, 1, {}, c.robot.radius);
+  ASSERT_EQ(a.size(), 3u);
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a[i].name, again[i].name);
+    EXPECT_EQ(mazes::maze_text(a[i]), mazes::maze_text(again[i]));
+    names.insert(a[i].name);
+    const auto seed = a[i].generator->seed;
+    EXPECT_GE(seed, 500u);
+    EXPECT_LE(seed, 899u);
+  }
+  EXPECT_EQ(names.size(), 3u);  // distinct within an epoch
+  EXPECT_NE(a[0].name + a[1].name + a[2].name, next[0].name + next[1].name + next[2].name);
+  // A drawn maze whose walls are excluded is never trained on: the next draw takes its place.
+  const std::set<std::string> excluded = {mazes::geometry_hash(a[0])};
+  const auto kept = fresh_sample(c.fresh_mazes, 3, c.seed, 0, excluded, c.robot.radius);
+  for (const auto& m : kept) EXPECT_NE(m.name, a[0].name);
+  EXPECT_EQ(kept[0].name, a[1].name);
+  // The run evaluates each generation in its epoch's mazes: the same bytes at 1 and 2 threads, and a round trip of
+  // its config keeps the hash.
+  EXPECT_EQ(config_hash(config_from_json(to_json(c), "again.json")), config_hash(c));
+  const auto one = fresh_dir("fresh-1"), two = fresh_dir("fresh-2");
+  {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+    ASSERT_TRUE(start_run(one, c));
+  }
+  ASSERT_TRUE(start_run(two, c));
+  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json"})
+    EXPECT_EQ(slurp(one + "/" + f), slurp(two + "/" + f)) << f;
+  // Every member is evaluated again each generation (a new epoch): 8 + 8 at generation 1, then 16 a generation.
+  const auto summary = io::read_csv(one + "/summary.csv");
+  EXPECT_EQ(summary.cell(4, summary.column("evaluations")), std::to_string(16 * 5));
+}
+
+TEST(Training, AFreshRangeThatGivesAnExcludedMazeIsRefused) {
+  const auto dir = fresh_dir("fresh-exclude");
+  fs::create_directories(dir);
+  io::write_file_atomic(dir + "/s.json", R"({"name": "s", "parts": [{"family": "grid",
+    "splits": {"train": [0, 1], "validation": [700, 701], "test": [880, 882]}}]})");
+  const auto e1 = input_error([&] {
+    Evolution evo(fresh_config(
+        2, {{"fresh_mazes", {{"family", "grid"}, {"seeds", {500, 899}}, {"exclude", {dir + "/s.json:test"}}}}}));
+  });
+  EXPECT_NE(e1.find("fresh_mazes[0]: seeds 500..899 of grid give " + dir + "/s.json:test's maze 'grid-880' (seed 880)"),
+            std::string::npos)
+      << e1;
+  const auto e2 = input_error([&] {
+    Evolution evo(fresh_config(2, {{"validation_mazes", dir + "/s.json:validation"}}));
+  });
+  EXPECT_NE(e2.find("give validation_mazes's maze 'grid-700'"), std::string::npos) << e2;
+  // Seeds clear of both are allowed; other params give other mazes, so the same seeds are allowed there too.
+  Evolution fine(fresh_config(
+      2, {{"fresh_mazes", {{"family", "grid"}, {"seeds", {1000, 1999}}, {"exclude", {dir + "/s.json:test"}}}},
+          {"validation_mazes", dir + "/s.json:validation"}}));
+  Evolution other(fresh_config(2, {{"fresh_mazes",
+                                    {{"family", "grid"},
+                                     {"params", {{"cell", 15}}},
+                                     {"seeds", {500, 899}},
+                                     {"exclude", {dir + "/s.json:test"}}}}}));
+  // Hostile settings.
+  const auto message = [](const json& j) { return input_error([&] { fresh_config(2, j); }); };
+  EXPECT_NE(message({{"mazes_per_evaluation", 0}}).find("mazes_per_evaluation: 0 is out of range (fresh mazes"),
+            std::string::npos);
+  EXPECT_NE(message({{"maze_schedule", "fixed"}}).find("'fresh' goes with fresh_mazes"), std::string::npos);
+  EXPECT_NE(message({{"fresh_mazes", {{"family", "grid"}, {"seeds", {9, 3}}}}}).find("fresh_mazes.seeds: expected"),
+            std::string::npos);
+  EXPECT_NE(message({{"fresh_mazes", {{"family", "gird"}, {"seeds", {0, 3}}}}}).find("fresh_mazes.family"),
+            std::string::npos);
+  EXPECT_NE(message({{"fresh_mazes", {{"seeds", {0, 3}}}}}).find("a fresh source needs a generator family"),
+            std::string::npos);
+}

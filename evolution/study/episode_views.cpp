@@ -105,12 +105,11 @@ ViewerData experiment_viewer(const ExperimentConfig& c, const std::string& out, 
 
 namespace {
 
-// A maze of a run's training list by index, and the name the page gives it.
-const mazes::Maze& training_maze(const evolution::EvolutionConfig& c, int m) {
-  return c.training_mazes.empty() ? c.maze : c.training_mazes.mazes[static_cast<std::size_t>(m)];
-}
-std::string training_name(const evolution::EvolutionConfig& c, int m) {
-  return c.training_mazes.empty() ? c.maze_file : c.training_mazes.sources[static_cast<std::size_t>(m)];
+// The name the page gives maze m of an episode list: its label in the training list, a fresh maze's own name, or
+// the one maze's file.
+std::string training_name(const evolution::EvolutionConfig& c, const std::vector<mazes::Maze>& mazes, int m) {
+  if (!c.training_mazes.empty()) return c.training_mazes.sources[static_cast<std::size_t>(m)];
+  return c.fresh_mazes.empty() ? c.maze_file : mazes[static_cast<std::size_t>(m)].name;
 }
 
 // One controller's scored episodes replayed into `v`; returns the replayed F1 and F2, taken over the mazes as the
@@ -123,14 +122,16 @@ std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, con
   auto options = c.episode_options();
   options.record = true;
   std::map<int, std::vector<std::pair<double, double>>> by_maze;
+  const auto mazes = evolution::episode_mazes(c, generation);
   for (const auto& ep : evolution::scored_episodes(c, generation, slot)) {
+    const auto& maze = mazes[static_cast<std::size_t>(ep.maze)];
     ViewerEpisode e;
     e.group = fs::path(g.file).filename().string();
-    e.maze = training_name(c, ep.maze);
+    e.maze = training_name(c, mazes, ep.maze);
     e.robot = c.robot;
     e.max_steps = options.max_steps;
-    e.episode = evolution::run_genome(g.genome, training_maze(c, ep.maze), c.robot, ep.pose, options,
-                                      evolution::scored_after_learning(g.genome));
+    e.episode =
+        evolution::run_genome(g.genome, maze, c.robot, ep.pose, options, evolution::scored_after_learning(g.genome));
     e.label = fmt::format("{} | generation {} | {} from start slot {}{} | F1 {:.3f} F2 {:.3f}", e.group, generation,
                           e.maze, ep.slot,
                           varied ? fmt::format(" (drawn pose {:.1f}, {:.1f}, {:.0f} deg)", ep.pose.x, ep.pose.y,
@@ -138,7 +139,7 @@ std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, con
                                  : "",
                           e.episode.f1, e.episode.f2);
     by_maze[ep.maze].push_back({e.episode.f1, e.episode.f2});
-    v.data.mazes.emplace(e.maze, training_maze(c, ep.maze));
+    v.data.mazes.emplace(e.maze, maze);
     add_episode(v.data, std::move(e));
   }
   std::vector<std::pair<double, double>> means;

@@ -83,11 +83,10 @@ OodReference training_reference(std::size_t gi, const std::vector<TrialGenome>& 
   const auto& c = *tg.run;
   const int generation =
       tg.genome.origin && tg.genome.origin->generation >= 1 ? tg.genome.origin->generation : c.generations();
+  const auto mazes = evolution::episode_mazes(c, generation);  // a fresh run's are made again here
   std::vector<ReferenceEpisode> episodes;
-  for (const auto& e : evolution::scored_episodes(c, generation, -1)) {
-    const auto& maze = c.training_mazes.empty() ? c.maze : c.training_mazes.mazes[static_cast<std::size_t>(e.maze)];
-    episodes.push_back({&maze, e.pose});
-  }
+  for (const auto& e : evolution::scored_episodes(c, generation, -1))
+    episodes.push_back({&mazes[static_cast<std::size_t>(e.maze)], e.pose});
   return ood_reference(tg.genome, env, episodes);
 }
 

@@ -1,0 +1,144 @@
+#include "evolution/fresh.hpp"
+
+#include "evolution/training.hpp"
+#include "io/json_fields.hpp"
+#include "io/random.hpp"
+#include "mazes/maze_set.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace evonav::evolution {
+
+using io::InputError;
+
+namespace {
+
+constexpr std::uint64_t kMaxSeed = ~std::uint64_t{0};
+
+FreshSource source_from(const io::JsonFields& f) {
+  f.only({"family", "params", "seeds", "exclude", "comment"});
+  FreshSource s;
+  auto spec = mazes::read_family_spec(f);
+  if (spec.family.empty()) f.fail("family", "a fresh source needs a generator family");
+  s.family = std::move(spec.family);
+  s.params = std::move(spec.params);
+  const auto& seeds = f.require("seeds");
+  const auto whole = [](const nlohmann::json& v) {
+    return v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0);
+  };
+  if (!seeds.is_array() || seeds.size() != 2 || !whole(seeds[0]) || !whole(seeds[1]) ||
+      seeds[0].get<std::uint64_t>() > seeds[1].get<std::uint64_t>()) {
+    f.fail("seeds", "expected [LO, HI], whole numbers with 0 <= LO <= HI");
+  }
+  s.lo = seeds[0].get<std::uint64_t>();
+  s.hi = seeds[1].get<std::uint64_t>();
+  if (s.lo == 0 && s.hi == kMaxSeed) f.fail("seeds", "the range may not hold every seed");
+  if (f.has("exclude")) {
+    const auto& ex = f.require("exclude");
+    if (!ex.is_array()) f.fail("exclude", "expected an array of \"SETFILE:SPLIT\"");
+    for (const auto& e : ex) {
+      if (!e.is_string()) f.fail("exclude", "expected an array of \"SETFILE:SPLIT\"");
+      mazes::parse_set_spec(e.get<std::string>(), f.field("exclude"));
+      s.exclude.push_back(e.get<std::string>());
+    }
+  }
+  return s;
+}
+
+// Whether a generated maze of `m`'s provenance comes out of source `s`.
+bool gives(const FreshSource& s, const mazes::Maze& m) {
+  if (!m.generator || m.generator->family != s.family || m.generator->seed < s.lo || m.generator->seed > s.hi)
+    return false;
+  for (const auto& [name, value] : m.generator->params) {
+    const auto it = s.params.find(name);
+    if (it == s.params.end() || it->second != value) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<FreshSource> fresh_sources_from(const io::JsonFields& f, const std::string& key) {
+  const auto& v = f.require(key);
+  std::vector<FreshSource> out;
+  if (v.is_object()) {
+    out.push_back(source_from(f.object(key)));
+  } else if (v.is_array() && !v.empty()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_object()) f.fail(key, fmt::format("item {} is not a source object", i));
+      out.push_back(source_from(io::JsonFields(v[i], f.file(), fmt::format("{}[{}]", key, i))));
+    }
+  } else {
+    f.fail(key, "expected {\"family\", \"params\", \"seeds\": [LO, HI], \"exclude\"} or a non-empty array of them");
+  }
+  return out;
+}
+
+nlohmann::json to_json(const std::vector<FreshSource>& sources) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& s : sources) {
+    nlohmann::json o = {{"family", s.family}, {"params", s.params}, {"seeds", {s.lo, s.hi}}};
+    if (!s.exclude.empty()) o["exclude"] = s.exclude;
+    j.push_back(o);
+  }
+  return j;
+}
+
+std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
+                                       const std::vector<mazes::Maze>& validation, double radius,
+                                       const std::string& where) {
+  std::set<std::string> out;
+  const auto refuse_overlap = [&](const mazes::Maze& m, const std::string& of) {
+    out.insert(mazes::geometry_hash(m));
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+      if (gives(sources[i], m)) {
+        throw InputError(
+            fmt::format("{}[{}]: seeds {}..{} of {} give {}'s maze '{}' (seed {}); a fresh range must "
+                        "leave out every maze it is kept apart from",
+                        where, i, sources[i].lo, sources[i].hi, sources[i].family, of, m.name, m.generator->seed));
+      }
+    }
+  };
+  for (const auto& m : validation) refuse_overlap(m, "validation_mazes");
+  for (const auto& s : sources) {
+    for (const auto& spec : s.exclude) {
+      const auto split = load_set_split(spec, radius, where + ": exclude");
+      for (const auto& m : split.mazes) refuse_overlap(m, spec);
+    }
+  }
+  return out;
+}
+
+std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, int k, std::uint64_t seed, int epoch,
+                                      const std::set<std::string>& excluded, double radius) {
+  // The ranges' total, saturating: a draw below it picks a source and a seed in it.
+  std::uint64_t total = 0;
+  for (const auto& s : sources) total = std::min(kMaxSeed, total + std::min(kMaxSeed - total, s.hi - s.lo + 1));
+  io::Rng rng = io::stream(seed, "fresh", static_cast<std::uint64_t>(epoch));
+  std::set<std::pair<std::size_t, std::uint64_t>> taken;
+  std::vector<mazes::Maze> out;
+  constexpr int kMaxDraws = 100000;
+  for (int draw = 0; static_cast<int>(out.size()) < k; ++draw) {
+    if (draw >= kMaxDraws) {
+      throw InputError(
+          fmt::format("fresh_mazes: no {} distinct mazes outside the excluded ones in {} draws", k, kMaxDraws));
+    }
+    std::uint64_t i = rng.below(total);
+    std::size_t src = 0;
+    while (i > sources[src].hi - sources[src].lo) {
+      i -= sources[src].hi - sources[src].lo + 1;
+      ++src;
+    }
+    const std::uint64_t s = sources[src].lo + i;
+    if (!taken.insert({src, s}).second) continue;
+    auto m = mazes::generate_maze(sources[src].family, s, sources[src].params, radius).maze;
+    if (excluded.count(mazes::geometry_hash(m))) continue;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace evonav::evolution
