@@ -32,6 +32,7 @@ nlohmann::json to_json(const EvolutionState& s) {
   j["evaluations"] = s.evaluations;
   j["population"] = nlohmann::json::array();
   for (const auto& ind : s.population) j["population"].push_back(member_json(ind));
+  if (!s.search.empty()) j["search"] = nlohmann::json::parse(s.search);  // another algorithm's state; NSGA-II checkpoints keep their bytes
   // Validation state only in runs that validate, so the checkpoints of the others keep their bytes.
   if (!s.validation.empty()) {
     j["validation"] = nlohmann::json::array();
@@ -97,6 +98,7 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
   for (std::size_t i = 0; i < pop.size(); ++i) {
     s.population.push_back(member_from(io::JsonFields(pop[i], file, fmt::format("population[{}]", i))));
   }
+  if (f.has("search")) s.search = f.require("search").dump();  // read back by the algorithm, which checks it
   if (f.has("validation")) {
     const auto& rows = f.require("validation");
     if (!rows.is_array()) f.fail("validation", "expected an array of rows");

@@ -1,6 +1,7 @@
 #include "evolution/config.hpp"
 
 #include "evolution/genome_file.hpp"
+#include "evolution/search/search.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -112,6 +113,14 @@ namespace {
 // The checks of what a run selects on and how long it may run: mode soop's one objective, validation's needs, the
 // budgets.
 void validate_selection(const EvolutionConfig& c, const std::string& where) {
+  if (c.algorithm != "nsga2") {
+    const auto* search = SearchRegistry::instance().find(c.algorithm);
+    if (search == nullptr) {
+      throw InputError(fmt::format("{}: algorithm: '{}' is unknown (allowed: nsga2, {})", where, c.algorithm,
+                                   SearchRegistry::instance().known()));
+    }
+    search->check(c, where);
+  }
   if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
     throw InputError(
         fmt::format("{}: mode: 'soop' selects on one objective: give objectives as a list of one name "
@@ -124,12 +133,13 @@ void validate_selection(const EvolutionConfig& c, const std::string& where) {
   if (c.early_stop_patience > 0 && c.validation_mazes.empty()) {
     throw InputError(fmt::format("{}: early_stop_patience: needs validation_mazes", where));
   }
-  const long long first = 2LL * c.population;  // generation 1: the random population and its offspring
+  // Generation 1: NSGA-II's random population and its offspring; another algorithm's one population.
+  const long long first = (c.algorithm == "nsga2" ? 2LL : 1LL) * c.population;
   if (c.budget_evaluations > 0 && c.budget_evaluations < first) {
-    throw InputError(
-        fmt::format("{}: budget_evaluations: {} is less than the first generation's {} evaluations "
-                    "(population {} and as many offspring)",
-                    where, c.budget_evaluations, first, c.population));
+    throw InputError(fmt::format(
+        "{}: budget_evaluations: {} is less than the first generation's {} evaluations "
+        "(population {}{})",
+        where, c.budget_evaluations, first, c.population, c.algorithm == "nsga2" ? " and as many offspring" : ""));
   }
   if (c.budget_episodes > 0 && c.budget_episodes < first * episodes_per_evaluation(c)) {
     throw InputError(fmt::format("{}: budget_episodes: {} is less than the first generation's {} episodes", where,

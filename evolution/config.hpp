@@ -70,6 +70,11 @@ struct EvolutionConfig {
   // evaluations past budget_evaluations, or of training episodes past budget_episodes (episodes_per_evaluation).
   long long budget_evaluations = 0;
   long long budget_episodes = 0;
+  // The search algorithm: `nsga2` (the paper's, SPEC 6), or one of evolution/search/ (openai_es), with its settings.
+  std::string algorithm = "nsga2";
+  double es_sigma = 0.05;          // openai_es: noise, in half-widths of each gene's bounds
+  double es_learning_rate = 0.01;  // openai_es: Adam's step, in the same units
+  double es_weight_decay = 0.005;  // openai_es: L2 pull towards the bounds' centre
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;

@@ -46,6 +46,12 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     j["champion"] = io::name_of(kChampionNames, c.champion);
     if (c.early_stop_patience > 0) j["early_stop_patience"] = c.early_stop_patience;
   }
+  if (c.algorithm != "nsga2") {  // only then, so that an NSGA-II run keeps its bytes and hash
+    j["algorithm"] = c.algorithm;
+    j["es_sigma"] = c.es_sigma;
+    j["es_learning_rate"] = c.es_learning_rate;
+    j["es_weight_decay"] = c.es_weight_decay;
+  }
   if (c.budget_evaluations > 0) j["budget_evaluations"] = c.budget_evaluations;
   if (c.budget_episodes > 0) j["budget_episodes"] = c.budget_episodes;
 }
@@ -83,6 +89,10 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
+  c.algorithm = f.string_or("algorithm", c.algorithm);
+  c.es_sigma = f.number_or("es_sigma", c.es_sigma, 1e-6, 10.0);
+  c.es_learning_rate = f.number_or("es_learning_rate", c.es_learning_rate, 1e-6, 10.0);
+  c.es_weight_decay = f.number_or("es_weight_decay", c.es_weight_decay, 0.0, 1.0);
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
   for (const auto& [key, slot] :
@@ -138,6 +148,10 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "early_stop_patience",
                                                               "budget_evaluations",
                                                               "budget_episodes",
+                                                              "algorithm",
+                                                              "es_sigma",
+                                                              "es_learning_rate",
+                                                              "es_weight_decay",
                                                               "comment"};
 
 // "initial": gene arrays the first population starts from.
@@ -206,6 +220,10 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["early_stop_patience"] = c.early_stop_patience;
   // null for none (a budget in a file is 1..10^12).
   j["budget_evaluations"] = c.budget_evaluations > 0 ? nlohmann::json(c.budget_evaluations) : nlohmann::json(nullptr);
+  j["algorithm"] = c.algorithm;
+  j["es_sigma"] = c.es_sigma;
+  j["es_learning_rate"] = c.es_learning_rate;
+  j["es_weight_decay"] = c.es_weight_decay;
   j["budget_episodes"] = c.budget_episodes > 0 ? nlohmann::json(c.budget_episodes) : nlohmann::json(nullptr);
   if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
   return j;

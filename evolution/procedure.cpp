@@ -8,6 +8,7 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <limits>
@@ -40,16 +41,26 @@ std::unique_ptr<Evaluator> make_validator(const EvolutionConfig& c) {
 
 }  // namespace
 
-Evolution::Evolution(EvolutionConfig config)
-    : config_(std::move(config)),
-      kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate) {
+void Evolution::prepare() {
   validate(config_, "config");
   validator_ = make_validator(config_);
   if (!config_.fresh_mazes.empty()) {
     excluded_ =
         fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
   }
+  if (config_.algorithm != "nsga2") {
+    search_ = SearchRegistry::instance()
+                  .get(config_.algorithm)
+                  .make(config_, kind_->bounds(config_.params), kind_->initial_bounds(config_.params));
+    if (!state_.search.empty()) search_->restore(nlohmann::json::parse(state_.search));
+  }
+}
+
+Evolution::Evolution(EvolutionConfig config)
+    : config_(std::move(config)),
+      kind_(&controllers::KindRegistry::instance().get(config_.controller)),
+      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate) {
+  prepare();
   const auto bounds = kind_->initial_bounds(config_.params);
   const int sampled = kind_->sampled_prototypes(config_.params);
   const auto gs = groups(1);
@@ -79,12 +90,7 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
       evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate),
       state_(std::move(state)) {
-  validate(config_, "config");
-  validator_ = make_validator(config_);
-  if (!config_.fresh_mazes.empty()) {
-    excluded_ =
-        fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
-  }
+  prepare();
   const std::size_t genes = kind_->bounds(config_.params).size();
   if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
     throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
@@ -280,6 +286,7 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
 
 GenerationRecord Evolution::step() {
   const int generation = state_.generation + 1;
+  if (search_) return search_step(generation);
   const int phase = phase_of(generation);
   auto& pop = state_.population;
   GenerationRecord rec;
@@ -346,6 +353,7 @@ GenerationRecord Evolution::step() {
 }
 
 long long Evolution::next_generation_evaluations() const {
+  if (search_) return static_cast<long long>(state_.population.size());  // one population a generation
   const int next = state_.generation + 1;
   const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
   const bool members = next == 1 || config_.reevaluate_survivors || epoch_of(next) != epoch_of(next - 1);

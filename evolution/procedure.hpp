@@ -16,6 +16,8 @@
 #include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
+#include "evolution/search/search.hpp"
+
 
 #include <cstdint>
 #include <map>
@@ -95,6 +97,9 @@ struct EvolutionState {
   std::vector<ValidationRow> validation;
   std::vector<Validated> champions;
   int validations_since_better = 0;
+  // An algorithm other than NSGA-II: its state after the last generation (SearchAlgorithm::state) as JSON text,
+  // empty before.
+  std::string search;
 };
 
 class Evolution {
@@ -169,9 +174,13 @@ class Evolution {
   Evaluator evaluator_;
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
-  int eval_generation_ = 1;         // the generation whose evaluations are being requested (noise streams)
-  std::vector<int> sample_;         // the epoch's mazes (indices into the training list)
-  std::set<std::string> excluded_;  // fresh: the geometry no fresh maze may have (fresh_exclusions)
+  int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
+  std::vector<int> sample_;  // the epoch's mazes (indices into the training list)
+  std::set<std::string> excluded_;
+  std::unique_ptr<SearchAlgorithm> search_;  // algorithm other than nsga2
+  GenerationRecord search_step(int generation);
+  // What both constructors do: validate, the validator, a fresh run's exclusions, the search algorithm (restored).
+  void prepare();                                 // fresh: the geometry no fresh maze may have (fresh_exclusions)
   std::vector<std::vector<engine::Pose>> poses_;  // per maze of the sample, per start slot
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation

@@ -1,0 +1,57 @@
+// Search algorithms other than the paper's NSGA-II, behind one ask/tell interface: each generation the algorithm
+// asks for the gene vectors to evaluate, and is told their fitness (the run's one selection objective, larger
+// better). Evolution evaluates them as it evaluates NSGA-II's offspring (the same requests, threads, noise streams,
+// rows of generations.csv and summaries), and keeps the algorithm's state in the checkpoint, so that a resumed run
+// ends with the same bytes. A new algorithm is one file (a SearchAlgorithm and its factory) and one line in
+// SearchRegistry's constructor.
+#pragma once
+
+#include "controllers/kind.hpp"
+#include "io/registry.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace evonav::evolution {
+
+struct EvolutionConfig;
+
+class SearchAlgorithm {
+ public:
+  virtual ~SearchAlgorithm() = default;
+  // The gene vectors of generation `generation` (1-based), as many as the population, each within the bounds.
+  virtual std::vector<std::vector<double>> ask(int generation) = 0;
+  // The fitness of each vector of the last ask, in its order (larger is better).
+  virtual void tell(const std::vector<double>& fitness) = 0;
+  // The state a resume needs, and its reading back (a state of another algorithm or version is an io::InputError).
+  virtual nlohmann::json state() const = 0;
+  virtual void restore(const nlohmann::json& state) = 0;
+};
+
+class SearchFactory {
+ public:
+  virtual ~SearchFactory() = default;
+  virtual std::string name() const = 0;
+  // Throws io::InputError naming the field when the config does not suit the algorithm.
+  virtual void check(const EvolutionConfig& c, const std::string& where) const = 0;
+  virtual std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c,
+                                                const std::vector<controllers::GeneBounds>& bounds,
+                                                const std::vector<controllers::GeneBounds>& initial) const = 0;
+};
+
+// The algorithms by name; `nsga2` is Evolution's own and is not listed here.
+class SearchRegistry : public io::Registry<SearchFactory> {
+ public:
+  static SearchRegistry& instance();
+
+ private:
+  SearchRegistry();
+};
+
+std::unique_ptr<SearchFactory> make_openai_es();
+
+}  // namespace evonav::evolution
