@@ -48,6 +48,7 @@ StartSampling EvolutionConfig::start_sampling() const {
   s.heading_max_deg = start_heading_max_deg;
   s.jitter_cm = start_jitter_cm;
   s.jitter_deg = start_jitter_deg;
+  s.min_path_cm = start_min_path_cm;
   s.radius = robot.radius;
   s.touch_radius = robot.touch_radius;
   return s;
@@ -80,6 +81,8 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
        "an evaluation uses one maze, so there is nothing to aggregate");
   note(c.start_heading_min_deg != d.start_heading_min_deg || c.start_heading_max_deg != d.start_heading_max_deg,
        c.start_poses == StartPoses::random, "start_heading_min_deg/max_deg", "they count only with start_poses=random");
+  note(c.start_min_path_cm > 0.0, c.start_poses == StartPoses::random, "start_min_path_cm",
+       "it counts only with start_poses=random");
   note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed, "start_jitter_cm/deg",
        "start_poses=random draws every pose anew");
   const bool validated = !c.validation_mazes.empty();

@@ -59,6 +59,7 @@ struct EvolutionConfig {
   StartPoses start_poses = StartPoses::fixed;
   double start_heading_min_deg = -180.0, start_heading_max_deg = 180.0;  // random
   double start_jitter_cm = 0.0, start_jitter_deg = 0.0;                  // fixed
+  double start_min_path_cm = 0.0;  // random: the least shortest path from a start to every target (0: none)
   // Validation (training.hpp): every validation_every generations (and at the last) the front (MOOP) or the best
   // individual (SOOP) is evaluated on these mazes; `champion` chooses what the run's genome files name, and
   // early_stop_patience > 0 ends the run after that many validations without a better validated champion.

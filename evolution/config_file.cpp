@@ -39,6 +39,7 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     j["start_heading_max_deg"] = c.start_heading_max_deg;
   }
   if (c.start_jitter_cm > 0.0) j["start_jitter_cm"] = c.start_jitter_cm;
+  if (c.start_min_path_cm > 0.0) j["start_min_path_cm"] = c.start_min_path_cm;  // only then: other configs keep bytes
   if (c.start_jitter_deg > 0.0) j["start_jitter_deg"] = c.start_jitter_deg;
   if (!c.validation_mazes.empty()) {
     j["validation_mazes"] = to_json(c.validation_mazes);
@@ -84,6 +85,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
   c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
   c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
+  c.start_min_path_cm = f.number_or("start_min_path_cm", c.start_min_path_cm, 0.0, 10000.0);
   if (listed(f, "validation_mazes"))
     c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
@@ -142,6 +144,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "start_heading_max_deg",
                                                               "start_jitter_cm",
                                                               "start_jitter_deg",
+                                                              "start_min_path_cm",
                                                               "validation_mazes",
                                                               "validation_every",
                                                               "champion",
@@ -214,6 +217,7 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["start_heading_max_deg"] = c.start_heading_max_deg;
   j["start_jitter_cm"] = c.start_jitter_cm;
   j["start_jitter_deg"] = c.start_jitter_deg;
+  j["start_min_path_cm"] = c.start_min_path_cm;
   j["validation_mazes"] = c.validation_mazes.empty() ? nlohmann::json::array() : to_json(c.validation_mazes);
   j["validation_every"] = c.validation_every;
   j["champion"] = io::name_of(kChampionNames, c.champion);

@@ -5,6 +5,7 @@
 #include "io/random.hpp"
 #include "io/sha256.hpp"
 #include "mazes/cspace.hpp"
+#include "mazes/distance_field.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
@@ -282,12 +284,23 @@ std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, 
     return out;
   }
   io::Rng rng = io::stream(seed, "starts", e, mi);
+  std::unique_ptr<mazes::DistanceField> field;
+  if (how.min_path_cm > 0.0) field = std::make_unique<mazes::DistanceField>(maze, how.radius, how.touch_radius);
+  const auto far_enough = [&](mazes::Vec2 p) {
+    if (!field) return true;
+    for (int t = 0; t < field->targets(); ++t) {
+      if (field->distance(t, p) - field->cell() < how.min_path_cm) return false;
+    }
+    return true;
+  };
   const double lo_x = how.radius, hi_x = maze.width - how.radius;
   const double lo_y = how.radius, hi_y = maze.height - how.radius;
   for (int drawn = 0; static_cast<int>(out.size()) < slots; drawn += kBatch) {
     if (drawn >= kMaxDraws) {
       throw std::runtime_error(
-          fmt::format("maze '{}': no free start that reaches every target in {} random draws", maze.name, kMaxDraws));
+          fmt::format("maze '{}': no free start that reaches every target{} in {} random draws", maze.name,
+                      how.min_path_cm > 0.0 ? fmt::format(" from {} cm of path or more", how.min_path_cm) : "",
+                      kMaxDraws));
     }
     std::vector<mazes::Vec2> points;
     std::vector<double> headings;
@@ -297,7 +310,8 @@ std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, 
     }
     const auto ok = mazes::reachable_points(maze, points, check);
     for (int d = 0; d < kBatch && static_cast<int>(out.size()) < slots; ++d) {
-      if (ok[static_cast<std::size_t>(d)] && !touches_target(maze, points[d], how.touch_radius)) {
+      if (ok[static_cast<std::size_t>(d)] && !touches_target(maze, points[d], how.touch_radius) &&
+          far_enough(points[d])) {
         out.push_back({points[d].x, points[d].y, headings[d]});
       }
     }

@@ -17,6 +17,7 @@
 // order the first poses that stand clear of every wall, do not touch a target, and reach every target
 // (mazes::reachable_points). The draws of maze m in epoch e come from stream ("starts", e, m) (jitter: "jitter");
 // every individual of an epoch meets the same poses, so selection compares controllers, not their luck of draw.
+// `start_min_path_cm` > 0 also keeps only poses at least that far (by the shortest path) from every target.
 #pragma once
 
 #include "engine/pose.hpp"
@@ -112,6 +113,10 @@ struct StartSampling {
   StartPoses poses = StartPoses::fixed;
   double heading_min_deg = -180.0, heading_max_deg = 180.0;  // random
   double jitter_cm = 0.0, jitter_deg = 0.0;                  // fixed
+  // random: the least shortest path (cm, in the free configuration space) from a drawn pose to every target's touch
+  // disc; 0 for none. Checked on the distance field (mazes/distance_field.hpp) with its one-cell slack, so that the
+  // exact path is never shorter.
+  double min_path_cm = 0.0;
   double radius = 2.75, touch_radius = 2.75;                 // of the robot
   bool varied() const { return poses == StartPoses::random || jitter_cm > 0.0 || jitter_deg > 0.0; }
 };

@@ -565,3 +565,27 @@ TEST(Training, AFreshRangeThatGivesAnExcludedMazeIsRefused) {
   EXPECT_NE(message({{"fresh_mazes", {{"seeds", {0, 3}}}}}).find("a fresh source needs a generator family"),
             std::string::npos);
 }
+
+TEST(Training, RandomStartsKeepTheirLeastPathFromEveryTarget) {
+  // The paper's training maze, 13 targets: without a minimum some drawn poses lie a few cm of path from a target.
+  auto how = small().start_sampling();
+  how.poses = StartPoses::random;
+  const auto maze = small().maze;
+  const auto shortest = [&](const std::vector<engine::Pose>& poses) {
+    auto m = maze;
+    m.starts.clear();
+    for (const auto& p : poses) m.starts.push_back({{p.x, p.y}, p.heading});
+    mazes::CheckOptions o;
+    o.radius = how.radius;
+    o.clearances = mazes::CheckOptions::Clearances::none;
+    double least = 1e300;
+    for (const auto& pair : mazes::check_maze(m, o).pairs) least = std::min(least, pair.shortest_path_cm);
+    return least;
+  };
+  const auto plain = slot_poses(maze, 0, 40, how, 3, 0);
+  EXPECT_LT(shortest(plain), 15.0);
+  how.min_path_cm = 15.0;
+  const auto kept = slot_poses(maze, 0, 40, how, 3, 0);
+  ASSERT_EQ(kept.size(), 40u);
+  EXPECT_GE(shortest(kept), 15.0);  // by the exact tangent graph, not only by the field
+}
