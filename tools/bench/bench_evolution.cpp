@@ -99,6 +99,44 @@ void BM_TrainingRun(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainingRun)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
+// Generations of 56 FFNCs, K = 8 grid mazes a generation from random starts, 200-step episodes, 2 threads: a fixed
+// list of 8 (0), the same drawn anew every generation (1, maze_schedule fresh: each generation makes its 8 mazes
+// and evaluates every member again), and fixed with openai_es instead of NSGA-II (2). Reported per generation.
+void BM_Generation(benchmark::State& state) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  auto c = config("ffnc");
+  c.mode = evolution::Mode::soop_f2;
+  c.generations_phase1 = 0;
+  c.generations_phase2 = 10;
+  c.start_poses = evolution::StartPoses::random;
+  c.mazes_per_evaluation = 8;
+  const auto variant = state.range(0);
+  if (variant == 1) {
+    c.maze_schedule = evolution::MazeSchedule::fresh;
+    c.fresh_mazes = {{"grid", mazes::resolve_params(mazes::maze_family("grid"), {}), 100000, 199999, {}}};
+    c.maze = mazes::generate_maze("grid", 100000).maze;
+  } else {
+    for (int s = 0; s < 8; ++s) {
+      c.training_mazes.mazes.push_back(mazes::generate_maze("grid", static_cast<std::uint64_t>(s)).maze);
+      c.training_mazes.sources.push_back("grid-" + std::to_string(s));
+      c.training_mazes.sha256.push_back("");
+    }
+    c.maze = c.training_mazes.mazes.front();
+  }
+  if (variant == 2) c.algorithm = "openai_es";
+  long long evaluations = 0;
+  for (auto _ : state) {
+    evolution::Evolution e(c);
+    while (!e.done()) e.step();
+    evaluations += e.state().evaluations;
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+  state.counters["per_generation_ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * c.generations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Generation)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

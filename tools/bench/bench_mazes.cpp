@@ -3,6 +3,7 @@
 #include "evolution/study/ood.hpp"
 #include "io/random.hpp"
 #include "mazes/cspace.hpp"
+#include "mazes/distance_field.hpp"
 #include "mazes/generate.hpp"
 
 #include <benchmark/benchmark.h>
@@ -34,6 +35,27 @@ BENCHMARK_CAPTURE(BM_Generate, grid, "grid")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Generate, rooms, "rooms")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Generate, pillars, "pillars")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Generate, corridors, "corridors")->Unit(benchmark::kMillisecond);
+
+// The geodesic distance fields of one generated maze (every target; f2_geodesic and progress make them once per
+// world), and one lookup (every step of such an objective does one per present target).
+void BM_DistanceField(benchmark::State& state, const char* family) {
+  const auto maze = mazes::generate_maze(family, 1).maze;
+  for (auto _ : state) benchmark::DoNotOptimize(mazes::DistanceField(maze, 2.75, 2.75));
+  state.counters["targets"] = static_cast<double>(maze.targets.size());
+}
+BENCHMARK_CAPTURE(BM_DistanceField, grid, "grid")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DistanceField, rooms, "rooms")->Unit(benchmark::kMillisecond);
+
+void BM_DistanceLookup(benchmark::State& state) {
+  const auto maze = mazes::generate_maze("grid", 1).maze;
+  const mazes::DistanceField field(maze, 2.75, 2.75);
+  auto rng = io::stream(3, "lookup");
+  std::vector<mazes::Vec2> points;
+  for (int i = 0; i < 1024; ++i) points.push_back({rng.uniform(0.0, maze.width), rng.uniform(0.0, maze.height)});
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(field.distance(0, points[i++ & 1023]));
+}
+BENCHMARK(BM_DistanceLookup);
 
 // The nearest of 1,024 reference vectors for one input: a plain scan (0), and the search by norms over the input's
 // non-zero values that the test uses (1).
