@@ -57,6 +57,17 @@ BENCHMARK_CAPTURE(BM_FullRun, ffnc_moop, std::string("ffnc"))
     ->Iterations(1)
     ->UseRealTime();
 
+// Whole runs of `c`, one an iteration, with their evaluations counted.
+void run_whole(benchmark::State& state, const evolution::EvolutionConfig& c) {
+  long long evaluations = 0;
+  for (auto _ : state) {
+    evolution::Evolution e(c);
+    while (!e.done()) e.step();
+    evaluations += e.state().evaluations;
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+
 // Runs of 56 individuals, 10 + 40 generations, CPNC MOOP, 2 threads, on several training mazes (range(0)):
 // 0 the training maze alone; 1 K = 4 copies of it; 2 K = 4 different grid mazes; 3 that with validation every 10
 // generations on 10 grid mazes; 4 the same on 50.
@@ -89,13 +100,7 @@ void BM_TrainingRun(benchmark::State& state) {
     c.validation_mazes = grid(1000, variant == 3 ? 10 : 50);
     c.validation_every = 10;
   }
-  long long evaluations = 0;
-  for (auto _ : state) {
-    evolution::Evolution e(c);
-    while (!e.done()) e.step();
-    evaluations += e.state().evaluations;
-  }
-  state.counters["evaluations"] = static_cast<double>(evaluations);
+  run_whole(state, c);
 }
 BENCHMARK(BM_TrainingRun)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
@@ -124,13 +129,7 @@ void BM_Generation(benchmark::State& state) {
     c.maze = c.training_mazes.mazes.front();
   }
   if (variant == 2) c.algorithm = "openai_es";
-  long long evaluations = 0;
-  for (auto _ : state) {
-    evolution::Evolution e(c);
-    while (!e.done()) e.step();
-    evaluations += e.state().evaluations;
-  }
-  state.counters["evaluations"] = static_cast<double>(evaluations);
+  run_whole(state, c);
   state.counters["per_generation_ms"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * c.generations(),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
