@@ -76,6 +76,9 @@ struct EvolutionConfig {
   double es_sigma = 0.05;          // openai_es: noise, in half-widths of each gene's bounds
   double es_learning_rate = 0.01;  // openai_es: Adam's step, in the same units
   double es_weight_decay = 0.005;  // openai_es: L2 pull towards the bounds' centre
+  int novelty_k = 15;              // novelty: neighbours of the mean distance (Lehman & Stanley 2011)
+  int novelty_archive_add = 2;     // novelty: the most novel members that join the archive each generation
+  int novelty_archive_max = 1000;  // novelty: the archive's bound (the oldest leave first)
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;

@@ -52,6 +52,9 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     j["es_sigma"] = c.es_sigma;
     j["es_learning_rate"] = c.es_learning_rate;
     j["es_weight_decay"] = c.es_weight_decay;
+    j["novelty_k"] = c.novelty_k;
+    j["novelty_archive_add"] = c.novelty_archive_add;
+    j["novelty_archive_max"] = c.novelty_archive_max;
   }
   if (c.budget_evaluations > 0) j["budget_evaluations"] = c.budget_evaluations;
   if (c.budget_episodes > 0) j["budget_episodes"] = c.budget_episodes;
@@ -95,6 +98,9 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.es_sigma = f.number_or("es_sigma", c.es_sigma, 1e-6, 10.0);
   c.es_learning_rate = f.number_or("es_learning_rate", c.es_learning_rate, 1e-6, 10.0);
   c.es_weight_decay = f.number_or("es_weight_decay", c.es_weight_decay, 0.0, 1.0);
+  c.novelty_k = static_cast<int>(f.integer_or("novelty_k", c.novelty_k, 1, 10000));
+  c.novelty_archive_add = static_cast<int>(f.integer_or("novelty_archive_add", c.novelty_archive_add, 0, 10000));
+  c.novelty_archive_max = static_cast<int>(f.integer_or("novelty_archive_max", c.novelty_archive_max, 0, 1000000));
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
   for (const auto& [key, slot] :
@@ -155,6 +161,9 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "es_sigma",
                                                               "es_learning_rate",
                                                               "es_weight_decay",
+                                                              "novelty_k",
+                                                              "novelty_archive_add",
+                                                              "novelty_archive_max",
                                                               "comment"};
 
 // "initial": gene arrays the first population starts from.
@@ -228,6 +237,9 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["es_sigma"] = c.es_sigma;
   j["es_learning_rate"] = c.es_learning_rate;
   j["es_weight_decay"] = c.es_weight_decay;
+  j["novelty_k"] = c.novelty_k;
+  j["novelty_archive_add"] = c.novelty_archive_add;
+  j["novelty_archive_max"] = c.novelty_archive_max;
   j["budget_episodes"] = c.budget_episodes > 0 ? nlohmann::json(c.budget_episodes) : nlohmann::json(nullptr);
   if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
   return j;

@@ -104,6 +104,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   }
   const bool noisy = robot_.noisy();
   int touches = 0, reached = 0, mazes = 0;
+  double behaviour[2] = {0.0, 0.0};
   Tally tally;
   tally.extra.assign(e.extra.size(), 0.0);
   for (std::size_t i = 0; i < episodes.size(); ++i) {
@@ -131,6 +132,8 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     ++tally.episodes;
     touches += static_cast<int>(r.touched.size());
     reached += r.touched.empty() ? 0 : 1;
+    behaviour[0] += r.final_pose.x / mazes_[static_cast<std::size_t>(ep.maze)].width;
+    behaviour[1] += r.final_pose.y / mazes_[static_cast<std::size_t>(ep.maze)].height;
     const Clustering c = clustering_of(engine::cluster_stats(r));
     e.clustering.valid = c.valid;
     e.clustering.used += c.used;
@@ -156,6 +159,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   }
   e.touches = touches / static_cast<int>(episodes.size());
   e.reached = reached / n;
+  e.behaviour = {behaviour[0] / n, behaviour[1] / n};
   return e;
 }
 

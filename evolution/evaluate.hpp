@@ -40,6 +40,9 @@ struct Evaluation {
   Clustering clustering;         // of Interact #b
   long long learning_steps = 0;  // A23 lifetime: the life's learning steps after this evaluation
   double reached = 0.0;          // share of the scored episodes (Interact #b) that touched a target
+  // The behaviour descriptor final_position: the robot's final (x / width, y / height), averaged over the scored
+  // episodes of the evaluation (over its mazes and starts alike), each in [0, 1].
+  std::vector<double> behaviour;
 };
 
 // One episode of an evaluation: maze `maze` of the evaluator's list, from start slot `slot` at `pose`.

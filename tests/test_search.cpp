@@ -12,7 +12,9 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <deque>
 #include <filesystem>
+#include <set>
 
 using namespace evonav::evolution;
 namespace fs = std::filesystem;
@@ -67,7 +69,7 @@ TEST(Search, OpenAiEsFindsTheOptimumOfASphere) {
     for (double v : f) mean += v / f.size();
     if (g == 1) first = mean;
     last = mean;
-    es->tell(f);
+    es->tell(f, {});
   }
   // The samples' mean fitness: from a random start's to the floor of the noise itself, E|sigma eps|^2 = 5 sigma^2.
   EXPECT_LT(first, -0.3);
@@ -121,9 +123,10 @@ TEST(Search, AnOpenAiEsRunKeepsItsBytesAcrossThreadsAndAResume) {
 TEST(Search, SettingsAnAlgorithmCannotTakeAreRefused) {
   auto c = es_config();
   c.algorithm = "cmaes-x";
-  EXPECT_NE(
-      input_error([&] { validate(c, "c.json"); }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, openai_es)"),
-      std::string::npos);
+  EXPECT_NE(input_error([&] {
+              validate(c, "c.json");
+            }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, novelty, openai_es)"),
+            std::string::npos);
   c = es_config();
   c.mode = Mode::moop;
   EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("searches on one objective"), std::string::npos);
@@ -135,4 +138,61 @@ TEST(Search, SettingsAnAlgorithmCannotTakeAreRefused) {
   EXPECT_EQ(j.at("algorithm"), "openai_es");
   EXPECT_EQ(config_hash(config_from_json(j, "again.json")), config_hash(es_config()));
   EXPECT_FALSE(to_json(EvolutionConfig{}).contains("algorithm"));
+}
+
+TEST(Search, NoveltyIsTheMeanDistanceToTheNearestBehaviours) {
+  // Members (0, 0), (1, 0), (0, 2) and an archived (3, 0), k = 2: (0, 0) has 1, 2, 3 about it, so (1 + 2) / 2; (1, 0)
+  // has 1, sqrt 5, 2, so (1 + 2) / 2; (0, 2) has 2, sqrt 5, sqrt 13, so (2 + sqrt 5) / 2.
+  const std::vector<std::vector<double>> members = {{0, 0}, {1, 0}, {0, 2}};
+  const std::deque<std::vector<double>> archive = {{3, 0}};
+  const auto n = novelty_of(members, archive, 2);
+  EXPECT_DOUBLE_EQ(n[0], 1.5);
+  EXPECT_DOUBLE_EQ(n[1], 1.5);
+  EXPECT_DOUBLE_EQ(n[2], (2.0 + std::sqrt(5.0)) / 2.0);
+  EXPECT_DOUBLE_EQ(novelty_of({{0, 0}}, {}, 3)[0], 0.0);  // alone: nothing to differ from
+}
+
+TEST(Search, NoveltySpreadsOverTheBehaviourSpaceItIsGiven) {
+  // The behaviour is the two genes themselves, starting in the middle ninth of [0, 1]^2: within 40 generations of 20
+  // the evaluated behaviours reach at least 20 of the 25 cells of a 5 x 5 grid, which a search that stays put (the
+  // start covers 1 to 4 cells) cannot.
+  auto c = es_config();
+  c.algorithm = "novelty";
+  c.novelty_k = 5;
+  const std::vector<evonav::controllers::GeneBounds> box(2, {0.0, 1.0}), start(2, {0.4, 0.6});
+  auto nv = SearchRegistry::instance().get("novelty").make(c, box, start);
+  std::set<int> cells;
+  for (int g = 1; g <= 40; ++g) {
+    const auto xs = nv->ask(g);
+    ASSERT_EQ(xs.size(), 20u);
+    for (const auto& x : xs)
+      cells.insert(std::min(4, static_cast<int>(x[0] * 5)) * 5 + std::min(4, static_cast<int>(x[1] * 5)));
+    nv->tell(std::vector<double>(xs.size(), 0.0), xs);
+    if (g == 1) EXPECT_LE(cells.size(), 4u);
+  }
+  EXPECT_GE(cells.size(), 20u);
+  // Its state carries on: a restored copy asks the same.
+  auto copy = SearchRegistry::instance().get("novelty").make(c, box, start);
+  copy->restore(nv->state());
+  EXPECT_EQ(copy->ask(41), nv->ask(41));
+}
+
+TEST(Search, ANoveltyRunKeepsItsBytesAcrossThreadsAndAResume) {
+  auto c = es_config();
+  c.algorithm = "novelty";
+  const auto base = ::testing::TempDir() + "evonav_novelty_";
+  const auto one = base + "one", parts = base + "parts";
+  for (const auto& d : {one, parts}) fs::remove_all(d);
+  {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+    ASSERT_TRUE(start_run(one, c));
+  }
+  int seen = 0;
+  RunHooks stop_at_2;
+  stop_at_2.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
+  stop_at_2.should_stop = [&] { return seen == 2; };
+  EXPECT_FALSE(start_run(parts, c, stop_at_2));
+  EXPECT_TRUE(resume_run(parts));
+  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json", "checkpoint.json"})
+    EXPECT_EQ(slurp(one + "/" + f), slurp(parts + "/" + f)) << f;
 }

@@ -55,7 +55,7 @@ class OpenAiEs final : public SearchAlgorithm {
     return out;
   }
 
-  void tell(const std::vector<double>& fitness) override {
+  void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>&) override {
     const std::size_t n = fitness.size();
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);

@@ -2,7 +2,10 @@
 
 namespace evonav::evolution {
 
-SearchRegistry::SearchRegistry() : Registry("algorithm") { add(make_openai_es()); }
+SearchRegistry::SearchRegistry() : Registry("algorithm") {
+  add(make_openai_es());
+  add(make_novelty());
+}
 
 SearchRegistry& SearchRegistry::instance() {
   static SearchRegistry registry;  // thread-safe initialisation

@@ -12,6 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,8 +26,9 @@ class SearchAlgorithm {
   virtual ~SearchAlgorithm() = default;
   // The gene vectors of generation `generation` (1-based), as many as the population, each within the bounds.
   virtual std::vector<std::vector<double>> ask(int generation) = 0;
-  // The fitness of each vector of the last ask, in its order (larger is better).
-  virtual void tell(const std::vector<double>& fitness) = 0;
+  // The fitness of each vector of the last ask, in its order (larger is better), and its behaviour descriptor
+  // (Evaluation::behaviour).
+  virtual void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>& behaviour) = 0;
   // The state a resume needs, and its reading back (a state of another algorithm or version is an io::InputError).
   virtual nlohmann::json state() const = 0;
   virtual void restore(const nlohmann::json& state) = 0;
@@ -53,5 +55,11 @@ class SearchRegistry : public io::Registry<SearchFactory> {
 };
 
 std::unique_ptr<SearchFactory> make_openai_es();
+std::unique_ptr<SearchFactory> make_novelty();
+
+// novelty's measure: for each member, the mean distance from its behaviour to its k nearest among the other members
+// and the archive (fewer when fewer are there; 0 with none).
+std::vector<double> novelty_of(const std::vector<std::vector<double>>& members,
+                               const std::deque<std::vector<double>>& archive, int k);
 
 }  // namespace evonav::evolution

@@ -24,12 +24,14 @@ GenerationRecord Evolution::search_step(int generation) {
   for (const auto& m : members) reqs.push_back(request_for(m));
   auto res = evaluate(reqs);
   std::vector<double> fitness;
+  std::vector<std::vector<double>> behaviour;
   for (std::size_t i = 0; i < members.size(); ++i) {
+    behaviour.push_back(res[i].behaviour);
     apply(members[i], std::move(res[i]));
     const auto objs = selection_objectives(members[i]);  // minimised; the one objective, the other 0
     fitness.push_back(-(objs[0] + objs[1]));
   }
-  search_->tell(fitness);
+  search_->tell(fitness, behaviour);
   // generations.csv: every evaluation, ranked by fitness (0 the best); every member is the next population.
   std::vector<std::size_t> order(members.size());
   std::iota(order.begin(), order.end(), 0);
@@ -44,7 +46,7 @@ GenerationRecord Evolution::search_step(int generation) {
   state_.evaluations += static_cast<long long>(reqs.size());
   state_.generation = generation;
   state_.search = search_->state().dump();  // doubles print to round-trip
-  memo_.clear();  // no later generation asks for the same genes
+  memo_.clear();                            // no later generation asks for the same genes
   rec.summary = summarise(generation);
   const bool last = generation == config_.generations() || (config_.budgeted() && over_budget());
   if (validator_ && (generation % config_.validation_every == 0 || last)) run_validation(generation);

@@ -1,0 +1,168 @@
+// novelty: novelty search (Lehman & Stanley 2011, Evolutionary Computation 19(2)), which rewards behaving unlike
+// what was seen rather than scoring well, and so escapes the deceptive fitness of a maze. The behaviour is the
+// descriptor final_position (Evaluation::behaviour). A member's novelty is the mean Euclidean distance from its
+// behaviour to its k nearest others among the generation's members and the archive. Each generation the
+// `novelty_archive_add` most novel members join the archive (at most `novelty_archive_max`, the oldest leaving
+// first). The next generation is bred from the last: binary tournaments on novelty (the larger wins, then a fair
+// coin), SBX (eta_c, crossover_phase2) and polynomial mutation (eta_m, mutation_probability, else 1/genes), within the
+// bounds; its streams are ("novelty", g). Generation 1 is uniform in the initial bounds, from ("novelty-initial").
+// The fitness is recorded, and the run's best genome files come from it, but selection never sees it.
+#include "evolution/config.hpp"
+#include "evolution/nsga2.hpp"
+#include "evolution/random.hpp"
+#include "evolution/search/search.hpp"
+#include "io/json_fields.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace evonav::evolution {
+
+namespace {
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+std::vector<double> novelty_of(const std::vector<std::vector<double>>& members,
+                               const std::deque<std::vector<double>>& archive, int k) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    std::vector<double> d;
+    for (std::size_t j = 0; j < members.size(); ++j) {
+      if (j != i) d.push_back(distance(members[i], members[j]));
+    }
+    for (const auto& a : archive) d.push_back(distance(members[i], a));
+    const auto n = std::min<std::size_t>(static_cast<std::size_t>(k), d.size());
+    std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(n), d.end());
+    double s = 0.0;
+    for (std::size_t q = 0; q < n; ++q) s += d[q];
+    out.push_back(n > 0 ? s / static_cast<double>(n) : 0.0);
+  }
+  return out;
+}
+
+namespace {
+
+class Novelty final : public SearchAlgorithm {
+ public:
+  Novelty(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
+          const std::vector<controllers::GeneBounds>& initial)
+      : s_{c.population,
+           c.seed,
+           c.novelty_k,
+           c.novelty_archive_add,
+           c.novelty_archive_max,
+           c.crossover_phase2,
+           c.mutation_probability,
+           c.eta_c,
+           c.eta_m},
+        bounds_(bounds),
+        initial_(initial) {}
+
+  std::vector<std::vector<double>> ask(int generation) override {
+    const auto n = static_cast<std::size_t>(s_.population);
+    std::vector<std::vector<double>> out;
+    if (genes_.empty()) {
+      Rng rng = stream(s_.seed, "novelty-initial");
+      for (std::size_t i = 0; i < n; ++i) {
+        std::vector<double> g;
+        for (const auto& b : initial_) g.push_back(rng.uniform(b.lo, b.hi));
+        out.push_back(std::move(g));
+      }
+      pending_ = out;
+      return out;
+    }
+    Rng rng = stream(s_.seed, "novelty", static_cast<std::uint64_t>(generation));
+    const auto pick = [&] {
+      const auto a = static_cast<std::size_t>(rng.below(n)), b = static_cast<std::size_t>(rng.below(n));
+      if (novelty_[a] != novelty_[b]) return novelty_[a] > novelty_[b] ? a : b;
+      return rng.uniform() < 0.5 ? a : b;
+    };
+    const double pm = s_.mutation > 0.0 ? s_.mutation : 1.0 / bounds_.size();
+    while (out.size() < n) {
+      auto x = genes_[pick()], y = genes_[pick()];
+      if (rng.uniform() < s_.crossover) {
+        for (std::size_t i = 0; i < bounds_.size(); ++i)
+          sbx_pair(x[i], y[i], bounds_[i].lo, bounds_[i].hi, s_.eta_c, rng);
+      }
+      for (auto* child : {&x, &y}) {
+        for (std::size_t i = 0; i < bounds_.size(); ++i) {
+          if (rng.uniform() < pm)
+            (*child)[i] = polynomial_mutation((*child)[i], bounds_[i].lo, bounds_[i].hi, s_.eta_m, rng);
+        }
+        if (out.size() < n) out.push_back(*child);
+      }
+    }
+    pending_ = out;
+    return out;
+  }
+
+  // The generation's genes are the last ask's, which the evaluation may have changed (a Lamarckian kind): the search
+  // breeds from the genes it asked for.
+  void tell(const std::vector<double>&, const std::vector<std::vector<double>>& behaviour) override {
+    genes_ = pending_;
+    novelty_ = novelty_of(behaviour, archive_, s_.k);
+    std::vector<std::size_t> order(behaviour.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return novelty_[a] > novelty_[b]; });
+    for (int q = 0; q < s_.archive_add && q < static_cast<int>(order.size()); ++q) {
+      archive_.push_back(behaviour[order[static_cast<std::size_t>(q)]]);
+      if (static_cast<int>(archive_.size()) > s_.archive_max) archive_.pop_front();
+    }
+  }
+
+  nlohmann::json state() const override {
+    return {{"algorithm", "novelty"}, {"genes", genes_}, {"novelty", novelty_}, {"archive", archive_}};
+  }
+
+  void restore(const nlohmann::json& j) override {
+    const io::JsonFields f(j, "checkpoint", "search");
+    if (f.string("algorithm") != "novelty") f.fail("algorithm", "expected 'novelty' (the run's algorithm)");
+    genes_ = j.at("genes").get<std::vector<std::vector<double>>>();
+    novelty_ = j.at("novelty").get<std::vector<double>>();
+    archive_ = j.at("archive").get<std::deque<std::vector<double>>>();
+    if (genes_.size() != novelty_.size()) f.fail("novelty", "expected one value per member");
+  }
+
+ private:
+  struct Settings {
+    int population;
+    std::uint64_t seed;
+    int k, archive_add, archive_max;
+    double crossover, mutation, eta_c, eta_m;
+  } s_;
+  std::vector<std::vector<double>> genes_, pending_;  // the generation just told, as asked; the last ask
+  std::vector<controllers::GeneBounds> bounds_, initial_;
+  std::vector<double> novelty_;
+  std::deque<std::vector<double>> archive_;
+};
+
+class NoveltyFactory final : public SearchFactory {
+ public:
+  std::string name() const override { return "novelty"; }
+  void check(const EvolutionConfig& c, const std::string& where) const override {
+    if (c.novelty_k >= c.population + c.novelty_archive_max) {
+      throw io::InputError(fmt::format("{}: novelty_k: {} neighbours need more than the population and archive hold",
+                                       where, c.novelty_k));
+    }
+  }
+  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
+                                        const std::vector<controllers::GeneBounds>& initial) const override {
+    return std::make_unique<Novelty>(c, bounds, initial);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SearchFactory> make_novelty() { return std::make_unique<NoveltyFactory>(); }
+
+}  // namespace evonav::evolution
