@@ -76,8 +76,10 @@ EpisodeStepper::EpisodeStepper(World& world, const EpisodeOptions& options)
                                            1.0 / (2.0 * world.spec().max_wheel)})) {  // A5, A27
   if (options.max_steps < 1)
     throw std::invalid_argument("max_steps = " + std::to_string(options.max_steps) + " must be >= 1");
-  geodesic_ =
-      std::any_of(options.extra.begin(), options.extra.end(), [](const Objective* o) { return o->needs_geodesic(); });
+  for (const Objective* o : options.extra) {
+    geodesic_ = geodesic_ || o->needs_geodesic();
+    running_max_.push_back(o->running_max() ? 1 : 0);
+  }
 }
 
 double EpisodeStepper::nearest_geodesic(mazes::Vec2 centre) const {
@@ -173,7 +175,7 @@ EpisodeStepper::Step EpisodeStepper::advance(double wheel_left, double wheel_rig
     }
     for (std::size_t k = 0; k < options_.extra.size(); ++k) {
       const double term = options_.extra[k]->step(view);
-      extra_sums_[k] = options_.extra[k]->running_max() ? std::max(extra_sums_[k], term) : extra_sums_[k] + term;
+      extra_sums_[k] = running_max_[k] ? std::max(extra_sums_[k], term) : extra_sums_[k] + term;
     }
     if (s.touched > 0 && options_.stop_on_touch) {
       s.end = EndReason::reached;

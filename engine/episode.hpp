@@ -173,7 +173,8 @@ class EpisodeStepper {
   controllers::Inputs x_{};
   double wheel_left_ = 0.0, wheel_right_ = 0.0;  // A30 ramp: the speeds of the last step (0 at rest)
   std::vector<double> extra_sums_;
-  bool geodesic_ = false;  // some objective reads the geodesic distance
+  bool geodesic_ = false;          // some objective reads the geodesic distance
+  std::vector<char> running_max_;  // per objective of options_.extra: keeps its largest term, not the sum
   double start_geodesic_ = 0.0;
   double nearest_geodesic(mazes::Vec2 centre) const;
   int steps_ = 0;

@@ -18,6 +18,17 @@ using io::JsonFields;
 
 namespace {
 
+// The search algorithm and its settings.
+void put_search(nlohmann::json& j, const EvolutionConfig& c) {
+  j["algorithm"] = c.algorithm;
+  j["es_sigma"] = c.es_sigma;
+  j["es_learning_rate"] = c.es_learning_rate;
+  j["es_weight_decay"] = c.es_weight_decay;
+  j["novelty_k"] = c.novelty_k;
+  j["novelty_archive_add"] = c.novelty_archive_add;
+  j["novelty_archive_max"] = c.novelty_archive_max;
+}
+
 // The fields of training beyond one maze, only when they are used, so that a one-maze run keeps its bytes and hash.
 void put_training(nlohmann::json& j, const EvolutionConfig& c) {
   if (!c.fresh_mazes.empty()) {
@@ -47,15 +58,7 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     j["champion"] = io::name_of(kChampionNames, c.champion);
     if (c.early_stop_patience > 0) j["early_stop_patience"] = c.early_stop_patience;
   }
-  if (c.algorithm != "nsga2") {  // only then, so that an NSGA-II run keeps its bytes and hash
-    j["algorithm"] = c.algorithm;
-    j["es_sigma"] = c.es_sigma;
-    j["es_learning_rate"] = c.es_learning_rate;
-    j["es_weight_decay"] = c.es_weight_decay;
-    j["novelty_k"] = c.novelty_k;
-    j["novelty_archive_add"] = c.novelty_archive_add;
-    j["novelty_archive_max"] = c.novelty_archive_max;
-  }
+  if (c.algorithm != "nsga2") put_search(j, c);  // only then, so that an NSGA-II run keeps its bytes and hash
   if (c.budget_evaluations > 0) j["budget_evaluations"] = c.budget_evaluations;
   if (c.budget_episodes > 0) j["budget_episodes"] = c.budget_episodes;
 }
@@ -233,13 +236,7 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["early_stop_patience"] = c.early_stop_patience;
   // null for none (a budget in a file is 1..10^12).
   j["budget_evaluations"] = c.budget_evaluations > 0 ? nlohmann::json(c.budget_evaluations) : nlohmann::json(nullptr);
-  j["algorithm"] = c.algorithm;
-  j["es_sigma"] = c.es_sigma;
-  j["es_learning_rate"] = c.es_learning_rate;
-  j["es_weight_decay"] = c.es_weight_decay;
-  j["novelty_k"] = c.novelty_k;
-  j["novelty_archive_add"] = c.novelty_archive_add;
-  j["novelty_archive_max"] = c.novelty_archive_max;
+  put_search(j, c);
   j["budget_episodes"] = c.budget_episodes > 0 ? nlohmann::json(c.budget_episodes) : nlohmann::json(nullptr);
   if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
   return j;

@@ -344,12 +344,14 @@ GenerationRecord Evolution::step() {
   state_.generation = generation;
   forget_all_but_members();
   rec.summary = summarise(generation);
-  // Validated every validation_every generations and at the last, the one a budget ends the run at included.
-  const bool last = generation == config_.generations() || (config_.budgeted() && over_budget());
-  if (validator_ && (generation % config_.validation_every == 0 || last)) {
-    run_validation(generation);
-  }
+  validate_if_due(generation);
   return rec;
+}
+
+void Evolution::validate_if_due(int generation) {
+  // Every validation_every generations and at the last, the one a budget ends the run at included.
+  const bool last = generation == config_.generations() || (config_.budgeted() && over_budget());
+  if (validator_ && (generation % config_.validation_every == 0 || last)) run_validation(generation);
 }
 
 long long Evolution::next_generation_evaluations() const {

@@ -18,7 +18,6 @@
 #include "evolution/genome.hpp"
 #include "evolution/search/search.hpp"
 
-
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -168,6 +167,8 @@ class Evolution {
   bool over_budget() const;  // the next generation would pass a budget
   // Evaluates the front (MOOP) or the best member (SOOP) on the validation mazes, and updates the champions.
   void run_validation(int generation);
+  // run_validation when generation `generation` is one to validate.
+  void validate_if_due(int generation);
 
   EvolutionConfig config_;
   const controllers::ControllerKind* kind_;

@@ -96,13 +96,6 @@ class OpenAiEs final : public SearchAlgorithm {
     t_ = static_cast<int>(f.integer("t", 0, 1'000'000'000));
   }
 
-  // The mean's genes (for tests and for the report of the search's centre).
-  std::vector<double> mean() const {
-    std::vector<double> out;
-    for (std::size_t i = 0; i < z_.size(); ++i) out.push_back(gene(i, z_[i]));
-    return out;
-  }
-
  private:
   double gene(std::size_t i, double z) const {
     return std::clamp(centre_[i] + half_[i] * z, bounds_[i].lo, bounds_[i].hi);

@@ -48,8 +48,7 @@ GenerationRecord Evolution::search_step(int generation) {
   state_.search = search_->state().dump();  // doubles print to round-trip
   memo_.clear();                            // no later generation asks for the same genes
   rec.summary = summarise(generation);
-  const bool last = generation == config_.generations() || (config_.budgeted() && over_budget());
-  if (validator_ && (generation % config_.validation_every == 0 || last)) run_validation(generation);
+  validate_if_due(generation);
   return rec;
 }
 

@@ -1,6 +1,7 @@
 // Which genomes a path names for the test: genome files, population and front files, run and experiment folders.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/run_files.hpp"
 #include "evolution/study/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
@@ -24,56 +25,55 @@ bool is_run_folder(const fs::path& p) {
   return fs::is_regular_file(p / "config.json") && fs::is_regular_file(p / "front.json");
 }
 
-// The config.json of the run folder that holds `file`, or nullptr when its folder is not a run folder.
-std::shared_ptr<const evolution::EvolutionConfig> run_config_beside(const fs::path& file) {
-  const auto dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  if (!is_run_folder(dir)) return nullptr;
-  return std::make_shared<const evolution::EvolutionConfig>(
-      evolution::config_from_file((dir / "config.json").string()));
+using RunConfig = std::shared_ptr<const evolution::EvolutionConfig>;
+
+// The config.json in `dir`, read once for every genome of the run; nullptr when there is none.
+RunConfig config_in(const fs::path& dir) {
+  const auto file = dir / "config.json";
+  if (!fs::is_regular_file(file)) return nullptr;
+  return std::make_shared<const evolution::EvolutionConfig>(evolution::config_from_file(file.string()));
 }
 
-// A genome file, with the config of the run folder it lies in.
-TrialGenome genome_file(const fs::path& file) {
-  TrialGenome g{file.string(), evolution::load_genome(file.string()), run_config_beside(file), ""};
+fs::path folder_of(const fs::path& file) { return file.parent_path().empty() ? fs::path(".") : file.parent_path(); }
+
+// A genome file, with the config of its run (nullptr for a file on its own).
+TrialGenome genome_file(const fs::path& file, RunConfig run) {
+  TrialGenome g{file.string(), evolution::load_genome(file.string()), std::move(run), ""};
   if (g.run) g.run_file = (file.parent_path() / "config.json").string();
   return g;
 }
 
-// The members of a population.json or front.json, each under the environment of the run's config.json beside it.
-std::vector<TrialGenome> members_of(const fs::path& file) {
-  const auto config = file.parent_path() / "config.json";
+// A genome file, with the config of the run folder it lies in.
+TrialGenome genome_file(const fs::path& file) {
+  return genome_file(file, is_run_folder(folder_of(file)) ? config_in(folder_of(file)) : nullptr);
+}
+
+// The members of a population.json or front.json, each under the environment of its run's config (`run`).
+std::vector<TrialGenome> members_of(const fs::path& file, const RunConfig& run) {
   std::optional<Environment> env;
-  std::shared_ptr<const evolution::EvolutionConfig> run;
-  if (fs::is_regular_file(config)) {
-    run = std::make_shared<const evolution::EvolutionConfig>(evolution::config_from_file(config.string()));
-    env = evolution::environment_of(*run);
-  }
+  if (run) env = evolution::environment_of(*run);
   const auto j = io::read_json_file(file.string());
   if (!j.is_object() || !j.contains("individuals") || !j.at("individuals").is_array())
     throw InputError(fmt::format("{}: not a population file (no \"individuals\" array)", file.string()));
   std::vector<TrialGenome> out;
   const auto& all = j.at("individuals");
+  const auto config = (file.parent_path() / "config.json").string();
   for (std::size_t i = 0; i < all.size(); ++i) {
     auto g = evolution::genome_from_json(all[i], fmt::format("{}: individuals[{}]", file.string(), i));
     if (!g.environment) g.environment = env;
-    out.push_back({fmt::format("{}#{}", file.string(), i), std::move(g), run, run ? config.string() : ""});
+    out.push_back({fmt::format("{}#{}", file.string(), i), std::move(g), run, run ? config : ""});
   }
   return out;
 }
 
-// A run folder's controllers: its final front for a MOOP run, its best_f1.json and best_f2.json for a SOOP run.
+// A run folder's controllers: its final front for a MOOP run, its best_f1.json and best_f2.json for a SOOP run, its
+// best_OBJECTIVE.json for mode soop; the config read once for them all.
 std::vector<TrialGenome> run_genomes(const fs::path& dir) {
-  const auto config = io::read_json_file((dir / "config.json").string());
-  const auto mode = config.is_object() && config.contains("mode") && config["mode"].is_string()
-                        ? config["mode"].get<std::string>()
-                        : std::string();
-  if (mode == "moop") return members_of(dir / "front.json");
-  if (mode == "soop") {  // its champion on the one objective
-    const auto& objectives = config.at("objectives");
-    return {genome_file(dir / ("best_" + objectives.at(0).get<std::string>() + ".json"))};
-  }
+  const auto run = config_in(dir);
+  if (run->mode == evolution::Mode::moop) return members_of(dir / "front.json", run);
+  if (run->mode == evolution::Mode::soop) return {genome_file(dir / evolution::single_best_file(*run), run)};
   std::vector<TrialGenome> out;
-  for (const auto* f : {"best_f1.json", "best_f2.json"}) out.push_back(genome_file(dir / f));
+  for (const auto* f : {"best_f1.json", "best_f2.json"}) out.push_back(genome_file(dir / f, run));
   return out;
 }
 
@@ -85,7 +85,7 @@ std::vector<TrialGenome> collect_trial_genomes(const std::string& path) {
   if (fs::is_directory(path) && is_run_folder(path)) return run_genomes(path);
   if (!fs::is_directory(path)) {
     const auto j = io::read_json_file(path);
-    if (j.is_object() && j.contains("individuals")) return members_of(path);
+    if (j.is_object() && j.contains("individuals")) return members_of(path, config_in(folder_of(path)));
     return {genome_file(path)};
   }
   std::vector<std::string> files;
