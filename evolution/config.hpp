@@ -71,11 +71,12 @@ struct EvolutionConfig {
   // evaluations past budget_evaluations, or of training episodes past budget_episodes (episodes_per_evaluation).
   long long budget_evaluations = 0;
   long long budget_episodes = 0;
-  // The search algorithm: `nsga2` (the paper's, SPEC 6), or one of evolution/search/ (openai_es), with its settings.
+  // The search algorithm: `nsga2` (the paper's, SPEC 6), or one of evolution/search/ (openai_es, cmaes, xnes, novelty), with its settings.
   std::string algorithm = "nsga2";
   double es_sigma = 0.05;          // openai_es: noise, in half-widths of each gene's bounds
   double es_learning_rate = 0.01;  // openai_es: Adam's step, in the same units
   double es_weight_decay = 0.005;  // openai_es: L2 pull towards the bounds' centre
+  double es_initial_sigma = 0.3;   // cmaes, xnes: the first step size, in half-widths of each gene's bounds
   int novelty_k = 15;              // novelty: neighbours of the mean distance (Lehman & Stanley 2011)
   int novelty_archive_add = 2;     // novelty: the most novel members that join the archive each generation
   int novelty_archive_max = 1000;  // novelty: the archive's bound (the oldest leave first)

@@ -24,6 +24,7 @@ void put_search(nlohmann::json& j, const EvolutionConfig& c) {
   j["es_sigma"] = c.es_sigma;
   j["es_learning_rate"] = c.es_learning_rate;
   j["es_weight_decay"] = c.es_weight_decay;
+  j["es_initial_sigma"] = c.es_initial_sigma;
   j["novelty_k"] = c.novelty_k;
   j["novelty_archive_add"] = c.novelty_archive_add;
   j["novelty_archive_max"] = c.novelty_archive_max;
@@ -101,6 +102,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.es_sigma = f.number_or("es_sigma", c.es_sigma, 1e-6, 10.0);
   c.es_learning_rate = f.number_or("es_learning_rate", c.es_learning_rate, 1e-6, 10.0);
   c.es_weight_decay = f.number_or("es_weight_decay", c.es_weight_decay, 0.0, 1.0);
+  c.es_initial_sigma = f.number_or("es_initial_sigma", c.es_initial_sigma, 1e-6, 10.0);
   c.novelty_k = static_cast<int>(f.integer_or("novelty_k", c.novelty_k, 1, 10000));
   c.novelty_archive_add = static_cast<int>(f.integer_or("novelty_archive_add", c.novelty_archive_add, 0, 10000));
   c.novelty_archive_max = static_cast<int>(f.integer_or("novelty_archive_max", c.novelty_archive_max, 0, 1000000));
@@ -164,6 +166,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "es_sigma",
                                                               "es_learning_rate",
                                                               "es_weight_decay",
+                                                              "es_initial_sigma",
                                                               "novelty_k",
                                                               "novelty_archive_add",
                                                               "novelty_archive_max",

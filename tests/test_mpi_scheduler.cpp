@@ -6,6 +6,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/random.hpp"
 #include "evolution/run.hpp"
+#include "evolution/search/search.hpp"
 #include "evolution/study/experiment.hpp"
 #include "evolution/study/mpi_scheduler.hpp"
 #include "evolution/study/wire.hpp"
@@ -17,6 +18,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sched.h>
 #include <sys/wait.h>
@@ -337,6 +339,30 @@ TEST(ClusterMpi, TestTrialsInBlocksEqualThoseOfOneProcess) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_tree(one, three);
   EXPECT_GT(tree(one).at("trials.csv").size(), 1000u);
+  fs::remove_all(one);
+  fs::remove_all(three);
+}
+
+TEST(ClusterMpi, EverySearchAlgorithmWritesTheFolderOfOneProcess) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  // A study with a variant per algorithm of the registry: its runs spread over 3 ranks equal those of one process.
+  nlohmann::json plan = {{"name", "algorithms"}, {"preset", "tiny"},   {"runs", 1},
+                         {"seed", 3},            {"adaptation", false}, {"figures", false}};
+  plan["base"] = {{"modes", {"soop-f2"}},
+                  {"controllers", {"ffnc", "cpnc"}},
+                  {"run", {{"generations_phase1", 0}, {"generations_phase2", 4}, {"population", 12}, {"groups", 1}}}};
+  for (const auto& name : evonav::evolution::SearchRegistry::instance().names())
+    plan["variants"].push_back({{"label", name}, {"override", {{"run", {{"algorithm", name}}}}}});
+  const auto file = fresh("algorithms") + ".json";
+  evonav::io::write_file_atomic(file, plan.dump());
+  const auto one = fresh("algorithms1"), three = fresh("algorithms3");
+  const auto r1 = run_evonav(fmt::format("study --plan {} --quiet --out {}", file, one));
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const auto r3 = run_evonav(fmt::format("study --plan {} --quiet --out {}", file, three), mpirun(3));
+  ASSERT_EQ(r3.exit_code, 0) << r3.err;
+  expect_same_tree(one, three);
+  for (const auto& name : evonav::evolution::SearchRegistry::instance().names())
+    EXPECT_TRUE(fs::exists(fs::path(one) / "variants" / name)) << name;
   fs::remove_all(one);
   fs::remove_all(three);
 }

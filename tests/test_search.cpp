@@ -88,25 +88,11 @@ TEST(Search, OpenAiEsFindsTheOptimumOfASphere) {
             std::string::npos);
 }
 
-TEST(Search, AnOpenAiEsRunKeepsItsBytesAcrossThreadsAndAResume) {
+TEST(Search, AnOpenAiEsRunCountsItsEvaluationsAndKeepsItsBudget) {
   const auto base = ::testing::TempDir() + "evonav_search_";
-  const auto one = base + "one", two = base + "two", parts = base + "parts";
-  for (const auto& d : {one, two, parts}) fs::remove_all(d);
-  {
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
-    ASSERT_TRUE(start_run(one, es_config()));
-  }
-  ASSERT_TRUE(start_run(two, es_config()));
-  int seen = 0;
-  RunHooks stop_at_3;
-  stop_at_3.on_generation = [&](const Evolution&, const Summary&) { ++seen; };
-  stop_at_3.should_stop = [&] { return seen == 3; };
-  EXPECT_FALSE(start_run(parts, es_config(), stop_at_3));
-  EXPECT_TRUE(resume_run(parts));
-  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json", "checkpoint.json"}) {
-    EXPECT_EQ(slurp(one + "/" + f), slurp(two + "/" + f)) << f;
-    EXPECT_EQ(slurp(one + "/" + f), slurp(parts + "/" + f)) << f;
-  }
+  const auto one = base + "one";
+  fs::remove_all(one);
+  ASSERT_TRUE(start_run(one, es_config()));
   // One population a generation, a row per evaluation.
   const auto summary = evonav::io::read_csv(one + "/summary.csv");
   EXPECT_EQ(summary.cell(5, summary.column("evaluations")), "120");
@@ -125,7 +111,7 @@ TEST(Search, SettingsAnAlgorithmCannotTakeAreRefused) {
   c.algorithm = "cmaes-x";
   EXPECT_NE(input_error([&] {
               validate(c, "c.json");
-            }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, novelty, openai_es)"),
+            }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, cmaes, novelty, openai_es, xnes)"),
             std::string::npos);
   c = es_config();
   c.mode = Mode::moop;
@@ -177,15 +163,24 @@ TEST(Search, NoveltySpreadsOverTheBehaviourSpaceItIsGiven) {
   EXPECT_EQ(copy->ask(41), nv->ask(41));
 }
 
-TEST(Search, ANoveltyRunKeepsItsBytesAcrossThreadsAndAResume) {
+namespace {
+class EveryAlgorithm : public ::testing::TestWithParam<const char*> {};
+}  // namespace
+
+// Every algorithm's run: the same bytes at 1 and 2 threads, and after a stop and a resume.
+TEST_P(EveryAlgorithm, ARunKeepsItsBytesAcrossThreadsAndAResume) {
   auto c = es_config();
-  c.algorithm = "novelty";
-  const auto base = ::testing::TempDir() + "evonav_novelty_";
-  const auto one = base + "one", parts = base + "parts";
-  for (const auto& d : {one, parts}) fs::remove_all(d);
+  c.algorithm = GetParam();
+  const auto base = ::testing::TempDir() + "evonav_every_" + GetParam() + "_";
+  const auto one = base + "one", two = base + "two", parts = base + "parts";
+  for (const auto& d : {one, two, parts}) fs::remove_all(d);
   {
     tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
     ASSERT_TRUE(start_run(one, c));
+  }
+  {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+    ASSERT_TRUE(start_run(two, c));
   }
   int seen = 0;
   RunHooks stop_at_2;
@@ -193,6 +188,11 @@ TEST(Search, ANoveltyRunKeepsItsBytesAcrossThreadsAndAResume) {
   stop_at_2.should_stop = [&] { return seen == 2; };
   EXPECT_FALSE(start_run(parts, c, stop_at_2));
   EXPECT_TRUE(resume_run(parts));
-  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json", "checkpoint.json"})
+  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json", "checkpoint.json"}) {
+    EXPECT_EQ(slurp(one + "/" + f), slurp(two + "/" + f)) << f;
     EXPECT_EQ(slurp(one + "/" + f), slurp(parts + "/" + f)) << f;
+  }
+  EXPECT_EQ(evonav::io::read_csv(one + "/generations.csv").rows(), 120u);  // a row per evaluation
 }
+
+INSTANTIATE_TEST_SUITE_P(Search, EveryAlgorithm, ::testing::Values("openai_es", "cmaes", "xnes", "novelty"));

@@ -1,12 +1,12 @@
 // openai_es: the evolution strategy of Salimans et al. 2017 (arXiv:1703.03864). A search distribution N(theta,
-// sigma^2) over the genes, each gene in units of half its bound's width about the bound's centre (z = (gene - centre)
-// / half-width), so that one sigma suits every gene. Each generation: n / 2 noise vectors, each evaluated antithetic
+// sigma^2) over the genes, in the coordinates of GeneSpace. Each generation: n / 2 noise vectors, each evaluated antithetic
 // (theta + sigma eps and theta - sigma eps, clipped to the bounds); the fitnesses become centred ranks in [-0.5, 0.5];
 // the gradient estimate is sum_k (u+ - u-) eps_k / (n sigma), less weight decay (a pull towards the bounds' centre);
 // Adam (beta1 0.9, beta2 0.999, epsilon 1e-8) moves theta up it. The noise of generation g comes from stream
 // ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds.
 #include "evolution/config.hpp"
 #include "evolution/random.hpp"
+#include "evolution/search/gene_space.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
 
@@ -29,13 +29,9 @@ class OpenAiEs final : public SearchAlgorithm {
         sigma_(c.es_sigma),
         rate_(c.es_learning_rate),
         decay_(c.es_weight_decay),
-        bounds_(bounds) {
+        space_(bounds) {
     Rng rng = stream(seed_, "es-initial");
-    for (std::size_t i = 0; i < bounds_.size(); ++i) {
-      centre_.push_back((bounds_[i].lo + bounds_[i].hi) / 2.0);
-      half_.push_back(std::max(1e-12, (bounds_[i].hi - bounds_[i].lo) / 2.0));
-      z_.push_back((rng.uniform(initial[i].lo, initial[i].hi) - centre_[i]) / half_[i]);
-    }
+    z_ = space_.draw(rng, initial);
     m_.assign(z_.size(), 0.0);
     v_.assign(z_.size(), 0.0);
   }
@@ -48,7 +44,7 @@ class OpenAiEs final : public SearchAlgorithm {
       for (auto& x : e) x = rng.normal();
       for (const double sign : {1.0, -1.0}) {
         std::vector<double> genes(z_.size());
-        for (std::size_t i = 0; i < z_.size(); ++i) genes[i] = gene(i, z_[i] + sign * sigma_ * e[i]);
+        for (std::size_t i = 0; i < z_.size(); ++i) genes[i] = space_.gene(i, z_[i] + sign * sigma_ * e[i]);
         out.push_back(std::move(genes));
       }
     }
@@ -82,30 +78,18 @@ class OpenAiEs final : public SearchAlgorithm {
   void restore(const nlohmann::json& j) override {
     const io::JsonFields f(j, "checkpoint", "search");
     if (f.string("algorithm") != "openai_es") f.fail("algorithm", "expected 'openai_es' (the run's algorithm)");
-    const auto read = [&](const char* key) {
-      const auto& a = f.require(key);
-      if (!a.is_array() || a.size() != z_.size())
-        f.fail(key, fmt::format("expected {} numbers (one per gene)", z_.size()));
-      std::vector<double> out;
-      for (const auto& x : a) out.push_back(io::finite_number(x, f.field(key)));
-      return out;
-    };
-    z_ = read("z");
-    m_ = read("m");
-    v_ = read("v");
+    z_ = state_numbers(f, "z", z_.size());
+    m_ = state_numbers(f, "m", z_.size());
+    v_ = state_numbers(f, "v", z_.size());
     t_ = static_cast<int>(f.integer("t", 0, 1'000'000'000));
   }
 
  private:
-  double gene(std::size_t i, double z) const {
-    return std::clamp(centre_[i] + half_[i] * z, bounds_[i].lo, bounds_[i].hi);
-  }
-
   int n_;
   std::uint64_t seed_;
   double sigma_, rate_, decay_;
-  std::vector<controllers::GeneBounds> bounds_;
-  std::vector<double> centre_, half_, z_, m_, v_;
+  GeneSpace space_;
+  std::vector<double> z_, m_, v_;
   std::vector<std::vector<double>> eps_;
   int t_ = 0;
 };
@@ -114,12 +98,7 @@ class OpenAiEsFactory final : public SearchFactory {
  public:
   std::string name() const override { return "openai_es"; }
   void check(const EvolutionConfig& c, const std::string& where) const override {
-    if (c.mode == Mode::moop) {
-      throw io::InputError(
-          fmt::format("{}: algorithm: 'openai_es' searches on one objective: give mode soop-f1, "
-                      "soop-f2 or soop, not moop",
-                      where));
-    }
+    require_one_objective(c, where, name());
     if (c.population % 2 != 0) {
       throw io::InputError(
           fmt::format("{}: population: {} is odd; openai_es evaluates antithetic pairs", where, c.population));

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "controllers/kind.hpp"
+#include "io/json_fields.hpp"
 #include "io/registry.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -55,7 +56,14 @@ class SearchRegistry : public io::Registry<SearchFactory> {
 };
 
 std::unique_ptr<SearchFactory> make_openai_es();
+std::unique_ptr<SearchFactory> make_cmaes();
+std::unique_ptr<SearchFactory> make_xnes();
 std::unique_ptr<SearchFactory> make_novelty();
+
+// Throws io::InputError when the run's mode is moop: `algorithm` searches on one objective.
+void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm);
+// A state's array `key` of exactly `count` finite numbers (else io::InputError naming the field).
+std::vector<double> state_numbers(const io::JsonFields& f, const char* key, std::size_t count);
 
 // novelty's measure: for each member, the mean distance from its behaviour to its k nearest among the other members
 // and the archive (fewer when fewer are there; 0 with none).

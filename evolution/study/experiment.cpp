@@ -170,7 +170,12 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     nlohmann::json merged = evolution::to_json(c.run);
     merged.erase("maze");
     merged.update(f.object("run").json());
+    // Each case sets its own mode, so the run block is read as the first case's (an algorithm of one objective
+    // refuses moop), and keeps the mode it was written with, so that experiment.json keeps its bytes.
+    const auto written = merged.value("mode", std::string());
+    if (!c.modes.empty()) merged["mode"] = to_string(c.modes.front());
     c.run = evolution::config_from_json(merged, file + ": run");
+    if (!written.empty()) c.run.mode = evolution::mode_from_string(written);
   }
   c.testing_maze_file = f.has("testing_maze") ? f.string_or("testing_maze_file", c.testing_maze_file)
                                               : f.path_or("testing_maze_file", c.testing_maze_file);

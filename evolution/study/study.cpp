@@ -111,7 +111,9 @@ StudyPlan load_plan(const nlohmann::json& j, const std::string& file,
     sv.config.seed = p.seed;
     if (!p.adaptation) sv.config.adaptation_runs = 0;
     validate(sv.config, fmt::format("{}: variants[{}] ({})", file, i, sv.label));
-    evolution::validate(sv.config.run, fmt::format("{}: variants[{}] ({}): run", file, i, sv.label));
+    for (const auto& r : training_runs(sv.config, "")) {  // each case's run, with its own kind and mode
+      if (r.index == 1) evolution::validate(r.config, fmt::format("{}: variants[{}] ({}): run", file, i, sv.label));
+    }
     p.variants.push_back(std::move(sv));
   }
   return p;

@@ -1,0 +1,43 @@
+// The coordinates the evolution strategies search in: each gene in units of half its bound's width about the
+// bound's centre (z = (gene - centre) / half-width), so that one step size suits every gene. A point outside
+// [-1, 1] maps to a gene clipped to its bounds.
+#pragma once
+
+#include "controllers/kind.hpp"
+#include "evolution/random.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace evonav::evolution {
+
+class GeneSpace {
+ public:
+  explicit GeneSpace(const std::vector<controllers::GeneBounds>& bounds) : bounds_(bounds) {
+    for (const auto& b : bounds_) {
+      centre_.push_back((b.lo + b.hi) / 2.0);
+      half_.push_back(std::max(1e-12, (b.hi - b.lo) / 2.0));
+    }
+  }
+  std::size_t size() const { return bounds_.size(); }
+  double gene(std::size_t i, double z) const {
+    return std::clamp(centre_[i] + half_[i] * z, bounds_[i].lo, bounds_[i].hi);
+  }
+  std::vector<double> genes(const std::vector<double>& z) const {
+    std::vector<double> out(z.size());
+    for (std::size_t i = 0; i < z.size(); ++i) out[i] = gene(i, z[i]);
+    return out;
+  }
+  // A point drawn uniformly within the kind's initial bounds, gene by gene.
+  std::vector<double> draw(Rng& rng, const std::vector<controllers::GeneBounds>& initial) const {
+    std::vector<double> z;
+    for (std::size_t i = 0; i < bounds_.size(); ++i) z.push_back((rng.uniform(initial[i].lo, initial[i].hi) - centre_[i]) / half_[i]);
+    return z;
+  }
+
+ private:
+  std::vector<controllers::GeneBounds> bounds_;
+  std::vector<double> centre_, half_;
+};
+
+}  // namespace evonav::evolution
