@@ -49,10 +49,9 @@ FreshSource source_from(const io::JsonFields& f) {
 }
 
 // Whether a generated maze of `m`'s provenance comes out of source `s`.
-bool gives(const FreshSource& s, const mazes::Maze& m) {
-  if (!m.generator || m.generator->family != s.family || m.generator->seed < s.lo || m.generator->seed > s.hi)
-    return false;
-  for (const auto& [name, value] : m.generator->params) {
+bool gives(const FreshSource& s, const std::string& family, std::uint64_t seed, const mazes::MazeParams& params) {
+  if (family != s.family || seed < s.lo || seed > s.hi) return false;
+  for (const auto& [name, value] : params) {
     const auto it = s.params.find(name);
     if (it == s.params.end() || it->second != value) return false;
   }
@@ -91,22 +90,34 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
                                        const std::vector<mazes::Maze>& validation, double radius,
                                        const std::string& where) {
   std::set<std::string> out;
-  const auto refuse_overlap = [&](const mazes::Maze& m, const std::string& of) {
-    out.insert(mazes::geometry_hash(m));
+  // A maze of `of` (its walls' hash, and its family, seed and params when generated) is kept out of training.
+  const auto refuse_overlap = [&](const std::string& hash, const std::string& label, const std::string& family,
+                                  std::uint64_t seed, const mazes::MazeParams& params, const std::string& of) {
+    out.insert(hash);
     for (std::size_t i = 0; i < sources.size(); ++i) {
-      if (gives(sources[i], m)) {
+      if (!family.empty() && gives(sources[i], family, seed, params)) {
         throw InputError(
             fmt::format("{}[{}]: seeds {}..{} of {} give {}'s maze '{}' (seed {}); a fresh range must "
                         "leave out every maze it is kept apart from",
-                        where, i, sources[i].lo, sources[i].hi, sources[i].family, of, m.name, m.generator->seed));
+                        where, i, sources[i].lo, sources[i].hi, sources[i].family, of, label, seed));
       }
     }
   };
-  for (const auto& m : validation) refuse_overlap(m, "validation_mazes");
+  for (const auto& m : validation) {
+    if (m.generator) {
+      const mazes::MazeParams params(m.generator->params.begin(), m.generator->params.end());
+      refuse_overlap(mazes::geometry_hash(m), m.name, m.generator->family, m.generator->seed, params,
+                     "validation_mazes");
+    } else {
+      refuse_overlap(mazes::geometry_hash(m), m.name, "", 0, {}, "validation_mazes");
+    }
+  }
+  std::set<std::string> seen;  // a split excluded by several sources is read once
   for (const auto& s : sources) {
     for (const auto& spec : s.exclude) {
-      const auto split = load_set_split(spec, radius, where + ": exclude");
-      for (const auto& m : split.mazes) refuse_overlap(m, spec);
+      if (!seen.insert(spec).second) continue;
+      for (const auto& [entry, hash] : load_split_hashes(spec, radius, where + ": exclude"))
+        refuse_overlap(hash, entry.label(), entry.family, entry.seed, entry.params, spec);
     }
   }
   return out;

@@ -29,14 +29,30 @@ mazes::ForEach parallel_each() {
   };
 }
 
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& where) {
+namespace {
+
+// The set a "SETFILE:SPLIT" names, and the split.
+std::pair<mazes::MazeSet, std::string> open_set(const std::string& spec, const std::string& where) {
   const auto [file, split] = mazes::parse_set_spec(spec, where);
-  mazes::MazeSet set;
   try {
-    set = mazes::load_maze_set(file);
+    return {mazes::load_maze_set(file), split};
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", where, e.what()));
   }
+}
+
+}  // namespace
+
+std::vector<std::pair<mazes::SetEntry, std::string>> load_split_hashes(const std::string& spec, double radius,
+                                                                      const std::string& where) {
+  const auto [set, split] = open_set(spec, where);
+  const auto parallel = parallel_each();
+  mazes::check_overlap(set, parallel, radius);
+  return mazes::split_hashes(set, split, parallel, radius);
+}
+
+SetMazes load_set_split(const std::string& spec, double radius, const std::string& where) {
+  const auto [set, split] = open_set(spec, where);
   const auto entries = set.entries(split);
   const auto parallel = parallel_each();
   mazes::check_overlap(set, parallel, radius);

@@ -75,6 +75,10 @@ struct SetMazes {
   std::vector<mazes::Maze> mazes;
 };
 SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
+// The entries of a set split with their geometry hashes, after the same overlap check, without making the mazes where
+// the hash cache (mazes/maze_set.hpp) has them: what a leakage check needs.
+std::vector<std::pair<mazes::SetEntry, std::string>> load_split_hashes(const std::string& spec, double radius,
+                                                                      const std::string& where);
 // The maze a genome's environment names: a file, or "SETFILE:SPLIT#LABEL" for a maze of a set split (what a run on a
 // set's mazes records as its first training maze). Throws io::InputError naming the reference.
 // `ref` (a maze file or SETFILE:SPLIT#LABEL) as found from here: as written when that exists (or is absolute), else

@@ -194,7 +194,15 @@ std::string cache_dir() {
   return "";
 }
 
-void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
+namespace {
+
+struct HashedEntry {
+  std::string split, label, hash, key;
+  SetEntry entry;
+};
+
+// Every entry of every split with its geometry hash, from the cache where it is there (and stored there after).
+std::vector<HashedEntry> hashed_entries(const MazeSet& set, const ForEach& for_each, double radius) {
   // Generated mazes are cached by what makes them: family, its version, params, the robot radius and the seed.
   const auto key_of = [radius](const SetEntry& e) {
     std::string k = fmt::format("{} {} r={}", e.family, maze_family(e.family).version, radius);
@@ -211,10 +219,7 @@ void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
       cache = nlohmann::json::object();  // a damaged cache is rebuilt
     }
   }
-  struct Item {
-    std::string split, label, hash, key;
-    SetEntry entry;
-  };
+  using Item = HashedEntry;
   std::vector<Item> items;
   for (const auto& name : set.split_names) {
     for (auto& e : set.entries(name)) {
@@ -257,6 +262,14 @@ void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
       // an unwritable cache only costs time
     }
   }
+  return items;
+}
+
+}  // namespace
+
+void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
+  const auto items = hashed_entries(set, for_each, radius);
+  using Item = HashedEntry;
   std::map<std::string, const Item*> first;
   for (const auto& it : items) {
     const auto [pos, fresh] = first.emplace(it.hash, &it);
@@ -267,6 +280,16 @@ void check_overlap(const MazeSet& set, const ForEach& for_each, double radius) {
                       set.file, pos->second->label, pos->second->split, it.label, it.split));
     }
   }
+}
+
+std::vector<std::pair<SetEntry, std::string>> split_hashes(const MazeSet& set, const std::string& split,
+                                                          const ForEach& for_each, double radius) {
+  set.entries(split);  // names the splits there are when `split` is not one
+  std::vector<std::pair<SetEntry, std::string>> out;
+  for (auto& it : hashed_entries(set, for_each, radius)) {
+    if (it.split == split) out.emplace_back(std::move(it.entry), std::move(it.hash));
+  }
+  return out;
 }
 
 std::pair<std::string, std::string> parse_set_spec(const std::string& spec, const std::string& option) {

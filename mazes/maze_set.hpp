@@ -72,6 +72,10 @@ using ForEach = std::function<void(std::size_t n, const std::function<void(std::
 // where they are there (and are stored there after).
 // Mazes are generated for a robot of `radius` (the reachability check may pick another sub-seed for another radius).
 void check_overlap(const MazeSet& set, const ForEach& for_each, double radius = kDefaultClearance);
+// The entries of split `split` with their geometry hashes, in order, computed as check_overlap computes them (so
+// from the cache when they are there) without keeping the mazes.
+std::vector<std::pair<SetEntry, std::string>> split_hashes(const MazeSet& set, const std::string& split,
+                                                          const ForEach& for_each, double radius = kDefaultClearance);
 
 // The folder for cached hashes: $EVONAV_CACHE_DIR, else $XDG_CACHE_HOME/evonav, else $HOME/.cache/evonav.
 std::string cache_dir();
