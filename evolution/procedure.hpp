@@ -120,6 +120,8 @@ class Evolution {
 
   const EvolutionConfig& config() const { return config_; }
   const EvolutionState& state() const { return state_; }
+  // The algorithm other than nsga2 (null for nsga2).
+  const SearchAlgorithm* search() const { return search_.get(); }
   const std::vector<Individual>& population() const { return state_.population; }
   // Evaluations this object ran (the rest of state().evaluations reused a stored result of the same request).
   long long computed_evaluations() const { return computed_; }

@@ -139,11 +139,12 @@ void write_checkpoint(const std::string& dir, const Evolution& evo, Logs& logs, 
 const std::vector<std::string> kFinishedFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
                                                  "front.json",  "best_f1.json",    "best_f2.json"};
 
-void write_manifest(const std::string& dir, Logs& logs, bool validated) {
+void write_manifest(const std::string& dir, Logs& logs, bool validated, const std::vector<std::string>& more) {
   logs.flush();
   nlohmann::json files = nlohmann::json::object();
   auto names = kFinishedFiles;
   if (validated) names.push_back("validation.csv");
+  names.insert(names.end(), more.begin(), more.end());
   for (const auto& name : names) {
     if (name == "generations.csv" || name == "summary.csv") {
       const auto& h = (name == "summary.csv" ? logs.summary : logs.generations).hash;
@@ -200,9 +201,9 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
     if (stop) return false;
   }
   logging.wait();
-  write_final(dir, evo);
-  write_manifest(dir, logs,
-                 !evo.config().validation_mazes.empty());  // before the checkpoint that says complete, which it backs
+  const auto more = write_final(dir, evo);
+  // before the checkpoint that says complete, which it backs
+  write_manifest(dir, logs, !evo.config().validation_mazes.empty(), more);
   write_checkpoint(dir, evo, logs, true);
   return true;
 }

@@ -62,7 +62,7 @@ Genome single_best(const Evolution& evo) {
 
 std::string single_best_file(const EvolutionConfig& c) { return "best_" + c.episode.objectives.front() + ".json"; }
 
-void write_final(const std::string& dir, const Evolution& evo) {
+std::vector<std::string> write_final(const std::string& dir, const Evolution& evo) {
   std::vector<int> all(evo.population().size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
@@ -95,6 +95,14 @@ void write_final(const std::string& dir, const Evolution& evo) {
   }
   if (evo.config().mode == Mode::soop)
     save_genome(path_in(dir, single_best_file(evo.config()).c_str()), single_best(evo));
+  std::vector<std::string> added;
+  if (const auto* search = evo.search()) {
+    for (const auto& [name, text] : search->files()) {
+      io::write_file_atomic(path_in(dir, name.c_str()), text);
+      added.push_back(name);
+    }
+  }
+  return added;
 }
 
 }  // namespace evonav::evolution

@@ -6,10 +6,13 @@
 #include "evolution/procedure.hpp"
 
 #include <string>
+#include <vector>
 
 namespace evonav::evolution {
 
-void write_final(const std::string& dir, const Evolution& evo);
+// A finished run's files besides the logs: population.json, front.json, the best genome files, validation.csv, and
+// those of its search algorithm, whose names it returns (for the manifest).
+std::vector<std::string> write_final(const std::string& dir, const Evolution& evo);
 // Mode soop's champion file, best_OBJECTIVE.json (best_progress.json), beside best_f1.json and best_f2.json.
 std::string single_best_file(const EvolutionConfig& c);
 

@@ -21,7 +21,12 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   // run_gnuplot sets `out` to a temporary name and renames it on success; run by hand, the script writes the PNG.
   s += fmt::format("if (!exists('out')) out = '{}'\nset output out\n", spec.png);
   s += "set datafile separator ','\n";
-  s += fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\n", spec.title, spec.xlabel, spec.ylabel);
+  const auto quoted = [](std::string t) {  // within gnuplot's single quotes, a quote is written twice
+    for (std::size_t i = t.find('\''); i != std::string::npos; i = t.find('\'', i + 2)) t.insert(i, 1, '\'');
+    return t;
+  };
+  s += fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\n", quoted(spec.title), quoted(spec.xlabel),
+                   quoted(spec.ylabel));
   s += "set grid lc rgb '#dddddd'\nset key outside right top\nset border lw 1.2\n";
   std::vector<std::string> plots;
   const int n = static_cast<int>(spec.series.size());
@@ -75,6 +80,13 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
         plots.push_back(fmt::format("'{}' skip 1 using 1:2 with linespoints pt 7 ps 0.8 lw 2 lc rgb '{}' title '{}'",
                                     c.csv, c.colour, c.label));
       }
+      break;
+    }
+    case ChartKind::heatmap: {
+      s += "set size ratio -1\nset xrange [0:1]\nset yrange [0:1]\nset palette rgbformulae 21,22,23\n";
+      s += "set cblabel 'fitness'\nunset grid\n";
+      for (const auto& c : spec.series)
+        plots.push_back(fmt::format("'{}' skip 1 using 1:2:3 with image title '{}'", c.csv, c.label));
       break;
     }
   }

@@ -19,6 +19,7 @@ enum class ChartKind {
   scatter,  // CSV with columns x,y,group (fronts: f1,f2,run); the first series as points, the others as lines
   lines,    // CSV generation,<columns>: each series plots column `label` index given in csv after ':'
   bands,    // CSV x,share,low,high: each series a line with points and a shaded band from low to high
+  heatmap,  // CSV x,y,value on a regular grid of cell centres in [0, 1]^2 (NaN: an empty cell, drawn blank)
 };
 
 struct ChartSpec {

@@ -111,7 +111,7 @@ TEST(Search, SettingsAnAlgorithmCannotTakeAreRefused) {
   c.algorithm = "cmaes-x";
   EXPECT_NE(input_error([&] {
               validate(c, "c.json");
-            }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, cmaes, novelty, openai_es, xnes)"),
+            }).find("algorithm: 'cmaes-x' is unknown (allowed: nsga2, cmaes, map_elites, novelty, openai_es, xnes)"),
             std::string::npos);
   c = es_config();
   c.mode = Mode::moop;
@@ -195,4 +195,4 @@ TEST_P(EveryAlgorithm, ARunKeepsItsBytesAcrossThreadsAndAResume) {
   EXPECT_EQ(evonav::io::read_csv(one + "/generations.csv").rows(), 120u);  // a row per evaluation
 }
 
-INSTANTIATE_TEST_SUITE_P(Search, EveryAlgorithm, ::testing::Values("openai_es", "cmaes", "xnes", "novelty"));
+INSTANTIATE_TEST_SUITE_P(Search, EveryAlgorithm, ::testing::Values("openai_es", "cmaes", "xnes", "novelty", "map_elites"));

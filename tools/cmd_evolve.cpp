@@ -72,6 +72,22 @@ void draw_gap(const std::string& dir) {
   if (render::gnuplot_available()) render::run_gnuplot(script);
 }
 
+// RUN/figures/archive.png (gnuplot) from map_elites' final archive (RUN/archive-map.csv): each cell's elite fitness.
+void draw_archive(const std::string& dir) {
+  const auto figures = fs::path(dir) / "figures";
+  fs::create_directories(figures);
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::heatmap;
+  spec.title = "MAP-Elites archive: the elite's fitness in each cell of the behaviour descriptor";
+  spec.xlabel = "descriptor 1";
+  spec.ylabel = "descriptor 2";
+  spec.png = "archive.png";
+  spec.series = {{"../archive-map.csv", "", "", ""}};
+  const auto script = (figures / "archive.gp").string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
+}
+
 // The config of a new run: --config, then the flags, then --set, then the mazes; warnings for what cannot apply.
 evolution::EvolutionConfig new_config(const Args& a) {
   nlohmann::json j = nlohmann::json::object();
@@ -169,6 +185,7 @@ int run(const Args& a) {
   if (!config.validation_mazes.empty() || (resuming && fs::exists(fs::path(dir) / "validation.csv"))) {
     draw_gap(dir);
   }
+  if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir);
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
                              config.case_name(), done_here, elapsed, dir);

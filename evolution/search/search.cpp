@@ -12,6 +12,7 @@ SearchRegistry::SearchRegistry() : Registry("algorithm") {
   add(make_cmaes());
   add(make_xnes());
   add(make_novelty());
+  add(make_map_elites());
 }
 
 SearchRegistry& SearchRegistry::instance() {

@@ -33,6 +33,8 @@ class SearchAlgorithm {
   // The state a resume needs, and its reading back (a state of another algorithm or version is an io::InputError).
   virtual nlohmann::json state() const = 0;
   virtual void restore(const nlohmann::json& state) = 0;
+  // Files the algorithm adds to a finished run's folder, by name and text (map_elites' archive); none by default.
+  virtual std::vector<std::pair<std::string, std::string>> files() const { return {}; }
 };
 
 class SearchFactory {
@@ -59,6 +61,7 @@ std::unique_ptr<SearchFactory> make_openai_es();
 std::unique_ptr<SearchFactory> make_cmaes();
 std::unique_ptr<SearchFactory> make_xnes();
 std::unique_ptr<SearchFactory> make_novelty();
+std::unique_ptr<SearchFactory> make_map_elites();
 
 // Throws io::InputError when the run's mode is moop: `algorithm` searches on one objective.
 void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm);
