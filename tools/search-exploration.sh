@@ -12,7 +12,7 @@ SEEDS=${SEEDS:-5}
 cd "$(dirname "$0")/.."
 BASE=docs/generalisation/exploration/base.json
 SET=docs/generalisation/sets/study.json
-GEO='objectives=["f2_geodesic"]'
+GEO="'objectives=[\"f2_geodesic\"]'"
 CURRICULUM='curriculum={"measure": "shortest_path_cm", "levels": 4, "advance_at": 0.5}'
 declare -A ARMS=(
   [nsga2-f2-fresh]="--mode soop-f2"
