@@ -33,6 +33,11 @@ nlohmann::json to_json(const EvolutionState& s) {
   j["population"] = nlohmann::json::array();
   for (const auto& ind : s.population) j["population"].push_back(member_json(ind));
   if (!s.search.empty()) j["search"] = nlohmann::json::parse(s.search);  // another algorithm's state; NSGA-II checkpoints keep their bytes
+  if (!s.curriculum.empty() || s.curriculum_level > 0) {  // a curriculum's (its bands are the config's)
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : s.curriculum) rows.push_back({r.generation, r.level, r.reached_share});
+    j["curriculum"] = {{"level", s.curriculum_level}, {"rows", rows}};
+  }
   // Validation state only in runs that validate, so the checkpoints of the others keep their bytes.
   if (!s.validation.empty()) {
     j["validation"] = nlohmann::json::array();
@@ -99,6 +104,18 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
     s.population.push_back(member_from(io::JsonFields(pop[i], file, fmt::format("population[{}]", i))));
   }
   if (f.has("search")) s.search = f.require("search").dump();  // read back by the algorithm, which checks it
+  if (f.has("curriculum")) {
+    const auto cur = f.object("curriculum");
+    s.curriculum_level = static_cast<int>(cur.integer("level", 0, 1000));
+    for (const auto& r : cur.require("rows")) {
+      if (!r.is_array() || r.size() != 3) cur.fail("rows", "expected [generation, level, reached_share] rows");
+      CurriculumRow row;
+      row.generation = r[0].get<int>();
+      row.level = r[1].get<int>();
+      row.reached_share = io::finite_number(r[2], cur.field("rows"));
+      s.curriculum.push_back(row);
+    }
+  }
   if (f.has("validation")) {
     const auto& rows = f.require("validation");
     if (!rows.is_array()) f.fail("validation", "expected an array of rows");

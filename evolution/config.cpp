@@ -177,6 +177,9 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(
         fmt::format("{}: maze_schedule: 'fresh' goes with fresh_mazes, and fresh_mazes with 'fresh'", where));
   }
+  if (c.curriculum.enabled() && !fresh) {
+    throw InputError(fmt::format("{}: curriculum: goes with maze_schedule 'fresh' (it chooses among fresh mazes)", where));
+  }
   if (fresh && !c.training_mazes.empty())
     throw InputError(fmt::format("{}: fresh_mazes: give fresh_mazes or training_mazes, not both", where));
   if (fresh && (c.mazes_per_evaluation < 1 || c.mazes_per_evaluation > 1000)) {

@@ -5,6 +5,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/curriculum.hpp"
 #include "evolution/fresh.hpp"
 #include "evolution/training.hpp"
 #include "io/enum_names.hpp"
@@ -52,6 +53,11 @@ struct EvolutionConfig {
   // maze_schedule fresh: the sources its mazes are generated from (`maze` is then their first seed's maze, which
   // gives the start slots and the genomes' environment, not a training maze unless a generation draws it).
   std::vector<FreshSource> fresh_mazes;
+  // maze_schedule fresh: levels of a maze measure the run advances through (curriculum.hpp); none by default.
+  Curriculum curriculum;
+  // Not a config field: the level of each generation (index generation - 1) of a curriculum run, read with the run
+  // folder's config.json from its curriculum.csv, so that replays make a generation's mazes again.
+  std::vector<int> curriculum_levels;
   int mazes_per_evaluation = 0;  // K: training mazes per evaluation; 0 means all of them
   MazeSchedule maze_schedule = MazeSchedule::fixed;
   int maze_rotate_every = 10;  // generations per sample (rotate)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 namespace evonav::evolution {
@@ -35,6 +36,7 @@ void put_search(nlohmann::json& j, const EvolutionConfig& c) {
 void put_training(nlohmann::json& j, const EvolutionConfig& c) {
   if (!c.fresh_mazes.empty()) {
     j["fresh_mazes"] = to_json(c.fresh_mazes);
+    if (c.curriculum.enabled()) j["curriculum"] = to_json(c.curriculum);  // only then: other runs keep their bytes
     j["mazes_per_evaluation"] = c.mazes_per_evaluation;
     j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
     j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
@@ -84,6 +86,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
       c.maze_file = c.maze.name;
     }
   }
+  if (f.has("curriculum") && !f.require("curriculum").is_null()) c.curriculum = curriculum_from(f, "curriculum");
   c.mazes_per_evaluation = static_cast<int>(f.integer_or("mazes_per_evaluation", c.mazes_per_evaluation, 0, 100000));
   c.maze_schedule = f.choice("maze_schedule", kMazeScheduleNames, c.maze_schedule);
   c.maze_rotate_every = static_cast<int>(f.integer_or("maze_rotate_every", c.maze_rotate_every, 1, 1000000));
@@ -148,6 +151,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "initial",
                                                               "training_mazes",
                                                               "fresh_mazes",
+                                                              "curriculum",
                                                               "mazes_per_evaluation",
                                                               "maze_schedule",
                                                               "maze_rotate_every",
@@ -226,6 +230,7 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   if (!j.contains("objectives")) j["objectives"] = {"f1", "f2"};
   j["training_mazes"] = c.training_mazes.empty() ? nlohmann::json::array() : to_json(c.training_mazes);
   j["fresh_mazes"] = to_json(c.fresh_mazes);
+  j["curriculum"] = c.curriculum.enabled() ? to_json(c.curriculum) : nlohmann::json(nullptr);
   j["mazes_per_evaluation"] = c.mazes_per_evaluation;
   j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
   j["maze_rotate_every"] = c.maze_rotate_every;
@@ -253,7 +258,11 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 }
 
 EvolutionConfig config_from_file(const std::string& path) {
-  return parse_config(io::read_json_file(path), path, EvolutionConfig{}, path);
+  auto c = parse_config(io::read_json_file(path), path, EvolutionConfig{}, path);
+  // A curriculum run's folder records the level of each generation beside its config.
+  const auto levels = std::filesystem::path(path).parent_path() / "curriculum.csv";
+  if (c.curriculum.enabled() && std::filesystem::exists(levels)) c.curriculum_levels = read_curriculum_levels(levels.string());
+  return c;
 }
 
 namespace {

@@ -1,19 +1,40 @@
 #include "evolution/epochs.hpp"
 
+#include "io/json_fields.hpp"
+
+#include <fmt/format.h>
+
+#include <functional>
+
 namespace evonav::evolution {
 
 bool plain_run(const EvolutionConfig& c) {
   return c.training_mazes.empty() && c.fresh_mazes.empty() && !c.start_sampling().varied();
 }
 
-EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded) {
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded, const Band* band) {
   EpochSample s;
   if (!c.fresh_mazes.empty()) {
     const auto own = excluded
                          ? std::set<std::string>{}
                          : fresh_exclusions(c.fresh_mazes, c.validation_mazes.mazes, c.robot.radius, "fresh_mazes");
-    s.made =
-        fresh_sample(c.fresh_mazes, c.mazes_per_evaluation, c.seed, epoch, excluded ? *excluded : own, c.robot.radius);
+    const auto& kept = excluded ? *excluded : own;
+    std::function<bool(const mazes::Maze&)> keep;
+    Band recorded;
+    if (c.curriculum.enabled()) {
+      if (!band) {  // a replay: the level the run recorded for this generation
+        if (epoch < 0 || epoch >= static_cast<int>(c.curriculum_levels.size())) {
+          throw io::InputError(fmt::format("curriculum: no recorded level for generation {} (the run folder's "
+                                           "curriculum.csv gives {})",
+                                           epoch + 1, c.curriculum_levels.size()));
+        }
+        const auto bands = curriculum_bands(c.curriculum, c.fresh_mazes, c.seed, kept, c.robot.radius);
+        recorded = bands.at(static_cast<std::size_t>(c.curriculum_levels[static_cast<std::size_t>(epoch)]));
+        band = &recorded;
+      }
+      keep = [&](const mazes::Maze& m) { return band->holds(difficulty(m, c.curriculum.measure)); };
+    }
+    s.made = fresh_sample(c.fresh_mazes, c.mazes_per_evaluation, c.seed, epoch, kept, c.robot.radius, keep);
     for (int m = 0; m < static_cast<int>(s.made.size()); ++m) {
       s.mazes.push_back(m);
       s.poses.push_back(

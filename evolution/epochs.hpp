@@ -23,7 +23,10 @@ struct EpochSample {
 };
 // The mazes and slot poses of sample epoch `epoch` of a run. A fresh run's mazes are generated here, kept apart from
 // `excluded` (fresh_exclusions; worked out from the config when null).
-EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded = nullptr);
+// With a curriculum, the mazes come from `band`, else from the level the run recorded for the epoch's generation
+// (EvolutionConfig::curriculum_levels; io::InputError when it has none).
+EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded = nullptr,
+                         const Band* band = nullptr);
 // The mazes the episodes of generation `generation` index: the training set, or a fresh run's sample of it.
 std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation);
 

@@ -124,7 +124,8 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
 }
 
 std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, int k, std::uint64_t seed, int epoch,
-                                      const std::set<std::string>& excluded, double radius) {
+                                      const std::set<std::string>& excluded, double radius,
+                                      const std::function<bool(const mazes::Maze&)>& keep) {
   // The ranges' total, saturating: a draw below it picks a source and a seed in it.
   std::uint64_t total = 0;
   for (const auto& s : sources) total = std::min(kMaxSeed, total + std::min(kMaxSeed - total, s.hi - s.lo + 1));
@@ -146,7 +147,7 @@ std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, i
     const std::uint64_t s = sources[src].lo + i;
     if (!taken.insert({src, s}).second) continue;
     auto m = mazes::generate_maze(sources[src].family, s, sources[src].params, radius).maze;
-    if (excluded.count(mazes::geometry_hash(m))) continue;
+    if (excluded.count(mazes::geometry_hash(m)) || (keep && !keep(m))) continue;
     out.push_back(std::move(m));
   }
   return out;

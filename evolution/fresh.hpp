@@ -15,6 +15,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -44,7 +45,9 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
                                        const std::string& where);
 
 // The K mazes of sample epoch `epoch`, for a robot of `radius`.
+// With `keep`, a drawn maze it refuses is passed over as an excluded one is.
 std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, int k, std::uint64_t seed, int epoch,
-                                      const std::set<std::string>& excluded, double radius);
+                                      const std::set<std::string>& excluded, double radius,
+                                      const std::function<bool(const mazes::Maze&)>& keep = {});
 
 }  // namespace evonav::evolution

@@ -47,6 +47,10 @@ void Evolution::prepare() {
   if (!config_.fresh_mazes.empty()) {
     excluded_ =
         fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
+    if (config_.curriculum.enabled()) {
+      bands_ = evolution::curriculum_bands(config_.curriculum, config_.fresh_mazes, config_.seed, excluded_,
+                                           config_.robot.radius);
+    }
   }
   if (config_.algorithm != "nsga2") {
     search_ = SearchRegistry::instance()
@@ -209,7 +213,8 @@ void Evolution::enter(int generation) {
   const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
-  auto sample = epoch_sample(config_, epoch, &excluded_);
+  const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
+  auto sample = epoch_sample(config_, epoch, &excluded_, band);
   sample_ = std::move(sample.mazes);
   poses_ = std::move(sample.poses);
   if (!sample.made.empty()) {
@@ -253,6 +258,7 @@ void Evolution::apply(Individual& ind, Evaluation&& e) const {
   ind.f2 = e.f2;
   ind.extra = std::move(e.extra);
   ind.touches = e.touches;
+  ind.reached = e.reached;
   ind.genes = std::move(e.genes);
   ind.clustering = e.clustering;
   ind.learning_steps = e.learning_steps;
@@ -344,8 +350,22 @@ GenerationRecord Evolution::step() {
   state_.generation = generation;
   forget_all_but_members();
   rec.summary = summarise(generation);
+  advance_curriculum(generation);
   validate_if_due(generation);
   return rec;
+}
+
+void Evolution::advance_curriculum(int generation) {
+  if (bands_.empty()) return;
+  // Fresh mazes are a new epoch each generation, so every member was evaluated in this generation's mazes.
+  double reached_share = 0.0;
+  for (const auto& ind : state_.population) reached_share += ind.reached;
+  reached_share /= static_cast<double>(state_.population.size());
+  const int level = state_.curriculum_level;
+  const auto& b = bands_[static_cast<std::size_t>(level)];
+  state_.curriculum.push_back({generation, level, b.lo, b.hi, reached_share});
+  if (reached_share >= config_.curriculum.advance_at && level + 1 < config_.curriculum.levels)
+    state_.curriculum_level = level + 1;
 }
 
 void Evolution::validate_if_due(int generation) {

@@ -35,6 +35,9 @@ struct Individual {
   std::vector<double> extra;  // the config's objectives besides F1 and F2 (extra_objectives), in order
   int start = 0;              // start point it is evaluated from (phase-1 group g uses start g mod the maze's starts)
   int touches = 0;            // targets touched in its last Interact #b
+  // The share of its last evaluation's scored episodes that touched a target. Not in the checkpoint: a curriculum
+  // reads it right after the generation that evaluated every member.
+  double reached = 0.0;
   Clustering clustering;      // of its last Interact #b
   long long learning_steps = 0;  // A23 lifetime: learning steps lived through
 };
@@ -99,6 +102,9 @@ struct EvolutionState {
   // An algorithm other than NSGA-II: its state after the last generation (SearchAlgorithm::state) as JSON text,
   // empty before.
   std::string search;
+  // A curriculum: the level of the next generation, and every generation's level and reach so far.
+  int curriculum_level = 0;
+  std::vector<CurriculumRow> curriculum;
 };
 
 class Evolution {
@@ -120,6 +126,8 @@ class Evolution {
 
   const EvolutionConfig& config() const { return config_; }
   const EvolutionState& state() const { return state_; }
+  // A curriculum's bands of difficulty, one per level (empty without a curriculum).
+  const std::vector<Band>& curriculum_bands() const { return bands_; }
   // The algorithm other than nsga2 (null for nsga2).
   const SearchAlgorithm* search() const { return search_.get(); }
   const std::vector<Individual>& population() const { return state_.population; }
@@ -180,6 +188,9 @@ class Evolution {
   int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
   std::vector<int> sample_;  // the epoch's mazes (indices into the training list)
   std::set<std::string> excluded_;
+  std::vector<Band> bands_;  // a curriculum's levels
+  // After a generation's summary: a curriculum records the generation and moves up a level when it is learnt.
+  void advance_curriculum(int generation);
   std::unique_ptr<SearchAlgorithm> search_;  // algorithm other than nsga2
   GenerationRecord search_step(int generation);
   // What both constructors do: validate, the validator, a fresh run's exclusions, the search algorithm (restored).

@@ -96,6 +96,15 @@ std::vector<std::string> write_final(const std::string& dir, const Evolution& ev
   if (evo.config().mode == Mode::soop)
     save_genome(path_in(dir, single_best_file(evo.config()).c_str()), single_best(evo));
   std::vector<std::string> added;
+  if (!evo.curriculum_bands().empty()) {
+    auto rows = evo.state().curriculum;
+    for (auto& r : rows) {
+      r.lo = evo.curriculum_bands()[static_cast<std::size_t>(r.level)].lo;
+      r.hi = evo.curriculum_bands()[static_cast<std::size_t>(r.level)].hi;
+    }
+    io::write_file_atomic(path_in(dir, "curriculum.csv"), curriculum_csv(rows));
+    added.push_back("curriculum.csv");
+  }
   if (const auto* search = evo.search()) {
     for (const auto& [name, text] : search->files()) {
       io::write_file_atomic(path_in(dir, name.c_str()), text);

@@ -88,6 +88,24 @@ void draw_archive(const std::string& dir) {
   if (render::gnuplot_available()) render::run_gnuplot(script);
 }
 
+// RUN/figures/curriculum.png (gnuplot) from RUN/curriculum.csv: the level of each generation and the population's
+// reach that moves it.
+void draw_curriculum(const std::string& dir) {
+  const auto figures = fs::path(dir) / "figures";
+  fs::create_directories(figures);
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::lines;
+  spec.title = "Curriculum: the level of each generation (0 the easiest) and the population's reached share";
+  spec.xlabel = "generation";
+  spec.ylabel = "level; share";
+  spec.png = "curriculum.png";
+  spec.unit_y = false;
+  spec.series = {{"../curriculum.csv:2", "level", "#1f77b4", ""}, {"../curriculum.csv:5", "reached", "#d62728", ""}};
+  const auto script = (figures / "curriculum.gp").string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
+}
+
 // The config of a new run: --config, then the flags, then --set, then the mazes; warnings for what cannot apply.
 evolution::EvolutionConfig new_config(const Args& a) {
   nlohmann::json j = nlohmann::json::object();
@@ -186,6 +204,7 @@ int run(const Args& a) {
     draw_gap(dir);
   }
   if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir);
+  if (fs::exists(fs::path(dir) / "curriculum.csv")) draw_curriculum(dir);
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
                              config.case_name(), done_here, elapsed, dir);

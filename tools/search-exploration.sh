@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 BASE=docs/generalisation/exploration/base.json
 SET=docs/generalisation/sets/study.json
 GEO="'objectives=[\"f2_geodesic\"]'"
-CURRICULUM='curriculum={"measure": "shortest_path_cm", "levels": 4, "advance_at": 0.5}'
+CURRICULUM='curriculum={"measure": "shortest_path_cm", "levels": 4, "advance_at": 0.25}'
 declare -A ARMS=(
   [nsga2-f2-fresh]="--mode soop-f2"
   [nsga2-geodesic-fresh]="--mode soop --set $GEO"

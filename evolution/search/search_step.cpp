@@ -48,6 +48,7 @@ GenerationRecord Evolution::search_step(int generation) {
   state_.search = search_->state().dump();  // doubles print to round-trip
   memo_.clear();                            // no later generation asks for the same genes
   rec.summary = summarise(generation);
+  advance_curriculum(generation);
   validate_if_due(generation);
   return rec;
 }
