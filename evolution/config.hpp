@@ -86,6 +86,7 @@ struct EvolutionConfig {
   int novelty_k = 15;              // novelty: neighbours of the mean distance (Lehman & Stanley 2011)
   int novelty_archive_add = 2;     // novelty: the most novel members that join the archive each generation
   int novelty_archive_max = 1000;  // novelty: the archive's bound (the oldest leave first)
+  bool novelty_fitness = false;    // novelty: NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)
   int map_elites_cells = 20;       // map_elites: cells per descriptor dimension (a 20 x 20 grid)
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.

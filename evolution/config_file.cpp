@@ -29,6 +29,7 @@ void put_search(nlohmann::json& j, const EvolutionConfig& c) {
   j["novelty_k"] = c.novelty_k;
   j["novelty_archive_add"] = c.novelty_archive_add;
   j["novelty_archive_max"] = c.novelty_archive_max;
+  j["novelty_fitness"] = c.novelty_fitness;
   j["map_elites_cells"] = c.map_elites_cells;
 }
 
@@ -110,6 +111,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.novelty_k = static_cast<int>(f.integer_or("novelty_k", c.novelty_k, 1, 10000));
   c.novelty_archive_add = static_cast<int>(f.integer_or("novelty_archive_add", c.novelty_archive_add, 0, 10000));
   c.novelty_archive_max = static_cast<int>(f.integer_or("novelty_archive_max", c.novelty_archive_max, 0, 1000000));
+  c.novelty_fitness = f.boolean_or("novelty_fitness", c.novelty_fitness);
   c.map_elites_cells = static_cast<int>(f.integer_or("map_elites_cells", c.map_elites_cells, 1, 1000));
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
@@ -176,6 +178,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "novelty_k",
                                                               "novelty_archive_add",
                                                               "novelty_archive_max",
+                                                              "novelty_fitness",
                                                               "map_elites_cells",
                                                               "comment"};
 

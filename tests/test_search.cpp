@@ -163,6 +163,50 @@ TEST(Search, NoveltySpreadsOverTheBehaviourSpaceItIsGiven) {
   EXPECT_EQ(copy->ask(41), nv->ask(41));
 }
 
+TEST(Search, NoveltyPlusFitnessFindsTheOptimumWhileItSpreads) {
+  // Behaviour: the two genes; fitness: -|x - (0.8, 0.2)|^2, from the middle ninth of [0, 1]^2. NSGA-II on (novelty,
+  // fitness) keeps the fittest found (its last population holds a point within 0.02 of the optimum) and still
+  // spreads over at least 10 of 25 cells, well beyond the 1 to 4 of its start; novelty alone, which never sees the
+  // fitness, keeps no such point.
+  const std::vector<evonav::controllers::GeneBounds> box(2, {0.0, 1.0}), start(2, {0.4, 0.6});
+  const auto fit = [](const std::vector<double>& x) {
+    return -((x[0] - 0.8) * (x[0] - 0.8) + (x[1] - 0.2) * (x[1] - 0.2));
+  };
+  const auto search = [&](bool with_fitness, std::set<int>& cells) {
+    auto c = es_config();
+    c.algorithm = "novelty";
+    c.novelty_k = 5;
+    c.novelty_fitness = with_fitness;
+    auto nv = SearchRegistry::instance().get("novelty").make(c, box, start);
+    for (int g = 1; g <= 40; ++g) {
+      const auto xs = nv->ask(g);
+      std::vector<double> f;
+      for (const auto& x : xs) {
+        f.push_back(fit(x));
+        cells.insert(std::min(4, static_cast<int>(x[0] * 5)) * 5 + std::min(4, static_cast<int>(x[1] * 5)));
+      }
+      nv->tell(f, xs);
+    }
+    double best = -1.0;  // the fittest of the population the search keeps
+    const auto state = nv->state();  // kept: a range over a temporary's member would dangle
+    for (const auto& g : state.at("genes")) best = std::max(best, fit(g.get<std::vector<double>>()));
+    auto copy = SearchRegistry::instance().get("novelty").make(c, box, start);
+    copy->restore(nv->state());
+    EXPECT_EQ(copy->ask(41), nv->ask(41));
+    return best;
+  };
+  std::set<int> with, without;
+  EXPECT_GT(search(true, with), -0.02 * 0.02);
+  EXPECT_GE(with.size(), 10u);
+  EXPECT_LT(search(false, without), -0.02 * 0.02);
+  auto c = es_config();
+  c.algorithm = "novelty";
+  c.novelty_fitness = true;
+  c.mode = Mode::moop;
+  EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("'novelty with novelty_fitness' searches on one objective"),
+            std::string::npos);
+}
+
 namespace {
 class EveryAlgorithm : public ::testing::TestWithParam<const char*> {};
 }  // namespace
@@ -171,6 +215,10 @@ class EveryAlgorithm : public ::testing::TestWithParam<const char*> {};
 TEST_P(EveryAlgorithm, ARunKeepsItsBytesAcrossThreadsAndAResume) {
   auto c = es_config();
   c.algorithm = GetParam();
+  if (c.algorithm == "novelty_fitness") {  // novelty plus fitness
+    c.algorithm = "novelty";
+    c.novelty_fitness = true;
+  }
   const auto base = ::testing::TempDir() + "evonav_every_" + GetParam() + "_";
   const auto one = base + "one", two = base + "two", parts = base + "parts";
   for (const auto& d : {one, two, parts}) fs::remove_all(d);
@@ -195,4 +243,5 @@ TEST_P(EveryAlgorithm, ARunKeepsItsBytesAcrossThreadsAndAResume) {
   EXPECT_EQ(evonav::io::read_csv(one + "/generations.csv").rows(), 120u);  // a row per evaluation
 }
 
-INSTANTIATE_TEST_SUITE_P(Search, EveryAlgorithm, ::testing::Values("openai_es", "cmaes", "xnes", "novelty", "map_elites"));
+INSTANTIATE_TEST_SUITE_P(Search, EveryAlgorithm, ::testing::Values("openai_es", "cmaes", "xnes", "novelty", "novelty_fitness",
+                                                                    "map_elites"));

@@ -7,6 +7,12 @@
 // coin), SBX (eta_c, crossover_phase2) and polynomial mutation (eta_m, mutation_probability, else 1/genes), within the
 // bounds; its streams are ("novelty", g). Generation 1 is uniform in the initial bounds, from ("novelty-initial").
 // The fitness is recorded, and the run's best genome files come from it, but selection never sees it.
+//
+// With `novelty_fitness`, the "novelty plus fitness" of Shorten & Nitschke (2015): NSGA-II on two objectives, the
+// novelty and the run's one objective. The parents and the generation's offspring are merged, each one's novelty
+// taken among them all and the archive, and the best `population` survive by non-dominated rank and crowding; the
+// offspring are bred by NSGA-II's tournaments (rank, then crowding) among the survivors. A parent keeps the fitness
+// it was evaluated with (with fresh mazes, in an earlier generation's mazes).
 #include "evolution/config.hpp"
 #include "evolution/nsga2.hpp"
 #include "evolution/random.hpp"
@@ -63,7 +69,8 @@ class Novelty final : public SearchAlgorithm {
            c.crossover_phase2,
            c.mutation_probability,
            c.eta_c,
-           c.eta_m},
+           c.eta_m,
+           c.novelty_fitness},
         bounds_(bounds),
         initial_(initial) {}
 
@@ -81,7 +88,11 @@ class Novelty final : public SearchAlgorithm {
       return out;
     }
     Rng rng = stream(s_.seed, "novelty", static_cast<std::uint64_t>(generation));
-    const auto pick = [&] {
+    std::vector<int> rank;
+    std::vector<double> crowding;
+    if (s_.with_fitness) rank_and_crowding(objectives(novelty_, fitness_), rank, crowding);
+    const auto pick = [&]() -> std::size_t {
+      if (s_.with_fitness) return static_cast<std::size_t>(tournament(rank, crowding, rng));
       const auto a = static_cast<std::size_t>(rng.below(n)), b = static_cast<std::size_t>(rng.below(n));
       if (novelty_[a] != novelty_[b]) return novelty_[a] > novelty_[b] ? a : b;
       return rng.uniform() < 0.5 ? a : b;
@@ -107,21 +118,61 @@ class Novelty final : public SearchAlgorithm {
 
   // The generation's genes are the last ask's, which the evaluation may have changed (a Lamarckian kind): the search
   // breeds from the genes it asked for.
-  void tell(const std::vector<double>&, const std::vector<std::vector<double>>& behaviour) override {
+  void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>& behaviour) override {
+    if (s_.with_fitness) return tell_with_fitness(fitness, behaviour);
     genes_ = pending_;
     novelty_ = novelty_of(behaviour, archive_, s_.k);
+    archive_most_novel(behaviour, novelty_);
+  }
+
+  // The parents and offspring merged, their novelty among them all and the archive, NSGA-II survival on (novelty,
+  // fitness); then the offspring's most novel join the archive.
+  void tell_with_fitness(const std::vector<double>& fitness, const std::vector<std::vector<double>>& behaviour) {
+    auto genes = genes_, beh = behaviour_;
+    auto fit = fitness_;
+    genes.insert(genes.end(), pending_.begin(), pending_.end());
+    beh.insert(beh.end(), behaviour.begin(), behaviour.end());
+    fit.insert(fit.end(), fitness.begin(), fitness.end());
+    const auto nov = novelty_of(beh, archive_, s_.k);
+    const auto kept = survive(objectives(nov, fit), std::min<int>(s_.population, static_cast<int>(genes.size())));
+    genes_.clear();
+    behaviour_.clear();
+    fitness_.clear();
+    novelty_.clear();
+    for (const int i : kept.index) {
+      genes_.push_back(genes[static_cast<std::size_t>(i)]);
+      behaviour_.push_back(beh[static_cast<std::size_t>(i)]);
+      fitness_.push_back(fit[static_cast<std::size_t>(i)]);
+      novelty_.push_back(nov[static_cast<std::size_t>(i)]);
+    }
+    const std::vector<double> offspring_novelty(nov.end() - static_cast<std::ptrdiff_t>(behaviour.size()), nov.end());
+    archive_most_novel(behaviour, offspring_novelty);
+  }
+
+  void archive_most_novel(const std::vector<std::vector<double>>& behaviour, const std::vector<double>& novelty) {
     std::vector<std::size_t> order(behaviour.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return novelty_[a] > novelty_[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return novelty[a] > novelty[b]; });
     for (int q = 0; q < s_.archive_add && q < static_cast<int>(order.size()); ++q) {
       archive_.push_back(behaviour[order[static_cast<std::size_t>(q)]]);
       if (static_cast<int>(archive_.size()) > s_.archive_max) archive_.pop_front();
     }
   }
 
+  // NSGA-II minimises: (-novelty, -fitness).
+  static std::vector<Objs> objectives(const std::vector<double>& novelty, const std::vector<double>& fitness) {
+    std::vector<Objs> out;
+    for (std::size_t i = 0; i < novelty.size(); ++i) out.push_back({-novelty[i], -fitness[i]});
+    return out;
+  }
+
   nlohmann::json state() const override {
-    return {{"algorithm", "novelty"}, {"genes", genes_}, {"novelty", novelty_}, {"archive", archive_}};
+    nlohmann::json j = {{"algorithm", "novelty"}, {"genes", genes_}, {"novelty", novelty_}, {"archive", archive_}};
+    if (s_.with_fitness) {
+      j["fitness"] = fitness_;
+      j["behaviour"] = behaviour_;
+    }
+    return j;
   }
 
   void restore(const nlohmann::json& j) override {
@@ -131,6 +182,11 @@ class Novelty final : public SearchAlgorithm {
     novelty_ = j.at("novelty").get<std::vector<double>>();
     archive_ = j.at("archive").get<std::deque<std::vector<double>>>();
     if (genes_.size() != novelty_.size()) f.fail("novelty", "expected one value per member");
+    if (s_.with_fitness) {
+      fitness_ = state_numbers(f, "fitness", genes_.size());
+      behaviour_ = j.at("behaviour").get<std::vector<std::vector<double>>>();
+      if (behaviour_.size() != genes_.size()) f.fail("behaviour", "expected one descriptor per member");
+    }
   }
 
  private:
@@ -139,10 +195,12 @@ class Novelty final : public SearchAlgorithm {
     std::uint64_t seed;
     int k, archive_add, archive_max;
     double crossover, mutation, eta_c, eta_m;
+    bool with_fitness;
   } s_;
   std::vector<std::vector<double>> genes_, pending_;  // the generation just told, as asked; the last ask
   std::vector<controllers::GeneBounds> bounds_, initial_;
-  std::vector<double> novelty_;
+  std::vector<double> novelty_, fitness_;             // with_fitness: the parents' fitness and behaviour too
+  std::vector<std::vector<double>> behaviour_;
   std::deque<std::vector<double>> archive_;
 };
 
@@ -150,6 +208,7 @@ class NoveltyFactory final : public SearchFactory {
  public:
   std::string name() const override { return "novelty"; }
   void check(const EvolutionConfig& c, const std::string& where) const override {
+    if (c.novelty_fitness) require_one_objective(c, where, "novelty with novelty_fitness");
     if (c.novelty_k >= c.population + c.novelty_archive_max) {
       throw io::InputError(fmt::format("{}: novelty_k: {} neighbours need more than the population and archive hold",
                                        where, c.novelty_k));
