@@ -202,13 +202,14 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     first.pose = result.start;
     result.trajectory.push_back(first);
   }
-  double f1_sum = 0.0, f2_sum = 0.0, distance_sum = 0.0;
+  double f1_sum = 0.0, f2_sum = 0.0, distance_sum = 0.0, last_f2 = -1.0;
   const int classes = controller.classes();
   result.class_steps.assign(static_cast<std::size_t>(classes), 0);
   while (!stepper.done()) {
     const int j = stepper.steps();
     const controllers::Inputs& x = stepper.sense();
     const controllers::Wheels w = controller.act(x);
+    result.near_wall_steps += *std::max_element(x.begin(), x.begin() + 8) >= kNearWallReading ? 1 : 0;
     if (classes > 0) {
       const int c = controller.last_class();
       if (c >= 0 && c < classes) ++result.class_steps[static_cast<std::size_t>(c)];
@@ -221,6 +222,8 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     result.path_length += s.moved;
     f1_sum += s.f1_term;
     f2_sum += s.f2_term;
+    result.closing_steps += last_f2 >= 0.0 && s.f2_term > last_f2 ? 1 : 0;
+    last_f2 = s.f2_term;
     if (s.touched > 0) {
       if (result.first_touch_step < 0) result.first_touch_step = result.steps;
       const auto& t = stepper.targets().touched();

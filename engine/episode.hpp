@@ -104,6 +104,8 @@ struct StepRecord {
 // none); the `event` column of `evonav drive` and of Python trajectories.
 std::string event_text(const StepRecord& r);
 
+inline constexpr double kNearWallReading = 0.1;  // an IR value: a wall within 90% of ir_range
+
 struct EpisodeResult {
   double f1 = 0.0;
   double f2 = 0.0;
@@ -115,6 +117,10 @@ struct EpisodeResult {
   Pose start;
   Pose final_pose;
   int contacts = 0;                    // blocked steps (on_contact = stop) or the colliding one (end)
+  // Conduct that does not depend on the maze's layout: steps whose IR readings (those the controller acted on) put a
+  // wall within range (some reading at least kNearWallReading), and steps after the first whose F2 term rose (the
+  // straight line to the nearest present target got shorter, or a target was touched).
+  int near_wall_steps = 0, closing_steps = 0;
   std::vector<int> class_steps;        // steps won by each class (controllers with classes; empty otherwise)
   double quantisation_error = 0.0;     // mean distance from a step's input to its winner's prototype
   std::vector<StepRecord> trajectory;  // only with EpisodeOptions::record; trajectory[0] is the start

@@ -11,6 +11,7 @@
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -86,6 +87,7 @@ struct EvolutionConfig {
   int novelty_k = 15;              // novelty: neighbours of the mean distance (Lehman & Stanley 2011)
   int novelty_archive_add = 2;     // novelty: the most novel members that join the archive each generation
   int novelty_archive_max = 1000;  // novelty: the archive's bound (the oldest leave first)
+  std::string behaviour = "final_position";  // novelty, map_elites: the descriptor (evaluate.hpp)
   bool novelty_fitness = false;    // novelty: NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)
   int map_elites_cells = 20;       // map_elites: cells per descriptor dimension (a 20 x 20 grid)
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
@@ -104,6 +106,9 @@ struct EvolutionConfig {
   engine::EpisodeOptions episode_options() const { return engine::EpisodeOptions(episode); }
   std::string case_name() const;  // "cpnc-moop", ...
 };
+
+// The behaviour descriptors novelty and map_elites may use (EvolutionConfig::behaviour; evaluate.hpp).
+inline constexpr std::array<const char*, 2> kBehaviourDescriptors = {"final_position", "wall_and_heading"};
 
 inline std::string to_string(Mode m) { return io::name_of(kModeNames, m); }
 // "cpnc-moop", ...: the name of a (controller, mode) case.

@@ -6,6 +6,7 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -29,6 +30,7 @@ void put_search(nlohmann::json& j, const EvolutionConfig& c) {
   j["novelty_k"] = c.novelty_k;
   j["novelty_archive_add"] = c.novelty_archive_add;
   j["novelty_archive_max"] = c.novelty_archive_max;
+  j["behaviour"] = c.behaviour;
   j["novelty_fitness"] = c.novelty_fitness;
   j["map_elites_cells"] = c.map_elites_cells;
 }
@@ -112,6 +114,12 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.novelty_archive_add = static_cast<int>(f.integer_or("novelty_archive_add", c.novelty_archive_add, 0, 10000));
   c.novelty_archive_max = static_cast<int>(f.integer_or("novelty_archive_max", c.novelty_archive_max, 0, 1000000));
   c.novelty_fitness = f.boolean_or("novelty_fitness", c.novelty_fitness);
+  c.behaviour = f.string_or("behaviour", c.behaviour);
+  if (std::find_if(kBehaviourDescriptors.begin(), kBehaviourDescriptors.end(),
+                   [&](const char* d) { return c.behaviour == d; }) == kBehaviourDescriptors.end()) {
+    f.fail("behaviour",
+           fmt::format("'{}' is unknown (allowed: {})", c.behaviour, fmt::join(kBehaviourDescriptors, ", ")));
+  }
   c.map_elites_cells = static_cast<int>(f.integer_or("map_elites_cells", c.map_elites_cells, 1, 1000));
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
@@ -179,6 +187,7 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "novelty_archive_add",
                                                               "novelty_archive_max",
                                                               "novelty_fitness",
+                                                              "behaviour",
                                                               "map_elites_cells",
                                                               "comment"};
 

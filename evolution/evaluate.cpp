@@ -104,7 +104,7 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   }
   const bool noisy = robot_.noisy();
   int touches = 0, reached = 0, mazes = 0;
-  double behaviour[2] = {0.0, 0.0};
+  double behaviour[2] = {0.0, 0.0}, conduct[2] = {0.0, 0.0};
   Tally tally;
   tally.extra.assign(e.extra.size(), 0.0);
   for (std::size_t i = 0; i < episodes.size(); ++i) {
@@ -134,6 +134,8 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     reached += r.touched.empty() ? 0 : 1;
     behaviour[0] += r.final_pose.x / mazes_[static_cast<std::size_t>(ep.maze)].width;
     behaviour[1] += r.final_pose.y / mazes_[static_cast<std::size_t>(ep.maze)].height;
+    conduct[0] += static_cast<double>(r.near_wall_steps) / std::max(1, r.steps);
+    conduct[1] += static_cast<double>(r.closing_steps) / std::max(1, r.steps - 1);
     const Clustering c = clustering_of(engine::cluster_stats(r));
     e.clustering.valid = c.valid;
     e.clustering.used += c.used;
@@ -160,7 +162,12 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
   e.touches = touches / static_cast<int>(episodes.size());
   e.reached = reached / n;
   e.behaviour = {behaviour[0] / n, behaviour[1] / n};
+  e.wall_and_heading = {conduct[0] / n, conduct[1] / n};
   return e;
+}
+
+const std::vector<double>& descriptor(const Evaluation& e, const std::string& name) {
+  return name == "wall_and_heading" ? e.wall_and_heading : e.behaviour;
 }
 
 struct EvaluationBatch::Tasks {

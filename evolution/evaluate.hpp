@@ -10,8 +10,10 @@
 #include "evolution/training.hpp"
 #include "mazes/maze.hpp"
 
+#include <array>
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace evonav::engine {
@@ -43,7 +45,14 @@ struct Evaluation {
   // The behaviour descriptor final_position: the robot's final (x / width, y / height), averaged over the scored
   // episodes of the evaluation (over its mazes and starts alike), each in [0, 1].
   std::vector<double> behaviour;
+  // The descriptor wall_and_heading, which does not depend on the maze's layout: the share of steps with a wall
+  // within IR range and the share of steps (after the first) that closed on the nearest target in a straight line
+  // (engine::EpisodeResult), averaged over the scored episodes likewise.
+  std::vector<double> wall_and_heading;
 };
+
+// Evaluation::behaviour or ::wall_and_heading, by the descriptor's name (kBehaviourDescriptors, config.hpp).
+const std::vector<double>& descriptor(const Evaluation& e, const std::string& name);
 
 // One episode of an evaluation: maze `maze` of the evaluator's list, from start slot `slot` at `pose`.
 struct EvalEpisode {

@@ -72,6 +72,10 @@ TEST(Episode, StraightRunPastOneTargetScoresByHand) {
   EXPECT_DOUBLE_EQ(r.f1, 1.0);
   EXPECT_NEAR(r.f2, f2 / 40, 1e-12);
   EXPECT_NEAR(r.path_length, 100.0, 1e-12);
+  // The layout-free conduct: no wall within IR range (the nearest is 50 cm away); the F2 term rises at steps 2 to
+  // 31 (d falls, then the touch's H), and falls after.
+  EXPECT_EQ(r.near_wall_steps, 0);
+  EXPECT_EQ(r.closing_steps, 30);
 }
 
 TEST(Episode, TurningAndSpinningF1Terms) {
@@ -117,6 +121,20 @@ TEST(Episode, ApproachingAWallTermsAndCollisionScoreNothing) {
   EXPECT_EQ(r.trajectory[7].f2_term, 0.0);
   EXPECT_TRUE(r.trajectory[7].collided);
   EXPECT_NEAR(r.f1, f1 / 200, 1e-8);
+  // Near a wall on the steps whose readings (before the move) reach kNearWallReading; never closing on the target
+  // behind (the straight line to (10, 90) grows every step).
+  int near = 0;
+  for (int j = 1; j <= 7; ++j) {
+    const double x_before = 80 + 2.5 * (j - 1);
+    const double d = (100 - (x_before + 2.75 * std::cos(13 * kDeg))) / std::cos(7 * kDeg);
+    const double d1 = (100 - (x_before + 2.75 * std::cos(43 * kDeg))) / std::cos(42 * kDeg);
+    const double I = std::max(d < 5 ? 1 - d / 5 : 0.0, d1 < 5 ? 1 - d1 / 5 : 0.0);
+    near += I >= engine::kNearWallReading ? 1 : 0;
+  }
+  EXPECT_GE(near, 1);  // the case holds steps of both kinds
+  EXPECT_LT(near, 7);
+  EXPECT_EQ(r.near_wall_steps, near);
+  EXPECT_EQ(r.closing_steps, 0);
 }
 
 TEST(Episode, StopOnTouchEndsReached) {

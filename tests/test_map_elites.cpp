@@ -2,6 +2,9 @@
 // two genes, so every cell's elite must be the fittest of the asked points that fell in it, and the archive's counts
 // (coverage, QD-score) follow from the points by hand.
 #include "evolution/config.hpp"
+#include "evolution/config_file.hpp"
+#include "evolution/run.hpp"
+#include "mazes/maze.hpp"
 #include "evolution/search/search.hpp"
 #include "io/csv.hpp"
 
@@ -11,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -115,4 +119,35 @@ TEST(MapElites, ABehaviourOutsideTheGridFallsInTheEdgeCell) {
   EXPECT_EQ(a[0].at("cell").get<int>(), 4 * 5 + 0);  // x below 0: column 0; y above 1: row 4
   EXPECT_EQ(a[0].at("fitness").get<double>(), 0.9);
   EXPECT_EQ(a[0].at("genes").get<std::vector<double>>(), xs[3]);
+}
+
+TEST(MapElites, ARunOnTheLayoutFreeDescriptorFillsItsArchiveFromConduct) {
+  // Over the paper's training maze: the descriptor wall_and_heading (shares of steps near a wall and closing on a
+  // target), each in [0, 1], not the final position; an unknown descriptor is refused naming the field.
+  auto c = map_config();
+  c.groups = 1;
+  c.generations_phase1 = 0;
+  c.generations_phase2 = 4;
+  c.episode.max_steps = 60;
+  c.maze_file = evonav::testing::source("mazes/training.json");
+  c.maze = evonav::mazes::load_maze(c.maze_file);
+  c.behaviour = "wall_and_heading";
+  const auto dir = ::testing::TempDir() + "evonav_map_elites_conduct";
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(start_run(dir, c));
+  const auto cp = nlohmann::json::parse(evonav::testing::slurp(dir + "/checkpoint.json"));
+  const auto& archive = cp.at("search").at("archive");
+  ASSERT_GE(archive.size(), 2u);
+  for (const auto& e : archive) {
+    for (const double v : e.at("behaviour").get<std::vector<double>>()) {
+      EXPECT_GE(v, 0.0);
+      EXPECT_LE(v, 1.0);
+    }
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/archive.csv"));
+  nlohmann::json j = to_json(c);
+  j["behaviour"] = "final_pose";
+  EXPECT_NE(evonav::testing::input_error([&] { config_from_json(j, "c.json"); })
+                .find("behaviour: 'final_pose' is unknown (allowed: final_position, wall_and_heading)"),
+            std::string::npos);
 }
