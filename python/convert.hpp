@@ -6,6 +6,7 @@
 #include "controllers/kind.hpp"
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
+#include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "mazes/maze.hpp"
@@ -88,6 +89,11 @@ void bind_controller(py::module_& m);
 void bind_genome(py::module_& m);
 void bind_episodes(py::module_& m);  // EpisodeResult, run_episode
 void bind_outside(py::module_& m);   // gene_count, gene_bounds, Genome.from_genes, evaluate
+void bind_search(py::module_& m);    // Search, evolve
+
+// A run config for genomes of `kind` from `config`: None (the defaults), a dict of config fields or a config file's
+// path. Without a maze in it a plain arena stands in, and *has_maze (when given) says so.
+evolution::EvolutionConfig kind_config(const std::string& kind, const py::object& config, bool* has_maze = nullptr);
 void bind_evaluate(py::module_& m);
 
 // Every genome runs under `set` (the first genome's robot and readings, or `robot`): else std::invalid_argument.

@@ -253,6 +253,7 @@ PYBIND11_MODULE(evonav, m) {
   bind_genome(m);
   bind_episodes(m);
   bind_outside(m);
+  bind_search(m);
   bind_maze_env(m);
   bind_maze_tools(m);
 }

@@ -28,7 +28,9 @@ struct KindSetting {
   evolution::Environment environment;
 };
 
-KindSetting kind_setting(const std::string& kind, const py::object& config) {
+}  // namespace
+
+evolution::EvolutionConfig kind_config(const std::string& kind, const py::object& config, bool* has_maze_out) {
   nlohmann::json j = nlohmann::json::object();
   std::string source = "config";
   if (py::isinstance<py::str>(config)) {
@@ -53,7 +55,15 @@ KindSetting kind_setting(const std::string& kind, const py::object& config) {
     m.starts = {{{20, 30}, 0.0}};
     j["maze"] = mazes::to_json(m);
   }
-  const auto c = evolution::config_from_json(j, source);
+  if (has_maze_out) *has_maze_out = has_maze;
+  return evolution::config_from_json(j, source);
+}
+
+namespace {
+
+KindSetting kind_setting(const std::string& kind, const py::object& config) {
+  bool has_maze = false;
+  const auto c = kind_config(kind, config, &has_maze);
   KindSetting s{c.params, evolution::environment_of(c)};
   if (!has_maze) s.environment.training_maze.clear(), s.environment.config_hash.clear();
   return s;
