@@ -61,7 +61,9 @@ namespace {
 void add_sensor_noise(const RobotSpec& spec, io::Rng& rng, controllers::Inputs& x) {
   for (int k = 0; k < 2 * kSensorPlaces; ++k) {
     const double sd = k < kSensorPlaces ? spec.ir_noise_sd : spec.target_noise_sd;
-    if (sd > 0.0) x[k] = std::clamp(x[k] + sd * rng.normal(), 0.0, 1.0);
+    // min and max rather than clamp: the same value, without a branch that most IR readings (0, in the open)
+    // would mispredict half the time.
+    if (sd > 0.0) x[k] = std::min(std::max(x[k] + sd * rng.normal(), 0.0), 1.0);
     if (k < kSensorPlaces && spec.ir_dropout > 0.0 && rng.uniform() < spec.ir_dropout) x[k] = 0.0;
   }
 }

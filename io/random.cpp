@@ -13,61 +13,30 @@ std::uint64_t splitmix64(std::uint64_t& x) {
   return z ^ (z >> 31);
 }
 
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 }  // namespace
 
 Rng::Rng(std::uint64_t seed) {
   for (auto& s : s_) s = splitmix64(seed);
 }
 
-std::uint64_t Rng::next() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
-double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
 double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-namespace {
-
-// The ziggurat of the standard normal density f(x) = exp(-x^2 / 2) in 128 layers of equal area V: x[0] = V / f(R)
-// (the base layer's width, its tail beyond R included), x[1] = R, x[i + 1] = f^-1(f(x[i]) + V / x[i]), x[128] = 0;
-// f_at[i] = f(x[i]).
-struct Ziggurat {
-  static constexpr double kR = 3.442619855899;
-  static constexpr double kV = 9.91256303526217e-3;
-  double x[129];
-  double f_at[129];
-  Ziggurat() {
-    const auto f = [](double v) { return std::exp(-0.5 * v * v); };
-    x[0] = kV / f(kR);
-    x[1] = kR;
-    for (int i = 1; i < 127; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(f(x[i]) + kV / x[i]));
-    x[128] = 0.0;
-    for (int i = 0; i <= 128; ++i) f_at[i] = f(x[i]);
-  }
-};
-
-const Ziggurat& ziggurat() {
-  static const Ziggurat z;
-  return z;
+// The ziggurat: x[0] = V / f(R) (the base layer's width, its tail beyond R included), x[1] = R,
+// x[i + 1] = f^-1(f(x[i]) + V / x[i]), x[128] = 0; f_at[i] = f(x[i]).
+Ziggurat::Ziggurat() {
+  const auto f = [](double v) { return std::exp(-0.5 * v * v); };
+  x[0] = kV / f(kR);
+  x[1] = kR;
+  for (int i = 1; i < 127; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(f(x[i]) + kV / x[i]));
+  x[128] = 0.0;
+  for (int i = 0; i <= 128; ++i) f_at[i] = f(x[i]);
 }
 
-}  // namespace
+const Ziggurat kZiggurat;
 
-double Rng::normal() {
-  const Ziggurat& z = ziggurat();
+double Rng::normal_beyond(std::uint64_t b) {
+  const Ziggurat& z = kZiggurat;
   for (;;) {
-    const std::uint64_t b = next();
     const int i = static_cast<int>(b & 127);
     const double u = static_cast<double>(b >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
     const double v = u * z.x[i];
@@ -81,6 +50,7 @@ double Rng::normal() {
       return u < 0.0 ? -(Ziggurat::kR + t) : Ziggurat::kR + t;
     }
     if (z.f_at[i] + uniform() * (z.f_at[i + 1] - z.f_at[i]) < std::exp(-0.5 * v * v)) return v;
+    b = next();
   }
 }
 
