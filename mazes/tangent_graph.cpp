@@ -48,6 +48,37 @@ double TangentGraph::Grown::distance(Vec2 p) const {
   return kInf;
 }
 
+bool TangentGraph::Grown::closer_than(Vec2 p, double limit) const {
+  double d2 = 0.0;
+  switch (kind) {
+    case segment: {
+      const Vec2 ab = s.b - s.a;
+      const double len2 = dot(ab, ab);
+      const double t = len2 > 0.0 ? std::clamp(dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 q = p - (s.a + t * ab);
+      d2 = dot(q, q);
+      break;
+    }
+    case box: {
+      const double dx = std::max(b.lo.x - p.x, p.x - b.hi.x), dy = std::max(b.lo.y - p.y, p.y - b.hi.y);
+      if (dx <= 0.0 && dy <= 0.0) return 0.0 < limit;  // inside: distance 0
+      d2 = std::max(dx, 0.0) * std::max(dx, 0.0) + std::max(dy, 0.0) * std::max(dy, 0.0);
+      break;
+    }
+    case disc: {
+      const Vec2 q = p - c;
+      d2 = dot(q, q);
+      break;
+    }
+  }
+  if (limit > 0.0) {
+    const double l2 = limit * limit;
+    if (d2 < l2 * (1.0 - 1e-9)) return true;
+    if (d2 > l2 * (1.0 + 1e-9)) return false;
+  }
+  return distance(p) < limit;
+}
+
 double TangentGraph::Grown::distance(const Segment& t) const {
   switch (kind) {
     case segment: return distance_between_segments(t, s);
@@ -96,7 +127,7 @@ bool TangentGraph::free_point(Vec2 p) const {
   if (!in_border(p)) return false;
   for (const auto& g : grown_) {
     if (p.x < g.lo.x || p.x > g.hi.x || p.y < g.lo.y || p.y > g.hi.y) continue;
-    if (g.distance(p) < g.reach - kEps) return false;
+    if (g.closer_than(p, g.reach - kEps)) return false;
   }
   return true;
 }
@@ -209,11 +240,18 @@ void TangentGraph::circle_tangents(int w, int v) {
 void TangentGraph::arcs(int w) {
   auto& c = wraps_[w];
   if (c.nodes.size() < 2) return;
+  // The sample directions, the same for every circle: computed once.
+  static const std::vector<Vec2> directions = [] {
+    std::vector<Vec2> d;
+    for (int k = 0; k < kArcBins; ++k) {
+      const double a = (k + 0.5) * kTwoPi / kArcBins;
+      d.push_back({std::cos(a), std::sin(a)});
+    }
+    return d;
+  }();
   std::vector<int> blocked(kArcBins + 1, 0);  // prefix counts of blocked sample angles
-  for (int k = 0; k < kArcBins; ++k) {
-    const double a = (k + 0.5) * kTwoPi / kArcBins;
-    blocked[k + 1] = blocked[k] + (free_point(c.c + c.rho * Vec2{std::cos(a), std::sin(a)}) ? 0 : 1);
-  }
+  for (int k = 0; k < kArcBins; ++k)
+    blocked[k + 1] = blocked[k] + (free_point(c.c + c.rho * directions[static_cast<std::size_t>(k)]) ? 0 : 1);
   // Blocked samples strictly between angles lo < hi (hi may pass 2 pi).
   const auto blocked_between = [&](double lo, double hi) {
     const long first = static_cast<long>(std::floor(lo * kArcBins / kTwoPi - 0.5)) + 1;

@@ -62,6 +62,9 @@ class TangentGraph {
     Vec2 lo{}, hi{};  // bounding box of the grown shape
     double distance(Vec2 p) const;
     double distance(const Segment& t) const;
+    // distance(p) < limit, decided on the squared distance where that is clear by far more than the rounding of
+    // either, else by distance(p) itself: always distance's answer, without its hypot for most points.
+    bool closer_than(Vec2 p, double limit) const;
   };
   struct Edge {
     int to = 0;

@@ -3,10 +3,13 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
+#include "evolution/search/search.hpp"
 #include "mazes/generate.hpp"
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
+
+#include <cmath>
 
 namespace {
 
@@ -135,6 +138,62 @@ void BM_Generation(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Generation)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// Generations of each algorithm on K = 8 fresh grid mazes (56 FFNCs, random starts, 200-step episodes, 2 threads,
+// SOOP-F2), per generation and per evaluation: NSGA-II evaluates its 56 members and 56 offspring each generation
+// (a new epoch), every other algorithm its 56 samples.
+void BM_FreshGeneration(benchmark::State& state, const std::string& algorithm) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  auto c = config("ffnc");
+  c.mode = evolution::Mode::soop_f2;
+  c.algorithm = algorithm;
+  c.generations_phase1 = 0;
+  c.generations_phase2 = 10;
+  c.start_poses = evolution::StartPoses::random;
+  c.mazes_per_evaluation = 8;
+  c.maze_schedule = evolution::MazeSchedule::fresh;
+  c.fresh_mazes = {{"grid", mazes::resolve_params(mazes::maze_family("grid"), {}), 100000, 199999, {}}};
+  c.maze = mazes::generate_maze("grid", 100000).maze;
+  run_whole(state, c);
+  state.counters["per_generation_ms"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * c.generations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_evaluation_ms"] = benchmark::Counter(state.counters["evaluations"],
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_FreshGeneration, nsga2, std::string("nsga2"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FreshGeneration, openai_es, std::string("openai_es"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FreshGeneration, cmaes, std::string("cmaes"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FreshGeneration, xnes, std::string("xnes"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FreshGeneration, novelty, std::string("novelty"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_FreshGeneration, map_elites, std::string("map_elites"))->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// The algorithm's own work: one ask and one tell of 56 samples of the 163 FFNC genes, with made-up fitness and
+// behaviour, no episode; to set against a generation's cost above.
+void BM_SearchOverhead(benchmark::State& state, const std::string& algorithm) {
+  auto c = config("ffnc");
+  c.mode = evolution::Mode::soop_f2;
+  c.algorithm = algorithm;
+  const auto& kind = controllers::KindRegistry::instance().get("ffnc");
+  auto search = evolution::SearchRegistry::instance().get(algorithm).make(c, kind.bounds(c.params),
+                                                                          kind.initial_bounds(c.params));
+  int generation = 0;
+  for (auto _ : state) {
+    const auto xs = search->ask(++generation);
+    std::vector<double> fitness;
+    std::vector<std::vector<double>> behaviour;
+    for (const auto& x : xs) {
+      fitness.push_back(-x[0] * x[0] - x[1] * x[1]);
+      behaviour.push_back({0.5 + 0.5 * std::tanh(x[0]), 0.5 + 0.5 * std::tanh(x[1])});
+    }
+    search->tell(fitness, behaviour);
+  }
+}
+BENCHMARK_CAPTURE(BM_SearchOverhead, openai_es, std::string("openai_es"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SearchOverhead, cmaes, std::string("cmaes"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SearchOverhead, xnes, std::string("xnes"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SearchOverhead, novelty, std::string("novelty"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SearchOverhead, map_elites, std::string("map_elites"))->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
