@@ -182,6 +182,26 @@ std::vector<Bad> cases() {
        "is given twice; a test counts each maze once"},
       {"evolve_maze_and_maze_set", "evolve --maze " + T + " --maze-set " + kDir + "set2.json:train --out {OUT}",
        "give --maze or --maze-set, not both"},
+      {"evolve_unknown_algorithm", "evolve --set algorithm=cmaes-x --out {OUT}",
+       "algorithm: 'cmaes-x' is unknown (allowed: nsga2, cmaes, map_elites, novelty, openai_es, xnes)"},
+      {"evolve_unknown_descriptor", "evolve --mode soop-f2 --set algorithm=map_elites --set behaviour=final_pose --out {OUT}",
+       "behaviour: 'final_pose' is unknown (allowed: final_position, wall_and_heading)"},
+      {"evolve_moop_strategy", "evolve --set algorithm=xnes --out {OUT}", "'xnes' searches on one objective"},
+      {"evolve_budget_0", "evolve --set budget_episodes=0 --out {OUT}",
+       "budget_episodes: 0 is out of range, allowed [1, 1000000000000]"},
+      {"evolve_budget_nan", "evolve --set budget_evaluations=NaN --out {OUT}",
+       "budget_evaluations: expected an integer, got \"NaN\""},
+      {"evolve_budget_1e18", "evolve --set budget_episodes=1000000000000000000 --out {OUT}",
+       "budget_episodes: 1000000000000000000 is out of range"},
+      {"evolve_curriculum_one_level",
+       "evolve --set maze_schedule=fresh --set mazes_per_evaluation=2 --set 'fresh_mazes={\"family\": \"grid\", "
+       "\"seeds\": [0, 10]}' --set 'curriculum={\"measure\": \"turns\", \"levels\": 1}' --out {OUT}",
+       "curriculum.levels: 1 is out of range, allowed [2, 20]"},
+      {"evolve_fresh_overlaps_test_split",
+       "evolve --set maze_schedule=fresh --set mazes_per_evaluation=2 --set 'fresh_mazes={\"family\": \"grid\", "
+       "\"params\": {\"cell\": 12}, \"seeds\": [2400, 2600], \"exclude\": [\"" +
+           source("docs/generalisation/sets/study.json") + ":test\"]}' --out {OUT}",
+       "sets/study.json:test's maze 'grid-2400' (seed 2400); a fresh range must leave out"},
   };
   return v;
 }
