@@ -218,7 +218,7 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("evolve", "Evolve controllers with the paper's procedure into a run folder");
   cmd->add_option("--controller", a->controller, "controller kind: cpnc, ffnc, ... (default cpnc)");
-  cmd->add_option("--mode", a->mode, "moop, soop-f1 or soop-f2 (default moop)");
+  cmd->add_option("--mode", a->mode, "moop, soop-f1, soop-f2 or soop (the one objective of `objectives`) (default moop)");
   cmd->add_option("--seed", a->seed, "run seed (default 1)");
   cmd->add_option("--out", a->out, "run folder to create");
   cmd->add_option("--generations", a->generations,
