@@ -91,6 +91,8 @@ void bind_episodes(py::module_& m);  // EpisodeResult, run_episode
 void bind_outside(py::module_& m);   // gene_count, gene_bounds, Genome.from_genes, evaluate
 void bind_search(py::module_& m);    // Search, evolve
 
+// The JSON of `config`: None (no fields), a dict of config fields or a config file's path, which `source` names.
+nlohmann::json config_fields(const py::object& config, std::string& source);
 // A run config for genomes of `kind` from `config`: None (the defaults), a dict of config fields or a config file's
 // path. Without a maze in it a plain arena stands in, and *has_maze (when given) says so.
 evolution::EvolutionConfig kind_config(const std::string& kind, const py::object& config, bool* has_maze = nullptr);

@@ -30,15 +30,18 @@ struct KindSetting {
 
 }  // namespace
 
-evolution::EvolutionConfig kind_config(const std::string& kind, const py::object& config, bool* has_maze_out) {
-  nlohmann::json j = nlohmann::json::object();
-  std::string source = "config";
+nlohmann::json config_fields(const py::object& config, std::string& source) {
+  source = "config";
   if (py::isinstance<py::str>(config)) {
     source = config.cast<std::string>();
-    j = io::read_json_file(source);
-  } else if (!config.is_none()) {
-    j = to_json_value(config);
+    return io::read_json_file(source);
   }
+  return config.is_none() ? nlohmann::json::object() : to_json_value(config);
+}
+
+evolution::EvolutionConfig kind_config(const std::string& kind, const py::object& config, bool* has_maze_out) {
+  std::string source;
+  nlohmann::json j = config_fields(config, source);
   if (!j.is_object()) throw io::InputError(fmt::format("{}: expected a JSON object of config fields", source));
   if (j.contains("controller") && j["controller"] != kind) {
     throw io::InputError(fmt::format("{}: controller '{}' but kind '{}'", source, j["controller"].dump(), kind));

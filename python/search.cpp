@@ -98,14 +98,8 @@ void bind_search(py::module_& m) {
       [](const std::string& out, const py::object& config, bool resume) {
         evolution::EvolutionConfig c;
         if (!resume) {
-          nlohmann::json j = nlohmann::json::object();
-          std::string source = "config";
-          if (py::isinstance<py::str>(config)) {
-            source = config.cast<std::string>();
-            j = io::read_json_file(source);
-          } else if (!config.is_none()) {
-            j = to_json_value(config);
-          }
+          std::string source;
+          const auto j = config_fields(config, source);
           c = evolution::config_from_json(j, source);
         }
         std::atomic<bool> interrupted{false};

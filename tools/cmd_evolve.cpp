@@ -54,56 +54,52 @@ void check(const Args& a) {
   }
 }
 
-// RUN/figures/gap.csv and gap.png (gnuplot): training against validation F2 of the validated members per validation.
-void draw_gap(const std::string& dir) {
+// Writes RUN/figures/NAME.gp for `spec` (its PNG NAME.png) and draws it with gnuplot where there is one.
+void draw_run_chart(const std::string& dir, render::ChartSpec spec, const std::string& name) {
   const auto figures = fs::path(dir) / "figures";
   fs::create_directories(figures);
-  write_file_atomic((figures / "gap.csv").string(), study::generalisation_gap_csv(dir));
+  spec.png = name + ".png";
+  const auto script = (figures / (name + ".gp")).string();
+  render::write_chart_script(spec, script);
+  if (render::gnuplot_available()) render::run_gnuplot(script);
+}
+
+// RUN/figures/gap.csv and gap.png (gnuplot): training against validation F2 of the validated members per validation.
+void draw_gap(const std::string& dir) {
+  fs::create_directories(fs::path(dir) / "figures");
+  write_file_atomic((fs::path(dir) / "figures" / "gap.csv").string(), study::generalisation_gap_csv(dir));
   render::ChartSpec spec;
   spec.kind = render::ChartKind::lines;
   spec.title = "Generalisation gap: F2 of the validated members in training and on the validation mazes (means)";
   spec.xlabel = "generation";
   spec.ylabel = "F2";
-  spec.png = "gap.png";
   spec.unit_y = false;
   spec.series = {{"gap.csv:4", "training", "#1f77b4", ""}, {"gap.csv:5", "validation", "#d62728", ""}};
-  const auto script = (figures / "gap.gp").string();
-  render::write_chart_script(spec, script);
-  if (render::gnuplot_available()) render::run_gnuplot(script);
+  draw_run_chart(dir, spec, "gap");
 }
 
 // RUN/figures/archive.png (gnuplot) from map_elites' final archive (RUN/archive-map.csv): each cell's elite fitness.
 void draw_archive(const std::string& dir) {
-  const auto figures = fs::path(dir) / "figures";
-  fs::create_directories(figures);
   render::ChartSpec spec;
   spec.kind = render::ChartKind::heatmap;
   spec.title = "MAP-Elites archive: the elite's fitness in each cell of the behaviour descriptor";
   spec.xlabel = "descriptor 1";
   spec.ylabel = "descriptor 2";
-  spec.png = "archive.png";
   spec.series = {{"../archive-map.csv", "", "", ""}};
-  const auto script = (figures / "archive.gp").string();
-  render::write_chart_script(spec, script);
-  if (render::gnuplot_available()) render::run_gnuplot(script);
+  draw_run_chart(dir, spec, "archive");
 }
 
 // RUN/figures/curriculum.png (gnuplot) from RUN/curriculum.csv: the level of each generation and the population's
-// reach that moves it.
+// reached share that moves it.
 void draw_curriculum(const std::string& dir) {
-  const auto figures = fs::path(dir) / "figures";
-  fs::create_directories(figures);
   render::ChartSpec spec;
   spec.kind = render::ChartKind::lines;
   spec.title = "Curriculum: the level of each generation (0 the easiest) and the population's reached share";
   spec.xlabel = "generation";
   spec.ylabel = "level; share";
-  spec.png = "curriculum.png";
   spec.unit_y = false;
   spec.series = {{"../curriculum.csv:2", "level", "#1f77b4", ""}, {"../curriculum.csv:5", "reached", "#d62728", ""}};
-  const auto script = (figures / "curriculum.gp").string();
-  render::write_chart_script(spec, script);
-  if (render::gnuplot_available()) render::run_gnuplot(script);
+  draw_run_chart(dir, spec, "curriculum");
 }
 
 // The config of a new run: --config, then the flags, then --set, then the mazes; warnings for what cannot apply.

@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace evonav::evolution {
 
@@ -74,9 +73,7 @@ class Cmaes final : public SearchAlgorithm {
 
   void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>&) override {
     const std::size_t n = space_.size();
-    std::vector<std::size_t> order(fitness.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
+    const auto order = best_first(fitness);
     std::vector<double> yw(n, 0.0);
     for (std::size_t r = 0; r < w_.size(); ++r) {
       for (std::size_t i = 0; i < n; ++i) yw[i] += w_[r] * y_[order[r]][i];
@@ -157,22 +154,8 @@ class Cmaes final : public SearchAlgorithm {
   std::vector<std::vector<double>> y_;  // the last ask's B D N(0, I) samples
 };
 
-class CmaesFactory final : public SearchFactory {
- public:
-  std::string name() const override { return "cmaes"; }
-  void check(const EvolutionConfig& c, const std::string& where) const override {
-    require_one_objective(c, where, name());
-    if (c.population < 4)
-      throw io::InputError(fmt::format("{}: population: {} is too small for cmaes (at least 4)", where, c.population));
-  }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<Cmaes>(c, bounds, initial);
-  }
-};
-
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_cmaes() { return std::make_unique<CmaesFactory>(); }
+std::unique_ptr<SearchFactory> make_cmaes() { return std::make_unique<OneObjectiveFactory<Cmaes>>("cmaes", 4); }
 
 }  // namespace evonav::evolution

@@ -147,18 +147,8 @@ class MapElites final : public SearchAlgorithm {
   int generation_ = 0;
 };
 
-class MapElitesFactory final : public SearchFactory {
- public:
-  std::string name() const override { return "map_elites"; }
-  void check(const EvolutionConfig& c, const std::string& where) const override { require_one_objective(c, where, name()); }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<MapElites>(c, bounds, initial);
-  }
-};
-
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_map_elites() { return std::make_unique<MapElitesFactory>(); }
+std::unique_ptr<SearchFactory> make_map_elites() { return std::make_unique<OneObjectiveFactory<MapElites>>("map_elites", 1); }
 
 }  // namespace evonav::evolution

@@ -5,6 +5,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <numeric>
+
 namespace evonav::evolution {
 
 SearchRegistry::SearchRegistry() : Registry("algorithm") {
@@ -24,6 +27,20 @@ void require_one_objective(const EvolutionConfig& c, const std::string& where, c
   if (c.mode == Mode::moop) {
     throw io::InputError(fmt::format(
         "{}: algorithm: '{}' searches on one objective: give mode soop-f1, soop-f2 or soop, not moop", where, algorithm));
+  }
+}
+
+std::vector<std::size_t> best_first(const std::vector<double>& fitness) {
+  std::vector<std::size_t> order(fitness.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
+  return order;
+}
+
+void require_population(const EvolutionConfig& c, const std::string& where, const std::string& algorithm, int least) {
+  if (c.population < least) {
+    throw io::InputError(
+        fmt::format("{}: population: {} is too small for {} (at least {})", where, c.population, algorithm, least));
   }
 }
 

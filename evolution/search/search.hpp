@@ -63,10 +63,36 @@ std::unique_ptr<SearchFactory> make_xnes();
 std::unique_ptr<SearchFactory> make_novelty();
 std::unique_ptr<SearchFactory> make_map_elites();
 
+// The indices of `fitness` from the largest, ties in index order.
+std::vector<std::size_t> best_first(const std::vector<double>& fitness);
+
 // Throws io::InputError when the run's mode is moop: `algorithm` searches on one objective.
 void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm);
 // A state's array `key` of exactly `count` finite numbers (else io::InputError naming the field).
 std::vector<double> state_numbers(const io::JsonFields& f, const char* key, std::size_t count);
+// Throws io::InputError when the population is below `least`.
+void require_population(const EvolutionConfig& c, const std::string& where, const std::string& algorithm, int least);
+
+// The factory of an algorithm A(config, bounds, initial bounds) that searches on one objective with a population of
+// at least `least`.
+template <class A>
+class OneObjectiveFactory final : public SearchFactory {
+ public:
+  OneObjectiveFactory(std::string name, int least) : name_(std::move(name)), least_(least) {}
+  std::string name() const override { return name_; }
+  void check(const EvolutionConfig& c, const std::string& where) const override {
+    require_one_objective(c, where, name_);
+    require_population(c, where, name_, least_);
+  }
+  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
+                                        const std::vector<controllers::GeneBounds>& initial) const override {
+    return std::make_unique<A>(c, bounds, initial);
+  }
+
+ private:
+  std::string name_;
+  int least_;
+};
 
 // novelty's measure: for each member, the mean distance from its behaviour to its k nearest among the other members
 // and the archive (fewer when fewer are there; 0 with none).

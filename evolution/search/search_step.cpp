@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <numeric>
 
 namespace evonav::evolution {
 
@@ -33,9 +32,7 @@ GenerationRecord Evolution::search_step(int generation) {
   }
   search_->tell(fitness, behaviour);
   // generations.csv: every evaluation, ranked by fitness (0 the best); every member is the next population.
-  std::vector<std::size_t> order(members.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
+  const auto order = best_first(fitness);
   std::vector<int> rank(members.size());
   for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = static_cast<int>(r);
   for (std::size_t i = 0; i < members.size(); ++i) {

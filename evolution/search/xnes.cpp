@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace evonav::evolution {
 
@@ -59,9 +58,7 @@ class Xnes final : public SearchAlgorithm {
 
   void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>&) override {
     const std::size_t n = space_.size();
-    std::vector<std::size_t> order(fitness.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
+    const auto order = best_first(fitness);
     std::vector<double> g_delta(n, 0.0);
     Matrix g_m(n);
     for (std::size_t r = 0; r < order.size(); ++r) {
@@ -124,22 +121,8 @@ class Xnes final : public SearchAlgorithm {
   std::vector<std::vector<double>> s_;  // the last ask's N(0, I) draws
 };
 
-class XnesFactory final : public SearchFactory {
- public:
-  std::string name() const override { return "xnes"; }
-  void check(const EvolutionConfig& c, const std::string& where) const override {
-    require_one_objective(c, where, name());
-    if (c.population < 4)
-      throw io::InputError(fmt::format("{}: population: {} is too small for xnes (at least 4)", where, c.population));
-  }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<Xnes>(c, bounds, initial);
-  }
-};
-
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_xnes() { return std::make_unique<XnesFactory>(); }
+std::unique_ptr<SearchFactory> make_xnes() { return std::make_unique<OneObjectiveFactory<Xnes>>("xnes", 4); }
 
 }  // namespace evonav::evolution
