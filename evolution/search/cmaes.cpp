@@ -64,9 +64,7 @@ class Cmaes final : public SearchAlgorithm {
       std::vector<double> s(n);
       for (std::size_t i = 0; i < n; ++i) s[i] = scale_[i] * rng.normal();
       y = basis_ * s;  // B D N(0, I)
-      std::vector<double> z(n);
-      for (std::size_t i = 0; i < n; ++i) z[i] = mean_[i] + sigma_ * y[i];
-      out.push_back(space_.genes(z));
+      out.push_back(space_.genes(mean_, sigma_, y));
     }
     return out;
   }

@@ -28,6 +28,12 @@ class GeneSpace {
     for (std::size_t i = 0; i < z.size(); ++i) out[i] = gene(i, z[i]);
     return out;
   }
+  // The genes of the point mean + sigma step.
+  std::vector<double> genes(const std::vector<double>& mean, double sigma, const std::vector<double>& step) const {
+    std::vector<double> out(mean.size());
+    for (std::size_t i = 0; i < mean.size(); ++i) out[i] = gene(i, mean[i] + sigma * step[i]);
+    return out;
+  }
   // A point drawn uniformly within the kind's initial bounds, gene by gene.
   std::vector<double> draw(Rng& rng, const std::vector<controllers::GeneBounds>& initial) const {
     std::vector<double> z;

@@ -48,10 +48,7 @@ class Xnes final : public SearchAlgorithm {
     std::vector<std::vector<double>> out;
     for (auto& s : s_) {
       for (auto& x : s) x = rng.normal();
-      const auto y = shape_ * s;
-      std::vector<double> z(n);
-      for (std::size_t i = 0; i < n; ++i) z[i] = mean_[i] + sigma_ * y[i];
-      out.push_back(space_.genes(z));
+      out.push_back(space_.genes(mean_, sigma_, shape_ * s));
     }
     return out;
   }
