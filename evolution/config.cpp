@@ -6,6 +6,9 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include <stdexcept>
 
@@ -92,6 +95,24 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
        "the run has no validation_mazes");
   note(c.early_stop_patience != d.early_stop_patience, validated,
        fmt::format("early_stop_patience={}", c.early_stop_patience), "the run has no validation_mazes");
+  // The search settings, each with the algorithms that read it.
+  const auto uses = [&](std::initializer_list<const char*> algorithms) {
+    return std::any_of(algorithms.begin(), algorithms.end(), [&](const char* a) { return c.algorithm == a; });
+  };
+  const auto by = [&](const char* field, std::initializer_list<const char*> algorithms) {
+    return fmt::format("{} counts only with algorithm {} (this run: {})", field, fmt::join(algorithms, " or "),
+                       c.algorithm);
+  };
+  note(c.es_sigma != d.es_sigma || c.es_learning_rate != d.es_learning_rate || c.es_weight_decay != d.es_weight_decay,
+       uses({"openai_es"}), "es_sigma/es_learning_rate/es_weight_decay", by("each", {"openai_es"}));
+  note(c.es_initial_sigma != d.es_initial_sigma, uses({"cmaes", "xnes"}), "es_initial_sigma",
+       by("it", {"cmaes", "xnes"}));
+  note(c.novelty_k != d.novelty_k || c.novelty_archive_add != d.novelty_archive_add ||
+           c.novelty_archive_max != d.novelty_archive_max || c.novelty_fitness != d.novelty_fitness,
+       uses({"novelty"}), "novelty_k/novelty_archive_add/novelty_archive_max/novelty_fitness", by("each", {"novelty"}));
+  note(c.map_elites_cells != d.map_elites_cells, uses({"map_elites"}), "map_elites_cells", by("it", {"map_elites"}));
+  note(c.behaviour != d.behaviour, uses({"novelty", "map_elites"}), fmt::format("behaviour={}", c.behaviour),
+       by("it", {"novelty", "map_elites"}));
   return out;
 }
 

@@ -436,6 +436,16 @@ TEST(Training, SettingsThatCannotApplyAreNamed) {
   ASSERT_EQ(w.size(), 2u);
   EXPECT_EQ(w[0], "maze_schedule=rotate has no effect: the run trains on one maze (give training_mazes)");
   EXPECT_EQ(w[1], "champion=validation has no effect: the run has no validation_mazes");
+  // A search setting names the algorithms that read it; under one of them it is no warning.
+  EvolutionConfig s;
+  s.map_elites_cells = 8;
+  s.es_initial_sigma = 0.5;
+  const auto ws = inapplicable_settings(s);
+  ASSERT_EQ(ws.size(), 2u);
+  EXPECT_EQ(ws[0], "es_initial_sigma has no effect: it counts only with algorithm cmaes or xnes (this run: nsga2)");
+  EXPECT_EQ(ws[1], "map_elites_cells has no effect: it counts only with algorithm map_elites (this run: nsga2)");
+  s.algorithm = "cmaes";
+  EXPECT_EQ(inapplicable_settings(s).size(), 1u);
 }
 
 TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
