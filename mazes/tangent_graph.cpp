@@ -102,6 +102,29 @@ TangentGraph::TangentGraph(const Maze& maze, double r) : maze_(maze), r_(r) {
     grow({Grown::disc, {}, {}, c.centre, c.radius + r});
     add_wrap(c.centre, c.radius + r);
   }
+  index_shapes();
+}
+
+constexpr double kBucketCm = 4.0;
+
+int TangentGraph::bucket_x(double x) const {
+  return std::clamp(static_cast<int>(std::floor(x / kBucketCm)), 0, bucket_nx_ - 1);
+}
+int TangentGraph::bucket_y(double y) const {
+  return std::clamp(static_cast<int>(std::floor(y / kBucketCm)), 0, bucket_ny_ - 1);
+}
+
+void TangentGraph::index_shapes() {
+  bucket_nx_ = std::max(1, static_cast<int>(std::ceil(maze_.width / kBucketCm)));
+  bucket_ny_ = std::max(1, static_cast<int>(std::ceil(maze_.height / kBucketCm)));
+  buckets_.assign(static_cast<std::size_t>(bucket_nx_) * bucket_ny_, {});
+  for (int i = 0; i < static_cast<int>(grown_.size()); ++i) {
+    const auto& g = grown_[static_cast<std::size_t>(i)];
+    for (int by = bucket_y(g.lo.y); by <= bucket_y(g.hi.y); ++by) {
+      for (int bx = bucket_x(g.lo.x); bx <= bucket_x(g.hi.x); ++bx)
+        buckets_[static_cast<std::size_t>(by) * bucket_nx_ + bx].push_back(i);
+    }
+  }
 }
 
 void TangentGraph::grow(Grown g) {
@@ -125,7 +148,9 @@ bool TangentGraph::in_border(Vec2 p) const {
 
 bool TangentGraph::free_point(Vec2 p) const {
   if (!in_border(p)) return false;
-  for (const auto& g : grown_) {
+  // Only the shapes whose boxes meet p's cell can hold p (a box holding p meets its cell, clamped alike).
+  for (const int i : buckets_[static_cast<std::size_t>(bucket_y(p.y)) * bucket_nx_ + bucket_x(p.x)]) {
+    const auto& g = grown_[static_cast<std::size_t>(i)];
     if (p.x < g.lo.x || p.x > g.hi.x || p.y < g.lo.y || p.y > g.hi.y) continue;
     if (g.closer_than(p, g.reach - kEps)) return false;
   }

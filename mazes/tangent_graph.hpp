@@ -94,6 +94,13 @@ class TangentGraph {
   const Maze& maze_;
   double r_;
   std::vector<Grown> grown_;
+  // free_point's index: for each cell of a kBucketCm grid over the arena, the grown shapes whose bounding boxes meet
+  // it, so that a point is tested against those near it only (the same answer as testing every one).
+  int bucket_nx_ = 0, bucket_ny_ = 0;
+  std::vector<std::vector<int>> buckets_;
+  void index_shapes();
+  int bucket_x(double x) const;
+  int bucket_y(double y) const;
   std::vector<Wrap> wraps_;
   std::vector<Node> nodes_;
   std::vector<std::vector<Edge>> edges_;
