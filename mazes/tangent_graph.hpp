@@ -19,6 +19,8 @@ namespace evonav::mazes {
 
 class TangentGraph {
  public:
+  static constexpr double kEps = 1e-7;  // cm: a path may touch a grown obstacle, not enter it
+
   TangentGraph(const Maze& maze, double radius);
 
   // Whether the centre may be at p, and move along the straight piece p-q.
