@@ -2,6 +2,7 @@
 
 #include "controllers/cpnc.hpp"
 #include "controllers/ffnc.hpp"
+#include "controllers/wall_follow.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -17,6 +18,7 @@ void ControllerKind::check(const ControllerParams& p) const {
 KindRegistry::KindRegistry() : Registry("controller kind") {
   add(make_cpnc_kind());
   add(make_ffnc_kind());
+  add(make_wall_follow_kind());
 }
 
 KindRegistry& KindRegistry::instance() {

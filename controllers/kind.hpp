@@ -97,6 +97,8 @@ class ControllerKind {
   virtual std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const = 0;
   // Whether the kind learns during an episode (then evaluations run Interact #a before #b).
   virtual bool learns() const { return false; }
+  // A baseline's built-in genes (`evonav test --baseline NAME`); empty for a kind whose genes must be evolved.
+  virtual std::vector<double> default_genes(const ControllerParams&) const { return {}; }
   // Bounds of the random initial genes (default: bounds()); e.g. A20 `small` starts prototypes near 0.
   virtual std::vector<GeneBounds> initial_bounds(const ControllerParams& p) const { return bounds(p); }
   // How many leading blocks of kInputs genes are input prototypes that the evolution layer should replace by

@@ -1,5 +1,6 @@
 // `evonav test`: the generalisation test of genome files in mazes, each genome under the environment
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
+#include "controllers/kind.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/episode_views.hpp"
@@ -19,6 +20,7 @@
 #include "tools/test_charts.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <unistd.h>
 
@@ -34,7 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Args {
-  std::vector<std::string> genomes, mazes, maze_sets;
+  std::vector<std::string> genomes, baselines, mazes, maze_sets;
   std::string pose, learn = "none", robot, config, training_maze, out, noise, noise_sweep, size = "720x400";
   std::uint64_t seed = 1;
   int start = -1, threads = 0, figures_max = 24, frame_every = 1;
@@ -56,6 +58,17 @@ void check(const Args& a) {
   if (!a.pose.empty()) parse_pose(a.pose, "--pose");
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
+  if (a.genomes.empty() && a.baselines.empty()) throw InputError("give --genomes or --baseline NAME (or both)");
+  for (const auto& b : a.baselines) {
+    const auto* kind = controllers::KindRegistry::instance().find(b);
+    if (!kind || kind->default_genes({}).empty()) {
+      std::vector<std::string> names;
+      for (const auto& k : controllers::KindRegistry::instance().names()) {
+        if (!controllers::KindRegistry::instance().get(k).default_genes({}).empty()) names.push_back(k);
+      }
+      throw InputError(fmt::format("--baseline {}: not a baseline (baselines: {})", b, fmt::join(names, ", ")));
+    }
+  }
   if (a.mazes.empty() && a.maze_sets.empty())
     throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
   if (a.animate && !a.figures) throw InputError("--animate goes with --figures (it animates the figured trials)");
@@ -319,6 +332,13 @@ int run(const Args& a) {
   for (const auto& p : a.genomes) {
     for (auto& g : study::collect_trial_genomes(p)) genomes.push_back(std::move(g));
   }
+  for (const auto& b : a.baselines) {  // at its built-in parameters, under the default robot
+    study::TrialGenome t;
+    t.file = "baseline:" + b;
+    t.genome.kind = b;
+    t.genome.genes = controllers::KindRegistry::instance().get(b).default_genes({});
+    genomes.push_back(std::move(t));
+  }
   // Mazes are checked for the largest robot of the genomes tested in them.
   double radius = 0.0;
   for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);
@@ -385,8 +405,10 @@ void add_test_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--genomes", a->genomes,
                   "genome file; population.json or front.json (every member); run folder (its front for MOOP, "
                   "best_f1/best_f2 for SOOP); experiment folder (its tested controllers); or a folder of these "
-                  "(recursive); repeatable")
-      ->required();
+                  "(recursive); repeatable");
+  cmd->add_option("--baseline", a->baselines,
+                  "a hand-designed baseline at its built-in parameters, tested beside the genomes (or alone): "
+                  "wall_follow; repeatable");
   cmd->add_option("--maze", a->mazes, "maze file; repeatable (e.g. mazes/testing.json mazes/suite/*.json)");
   cmd->add_option("--maze-set", a->maze_sets,
                   "the mazes of one split of a maze set, SETFILE:SPLIT (e.g. sets/grid.json:test); repeatable");
