@@ -1,6 +1,5 @@
 // `evonav test`: the generalisation test of genome files in mazes, each genome under the environment
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
-#include "controllers/kind.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/episode_views.hpp"
@@ -20,7 +19,6 @@
 #include "tools/test_charts.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <unistd.h>
 
@@ -59,16 +57,6 @@ void check(const Args& a) {
   if (!a.robot.empty() && !a.config.empty()) throw InputError("give at most one of --robot and --config");
   if (a.threads < 0 || a.threads > 1024) throw InputError(fmt::format("--threads {}: allowed 0..1024", a.threads));
   if (a.genomes.empty() && a.baselines.empty()) throw InputError("give --genomes or --baseline NAME (or both)");
-  for (const auto& b : a.baselines) {
-    const auto* kind = controllers::KindRegistry::instance().find(b);
-    if (!kind || kind->default_genes({}).empty()) {
-      std::vector<std::string> names;
-      for (const auto& k : controllers::KindRegistry::instance().names()) {
-        if (!controllers::KindRegistry::instance().get(k).default_genes({}).empty()) names.push_back(k);
-      }
-      throw InputError(fmt::format("--baseline {}: not a baseline (baselines: {})", b, fmt::join(names, ", ")));
-    }
-  }
   if (a.mazes.empty() && a.maze_sets.empty())
     throw InputError("give --maze FILE or --maze-set SETFILE:SPLIT (or both)");
   if (a.animate && !a.figures) throw InputError("--animate goes with --figures (it animates the figured trials)");
@@ -332,13 +320,7 @@ int run(const Args& a) {
   for (const auto& p : a.genomes) {
     for (auto& g : study::collect_trial_genomes(p)) genomes.push_back(std::move(g));
   }
-  for (const auto& b : a.baselines) {  // at its built-in parameters, under the default robot
-    study::TrialGenome t;
-    t.file = "baseline:" + b;
-    t.genome.kind = b;
-    t.genome.genes = controllers::KindRegistry::instance().get(b).default_genes({});
-    genomes.push_back(std::move(t));
-  }
+  for (auto& g : study::baseline_trial_genomes(a.baselines)) genomes.push_back(std::move(g));
   // Mazes are checked for the largest robot of the genomes tested in them.
   double radius = 0.0;
   for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);

@@ -117,6 +117,9 @@ std::size_t trial_count(const std::vector<TrialGenome>& genomes, const std::vect
 // best_f2.json for a SOOP run); an experiment folder (the controllers of its tables/generalisation.csv); or a
 // folder of genome files and run folders (searched recursively, sorted). Throws io::InputError naming the path.
 std::vector<TrialGenome> collect_trial_genomes(const std::string& path);
+// The baselines `names` (kinds with built-in genes, controllers::ControllerKind::default_genes) as trial genomes at
+// those genes, named "baseline:NAME"; io::InputError naming the baselines there are for any other name.
+std::vector<TrialGenome> baseline_trial_genomes(const std::vector<std::string>& names);
 
 // 95% Wilson score interval of k successes in n trials (0, 0 for n = 0).
 std::pair<double, double> wilson_interval(int k, int n, double z = 1.959963984540054);
