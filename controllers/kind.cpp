@@ -1,6 +1,7 @@
 #include "controllers/kind.hpp"
 
 #include "controllers/cpnc.hpp"
+#include "controllers/elman.hpp"
 #include "controllers/ffnc.hpp"
 #include "controllers/wall_follow.hpp"
 
@@ -19,6 +20,7 @@ KindRegistry::KindRegistry() : Registry("controller kind") {
   add(make_cpnc_kind());
   add(make_ffnc_kind());
   add(make_wall_follow_kind());
+  add(make_elman_kind());
 }
 
 KindRegistry& KindRegistry::instance() {
