@@ -1,6 +1,7 @@
 #include "controllers/kind.hpp"
 
 #include "controllers/cpnc.hpp"
+#include "controllers/bug.hpp"
 #include "controllers/elman.hpp"
 #include "controllers/ffnc.hpp"
 #include "controllers/wall_follow.hpp"
@@ -21,6 +22,7 @@ KindRegistry::KindRegistry() : Registry("controller kind") {
   add(make_ffnc_kind());
   add(make_wall_follow_kind());
   add(make_elman_kind());
+  add(make_bug_kind());
 }
 
 KindRegistry& KindRegistry::instance() {

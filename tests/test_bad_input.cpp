@@ -183,7 +183,7 @@ std::vector<Bad> cases() {
       {"evolve_maze_and_maze_set", "evolve --maze " + T + " --maze-set " + kDir + "set2.json:train --out {OUT}",
        "give --maze or --maze-set, not both"},
       {"test_baseline_not_one", "test --baseline cpnc --maze " + T + " --out {OUT}",
-       "--baseline cpnc: not a baseline (baselines: wall_follow)"},
+       "--baseline cpnc: not a baseline (baselines: bug, wall_follow)"},
       {"test_no_genomes", "test --maze " + T + " --out {OUT}", "give --genomes or --baseline NAME (or both)"},
       {"evolve_unknown_algorithm", "evolve --set algorithm=cmaes-x --out {OUT}",
        "algorithm: 'cmaes-x' is unknown (allowed: nsga2, cmaes, map_elites, novelty, openai_es, xnes)"},

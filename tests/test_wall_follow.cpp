@@ -138,6 +138,6 @@ TEST(WallFollow, TestRunsABaselineAloneAtItsBuiltInParameters) {
   const auto bad = evonav::testing::run_evonav("test --baseline ffnc --maze " +
                                                evonav::testing::source("mazes/training.json") + " --out " + out + "2");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--baseline ffnc: not a baseline (baselines: wall_follow)"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--baseline ffnc: not a baseline (baselines: bug, wall_follow)"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(out + "2"));
 }

@@ -390,7 +390,7 @@ void add_test_command(CLI::App& app, Runner& runner) {
                   "(recursive); repeatable");
   cmd->add_option("--baseline", a->baselines,
                   "a hand-designed baseline at its built-in parameters, tested beside the genomes (or alone): "
-                  "wall_follow; repeatable");
+                  "wall_follow or bug; repeatable");
   cmd->add_option("--maze", a->mazes, "maze file; repeatable (e.g. mazes/testing.json mazes/suite/*.json)");
   cmd->add_option("--maze-set", a->maze_sets,
                   "the mazes of one split of a maze set, SETFILE:SPLIT (e.g. sets/grid.json:test); repeatable");
