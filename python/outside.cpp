@@ -156,6 +156,16 @@ void bind_outside(py::module_& m) {
       },
       py::arg("kind"), py::arg("config") = py::none(),
       "The genes' bounds as an (n, 2) array of [low, high], in the kind's gene layout (docs/controllers.md)");
+  m.def(
+      "baseline_genes",
+      [](const std::string& kind) {
+        const auto genes = controllers::KindRegistry::instance().get(kind).default_genes({});
+        if (genes.empty()) throw std::invalid_argument(kind + " is not a baseline (it has no built-in genes)");
+        return vector_array(genes.data(), genes.size());
+      },
+      py::arg("kind"),
+      "A baseline's built-in genes (wall_follow, bug), as `evonav test --baseline` uses them; "
+      "Genome.from_genes(kind, baseline_genes(kind)) is the baseline as a genome");
   py::type::of<Genome>().attr("from_genes") = py::staticmethod(py::cpp_function(
       [](const std::string& kind, const py::array_t<double, py::array::c_style | py::array::forcecast>& genes,
          const py::object& config, const py::object& environment, const py::object& objectives,

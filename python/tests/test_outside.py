@@ -106,3 +106,23 @@ def test_learnt_genes_equal_those_the_cli_writes():
     X = random_rows("ffnc", 2, 4)
     _, LX = evonav.evaluate(X, maze, kind="ffnc", return_learnt=True)
     assert np.array_equal(LX, X)
+
+
+def test_a_baseline_is_a_genome_of_its_built_in_genes(tmp_path):
+    for kind in ("wall_follow", "bug"):
+        genes = evonav.baseline_genes(kind)
+        assert len(genes) == evonav.gene_count(kind)
+        b = evonav.gene_bounds(kind)
+        assert np.all(genes >= b[:, 0]) and np.all(genes <= b[:, 1])
+        g = evonav.Genome.from_genes(kind, genes)
+        path = str(tmp_path / (kind + ".json"))
+        g.save(path)
+        # The same trial as `evonav test --baseline` gives: the genome file and the baseline reach alike.
+        maze = os.path.join(SRC, "mazes", "training.json")
+        a, c = str(tmp_path / (kind + "-a")), str(tmp_path / (kind + "-b"))
+        cli("test", "--genomes", path, "--maze", maze, "--quiet", "--out", a)
+        cli("test", "--baseline", kind, "--maze", maze, "--quiet", "--out", c)
+        ends = lambda d: [line.split(",")[7] for line in open(os.path.join(d, "trials.csv")).read().splitlines()[1:]]
+        assert ends(a) == ends(c)
+    with pytest.raises(ValueError, match="ffnc is not a baseline"):
+        evonav.baseline_genes("ffnc")
