@@ -1,20 +1,23 @@
 #include "controllers/bug.hpp"
 
+#include "controllers/baseline_kind.hpp"
+
 #include <algorithm>
-#include <stdexcept>
 
 namespace evonav::controllers {
 
 namespace {
-
-constexpr std::array<GeneBounds, Bug::kGenes> kBugBounds = {
-    {{0.0, 1.0}, {0.05, 0.5}, {0.05, 0.95}, {0.0, 4.0}, {0.01, 1.0}, {0.0, 0.5}}};
 
 std::array<double, WallFollow::kGenes> follower_genes(std::span<const double> g) {
   return {g[0], g[1], g[2], g[3], g[4], 0.0, 0.0};  // never turning to targets, never slowing: bug's own rule does
 }
 
 }  // namespace
+
+std::array<GeneBounds, Bug::kGenes> Bug::bounds() {
+  const auto w = WallFollow::bounds();  // genes 0-4 are wall_follow's
+  return {w[0], w[1], w[2], w[3], w[4], GeneBounds{0.0, 0.5}};
+}
 
 // Tuned on the study set's 20 training mazes and the paper's training maze only (docs/controllers.md).
 std::array<double, Bug::kGenes> Bug::defaults() { return {1.0, 0.5, 0.2, 1.0, 0.3, 0.2}; }
@@ -48,29 +51,7 @@ Wheels Bug::act(const Inputs& x) {
   }
 }
 
-namespace {
 
-class BugKind final : public ControllerKind {
- public:
-  std::string name() const override { return "bug"; }
-  int gene_count(const ControllerParams&) const override { return Bug::kGenes; }
-  std::vector<GeneBounds> bounds(const ControllerParams&) const override {
-    return {kBugBounds.begin(), kBugBounds.end()};
-  }
-  std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams&) const override {
-    if (genes.size() != Bug::kGenes) throw std::invalid_argument("bug: expected " + std::to_string(Bug::kGenes) + " genes");
-    return std::make_unique<Bug>(genes);
-  }
-  std::vector<double> default_genes(const ControllerParams&) const override {
-    const auto d = Bug::defaults();
-    return {d.begin(), d.end()};
-  }
-  void check(const ControllerParams&) const override {}
-  ControllerParams used_params(const ControllerParams&) const override { return {}; }
-};
-
-}  // namespace
-
-std::unique_ptr<ControllerKind> make_bug_kind() { return std::make_unique<BugKind>(); }
+std::unique_ptr<ControllerKind> make_bug_kind() { return std::make_unique<BaselineKind<Bug>>("bug"); }
 
 }  // namespace evonav::controllers

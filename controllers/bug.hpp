@@ -19,6 +19,7 @@ class Bug final : public Controller {
  public:
   static constexpr int kGenes = 6;
   static std::array<double, kGenes> defaults();
+  static std::array<GeneBounds, kGenes> bounds();  // the table above
 
   explicit Bug(std::span<const double> genes);
   void begin_episode(bool) override {

@@ -1,7 +1,8 @@
 #include "controllers/wall_follow.hpp"
 
+#include "controllers/baseline_kind.hpp"
+
 #include <algorithm>
-#include <stdexcept>
 
 namespace evonav::controllers {
 
@@ -10,10 +11,11 @@ namespace {
 // The IR and target places mirrored left for right: 0 left <-> 5 right, 1 <-> 4, 2 <-> 3, 6 back-right <-> 7.
 constexpr std::array<int, 8> kMirror = {5, 4, 3, 2, 1, 0, 7, 6};
 
-constexpr std::array<GeneBounds, WallFollow::kGenes> kBounds = {
-    {{0.0, 1.0}, {0.05, 0.5}, {0.05, 0.95}, {0.0, 4.0}, {0.01, 1.0}, {0.0, 1.0}, {0.0, 1.0}}};
-
 }  // namespace
+
+std::array<GeneBounds, WallFollow::kGenes> WallFollow::bounds() {
+  return {{{0.0, 1.0}, {0.05, 0.5}, {0.05, 0.95}, {0.0, 4.0}, {0.01, 1.0}, {0.0, 1.0}, {0.0, 1.0}}};
+}
 
 // Tuned on the study set's 20 training mazes and the paper's training maze only (docs/controllers.md).
 std::array<double, WallFollow::kGenes> WallFollow::defaults() { return {1.0, 0.5, 0.4, 1.0, 0.3, 0.0, 0.0}; }
@@ -68,28 +70,9 @@ Wheels WallFollow::act(const Inputs& x) {
   return steer(-gain_ * (ir(5) - setpoint_));
 }
 
-namespace {
 
-class WallFollowKind final : public ControllerKind {
- public:
-  std::string name() const override { return "wall_follow"; }
-  int gene_count(const ControllerParams&) const override { return WallFollow::kGenes; }
-  std::vector<GeneBounds> bounds(const ControllerParams&) const override { return {kBounds.begin(), kBounds.end()}; }
-  std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams&) const override {
-    if (genes.size() != WallFollow::kGenes)
-      throw std::invalid_argument("wall_follow: expected " + std::to_string(WallFollow::kGenes) + " genes");
-    return std::make_unique<WallFollow>(genes);
-  }
-  std::vector<double> default_genes(const ControllerParams&) const override {
-    const auto d = WallFollow::defaults();
-    return {d.begin(), d.end()};
-  }
-  void check(const ControllerParams&) const override {}  // no parameters besides its genes
-  ControllerParams used_params(const ControllerParams&) const override { return {}; }
-};
-
-}  // namespace
-
-std::unique_ptr<ControllerKind> make_wall_follow_kind() { return std::make_unique<WallFollowKind>(); }
+std::unique_ptr<ControllerKind> make_wall_follow_kind() {
+  return std::make_unique<BaselineKind<WallFollow>>("wall_follow");
+}
 
 }  // namespace evonav::controllers

@@ -31,6 +31,7 @@ class WallFollow final : public Controller {
   static constexpr int kGenes = 7;
   // The built-in parameters (`test --baseline wall_follow` and a genome without genes).
   static std::array<double, kGenes> defaults();
+  static std::array<GeneBounds, kGenes> bounds();  // the table above
 
   explicit WallFollow(std::span<const double> genes);
   Wheels act(const Inputs& x) override;

@@ -211,7 +211,8 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     const int j = stepper.steps();
     const controllers::Inputs& x = stepper.sense();
     const controllers::Wheels w = controller.act(x);
-    result.near_wall_steps += *std::max_element(x.begin(), x.begin() + 8) >= kNearWallReading ? 1 : 0;
+    if (options.conduct)  // only for the descriptor that needs it: the loop is the hottest path of the project
+      result.near_wall_steps += *std::max_element(x.begin(), x.begin() + 8) >= kNearWallReading ? 1 : 0;
     if (classes > 0) {
       const int c = controller.last_class();
       if (c >= 0 && c < classes) ++result.class_steps[static_cast<std::size_t>(c)];
@@ -224,8 +225,10 @@ EpisodeResult run_episode(World& world, const Pose& start, controllers::Controll
     result.path_length += s.moved;
     f1_sum += s.f1_term;
     f2_sum += s.f2_term;
-    result.closing_steps += last_f2 >= 0.0 && s.f2_term > last_f2 ? 1 : 0;
-    last_f2 = s.f2_term;
+    if (options.conduct) {
+      result.closing_steps += last_f2 >= 0.0 && s.f2_term > last_f2 ? 1 : 0;
+      last_f2 = s.f2_term;
+    }
     if (s.touched > 0) {
       if (result.first_touch_step < 0) result.first_touch_step = result.steps;
       const auto& t = stepper.targets().touched();

@@ -66,6 +66,7 @@ struct EpisodeOptions : EpisodeReadings {
   bool learn = false;          // Interact #a: call the controller's learning hook every step
   bool stop_on_touch = false;  // test-maze evaluation: the first touch ends the episode ("reached")
   bool record = false;         // keep the trajectory
+  bool conduct = false;        // count EpisodeResult's near_wall_steps and closing_steps (left 0 otherwise)
   // When set, every step's 16 inputs are appended to it: what a measure of the inputs needs, at a fraction of the
   // cost of `record`.
   std::vector<controllers::Inputs>* inputs = nullptr;
@@ -117,7 +118,7 @@ struct EpisodeResult {
   Pose start;
   Pose final_pose;
   int contacts = 0;                    // blocked steps (on_contact = stop) or the colliding one (end)
-  // Conduct that does not depend on the maze's layout: steps whose IR readings (those the controller acted on) put a
+  // With EpisodeOptions::conduct, conduct that does not depend on the maze's layout: steps whose IR readings (those the controller acted on) put a
   // wall within range (some reading at least kNearWallReading), and steps after the first whose F2 term rose (the
   // straight line to the nearest present target got shorter, or a target was touched).
   int near_wall_steps = 0, closing_steps = 0;

@@ -102,8 +102,13 @@ struct EvolutionConfig {
   // The start slots of a maze: the first maze's starts (fixed) or one per group (random).
   int start_slots() const;
   StartSampling start_sampling() const;
-  // The episode options of a scored training episode: its readings.
-  engine::EpisodeOptions episode_options() const { return engine::EpisodeOptions(episode); }
+  // The episode options of a scored training episode: its readings, and the conduct counts when the search's
+  // descriptor is wall_and_heading.
+  engine::EpisodeOptions episode_options() const {
+    engine::EpisodeOptions o(episode);
+    o.conduct = behaviour == "wall_and_heading";
+    return o;
+  }
   std::string case_name() const;  // "cpnc-moop", ...
 };
 

@@ -53,6 +53,7 @@ TEST(Episode, StraightRunPastOneTargetScoresByHand) {
   engine::EpisodeOptions o;
   o.max_steps = 40;
   o.record = true;
+  o.conduct = true;
   const auto r = engine::run_episode(maze, {}, {20, 50, 0}, c, o);
   ASSERT_EQ(r.end, engine::EndReason::budget);
   ASSERT_EQ(r.steps, 40);
@@ -99,6 +100,7 @@ TEST(Episode, ApproachingAWallTermsAndCollisionScoreNothing) {
   controllers::ConstantController c(0.5, 0.5);
   engine::EpisodeOptions o;
   o.record = true;
+  o.conduct = true;
   const auto r = engine::run_episode(maze, {}, {80, 50, 0}, c, o);
   // Contact when x > 97.25: step 7 (95 -> 97.5) collides.
   ASSERT_EQ(r.end, engine::EndReason::collision);
