@@ -88,6 +88,10 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
        "it counts only with start_poses=random");
   note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed, "start_jitter_cm/deg",
        "start_poses=random draws every pose anew");
+  const auto* kind = controllers::KindRegistry::instance().find(c.controller);
+  note(c.maze_learning != d.maze_learning, kind && kind->learns(),
+       fmt::format("maze_learning={}", io::name_of(kMazeLearningNames, c.maze_learning)),
+       fmt::format("the controller kind {} has no lifetime learning", c.controller));
   const bool validated = !c.validation_mazes.empty();
   note(c.validation_every != d.validation_every, validated, fmt::format("validation_every={}", c.validation_every),
        "the run has no validation_mazes");
@@ -213,6 +217,18 @@ void validate(const EvolutionConfig& c, const std::string& where) {
         fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
                     "training maze{})",
                     where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
+  }
+  if (c.groups_by == GroupsBy::maze) {
+    // Group g's phase-1 evaluation runs every slot of one maze where phase 2 runs one slot of K mazes: the counts of
+    // episodes (and so the budgets) agree only when there are as many slots as mazes.
+    const int slots = c.start_slots(), k = c.mazes_per_evaluation_or_all();
+    if (c.algorithm != "nsga2" || c.starts != StartAssignment::inherit || slots != k || k < 2) {
+      throw InputError(fmt::format(
+          "{}: groups_by: 'maze' needs algorithm nsga2, starts 'inherit' and as many start slots as mazes per "
+          "evaluation, at least 2 (this run: algorithm {}, starts {}, {} slot{}, {} maze{})",
+          where, c.algorithm, io::name_of(kStartAssignmentNames, c.starts), slots, slots == 1 ? "" : "s", k,
+          k == 1 ? "" : "s"));
+    }
   }
   for (std::size_t i = 0; i < c.training_mazes.size(); ++i) {
     if (c.training_mazes.mazes[i].starts.empty() && c.start_poses == StartPoses::fixed) {

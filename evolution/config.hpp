@@ -63,6 +63,8 @@ struct EvolutionConfig {
   MazeSchedule maze_schedule = MazeSchedule::fixed;
   int maze_rotate_every = 10;  // generations per sample (rotate)
   Aggregate aggregate = Aggregate::mean;
+  MazeLearning maze_learning = MazeLearning::reset;  // a learning kind over several mazes (training.hpp)
+  GroupsBy groups_by = GroupsBy::start;               // phase-1 groups over several mazes (training.hpp)
   StartPoses start_poses = StartPoses::fixed;
   double start_heading_min_deg = -180.0, start_heading_max_deg = 180.0;  // random
   double start_jitter_cm = 0.0, start_jitter_deg = 0.0;                  // fixed

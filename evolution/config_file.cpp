@@ -51,6 +51,9 @@ void put_training(nlohmann::json& j, const EvolutionConfig& c) {
     if (c.maze_schedule == MazeSchedule::rotate) j["maze_rotate_every"] = c.maze_rotate_every;
     j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
   }
+  // Only when they differ from today's rule, so that other runs keep their bytes and hash.
+  if (c.maze_learning != MazeLearning::reset) j["maze_learning"] = io::name_of(kMazeLearningNames, c.maze_learning);
+  if (c.groups_by != GroupsBy::start) j["groups_by"] = io::name_of(kGroupsByNames, c.groups_by);
   if (c.start_poses == StartPoses::random) {
     j["start_poses"] = io::name_of(kStartPosesNames, c.start_poses);
     j["start_heading_min_deg"] = c.start_heading_min_deg;
@@ -95,6 +98,8 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.maze_rotate_every = static_cast<int>(f.integer_or("maze_rotate_every", c.maze_rotate_every, 1, 1000000));
   c.aggregate = f.choice("aggregate", kAggregateNames, c.aggregate);
   c.start_poses = f.choice("start_poses", kStartPosesNames, c.start_poses);
+  c.maze_learning = f.choice("maze_learning", kMazeLearningNames, c.maze_learning);
+  c.groups_by = f.choice("groups_by", kGroupsByNames, c.groups_by);
   c.start_heading_min_deg = f.number_or("start_heading_min_deg", c.start_heading_min_deg, -360.0, 360.0);
   c.start_heading_max_deg = f.number_or("start_heading_max_deg", c.start_heading_max_deg, -360.0, 360.0);
   c.start_jitter_cm = f.number_or("start_jitter_cm", c.start_jitter_cm, 0.0, 1000.0);
@@ -167,6 +172,8 @@ constexpr std::initializer_list<const char*> kConfigFields = {"controller",
                                                               "maze_rotate_every",
                                                               "aggregate",
                                                               "start_poses",
+                                                              "maze_learning",
+                                                              "groups_by",
                                                               "start_heading_min_deg",
                                                               "start_heading_max_deg",
                                                               "start_jitter_cm",
@@ -247,6 +254,8 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["maze_schedule"] = io::name_of(kMazeScheduleNames, c.maze_schedule);
   j["maze_rotate_every"] = c.maze_rotate_every;
   j["aggregate"] = io::name_of(kAggregateNames, c.aggregate);
+  j["maze_learning"] = io::name_of(kMazeLearningNames, c.maze_learning);
+  j["groups_by"] = io::name_of(kGroupsByNames, c.groups_by);
   j["start_poses"] = io::name_of(kStartPosesNames, c.start_poses);
   j["start_heading_min_deg"] = c.start_heading_min_deg;
   j["start_heading_max_deg"] = c.start_heading_max_deg;

@@ -74,6 +74,12 @@ std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generatio
     return out;
   }
   const auto sample = epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation));
+  if (c.groups_by == GroupsBy::maze && generation <= c.generations_phase1 && slot >= 0) {
+    // Phase-1 group g: maze g mod K of the sample, from every slot.
+    const std::size_t k = static_cast<std::size_t>(slot) % sample.mazes.size();
+    for (int s = 0; s < slots; ++s) out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
+    return out;
+  }
   for (std::size_t k = 0; k < sample.mazes.size(); ++k) {
     for (const int s : which) out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
   }

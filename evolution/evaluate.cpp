@@ -21,11 +21,12 @@ Evaluator::Evaluator(const mazes::Maze& maze, const engine::RobotSpec& robot, en
     : Evaluator(std::vector<mazes::Maze>{maze}, robot, std::move(options), Aggregate::mean) {}
 
 Evaluator::Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& robot, engine::EpisodeOptions options,
-                     Aggregate aggregate)
+                     Aggregate aggregate, MazeLearning learning)
     : mazes_(std::move(mazes)),
       robot_(robot),
       options_(options),
       aggregate_(aggregate),
+      learning_(learning),
       worlds_(std::make_unique<Worlds>()) {
   if (mazes_.empty()) throw std::invalid_argument("an evaluator needs at least one maze");
   options_.record = false;
@@ -90,6 +91,63 @@ void fold(Evaluation& e, const Tally& t, Aggregate how, bool first) {
   for (std::size_t k = 0; k < e.extra.size(); ++k) take(e.extra[k], t.extra[k]);
 }
 
+// The figures of an evaluation's scored episodes besides its objectives, summed, then averaged by finish().
+struct Sums {
+  int touches = 0, reached = 0;
+  double behaviour[2] = {0.0, 0.0}, conduct[2] = {0.0, 0.0};
+
+  void add(const engine::EpisodeResult& r, const mazes::Maze& maze, Evaluation& e) {
+    touches += static_cast<int>(r.touched.size());
+    reached += r.touched.empty() ? 0 : 1;
+    behaviour[0] += r.final_pose.x / maze.width;
+    behaviour[1] += r.final_pose.y / maze.height;
+    conduct[0] += static_cast<double>(r.near_wall_steps) / std::max(1, r.steps);
+    conduct[1] += static_cast<double>(r.closing_steps) / std::max(1, r.steps - 1);
+    const Clustering c = clustering_of(engine::cluster_stats(r));
+    e.clustering.valid = c.valid;
+    e.clustering.used += c.used;
+    e.clustering.used_5pct += c.used_5pct;
+    e.clustering.dead += c.dead;
+    e.clustering.top_share += c.top_share;
+    e.clustering.quantisation_error += c.quantisation_error;
+  }
+
+  void finish(Evaluation& e, std::size_t episodes) const {
+    const double n = static_cast<double>(episodes);
+    for (double* v : {&e.clustering.used, &e.clustering.used_5pct, &e.clustering.dead, &e.clustering.top_share,
+                      &e.clustering.quantisation_error}) {
+      *v /= n;
+    }
+    e.touches = touches / static_cast<int>(episodes);
+    e.reached = reached / n;
+    e.behaviour = {behaviour[0] / n, behaviour[1] / n};
+    e.wall_and_heading = {conduct[0] / n, conduct[1] / n};
+  }
+};
+
+// reset_mean: the mean over mazes of what Interact #a learnt, kept as a sum of (learnt - genome) gene by gene, so
+// that a gene learning does not touch gets + 0 and keeps its bits.
+struct MeanWriteBack {
+  std::vector<double> sum;
+  long long steps = 0;
+  int count = 0;
+
+  void add(const controllers::Controller& c, std::span<const double> genes, int a_steps) {
+    std::vector<double> g(genes.begin(), genes.end());
+    c.learnt_genes(g);
+    sum.resize(g.size(), 0.0);
+    for (std::size_t k = 0; k < g.size(); ++k) sum[k] += g[k] - genes[k];
+    steps += a_steps;
+    ++count;
+  }
+
+  void write(Evaluation& e, std::span<const double> genes, const controllers::ControllerParams& p) const {
+    if (count == 0) return;
+    for (std::size_t k = 0; k < e.genes.size(); ++k) e.genes[k] = genes[k] + sum[k] / count;
+    if (p.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += steps / count;  // A23
+  }
+};
+
 }  // namespace
 
 Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
@@ -103,66 +161,74 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     for (const int s : request.starts) episodes.push_back({0, s, start_pose(mazes_.front(), s)});
   }
   const bool noisy = robot_.noisy();
-  int touches = 0, reached = 0, mazes = 0;
-  double behaviour[2] = {0.0, 0.0}, conduct[2] = {0.0, 0.0};
+  const bool learning = kind.learns() && request.learn;
+  // carry and learn_first: one controller for the whole evaluation; under the lifetime schedule (A23) its learning
+  // steps count on from episode to episode.
+  const bool carried = learning && (learning_ == MazeLearning::carry || learning_ == MazeLearning::learn_first);
+  std::unique_ptr<controllers::Controller> shared = carried ? kind.build(request.genes, params) : nullptr;
+  long long lived = 0;
+  const auto interact_a = [&](controllers::Controller& c, const EvalEpisode& ep) {
+    engine::EpisodeOptions learn = options_;
+    learn.learn = true;
+    learn.learn_step_offset = learning_offset(params, request.learning_steps + lived);
+    if (noisy) {
+      learn.noise_seed = io::stream_seed(request.noise_seed, "learn", static_cast<std::uint64_t>(ep.maze),
+                                         static_cast<std::uint64_t>(ep.slot));
+    }
+    const auto a = engine::run_episode(world(ep.maze), ep.pose, c, learn);
+    if (carried) lived += a.steps;
+    return a;
+  };
+  if (carried && learning_ == MazeLearning::learn_first) {
+    for (const auto& ep : episodes) interact_a(*shared, ep);
+  }
+  MeanWriteBack mean;
+  Sums sums;
+  int mazes = 0;
   Tally tally;
   tally.extra.assign(e.extra.size(), 0.0);
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     const EvalEpisode& ep = episodes[i];
-    engine::World& w = world(ep.maze);
-    const auto m = static_cast<std::uint64_t>(ep.maze), slot = static_cast<std::uint64_t>(ep.slot);
-    auto controller = kind.build(request.genes, params);
-    if (kind.learns() && request.learn) {
-      engine::EpisodeOptions learn = options_;
-      learn.learn = true;
-      learn.learn_step_offset = learning_offset(params, request.learning_steps);
-      if (noisy) learn.noise_seed = io::stream_seed(request.noise_seed, "learn", m, slot);
-      const auto a = engine::run_episode(w, ep.pose, *controller, learn);  // Interact #a
-      if (params.lamarckian && ep.slot == request.own_start && ep.maze == episodes.front().maze) {
-        controller->learnt_genes(e.genes);                                                               // A12
+    std::unique_ptr<controllers::Controller> own = carried ? nullptr : kind.build(request.genes, params);
+    controllers::Controller& controller = carried ? *shared : *own;
+    if (learning && learning_ != MazeLearning::learn_first) {
+      const auto a = interact_a(controller, ep);  // Interact #a
+      const bool own_slot = params.lamarckian && !carried && ep.slot == request.own_start;
+      if (own_slot && learning_ == MazeLearning::reset && ep.maze == episodes.front().maze) {
+        controller.learnt_genes(e.genes);                                                                // A12
         if (params.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += a.steps;  // A23
+      } else if (own_slot && learning_ == MazeLearning::reset_mean) {
+        mean.add(controller, request.genes, a.steps);
       }
     }
     engine::EpisodeOptions scored = options_;
-    if (noisy) scored.noise_seed = io::stream_seed(request.noise_seed, "scored", m, slot);
-    const auto r = engine::run_episode(w, ep.pose, *controller, scored);  // Interact #b
+    if (noisy) {
+      scored.noise_seed = io::stream_seed(request.noise_seed, "scored", static_cast<std::uint64_t>(ep.maze),
+                                          static_cast<std::uint64_t>(ep.slot));
+    }
+    const auto r = engine::run_episode(world(ep.maze), ep.pose, controller, scored);  // Interact #b
     tally.f1 += r.f1;
     tally.f2 += r.f2;
     for (std::size_t k = 0; k < e.extra.size(); ++k) tally.extra[k] += r.extra[k].second;
     ++tally.episodes;
-    touches += static_cast<int>(r.touched.size());
-    reached += r.touched.empty() ? 0 : 1;
-    behaviour[0] += r.final_pose.x / mazes_[static_cast<std::size_t>(ep.maze)].width;
-    behaviour[1] += r.final_pose.y / mazes_[static_cast<std::size_t>(ep.maze)].height;
-    conduct[0] += static_cast<double>(r.near_wall_steps) / std::max(1, r.steps);
-    conduct[1] += static_cast<double>(r.closing_steps) / std::max(1, r.steps - 1);
-    const Clustering c = clustering_of(engine::cluster_stats(r));
-    e.clustering.valid = c.valid;
-    e.clustering.used += c.used;
-    e.clustering.used_5pct += c.used_5pct;
-    e.clustering.dead += c.dead;
-    e.clustering.top_share += c.top_share;
-    e.clustering.quantisation_error += c.quantisation_error;
+    sums.add(r, mazes_[static_cast<std::size_t>(ep.maze)], e);
     if (i + 1 == episodes.size() || episodes[i + 1].maze != ep.maze) {  // the last episode of this maze
       fold(e, tally, aggregate_, mazes == 0);
       ++mazes;
       tally = Tally{0.0, 0.0, std::vector<double>(e.extra.size(), 0.0), 0};
     }
   }
+  mean.write(e, request.genes, params);
+  if (carried && params.lamarckian) {
+    shared->learnt_genes(e.genes);
+    if (params.alpha_schedule == controllers::AlphaSchedule::lifetime) e.learning_steps += lived;
+  }
   if (aggregate_ == Aggregate::mean && mazes > 1) {
     e.f1 /= mazes;
     e.f2 /= mazes;
     for (double& v : e.extra) v /= mazes;
   }
-  const double n = static_cast<double>(episodes.size());
-  for (double* v : {&e.clustering.used, &e.clustering.used_5pct, &e.clustering.dead, &e.clustering.top_share,
-                    &e.clustering.quantisation_error}) {
-    *v /= n;
-  }
-  e.touches = touches / static_cast<int>(episodes.size());
-  e.reached = reached / n;
-  e.behaviour = {behaviour[0] / n, behaviour[1] / n};
-  e.wall_and_heading = {conduct[0] / n, conduct[1] / n};
+  sums.finish(e, episodes.size());
   return e;
 }
 

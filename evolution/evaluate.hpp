@@ -63,9 +63,10 @@ struct EvalEpisode {
 
 // One evaluation request: genes of `kind` evaluated from the first maze's start points `starts` (objectives
 // averaged), or, when `episodes` is given, in those episodes instead. Over several mazes, an objective is the mean
-// over a maze's episodes, then the evaluator's aggregate (mean or min) over the mazes. For a learning kind each
-// episode's controller starts from the genome (Interact #a, then the scored #b, in every maze). The Lamarckian
-// write-back takes the weights learnt from slot `own_start` of the first maze.
+// over a maze's episodes, then the evaluator's aggregate (mean or min) over the mazes. For a learning kind the
+// evaluator's MazeLearning (training.hpp) says where each episode's controller starts; by default from the genome
+// (Interact #a, then the scored #b, in every maze), with the Lamarckian write-back of the weights learnt from slot
+// `own_start` of the first maze.
 struct EvalRequest {
   std::span<const double> genes;
   std::vector<int> starts;
@@ -81,7 +82,7 @@ class Evaluator {
  public:
   Evaluator(const mazes::Maze& maze, const engine::RobotSpec& robot, engine::EpisodeOptions options);
   Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& robot, engine::EpisodeOptions options,
-            Aggregate aggregate);
+            Aggregate aggregate, MazeLearning learning = MazeLearning::reset);
   ~Evaluator();
 
   Evaluation evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
@@ -100,6 +101,7 @@ class Evaluator {
   engine::RobotSpec robot_;
   engine::EpisodeOptions options_;
   Aggregate aggregate_ = Aggregate::mean;
+  MazeLearning learning_ = MazeLearning::reset;
   struct Worlds;
   std::unique_ptr<Worlds> worlds_;
 };

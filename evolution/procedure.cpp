@@ -63,7 +63,8 @@ void Evolution::prepare() {
 Evolution::Evolution(EvolutionConfig config)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate) {
+      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate,
+                 config_.maze_learning) {
   prepare();
   const auto bounds = kind_->initial_bounds(config_.params);
   const int sampled = kind_->sampled_prototypes(config_.params);
@@ -92,7 +93,8 @@ Evolution::Evolution(EvolutionConfig config)
 Evolution::Evolution(EvolutionConfig config, EvolutionState state)
     : config_(std::move(config)),
       kind_(&controllers::KindRegistry::instance().get(config_.controller)),
-      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate),
+      evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate,
+                 config_.maze_learning),
       state_(std::move(state)) {
   prepare();
   const std::size_t genes = kind_->bounds(config_.params).size();
@@ -241,6 +243,13 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
     }
     return r;
   }
+  if (config_.groups_by == GroupsBy::maze && phase_of(eval_generation_) == 1) {
+    // Phase-1 group g (slot g) holds one maze of the sample fixed, maze g mod K, from every slot.
+    const std::size_t k = static_cast<std::size_t>(ind.start) % sample_.size();
+    for (int s = 0; s < slots; ++s) r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
+    r.own_start = ind.start % slots;
+    return r;
+  }
   for (std::size_t k = 0; k < sample_.size(); ++k) {
     if (config_.starts == StartAssignment::all) {
       for (int s = 0; s < slots; ++s) r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
@@ -298,13 +307,11 @@ GenerationRecord Evolution::step() {
   GenerationRecord rec;
   enter(generation);
   eval_generation_ = generation;
-  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
-  const bool new_epoch = generation > 1 && epoch_of(generation) != epoch_of(generation - 1);
 
-  // Members evaluated this generation: the random population at g = 1, every member with A19 or when a new sample
-  // epoch has begun (its mazes or start poses differ from those the members were scored in).
+  // Members evaluated this generation: the random population at g = 1, every member with A19 or when its episodes
+  // differ from those it was scored in (members_rescored).
   std::vector<char> member_evaluated(pop.size(), 0);
-  if (generation == 1 || config_.reevaluate_survivors || new_epoch) {
+  if (members_rescored(generation)) {
     std::vector<EvalRequest> reqs;
     for (const auto& ind : pop) reqs.push_back(request_for(ind));
     auto res = evaluate(reqs);
@@ -376,11 +383,16 @@ void Evolution::validate_if_due(int generation) {
 
 long long Evolution::next_generation_evaluations() const {
   if (search_) return static_cast<long long>(state_.population.size());  // one population a generation
-  const int next = state_.generation + 1;
-  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
-  const bool members = next == 1 || config_.reevaluate_survivors || epoch_of(next) != epoch_of(next - 1);
   const auto n = static_cast<long long>(state_.population.size());
-  return n + (members ? n : 0);  // the offspring, and the members when they are evaluated again
+  return n + (members_rescored(state_.generation + 1) ? n : 0);  // the offspring, and the members again
+}
+
+bool Evolution::members_rescored(int generation) const {
+  if (generation == 1 || config_.reevaluate_survivors) return true;
+  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
+  // A new sample epoch (other mazes or start poses), or phase 2's episodes after phase 1's one maze (groups_by maze).
+  const bool new_phase = config_.groups_by == GroupsBy::maze && generation == config_.generations_phase1 + 1;
+  return epoch_of(generation) != epoch_of(generation - 1) || new_phase;
 }
 
 bool Evolution::over_budget() const {

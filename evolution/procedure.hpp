@@ -120,6 +120,8 @@ class Evolution {
   // when a new sample epoch begins.
   long long next_generation_evaluations() const;
   int generation() const { return state_.generation; }
+  // Whether generation `generation` evaluates the members again before its offspring.
+  bool members_rescored(int generation) const;
   int phase_of(int generation) const { return generation <= config_.generations_phase1 ? 1 : 2; }
   // Runs the next generation.
   GenerationRecord step();

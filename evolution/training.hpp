@@ -46,6 +46,22 @@ inline constexpr io::EnumNames<MazeSchedule, 4> kMazeScheduleNames{{{MazeSchedul
 // How an objective is taken over the mazes of an evaluation (each maze's value is the mean over its starts).
 enum class Aggregate { mean, min };
 inline constexpr io::EnumNames<Aggregate, 2> kAggregateNames{{{Aggregate::mean, "mean"}, {Aggregate::min, "min"}}};
+// How a learning kind's lifetime learning (CPNC's Kohonen layer) meets the mazes of one evaluation. `reset`: each
+// episode's controller starts from the genome (Interact #a, then the scored #b, in every maze), and the Lamarckian
+// write-back takes the weights learnt from the individual's own slot in the first maze. `reset_mean`: the same
+// episodes, and the write-back takes the mean of the weights learnt from that slot in every maze. `carry`: one
+// controller for the whole evaluation, its learnt weights carried from episode to episode (#a, #b in each maze in
+// turn). `learn_first`: one controller runs Interact #a in every episode, then the scored #b of every episode with the
+// weights learnt over all of them. Under `carry` and `learn_first` the write-back takes the weights at the end.
+enum class MazeLearning { reset, reset_mean, carry, learn_first };
+inline constexpr io::EnumNames<MazeLearning, 4> kMazeLearningNames{{{MazeLearning::reset, "reset"},
+                                                                     {MazeLearning::reset_mean, "reset_mean"},
+                                                                     {MazeLearning::carry, "carry"},
+                                                                     {MazeLearning::learn_first, "learn_first"}}};
+// What a phase-1 group holds fixed over several mazes: its start slot in every maze of the evaluation (`start`), or
+// one maze of the evaluation's sample, maze g mod K, from every start slot (`maze`). Phase 2 is the same for both.
+enum class GroupsBy { start, maze };
+inline constexpr io::EnumNames<GroupsBy, 2> kGroupsByNames{{{GroupsBy::start, "start"}, {GroupsBy::maze, "maze"}}};
 enum class StartPoses { fixed, random };
 inline constexpr io::EnumNames<StartPoses, 2> kStartPosesNames{
     {{StartPoses::fixed, "fixed"}, {StartPoses::random, "random"}}};

@@ -184,3 +184,105 @@ TEST(Evaluate, BatchRethrowsAnEvaluationsError) {
   batch.add({short_genes, {0}, 0});
   EXPECT_THROW(batch.finish(), std::invalid_argument);
 }
+
+namespace {
+
+// One evaluation in two mazes by hand: Interact #a and #b for each maze in the order `order` gives, "a0" being the
+// learning episode in maze 0 and "b1" the scored one in maze 1, with a fresh controller from the genome wherever
+// the order says "new". Returns the mean F2 of b0 and b1 and the learnt genes of every controller, in order.
+struct ByHand {
+  double f2 = 0.0;
+  std::vector<std::vector<double>> learnt;
+  long long learning_steps = 0;
+};
+
+ByHand by_hand(const Genome& g, const std::vector<std::string>& order, const engine::EpisodeOptions& o) {
+  const mazes::Maze* mazes[2] = {&maze("training"), &maze("testing")};
+  const engine::Pose poses[2] = {start_pose(maze("training"), 1), start_pose(maze("testing"), 0)};
+  ByHand out;
+  std::unique_ptr<controllers::Controller> c;
+  const auto keep = [&] {
+    if (!c) return;
+    out.learnt.push_back(g.genes);
+    c->learnt_genes(out.learnt.back());
+  };
+  for (const auto& step : order) {
+    if (step == "new") {
+      keep();
+      c = g.kind_ref().build(g.genes, g.params);
+      continue;
+    }
+    const int m = step[1] - '0';
+    engine::EpisodeOptions e = o;
+    e.learn = step[0] == 'a';
+    e.learn_step_offset = learning_offset(g.params, out.learning_steps);  // 0 unless the schedule is lifetime
+    const auto r = engine::run_episode(*mazes[m], {}, poses[m], *c, e);
+    if (e.learn) out.learning_steps += r.steps;
+    if (!e.learn) out.f2 += r.f2 / 2.0;
+  }
+  keep();
+  return out;
+}
+
+}  // namespace
+
+TEST(Evaluate, MazeLearningRulesByHandOverTwoMazes) {
+  engine::EpisodeOptions o;
+  o.max_steps = 120;
+  auto rng = stream(21, "t");
+  const auto g = random_genome("cpnc", {}, rng);
+  // Both episodes are the individual's own slot (1), so that reset_mean averages over the two mazes.
+  EvalRequest r{g.genes, {}, 1};
+  r.episodes = {{0, 1, start_pose(maze("training"), 1)}, {1, 1, start_pose(maze("testing"), 0)}};
+  const auto evaluate = [&](MazeLearning how, const controllers::ControllerParams& p) {
+    const Evaluator ev({maze("training"), maze("testing")}, {}, o, Aggregate::mean, how);
+    return ev.evaluate(g.kind_ref(), p, r);
+  };
+  const auto reset = evaluate(MazeLearning::reset, g.params);
+  const auto apart = by_hand(g, {"new", "a0", "b0", "new", "a1", "b1"}, o);
+  EXPECT_EQ(reset.f2, apart.f2);
+  EXPECT_EQ(reset.genes, apart.learnt[0]);  // the first maze's weights
+  // reset_mean: the same episodes; the write-back is the genome plus the mean of what each maze taught.
+  const auto mean = evaluate(MazeLearning::reset_mean, g.params);
+  EXPECT_EQ(mean.f2, apart.f2);
+  ASSERT_EQ(mean.genes.size(), g.genes.size());
+  int moved = 0;
+  for (std::size_t k = 0; k < g.genes.size(); ++k) {
+    const double d = ((apart.learnt[0][k] - g.genes[k]) + (apart.learnt[1][k] - g.genes[k])) / 2.0;
+    EXPECT_EQ(mean.genes[k], g.genes[k] + d) << k;
+    moved += mean.genes[k] != g.genes[k];
+  }
+  EXPECT_GT(moved, 0);
+  EXPECT_NE(mean.genes, reset.genes);
+  // carry: one controller, #a and #b in each maze in turn; the write-back is the weights at the end.
+  const auto carry = evaluate(MazeLearning::carry, g.params);
+  const auto carried = by_hand(g, {"new", "a0", "b0", "a1", "b1"}, o);
+  EXPECT_EQ(carry.f2, carried.f2);
+  EXPECT_EQ(carry.genes, carried.learnt[0]);
+  EXPECT_NE(carry.genes, reset.genes);
+  // learn_first: #a in every maze, then every #b with the weights learnt over both.
+  const auto first = evaluate(MazeLearning::learn_first, g.params);
+  const auto learnt = by_hand(g, {"new", "a0", "a1", "b0", "b1"}, o);
+  EXPECT_EQ(first.f2, learnt.f2);
+  EXPECT_EQ(first.genes, learnt.learnt[0]);
+  EXPECT_EQ(first.genes, carry.genes);  // the same two learning episodes, in the same order
+  // Under the lifetime schedule a carried controller's learning steps count on from maze to maze.
+  auto lifetime = g.params;
+  lifetime.alpha_schedule = controllers::AlphaSchedule::lifetime;
+  Genome lg = g;
+  lg.params = lifetime;
+  const auto carry_life = evaluate(MazeLearning::carry, lifetime);
+  const auto carried_life = by_hand(lg, {"new", "a0", "b0", "a1", "b1"}, o);
+  EXPECT_EQ(carry_life.learning_steps, carried_life.learning_steps);
+  EXPECT_EQ(carry_life.genes, carried_life.learnt[0]);
+  EXPECT_EQ(carry_life.f2, carried_life.f2);
+  // A kind without learning meets every rule alike.
+  const auto f = random_genome("ffnc", {}, rng);
+  EvalRequest fr = r;
+  fr.genes = f.genes;
+  for (const auto how : {MazeLearning::reset_mean, MazeLearning::carry, MazeLearning::learn_first}) {
+    const Evaluator a({maze("training"), maze("testing")}, {}, o, Aggregate::mean, how);
+    const Evaluator b({maze("training"), maze("testing")}, {}, o, Aggregate::mean, MazeLearning::reset);
+    EXPECT_EQ(a.evaluate(f.kind_ref(), f.params, fr).f2, b.evaluate(f.kind_ref(), f.params, fr).f2);
+  }
+}

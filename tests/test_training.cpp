@@ -6,6 +6,7 @@
 #include "evolution/epochs.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/procedure.hpp"
 #include "evolution/run.hpp"
 #include "evolution/training.hpp"
 #include "io/csv.hpp"
@@ -395,6 +396,15 @@ TEST(Training, BadTrainingInputIsNamed) {
       << overlap;
   const auto champion = message({{"training_mazes", files}, {"champion", "validation"}});
   EXPECT_NE(champion.find("champion: 'validation' needs validation_mazes"), std::string::npos) << champion;
+  const auto learning = message({{"training_mazes", files}, {"maze_learning", "forget"}});
+  EXPECT_NE(learning.find("maze_learning: 'forget' is unknown (allowed: reset, reset_mean, carry, learn_first)"),
+            std::string::npos)
+      << learning;
+  const auto groups = message({{"training_mazes", files}, {"groups_by", "maze"}, {"mazes_per_evaluation", 3}});
+  EXPECT_NE(groups.find("groups_by: 'maze' needs algorithm nsga2, starts 'inherit' and as many start slots as mazes "
+                        "per evaluation, at least 2 (this run: algorithm nsga2, starts inherit, 1 slot, 3 mazes)"),
+            std::string::npos)
+      << groups;
 }
 
 TEST(Training, ARecordedMazePathResolvesNearTheGenomeFile) {
@@ -446,6 +456,15 @@ TEST(Training, SettingsThatCannotApplyAreNamed) {
   EXPECT_EQ(ws[1], "map_elites_cells has no effect: it counts only with algorithm map_elites (this run: nsga2)");
   s.algorithm = "cmaes";
   EXPECT_EQ(inapplicable_settings(s).size(), 1u);
+  // A maze-learning rule means nothing to a kind without lifetime learning.
+  EvolutionConfig f;
+  f.controller = "ffnc";
+  f.maze_learning = MazeLearning::carry;
+  const auto wf = inapplicable_settings(f);
+  ASSERT_EQ(wf.size(), 1u);
+  EXPECT_EQ(wf[0], "maze_learning=carry has no effect: the controller kind ffnc has no lifetime learning");
+  f.controller = "cpnc";
+  EXPECT_TRUE(inapplicable_settings(f).empty());
 }
 
 TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
@@ -598,4 +617,51 @@ TEST(Training, RandomStartsKeepTheirLeastPathFromEveryTarget) {
   const auto kept = slot_poses(maze, 0, 40, how, 3, 0);
   ASSERT_EQ(kept.size(), 40u);
   EXPECT_GE(shortest(kept), 15.0);  // by the exact tangent graph, not only by the field
+}
+
+TEST(Training, GroupsByMazeGivesEachPhaseOneGroupOneMazeFromEverySlot) {
+  auto c = several();  // K = 2 mazes, random starts: 2 slots (the groups)
+  c.groups_by = GroupsBy::maze;
+  c.maze_rotate_every = 10;  // one epoch: only the phase changes the episodes
+  const auto samples = maze_sample(c.maze_schedule, 5, 2, c.seed, 0);
+  for (int slot = 0; slot < 2; ++slot) {
+    const auto p1 = scored_episodes(c, 2, slot);
+    ASSERT_EQ(p1.size(), 2u);  // as many episodes as phase 2's, all in maze `slot` of the sample
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(p1[static_cast<std::size_t>(s)].maze, samples[static_cast<std::size_t>(slot)]);
+      EXPECT_EQ(p1[static_cast<std::size_t>(s)].slot, s);
+    }
+    const auto p2 = scored_episodes(c, 3, slot);
+    ASSERT_EQ(p2.size(), 2u);
+    EXPECT_NE(p2[0].maze, p2[1].maze);
+    EXPECT_EQ(p2[0].slot, slot);
+  }
+  // The run scores every member in those episodes, and again when phase 2 begins.
+  Evolution e(c);
+  const Evaluator ev(c.training_set(), c.robot, c.episode_options(), c.aggregate);
+  const auto& kind = controllers::KindRegistry::instance().get(c.controller);
+  for (int g = 1; g <= 3; ++g) {
+    e.step();
+    for (const auto& ind : e.population()) {
+      EvalRequest r{ind.genes, {}, ind.start};
+      r.episodes = scored_episodes(c, g, ind.start);
+      EXPECT_EQ(ev.evaluate(kind, c.params, r).f2, ind.f2) << "generation " << g << ", id " << ind.id;
+    }
+  }
+  const auto d = fresh_dir("groups_by_maze");
+  ASSERT_TRUE(start_run(d, c));
+  const auto rows = io::read_csv((fs::path(d) / "generations.csv").string());
+  std::map<int, int> per_generation;
+  for (std::size_t i = 0; i < rows.rows(); ++i) ++per_generation[std::stoi(rows.cell(i, 0))];
+  EXPECT_EQ(per_generation[2], 8);
+  EXPECT_EQ(per_generation[3], 8 + 8);  // phase 2's members scored again
+  EXPECT_EQ(per_generation[4], 8);
+  // Where the slots are not as many as the mazes, the phases would count different episodes: refused.
+  auto bad = c;
+  bad.groups = 3;
+  EXPECT_THROW(validate(bad, "c.json"), io::InputError);
+  bad = c;
+  bad.algorithm = "cmaes";
+  bad.mode = Mode::soop_f2;
+  EXPECT_THROW(validate(bad, "c.json"), io::InputError);
 }

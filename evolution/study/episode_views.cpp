@@ -160,6 +160,23 @@ std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, con
   return {f1, f2};
 }
 
+// Over several mazes a learning kind's replays (each from the stored genome, in one episode) are the scored episodes
+// only without write-back under `reset`: a Lamarckian genome holds what one maze (or the mean of them) taught, and
+// `carry` and `learn_first` scored with weights learnt in the other episodes.
+std::string learning_note(const evolution::EvolutionConfig& c) {
+  const auto* kind = controllers::KindRegistry::instance().find(c.controller);
+  if (!kind || !kind->learns() || c.mazes_per_evaluation_or_all() < 2) return "";
+  using evolution::MazeLearning;
+  if (c.maze_learning == MazeLearning::reset && !c.params.lamarckian) return "";
+  const bool reset = c.maze_learning == MazeLearning::reset || c.maze_learning == MazeLearning::reset_mean;
+  return fmt::format(
+      "The kind learns in its lifetime, and each replay runs the stored genome in one episode alone. The run scored "
+      "each maze {}, so the replayed objectives of a maze differ from the recorded ones{}.\n\n",
+      reset ? "after an Interact #a there from the genome before the write-back"
+            : "with the weights learnt in the evaluation's episodes before it",
+      c.maze_learning == MazeLearning::reset ? " (all but the first maze's, whose learnt weights the genome holds)" : "");
+}
+
 }  // namespace
 
 RunView run_viewer(const std::string& run_dir) {
@@ -181,6 +198,7 @@ RunView run_viewer(const std::string& run_dir) {
       c.robot.noisy() ? " The robot is noisy: the replays draw their own noise, not the streams the run scored with, "
                         "so their objectives differ from the recorded ones."
                       : "");
+  v.markdown += learning_note(c);
   v.markdown +=
       "| controller | generation | training F1 | training F2 | validation F2 | replayed F1 | replayed F2 |\n"
       "|---|---|---|---|---|---|---|\n";
