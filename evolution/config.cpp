@@ -175,6 +175,53 @@ void validate_selection(const EvolutionConfig& c, const std::string& where) {
   }
 }
 
+// Group g's phase-1 evaluation under groups_by maze runs every slot of one maze where phase 2 runs one slot of K
+// mazes: the counts of episodes (and so the budgets) agree only when there are as many slots as mazes.
+void validate_groups_by(const EvolutionConfig& c, const std::string& where) {
+  if (c.groups_by != GroupsBy::maze) return;
+  const int slots = c.start_slots(), k = c.mazes_per_evaluation_or_all();
+  if (c.algorithm != "nsga2" || c.starts != StartAssignment::inherit || slots != k || k < 2) {
+    throw InputError(fmt::format(
+        "{}: groups_by: 'maze' needs algorithm nsga2, starts 'inherit' and as many start slots as mazes per "
+        "evaluation, at least 2 (this run: algorithm {}, starts {}, {} slot{}, {} maze{})",
+        where, c.algorithm, io::name_of(kStartAssignmentNames, c.starts), slots, slots == 1 ? "" : "s", k,
+        k == 1 ? "" : "s"));
+  }
+}
+
+// The training mazes: fresh or listed, K, and the start slots they give.
+void validate_mazes(const EvolutionConfig& c, const std::string& where) {
+  const bool fresh = c.maze_schedule == MazeSchedule::fresh;
+  if (fresh != !c.fresh_mazes.empty()) {
+    throw InputError(
+        fmt::format("{}: maze_schedule: 'fresh' goes with fresh_mazes, and fresh_mazes with 'fresh'", where));
+  }
+  if (c.curriculum.enabled() && !fresh) {
+    throw InputError(
+        fmt::format("{}: curriculum: goes with maze_schedule 'fresh' (it chooses among fresh mazes)", where));
+  }
+  if (fresh && !c.training_mazes.empty())
+    throw InputError(fmt::format("{}: fresh_mazes: give fresh_mazes or training_mazes, not both", where));
+  if (fresh && (c.mazes_per_evaluation < 1 || c.mazes_per_evaluation > 1000)) {
+    throw InputError(fmt::format("{}: mazes_per_evaluation: {} is out of range (fresh mazes: 1 to 1000 a generation)",
+                                 where, c.mazes_per_evaluation));
+  }
+  const int n = fresh ? 1000 : c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
+  if (c.mazes_per_evaluation < 0 || c.mazes_per_evaluation > n) {
+    throw InputError(
+        fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
+                    "training maze{})",
+                    where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
+  }
+  for (std::size_t i = 0; i < c.training_mazes.size(); ++i) {
+    if (c.training_mazes.mazes[i].starts.empty() && c.start_poses == StartPoses::fixed) {
+      throw InputError(fmt::format("{}: training_mazes: {} has no start (allowed with start_poses random only)", where,
+                                   c.training_mazes.sources[i]));
+    }
+  }
+  validate_groups_by(c, where);
+}
+
 }  // namespace
 
 void validate(const EvolutionConfig& c, const std::string& where) {
@@ -197,45 +244,7 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: generations_phase1 + generations_phase2 must be >= 1", where));
   }
   if (c.maze.starts.empty()) throw InputError(fmt::format("{}: maze: has no start", where));
-  const bool fresh = c.maze_schedule == MazeSchedule::fresh;
-  if (fresh != !c.fresh_mazes.empty()) {
-    throw InputError(
-        fmt::format("{}: maze_schedule: 'fresh' goes with fresh_mazes, and fresh_mazes with 'fresh'", where));
-  }
-  if (c.curriculum.enabled() && !fresh) {
-    throw InputError(fmt::format("{}: curriculum: goes with maze_schedule 'fresh' (it chooses among fresh mazes)", where));
-  }
-  if (fresh && !c.training_mazes.empty())
-    throw InputError(fmt::format("{}: fresh_mazes: give fresh_mazes or training_mazes, not both", where));
-  if (fresh && (c.mazes_per_evaluation < 1 || c.mazes_per_evaluation > 1000)) {
-    throw InputError(fmt::format("{}: mazes_per_evaluation: {} is out of range (fresh mazes: 1 to 1000 a generation)",
-                                 where, c.mazes_per_evaluation));
-  }
-  const int n = fresh ? 1000 : c.training_mazes.empty() ? 1 : static_cast<int>(c.training_mazes.size());
-  if (c.mazes_per_evaluation < 0 || c.mazes_per_evaluation > n) {
-    throw InputError(
-        fmt::format("{}: mazes_per_evaluation: {} is out of range (allowed: 0 for all, or 1 to the {} "
-                    "training maze{})",
-                    where, c.mazes_per_evaluation, n, n == 1 ? "" : "s"));
-  }
-  if (c.groups_by == GroupsBy::maze) {
-    // Group g's phase-1 evaluation runs every slot of one maze where phase 2 runs one slot of K mazes: the counts of
-    // episodes (and so the budgets) agree only when there are as many slots as mazes.
-    const int slots = c.start_slots(), k = c.mazes_per_evaluation_or_all();
-    if (c.algorithm != "nsga2" || c.starts != StartAssignment::inherit || slots != k || k < 2) {
-      throw InputError(fmt::format(
-          "{}: groups_by: 'maze' needs algorithm nsga2, starts 'inherit' and as many start slots as mazes per "
-          "evaluation, at least 2 (this run: algorithm {}, starts {}, {} slot{}, {} maze{})",
-          where, c.algorithm, io::name_of(kStartAssignmentNames, c.starts), slots, slots == 1 ? "" : "s", k,
-          k == 1 ? "" : "s"));
-    }
-  }
-  for (std::size_t i = 0; i < c.training_mazes.size(); ++i) {
-    if (c.training_mazes.mazes[i].starts.empty() && c.start_poses == StartPoses::fixed) {
-      throw InputError(fmt::format("{}: training_mazes: {} has no start (allowed with start_poses random only)", where,
-                                   c.training_mazes.sources[i]));
-    }
-  }
+  validate_mazes(c, where);
   if (c.start_heading_min_deg >= c.start_heading_max_deg) {
     throw InputError(fmt::format("{}: start_heading_min_deg: {} must be below start_heading_max_deg {}", where,
                                  c.start_heading_min_deg, c.start_heading_max_deg));

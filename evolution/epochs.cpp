@@ -24,9 +24,10 @@ EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std
     if (c.curriculum.enabled()) {
       if (!band) {  // a replay: the level the run recorded for this generation
         if (epoch < 0 || epoch >= static_cast<int>(c.curriculum_levels.size())) {
-          throw io::InputError(fmt::format("curriculum: no recorded level for generation {} (the run folder's "
-                                           "curriculum.csv gives {})",
-                                           epoch + 1, c.curriculum_levels.size()));
+          throw io::InputError(
+              fmt::format("curriculum: no recorded level for generation {} (the run folder's "
+                          "curriculum.csv gives {})",
+                          epoch + 1, c.curriculum_levels.size()));
         }
         const auto bands = curriculum_bands(c.curriculum, c.fresh_mazes, c.seed, kept, c.robot.radius);
         recorded = bands.at(static_cast<std::size_t>(c.curriculum_levels[static_cast<std::size_t>(epoch)]));
@@ -60,30 +61,39 @@ std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation)
   return epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation)).made;
 }
 
-std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot) {
+std::vector<EvalEpisode> sample_episodes(const EvolutionConfig& c, const EpochSample& sample, int generation,
+                                         int slot) {
   const int slots = c.start_slots();
-  std::vector<int> which;
-  if (c.starts == StartAssignment::all || slot < 0) {
-    for (int s = 0; s < slots; ++s) which.push_back(s);
-  } else {
-    which.push_back(slot % slots);
-  }
   std::vector<EvalEpisode> out;
-  if (plain_run(c)) {
-    for (const int s : which) out.push_back({0, s, start_pose(c.maze, s)});
-    return out;
-  }
-  const auto sample = epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation));
+  const auto add = [&](std::size_t k, int s) {
+    out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
+  };
   if (c.groups_by == GroupsBy::maze && generation <= c.generations_phase1 && slot >= 0) {
-    // Phase-1 group g: maze g mod K of the sample, from every slot.
-    const std::size_t k = static_cast<std::size_t>(slot) % sample.mazes.size();
-    for (int s = 0; s < slots; ++s) out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
+    for (int s = 0; s < slots; ++s) add(static_cast<std::size_t>(slot) % sample.mazes.size(), s);
     return out;
   }
   for (std::size_t k = 0; k < sample.mazes.size(); ++k) {
-    for (const int s : which) out.push_back({sample.mazes[k], s, sample.poses[k][static_cast<std::size_t>(s)]});
+    if (c.starts == StartAssignment::all || slot < 0) {
+      for (int s = 0; s < slots; ++s) add(k, s);
+    } else {
+      add(k, slot % slots);
+    }
   }
   return out;
+}
+
+std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot) {
+  if (plain_run(c)) {
+    std::vector<EvalEpisode> out;
+    const int slots = c.start_slots();
+    for (int s = 0; s < slots; ++s) {
+      const bool mine = c.starts == StartAssignment::all || slot < 0 || s == slot % slots;
+      if (mine) out.push_back({0, s, start_pose(c.maze, s)});
+    }
+    return out;
+  }
+  return sample_episodes(c, epoch_sample(c, sample_epoch(c.maze_schedule, c.maze_rotate_every, generation)), generation,
+                         slot);
 }
 
 }  // namespace evonav::evolution

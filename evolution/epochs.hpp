@@ -33,5 +33,8 @@ std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation)
 // The episodes of generation `generation` (1-based) for an individual of start slot `slot`: one per maze of the
 // epoch, from that slot, or from every slot with `starts: all` or `slot` < 0. A plain run's are its maze's starts.
 std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot);
+// The same episodes from an epoch's sample already drawn (a run that is not plain): under `groups_by: maze` in phase 1,
+// maze `slot` mod K of the sample from every slot.
+std::vector<EvalEpisode> sample_episodes(const EvolutionConfig& c, const EpochSample& sample, int generation, int slot);
 
 }  // namespace evonav::evolution

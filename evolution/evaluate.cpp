@@ -179,10 +179,9 @@ Evaluation Evaluator::evaluate(const controllers::ControllerKind& kind, const co
     if (carried) lived += a.steps;
     return a;
   };
-  if (carried && learning_ == MazeLearning::learn_first) {
-    for (const auto& ep : episodes) interact_a(*shared, ep);
-  }
-  MeanWriteBack mean;
+  if (carried && learning_ == MazeLearning::learn_first)
+    std::for_each(episodes.begin(), episodes.end(), [&](auto& ep) { interact_a(*shared, ep); });
+  MeanWriteBack mean;  // reset_mean
   Sums sums;
   int mazes = 0;
   Tally tally;

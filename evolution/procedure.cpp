@@ -216,12 +216,11 @@ void Evolution::enter(int generation) {
   if (epoch == epoch_) return;
   epoch_ = epoch;
   const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
-  auto sample = epoch_sample(config_, epoch, &excluded_, band);
-  sample_ = std::move(sample.mazes);
-  poses_ = std::move(sample.poses);
-  if (!sample.made.empty()) {
+  sample_ = epoch_sample(config_, epoch, &excluded_, band);
+  if (!sample_.made.empty()) {
     // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
-    evaluator_.replace_mazes(std::move(sample.made));
+    evaluator_.replace_mazes(std::move(sample_.made));
+    sample_.made.clear();
     memo_.clear();
   }
 }
@@ -243,21 +242,7 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
     }
     return r;
   }
-  if (config_.groups_by == GroupsBy::maze && phase_of(eval_generation_) == 1) {
-    // Phase-1 group g (slot g) holds one maze of the sample fixed, maze g mod K, from every slot.
-    const std::size_t k = static_cast<std::size_t>(ind.start) % sample_.size();
-    for (int s = 0; s < slots; ++s) r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
-    r.own_start = ind.start % slots;
-    return r;
-  }
-  for (std::size_t k = 0; k < sample_.size(); ++k) {
-    if (config_.starts == StartAssignment::all) {
-      for (int s = 0; s < slots; ++s) r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
-    } else {
-      const int s = ind.start % slots;
-      r.episodes.push_back({sample_[k], s, poses_[k][static_cast<std::size_t>(s)]});
-    }
-  }
+  r.episodes = sample_episodes(config_, sample_, eval_generation_, ind.start);
   r.own_start = ind.start % slots;
   return r;
 }

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "evolution/config.hpp"
+#include "evolution/epochs.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/search/search.hpp"
@@ -188,7 +189,7 @@ class Evolution {
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
   int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
-  std::vector<int> sample_;  // the epoch's mazes (indices into the training list)
+  EpochSample sample_;  // the epoch's mazes (indices into the training list) and slot poses; its `made` moved out
   std::set<std::string> excluded_;
   std::vector<Band> bands_;  // a curriculum's levels
   // After a generation's summary: a curriculum records the generation and moves up a level when it is learnt.
@@ -196,8 +197,7 @@ class Evolution {
   std::unique_ptr<SearchAlgorithm> search_;  // algorithm other than nsga2
   GenerationRecord search_step(int generation);
   // What both constructors do: validate, the validator, a fresh run's exclusions, the search algorithm (restored).
-  void prepare();                                 // fresh: the geometry no fresh maze may have (fresh_exclusions)
-  std::vector<std::vector<engine::Pose>> poses_;  // per maze of the sample, per start slot
+  void prepare();  // fresh: the geometry no fresh maze may have (fresh_exclusions)
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
   long long computed_ = 0;
