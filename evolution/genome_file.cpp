@@ -6,6 +6,7 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -182,7 +183,27 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   return g;
 }
 
+Genome baseline_genome(const std::string& name, const std::string& where) {
+  const auto& kinds = controllers::KindRegistry::instance();
+  const auto* kind = kinds.find(name);
+  if (!kind || kind->default_genes({}).empty()) {
+    std::vector<std::string> baselines;
+    for (const auto& k : kinds.names()) {
+      if (!kinds.get(k).default_genes({}).empty()) baselines.push_back(k);
+    }
+    throw InputError(fmt::format("{}: not a baseline (baselines: {})", where, fmt::join(baselines, ", ")));
+  }
+  Genome g;
+  g.kind = name;
+  g.genes = kind->default_genes({});
+  return g;
+}
+
 Genome load_genome(const std::string& path) {
+  constexpr std::string_view kBaseline = "baseline:";
+  if (path.starts_with(kBaseline) && !std::filesystem::exists(path)) {
+    return baseline_genome(path.substr(kBaseline.size()), path);
+  }
   const auto hash = path.rfind('#');
   const bool member = hash != std::string::npos && hash + 1 < path.size() &&
                       path.find_first_not_of("0123456789", hash + 1) == std::string::npos &&

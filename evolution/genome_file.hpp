@@ -22,9 +22,13 @@ nlohmann::json params_to_json(const controllers::ControllerParams& p);
 Genome genome_from_json(const nlohmann::json& j, const std::string& file);
 controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
                                                const std::string& where);
-// A genome file, or member K of a population.json or front.json named FILE#K. A population file given whole is an
-// io::InputError that says how to name a member.
+// A genome file, or member K of a population.json or front.json named FILE#K, or `baseline:NAME` for a baseline kind
+// at its built-in parameters (baseline_genome). A population file given whole is an io::InputError that says how to
+// name a member.
 Genome load_genome(const std::string& path);
+// The genome of baseline kind `name` (a kind with built-in genes, ControllerKind::default_genes) at those genes, under
+// the default robot. Any other name is an io::InputError after `where`, listing the baselines.
+Genome baseline_genome(const std::string& name, const std::string& where);
 // A genome file's "environment" object.
 nlohmann::json to_json(const Environment& e);
 Environment environment_from_json(const io::JsonFields& o, const std::string& file);

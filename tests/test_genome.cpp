@@ -205,3 +205,14 @@ TEST(Genome, FilesOfEarlierVersionsStillLoad) {
   EXPECT_FALSE(g.params.kohonen_mutation);
   EXPECT_EQ(g.learning_steps, 0);
 }
+
+TEST(Genome, ABaselineLoadsByNameAtItsBuiltInGenes) {
+  for (const char* name : {"wall_follow", "bug"}) {
+    const auto g = evolution::load_genome(std::string("baseline:") + name);
+    EXPECT_EQ(g.kind, name);
+    EXPECT_EQ(g.genes, g.kind_ref().default_genes({}));
+    EXPECT_FALSE(g.genes.empty());
+  }
+  const auto message = evonav::testing::input_error([] { evolution::load_genome("baseline:cpnc"); });
+  EXPECT_EQ(message, "baseline:cpnc: not a baseline (baselines: bug, wall_follow)");
+}

@@ -85,4 +85,5 @@ if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2:] or ["reset", "carry", "learn_first", "no_learning", "mean_write_back",
-                                       "fixed_starts", "groups_by_maze"])
+                                       "fixed_starts", "groups_by_maze", "no_learning_no_mutation",
+                                       "kohonen_mutation", "one_maze", "conscience", "ffnc", "elman"])

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Why CPNCs stop learning on several mazes (docs/generalisation/cpnc-arms/README.md):
 #   tools/cpnc-arms.sh BIN OUT [ARM ...]
-# For each arm (all seven by default) and seeds 1..SEEDS (10), `evonav evolve` trains a CPNC under the first study's
+# For each arm (all of them by default) and seeds 1..SEEDS (10), `evonav evolve` trains a CPNC under the first study's
 # R1 (docs/generalisation/cpnc-arms/r1.json: 20 train mazes, K = 4 rotating every 10 generations, random starts,
 # SOOP-F2, the paper's 56 x (50 + 250)) with the arm's switch into OUT/runs/ARM/seed-S (a finished run is kept, an
 # interrupted one resumed). `evonav test` then tests each run's best_f2.json frozen (--learn none) for 500 steps on
@@ -21,8 +21,17 @@ declare -A ARMS=(
   [mean_write_back]="--set maze_learning=reset_mean"
   [fixed_starts]="--set start_poses=fixed"
   [groups_by_maze]="--set groups_by=maze"
+  [no_learning_no_mutation]="--set params.alpha0=0"
+  [kohonen_mutation]="--set params.kohonen_mutation=on"
+  [one_maze]="--set mazes_per_evaluation=1"
+  [conscience]="--set params.winner=conscience"
+  [ffnc]="--controller ffnc"
+  [elman]="--controller elman"
 )
-ORDER=(reset carry learn_first no_learning mean_write_back fixed_starts groups_by_maze)
+# The seven arms, four controls that take no_learning apart and test the explanations it suggests, and the FFNC and
+# Elman kinds under the same R1 as reference rows.
+ORDER=(reset carry learn_first no_learning mean_write_back fixed_starts groups_by_maze
+       no_learning_no_mutation kohonen_mutation one_maze conscience ffnc elman)
 [ $# -gt 0 ] && ORDER=("$@")
 mkdir -p "$OUT"
 stamp() { echo "$1 $(date +%s)" >> "$OUT/times.txt"; }

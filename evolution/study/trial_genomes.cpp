@@ -81,21 +81,11 @@ std::vector<TrialGenome> run_genomes(const fs::path& dir) {
 }  // namespace
 
 std::vector<TrialGenome> baseline_trial_genomes(const std::vector<std::string>& names) {
-  const auto& kinds = controllers::KindRegistry::instance();
   std::vector<TrialGenome> out;
   for (const auto& b : names) {
-    const auto* kind = kinds.find(b);
-    if (!kind || kind->default_genes({}).empty()) {
-      std::vector<std::string> baselines;
-      for (const auto& k : kinds.names()) {
-        if (!kinds.get(k).default_genes({}).empty()) baselines.push_back(k);
-      }
-      throw io::InputError(fmt::format("--baseline {}: not a baseline (baselines: {})", b, fmt::join(baselines, ", ")));
-    }
     TrialGenome t;  // at its built-in parameters, under the default robot
     t.file = "baseline:" + b;
-    t.genome.kind = b;
-    t.genome.genes = kind->default_genes({});
+    t.genome = evolution::baseline_genome(b, "--baseline " + b);
     out.push_back(std::move(t));
   }
   return out;
