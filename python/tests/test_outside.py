@@ -115,6 +115,8 @@ def test_a_baseline_is_a_genome_of_its_built_in_genes(tmp_path):
         b = evonav.gene_bounds(kind)
         assert np.all(genes >= b[:, 0]) and np.all(genes <= b[:, 1])
         g = evonav.Genome.from_genes(kind, genes)
+        named = evonav.Genome.load("baseline:" + kind)  # as `render --genome baseline:NAME` loads it
+        assert named.kind == kind and np.array_equal(named.genes, genes)
         path = str(tmp_path / (kind + ".json"))
         g.save(path)
         # The same trial as `evonav test --baseline` gives: the genome file and the baseline reach alike.
