@@ -1,5 +1,6 @@
 #include "tools/experiment_common.hpp"
 
+#include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/study/figure_plan.hpp"
@@ -29,6 +30,12 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
         evolution::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes", c.run.robot.radius);
     c.run.maze = c.run.training_mazes.mazes.front();
     c.run.maze_file = evolution::maze_ref(c.run.training_mazes, 0);
+  }
+  if (preset == "generalist") {  // Study II's maze set, bundled
+    const auto set = default_maze("sets/study-2");
+    auto j = study::generalist_run(set);
+    c.run = evolution::config_from_json(j, "preset generalist", c.run);
+    c.test_sets = {set + ":test", set + ":ood"};
   }
   c.testing_maze_file = default_maze("testing");
   c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);

@@ -1,4 +1,4 @@
-add_library(evonav_study statistics.cpp experiment.cpp trials.cpp trial_genomes.cpp trial_tables.cpp trial_checks.cpp study_tables.cpp analysis.cpp study.cpp figure_plan.cpp report.cpp mpi_scheduler.cpp wire.cpp run_units.cpp ood.cpp compare.cpp viewer.cpp episode_views.cpp)
+add_library(evonav_study statistics.cpp experiment.cpp trials.cpp trial_genomes.cpp trial_tables.cpp trial_checks.cpp study_tables.cpp analysis.cpp set_tests.cpp study.cpp figure_plan.cpp report.cpp mpi_scheduler.cpp wire.cpp run_units.cpp ood.cpp compare.cpp viewer.cpp episode_views.cpp)
 target_include_directories(evonav_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/evonav>)
 target_link_libraries(evonav_study PUBLIC evonav_evolution evonav_io TBB::tbb
                                    PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,5 +1,8 @@
 #include "evolution/study/analysis.hpp"
 
+#include "evolution/run_files.hpp"
+#include "evolution/study/set_tests.hpp"
+
 #include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
@@ -84,7 +87,9 @@ std::map<Mode, CaseTable> analyse_table1(const ExperimentConfig& c, const std::s
   for (const auto& r : training_runs(c, out)) summaries[r.case_name].push_back(read_summary(r.dir));
   for (Mode m : c.modes) {
     CaseTable t;
-    t.metric = metric_of(m);
+    // SOOP on one named objective: its best value (summary.csv's best_OBJECTIVE).
+    t.metric = m == Mode::soop && !c.run.episode.objectives.empty() ? "best_" + c.run.episode.objectives.front()
+                                                                      : metric_of(m);
     for (const auto& k : c.controllers) {
       const std::string name = case_name(k, m);
       const auto& s = summaries[name];
@@ -124,7 +129,11 @@ std::vector<Candidate> collect_candidates(const ExperimentConfig& c, const std::
       if (m != Mode::moop) {
         for (const auto& r : refs) {
           if (r.case_name != name) continue;
-          auto g = load_genome(r.dir + (m == Mode::soop_f1 ? "/best_f1.json" : "/best_f2.json"));
+          // SOOP on the config's one objective names its champion after it (best_progress.json).
+          const std::string best = m == Mode::soop      ? "/" + single_best_file(r.config)
+                                   : m == Mode::soop_f1 ? "/best_f1.json"
+                                                        : "/best_f2.json";
+          auto g = load_genome(r.dir + best);
           if (!g.environment) g.environment = environment_of(r.config);  // run folders of earlier versions
           candidates.push_back(
               {g, name, r.index, "best", save(out, fmt::format("genomes/{}/best-run-{:02}.json", name, r.index), g)});
@@ -382,6 +391,10 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
     auto& [n, reached] = res.reached[t.case_name];
     ++n;
     reached += t.reached ? 1 : 0;
+  }
+  if (!c.test_sets.empty()) {
+    step("tests on maze sets");
+    res.set_tests = run_set_tests(c, out, candidates, should_stop);
   }
   step("clustering");
   res.clustering = analyse_clustering(res.tested, out);

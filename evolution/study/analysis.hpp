@@ -55,6 +55,13 @@ struct PathFigure {
   int start = 0;
 };
 
+// One split of ExperimentConfig::test_sets, tested (set_tests.hpp).
+struct SetTest {
+  std::string spec;      // SETFILE:SPLIT
+  std::string folder;    // tests/SPLIT, relative to OUT
+  std::string markdown;  // the tables of its summary.md, for the report
+};
+
 struct ExperimentResults {
   std::map<evolution::Mode, CaseTable> table1;
   std::vector<TestedController> tested;
@@ -64,6 +71,7 @@ struct ExperimentResults {
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;
   std::vector<ReachRow> maze_reach;  // reach per case and maze: the testing maze and the suite (tables/suite.csv)
+  std::vector<SetTest> set_tests;    // ExperimentConfig::test_sets, in order (set_tests.hpp)
 };
 
 // A controller that goes to the testing maze, with where it came from.

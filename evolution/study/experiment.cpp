@@ -68,7 +68,44 @@ ExperimentConfig experiment_preset(const std::string& name) {
     c.run.start_poses = evolution::StartPoses::random;
     return c;
   }
-  throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny, generalise)", name));
+  if (name == "generalist") {
+    // Study II's winning arm for every kind it compared (docs/generalisation/study-2/PLAN.md, REPORT.md): SOOP on
+    // one objective, its run from generalist_run() over the caller's copy of the study's maze set, tested on the
+    // set's test and out-of-family splits beside the baselines.
+    c.runs = 10;
+    c.controllers = {"cpnc", "ffnc", "elman"};
+    c.modes = {Mode::soop};
+    c.adaptation_runs = 0;
+    c.adaptation_modes = {Mode::soop};
+    c.baselines = {"wall_follow", "bug"};
+    c.run.mode = Mode::soop;
+    return c;
+  }
+  throw InputError(fmt::format("--preset {}: unknown (allowed: paper, quick, tiny, generalise, generalist)", name));
+}
+
+nlohmann::json generalist_run(const std::string& set_file) {
+  const auto split = [&](const char* s) { return set_file + ":" + s; };
+  const nlohmann::json exclude = {split("test"), split("dev"), split("ood")};
+  return {{"mode", "soop"},
+          {"objectives", {"progress"}},
+          {"algorithm", "cmaes"},
+          {"budget_episodes", 100000},
+          {"population", 56},
+          {"groups", 4},
+          {"generations_phase1", 0},
+          {"generations_phase2", 100000},
+          {"max_steps", 400},
+          {"maze_schedule", "fresh"},
+          {"mazes_per_evaluation", 8},
+          {"fresh_mazes",
+           {{{"family", "grid"}, {"params", {{"cell", 12}}}, {"seeds", {5000000, 5999999}}, {"exclude", exclude}},
+            {{"family", "rooms"}, {"seeds", {5000000, 5999999}}, {"exclude", exclude}}}},
+          {"start_poses", "random"},
+          {"start_min_path_cm", 20},
+          {"validation_mazes", split("validation")},
+          {"validation_every", 10},
+          {"champion", "validation"}};
 }
 
 nlohmann::json to_json(const ExperimentConfig& c) {
@@ -90,6 +127,8 @@ nlohmann::json to_json(const ExperimentConfig& c) {
     j["suite"] = nlohmann::json::array();
     for (const auto& m : c.suite) j["suite"].push_back(mazes::to_json(m));
   }
+  if (!c.test_sets.empty()) j["test_sets"] = c.test_sets;  // only then: other experiments keep their bytes
+  if (!c.baselines.empty()) j["baselines"] = c.baselines;
   j["test_steps"] = c.test_steps;
   j["test_learn"] = to_string(c.test_learn);
   j["adaptation_runs"] = c.adaptation_runs;
@@ -140,7 +179,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   const io::JsonFields f(j, file);
   f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
           "suite", "suite_set", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller",
-          "adaptation_modes", "comment"});
+          "adaptation_modes", "test_sets", "baselines", "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
   const auto strings = [&](const char* key) {
@@ -169,6 +208,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   if (f.has("run")) {
     nlohmann::json merged = evolution::to_json(c.run);
     merged.erase("maze");
+    // A fresh run's maze_file names a generated maze (its first source's first seed), made again, not read.
+    if (!c.run.fresh_mazes.empty()) merged.erase("maze_file");
     merged.update(f.object("run").json());
     // Each case sets its own mode, so the run block is read as the first case's (an algorithm of one objective
     // refuses moop), and keeps the mode it was written with, so that experiment.json keeps its bytes.
@@ -185,6 +226,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
   }
   read_suite(f, file, strings, c);
+  if (f.has("test_sets")) c.test_sets = strings("test_sets");
+  if (f.has("baselines")) c.baselines = strings("baselines");
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
@@ -219,6 +262,10 @@ void validate(const ExperimentConfig& c, const std::string& where) {
   refuse_repeats(c.controllers, self, where, "controllers");
   refuse_repeats(c.modes, mode, where, "modes");
   refuse_repeats(c.adaptation_modes, mode, where, "adaptation_modes");
+  refuse_repeats(c.test_sets, self, where, "test_sets");
+  refuse_repeats(c.baselines, self, where, "baselines");
+  for (const auto& b : c.baselines) evolution::baseline_genome(b, fmt::format("{}: baselines: {}", where, b));
+  for (const auto& spec : c.test_sets) evolution::load_split_hashes(spec, c.run.robot.radius, where + ": test_sets");
   if (c.adaptation_runs == 0) return;
   const auto listed = [&](const std::string& k) {
     return std::find(c.controllers.begin(), c.controllers.end(), k) != c.controllers.end();

@@ -46,15 +46,23 @@ struct ExperimentConfig {
   std::string suite_set;
   int test_steps = 500;                                          // A7: budget of the test-maze evaluation
   evolution::TestLearn test_learn = evolution::TestLearn::none;  // A26: learning before the frozen test
+  // Whole maze-set splits ("SETFILE:SPLIT") the tested controllers meet after the testing maze and the suite, each
+  // with the baselines (kinds with built-in genes) beside them (set_tests.hpp); none by default.
+  std::vector<std::string> test_sets;
+  std::vector<std::string> baselines;
   int adaptation_runs = 10;  // per (mode, initial population); 0 skips the adaptation study
   std::string adaptation_controller = "cpnc";
   std::vector<evolution::Mode> adaptation_modes = {evolution::Mode::soop_f2, evolution::Mode::moop};
 };
 
 // "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests), "generalise" (the paper's budget
-// under the training regime the generalisation study recommends; its training mazes are the caller's to load).
-// Throws InputError otherwise.
+// under the training regime the generalisation study recommends; its training mazes are the caller's to load),
+// "generalist" (Study II's winning arm for cpnc, ffnc and elman; its run is generalist_run over the caller's maze
+// set, and its test_sets that set's test and ood splits). Throws InputError otherwise.
 ExperimentConfig experiment_preset(const std::string& name);
+// The one definition of the generalist preset's training run (docs/generalisation/study-2/PLAN.md's winning arm), as
+// a config over the maze set file `set_file` (mazes/sets/study-2.json): fresh mazes, search, objective, budget.
+nlohmann::json generalist_run(const std::string& set_file);
 // The mazes of a set split (evolution/training.hpp), as the test and the experiment's suite_set load them.
 using evolution::load_set_split;
 using evolution::SetMazes;

@@ -3,6 +3,7 @@
 #include "controllers/kind.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include "engine/world.hpp"
 
 #include <cctype>
@@ -108,6 +109,8 @@ std::string setup_section(const ExperimentConfig& c) {
 
 std::string table1_section(const ExperimentResults& r) {
   std::string md;
+  const auto paper_mode = [&](Mode m) { return r.table1.count(m) > 0; };
+  if (!paper_mode(Mode::soop_f1) && !paper_mode(Mode::soop_f2) && !paper_mode(Mode::moop)) return md;
   md += "\n## Table 1: final generation, over runs (median [25%, 75%])\n\n";
   md +=
       "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) "
@@ -164,6 +167,24 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
         "of the suite (mazes/suite), beside the testing maze; 95% Wilson intervals.\n\n";
     md += reach_markdown(r.maze_reach);
     md += "\nAs a table: `tables/suite.csv`.\n";
+  }
+  return md;
+}
+
+std::string set_tests_section(const ExperimentConfig& c, const ExperimentResults& r) {
+  std::string md;
+  for (const auto& t : r.set_tests) {
+    md += fmt::format(
+        "\n## The test on {}\n\nThe same controllers{}, frozen as in the generalisation test, for {} steps from each "
+        "maze's own start; 95% Wilson intervals. Every trial: `{}/trials.csv`.\n\n",
+        t.spec, c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")),
+        c.test_steps, t.folder);
+    // Its tables' headings one level down, under this section's.
+    std::string tables = t.markdown;
+    for (std::size_t at = tables.find("## "); at != std::string::npos; at = tables.find("\n## ", at + 4)) {
+      tables.insert(at == 0 ? 0 : at + 1, "#");
+    }
+    md += tables;
   }
   return md;
 }
@@ -272,6 +293,7 @@ std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& 
   md += setup_section(c);
   md += table1_section(r);
   md += generalisation_section(c, r);
+  md += set_tests_section(c, r);
   md += clustering_section(r);
   md += adaptation_section(r);
   md += figures_section(x);
