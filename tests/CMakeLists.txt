@@ -106,6 +106,10 @@ if(TARGET evonav_python)
   add_test(NAME python.example_deap_nsga2
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/python/deap_nsga2.py --kind cpnc --population 16
                    --generations 3 --out ${CMAKE_CURRENT_BINARY_DIR}/deap_best_f2.json)
+  # Study II's script and its analysis, in their tiny version.
+  add_test(NAME tools.generalisation_study COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                                   ${PROJECT_SOURCE_DIR}/tests/tools)
+  set_tests_properties(tools.generalisation_study PROPERTIES ENVIRONMENT "${EVONAV_PY_ENV}" LABELS tools)
   foreach(t python.pytest python.example_es_ffnc python.example_plot_trajectory python.example_random_env
             python.example_deap_nsga2)
     set_tests_properties(${t} PROPERTIES ENVIRONMENT "${EVONAV_PY_ENV}" LABELS python)
