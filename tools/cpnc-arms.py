@@ -23,6 +23,7 @@ _spec.loader.exec_module(_exploration)
 wilson, quartiles, last_row = _exploration.wilson, _exploration.quartiles, _exploration.last_row
 
 
+
 def reach(path):
     """Per genome (reached, trials), and every trial's classes_used."""
     per, classes = {}, []
@@ -97,6 +98,16 @@ def signed_rank_p(x, y):
     return sum(c for t, c in sums.items() if abs(t) >= observed) / 2 ** len(d) if d else 1.0
 
 
+def holm_adjust(ps):
+    """Holm's step-down adjustment of the p-values `ps`, in their order (running maximum, capped at 1)."""
+    order = sorted(range(len(ps)), key=lambda i: ps[i])
+    adjusted, running = [0.0] * len(ps), 0.0
+    for rank, i in enumerate(order):
+        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
+        adjusted[i] = running
+    return adjusted
+
+
 def holm(rows):
     """Each row but reset's gets p_train_f2 (against reset, by rank sum), p_paired (the signed-rank test paired by
     seed: a seed's runs meet the same sample epochs of mazes and starts) and their Holm adjustments over those rows."""
@@ -108,10 +119,8 @@ def holm(rows):
         r["p_train_f2"] = rank_sum_p(r["_f2"], base["_f2"])
         r["p_paired"] = signed_rank_p(r["_f2"], base["_f2"])
     for key, adjusted in (("p_train_f2", "p_holm"), ("p_paired", "p_paired_holm")):
-        running = 0.0
-        for i, r in enumerate(sorted(others, key=lambda r: r[key])):
-            running = max(running, min(1.0, (len(others) - i) * r[key]))
-            r[adjusted] = running
+        for r, p in zip(others, holm_adjust([r[key] for r in others])):
+            r[adjusted] = p
     for r in rows:
         del r["_f2"]
 

@@ -32,7 +32,7 @@ def _load(name, file):
 _exploration = _load("exploration", "search-exploration.py")
 _arms = _load("cpnc_arms", "cpnc-arms.py")
 wilson, quartiles = _exploration.wilson, _exploration.quartiles
-rank_sum_p = _arms.rank_sum_p
+rank_sum_p, holm = _arms.rank_sum_p, _arms.holm_adjust
 KINDS = ["cpnc", "ffnc", "elman"]
 FLOOR, THRESHOLD, ALPHA = 0.05, 0.05, 0.05
 
@@ -91,15 +91,6 @@ def pct(x):
 
 def cell(f):
     return f"{pct(f['median'])} [{pct(f['q1'])}, {pct(f['q3'])}]", f"{pct(f['pooled'])} [{pct(f['low'])}, {pct(f['high'])}]"
-
-
-def holm(ps):
-    order = sorted(range(len(ps)), key=lambda i: ps[i])
-    adjusted, running = [0.0] * len(ps), 0.0
-    for rank, i in enumerate(order):
-        running = max(running, min(1.0, (len(ps) - rank) * ps[i]))
-        adjusted[i] = running
-    return adjusted
 
 
 def verdict(a, b, fa, fb, p):
