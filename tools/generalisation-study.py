@@ -260,9 +260,10 @@ def main(out, arms):
         w.writeheader()
         w.writerows(sorted(runs, key=lambda r: (arms.index(r["arm"]), KINDS.index(r["kind"]), r["seed"])))
     # arms.md / arms.csv
-    lines = ["| arm | kind | runs | test reach per run, median [q1, q3] (%) | pooled test (%) [95% Wilson] | "
-             "ood reach per run, median [q1, q3] (%) | pooled ood (%) [95% Wilson] | training min, all runs |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| arm | kind | runs | test reach per run, median [q1, q3] (%) | pooled test (%) [95% Wilson] | best run, "
+             "runs at 25% or more (test) | ood reach per run, median [q1, q3] (%) | pooled ood (%) [95% Wilson] | "
+             "training min, all runs |",
+             "|---|---|---|---|---|---|---|---|---|"]
     table = []
     for arm in arms:
         for kind in KINDS:
@@ -272,9 +273,12 @@ def main(out, arms):
             tc, tp = cell(t)
             oc, op = cell(o) if o else ("-", "-")
             minutes = sum(v for (a, _), v in took.items() if a == f"{arm}/{kind}") / 60
-            lines.append(f"| {arm} | {kind} | {t['runs']} | {tc} | {tp} | {oc} | {op} | {minutes:.1f} |")
+            best, above = max(t["shares"]), sum(v >= 0.25 for v in t["shares"])
+            lines.append(f"| {arm} | {kind} | {t['runs']} | {tc} | {tp} | {pct(best)}, {above} | {oc} | {op} | "
+                         f"{minutes:.1f} |")
             table.append({"arm": arm, "kind": kind, "runs": t["runs"], "test_median": t["median"], "test_q1": t["q1"],
                           "test_q3": t["q3"], "test_pooled": t["pooled"], "test_low": t["low"], "test_high": t["high"],
+                          "test_best": max(t["shares"]), "test_runs_25": sum(v >= 0.25 for v in t["shares"]),
                           "ood_median": o["median"] if o else "", "ood_pooled": o["pooled"] if o else "",
                           "ood_low": o["low"] if o else "", "ood_high": o["high"] if o else "",
                           "training_minutes": minutes})
@@ -283,7 +287,7 @@ def main(out, arms):
         for b in ("wall_follow", "bug"):
             sel = [t for t in base if t["kind"] == b]
             if sel:
-                lines.append(f"| baseline | {b} ({split}) | - | - | {share_cell(sel)} | - | - | - |")
+                lines.append(f"| baseline | {b} ({split}) | - | - | {share_cell(sel)} | - | - | - | - |")
     with open(os.path.join(res, "arms.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(res, "arms.csv"), "w", newline="") as f:
