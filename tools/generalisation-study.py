@@ -10,7 +10,8 @@ writes into OUT/results:
   breakdown.md    pooled test reach by family and by quartile of the shortest path (quartiles over the test mazes)
   verdicts.md     the plan's decision rule: the winning arm, then its three pairwise exact rank-sum tests with Holm,
                   the 5-point threshold and the floor rule, on test and (beside) on ood
-  figures/        reach-vs-episodes.png (validation reach of the median run against episodes spent, per arm and kind)
+  figures/        reach-vs-episodes.png (validation reach of the median and the best run against the episodes spent,
+                  per arm and kind; the median episodes of the runs at each validation)
                   and reach-by-difficulty.png (the winning arm's kinds beside the baselines); skipped without matplotlib
 """
 import csv
@@ -103,8 +104,9 @@ def verdict(a, b, fa, fb, p):
     return "no practical difference"
 
 
-def decide(results, arms, took, split):
-    """The plan's rule on one split: the winning arm, then its pairwise tests."""
+def decide(results, arms, took, split, winner=None):
+    """The plan's rule on one split: the ranking of the arms by their best kind, then the pairwise tests in `winner`
+    (the test split's winning arm; by default this split's own)."""
     best = []
     for arm in arms:
         kinds = [k for k in KINDS if (arm, k) in results[split]]
@@ -116,7 +118,7 @@ def decide(results, arms, took, split):
     if not best:
         return None, []
     best.sort(key=lambda t: (-t[2]["median"], -t[2]["pooled"], t[3]))
-    winner = best[0][0]
+    winner = winner or best[0][0]
     pairs = [("cpnc", "ffnc"), ("elman", "ffnc"), ("cpnc", "elman")]
     present = [(a, b) for a, b in pairs if (winner, a) in results[split] and (winner, b) in results[split]]
     ps = [rank_sum_p(results[split][(winner, a)]["shares"], results[split][(winner, b)]["shares"]) for a, b in present]
@@ -191,12 +193,14 @@ def draw(out, arms, results, winner, took):
             n = min(len(c) for c in curves)
             xs = [statistics.median(c[i][0] for c in curves) for i in range(n)]
             ys = [100 * statistics.median(c[i][1] for c in curves) for i in range(n)]
-            ax.plot(xs, ys, label=kind)
+            top = [100 * max(c[i][1] for c in curves) for i in range(n)]
+            line, = ax.plot(xs, ys, label=f"{kind}, median run")
+            ax.plot(xs, top, linestyle="--", color=line.get_color(), alpha=0.7, label=f"{kind}, best run")
         ax.set_title(arm, fontsize=9)
         ax.set_xlabel("training episodes")
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("validation reach, median run (%)")
-    axes[0][0].legend(fontsize=8)
+    axes[0][0].set_ylabel("validation reach (%)")
+    axes[0][0].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(fig_dir, "reach-vs-episodes.png"), dpi=110)
     plt.close(fig)
@@ -309,7 +313,8 @@ def main(out, arms):
     vlines = []
     winner = None
     for split in ("test", "ood"):
-        chosen, pairs = decide(results, arms, took, split)
+        # ood is reported beside: its ranking, and the pairwise tests in the arm the test split chose.
+        chosen, pairs = decide(results, arms, took, split, winner)
         if chosen is None:
             continue
         w, ranking = chosen
@@ -320,7 +325,8 @@ def main(out, arms):
         vlines.append("|---|---|---|---|---|---|")
         for i, (arm, kind, f, seconds) in enumerate(ranking):
             vlines.append(f"| {i + 1} | {arm} | {kind} | {pct(f['median'])} | {pct(f['pooled'])} | {seconds} |")
-        vlines.append(f"\nWinning arm on {split}: **{w}**.\n")
+        vlines.append(f"\nWinning arm on {split}: **{ranking[0][0]}**." +
+                      (f" The pairs below are those of the test split's winning arm, {w}.\n" if split == "ood" else "\n"))
         vlines.append("| pair | medians (%) | exact rank-sum p | Holm | verdict |")
         vlines.append("|---|---|---|---|---|")
         for a, b, ma, mb, p, ph, v in pairs:
