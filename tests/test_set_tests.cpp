@@ -74,6 +74,8 @@ TEST(SetTests, ASoopExperimentTestsItsNamedChampionAndTheBaselinesOnEverySplit) 
     EXPECT_NE(slurp(d + "/report.md").find(std::string("## The test on ") + experiment_dir() + "/set.json:" + split),
               std::string::npos);
   }
+  // The setup names the search and its objective.
+  EXPECT_NE(slurp(d + "/report.md").find("| search | nsga2 on progress |"), std::string::npos);
   // The baseline's trials are those `evonav test --baseline` gives on the same split.
   const auto t = experiment_dir() + "/alone";
   fs::remove_all(t);

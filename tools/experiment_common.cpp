@@ -32,7 +32,8 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
     c.run.maze_file = evolution::maze_ref(c.run.training_mazes, 0);
   }
   if (preset == "generalist") {  // Study II's maze set, bundled
-    const auto set = default_maze("sets/study-2");
+    // Absolute, so that experiment.json's recorded sets resolve from any folder the experiment is continued in.
+    const auto set = fs::absolute(default_maze("sets/study-2")).string();
     auto j = study::generalist_run(set);
     c.run = evolution::config_from_json(j, "preset generalist", c.run);
     c.test_sets = {set + ":test", set + ":ood"};

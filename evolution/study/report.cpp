@@ -50,6 +50,28 @@ std::string upper(std::string s) {
   return s;
 }
 
+// The search and the fresh training distribution, when a run has them (so that the other presets' reports keep their
+// rows).
+template <class Row>
+void training_rows(const evolution::EvolutionConfig& run, const Row& row) {
+  const auto& objectives = run.episode.objectives;
+  if (run.algorithm != "nsga2" || run.mode == Mode::soop) {
+    row("search", fmt::format("{} on {}", run.algorithm, objectives.empty() ? std::string("F1, F2") : fmt::format("{}", fmt::join(objectives, ", "))));
+  }
+  if (!run.fresh_mazes.empty()) {
+    std::vector<std::string> sources;
+    for (const auto& f : run.fresh_mazes) sources.push_back(fmt::format("{} {}-{}", f.family, f.lo, f.hi));
+    row("training mazes", fmt::format("fresh every generation, {} an evaluation: {}", run.mazes_per_evaluation,
+                                      fmt::join(sources, ", ")));
+  }
+  if (run.budget_episodes > 0) row("budget", fmt::format("{} training episodes a run", run.budget_episodes));
+  if (!run.validation_mazes.empty() && !run.fresh_mazes.empty()) {
+    row("champion", fmt::format("{}, on the validation mazes {} every {} generations",
+                                io::name_of(evolution::kChampionNames, run.champion), run.validation_mazes.set,
+                                run.validation_every));
+  }
+}
+
 std::string setup_section(const ExperimentConfig& c) {
   std::string md;
   const auto& run = c.run;
@@ -95,6 +117,7 @@ std::string setup_section(const ExperimentConfig& c) {
       run.starts == StartAssignment::inherit ? "inherit (offspring from its parent's start)" : "all");
   row("A16 Kohonen crossover (phase 2)", controllers::to_string(run.params.kohonen_crossover));
   row("A19 re-evaluate survivors", run.reevaluate_survivors ? "yes" : "no");
+  training_rows(run, row);
   row("mazes", fmt::format("training `{}` ({} targets, {} starts), testing `{}`", run.maze_file,
                            run.maze.targets.size(), run.maze.starts.size(), c.testing_maze_file));
   row("adaptation study", c.adaptation_runs > 0
