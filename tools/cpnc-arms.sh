@@ -34,21 +34,12 @@ ORDER=(reset carry learn_first no_learning mean_write_back fixed_starts groups_b
        no_learning_no_mutation kohonen_mutation one_maze conscience ffnc elman)
 [ $# -gt 0 ] && ORDER=("$@")
 mkdir -p "$OUT"
-stamp() { echo "$1 $(date +%s)" >> "$OUT/times.txt"; }
+source tools/arm-runs.sh
 for ARM in "${ORDER[@]}"; do
   [ -n "${ARMS[$ARM]+x}" ] || { echo "unknown arm '$ARM' (allowed: ${!ARMS[*]})" >&2; exit 2; }
   for S in $(seq 1 "$SEEDS"); do
-    RUN="$OUT/runs/$ARM/seed-$S"
-    [ -f "$RUN/manifest.json" ] && continue
-    stamp "start $ARM seed-$S"
-    if [ -f "$RUN/checkpoint.json" ]; then
-      "$BIN" evolve --resume "$RUN" --quiet
-    else
-      rm -rf "$RUN"; mkdir -p "$(dirname "$RUN")"
-      # shellcheck disable=SC2086
-      "$BIN" evolve --config "$BASE" ${ARMS[$ARM]} --seed "$S" --out "$RUN" --quiet
-    fi
-    stamp "end $ARM seed-$S"
+    # shellcheck disable=SC2086
+    train "$OUT/runs/$ARM/seed-$S" "$ARM seed-$S" --config "$BASE" ${ARMS[$ARM]} --seed "$S"
   done
   args=()
   for S in $(seq 1 "$SEEDS"); do args+=(--genomes "$OUT/runs/$ARM/seed-$S/best_f2.json"); done

@@ -32,26 +32,17 @@ declare -A ARMS=(
 ORDER=(r1 nsga2-progress cmaes-progress novelty-progress cmaes-curriculum)
 [ $# -gt 0 ] && ORDER=("$@")
 mkdir -p "$OUT"
-stamp() { echo "$1 $(date +%s)" >> "$OUT/times.txt"; }
+source tools/arm-runs.sh
 champion() { if [ -f "$1/best_progress.json" ]; then echo "$1/best_progress.json"; else echo "$1/best_f2.json"; fi; }
 t0=$(date +%s)
 for ARM in "${ORDER[@]}"; do
   [ -n "${ARMS[$ARM]+x}" ] || { echo "unknown arm '$ARM' (allowed: ${!ARMS[*]})" >&2; exit 2; }
   for KIND in $KINDS; do
     for S in $(seq 1 "$SEEDS"); do
-      RUN="$OUT/runs/$ARM/$KIND/seed-$S"
-      [ -f "$RUN/manifest.json" ] && continue
-      stamp "start $ARM/$KIND seed-$S"
-      if [ -f "$RUN/checkpoint.json" ]; then
-        "$BIN" evolve --resume "$RUN" --quiet
-      else
-        rm -rf "$RUN"; mkdir -p "$(dirname "$RUN")"
-        # shellcheck disable=SC2086
-        args=(${ARMS[$ARM]} --controller "$KIND" --set "budget_episodes=$BUDGET" --seed "$S" --out "$RUN" --quiet)
-        for i in "${!args[@]}"; do [ "${args[$i]}" = CURRICULUM ] && args[$i]=$CURRICULUM; done
-        "$BIN" evolve "${args[@]}"
-      fi
-      stamp "end $ARM/$KIND seed-$S"
+      # shellcheck disable=SC2086
+      args=(${ARMS[$ARM]} --controller "$KIND" --set "budget_episodes=$BUDGET" --seed "$S")
+      for i in "${!args[@]}"; do [ "${args[$i]}" = CURRICULUM ] && args[$i]=$CURRICULUM; done
+      train "$OUT/runs/$ARM/$KIND/seed-$S" "$ARM/$KIND seed-$S" "${args[@]}"
     done
   done
 done
