@@ -2,6 +2,7 @@
 
 #include "controllers/cpnc.hpp"
 #include "controllers/bug.hpp"
+#include "controllers/ctrnn.hpp"
 #include "controllers/elman.hpp"
 #include "controllers/ffnc.hpp"
 #include "controllers/wall_follow.hpp"
@@ -23,6 +24,7 @@ KindRegistry::KindRegistry() : Registry("controller kind") {
   add(make_wall_follow_kind());
   add(make_elman_kind());
   add(make_bug_kind());
+  add(make_ctrnn_kind());
 }
 
 KindRegistry& KindRegistry::instance() {
