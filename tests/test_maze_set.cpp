@@ -17,7 +17,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kDir = ::testing::TempDir() + "evonav_sets_" + std::to_string(::getpid()) + "/";
+// Emptied when the process starts: a folder left by an earlier process of the same pid would hold a warm hash cache,
+// and the counts of mazes made below would be 0.
+const std::string kDir = [] {
+  const auto d = ::testing::TempDir() + "evonav_sets_" + std::to_string(::getpid()) + "/";
+  fs::remove_all(d);
+  return d;
+}();
 
 std::string write_set(const std::string& name, const std::string& text) {
   fs::create_directories(kDir);
