@@ -1,5 +1,7 @@
 #include "controllers/ctrnn.hpp"
 
+#include "controllers/ffnc.hpp"
+
 #include <stdexcept>
 
 namespace evonav::controllers {
@@ -57,23 +59,16 @@ class CtrnnKind final : public ControllerKind {
   std::string name() const override { return "ctrnn"; }
   int gene_count(const ControllerParams& p) const override { return ctrnn_gene_count(p.neurons); }
   std::vector<GeneBounds> bounds(const ControllerParams& p) const override {
-    const Layout l{p.neurons};
-    const int n = l.neurons;
-    std::vector<GeneBounds> b(static_cast<std::size_t>(gene_count(p)), {-1.0, 1.0});
-    b[static_cast<std::size_t>(l.slope())] = {kSlopeLo, kSlopeHi};
-    for (int g = l.count(); g < l.count() + n * n + n; ++g)
-      b[static_cast<std::size_t>(g)] = {-kWeightBound, kWeightBound};
-    for (int g = l.count() + n * n + n; g < gene_count(p); ++g) b[static_cast<std::size_t>(g)] = {kTauLo, kTauHi};
+    const int n = p.neurons, w0 = Layout{n}.count();
+    auto b = ffnc_layout_bounds(p, n * n + 2 * n);
+    for (int g = w0; g < w0 + n * n + n; ++g) b[static_cast<std::size_t>(g)] = {-kWeightBound, kWeightBound};
+    for (int g = w0 + n * n + n; g < w0 + n * n + 2 * n; ++g) b[static_cast<std::size_t>(g)] = {kTauLo, kTauHi};
     return b;
   }
   std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
     return std::make_unique<Ctrnn>(genes, p);
   }
-  ControllerParams used_params(const ControllerParams& p) const override {
-    ControllerParams used;  // the number of neurons only
-    used.neurons = p.neurons;
-    return used;
-  }
+  ControllerParams used_params(const ControllerParams& p) const override { return hidden_layer_only(p); }
 };
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "controllers/elman.hpp"
 
+#include "controllers/ffnc.hpp"
+
 #include <stdexcept>
 
 namespace evonav::controllers {
@@ -41,18 +43,12 @@ class ElmanKind final : public ControllerKind {
   std::string name() const override { return "elman"; }
   int gene_count(const ControllerParams& p) const override { return elman_gene_count(p.neurons); }
   std::vector<GeneBounds> bounds(const ControllerParams& p) const override {
-    std::vector<GeneBounds> b(static_cast<std::size_t>(gene_count(p)), {-1.0, 1.0});
-    b[static_cast<std::size_t>(Layout{p.neurons}.slope())] = {kSlopeLo, kSlopeHi};
-    return b;
+    return ffnc_layout_bounds(p, p.neurons * p.neurons);  // W in [-1, 1]
   }
   std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
     return std::make_unique<Elman>(genes, p);
   }
-  ControllerParams used_params(const ControllerParams& p) const override {
-    ControllerParams used;  // the hidden layer's size only
-    used.neurons = p.neurons;
-    return used;
-  }
+  ControllerParams used_params(const ControllerParams& p) const override { return hidden_layer_only(p); }
 };
 
 }  // namespace

@@ -36,24 +36,28 @@ class FfncKind final : public ControllerKind {
  public:
   std::string name() const override { return "ffnc"; }
   int gene_count(const ControllerParams& p) const override { return Layout{p.neurons}.count(); }
-  std::vector<GeneBounds> bounds(const ControllerParams& p) const override {
-    const Layout l{p.neurons};
-    std::vector<GeneBounds> b(l.count(), {-1.0, 1.0});  // A9: first and second layer in [-1, 1]
-    b[l.slope()] = {kSlopeLo, kSlopeHi};
-    return b;
-  }
+  std::vector<GeneBounds> bounds(const ControllerParams& p) const override { return ffnc_layout_bounds(p); }
   std::unique_ptr<Controller> build(std::span<const double> genes, const ControllerParams& p) const override {
     return std::make_unique<Ffnc>(genes, p);
   }
-  ControllerParams used_params(const ControllerParams& p) const override {
-    ControllerParams used;  // the hidden layer's size; the Kohonen ones and the outside kinds' extras are unused
-    used.neurons = p.neurons;
-    return used;
-  }
+  ControllerParams used_params(const ControllerParams& p) const override { return hidden_layer_only(p); }
 };
 
 }  // namespace
 
 std::unique_ptr<ControllerKind> make_ffnc_kind() { return std::make_unique<FfncKind>(); }
+
+std::vector<GeneBounds> ffnc_layout_bounds(const ControllerParams& p, int extra) {
+  const Layout l{p.neurons};
+  std::vector<GeneBounds> b(static_cast<std::size_t>(l.count() + extra), {-1.0, 1.0});  // A9: both layers in [-1, 1]
+  b[static_cast<std::size_t>(l.slope())] = {kSlopeLo, kSlopeHi};
+  return b;
+}
+
+ControllerParams hidden_layer_only(const ControllerParams& p) {
+  ControllerParams used;  // the hidden layer's size; the Kohonen ones and the outside kinds' extras are unused
+  used.neurons = p.neurons;
+  return used;
+}
 
 }  // namespace evonav::controllers

@@ -24,4 +24,9 @@ class Ffnc final : public Controller {
 
 std::unique_ptr<ControllerKind> make_ffnc_kind();
 
+// For the kinds that extend the FFNC's layout (elman, ctrnn): its bounds (A9: weights in [-1, 1], the slope in
+// [kSlopeLo, kSlopeHi]) followed by `extra` genes in [-1, 1], and the parameters it reads (the hidden layer's size).
+std::vector<GeneBounds> ffnc_layout_bounds(const ControllerParams& p, int extra = 0);
+ControllerParams hidden_layer_only(const ControllerParams& p);
+
 }  // namespace evonav::controllers

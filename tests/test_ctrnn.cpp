@@ -2,16 +2,12 @@
 // carried, the state reset at each episode, a time constant of 1 making it a discrete recurrent net, its gene layout
 // and bounds, and an evolution run of it that keeps its bytes at 1 and 2 threads.
 #include "controllers/ctrnn.hpp"
-#include "evolution/run.hpp"
-#include "mazes/maze.hpp"
-
+#include "run_bytes.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
-#include <filesystem>
 
 using namespace evonav;
 using controllers::Inputs;
@@ -107,26 +103,5 @@ TEST(Ctrnn, ItsLayoutAndBoundsComeThroughTheKind) {
 }
 
 TEST(Ctrnn, ARunKeepsItsBytesAtOneAndTwoThreads) {
-  evolution::EvolutionConfig c;
-  c.controller = "ctrnn";
-  c.params.neurons = 4;
-  c.generations_phase1 = 1;
-  c.generations_phase2 = 2;
-  c.population = 8;
-  c.groups = 2;
-  c.episode.max_steps = 40;
-  c.maze_file = evonav::testing::source("mazes/training.json");
-  c.maze = mazes::load_maze(c.maze_file);
-  const auto base = ::testing::TempDir() + "evonav_ctrnn_";
-  for (const char* d : {"one", "two"}) std::filesystem::remove_all(base + d);
-  {
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
-    ASSERT_TRUE(evolution::start_run(base + "one", c));
-  }
-  {
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-    ASSERT_TRUE(evolution::start_run(base + "two", c));
-  }
-  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json"})
-    EXPECT_EQ(evonav::testing::slurp(base + "one/" + f), evonav::testing::slurp(base + "two/" + f)) << f;
+  evonav::testing::expect_run_bytes_at_one_and_two_threads("ctrnn", 4);
 }

@@ -3,16 +3,12 @@
 // evolution run of it that keeps its bytes at 1 and 2 threads.
 #include "controllers/elman.hpp"
 #include "controllers/ffnc.hpp"
-#include "evolution/run.hpp"
-#include "mazes/maze.hpp"
-
+#include "run_bytes.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
-#include <filesystem>
 
 using namespace evonav;
 using controllers::Inputs;
@@ -30,9 +26,9 @@ std::vector<double> hand_genes() {
   g[32 + 2 * 0 + 0] = 0.8;
   g[32 + 2 * 1 + 1] = -0.6;
   g[36] = 2.0;
-  g[37 + 0] = 0.5;    // W[0][0]
-  g[37 + 2] = -1.0;   // W[1][0]
-  g[37 + 3] = 0.25;   // W[1][1]
+  g[37 + 0] = 0.5;   // W[0][0]
+  g[37 + 2] = -1.0;  // W[1][0]
+  g[37 + 3] = 0.25;  // W[1][1]
   return g;
 }
 
@@ -98,26 +94,5 @@ TEST(Elman, ItsLayoutAndBoundsComeThroughTheKind) {
 }
 
 TEST(Elman, ARunKeepsItsBytesAtOneAndTwoThreads) {
-  evolution::EvolutionConfig c;
-  c.controller = "elman";
-  c.params.neurons = 4;
-  c.generations_phase1 = 1;
-  c.generations_phase2 = 2;
-  c.population = 8;
-  c.groups = 2;
-  c.episode.max_steps = 40;
-  c.maze_file = evonav::testing::source("mazes/training.json");
-  c.maze = mazes::load_maze(c.maze_file);
-  const auto base = ::testing::TempDir() + "evonav_elman_";
-  for (const char* d : {"one", "two"}) std::filesystem::remove_all(base + d);
-  {
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
-    ASSERT_TRUE(evolution::start_run(base + "one", c));
-  }
-  {
-    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
-    ASSERT_TRUE(evolution::start_run(base + "two", c));
-  }
-  for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json"})
-    EXPECT_EQ(evonav::testing::slurp(base + "one/" + f), evonav::testing::slurp(base + "two/" + f)) << f;
+  evonav::testing::expect_run_bytes_at_one_and_two_threads("elman", 4);
 }

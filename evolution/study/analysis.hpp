@@ -59,7 +59,7 @@ struct PathFigure {
 struct SetTest {
   std::string spec;      // SETFILE:SPLIT
   std::string folder;    // tests/SPLIT, relative to OUT
-  std::string markdown;  // the tables of its summary.md, for the report
+  std::string markdown;  // the tables of its summary.md, one heading level down, for the report
 };
 
 struct ExperimentResults {

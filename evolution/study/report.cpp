@@ -202,12 +202,7 @@ std::string set_tests_section(const ExperimentConfig& c, const ExperimentResults
         "maze's own start; 95% Wilson intervals. Every trial: `{}/trials.csv`.\n\n",
         t.spec, c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")),
         c.test_steps, t.folder);
-    // Its tables' headings one level down, under this section's.
-    std::string tables = t.markdown;
-    for (std::size_t at = tables.find("## "); at != std::string::npos; at = tables.find("\n## ", at + 4)) {
-      tables.insert(at == 0 ? 0 : at + 1, "#");
-    }
-    md += tables;
+    md += t.markdown;
   }
   return md;
 }

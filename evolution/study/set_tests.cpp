@@ -45,16 +45,17 @@ std::vector<SetTest> run_set_tests(const ExperimentConfig& c, const std::string&
     io::make_own_folder(dir.string());
     io::write_file_atomic((dir / "trials.csv").string(), trials_csv(genomes, mazes, trials));
     io::write_file_atomic((dir / "summary.csv").string(), grouped_csv(groups));
-    t.markdown = grouped_markdown(groups);
+    std::string runs;
     if (cases_span_runs(by_run)) {
       io::write_file_atomic((dir / "summary-runs.csv").string(), run_reach_csv(by_run));
-      t.markdown += "### By run\n\n" + run_reach_markdown(by_run);
+      runs = "### By run\n\n" + run_reach_markdown(by_run);
     }
+    t.markdown = grouped_markdown(groups, "###") + runs;  // under the report's section of this split
     io::write_file_atomic((dir / "summary.md").string(),
                           fmt::format("# evonav experiment: the test on {}\n\n{} controllers, {} mazes, {} trials, {} "
                                       "steps, from each maze's own start, learning before the test: {}.\n\n{}",
                                       t.spec, genomes.size(), mazes.size(), trials.size(), c.test_steps,
-                                      evolution::to_string(c.test_learn), t.markdown));
+                                      evolution::to_string(c.test_learn), grouped_markdown(groups) + runs));
     tests.push_back(std::move(t));
   }
   return tests;

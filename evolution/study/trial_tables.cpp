@@ -249,7 +249,7 @@ std::string grouped_csv(const std::vector<GroupRow>& rows) {
   return csv;
 }
 
-std::string grouped_markdown(const std::vector<GroupRow>& rows) {
+std::string grouped_markdown(const std::vector<GroupRow>& rows, const std::string& level) {
   static const std::pair<const char*, const char*> titles[] = {
       {"case", "By case"},
       {"family", "By maze family"},
@@ -261,9 +261,9 @@ std::string grouped_markdown(const std::vector<GroupRow>& rows) {
   for (const auto& [grouping, title] : titles) {
     if (std::none_of(rows.begin(), rows.end(), [&](const GroupRow& r) { return r.grouping == grouping; })) continue;
     md += fmt::format(
-        "## {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
+        "{} {}\n\n| group | case | kind | trials | reached | share | 95% Wilson interval |\n"
         "|---|---|---|---:|---:|---:|---|\n",
-        title);
+        level, title);
     for (const auto& r : rows) {
       if (r.grouping != grouping) continue;
       md += fmt::format("| {} | {} | {} | {} | {} | {:.1f}% | [{:.1f}%, {:.1f}%] |\n", r.group, r.case_name, r.kind,

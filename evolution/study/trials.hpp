@@ -166,7 +166,8 @@ struct GroupRow {
 std::vector<GroupRow> grouped_reach(const std::vector<TrialGenome>& genomes, const std::vector<TrialMaze>& mazes,
                                     const std::vector<Trial>& trials);
 std::string grouped_csv(const std::vector<GroupRow>& rows);
-std::string grouped_markdown(const std::vector<GroupRow>& rows);
+// Each grouping's table under a heading of `level` ("##", or "###" under a section of its own).
+std::string grouped_markdown(const std::vector<GroupRow>& rows, const std::string& level = "##");
 // Reach against a value of each trial per controller kind (the shortest path of its maze, its OOD median, ...): the
 // trials of a kind in `bins` bins of equal count by that value, one CSV per kind with columns COLUMN (the bin's
 // median value), share, wilson_low, wilson_high. Returns (kind, CSV) pairs.
