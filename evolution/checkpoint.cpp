@@ -42,7 +42,13 @@ nlohmann::json to_json(const EvolutionState& s) {
   if (!s.validation.empty()) {
     j["validation"] = nlohmann::json::array();
     for (const auto& r : s.validation) {
-      j["validation"].push_back({r.generation, r.id, r.train_f1, r.train_f2, r.f1, r.f2, r.reached});
+      nlohmann::json row = {r.generation, r.id, r.train_f1, r.train_f2, r.f1, r.f2, r.reached};
+      // the other objectives only when there are some: other checkpoints keep their bytes
+      for (std::size_t k = 0; k < r.extra.size(); ++k) {
+        row.push_back(k < r.train_extra.size() ? r.train_extra[k] : 0.0);
+        row.push_back(r.extra[k]);
+      }
+      j["validation"].push_back(row);
     }
     j["champions"] = nlohmann::json::array();
     for (const auto& c : s.champions) {
@@ -108,7 +114,8 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
     const auto cur = f.object("curriculum");
     s.curriculum_level = static_cast<int>(cur.integer("level", 0, 1000));
     for (const auto& r : cur.require("rows")) {
-      if (!r.is_array() || r.size() != 3) cur.fail("rows", "expected [generation, level, reached_share] rows");
+      if (!r.is_array() || r.size() != 3 || !r[0].is_number_integer() || !r[1].is_number_integer())
+        cur.fail("rows", "expected [generation, level, reached_share] rows (two integers and a number)");
       CurriculumRow row;
       row.generation = r[0].get<int>();
       row.level = r[1].get<int>();
@@ -122,12 +129,20 @@ EvolutionState state_from_json(const nlohmann::json& j, const std::string& file)
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
       const auto where = fmt::format("{}: validation[{}]", file, i);
-      if (!r.is_array() || r.size() != 7 || !r[0].is_number_integer() || !r[1].is_number_unsigned()) {
-        throw io::InputError(where + ": expected [generation, id, train_f1, train_f2, f1, f2, reached]");
+      if (!r.is_array() || r.size() < 7 || r.size() % 2 == 0 || !r[0].is_number_integer() ||
+          !r[1].is_number_unsigned()) {
+        throw io::InputError(where +
+                             ": expected [generation, id, train_f1, train_f2, f1, f2, reached] and a (training, "
+                             "validation) pair for each other objective");
       }
-      s.validation.push_back({r[0].get<int>(), r[1].get<std::uint64_t>(), io::finite_number(r[2], where),
-                              io::finite_number(r[3], where), io::finite_number(r[4], where),
-                              io::finite_number(r[5], where), io::finite_number(r[6], where)});
+      ValidationRow row{r[0].get<int>(), r[1].get<std::uint64_t>(), io::finite_number(r[2], where),
+                        io::finite_number(r[3], where), io::finite_number(r[4], where),
+                        io::finite_number(r[5], where), io::finite_number(r[6], where)};
+      for (std::size_t k = 7; k + 1 < r.size(); k += 2) {
+        row.train_extra.push_back(io::finite_number(r[k], where));
+        row.extra.push_back(io::finite_number(r[k + 1], where));
+      }
+      s.validation.push_back(std::move(row));
     }
     const auto& champions = f.require("champions");
     if (!champions.is_array()) f.fail("champions", "expected an array");

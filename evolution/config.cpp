@@ -71,6 +71,21 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
   const auto note = [&](bool set, bool applies, const std::string& what, const std::string& why) {
     if (set && !applies) out.push_back(what + " has no effect: " + why);
   };
+  // The settings of a group that were set (by name), so that a warning names those and not the whole group.
+  using Fields = std::initializer_list<std::pair<const char*, bool>>;
+  const auto set_of = [](Fields fields) {
+    std::vector<std::string> names;
+    for (const auto& [name, set] : fields) {
+      if (set) names.push_back(name);
+    }
+    return names;
+  };
+  const auto note_group = [&](Fields fields, bool applies, const std::string& why_one, const std::string& why_many) {
+    const auto names = set_of(fields);
+    if (names.empty() || applies) return;
+    out.push_back(fmt::format("{} {} no effect: {}", fmt::join(names, ", "), names.size() == 1 ? "has" : "have",
+                              names.size() == 1 ? why_one : why_many));
+  };
   const bool several = c.training_mazes.size() > 1 || !c.fresh_mazes.empty();
   note(c.maze_schedule != d.maze_schedule, several,
        fmt::format("maze_schedule={}", io::name_of(kMazeScheduleNames, c.maze_schedule)),
@@ -82,12 +97,15 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
   note(c.aggregate != d.aggregate, several && c.mazes_per_evaluation_or_all() > 1,
        fmt::format("aggregate={}", io::name_of(kAggregateNames, c.aggregate)),
        "an evaluation uses one maze, so there is nothing to aggregate");
-  note(c.start_heading_min_deg != d.start_heading_min_deg || c.start_heading_max_deg != d.start_heading_max_deg,
-       c.start_poses == StartPoses::random, "start_heading_min_deg/max_deg", "they count only with start_poses=random");
+  note_group({{"start_heading_min_deg", c.start_heading_min_deg != d.start_heading_min_deg},
+              {"start_heading_max_deg", c.start_heading_max_deg != d.start_heading_max_deg}},
+             c.start_poses == StartPoses::random, "it counts only with start_poses=random",
+             "they count only with start_poses=random");
   note(c.start_min_path_cm > 0.0, c.start_poses == StartPoses::random, "start_min_path_cm",
        "it counts only with start_poses=random");
-  note(c.start_jitter_cm > 0.0 || c.start_jitter_deg > 0.0, c.start_poses == StartPoses::fixed, "start_jitter_cm/deg",
-       "start_poses=random draws every pose anew");
+  note_group({{"start_jitter_cm", c.start_jitter_cm > 0.0}, {"start_jitter_deg", c.start_jitter_deg > 0.0}},
+             c.start_poses == StartPoses::fixed, "start_poses=random draws every pose anew",
+             "start_poses=random draws every pose anew");
   const auto* kind = controllers::KindRegistry::instance().find(c.controller);
   note(c.maze_learning != d.maze_learning, kind && kind->learns(),
        fmt::format("maze_learning={}", io::name_of(kMazeLearningNames, c.maze_learning)),
@@ -107,13 +125,17 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
     return fmt::format("{} counts only with algorithm {} (this run: {})", field, fmt::join(algorithms, " or "),
                        c.algorithm);
   };
-  note(c.es_sigma != d.es_sigma || c.es_learning_rate != d.es_learning_rate || c.es_weight_decay != d.es_weight_decay,
-       uses({"openai_es"}), "es_sigma/es_learning_rate/es_weight_decay", by("each", {"openai_es"}));
+  note_group({{"es_sigma", c.es_sigma != d.es_sigma},
+              {"es_learning_rate", c.es_learning_rate != d.es_learning_rate},
+              {"es_weight_decay", c.es_weight_decay != d.es_weight_decay}},
+             uses({"openai_es"}), by("it", {"openai_es"}), by("each", {"openai_es"}));
   note(c.es_initial_sigma != d.es_initial_sigma, uses({"cmaes", "xnes"}), "es_initial_sigma",
        by("it", {"cmaes", "xnes"}));
-  note(c.novelty_k != d.novelty_k || c.novelty_archive_add != d.novelty_archive_add ||
-           c.novelty_archive_max != d.novelty_archive_max || c.novelty_fitness != d.novelty_fitness,
-       uses({"novelty"}), "novelty_k/novelty_archive_add/novelty_archive_max/novelty_fitness", by("each", {"novelty"}));
+  note_group({{"novelty_k", c.novelty_k != d.novelty_k},
+              {"novelty_archive_add", c.novelty_archive_add != d.novelty_archive_add},
+              {"novelty_archive_max", c.novelty_archive_max != d.novelty_archive_max},
+              {"novelty_fitness", c.novelty_fitness != d.novelty_fitness}},
+             uses({"novelty"}), by("it", {"novelty"}), by("each", {"novelty"}));
   note(c.map_elites_cells != d.map_elites_cells, uses({"map_elites"}), "map_elites_cells", by("it", {"map_elites"}));
   note(c.behaviour != d.behaviour, uses({"novelty", "map_elites"}), fmt::format("behaviour={}", c.behaviour),
        by("it", {"novelty", "map_elites"}));

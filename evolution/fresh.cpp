@@ -129,6 +129,12 @@ std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, i
   // The ranges' total, saturating: a draw below it picks a source and a seed in it.
   std::uint64_t total = 0;
   for (const auto& s : sources) total = std::min(kMaxSeed, total + std::min(kMaxSeed - total, s.hi - s.lo + 1));
+  if (total < static_cast<std::uint64_t>(k)) {
+    throw InputError(fmt::format(
+        "fresh_mazes: its seed ranges hold {} maze{}, fewer than the {} an evaluation takes (mazes_per_evaluation); "
+        "widen the seeds or take fewer mazes",
+        total, total == 1 ? "" : "s", k));
+  }
   io::Rng rng = io::stream(seed, "fresh", static_cast<std::uint64_t>(epoch));
   std::set<std::pair<std::size_t, std::uint64_t>> taken;
   std::vector<mazes::Maze> out;

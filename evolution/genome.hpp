@@ -48,6 +48,7 @@ struct Genome {
   // share of its validation episodes that reached a target.
   struct Validation {
     double f1 = 0.0, f2 = 0.0, reached = 0.0;
+    std::map<std::string, double> extra = {};  // the run's other objectives on the validation mazes, by name
   };
   std::optional<Validation> validation;
   std::optional<Origin> origin;

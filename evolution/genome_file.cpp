@@ -54,6 +54,9 @@ nlohmann::json to_json(const Genome& g) {
   if (g.validation) {
     j["validation_objectives"] = {
         {"f1", g.validation->f1}, {"f2", g.validation->f2}, {"reached", g.validation->reached}};
+    for (const auto& [name, v] : g.validation->extra) j["validation_objectives"][name] = v;
+    // Beside a champion's validation values, its `objectives` could be read as either: the file says which they are.
+    if (g.objectives) j["objectives_scored_on"] = "training";
   }
   if (g.learning_steps > 0) j["learning_steps"] = g.learning_steps;
   if (g.origin) {
@@ -129,8 +132,10 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
         "whole file to `evonav test --genomes`",
         file, n, file, n == 0 ? 0 : n - 1));
   }
-  f.only({"kind", "params", "slope", "genes", "objectives", "validation_objectives", "origin", "learning_steps",
-          "environment"});
+  f.only({"kind", "params", "slope", "genes", "objectives", "objectives_scored_on", "validation_objectives", "origin",
+          "learning_steps", "environment"});
+  if (f.has("objectives_scored_on") && f.string("objectives_scored_on") != "training")
+    f.fail("objectives_scored_on", "expected 'training' (the objectives of a genome file are its training values)");
   Genome g;
   g.kind = f.string("kind");
   if (f.has("params")) g.params = params_from_json(f.require("params"), file, "params");
@@ -163,10 +168,17 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
   }
   if (f.has("validation_objectives")) {
     const JsonFields v = f.object("validation_objectives");
-    v.only({"f1", "f2", "reached"});
     const double big = std::numeric_limits<double>::max();
     g.validation =
         Genome::Validation{v.number("f1", -big, big), v.number("f2", -big, big), v.number("reached", 0.0, 1.0)};
+    for (const auto& [name, value] : v.json().items()) {  // the run's other objectives: registered names only
+      if (name == "f1" || name == "f2" || name == "reached") continue;
+      if (engine::ObjectiveRegistry::instance().find(name) == nullptr) {
+        v.fail(name, fmt::format("unknown field (allowed: f1, f2, reached and the objectives {})",
+                                 engine::ObjectiveRegistry::instance().known()));
+      }
+      g.validation->extra[name] = v.number(name, -big, big);
+    }
   }
   if (f.has("origin")) {
     const JsonFields o = f.object("origin");
@@ -228,8 +240,8 @@ std::string genome_text(const Genome& g) {
   const nlohmann::json j = to_json(g);
   std::string out = "{\n";
   bool first = true;
-  for (const char* key : {"kind", "params", "slope", "objectives", "validation_objectives", "origin", "learning_steps",
-                          "environment", "genes"}) {
+  for (const char* key : {"kind", "params", "slope", "objectives", "objectives_scored_on", "validation_objectives",
+                          "origin", "learning_steps", "environment", "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

@@ -108,6 +108,18 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
                                        ind.genes.size(), genes));
     }
   }
+  const int levels = bands_.empty() ? 1 : static_cast<int>(bands_.size());
+  if (state_.curriculum_level < 0 || state_.curriculum_level >= levels) {
+    throw io::InputError(fmt::format("checkpoint: curriculum.level: {} is outside 0..{} (the run's curriculum has {} "
+                                     "level{})",
+                                     state_.curriculum_level, levels - 1, levels, levels == 1 ? "" : "s"));
+  }
+  for (const auto& row : state_.curriculum) {
+    if (row.level < 0 || row.level >= levels) {
+      throw io::InputError(fmt::format("checkpoint: curriculum.rows: level {} of generation {} is outside 0..{}",
+                                       row.level, row.generation, levels - 1));
+    }
+  }
 }
 
 std::vector<std::pair<int, int>> Evolution::groups(int phase) const {

@@ -80,6 +80,8 @@ struct ValidationRow {
   double train_f1 = 0.0, train_f2 = 0.0;
   double f1 = 0.0, f2 = 0.0;
   double reached = 0.0;  // share of the validation episodes that touched a target
+  // The run's other objectives (extra_objectives), in training and on the validation mazes; empty without them.
+  std::vector<double> train_extra = {}, extra = {};
 };
 
 // A validated member: the champion (SOOP) or the non-dominated archive (MOOP) on the validation objectives.

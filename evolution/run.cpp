@@ -3,6 +3,7 @@
 #include "evolution/checkpoint.hpp"
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
+#include "evolution/run_checks.hpp"
 #include "evolution/run_files.hpp"
 
 #include "io/csv.hpp"
@@ -20,11 +21,15 @@
 #include <chrono>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 namespace evonav::evolution {
 
 namespace fs = std::filesystem;
 using io::InputError;
+using run_checks::damaged;
+using run_checks::kFinishedFiles;
+using run_checks::record_of;
 
 namespace {
 
@@ -112,6 +117,7 @@ struct Logs {
   explicit Logs(const std::string& dir)
       : generations(path_in(dir, "generations.csv")), summary(path_in(dir, "summary.csv")) {}
   Log generations, summary;
+  std::string config_sha256;  // of config.json, which an unfinished checkpoint records
   void flush() {
     generations.flush();
     summary.flush();
@@ -129,15 +135,17 @@ void write_checkpoint(const std::string& dir, const Evolution& evo, Logs& logs, 
   j["complete"] = complete;
   j["files"] = {{"generations.csv", file_record(logs.generations.hash.size(), logs.generations.hash.hex())},
                 {"summary.csv", file_record(logs.summary.hash.size(), logs.summary.hash.hex())}};
+  // An unfinished checkpoint is trusted at resume only when its own digest and its record of config.json match;
+  // the final one (complete) keeps the bytes it always had, and the manifest vouches for the finished files.
+  if (!complete) {
+    j["config_sha256"] = logs.config_sha256;
+    j["digest"] = std::string(64, '0');
+  }
   // Per-generation checkpoints skip fsync (300 of them cost about 15% of a run); the rename keeps them
   // atomic against a killed process, and the final one (complete) is synced.
-  io::write_file_atomic(path_in(dir, "checkpoint.json"), j.dump() + "\n",
+  io::write_file_atomic(path_in(dir, "checkpoint.json"), io::seal_digest(j.dump() + "\n", "digest"),
                         complete ? io::Durability::fsync : io::Durability::no_fsync);
 }
-
-// The files of a finished run, all listed in its manifest.json (size and SHA-256 of each).
-const std::vector<std::string> kFinishedFiles = {"config.json", "generations.csv", "summary.csv", "population.json",
-                                                 "front.json",  "best_f1.json",    "best_f2.json"};
 
 void write_manifest(const std::string& dir, Logs& logs, bool validated, const std::vector<std::string>& more) {
   logs.flush();
@@ -208,88 +216,8 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
   return true;
 }
 
-nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_file(path_in(dir, "checkpoint.json")); }
-
-[[noreturn]] void damaged(const std::string& path, const std::string& what) {
-  throw InputError(fmt::format("{}: {}; remove the run folder to recompute it", path, what));
-}
-
-struct FileRecord {
-  std::uintmax_t size = 0;
-  std::string sha256;  // empty in checkpoints of versions before manifests, which record sizes only
-};
-
-FileRecord record_of(const io::JsonFields& files, const std::string& name) {
-  const auto& v = files.require(name);
-  if (v.is_number_unsigned()) return {v.get<std::uintmax_t>(), ""};
-  const io::JsonFields r = files.object(name);
-  FileRecord out{static_cast<std::uintmax_t>(r.integer("size", 0, std::numeric_limits<long long>::max())),
-                 r.string("sha256")};
-  if (out.sha256.size() != 64) r.fail("sha256", "expected 64 hex digits");
-  return out;
-}
 
 int data_rows(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1; }
-
-// A finished run: every file its complete flag implies, checked against the manifest.
-void verify_finished(const std::string& dir, const EvolutionConfig& config, const nlohmann::json& checkpoint) {
-  const auto cp_path = path_in(dir, "checkpoint.json");
-  const io::JsonFields cp(checkpoint, cp_path);
-  const long long generation = cp.integer("generation", 0, std::numeric_limits<int>::max());
-  // A run ends at its last generation, or before it at an early stop or its budget.
-  const bool early = config.early_stop_patience > 0 || config.budgeted();
-  if (generation != config.generations() && !(early && generation >= 1 && generation < config.generations())) {
-    cp.fail("generation",
-            fmt::format("{}, but the run is marked complete and has {} generations", generation, config.generations()));
-  }
-  const auto manifest_path = path_in(dir, "manifest.json");
-  if (!fs::exists(manifest_path)) {
-    // A run finished by a version before manifests: its files must be there and its summary whole. Its final
-    // checkpoint records the CSV files' sizes, and their SHA-256 since the version that writes manifests: a
-    // removed manifest does not switch verification off.
-    for (const auto& name : kFinishedFiles) {
-      if (!fs::exists(path_in(dir, name.c_str())))
-        damaged(path_in(dir, name.c_str()), "missing, but the run is marked complete");
-    }
-    if (cp.has("files")) {
-      const io::JsonFields files = cp.object("files");
-      for (const std::string name : {"generations.csv", "summary.csv"}) {
-        const auto want = record_of(files, name);
-        const auto path = path_in(dir, name.c_str());
-        const std::string text = io::read_text_file(path, io::kAnySize);
-        if (text.size() != want.size || (!want.sha256.empty() && io::sha256_hex(text) != want.sha256)) {
-          damaged(path, fmt::format("does not match the run's final checkpoint (size {}, expected {}{})", text.size(),
-                                    want.size, want.sha256.empty() ? "" : ", and its recorded SHA-256"));
-        }
-      }
-      if (!record_of(files, "summary.csv").sha256.empty()) {
-        damaged(manifest_path, "missing, but the run's checkpoint is of a version that writes one");
-      }
-    }
-    const auto summary = io::read_csv(path_in(dir, "summary.csv"));
-    if (static_cast<long long>(summary.rows()) != generation) {
-      damaged(path_in(dir, "summary.csv"),
-              fmt::format("holds {} generation rows, the run has {}", summary.rows(), generation));
-    }
-    return;
-  }
-  const auto manifest_json = io::read_json_file(manifest_path);
-  const io::JsonFields manifest(manifest_json, manifest_path);
-  const io::JsonFields files = manifest.object("files");
-  for (const auto& name : kFinishedFiles) {
-    const auto want = record_of(files, name);
-    const auto path = path_in(dir, name.c_str());
-    if (!fs::exists(path)) damaged(path, "missing (the run's manifest lists it)");
-    const std::string text = io::read_text_file(path, io::kAnySize);
-    if (text.size() != want.size) {
-      damaged(path, fmt::format("does not match the run's manifest (size {}, expected {})", text.size(), want.size));
-    }
-    if (io::sha256_hex(text) != want.sha256) {
-      damaged(path,
-              fmt::format("does not match the run's manifest (size {} as expected, but other content)", text.size()));
-    }
-  }
-}
 
 // An unfinished run: cuts its CSV files back to the checkpoint, after checking that the part the checkpoint covers
 // is intact, and returns their hash states.
@@ -340,11 +268,19 @@ void note_takeover(const io::FolderLock& lock, const RunHooks& hooks) {
 
 }  // namespace
 
+double run_fraction(const EvolutionConfig& c, const Summary& s) {
+  double f = c.generations() > 0 ? static_cast<double>(s.generation) / c.generations() : 1.0;
+  if (c.budget_evaluations > 0) f = std::max(f, static_cast<double>(s.evaluations) / c.budget_evaluations);
+  if (c.budget_episodes > 0 && s.episodes >= 0)
+    f = std::max(f, static_cast<double>(s.episodes) / static_cast<double>(c.budget_episodes));
+  return std::clamp(f, 0.0, 1.0);
+}
+
 bool has_run(const std::string& dir) { return fs::exists(path_in(dir, "config.json")); }
 
 bool run_complete(const std::string& dir) {
   if (!fs::exists(path_in(dir, "checkpoint.json"))) return false;
-  const auto cp = read_checkpoint(dir);
+  const auto cp = run_checks::read_checkpoint(dir);
   return io::JsonFields(cp, path_in(dir, "checkpoint.json")).boolean_or("complete", false);
 }
 
@@ -360,39 +296,61 @@ bool start_run(const std::string& dir, const EvolutionConfig& config, const RunH
     throw InputError(
         fmt::format("{}: already holds a run (continue it with --resume {}, or choose another --out)", dir, dir));
   }
-  validate(config, "config");
-  Evolution evo(config);
-  nlohmann::json cj = to_json(config);
-  cj["version"] = EVONAV_VERSION;
-  Logs logs = fresh_logs(dir, config);
-  io::write_file_atomic(path_in(dir, "config.json"), cj.dump(2) + "\n");
-  return run_loop(dir, evo, logs, hooks);
+  io::remove_stale_temporaries(dir);
+  std::set<std::string> before;
+  for (const auto& e : fs::directory_iterator(dir)) before.insert(e.path().filename().string());
+  try {
+    validate(config, "config");
+    Evolution evo(config);
+    nlohmann::json cj = to_json(config);
+    cj["version"] = EVONAV_VERSION;
+    Logs logs = fresh_logs(dir, config);
+    const std::string config_text = cj.dump(2) + "\n";
+    logs.config_sha256 = io::sha256_hex(config_text);
+    io::write_file_atomic(path_in(dir, "config.json"), config_text);
+    return run_loop(dir, evo, logs, hooks);
+  } catch (...) {
+    // A start refused before its first checkpoint leaves nothing that would block the next command: what it wrote
+    // goes (the lock takes the folder too if it made it). A later failure keeps the run to resume.
+    if (!fs::exists(path_in(dir, "checkpoint.json"))) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const auto name = e.path().filename().string();
+        if (name != ".lock" && !before.count(name)) fs::remove_all(e.path(), ec);
+      }
+    }
+    throw;
+  }
 }
 
 bool resume_run(const std::string& dir, const RunHooks& hooks) {
   if (!has_run(dir)) throw InputError(fmt::format("{}: holds no run to resume (no config.json)", dir));
   const io::FolderLock lock(dir);
   note_takeover(lock, hooks);
+  io::remove_stale_temporaries(dir);
   const EvolutionConfig config = load_run_config(dir);
+  const std::string config_text = io::read_text_file(path_in(dir, "config.json"));
   if (!fs::exists(path_in(dir, "checkpoint.json"))) {
     // Interrupted before the first generation finished: start over in place.
     Logs logs = fresh_logs(dir, config);
+    logs.config_sha256 = io::sha256_hex(config_text);
     Evolution evo(config);
     return run_loop(dir, evo, logs, hooks);
   }
   const auto cp_path = path_in(dir, "checkpoint.json");
-  const auto cp = read_checkpoint(dir);
-  const io::JsonFields cpf(cp, cp_path);
-  if (cpf.boolean_or("complete", false)) {
-    verify_finished(dir, config, cp);
+  if (run_complete(dir)) {
+    run_checks::verify_finished(dir, config, run_checks::read_checkpoint(dir));
     return true;
   }
+  const auto cp = run_checks::read_unfinished_checkpoint(dir, config_text);
+  const io::JsonFields cpf(cp, cp_path);
   auto state = state_from_json(cp, cp_path);
   if (state.generation < 1 || state.generation >= config.generations()) {
     cpf.fail("generation", fmt::format("{} is outside 1..{} (the run has {} generations and is not complete)",
                                        state.generation, config.generations() - 1, config.generations()));
   }
   Logs logs = restore_logs(dir, cp, state.generation);
+  logs.config_sha256 = io::sha256_hex(config_text);
   Evolution evo(config, std::move(state));
   return run_loop(dir, evo, logs, hooks);
 }

@@ -55,6 +55,10 @@ bool start_run(const std::string& dir, const EvolutionConfig& config, const RunH
 // true). Both take the folder's lock; a folder held by another process throws io::InputError naming its pid.
 bool resume_run(const std::string& dir, const RunHooks& hooks = {});
 // Whether `dir` holds a run, and whether it is complete.
+// How much of its run a generation's summary marks, in [0, 1]: its generations of the config's, or of its budget of
+// evaluations or episodes when that is nearer its end (a run stops at whichever comes first). ETAs are made of it.
+double run_fraction(const EvolutionConfig& c, const Summary& s);
+
 bool has_run(const std::string& dir);
 bool run_complete(const std::string& dir);
 // The config stored in a run folder.

@@ -34,12 +34,29 @@ std::string genomes_text(const Evolution& evo, const std::vector<int>& members) 
   return genomes_text(evo, genomes);
 }
 
-// RUN/validation.csv: generation,member,train_f1,train_f2,f1,f2,reached (f1, f2 and reached on the validation mazes).
-std::string validation_text(const EvolutionState& s) {
-  std::string out = "generation,member,train_f1,train_f2,f1,f2,reached\n";
+// A validated champion's validation values for its genome file, the run's other objectives by name.
+Genome::Validation validation_of(const EvolutionConfig& c, const Validated& v) {
+  Genome::Validation out{v.f1, v.f2, v.reached};
+  const auto names = extra_objectives(c);
+  for (std::size_t i = 0; i < names.size() && i < v.extra.size(); ++i) out.extra[names[i]] = v.extra[i];
+  return out;
+}
+
+// RUN/validation.csv: generation,member,train_f1,train_f2,f1,f2,reached (f1, f2 and reached on the validation mazes),
+// then train_NAME,NAME for each of the run's other objectives (what a soop run on one of them chooses its champion by).
+std::string validation_text(const EvolutionConfig& c, const EvolutionState& s) {
+  const auto names = extra_objectives(c);
+  std::string out = "generation,member,train_f1,train_f2,f1,f2,reached";
+  for (const auto& name : names) out += fmt::format(",train_{},{}", name, name);
+  out += "\n";
   for (const auto& r : s.validation) {
-    out += fmt::format("{},{},{},{},{},{},{}\n", r.generation, r.id, io::number(r.train_f1), io::number(r.train_f2),
+    out += fmt::format("{},{},{},{},{},{},{}", r.generation, r.id, io::number(r.train_f1), io::number(r.train_f2),
                        io::number(r.f1), io::number(r.f2), io::number(r.reached));
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      out += fmt::format(",{},{}", i < r.train_extra.size() ? io::number(r.train_extra[i]) : "",
+                         i < r.extra.size() ? io::number(r.extra[i]) : "");
+    }
+    out += "\n";
   }
   return out;
 }
@@ -50,7 +67,7 @@ Genome single_best(const Evolution& evo) {
   if (evo.config().champion == Champion::validation) {
     const auto& v = evo.validated_best(true);  // a SOOP run keeps one champion
     g = evo.genome_of(v.member, v.generation);
-    g.validation = Genome::Validation{v.f1, v.f2, v.reached};
+    g.validation = validation_of(evo.config(), v);
   } else {
     g = evo.genome_of(evo.population()[static_cast<std::size_t>(evo.best_by_objective())]);
   }
@@ -68,13 +85,13 @@ std::vector<std::string> write_final(const std::string& dir, const Evolution& ev
   io::write_file_atomic(path_in(dir, "population.json"), genomes_text(evo, all));
   const bool by_validation = evo.config().champion == Champion::validation;
   if (!evo.config().validation_mazes.empty()) {
-    io::write_file_atomic(path_in(dir, "validation.csv"), validation_text(evo.state()));
+    io::write_file_atomic(path_in(dir, "validation.csv"), validation_text(evo.config(), evo.state()));
   }
   if (by_validation) {  // the validation front: every validated member no other beat on both validation objectives
     std::vector<Genome> front;
     for (const auto* v : evo.validated_front()) {
       front.push_back(evo.genome_of(v->member, v->generation));
-      front.back().validation = Genome::Validation{v->f1, v->f2, v->reached};
+      front.back().validation = validation_of(evo.config(), *v);
     }
     io::write_file_atomic(path_in(dir, "front.json"), genomes_text(evo, front));
   } else {
@@ -86,7 +103,7 @@ std::vector<std::string> write_final(const std::string& dir, const Evolution& ev
     if (by_validation) {
       const auto& v = evo.validated_best(f2);
       g = evo.genome_of(v.member, v.generation);
-      g.validation = Genome::Validation{v.f1, v.f2, v.reached};
+      g.validation = validation_of(evo.config(), v);
     } else {
       g = evo.genome_of(evo.population()[evo.best(f2)]);
     }

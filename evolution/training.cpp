@@ -99,10 +99,16 @@ std::string resolve_set_spec(const std::string& spec, const std::string& near_fi
 mazes::Maze load_maze_ref(const std::string& ref, double radius) {
   const auto hash = ref.rfind('#');
   if (hash == std::string::npos || ref.find(':') == std::string::npos) return mazes::load_maze(ref, radius);
+  // Only the maze named is made (the split's other mazes, and the set's overlap check, cost seconds for nothing).
   const auto label = ref.substr(hash + 1);
-  auto split = load_set_split(ref.substr(0, hash), radius, "maze " + ref);
-  for (std::size_t i = 0; i < split.labels.size(); ++i) {
-    if (split.labels[i] == label) return std::move(split.mazes[i]);
+  const auto [set, split] = open_set(ref.substr(0, hash), "maze " + ref);
+  for (const auto& e : set.entries(split)) {
+    if (e.label() != label) continue;
+    try {
+      return mazes::make_entry(e, radius);
+    } catch (const InputError& err) {
+      throw InputError(fmt::format("maze {}: {}", ref, err.what()));
+    }
   }
   throw InputError(fmt::format("maze {}: '{}' is not a maze of {}", ref, label, ref.substr(0, hash)));
 }
@@ -313,10 +319,11 @@ std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, 
   const double lo_y = how.radius, hi_y = maze.height - how.radius;
   for (int drawn = 0; static_cast<int>(out.size()) < slots; drawn += kBatch) {
     if (drawn >= kMaxDraws) {
-      throw std::runtime_error(
-          fmt::format("maze '{}': no free start that reaches every target{} in {} random draws", maze.name,
-                      how.min_path_cm > 0.0 ? fmt::format(" from {} cm of path or more", how.min_path_cm) : "",
-                      kMaxDraws));
+      // The maze and the settings do not suit each other: bad input, named by the setting that asks too much.
+      throw io::InputError(fmt::format(
+          "maze '{}': no free start that reaches every target{} in {} random draws{}", maze.name,
+          how.min_path_cm > 0.0 ? fmt::format(" from {} cm of path or more", how.min_path_cm) : "", kMaxDraws,
+          how.min_path_cm > 0.0 ? "; start_min_path_cm: give a shorter path (or 0) for this maze" : ""));
     }
     std::vector<mazes::Vec2> points;
     std::vector<double> headings;

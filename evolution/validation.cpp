@@ -35,7 +35,7 @@ void Evolution::run_validation(int generation) {
   for (std::size_t k = 0; k < who.size(); ++k) {
     const Individual& m = pop[static_cast<std::size_t>(who[k])];
     const Evaluation& e = results[k];
-    state_.validation.push_back({generation, m.id, m.f1, m.f2, e.f1, e.f2, e.reached});
+    state_.validation.push_back({generation, m.id, m.f1, m.f2, e.f1, e.f2, e.reached, m.extra, e.extra});
     const Validated v{m, generation, e.f1, e.f2, e.reached, e.extra};
     if (config_.mode != Mode::moop) {  // the one champion, by the mode's objective
       const auto score = [this](const Validated& c) {

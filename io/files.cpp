@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <atomic>
@@ -130,6 +131,44 @@ void write_file_atomic(const std::string& path, const std::string& content, Dura
     fs::remove(tmp, ec);
     throw InputError(fmt::format("{}: cannot rename temporary file into place ({})", path, ec.message()));
   }
+}
+
+namespace {
+
+// The pid of a temporary file name `.NAME.tmpPID-N`, or -1.
+long temporary_pid(const std::string& name) {
+  if (name.size() < 2 || name[0] != '.') return -1;
+  const auto tmp = name.rfind(".tmp");
+  const auto dash = name.rfind('-');
+  if (tmp == std::string::npos || tmp == 0 || dash == std::string::npos || dash < tmp + 5 || dash + 1 == name.size())
+    return -1;
+  const auto digits = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      if (name[i] < '0' || name[i] > '9') return false;
+    }
+    return to > from;
+  };
+  if (!digits(tmp + 4, dash) || !digits(dash + 1, name.size()) || dash - tmp - 4 > 9) return -1;
+  return std::stol(name.substr(tmp + 4, dash - tmp - 4));
+}
+
+}  // namespace
+
+int remove_stale_temporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it.depth() >= 2) it.disable_recursion_pending();  // a run folder and its figures/, an experiment's tables/
+    if (it->is_symlink(ec) || !it->is_regular_file(ec)) continue;
+    const long pid = temporary_pid(it->path().filename().string());
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // running, or not ours to judge
+    std::error_code rm;
+    if (fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
 }
 
 bool make_folder(const std::string& path) {

@@ -35,6 +35,10 @@ enum class Durability { fsync, no_fsync };
 // InputError naming the path and the OS reason if it cannot.
 void write_file_atomic(const std::string& path, const std::string& content, Durability d = Durability::fsync);
 
+// Removes the temporary files that atomic writes of a process no longer running left in `dir` and its subfolders
+// (`.NAME.tmpPID-N`, after a kill during a write); those of running processes stay. Returns how many it removed.
+int remove_stale_temporaries(const std::string& dir);
+
 // Creates the folder `path` and its parents if missing; true if it created `path`. Throws InputError naming the
 // path and the reason: a symbolic link to a missing target, a file in the way, or the OS reason (read-only file
 // system, no space, permission).

@@ -154,4 +154,38 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
   return !best.empty() && best_d <= limit && best_d < name.size() ? fmt::format(" (did you mean '{}'?)", best) : "";
 }
 
+namespace {
+
+void collect_differences(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
+                         std::vector<std::string>& out) {
+  if (a == b) return;
+  const auto name = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      if (b.contains(key)) {
+        collect_differences(value, b.at(key), name(key), out);
+      } else {
+        out.push_back(fmt::format("{}: {} given, absent in the folder", name(key), preview(value)));
+      }
+    }
+    for (const auto& [key, value] : b.items()) {
+      if (!a.contains(key)) out.push_back(fmt::format("{}: absent here, {} in the folder", name(key), preview(value)));
+    }
+    return;
+  }
+  out.push_back(fmt::format("{}: {} given, {} in the folder", path.empty() ? "(the whole file)" : path, preview(a),
+                            preview(b)));
+}
+
+}  // namespace
+
+std::string differing_fields(const nlohmann::json& given, const nlohmann::json& stored, std::size_t most) {
+  std::vector<std::string> all;
+  collect_differences(given, stored, "", all);
+  std::string out;
+  for (std::size_t i = 0; i < all.size() && i < most; ++i) out += (i ? "; " : "") + all[i];
+  if (all.size() > most) out += fmt::format("; and {} more", all.size() - most);
+  return out;
+}
+
 }  // namespace evonav::io

@@ -83,4 +83,33 @@ std::string Sha256::hex() const {
   return out;
 }
 
+namespace {
+
+// Where the 64 digits of `"KEY":"` begin, or npos.
+std::size_t digest_at(const std::string& text, std::string_view key) {
+  const std::string field = "\"" + std::string(key) + "\":\"";
+  const auto at = text.find(field);
+  if (at == std::string::npos || text.size() < at + field.size() + 64) return std::string::npos;
+  return at + field.size();
+}
+
+}  // namespace
+
+std::string seal_digest(std::string text, std::string_view key) {
+  const auto at = digest_at(text, key);
+  if (at == std::string::npos) return text;
+  text.replace(at, 64, std::string(64, '0'));
+  const std::string digest = sha256_hex(text);
+  text.replace(at, 64, digest);
+  return text;
+}
+
+Seal check_digest(const std::string& text, std::string_view key) {
+  const auto at = digest_at(text, key);
+  if (at == std::string::npos) return Seal::absent;
+  std::string zeroed = text;
+  zeroed.replace(at, 64, std::string(64, '0'));
+  return sha256_hex(zeroed) == text.substr(at, 64) ? Seal::intact : Seal::broken;
+}
+
 }  // namespace evonav::io

@@ -31,4 +31,11 @@ inline std::string sha256_hex(std::string_view data) {
   return h.hex();
 }
 
+// A digest carried inside the text it covers: the text holds the field `"KEY":"` followed by 64 hex digits, and the
+// digest is that of the whole text with those digits written as zeros, so one changed byte anywhere is caught.
+// seal_digest fills in the digits of a text written with the zeros; check_digest reads them back.
+enum class Seal { absent, intact, broken };
+std::string seal_digest(std::string text, std::string_view key);
+Seal check_digest(const std::string& text, std::string_view key);
+
 }  // namespace evonav::io

@@ -97,10 +97,20 @@ void bind_search(py::module_& m) {
       "evolve",
       [](const std::string& out, const py::object& config, bool resume) {
         evolution::EvolutionConfig c;
-        if (!resume) {
+        if (!resume || !config.is_none()) {
           std::string source;
           const auto j = config_fields(config, source);
           c = evolution::config_from_json(j, source);
+        }
+        if (resume && !config.is_none() && evolution::has_run(out)) {
+          // As the command line: a resume continues the run's own config, and another one is refused, not ignored.
+          const auto given = evolution::to_json(c), stored = evolution::to_json(evolution::load_run_config(out));
+          if (given != stored) {
+            throw io::InputError(fmt::format(
+                "{}: holds a run of other settings than the config given ({}); resume it with resume=True and no "
+                "config, or choose another out",
+                out, io::differing_fields(given, stored)));
+          }
         }
         std::atomic<bool> interrupted{false};
         evolution::RunHooks hooks;

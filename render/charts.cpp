@@ -8,12 +8,26 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <vector>
 
 namespace evonav::render {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// viridis (dark low, yellow high) over a grey ground: a cell without a value (NaN) is not drawn, so it shows grey,
+// never the colour of a value.
+std::string heatmap_settings() {
+  return "set size ratio -1\nset xrange [0:1]\nset yrange [0:1]\n"
+         "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')\n"
+         "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#bdbdbd' fillstyle solid noborder\n"
+         "set cblabel 'fitness (grey: empty)'\nunset grid\n";
+}
+
+}  // namespace
 
 void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   std::string s;
@@ -82,13 +96,11 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
       }
       break;
     }
-    case ChartKind::heatmap: {
-      s += "set size ratio -1\nset xrange [0:1]\nset yrange [0:1]\nset palette rgbformulae 21,22,23\n";
-      s += "set cblabel 'fitness'\nunset grid\n";
+    case ChartKind::heatmap:
+      s += heatmap_settings();
       for (const auto& c : spec.series)
         plots.push_back(fmt::format("'{}' skip 1 using 1:2:3 with image title '{}'", c.csv, c.label));
       break;
-    }
   }
   s += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n     " : "") + plots[i];
@@ -98,19 +110,34 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
 
 bool gnuplot_available() { return io::run_program({"gnuplot", "-e", "set terminal pngcairo"}, "") == 0; }
 
+bool whole_png(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size < 8 + 12) return false;
+  const std::string text = io::read_text_file(path, io::kAnySize);
+  static const std::string kSignature("\x89PNG\r\n\x1a\n", 8);
+  static const std::string kEnd("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return text.compare(0, 8, kSignature) == 0 && text.compare(text.size() - 12, 12, kEnd) == 0;
+}
+
 bool run_gnuplot(const std::string& script_path) {
-  // No shell: an argument vector, in the script's folder; the PNG is written under a temporary name and renamed
-  // into place only when gnuplot exits 0 (a failed or killed gnuplot leaves no PNG).
+  // No shell: an argument vector, in the script's folder; the PNG is written under a temporary name (of the form
+  // io::remove_stale_temporaries knows) and renamed into place only when gnuplot exits 0 and the file is a whole PNG:
+  // gnuplot exits 0 after a write that failed for want of disk space.
   const fs::path p(script_path);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   const std::string script = io::read_text_file(script_path);
   const auto at = script.find("out = '");
   if (at == std::string::npos) return false;
   const std::string png = script.substr(at + 7, script.find('\'', at + 7) - at - 7);
-  const std::string tmp = png + ".tmp-" + std::to_string(::getpid());
+  static std::atomic<unsigned> serial{0};
+  const fs::path png_path(png);
+  const std::string tmp = (png_path.parent_path() / fmt::format(".{}.tmp{}-{}", png_path.filename().string(),
+                                                                 ::getpid(), serial++))
+                              .string();
   const int rc = io::run_program({"gnuplot", "-e", "out='" + tmp + "'", p.filename().string()}, dir.string());
   std::error_code ec;
-  if (rc != 0) {
+  if (rc != 0 || !whole_png((dir / tmp).string())) {
     fs::remove(dir / tmp, ec);
     return false;
   }

@@ -34,7 +34,9 @@ struct ChartSpec {
 void write_chart_script(const ChartSpec& spec, const std::string& script_path);
 // Whether gnuplot (with pngcairo) can be run here.
 bool gnuplot_available();
-// Runs gnuplot on a script in its own folder; returns false (and leaves no PNG) if it failed.
+// Whether the file at `path` is a whole PNG (its signature first, its IEND chunk last).
+bool whole_png(const std::string& path);
+// Runs gnuplot on a script in its own folder; returns false (and leaves no PNG) if it failed or wrote a partial PNG.
 bool run_gnuplot(const std::string& script_path);
 
 }  // namespace evonav::render

@@ -42,11 +42,39 @@ TEST(Charts, GnuplotRunsWithoutAShellAndRenamesItsPngIntoPlace) {
   ASSERT_TRUE(render::run_gnuplot(d + "/chart.gp"));
   EXPECT_GT(fs::file_size(d + "/chart.png"), 1000u);
   for (const auto& e : fs::directory_iterator(d)) {
-    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();  // no temporary left
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();  // no temporary left
   }
   EXPECT_FALSE(fs::exists("pwned"));
   EXPECT_FALSE(fs::exists("pwned2"));
   EXPECT_FALSE(fs::exists(fs::path(d).parent_path() / "pwned"));
+}
+
+TEST(Charts, AScriptThatExitsZeroWithoutAWholePngLeavesNoPng) {
+  // As gnuplot does when the disk fills: exit 0, and the output cut short (here, text instead of a PNG).
+  if (!render::gnuplot_available()) GTEST_SKIP() << "gnuplot with pngcairo is not installed";
+  const auto d = hostile_dir();
+  io::write_file_atomic(d + "/chart.gp", "if (!exists('out')) out = 'chart.png'\nset terminal dumb\nset output out\n"
+                                         "plot x\n");
+  EXPECT_FALSE(render::run_gnuplot(d + "/chart.gp"));
+  EXPECT_FALSE(fs::exists(d + "/chart.png"));
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(d)) files += e.path().extension() != ".gp";
+  EXPECT_EQ(files, 0u);
+}
+
+TEST(Charts, AWholePngHasItsSignatureFirstAndItsEndChunkLast) {
+  if (!render::gnuplot_available()) GTEST_SKIP() << "gnuplot with pngcairo is not installed";
+  const auto d = hostile_dir();
+  io::write_file_atomic(d + "/data.csv", "x,y\n1,0.5\n2,0.7\n3,0.2\n");
+  render::write_chart_script(line_chart(), d + "/chart.gp");
+  ASSERT_TRUE(render::run_gnuplot(d + "/chart.gp"));
+  EXPECT_TRUE(render::whole_png(d + "/chart.png"));
+  const std::string bytes = io::read_text_file(d + "/chart.png", io::kAnySize);
+  io::write_file_atomic(d + "/cut.png", bytes.substr(0, bytes.size() - 1));
+  EXPECT_FALSE(render::whole_png(d + "/cut.png"));
+  io::write_file_atomic(d + "/empty.png", "");
+  EXPECT_FALSE(render::whole_png(d + "/empty.png"));
+  EXPECT_FALSE(render::whole_png(d + "/missing.png"));
 }
 
 TEST(Charts, AFailingScriptLeavesNoPng) {

@@ -309,6 +309,25 @@ TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
   EXPECT_EQ(given.out.find("touch:"), std::string::npos) << given.out;
 }
 
+TEST(Cli, DriveRunsForTheStepsTheGenomeWasEvolvedWith) {
+  // A genome that records max_steps 7 drives 7 steps unless --steps says otherwise (straight ahead from start 0,
+  // nothing is hit in 7 steps).
+  const std::string g = ::testing::TempDir() + "steps_genome.json";
+  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out " + g).exit_code, 0);
+  auto genome = evolution::load_genome(g);
+  evolution::Environment e;
+  e.episode.max_steps = 7;
+  genome.environment = e;
+  evolution::save_genome(g, genome);
+  const auto own = run_evonav("drive --maze " + kTraining + " --start 0 --genome " + g);
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  const auto given = run_evonav("drive --maze " + kTraining + " --start 0 --steps 7 --genome " + g);
+  EXPECT_EQ(own.out, given.out);
+  EXPECT_NE(own.out.find(" steps=7 "), std::string::npos) << own.out.substr(own.out.rfind('#'));
+  const auto longer = run_evonav("drive --maze " + kTraining + " --start 0 --steps 8 --genome " + g);
+  EXPECT_NE(own.out, longer.out);
+}
+
 TEST(Cli, AHugeHeadingIsWrappedBeforeBox2DSeesIt) {
   // 1e41 degrees was cast to float unwrapped and aborted in a Box2D assertion; now it is a heading like any other.
   const auto r = run_evonav("sense --maze " + kTraining + " --pose 60,30,1e41");

@@ -127,6 +127,34 @@ TEST(Curriculum, ARunDrawsEachGenerationFromItsLevelAndMovesUpByTheRule) {
   EXPECT_NE(input_error([&] { episode_mazes(c, 3); }).find("no recorded level for generation 3"), std::string::npos);
 }
 
+TEST(Curriculum, ALevelPastTheLevelsInACheckpointIsRefusedNamingIt) {
+  const auto c = config_from_json(curriculum_json(), "c.json");  // 3 levels
+  const auto d = dir_for("level_past");
+  RunHooks stop_at_2;
+  stop_at_2.checkpoint_seconds = 0;
+  stop_at_2.should_stop = [n = 0]() mutable { return ++n >= 2; };
+  ASSERT_FALSE(start_run(d, c, stop_at_2));
+  const auto path = d + "/checkpoint.json";
+  const auto good = io::read_json_file(path);
+  auto cp = good;
+  cp["curriculum"]["level"] = 9;
+  evonav::testing::write_sealed_checkpoint(path, cp);  // past the digest, to the field check behind it
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
+            "checkpoint: curriculum.level: 9 is outside 0..2 (the run's curriculum has 3 levels)");
+  cp = good;
+  cp["curriculum"]["rows"][0][1] = 5;
+  evonav::testing::write_sealed_checkpoint(path, cp);
+  EXPECT_EQ(input_error([&] { resume_run(d); }),
+            "checkpoint: curriculum.rows: level 5 of generation 1 is outside 0..2");
+  cp = good;
+  cp["curriculum"]["rows"][0][1] = "one";
+  evonav::testing::write_sealed_checkpoint(path, cp);
+  EXPECT_NE(input_error([&] { resume_run(d); }).find(path + ": curriculum.rows: expected [generation, level"),
+            std::string::npos);
+  evonav::testing::write_sealed_checkpoint(path, good);
+  EXPECT_TRUE(resume_run(d));
+}
+
 TEST(Curriculum, BadSettingsAreRefusedNamingTheField) {
   const auto refuse = [](const json& extra) { return input_error([&] { config_from_json(curriculum_json(extra), "c.json"); }); };
   EXPECT_NE(refuse({{"curriculum", {{"measure", "width"}}}}).find("curriculum.measure: 'width' is unknown (allowed: "

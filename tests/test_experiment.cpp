@@ -169,7 +169,7 @@ TEST(Experiment, RerunningContinuesWithoutRedoingRuns) {
   // Other settings on the same folder are refused.
   const auto other = run_evonav("experiment --preset tiny --runs 3 --quiet --out " + d.string());
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("other settings (runs: 3 given, 2 in the folder)"), std::string::npos) << other.err;
 }
 
 TEST(Experiment, RunSeedsDifferAcrossRunsAndCases) {
@@ -356,4 +356,31 @@ TEST(Experiment, TheGeneralisePresetIsThePaperUnderTheRecommendedTrainingRegime)
   EXPECT_NE(evonav::testing::input_error([] { study::experiment_preset("robust"); })
                 .find("allowed: paper, quick, tiny, generalise"),
             std::string::npos);
+}
+
+TEST(Experiment, TheProgressCountsTheRunsInFlightByTheirPartDone) {
+  ExperimentProgress last;
+  ExperimentHooks hooks;
+  hooks.on_progress = [&](const ExperimentProgress& p) { last = p; };
+  RunTally tally(hooks, "training", 4);
+  const RunRef a{"ffnc-soop", 1, "a", {}}, b{"ffnc-soop", 2, "b", {}}, c{"ffnc-soop", 3, "c", {}};
+  tally.started(a, 0.0);   // a new run
+  tally.started(b);        // a resumed one: where it began is its first report
+  tally.advanced(a, 0.25);
+  tally.advanced(b, 0.5);
+  tally.report();
+  EXPECT_DOUBLE_EQ(last.work_here, 0.25);       // a's quarter; b has made nothing here yet
+  EXPECT_DOUBLE_EQ(last.work_left, 4 - 0.75);   // four runs less what a and b hold
+  tally.advanced(a, 0.5);
+  tally.advanced(b, 0.75);
+  tally.report();
+  EXPECT_DOUBLE_EQ(last.work_here, 0.75);
+  EXPECT_DOUBLE_EQ(last.work_left, 4 - 1.25);
+  tally.finished(a, true, false);
+  EXPECT_DOUBLE_EQ(last.work_here, 1.0 + 0.25);  // a whole, b's quarter
+  EXPECT_DOUBLE_EQ(last.work_left, 3 - 0.75);
+  tally.finished(c, true, true);                 // complete before: verified, no work of this process
+  EXPECT_DOUBLE_EQ(last.work_here, 1.25);
+  EXPECT_DOUBLE_EQ(last.work_left, 2 - 0.75);
+  EXPECT_EQ(last.done, 2);
 }

@@ -2,6 +2,7 @@
 // only when there is clustering, and figures that could not be drawn.
 #include "evolution/study/report.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 using namespace evonav;
@@ -89,4 +90,59 @@ TEST(Report, ReachIsCountedPerKindAndTheComparedPairIsTheConfigs) {
   // The compared pair comes from the config's order.
   c.controllers = {"ffnc", "cpnc"};
   EXPECT_NE(report_markdown(c, r, {}).find("Median S-measure: FFNC 0.500 vs CPNC 2.000 here"), std::string::npos);
+}
+
+TEST(Report, AnExperimentBeyondThePaperHasItsOwnTitleSetupAndBaselineSentence) {
+  auto c = experiment_preset("generalist");
+  c.controllers = {"ffnc"};
+  c.run.algorithm = "cmaes";
+  c.run.mode = evolution::Mode::soop;
+  c.run.episode.objectives = {"progress"};
+  c.run.budget_episodes = 100000;
+  c.run.generations_phase1 = 0;
+  c.run.generations_phase2 = 1000;
+  c.baselines = {"wall_follow"};
+  ExperimentResults r;
+  r.generations_run = {223, 240, 231};
+  SetTest t;
+  t.spec = "/somewhere/sets/study-2.json:test";
+  t.folder = "tests/test";
+  t.mazes = 100;
+  // Pooled: ffnc 60 of 300 trials; its best run 70 of 100; wall_follow 40 of 100.
+  const auto row = [](const std::string& kind, const std::string& case_name, int trials, int reached) {
+    GroupRow g{"case", case_name, kind, case_name, trials, reached};
+    std::tie(g.low, g.high) = wilson_interval(reached, trials);
+    return g;
+  };
+  t.cases = {row("ffnc", "ffnc-soop", 300, 60), row("wall_follow", "wall_follow", 100, 40)};
+  const auto run = [](const std::string& name, int reached) {
+    RunReachRow x{"ffnc-soop", name, 100, reached};
+    std::tie(x.low, x.high) = wilson_interval(reached, 100);
+    return x;
+  };
+  t.runs = {run("run-01 (seed 1)", 70), run("run-02 (seed 2)", 0), run("run-03 (seed 3)", 10)};
+  r.set_tests = {t};
+  const auto md = report_markdown(c, r, {});
+  EXPECT_EQ(md.find("Reproduction of Moshaiov"), std::string::npos) << md.substr(0, 400);
+  EXPECT_EQ(md.rfind("# evonav experiment report: ffnc by cmaes on progress, 100000 episodes a run\n", 0), 0u)
+      << md.substr(0, 200);
+  EXPECT_EQ(md.find("| paper |"), std::string::npos);
+  EXPECT_EQ(md.find("(paper)"), std::string::npos);
+  EXPECT_EQ(md.find("Where our numbers differ from the paper"), std::string::npos);
+  EXPECT_NE(md.find("| generations run | 223 to 240 (at most 0 + 1000, or until the budget is spent) |"),
+            std::string::npos)
+      << md;
+  const auto [bl, bh] = wilson_interval(40, 100);
+  const auto [rl, rh] = wilson_interval(70, 100);
+  const auto [pl, ph] = wilson_interval(60, 300);
+  EXPECT_NE(md.find(fmt::format("On `study-2.json:test` (100 mazes): the baseline wall_follow reached 40.0% [{:.1f}, "
+                                "{:.1f}]; ffnc-soop's tested controllers reached 20.0% [{:.1f}, {:.1f}] of their 300 "
+                                "trials, its best run (run-01 (seed 1)) 70.0% [{:.1f}, {:.1f}], above wall_follow.",
+                                100 * bl, 100 * bh, 100 * pl, 100 * ph, 100 * rl, 100 * rh)),
+            std::string::npos)
+      << md.substr(0, 1200);
+  // The paper preset keeps its title and its comparisons with the paper.
+  const auto paper = report_markdown(experiment_preset("tiny"), results(), {});
+  EXPECT_NE(paper.find("Reproduction of Moshaiov"), std::string::npos);
+  EXPECT_NE(paper.find("Where our numbers differ from the paper"), std::string::npos);
 }

@@ -165,7 +165,7 @@ TEST(Run, DamagedCheckpointFieldsAreNamed) {
   const auto path = (fs::path(d) / "checkpoint.json").string();
   const auto good = io::read_json_file(path);
   const auto resume_error = [&](const nlohmann::json& cp) {
-    io::write_file_atomic(path, cp.dump());
+    evonav::testing::write_sealed_checkpoint(path, cp);
     try {
       resume_run(d);
     } catch (const io::InputError& e) {
@@ -186,7 +186,7 @@ TEST(Run, DamagedCheckpointFieldsAreNamed) {
   cp.erase("evaluations");
   EXPECT_EQ(resume_error(cp), path + ": evaluations: missing field");
   // The intact checkpoint still resumes.
-  io::write_file_atomic(path, good.dump());
+  evonav::testing::write_sealed_checkpoint(path, good);
   EXPECT_TRUE(resume_run(d));
 }
 
@@ -211,7 +211,7 @@ TEST(Run, FolderOfAnEarlierVersionResumesInItsOwnFormat) {
   auto cp = io::read_json_file(cp_path);
   cp["files"]["summary.csv"] = v1.size();
   for (auto& m : cp["population"]) m.erase("clustering");
-  io::write_file_atomic(cp_path, cp.dump());
+  evonav::testing::write_sealed_checkpoint(cp_path, cp);
   ASSERT_TRUE(resume_run(d));
   std::istringstream out(slurp(summary));
   int rows = 0;
@@ -253,7 +253,7 @@ TEST(Run, AnEditedCheckpointIsRefusedNamingItsField) {
   const auto path = d + "/checkpoint.json";
   const auto good = io::read_json_file(path);
   const auto resume_error = [&](const nlohmann::json& cp) {
-    io::write_file_atomic(path, cp.dump());
+    evonav::testing::write_sealed_checkpoint(path, cp);
     return input_error([&] { resume_run(d); });
   };
   auto cp = good;
@@ -277,7 +277,7 @@ TEST(Run, AnEditedCheckpointIsRefusedNamingItsField) {
   cp["generation"] = 8;
   EXPECT_EQ(resume_error(cp), d + "/population.json: missing, but the run is marked complete; remove the run folder to "
                                   "recompute it");
-  io::write_file_atomic(path, good.dump());
+  evonav::testing::write_sealed_checkpoint(path, good);
   EXPECT_TRUE(resume_run(d));
 }
 
@@ -476,4 +476,20 @@ TEST(Run, ASingleObjectiveRunSelectsOnItsObjectiveAndNamesItsChampion) {
   c.episode.objectives = {"f1", "progress"};
   EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("mode: 'soop' selects on one objective"),
             std::string::npos);
+}
+
+TEST(Run, TheFractionOfARunIsItsGenerationsOrItsBudgetWhicheverIsNearerItsEnd) {
+  auto c = small();  // 8 generations
+  Summary s;
+  s.generation = 2;
+  s.evaluations = 30;
+  EXPECT_DOUBLE_EQ(run_fraction(c, s), 2.0 / 8.0);
+  c.budget_evaluations = 40;  // 30 of 40 evaluations: the budget ends the run first
+  EXPECT_DOUBLE_EQ(run_fraction(c, s), 0.75);
+  c.budget_evaluations = 0;
+  c.budget_episodes = 1000;
+  s.episodes = 960;  // 96% of the budget at generation 2 of 8
+  EXPECT_DOUBLE_EQ(run_fraction(c, s), 0.96);
+  s.episodes = 5000;
+  EXPECT_DOUBLE_EQ(run_fraction(c, s), 1.0);
 }

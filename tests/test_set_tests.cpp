@@ -71,8 +71,8 @@ TEST(SetTests, ASoopExperimentTestsItsNamedChampionAndTheBaselinesOnEverySplit) 
     std::size_t baseline = 0;
     for (std::size_t i = 0; i < rows.rows(); ++i) baseline += rows.cell(i, kind) == "wall_follow";
     EXPECT_EQ(baseline, mazes);
-    EXPECT_NE(slurp(d + "/report.md").find(std::string("## The test on ") + experiment_dir() + "/set.json:" + split),
-              std::string::npos);
+    // The report names the split by its set file's name (experiment.json keeps the whole path).
+    EXPECT_NE(slurp(d + "/report.md").find(std::string("## The test on set.json:") + split + "\n"), std::string::npos);
   }
   // The setup names the search and its objective.
   EXPECT_NE(slurp(d + "/report.md").find("| search | nsga2 on progress |"), std::string::npos);

@@ -322,6 +322,46 @@ TEST(Training, ValidationCsvAndTheValidationChampion) {
   }
 }
 
+TEST(Training, ASoopRunOnProgressRecordsTheObjectiveItsChampionIsChosenBy) {
+  auto c = several();
+  c.mode = Mode::soop;
+  c.episode.objectives = {"progress"};
+  c.validation_mazes = maze_list_of_files(grid_files(maze_dir(), 100, 3), c.robot.radius);
+  c.validation_every = 2;
+  c.champion = Champion::validation;
+  const auto d = fresh_dir("validation_progress");
+  ASSERT_TRUE(start_run(d, c));
+  const auto csv = io::read_csv((fs::path(d) / "validation.csv").string());
+  EXPECT_EQ(csv.header(), (std::vector<std::string>{"generation", "member", "train_f1", "train_f2", "f1", "f2",
+                                                    "reached", "train_progress", "progress"}));
+  // The champion is the row of the best validation progress, and its file says which of its values are which.
+  double best = -1e300;
+  std::string best_member;
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    if (csv.number(i, csv.column("progress")) > best) {
+      best = csv.number(i, csv.column("progress"));
+      best_member = csv.cell(i, 1);
+    }
+  }
+  const auto j = io::read_json_file((fs::path(d) / "best_progress.json").string());
+  EXPECT_EQ(j["objectives_scored_on"], "training");
+  EXPECT_EQ(io::number(j["validation_objectives"]["progress"].get<double>()), io::number(best));
+  const auto g = load_genome((fs::path(d) / "best_progress.json").string());
+  ASSERT_TRUE(g.validation.has_value());
+  EXPECT_EQ(g.validation->extra.at("progress"), j["validation_objectives"]["progress"].get<double>());
+  const auto state = state_from_json(io::read_json_file((fs::path(d) / "checkpoint.json").string()), "checkpoint");
+  ASSERT_EQ(state.champions.size(), 1u);
+  EXPECT_EQ(std::to_string(state.champions.front().member.id), best_member);
+  // A resumed run gives the same validation rows (they travel in the checkpoint with their objectives).
+  const auto d2 = fresh_dir("validation_progress_resumed");
+  RunHooks stop_at_3;
+  stop_at_3.checkpoint_seconds = 0;
+  stop_at_3.should_stop = [n = 0]() mutable { return ++n >= 3; };
+  ASSERT_FALSE(start_run(d2, c, stop_at_3));
+  ASSERT_TRUE(resume_run(d2));
+  expect_same_files(d, d2, {"validation.csv", "best_progress.json", "checkpoint.json"});
+}
+
 TEST(Training, EarlyStopEndsTheRunAfterPatienceValidationsWithoutABetterChampion) {
   auto c = several();
   c.mode = Mode::soop_f2;
@@ -465,6 +505,19 @@ TEST(Training, SettingsThatCannotApplyAreNamed) {
   EXPECT_EQ(wf[0], "maze_learning=carry has no effect: the controller kind ffnc has no lifetime learning");
   f.controller = "cpnc";
   EXPECT_TRUE(inapplicable_settings(f).empty());
+  // A setting of a group is named alone, not with the group's others.
+  EvolutionConfig e;
+  e.es_learning_rate = 0.05;
+  e.start_jitter_deg = 3.0;
+  e.start_poses = StartPoses::random;
+  const auto we = inapplicable_settings(e);
+  ASSERT_EQ(we.size(), 2u);
+  EXPECT_EQ(we[0], "start_jitter_deg has no effect: start_poses=random draws every pose anew");
+  EXPECT_EQ(we[1], "es_learning_rate has no effect: it counts only with algorithm openai_es (this run: nsga2)");
+  e.novelty_k = 5;
+  e.novelty_fitness = true;
+  EXPECT_EQ(inapplicable_settings(e).back(),
+            "novelty_k, novelty_fitness have no effect: each counts only with algorithm novelty (this run: nsga2)");
 }
 
 TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {

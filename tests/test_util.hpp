@@ -1,7 +1,9 @@
 // Small helpers shared by the tests: building mazes in code, degrees, running the CLI.
 #pragma once
 
+#include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/sha256.hpp"
 #include "mazes/maze.hpp"
 
 #include <gtest/gtest.h>
@@ -102,6 +104,13 @@ inline std::string slurp(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Writes an edited checkpoint as a run writes one: an unfinished one (it carries a digest) sealed again, so that a
+// test of the checks behind the digest reaches them.
+inline void write_sealed_checkpoint(const std::string& path, nlohmann::json cp) {
+  if (cp.is_object() && cp.contains("digest")) cp["digest"] = std::string(64, '0');
+  io::write_file_atomic(path, io::seal_digest(cp.dump() + "\n", "digest"));
 }
 
 inline std::string source(const std::string& rel) { return std::string(EVONAV_SOURCE_DIR) + "/" + rel; }

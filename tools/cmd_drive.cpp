@@ -20,7 +20,7 @@ namespace {
 struct Args {
   std::string maze, pose, wheels, genome, robot, out, save_learnt, on_contact;
   int start = -1;
-  long long steps = 200;
+  std::optional<long long> steps;  // default: the genome's recorded step budget (200 without one)
   std::uint64_t noise_seed = 0;
   bool learn = false;
 };
@@ -28,7 +28,8 @@ struct Args {
 void check(const Args& a) {
   if (a.wheels.empty() == a.genome.empty()) throw InputError("give exactly one of --wheels and --genome");
   if (!a.save_learnt.empty() && !a.learn) throw InputError("--save-learnt needs --learn");
-  if (a.steps < 1 || a.steps > 10'000'000) throw InputError(fmt::format("--steps {}: allowed 1..10000000", a.steps));
+  if (a.steps && (*a.steps < 1 || *a.steps > 10'000'000))
+    throw InputError(fmt::format("--steps {}: allowed 1..10000000", *a.steps));
   if (!a.on_contact.empty()) option_choice(engine::kOnContactNames, a.on_contact, "--on-contact");
 }
 
@@ -54,7 +55,7 @@ int run(const Args& a) {
   }
   engine::EpisodeOptions options =
       g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
-  options.max_steps = static_cast<int>(a.steps);
+  if (a.steps) options.max_steps = static_cast<int>(*a.steps);  // else the budget the genome was evolved with
   options.record = true;
   options.learn = a.learn;
   options.noise_seed = a.noise_seed;  // used only by a robot with noise
@@ -110,7 +111,7 @@ void add_drive_command(CLI::App& app, Runner& runner) {
   cmd->add_flag("--learn", a->learn, "run the episode as Interact #a: the controller learns (CPNC)");
   cmd->add_option("--save-learnt", a->save_learnt,
                   "with --learn: write the genome with the learnt first layer (Lamarckian write-back, A12)");
-  cmd->add_option("--steps", a->steps, "step budget (max_steps)")->capture_default_str();
+  cmd->add_option("--steps", a->steps, "step budget (default: the genome's own max_steps, else 200)");
   cmd->add_option("--robot", a->robot, "robot spec file (JSON); default: Khepera (SPEC 2-3)");
   cmd->add_option("--on-contact", a->on_contact,
                   "end (SPEC 2) or stop: a blocked step stays in place (A29); default: the genome's own, else end")

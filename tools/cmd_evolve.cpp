@@ -79,12 +79,13 @@ void draw_gap(const std::string& dir) {
 }
 
 // RUN/figures/archive.png (gnuplot) from map_elites' final archive (RUN/archive-map.csv): each cell's elite fitness.
-void draw_archive(const std::string& dir) {
+void draw_archive(const std::string& dir, const std::string& behaviour) {
   render::ChartSpec spec;
   spec.kind = render::ChartKind::heatmap;
-  spec.title = "MAP-Elites archive: the elite's fitness in each cell of the behaviour descriptor";
-  spec.xlabel = "descriptor 1";
-  spec.ylabel = "descriptor 2";
+  spec.title = fmt::format("MAP-Elites archive: the elite's fitness in each cell of {} (grey: no elite)", behaviour);
+  const bool position = behaviour == "final_position";
+  spec.xlabel = position ? "final x / maze width" : "share of steps with a wall within IR range";
+  spec.ylabel = position ? "final y / maze height" : "share of steps that closed on a target";
   spec.series = {{"../archive-map.csv", "", "", ""}};
   draw_run_chart(dir, spec, "archive");
 }
@@ -170,20 +171,39 @@ int run(const Args& a) {
   hooks.should_stop = [] { return stop_signal() != 0; };
   hooks.checkpoint_seconds = a.checkpoint_every;
   hooks.on_note = [](const std::string& note) { std::cerr << "evonav evolve: " << note << "\n"; };
+  // The ETA is the rate of this session's work (the part of the run its generations made, by generations or by the
+  // budget, whichever ends the run first) over the part left; from the second generation on, as the first includes
+  // the start (a resume's replay, the mazes made).
+  double first_fraction = 0.0;
+  auto first_time = t0;
   hooks.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
     ++done_here;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - t0).count();
     const int total = evo.config().generations();
-    const double eta = elapsed / done_here * (total - s.generation);
+    const double fraction = evolution::run_fraction(evo.config(), s);
+    if (done_here == 1) {
+      first_fraction = fraction;
+      first_time = now;
+    }
+    const double since = std::chrono::duration<double>(now - first_time).count();
+    const std::string eta = fraction - first_fraction > 1e-12
+                                ? clock_text(since / (fraction - first_fraction) * (1.0 - fraction))
+                                : std::string("?");
     const double rate = static_cast<double>(evo.population().size()) * done_here / std::max(elapsed, 1e-9);
     const auto& c = evo.config();
     const std::string budget = c.budget_evaluations > 0
                                    ? fmt::format(" | {}/{} evaluations", s.evaluations, c.budget_evaluations)
                                : c.budget_episodes > 0 ? fmt::format(" | {}/{} episodes", s.episodes, c.budget_episodes)
                                                        : "";
-    line.show(fmt::format("{} gen {}/{} phase {} | best F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s{} | ETA {}",
-                          c.case_name(), s.generation, total, s.phase, s.best_f1, s.best_f2, s.s_measure, rate, budget,
-                          clock_text(eta)));
+    // A soop run on an objective besides F1 and F2 shows that objective's best, which is what it selects on.
+    std::string selected;
+    const auto extra = evolution::extra_objectives(c);
+    if (c.mode == evolution::Mode::soop && extra.size() == 1 && !s.best_extra.empty())
+      selected = fmt::format(" {} {:.3f}", extra.front(), s.best_extra.front());
+    line.show(fmt::format("{} gen {}/{} phase {} | best{} F1 {:.3f} F2 {:.3f} S {:.3f} | {:.0f} eval/s{} | ETA {}",
+                          c.case_name(), s.generation, total, s.phase, selected, s.best_f1, s.best_f2, s.s_measure,
+                          rate, budget, eta));
   };
   install_stop_signals();
   const bool complete = resuming ? evolution::resume_run(dir, hooks) : evolution::start_run(dir, config, hooks);
@@ -199,7 +219,7 @@ int run(const Args& a) {
   if (!config.validation_mazes.empty() || (resuming && fs::exists(fs::path(dir) / "validation.csv"))) {
     draw_gap(dir);
   }
-  if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir);
+  if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir, config.behaviour);
   if (fs::exists(fs::path(dir) / "curriculum.csv")) draw_curriculum(dir);
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",

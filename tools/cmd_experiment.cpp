@@ -86,8 +86,9 @@ int run(const Args& a) {
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
   spread_over_cluster(hooks, a.threads);  // under mpirun
-  // The ETA of a stage counts only the runs this process computed in it (not those finished before, which are only
-  // verified), from when it first reported on the stage.
+  // The ETA of a stage counts only the work this process did in it (not the runs finished before, which are only
+  // verified, nor the part of a resumed run done before), the runs in flight by their part done, from when it first
+  // reported on the stage.
   std::string stage;
   auto stage_t0 = t0;
   hooks.on_progress = [&](const study::ExperimentProgress& p) {
@@ -100,8 +101,7 @@ int run(const Args& a) {
     if (now - last < std::chrono::milliseconds(200) && p.done != p.total) return;
     last = now;
     const double elapsed = std::chrono::duration<double>(now - stage_t0).count();
-    const int here = p.done - p.finished_before;
-    const std::string eta = here > 0 ? clock_text(elapsed / here * (p.total - p.done)) : "?";
+    const std::string eta = p.work_here > 1e-9 ? clock_text(elapsed / p.work_here * p.work_left) : "?";
     std::string running;
     for (std::size_t i = 0; i < p.running.size() && i < 3; ++i) running += (i ? ", " : "") + p.running[i];
     line.show(fmt::format("[{}] runs {}/{} done | running {} | ETA {}", p.stage, p.done, p.total, running, eta));

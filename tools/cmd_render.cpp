@@ -31,7 +31,7 @@ struct Args {
   int start = -1, every = 10, frame_every = 1;
   double fps = 10.0;
   bool panel = true;
-  long long steps = 200;
+  std::optional<long long> steps;  // default: each genome's recorded step budget (200 without one)
   std::uint64_t noise_seed = 0;
   double scale = 10.0;
   bool learn = false, rays = false, until_touch = false;
@@ -43,7 +43,8 @@ void check(const Args& a) {
   }
   if (!(a.scale >= 1.0 && a.scale <= 40.0)) throw InputError(fmt::format("--scale {}: allowed 1..40 px/cm", a.scale));
   if (a.every < 0 || a.every > 100000) throw InputError(fmt::format("--every {}: allowed 0..100000", a.every));
-  if (a.steps < 1 || a.steps > 1'000'000) throw InputError(fmt::format("--steps {}: allowed 1..1000000", a.steps));
+  if (a.steps && (*a.steps < 1 || *a.steps > 1'000'000))
+    throw InputError(fmt::format("--steps {}: allowed 1..1000000", *a.steps));
   if (!a.labels.empty() && a.labels.size() != a.genomes.size()) {
     throw InputError(fmt::format("--label given {} times for {} --genome files", a.labels.size(), a.genomes.size()));
   }
@@ -66,7 +67,7 @@ render::PathSpec path_of(const Args& a, std::size_t i, std::size_t count, const 
                          const mazes::Maze& training, const std::optional<evolution::TestLearn>& test_learn) {
   engine::EpisodeOptions options =
       g.environment ? engine::EpisodeOptions(g.environment->episode) : engine::EpisodeOptions{};
-  options.max_steps = static_cast<int>(a.steps);
+  if (a.steps) options.max_steps = static_cast<int>(*a.steps);  // else the budget the genome was evolved with
   options.stop_on_touch = a.until_touch;
   options.record = true;
   options.noise_seed = a.noise_seed;  // used only by a robot with noise
@@ -150,7 +151,8 @@ int run(const Args& a) {
   }
   if (!a.animate.empty()) {
     const auto& g = genomes.front();
-    render::AnimationSpec spec{paths.front().episode, robot_of(g), static_cast<int>(a.steps),
+    const int steps = a.steps ? static_cast<int>(*a.steps) : g.environment ? g.environment->episode.max_steps : 200;
+    render::AnimationSpec spec{paths.front().episode, robot_of(g), steps,
                                fmt::format("{} - {} maze", paths.front().label, maze.name)};
     install_stop_signals();
     if (!draw_animation(maze, spec, animation_options(a.size, a.frame_every, a.fps, a.panel), a.animate)) {
@@ -173,7 +175,7 @@ void add_render_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--label", a->labels, "legend label for each --genome, in order");
   cmd->add_option("--start", a->start, "index of a start pose of the maze (default: the genome's own start, else 0)");
   cmd->add_option("--pose", a->pose, "start pose X,Y,HEADING_DEG instead of --start");
-  cmd->add_option("--steps", a->steps, "step budget")->capture_default_str();
+  cmd->add_option("--steps", a->steps, "step budget (default: the one each genome was evolved with, else 200)");
   cmd->add_option("--noise-seed", a->noise_seed, "seed of the episodes' noise stream (robots with noise only)")
       ->capture_default_str();
   cmd->add_flag("--until-touch", a->until_touch, "stop at the first target touched (test-maze evaluation, SPEC 4)");

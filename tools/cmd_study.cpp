@@ -67,8 +67,8 @@ int run(const Args& a) {
   ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  // Runs complete before this process started are skipped at once; the ETA counts only the runs made here.
-  const int first_done = est.done;
+  // Runs complete before this process started are skipped at once; the ETA counts only the work done here, the runs
+  // in flight by their part done.
   study::ExperimentHooks hooks;
   hooks.should_stop = [] { return stop_signal() != 0; };
   spread_over_cluster(hooks, a.threads);  // under mpirun
@@ -78,8 +78,7 @@ int run(const Args& a) {
     if (now - last < std::chrono::milliseconds(500) && p.done != p.total) return;
     last = now;
     const double elapsed = std::chrono::duration<double>(now - t0).count();
-    const int here = p.done - first_done;
-    const std::string eta = here > 0 ? clock_text(elapsed / here * (p.total - p.done)) : "?";
+    const std::string eta = p.work_here > 1e-9 ? clock_text(elapsed / p.work_here * p.work_left) : "?";
     line.show(
         fmt::format("[study {}] runs {}/{} done | {} | ETA {}", p.stage, p.done, p.total, clock_text(elapsed), eta));
   };

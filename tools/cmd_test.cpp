@@ -326,6 +326,7 @@ int run(const Args& a) {
   for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);
   const auto mazes = test_mazes(a, radius);
   study::check_distinct(mazes);
+  study::check_distinct(genomes);
   study::load_training_mazes(genomes, options);  // every input read before OUT is made
   const auto trained = study::training_overlap(genomes, mazes);
   for (const auto& w : study::training_warnings(genomes, mazes, trained))

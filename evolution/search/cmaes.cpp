@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace evonav::evolution {
 
@@ -121,7 +122,7 @@ class Cmaes final : public SearchAlgorithm {
     if (f.string("algorithm") != "cmaes") f.fail("algorithm", "expected 'cmaes' (the run's algorithm)");
     const std::size_t n = space_.size();
     mean_ = state_numbers(f, "mean", n);
-    sigma_ = io::finite_number(f.require("sigma"), f.field("sigma"));
+    sigma_ = f.number("sigma", std::numeric_limits<double>::min(), std::numeric_limits<double>::max());  // > 0
     cov_.a = state_numbers(f, "cov", n * n);
     basis_.a = state_numbers(f, "basis", n * n);
     scale_ = state_numbers(f, "scale", n);

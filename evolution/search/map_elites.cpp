@@ -78,6 +78,7 @@ class MapElites final : public SearchAlgorithm {
 
   // The elites keep the genes asked for (a Lamarckian kind's learnt genes are not the search's).
   void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>& behaviour) override {
+    require_descriptors(behaviour, pending_.size(), 2, "map_elites");
     ++generation_;
     for (std::size_t i = 0; i < fitness.size(); ++i) {
       const int cell = cell_of(behaviour[i]);
@@ -104,13 +105,15 @@ class MapElites final : public SearchAlgorithm {
     if (f.string("algorithm") != "map_elites") f.fail("algorithm", "expected 'map_elites' (the run's algorithm)");
     generation_ = static_cast<int>(f.integer("generation", 0, 1'000'000'000));
     archive_.clear();
-    for (const auto& e : f.require("archive")) {
+    const auto& elites = f.require("archive");
+    if (!elites.is_array()) f.fail("archive", fmt::format("expected an array of elites, got {}", io::type_name(elites)));
+    for (const auto& e : elites) {
       const io::JsonFields ef(e, "checkpoint", "search.archive[]");
       const int cell = static_cast<int>(ef.integer("cell", 0, static_cast<long long>(cells_) * cells_ - 1));
       archive_[cell] = {state_numbers(ef, "genes", bounds_.size()), state_numbers(ef, "behaviour", 2),
                         io::finite_number(ef.require("fitness"), ef.field("fitness"))};
     }
-    history_ = j.at("history").get<std::vector<std::vector<double>>>();
+    history_ = state_rows(f, "history", static_cast<std::size_t>(generation_), 4);
   }
 
   std::vector<std::pair<std::string, std::string>> files() const override {
@@ -131,7 +134,10 @@ class MapElites final : public SearchAlgorithm {
 
  private:
   int cell_of(const std::vector<double>& b) const {
-    const auto index = [&](double v) { return std::clamp(static_cast<int>(std::floor(v * cells_)), 0, cells_ - 1); };
+    // Clamped as a double first: a descriptor far outside [0, 1] must not overflow the int it becomes.
+    const auto index = [&](double v) {
+      return static_cast<int>(std::clamp(std::floor(v * cells_), 0.0, static_cast<double>(cells_ - 1)));
+    };
     const double x = b.size() > 0 && std::isfinite(b[0]) ? b[0] : 0.0, y = b.size() > 1 && std::isfinite(b[1]) ? b[1] : 0.0;
     return index(y) * cells_ + index(x);
   }

@@ -57,6 +57,8 @@ std::vector<double> novelty_of(const std::vector<std::vector<double>>& members,
 
 namespace {
 
+constexpr std::size_t kDescriptorWidth = 2;  // final_position and wall_and_heading are two numbers
+
 class Novelty final : public SearchAlgorithm {
  public:
   Novelty(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
@@ -119,6 +121,7 @@ class Novelty final : public SearchAlgorithm {
   // The generation's genes are the last ask's, which the evaluation may have changed (a Lamarckian kind): the search
   // breeds from the genes it asked for.
   void tell(const std::vector<double>& fitness, const std::vector<std::vector<double>>& behaviour) override {
+    require_descriptors(behaviour, pending_.size(), kDescriptorWidth, "novelty");
     if (s_.with_fitness) return tell_with_fitness(fitness, behaviour);
     genes_ = pending_;
     novelty_ = novelty_of(behaviour, archive_, s_.k);
@@ -178,14 +181,17 @@ class Novelty final : public SearchAlgorithm {
   void restore(const nlohmann::json& j) override {
     const io::JsonFields f(j, "checkpoint", "search");
     if (f.string("algorithm") != "novelty") f.fail("algorithm", "expected 'novelty' (the run's algorithm)");
-    genes_ = j.at("genes").get<std::vector<std::vector<double>>>();
-    novelty_ = j.at("novelty").get<std::vector<double>>();
-    archive_ = j.at("archive").get<std::deque<std::vector<double>>>();
-    if (genes_.size() != novelty_.size()) f.fail("novelty", "expected one value per member");
+    // The members are none (before the first tell) or the population.
+    const auto members = f.require("genes").is_array() && f.require("genes").empty()
+                             ? std::size_t{0}
+                             : static_cast<std::size_t>(s_.population);
+    genes_ = state_rows(f, "genes", members, bounds_.size());
+    novelty_ = state_numbers(f, "novelty", members);
+    const auto archive = state_rows(f, "archive", kAnyRows, kDescriptorWidth, static_cast<std::size_t>(s_.archive_max));
+    archive_.assign(archive.begin(), archive.end());
     if (s_.with_fitness) {
-      fitness_ = state_numbers(f, "fitness", genes_.size());
-      behaviour_ = j.at("behaviour").get<std::vector<std::vector<double>>>();
-      if (behaviour_.size() != genes_.size()) f.fail("behaviour", "expected one descriptor per member");
+      fitness_ = state_numbers(f, "fitness", members);
+      behaviour_ = state_rows(f, "behaviour", members, kDescriptorWidth);
     }
   }
 

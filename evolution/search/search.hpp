@@ -70,6 +70,14 @@ std::vector<std::size_t> best_first(const std::vector<double>& fitness);
 void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm);
 // A state's array `key` of exactly `count` finite numbers (else io::InputError naming the field).
 std::vector<double> state_numbers(const io::JsonFields& f, const char* key, std::size_t count);
+// A state's array `key` of `rows` arrays (any number of them when `rows` is kAnyRows, at most `most`) of `width`
+// finite numbers each (else io::InputError naming the field and the row).
+inline constexpr std::size_t kAnyRows = ~std::size_t{0};
+std::vector<std::vector<double>> state_rows(const io::JsonFields& f, const char* key, std::size_t rows,
+                                            std::size_t width, std::size_t most = kAnyRows);
+// Throws io::InputError when the behaviour descriptors told are not one row of `width` finite numbers per member.
+void require_descriptors(const std::vector<std::vector<double>>& behaviour, std::size_t members, std::size_t width,
+                         const std::string& algorithm);
 // Throws io::InputError when the population is below `least`.
 void require_population(const EvolutionConfig& c, const std::string& where, const std::string& algorithm, int least);
 

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace evonav::evolution {
 
@@ -85,7 +86,7 @@ class Xnes final : public SearchAlgorithm {
     if (f.string("algorithm") != "xnes") f.fail("algorithm", "expected 'xnes' (the run's algorithm)");
     const std::size_t n = space_.size();
     mean_ = state_numbers(f, "mean", n);
-    sigma_ = io::finite_number(f.require("sigma"), f.field("sigma"));
+    sigma_ = f.number("sigma", std::numeric_limits<double>::min(), std::numeric_limits<double>::max());  // > 0
     shape_.a = state_numbers(f, "shape", n * n);
   }
 

@@ -383,6 +383,8 @@ ExperimentResults analyse_experiment(const ExperimentConfig& c, const std::strin
   ExperimentResults res;
   step("table 1");
   res.table1 = analyse_table1(c, out);
+  for (const auto& run : training_runs(c, out))
+    res.generations_run.push_back(static_cast<int>(io::read_csv((fs::path(run.dir) / "summary.csv").string()).rows()));
   step("combined fronts");
   const auto candidates = collect_candidates(c, out);
   step("generalisation test");

@@ -60,6 +60,9 @@ struct SetTest {
   std::string spec;      // SETFILE:SPLIT
   std::string folder;    // tests/SPLIT, relative to OUT
   std::string markdown;  // the tables of its summary.md, one heading level down, for the report
+  int mazes = 0;
+  std::vector<GroupRow> cases;    // its reach by case (the grouping "case"), baselines included
+  std::vector<RunReachRow> runs;  // its reach per case and run
 };
 
 struct ExperimentResults {
@@ -72,6 +75,7 @@ struct ExperimentResults {
   std::vector<PathFigure> path_figures;
   std::vector<ReachRow> maze_reach;  // reach per case and maze: the testing maze and the suite (tables/suite.csv)
   std::vector<SetTest> set_tests;    // ExperimentConfig::test_sets, in order (set_tests.hpp)
+  std::vector<int> generations_run;  // of each training run, as its summary.csv has them (a budget may end it early)
 };
 
 // A controller that goes to the testing maze, with where it came from.

@@ -233,13 +233,14 @@ std::string comparison_markdown(const Comparison& c) {
               "B's.\n\n"
             : "Reach share of each tested controller (its trials that reached the target): median [q1, q3]; p: "
               "two-sided Wilcoxon rank-sum of A's controllers against B's.\n\n";
-  md += "| case | quantity | A | B | W | p |\n|---|---|---|---|---|---|\n";
+  md += "| case | quantity | A | B | U | p |\n|---|---|---|---|---|---|\n";
   for (const auto& r : c.rows) {
     md += fmt::format("| {} | {} | {} | {} | {} | {:.4g}{} |\n", r.group, r.quantity, side_text(r.a), side_text(r.b),
                       io::number(r.w), r.p, r.exact ? " (exact)" : " (normal approx.)");
   }
   md +=
-      "\np: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
+      "\nU: the Mann-Whitney U of A, the number of (A, B) pairs in which A's value is the larger, ties counting a half "
+      "(A's rank sum less n_A (n_A + 1) / 2; R's wilcox.test reports it as W). p: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
       "kept as mid-ranks); otherwise the normal approximation with tie and continuity corrections.\n";
   if (!c.reach.empty()) {
     md += "\nReach, pooled over the trials (95% Wilson interval):\n\n| case | maze | A | B |\n|---|---|---|---|\n";
@@ -252,7 +253,7 @@ std::string comparison_markdown(const Comparison& c) {
 }
 
 std::string comparison_csv(const Comparison& c) {
-  std::string csv = "group,quantity,n_a,median_a,q1_a,q3_a,n_b,median_b,q1_b,q3_b,w,p,exact\n";
+  std::string csv = "group,quantity,n_a,median_a,q1_a,q3_a,n_b,median_b,q1_b,q3_b,u,p,exact\n";
   for (const auto& r : c.rows) {
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", io::csv_cell(r.group), r.quantity, r.a.n,
                        io::number(r.a.median), io::number(r.a.q1), io::number(r.a.q3), r.b.n, io::number(r.b.median),

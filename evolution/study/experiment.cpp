@@ -390,9 +390,9 @@ void check_experiment_folder(const ExperimentConfig& c, const std::string& out) 
   const ExperimentConfig stored = experiment_from_json(io::read_json_file(path), path, ExperimentConfig{});
   if (to_json(stored) != to_json(c)) {
     throw InputError(
-        fmt::format("{}: holds an experiment with other settings; continue it with the same options, "
+        fmt::format("{}: holds an experiment with other settings ({}); continue it with the same options, "
                     "or choose another --out",
-                    out));
+                    out, io::differing_fields(to_json(c), to_json(stored))));
   }
 }
 

@@ -92,6 +92,9 @@ struct ExperimentProgress {
   int finished_before = 0;  // of `done`: runs that were complete before (verified, not computed), for ETAs
   std::string stage;        // "training" or "adaptation"
   std::vector<std::string> running;
+  // Runs' worth of work this process did in the stage (the runs it finished and the part of those in flight it ran)
+  // and left to do (the runs not finished, less the part of those in flight already run): an ETA's inputs.
+  double work_here = 0.0, work_left = 0.0;
 };
 
 struct ExperimentHooks {
@@ -112,7 +115,11 @@ class RunTally {
  public:
   RunTally(const ExperimentHooks& hooks, std::string stage, int total)
       : hooks_(hooks), stage_(std::move(stage)), total_(total) {}
-  void started(const RunRef& r);
+  // A run began here; `from`: the fraction of it already done (0 for a new run, unknown (-1) for a resumed one, which
+  // its first report then gives).
+  void started(const RunRef& r, double from = -1.0);
+  // A run reached `fraction` of its work (evolution::run_fraction).
+  void advanced(const RunRef& r, double fraction);
   // A run ended, complete or stopped early; `before`: it was complete before (only verified). Reports.
   void finished(const RunRef& r, bool complete, bool before);
   // Calls hooks.on_progress, if any.
@@ -123,6 +130,8 @@ class RunTally {
   std::string stage_;
   int total_ = 0, done_ = 0, finished_before_ = 0;
   std::set<std::string> running_;
+  std::map<std::string, std::pair<double, double>> fractions_;  // of a running run: (where it began here, now)
+  double work_here_ = 0.0;                                       // of the runs finished here
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.

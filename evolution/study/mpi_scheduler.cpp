@@ -232,8 +232,9 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
     evolution::RunHooks rh;
     rh.should_stop = [&] { return schedule.should_stop(); };
     rh.log_evaluations = hooks.log_evaluations;
-    rh.on_generation = [&](const evolution::Evolution&, const evolution::Summary&) {
+    rh.on_generation = [&](const evolution::Evolution& evo, const evolution::Summary& s) {
       std::lock_guard lock(schedule.mu);
+      tally.advanced(refs[i], evolution::run_fraction(evo.config(), s));
       tally.report();
     };
     const bool before = evolution::run_complete(refs[i].dir);

@@ -6,8 +6,10 @@
 #include <fmt/ranges.h>
 #include "engine/world.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace evonav::study {
@@ -24,7 +26,7 @@ std::string median_iqr(const std::vector<double>& v) {
 }
 
 std::string pvalue(const RankSum& t) {
-  return fmt::format("{} ({}, W = {})", t.p < 0.001 ? fmt::format("{:.2e}", t.p) : fmt::format("{:.3f}", t.p),
+  return fmt::format("{} ({}, U = {})", t.p < 0.001 ? fmt::format("{:.2e}", t.p) : fmt::format("{:.3f}", t.p),
                      t.exact ? "exact" : "normal approx.", t.w);
 }
 
@@ -72,7 +74,8 @@ void training_rows(const evolution::EvolutionConfig& run, const Row& row) {
   }
 }
 
-std::string setup_section(const ExperimentConfig& c) {
+// `generations_run`: the generations each run made, for an experiment of its own (empty: the paper's).
+std::string setup_section(const ExperimentConfig& c, const std::vector<int>& generations_run) {
   std::string md;
   const auto& run = c.run;
   md += "## Setup\n\n| parameter | value |\n|---|---|\n";
@@ -85,7 +88,15 @@ std::string setup_section(const ExperimentConfig& c) {
   row("runs per case", std::to_string(c.runs));
   row("base seed", fmt::format("{} (run i of case C: stream_seed(base, C, i), SPEC 8)", c.seed));
   row("population, groups", fmt::format("{}, {} (phase 1)", run.population, run.groups));
-  row("generations", fmt::format("{} + {} = {}", run.generations_phase1, run.generations_phase2, run.generations()));
+  if (generations_run.empty()) {
+    row("generations", fmt::format("{} + {} = {}", run.generations_phase1, run.generations_phase2, run.generations()));
+  } else {  // an experiment of its own: the generations its runs made, which its budget may have ended early
+    const auto [lo, hi] = std::minmax_element(generations_run.begin(), generations_run.end());
+    row("generations run",
+        fmt::format("{} (at most {} + {}{})", *lo == *hi ? std::to_string(*lo) : fmt::format("{} to {}", *lo, *hi),
+                    run.generations_phase1, run.generations_phase2,
+                    run.budgeted() ? ", or until the budget is spent" : ""));
+  }
   row("crossover probability", fmt::format("phase 1: {}, phase 2: {}", run.crossover_phase1, run.crossover_phase2));
   row("SBX / PM distribution index", fmt::format("eta_c = {}, eta_m = {}", run.eta_c, run.eta_m));
   row("mutation probability (A13)",
@@ -130,10 +141,10 @@ std::string setup_section(const ExperimentConfig& c) {
   return md;
 }
 
-std::string table1_section(const ExperimentResults& r) {
+std::string table1_section(const ExperimentResults& r, bool paper_cases) {
   std::string md;
   const auto paper_mode = [&](Mode m) { return r.table1.count(m) > 0; };
-  if (!paper_mode(Mode::soop_f1) && !paper_mode(Mode::soop_f2) && !paper_mode(Mode::moop)) return md;
+  if (!paper_cases || (!paper_mode(Mode::soop_f1) && !paper_mode(Mode::soop_f2) && !paper_mode(Mode::moop))) return md;
   md += "\n## Table 1: final generation, over runs (median [25%, 75%])\n\n";
   md +=
       "| quantity | CPNC (ours) | CPNC (paper) | FFNC (ours) | FFNC (paper) | Wilcoxon CPNC vs FFNC (ours) | p (paper) "
@@ -155,10 +166,11 @@ std::string table1_section(const ExperimentResults& r) {
   return md;
 }
 
-std::string generalisation_section(const ExperimentConfig& c, const ExperimentResults& r) {
+std::string generalisation_section(const ExperimentConfig& c, const ExperimentResults& r, bool paper) {
   std::string md;
   md += "\n## Generalisation test (testing maze, start (5, 55) facing right, target (80, 10))\n\n";
-  md += "| case | tested | reached the target | median steps to the target | paper |\n|---|---|---|---|---|\n";
+  md += paper ? "| case | tested | reached the target | median steps to the target | paper |\n|---|---|---|---|---|\n"
+              : "| case | tested | reached the target | median steps to the target |\n|---|---|---|---|\n";
   for (const auto& [name, tr] : r.reached) {
     std::vector<double> steps;
     for (const auto& t : r.tested) {
@@ -171,8 +183,8 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
     const char* claim = kind == "cpnc"   ? (moop || f2 ? "reached (Figures 14, 15)" : "not reached (not shown)")
                         : kind == "ffnc" ? (moop || f2 ? "none reached" : "not reached (not shown)")
                                          : "-";
-    md += fmt::format("| {} | {} ({}) | {} | {} | {} |\n", name, tr.first, moop ? "combined front" : "best of each run",
-                      tr.second, steps.empty() ? "-" : f3(median(steps)), claim);
+    md += fmt::format("| {} | {} ({}) | {} | {} |{}\n", name, tr.first, moop ? "combined front" : "best of each run",
+                      tr.second, steps.empty() ? "-" : f3(median(steps)), paper ? fmt::format(" {} |", claim) : "");
   }
   md += "\nThe controllers that reached the target:\n\n";
   int listed = 0;
@@ -194,13 +206,21 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
   return md;
 }
 
+// A set split as the report names it: the set file's name and the split (the whole path, as the experiment was
+// given it, is in experiment.json).
+std::string split_name(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos) return spec;
+  return std::filesystem::path(spec.substr(0, colon)).filename().string() + spec.substr(colon);
+}
+
 std::string set_tests_section(const ExperimentConfig& c, const ExperimentResults& r) {
   std::string md;
   for (const auto& t : r.set_tests) {
     md += fmt::format(
         "\n## The test on {}\n\nThe same controllers{}, frozen as in the generalisation test, for {} steps from each "
         "maze's own start; 95% Wilson intervals. Every trial: `{}/trials.csv`.\n\n",
-        t.spec, c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")),
+        split_name(t.spec), c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")),
         c.test_steps, t.folder);
     md += t.markdown;
   }
@@ -296,26 +316,97 @@ std::string differences_section(const ExperimentConfig& c, const ExperimentResul
   return md;
 }
 
+// "ffnc, elman by cmaes on progress, fresh mazes every generation, 100000 episodes a run".
+std::string own_title(const ExperimentConfig& c) {
+  const auto& run = c.run;
+  std::string t = fmt::format("{} by {}", fmt::join(c.controllers, ", "), run.algorithm);
+  if (run.mode == Mode::soop && !run.episode.objectives.empty()) t += " on " + run.episode.objectives.front();
+  if (!run.fresh_mazes.empty()) t += ", fresh mazes every generation";
+  if (run.budget_episodes > 0) t += fmt::format(", {} episodes a run", run.budget_episodes);
+  return t;
+}
+
+std::string share(int k, int n, double lo, double hi) {
+  return fmt::format("{:.1f}% [{:.1f}, {:.1f}]", n ? 100.0 * k / n : 0.0, 100.0 * lo, 100.0 * hi);
+}
+
+// The best run of a case in a split's per-run reach, or nullptr.
+const RunReachRow* best_run(const SetTest& t, const std::string& case_name) {
+  const RunReachRow* best = nullptr;
+  for (const auto& run : t.runs) {
+    if (run.case_name == case_name && (!best || run.reached * best->trials > best->reached * run.trials)) best = &run;
+  }
+  return best;
+}
+
+// Per split tested: each evolved case's pooled reach and its best run against each baseline, with 95% Wilson
+// intervals; "above" and "below" only where the intervals do not overlap.
+std::string against_baselines(const ExperimentConfig& c, const ExperimentResults& r) {
+  std::string md;
+  const auto is_baseline = [&](const std::string& kind) {
+    return std::find(c.baselines.begin(), c.baselines.end(), kind) != c.baselines.end();
+  };
+  for (const auto& t : r.set_tests) {
+    std::vector<const GroupRow*> baselines, evolved;
+    for (const auto& g : t.cases) (is_baseline(g.kind) ? baselines : evolved).push_back(&g);
+    md += fmt::format("On `{}` ({} mazes):", split_name(t.spec), t.mazes);
+    for (const auto* b : baselines)
+      md += fmt::format(" the baseline {} reached {};", b->case_name, share(b->reached, b->trials, b->low, b->high));
+    for (const auto* e : evolved) {
+      md += fmt::format(" {}'s tested controllers reached {} of their {} trials", e->case_name,
+                        share(e->reached, e->trials, e->low, e->high), e->trials);
+      if (const auto* best = best_run(t, e->case_name)) {
+        md += fmt::format(", its best run ({}) {}", best->run, share(best->reached, best->trials, best->low, best->high));
+        for (const auto* b : baselines) {
+          const char* where = best->low > b->high ? "above" : best->high < b->low ? "below" : "not distinguishable from";
+          md += fmt::format(", {} {}", where, b->case_name);
+        }
+      }
+      md += ";";
+    }
+    md.back() = '.';
+    md += " Intervals are 95% Wilson intervals; above or below means the intervals do not overlap.\n\n";
+  }
+  return md;
+}
+
+// The paper's procedure on the paper's maze: the reports whose title, Table 1 and comparisons are the paper's.
+bool paper_experiment(const ExperimentConfig& c) {
+  const auto& run = c.run;
+  return run.algorithm == "nsga2" && run.mode != Mode::soop && run.fresh_mazes.empty() &&
+         run.training_mazes.empty() && !run.budgeted();
+}
+
 }  // namespace
 
 std::string report_markdown(const ExperimentConfig& c, const ExperimentResults& r, const ReportExtras& x) {
+  const bool paper = paper_experiment(c);
   std::string md;
-  md += "# evonav experiment report\n\n";
-  md += fmt::format(
-      "Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
-      "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
-      "threads.\n\n",
-      EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+  if (paper) {
+    md += "# evonav experiment report\n\n";
+    md += fmt::format(
+        "Reproduction of Moshaiov & Zadok, *On the Generalization Capability of Evolved Counter-propagation "
+        "Neuro-controllers for Robot Navigation*, with evonav {}. Preset `{}`; wall time {:.1f} s on {} "
+        "threads.\n\n",
+        EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+  } else {
+    md += fmt::format("# evonav experiment report: {}\n\n", own_title(c));
+    md += fmt::format(
+        "An experiment of evonav {} beyond the paper's procedure (its setup below). Preset `{}`; wall time {:.1f} s "
+        "on {} threads.\n\n",
+        EVONAV_VERSION, c.preset, x.wall_seconds, x.threads);
+    md += against_baselines(c, r);
+  }
   if (!x.command.empty()) md += fmt::format("Command: `{}`\n\n", x.command);
 
-  md += setup_section(c);
-  md += table1_section(r);
-  md += generalisation_section(c, r);
+  md += setup_section(c, paper ? std::vector<int>{} : r.generations_run);
+  md += table1_section(r, paper);
+  md += generalisation_section(c, r, paper);
   md += set_tests_section(c, r);
   md += clustering_section(r);
   md += adaptation_section(r);
   md += figures_section(x);
-  md += differences_section(c, r);
+  if (paper) md += differences_section(c, r);
   return md;
 }
 

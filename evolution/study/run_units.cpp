@@ -29,14 +29,25 @@ std::string run_label(const RunRef& r) { return fmt::format("{} #{}", r.case_nam
 
 }  // namespace
 
-void RunTally::started(const RunRef& r) { running_.insert(run_label(r)); }
+void RunTally::started(const RunRef& r, double from) {
+  running_.insert(run_label(r));
+  if (from >= 0.0) fractions_[run_label(r)] = {from, from};
+}
+
+void RunTally::advanced(const RunRef& r, double fraction) {
+  const auto [it, fresh] = fractions_.try_emplace(run_label(r), fraction, fraction);
+  if (!fresh) it->second.second = fraction;
+}
 
 void RunTally::finished(const RunRef& r, bool complete, bool before) {
-  running_.erase(run_label(r));
+  const auto label = run_label(r);
+  running_.erase(label);
   if (complete) {
     ++done_;
     finished_before_ += before;
+    if (const auto it = fractions_.find(label); it != fractions_.end() && !before) work_here_ += 1.0 - it->second.first;
   }
+  fractions_.erase(label);
   report();
 }
 
@@ -48,6 +59,12 @@ void RunTally::report() const {
   p.total = total_;
   p.stage = stage_;
   p.running.assign(running_.begin(), running_.end());
+  p.work_here = work_here_;
+  p.work_left = total_ - done_;
+  for (const auto& [label, f] : fractions_) {
+    p.work_here += f.second - f.first;
+    p.work_left -= f.second;
+  }
   hooks_.on_progress(p);
 }
 
@@ -111,13 +128,14 @@ bool run_runs(const std::vector<RunRef>& refs, const std::string& stage, const E
     }
     {
       std::lock_guard lock(mu);
-      tally.started(r);
+      tally.started(r, has_run(r.dir) ? -1.0 : 0.0);
     }
     RunHooks rh;
     rh.should_stop = should_stop;
     rh.log_evaluations = hooks.log_evaluations;
-    rh.on_generation = [&](const Evolution&, const Summary&) {
+    rh.on_generation = [&](const Evolution& evo, const Summary& s) {
       std::lock_guard lock(mu);
+      tally.advanced(r, run_fraction(evo.config(), s));
       tally.report();
     };
     try {

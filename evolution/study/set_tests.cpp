@@ -40,7 +40,10 @@ std::vector<SetTest> run_set_tests(const ExperimentConfig& c, const std::string&
     const auto trials = run_trials(genomes, mazes, options);
     const auto groups = grouped_reach(genomes, mazes, trials);
     const auto by_run = reach_by_run(genomes, trials);
-    SetTest t{c.test_sets[i], "tests/" + folders[i], ""};
+    SetTest t{c.test_sets[i], "tests/" + folders[i], "", static_cast<int>(mazes.size()), {}, by_run};
+    for (const auto& g : groups) {
+      if (g.grouping == "case") t.cases.push_back(g);
+    }
     const fs::path dir = fs::path(out) / t.folder;
     io::make_own_folder(dir.string());
     io::write_file_atomic((dir / "trials.csv").string(), trials_csv(genomes, mazes, trials));

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -27,6 +28,29 @@ void check_distinct(const std::vector<TrialMaze>& mazes) {
           "each maze once: give it once",
           mazes[it->second].file, mazes[i].file));
     }
+  }
+}
+
+void check_distinct(const std::vector<TrialGenome>& genomes) {
+  // By the file each came from, as a path (`run/./best_f2.json` is `run/best_f2.json`) with its `#member` if any.
+  const auto key = [](const std::string& file) {
+    if (file.rfind("baseline:", 0) == 0) return file;
+    const auto hash = file.find('#');
+    std::error_code ec;
+    const auto path = std::filesystem::weakly_canonical(file.substr(0, hash), ec);
+    return (ec ? file.substr(0, hash) : path.string()) + (hash == std::string::npos ? "" : file.substr(hash));
+  };
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const auto [it, fresh] = seen.emplace(key(genomes[i].file), i);
+    if (fresh) continue;
+    if (genomes[i].file.rfind("baseline:", 0) == 0) {
+      throw InputError(fmt::format("--baseline {} is given twice; a test counts each genome once: give it once",
+                                   genomes[i].file.substr(9)));
+    }
+    throw InputError(fmt::format(
+        "genome '{}' is given twice{}; a test counts each genome once: give it once", genomes[i].file,
+        genomes[it->second].file == genomes[i].file ? "" : fmt::format(" (also as '{}')", genomes[it->second].file)));
   }
 }
 

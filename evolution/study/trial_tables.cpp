@@ -182,8 +182,31 @@ std::string run_reach_markdown(const std::vector<RunReachRow>& rows) {
 
 namespace {
 
-// Each maze's quartile (1..4) of a measure over the mazes, and the labels "Q1 [lo, hi]".
-std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vector<double>& values) {
+// Values equal to within rounding noise (1e-6 of the largest magnitude, at least 1e-9) made one value, the smallest
+// of each run of them: a maze measure computed along different paths (a 12 cm gap as 11.9999998 and 12.0000000)
+// must not be split across quartiles.
+std::vector<double> snapped(const std::vector<double>& values) {
+  double scale = 1.0;
+  for (double v : values) scale = std::max(scale, std::abs(v));
+  const double tol = std::max(1e-9, 1e-6 * scale);
+  std::vector<std::size_t> order(values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  std::vector<double> out(values.size());
+  double first = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double v = values[order[k]];
+    if (k == 0 || v - first > tol) first = v;
+    out[order[k]] = first;
+  }
+  return out;
+}
+
+// Each maze's quartile (1..4) of a measure over the mazes, and the labels "Q1 [lo, hi]". Where tied values make
+// quartile edges coincide, one group holds them all and says so ("Q1-Q3 [10, 12]"); the quartiles it spans have no
+// group of their own.
+std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vector<double>& raw) {
+  const std::vector<double> values = snapped(raw);
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
   const double q1 = quantile(values, 0.25), q2 = quantile(values, 0.5), q3 = quantile(values, 0.75);
@@ -191,7 +214,12 @@ std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vecto
   for (double v : values) bin.push_back(v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4);
   const double edges[5] = {sorted.empty() ? 0 : sorted.front(), q1, q2, q3, sorted.empty() ? 0 : sorted.back()};
   std::vector<std::string> labels;
-  for (int k = 0; k < 4; ++k) labels.push_back(fmt::format("Q{} [{:.3g}, {:.3g}]", k + 1, edges[k], edges[k + 1]));
+  for (int k = 0; k < 4; ++k) {
+    int last = k;  // the quartiles whose upper edge is this one's: their values are all in this group
+    while (last + 1 < 4 && edges[last + 2] == edges[k + 1]) ++last;
+    const std::string name = last == k ? fmt::format("Q{}", k + 1) : fmt::format("Q{}-Q{}", k + 1, last + 1);
+    labels.push_back(fmt::format("{} [{:.3g}, {:.3g}]", name, edges[k], edges[k + 1]));
+  }
   return {bin, labels};
 }
 

@@ -98,6 +98,8 @@ TrainingMazes load_training_mazes(const std::vector<TrialGenome>& genomes, const
 // Refuses (io::InputError naming both) two mazes with the same walls (mazes::geometry_hash), so that no maze is
 // counted twice in a share.
 void check_distinct(const std::vector<TrialMaze>& mazes);
+// Throws InputError when a genome file (or a member of one) or a baseline is given twice.
+void check_distinct(const std::vector<TrialGenome>& genomes);
 // [genome][maze]: whether the tested maze is one the genome was trained on (by geometry hash): its run's training
 // list when it belongs to a run folder, else the training maze its environment names (when that can be read).
 std::vector<std::vector<bool>> training_overlap(const std::vector<TrialGenome>& genomes,

@@ -70,3 +70,44 @@ def test_evolve_resumes_a_finished_run_and_refuses_a_folder_in_use(tmp_path):
     assert evonav.evolve(out, resume=True)  # verified against its manifest
     with pytest.raises(ValueError):
         evonav.evolve(out, run_config("cmaes"))
+
+
+def test_a_restore_of_another_searchs_state_raises_and_leaves_the_search_usable():
+    small = evonav.Search("novelty", "ffnc", {"population": 10, "params": {"neurons": 2}})
+    x = small.ask()
+    small.tell(np.zeros(10), x[:, :2] * 0 + 0.5)
+    big = evonav.Search("novelty", "ffnc", {"population": 10})
+    assert evonav.gene_count("ffnc", {"params": {"neurons": 2}}) != evonav.gene_count("ffnc")
+    with pytest.raises(ValueError, match=r"search.genes\[0\]: expected \d+ numbers, got \d+"):
+        big.restore(small.state())
+    assert big.ask().shape == (10, evonav.gene_count("ffnc"))
+    state = json.loads(small.state())
+    del state["archive"]
+    with pytest.raises(ValueError, match="search.archive: missing field"):
+        small.restore(json.dumps(state))
+
+
+def test_map_elites_takes_two_column_descriptors_and_puts_far_ones_in_the_edge_cell():
+    s = evonav.Search("map_elites", "ffnc", {"population": 6, "groups": 1})
+    x = s.ask()
+    for columns in (1, 3):
+        with pytest.raises(ValueError, match=f"map_elites needs descriptors of 2 numbers, got {columns}"):
+            s.tell(np.zeros(6), np.full((6, columns), 0.5))
+    b = np.full((6, 2), 0.5)
+    b[0] = [1e9, 0.0]
+    f = np.zeros(6)
+    f[0] = 1.0
+    s.tell(f, b)
+    cells = {e["cell"]: e["fitness"] for e in json.loads(s.state())["archive"]}
+    assert cells[19] == 1.0  # row 0, the last column of 20
+    t = evonav.Search("map_elites", "ffnc", {"population": 6, "groups": 1})
+    t.restore(s.state())
+
+
+def test_evolve_refuses_to_resume_a_run_under_another_config(tmp_path):
+    out = str(tmp_path / "run")
+    assert evonav.evolve(out, run_config("cmaes"))
+    with pytest.raises(ValueError, match=r"holds a run of other settings than the config given \(max_steps: 41 given, 40 in the folder\)"):
+        evonav.evolve(out, run_config("cmaes", max_steps=41), resume=True)
+    assert evonav.evolve(out, run_config("cmaes"), resume=True)  # its own config is no other
+    assert evonav.evolve(out, resume=True)
