@@ -216,7 +216,6 @@ bool run_loop(const std::string& dir, Evolution& evo, Logs& logs, const RunHooks
   return true;
 }
 
-
 int data_rows(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1; }
 
 // An unfinished run: cuts its CSV files back to the checkpoint, after checking that the part the checkpoint covers

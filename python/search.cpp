@@ -25,8 +25,10 @@ class Search {
     const auto& factory = evolution::SearchRegistry::instance().get(algorithm);
     factory.check(config_, "config");
     const auto& k = controllers::KindRegistry::instance().get(kind);
-    genes_ = k.bounds(config_.params).size();
-    search_ = factory.make(config_, k.bounds(config_.params), k.initial_bounds(config_.params));
+    bounds_ = k.bounds(config_.params);
+    initial_ = k.initial_bounds(config_.params);
+    genes_ = bounds_.size();
+    search_ = factory.make(config_, bounds_, initial_);
   }
 
   py::array_t<double> ask() {
@@ -61,8 +63,12 @@ class Search {
   }
 
   std::string state() const { return search_->state().dump(); }
+  // Into a new instance, which replaces the search only when the whole state was read: a refused state leaves the
+  // search as it was.
   void restore(const std::string& text) {
-    search_->restore(io::parse_json(text, "state"));
+    auto fresh = evolution::SearchRegistry::instance().get(config_.algorithm).make(config_, bounds_, initial_);
+    fresh->restore(io::parse_json(text, "state"));
+    search_ = std::move(fresh);
     asked_.clear();
   }
   int generation() const { return generation_; }
@@ -75,6 +81,7 @@ class Search {
   evolution::EvolutionConfig config_;
   std::unique_ptr<evolution::SearchAlgorithm> search_;
   std::vector<std::vector<double>> asked_;
+  std::vector<controllers::GeneBounds> bounds_, initial_;
   std::size_t genes_ = 0;
   int generation_ = 0;
 };

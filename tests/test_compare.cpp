@@ -86,6 +86,12 @@ TEST(Compare, ExperimentFoldersGiveTable1SideBySideWithTheRankSum) {
             std::string::npos)
       << md;
   EXPECT_NE(study::comparison_csv(c).find("cpnc-moop,best_f2,3,2,1.5,2.5,3,5,4.5,5.5,0,0.1"), std::string::npos);
+  // The statistic is named for what it is: A's values (1, 2, 3) beat none of B's (4, 5, 6), U = 0; the rank sum
+  // would be 1 + 2 + 3 = 6.
+  EXPECT_NE(md.find("| case | quantity | A | B | U | p |"), std::string::npos) << md;
+  EXPECT_NE(md.find("U: the Mann-Whitney U of A"), std::string::npos) << md;
+  EXPECT_EQ(study::comparison_csv(c).rfind("group,quantity,n_a,median_a,q1_a,q3_a,n_b,median_b,q1_b,q3_b,u,p,exact\n", 0),
+            0u);
 }
 
 TEST(Compare, TestFoldersCompareEachControllersReachShare) {

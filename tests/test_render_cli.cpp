@@ -42,6 +42,25 @@ TEST(RenderCli, DrawsWithoutADisplay) {
   EXPECT_EQ(img.height, 84 + 600 + 60);
 }
 
+TEST(RenderCli, AGenomeRunsForTheStepsItWasEvolvedWith) {
+  // A genome that records max_steps 9 draws a 9-step episode unless --steps says otherwise.
+  const auto g = ::testing::TempDir() + "evonav_rcli_steps.json";
+  auto rng = evonav::evolution::stream(11, "t");
+  auto genome = evonav::evolution::random_genome("ffnc", {}, rng);
+  evonav::evolution::Environment e;
+  e.episode.max_steps = 9;
+  genome.environment = e;
+  evonav::evolution::save_genome(g, genome);
+  const auto own = run_evonav("render --maze " + source("mazes/training.json") + " --genome " + g + " --start 0 --out " +
+                              png("steps_own"));
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_NE(own.err.find(" 9 steps  end budget"), std::string::npos) << own.err;
+  const auto given = run_evonav("render --maze " + source("mazes/training.json") + " --genome " + g +
+                                " --start 0 --steps 12 --out " + png("steps_given"));
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_NE(given.err.find(" 12 steps  end budget"), std::string::npos) << given.err;
+}
+
 TEST(RenderCli, ComparisonFigureAndMazeFigure) {
   const auto out = png("compare");
   const auto r = run_evonav("render --maze " + source("mazes/training.json") + " --genome " + genome("cpnc") +

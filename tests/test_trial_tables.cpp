@@ -64,7 +64,8 @@ TEST(TrialTables, DistinctValuesMakeFourQuartilesOfTheMazes) {
 
 TEST(TrialTables, GapsEqualToWithinRoundingAreOneValueAndTheirQuartilesOneGroup) {
   // Seven mazes of a 12 cm gap computed along different paths, and one of 20 cm: the quartiles of
-  // (12 x 7, 20) are 12, 12, 12, so Q1 to Q3 coincide: one group holds the seven, Q4 the one.
+  // (12 x 7, 20) are 12, 12, 12, so Q1 to Q3 coincide: one group holds the seven, Q4 the one, and Q1 (below 12)
+  // has none.
   const auto f = with_gaps({11.999999806, 12.0, 12.000000000000014, 11.9999999, 12.0000001, 12.0, 11.99999995, 20.0},
                            {0, 1, 2});
   const auto g = groups_of(f, "clearance_quartile");
@@ -75,6 +76,15 @@ TEST(TrialTables, GapsEqualToWithinRoundingAreOneValueAndTheirQuartilesOneGroup)
   }();
   EXPECT_EQ(g.at("Q1-Q3 [12, 12]"), std::make_pair(7, 3));
   EXPECT_EQ(g.at("Q4 [12, 20]"), std::make_pair(1, 0));
+}
+
+TEST(TrialTables, ValuesBelowATiedEdgeKeepAGroupOfTheirOwn) {
+  // As the test split of a study: most mazes at one gap, the largest, a few below it. q1 = q2 = q3 = max = 12.
+  const auto f = with_gaps({9.6, 10.5, 12, 12, 12, 12, 12, 12, 12, 12}, {0, 2});
+  const auto g = groups_of(f, "clearance_quartile");
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g.at("Q1 [9.6, 12)"), std::make_pair(2, 1));
+  EXPECT_EQ(g.at("Q1-Q4 [12, 12]"), std::make_pair(8, 1));
 }
 
 TEST(TrialTables, AQuartileThatTiedValuesLeaveEmptyHasNoRow) {

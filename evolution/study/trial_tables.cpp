@@ -202,23 +202,36 @@ std::vector<double> snapped(const std::vector<double>& values) {
   return out;
 }
 
-// Each maze's quartile (1..4) of a measure over the mazes, and the labels "Q1 [lo, hi]". Where tied values make
-// quartile edges coincide, one group holds them all and says so ("Q1-Q3 [10, 12]"); the quartiles it spans have no
-// group of their own.
+// Each maze's group of a measure over the mazes (1-based into the labels), and the labels "Q1 [lo, hi]": its
+// quartile, by the type-7 quartiles q1, q2, q3. A value at which two or more quartile edges coincide (ties: 916 mazes
+// of a 12 cm gap make q1 = q2 = q3 = 12) is a group of its own, named by the quartiles whose upper edges it is
+// ("Q1-Q4 [12, 12]"), and the quartile below it holds only the smaller values ("Q1 [9.6, 12)").
 std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vector<double>& raw) {
   const std::vector<double> values = snapped(raw);
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
   const double q1 = quantile(values, 0.25), q2 = quantile(values, 0.5), q3 = quantile(values, 0.75);
-  std::vector<int> bin;
-  for (double v : values) bin.push_back(v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4);
   const double edges[5] = {sorted.empty() ? 0 : sorted.front(), q1, q2, q3, sorted.empty() ? 0 : sorted.back()};
+  // The tied edge values, each with the first and last quartile it is the upper edge of.
+  std::vector<std::tuple<double, int, int>> ties;
+  for (int k = 1; k <= 4; ++k) {
+    int last = k;
+    while (last < 4 && edges[last + 1] == edges[k]) ++last;
+    if (last > k && (ties.empty() || std::get<0>(ties.back()) != edges[k])) ties.emplace_back(edges[k], k, last);
+  }
   std::vector<std::string> labels;
-  for (int k = 0; k < 4; ++k) {
-    int last = k;  // the quartiles whose upper edge is this one's: their values are all in this group
-    while (last + 1 < 4 && edges[last + 2] == edges[k + 1]) ++last;
-    const std::string name = last == k ? fmt::format("Q{}", k + 1) : fmt::format("Q{}-Q{}", k + 1, last + 1);
-    labels.push_back(fmt::format("{} [{:.3g}, {:.3g}]", name, edges[k], edges[k + 1]));
+  for (int k = 1; k <= 4; ++k) {
+    const bool open = std::any_of(ties.begin(), ties.end(), [&](const auto& t) { return std::get<0>(t) == edges[k]; });
+    labels.push_back(fmt::format("Q{} [{:.3g}, {:.3g}{}", k, edges[k - 1], edges[k], open ? ")" : "]"));
+  }
+  for (const auto& [t, first, last] : ties) labels.push_back(fmt::format("Q{}-Q{} [{:.3g}, {:.3g}]", first, last, t, t));
+  std::vector<int> bin;
+  for (double v : values) {
+    int group = v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4;
+    for (std::size_t i = 0; i < ties.size(); ++i) {
+      if (v == std::get<0>(ties[i])) group = static_cast<int>(5 + i);
+    }
+    bin.push_back(group);
   }
   return {bin, labels};
 }

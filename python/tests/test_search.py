@@ -82,9 +82,12 @@ def test_a_restore_of_another_searchs_state_raises_and_leaves_the_search_usable(
         big.restore(small.state())
     assert big.ask().shape == (10, evonav.gene_count("ffnc"))
     state = json.loads(small.state())
+    before = small.state()
+    state["genes"][0][0] = 0.123  # read before the missing archive is noticed
     del state["archive"]
     with pytest.raises(ValueError, match="search.archive: missing field"):
         small.restore(json.dumps(state))
+    assert small.state() == before  # a refused state leaves the search as it was
 
 
 def test_map_elites_takes_two_column_descriptors_and_puts_far_ones_in_the_edge_cell():
