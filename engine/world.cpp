@@ -361,7 +361,15 @@ bool World::step(double wheel_left, double wheel_right) {
   return false;
 }
 
+void World::share_distance_field(std::shared_ptr<const mazes::SharedDistanceField> shared) {
+  if (shared && (shared->radius() != spec_.radius || shared->touch_radius() != spec_.touch_radius)) {
+    throw std::invalid_argument("share_distance_field: the field is of another robot's radius or touch radius");
+  }
+  shared_field_ = std::move(shared);
+}
+
 const mazes::DistanceField& World::distance_field() const {
+  if (shared_field_) return shared_field_->get();
   if (!field_) field_ = std::make_unique<mazes::DistanceField>(maze_, spec_.radius, spec_.touch_radius);
   return *field_;
 }

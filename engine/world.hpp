@@ -52,6 +52,8 @@ class World {
   // The maze's geodesic distance fields for this robot (mazes/distance_field.hpp), made on first use and kept for
   // the world's life (a world serves one thread at a time).
   const mazes::DistanceField& distance_field() const;
+  // Reads the field from `shared` (of this maze and this robot's radius and touch radius) instead of making its own.
+  void share_distance_field(std::shared_ptr<const mazes::SharedDistanceField> shared);
   const RobotSpec& spec() const { return spec_; }
 
   // Puts the robot at `pose` at rest. Throws std::invalid_argument if the disc would touch a wall.
@@ -96,6 +98,7 @@ class World {
   mazes::Maze maze_;
   RobotSpec spec_;
   mutable std::unique_ptr<mazes::DistanceField> field_;
+  std::shared_ptr<const mazes::SharedDistanceField> shared_field_;
   std::unique_ptr<b2World> world_;
   b2Body* walls_ = nullptr;
   b2Body* robot_ = nullptr;

@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <tbb/parallel_for.h>
+
+#include <exception>
 #include <functional>
 
 namespace evonav::evolution {
@@ -36,11 +39,24 @@ EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std
       keep = [&](const mazes::Maze& m) { return band->holds(difficulty(m, c.curriculum.measure)); };
     }
     s.made = fresh_sample(c.fresh_mazes, c.mazes_per_evaluation, c.seed, epoch, kept, c.robot.radius, keep);
-    for (int m = 0; m < static_cast<int>(s.made.size()); ++m) {
-      s.mazes.push_back(m);
-      s.poses.push_back(
-          slot_poses(s.made[static_cast<std::size_t>(m)], m, c.start_slots(), c.start_sampling(), c.seed, epoch));
+    // Each maze's poses come from streams of its own (seed, epoch, maze), so they are made side by side.
+    // A failure is raised for the first maze that fails, as in a serial loop.
+    s.poses.resize(s.made.size());
+    for (const auto& m : s.made)
+      s.fields.push_back(std::make_shared<mazes::SharedDistanceField>(m, c.robot.radius, c.robot.touch_radius));
+    std::vector<std::exception_ptr> errors(s.made.size());
+    tbb::parallel_for(std::size_t{0}, s.made.size(), [&](std::size_t m) {
+      try {
+        s.poses[m] = slot_poses(s.made[m], static_cast<int>(m), c.start_slots(), c.start_sampling(), c.seed, epoch,
+                                s.fields[m].get());
+      } catch (...) {
+        errors[m] = std::current_exception();
+      }
+    });
+    for (const auto& e : errors) {
+      if (e) std::rethrow_exception(e);
     }
+    for (int m = 0; m < static_cast<int>(s.made.size()); ++m) s.mazes.push_back(m);
     return s;
   }
   const std::vector<mazes::Maze> one =

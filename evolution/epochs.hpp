@@ -20,6 +20,8 @@ struct EpochSample {
   std::vector<int> mazes;                        // indices into the training list (EvolutionConfig::training_set)
   std::vector<std::vector<engine::Pose>> poses;  // per maze of the sample, per start slot (empty for a plain run)
   std::vector<mazes::Maze> made;                 // maze_schedule fresh: the epoch's mazes, which `mazes` index
+  // maze_schedule fresh: their distance fields for the run's robot, made already where the start poses needed them
+  std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields;
 };
 // The mazes and slot poses of sample epoch `epoch` of a run. A fresh run's mazes are generated here, kept apart from
 // `excluded` (fresh_exclusions; worked out from the config when null).

@@ -32,21 +32,36 @@ Evaluator::Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& ro
   options_.record = false;
   options_.learn = false;
   engine::init_box2d();
+  share_fields({});
+}
+
+void Evaluator::share_fields(std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields) {
+  if (fields.size() != mazes_.size()) {
+    fields.clear();
+    for (const auto& m : mazes_)
+      fields.push_back(std::make_shared<mazes::SharedDistanceField>(m, robot_.radius, robot_.touch_radius));
+  }
+  fields_ = std::move(fields);
 }
 
 Evaluator::~Evaluator() = default;
 
-void Evaluator::replace_mazes(std::vector<mazes::Maze> mazes) {
+void Evaluator::replace_mazes(std::vector<mazes::Maze> mazes,
+                              std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields) {
   if (mazes.empty()) throw std::invalid_argument("an evaluator needs at least one maze");
   mazes_ = std::move(mazes);
   worlds_ = std::make_unique<Worlds>();  // the worlds of the mazes before go with them
+  share_fields(std::move(fields));
 }
 
 engine::World& Evaluator::world(int maze) const {
   auto& worlds = worlds_->per_thread.local();
   if (worlds.empty()) worlds.resize(mazes_.size());
   auto& w = worlds.at(static_cast<std::size_t>(maze));
-  if (!w) w = std::make_unique<engine::World>(mazes_[static_cast<std::size_t>(maze)], robot_);
+  if (!w) {
+    w = std::make_unique<engine::World>(mazes_[static_cast<std::size_t>(maze)], robot_);
+    w->share_distance_field(fields_.at(static_cast<std::size_t>(maze)));
+  }
   return *w;
 }
 

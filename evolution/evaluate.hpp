@@ -8,6 +8,7 @@
 #include "engine/episode.hpp"
 #include "engine/robot.hpp"
 #include "evolution/training.hpp"
+#include "mazes/distance_field.hpp"
 #include "mazes/maze.hpp"
 
 #include <array>
@@ -88,8 +89,10 @@ class Evaluator {
   Evaluation evaluate(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                       const EvalRequest& request) const;
 
-  // Evaluates in these mazes from now on (a fresh sample epoch); only between evaluations.
-  void replace_mazes(std::vector<mazes::Maze> mazes);
+  // Evaluates in these mazes from now on (a fresh sample epoch); only between evaluations. `fields`, one per maze
+  // (of this robot) or none, are the mazes' distance fields, perhaps made already.
+  void replace_mazes(std::vector<mazes::Maze> mazes,
+                     std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields = {});
 
   const mazes::Maze& maze() const { return mazes_.front(); }
   const std::vector<mazes::Maze>& mazes() const { return mazes_; }
@@ -97,7 +100,10 @@ class Evaluator {
 
  private:
   engine::World& world(int maze) const;
+  void share_fields(std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields);
   std::vector<mazes::Maze> mazes_;
+  // One distance field per maze, whichever thread's world asks for it first making it for all.
+  std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields_;
   engine::RobotSpec robot_;
   engine::EpisodeOptions options_;
   Aggregate aggregate_ = Aggregate::mean;

@@ -8,7 +8,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <exception>
 
 namespace evonav::evolution {
 
@@ -135,26 +138,47 @@ std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, i
         "widen the seeds or take fewer mazes",
         total, total == 1 ? "" : "s", k));
   }
+  // The candidates are the stream's draws in order, each (source, seed) once; the sample is the first k of them that
+  // are not excluded and that `keep` takes. They are made in parallel, a batch at a time, and taken in draw order, so
+  // the sample is the one a draw-by-draw loop gives: a candidate after the k-th taken is made and dropped.
   io::Rng rng = io::stream(seed, "fresh", static_cast<std::uint64_t>(epoch));
   std::set<std::pair<std::size_t, std::uint64_t>> taken;
   std::vector<mazes::Maze> out;
   constexpr int kMaxDraws = 100000;
-  for (int draw = 0; static_cast<int>(out.size()) < k; ++draw) {
-    if (draw >= kMaxDraws) {
+  int draw = 0;
+  while (static_cast<int>(out.size()) < k) {
+    std::vector<std::pair<std::size_t, std::uint64_t>> batch;
+    const std::size_t want = static_cast<std::size_t>(k) - out.size();
+    for (; batch.size() < want && draw < kMaxDraws; ++draw) {
+      std::uint64_t i = rng.below(total);
+      std::size_t src = 0;
+      while (i > sources[src].hi - sources[src].lo) {
+        i -= sources[src].hi - sources[src].lo + 1;
+        ++src;
+      }
+      if (taken.insert({src, sources[src].lo + i}).second) batch.emplace_back(src, sources[src].lo + i);
+    }
+    if (batch.empty()) {
       throw InputError(
           fmt::format("fresh_mazes: no {} distinct mazes outside the excluded ones in {} draws", k, kMaxDraws));
     }
-    std::uint64_t i = rng.below(total);
-    std::size_t src = 0;
-    while (i > sources[src].hi - sources[src].lo) {
-      i -= sources[src].hi - sources[src].lo + 1;
-      ++src;
+    std::vector<mazes::Maze> made(batch.size());
+    std::vector<std::string> hashes(batch.size());
+    std::vector<std::exception_ptr> errors(batch.size());
+    tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t j) {
+      try {
+        const auto& src = sources[batch[j].first];
+        made[j] = mazes::generate_maze(src.family, batch[j].second, src.params, radius).maze;
+        if (!excluded.empty()) hashes[j] = mazes::geometry_hash(made[j]);
+      } catch (...) {
+        errors[j] = std::current_exception();  // raised only if the candidate is reached, as a serial loop would
+      }
+    });
+    for (std::size_t j = 0; j < batch.size() && static_cast<int>(out.size()) < k; ++j) {
+      if (errors[j]) std::rethrow_exception(errors[j]);
+      if ((!excluded.empty() && excluded.count(hashes[j])) || (keep && !keep(made[j]))) continue;
+      out.push_back(std::move(made[j]));
     }
-    const std::uint64_t s = sources[src].lo + i;
-    if (!taken.insert({src, s}).second) continue;
-    auto m = mazes::generate_maze(sources[src].family, s, sources[src].params, radius).maze;
-    if (excluded.count(mazes::geometry_hash(m)) || (keep && !keep(m))) continue;
-    out.push_back(std::move(m));
   }
   return out;
 }

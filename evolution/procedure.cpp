@@ -223,20 +223,6 @@ void Evolution::forget_all_but_members() {
 
 bool Evolution::plain() const { return plain_run(config_); }
 
-void Evolution::enter(int generation) {
-  const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
-  if (epoch == epoch_) return;
-  epoch_ = epoch;
-  const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
-  sample_ = epoch_sample(config_, epoch, &excluded_, band);
-  if (!sample_.made.empty()) {
-    // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
-    evaluator_.replace_mazes(std::move(sample_.made));
-    sample_.made.clear();
-    memo_.clear();
-  }
-}
-
 EvalRequest Evolution::request_for(const Individual& ind) const {
   EvalRequest r;
   r.genes = ind.genes;

@@ -17,6 +17,7 @@
 #include "evolution/epochs.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
+#include "evolution/prefetch.hpp"
 #include "evolution/search/search.hpp"
 
 #include <cstdint>
@@ -203,6 +204,9 @@ class Evolution {
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
   long long computed_ = 0;
+  // A fresh run's next epoch, made while this one's episodes run; last, so that it is waited for before the members
+  // it reads (config_, excluded_, bands_) go.
+  SamplePrefetch prefetch_;
 };
 
 // Medians of the members' clustering figures (invalid if no member has classes).

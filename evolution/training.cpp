@@ -275,7 +275,7 @@ bool touches_target(const mazes::Maze& maze, mazes::Vec2 p, double touch) {
 }  // namespace
 
 std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, const StartSampling& how,
-                                     std::uint64_t seed, int epoch) {
+                                     std::uint64_t seed, int epoch, const mazes::SharedDistanceField* shared) {
   std::vector<engine::Pose> out;
   const auto e = static_cast<std::uint64_t>(epoch), mi = static_cast<std::uint64_t>(m);
   const mazes::CheckOptions check{how.radius + kStartMargin, how.touch_radius};
@@ -306,8 +306,16 @@ std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, 
     return out;
   }
   io::Rng rng = io::stream(seed, "starts", e, mi);
-  std::unique_ptr<mazes::DistanceField> field;
-  if (how.min_path_cm > 0.0) field = std::make_unique<mazes::DistanceField>(maze, how.radius, how.touch_radius);
+  std::unique_ptr<mazes::DistanceField> own;
+  const mazes::DistanceField* field = nullptr;
+  if (how.min_path_cm > 0.0) {
+    if (shared && shared->radius() == how.radius && shared->touch_radius() == how.touch_radius) {
+      field = &shared->get();
+    } else {
+      own = std::make_unique<mazes::DistanceField>(maze, how.radius, how.touch_radius);
+      field = own.get();
+    }
+  }
   const auto far_enough = [&](mazes::Vec2 p) {
     if (!field) return true;
     for (int t = 0; t < field->targets(); ++t) {

@@ -22,6 +22,7 @@
 
 #include "engine/pose.hpp"
 #include "io/enum_names.hpp"
+#include "mazes/distance_field.hpp"
 #include "mazes/maze.hpp"
 #include "mazes/maze_set.hpp"
 
@@ -142,7 +143,8 @@ struct StartSampling {
 };
 // The poses of slots 0..slots-1 of maze `m` (its index in the training list) in epoch e. Throws std::runtime_error
 // when no reachable pose turns up in 4,096 draws.
+// `field`, when given, is the maze's distance field for the robot (its field is made there if needed, and kept).
 std::vector<engine::Pose> slot_poses(const mazes::Maze& maze, int m, int slots, const StartSampling& how,
-                                     std::uint64_t seed, int epoch);
+                                     std::uint64_t seed, int epoch, const mazes::SharedDistanceField* field = nullptr);
 
 }  // namespace evonav::evolution

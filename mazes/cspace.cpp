@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -124,22 +125,22 @@ std::vector<double> closing_radii(const Maze& maze) {
   return out;
 }
 
-// Twice the largest clearance that a way from the start to the touch region keeps all the way (the widest path's
-// narrowest point). Reachability for a disc of radius c falls as c grows, so the answer is found by a search on c:
-// first over the radii at which a gap closes (exact where a gap is the narrowest point, as a door is), then, where
-// the start or the touch region is narrower than the next gap, by bisection to 1e-7 cm.
-double widest_clearance(const Maze& maze, Vec2 start, Vec2 target, double touch, double r) {
-  double lo = r, hi = TangentGraph(maze, r).clearance(start);
-  if (hi <= lo) return 2 * lo;
-  if (passes(maze, start, target, touch, hi)) return 2 * hi;
-  std::vector<double> radii;
-  for (double c : closing_radii(maze)) {
-    if (c > lo && c < hi) radii.push_back(c);
-  }
+// The search of widest_clearance below, for a reachability predicate `passes_at` (monotone: true up to a radius,
+// false above it) over lo < hi with passes_at(hi) false and the gap radii in (lo, hi): first over the radii, then, where
+// the start or the touch region is narrower than the next gap, by bisection to 1e-7 cm. `largest_true` receives the
+// largest radius the search found passing (-infinity when none).
+double widest_search(double lo, double hi, const std::vector<double>& radii,
+                     const std::function<bool(double)>& passes_at, double& largest_true) {
+  largest_true = -kInf;
+  const auto probe = [&](double c) {
+    const bool ok = passes_at(c);
+    if (ok) largest_true = std::max(largest_true, c);
+    return ok;
+  };
   std::size_t first = 0, last = radii.size();  // radii[first..last) are undecided
   while (first < last) {
     const std::size_t mid = first + (last - first) / 2;
-    if (passes(maze, start, target, touch, radii[mid])) {
+    if (probe(radii[mid])) {
       lo = radii[mid];
       first = mid + 1;
     } else {
@@ -147,12 +148,35 @@ double widest_clearance(const Maze& maze, Vec2 start, Vec2 target, double touch,
       last = mid;
     }
   }
-  if (!passes(maze, start, target, touch, lo + 1e-7)) return 2 * lo;  // a gap that closes at lo
+  if (!probe(lo + 1e-7)) return 2 * lo;  // a gap that closes at lo
   while (hi - lo > 1e-7) {
     const double mid = 0.5 * (lo + hi);
-    (passes(maze, start, target, touch, mid) ? lo : hi) = mid;
+    (probe(mid) ? lo : hi) = mid;
   }
   return 2 * lo;
+}
+
+// Twice the largest clearance that a way from the start to the touch region keeps all the way (the widest path's
+// narrowest point). Reachability for a disc of radius c falls as c grows, so the answer is found by a search on c
+// (widest_search), over the radii at which a gap closes (exact where a gap is the narrowest point, as a door is) and
+// then by bisection. Each step of it builds a tangent graph; most mazes' narrowest point is the start itself, so the
+// search is first run on that guess (every radius below the start's clearance passes) and its one deciding step, the
+// largest radius it took as passing, checked exactly. Reachability being monotone in c, a search whose every step
+// agrees with the exact one takes the same steps and gives the same bits; when the check fails, the exact search runs.
+double widest_clearance(const Maze& maze, Vec2 start, Vec2 target, double touch, double r) {
+  double lo = r, hi = TangentGraph(maze, r).clearance(start);
+  if (hi <= lo) return 2 * lo;
+  const auto exact = [&](double c) { return passes(maze, start, target, touch, c); };
+  if (exact(hi)) return 2 * hi;
+  std::vector<double> radii;
+  for (double c : closing_radii(maze)) {
+    if (c > lo && c < hi) radii.push_back(c);
+  }
+  // A false step of the guess is exact already: it is at or past hi, which does not pass.
+  double largest = -kInf;
+  const double guessed = widest_search(lo, hi, radii, [hi](double c) { return c < hi; }, largest);
+  if (largest == -kInf || exact(largest)) return guessed;
+  return widest_search(lo, hi, radii, exact, largest);
 }
 
 }  // namespace

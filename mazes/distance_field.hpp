@@ -16,6 +16,9 @@
 #include "mazes/maze.hpp"
 
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 namespace evonav::mazes {
@@ -42,6 +45,26 @@ class DistanceField {
   int nx_ = 0, ny_ = 0;
   std::vector<char> free_;
   std::vector<std::vector<double>> fields_;  // per target, per cell (row-major), cm
+};
+
+// A maze's field for one robot, made on first use (by whichever thread asks first, once) and then shared: every world
+// of the maze on every thread, and the start poses drawn in it, read the one field. It keeps its own copy of the maze.
+class SharedDistanceField {
+ public:
+  SharedDistanceField(Maze maze, double radius, double touch_radius)
+      : maze_(std::move(maze)), radius_(radius), touch_radius_(touch_radius) {}
+  const DistanceField& get() const {
+    std::call_once(once_, [this] { field_.emplace(maze_, radius_, touch_radius_); });
+    return *field_;
+  }
+  double radius() const { return radius_; }
+  double touch_radius() const { return touch_radius_; }
+
+ private:
+  Maze maze_;
+  double radius_, touch_radius_;
+  mutable std::once_flag once_;
+  mutable std::optional<DistanceField> field_;
 };
 
 }  // namespace evonav::mazes

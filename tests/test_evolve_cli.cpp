@@ -1,5 +1,6 @@
 // `evonav evolve` end to end: SIGKILL at several moments then --resume gives the files of an uninterrupted run;
 // SIGINT/SIGTERM stop cleanly; configs and flags; bad input.
+#include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -220,8 +221,28 @@ INSTANTIATE_TEST_SUITE_P(
         BadEvolve{"resume_and_seed", "evolve --resume /tmp/evonav_x --seed 3", "--resume takes"},
         BadEvolve{"resume_nothing", "evolve --resume /nonexistent/run", "holds no run"},
         BadEvolve{"missing_config", "evolve --config /nonexistent.json --out /tmp/evonav_x", "cannot open"},
-        BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"}),
+        BadEvolve{"missing_maze", "evolve --maze /nonexistent.json --out /tmp/evonav_x", "cannot open"},
+        BadEvolve{"unknown_preset", "evolve --preset paper --out /tmp/evonav_x",
+                  "--preset paper: allowed generalist (the generalist experiment's run)"},
+        BadEvolve{"resume_and_preset", "evolve --resume /tmp/evonav_x --preset generalist", "--resume takes"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(EvolveCli, ThePresetGeneralistIsTheExperimentsRunAndTheFlagsOverrideIt) {
+  // Two generations of 56 x 8 episodes; the preset's search, objective, fresh mazes and validation, the flags' kind.
+  const auto d = fresh("preset_generalist");
+  const auto r = run_evonav("evolve --preset generalist --controller ffnc --set budget_episodes=896 --quiet --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stored = nlohmann::json::parse(slurp(d + "/config.json"));
+  EXPECT_EQ(stored["controller"], "ffnc");
+  EXPECT_EQ(stored["algorithm"], "cmaes");
+  EXPECT_EQ(stored["mode"], "soop");
+  EXPECT_EQ(stored["objectives"], nlohmann::json({"progress"}));
+  EXPECT_EQ(stored["budget_episodes"], 896);
+  EXPECT_EQ(stored["maze_schedule"], "fresh");
+  EXPECT_EQ(stored["fresh_mazes"].size(), 2u);
+  EXPECT_TRUE(fs::exists(d + "/best_progress.json"));
+  EXPECT_EQ(evonav::io::read_csv(d + "/summary.csv").rows(), 2u);
+}
 
 TEST(EvolveCli, SettingsFromFlagsAndSetByDottedPath) {
   const auto d = fresh("set");

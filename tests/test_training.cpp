@@ -571,6 +571,52 @@ EvolutionConfig fresh_config(int k, const json& extra = json::object()) {
 
 }  // namespace
 
+TEST(Training, TheFreshSampleMadeInBatchesIsTheDrawByDrawOne) {
+  // The sampler makes its candidates a batch at a time, in parallel; the reference here draws one at a time, as the
+  // stream's order says, and stops at the k-th taken. Over two sources, with exclusions and a `keep` that refuses some,
+  // at 1 and at 2 threads.
+  auto c = fresh_config(5);
+  c.fresh_mazes.push_back(c.fresh_mazes.front());
+  c.fresh_mazes.back().family = "rooms";
+  c.fresh_mazes.back().params = mazes::resolve_params(mazes::maze_family("rooms"), {});
+  c.fresh_mazes.back().lo = 7000;
+  c.fresh_mazes.back().hi = 7030;
+  const auto reference = [&](int k, int epoch, const std::set<std::string>& excluded, const auto& keep) {
+    std::uint64_t total = 0;
+    for (const auto& s : c.fresh_mazes) total += s.hi - s.lo + 1;
+    io::Rng rng = io::stream(c.seed, "fresh", static_cast<std::uint64_t>(epoch));
+    std::set<std::pair<std::size_t, std::uint64_t>> taken;
+    std::vector<std::string> out;
+    while (static_cast<int>(out.size()) < k) {
+      std::uint64_t i = rng.below(total);
+      std::size_t src = 0;
+      while (i > c.fresh_mazes[src].hi - c.fresh_mazes[src].lo) {
+        i -= c.fresh_mazes[src].hi - c.fresh_mazes[src].lo + 1;
+        ++src;
+      }
+      const auto& f = c.fresh_mazes[src];
+      if (!taken.insert({src, f.lo + i}).second) continue;
+      const auto m = mazes::generate_maze(f.family, f.lo + i, f.params, c.robot.radius).maze;
+      if (excluded.count(mazes::geometry_hash(m)) || !keep(m)) continue;
+      out.push_back(mazes::maze_text(m));
+    }
+    return out;
+  };
+  const auto odd_walls = [](const mazes::Maze& m) { return m.segments.size() % 2 == 1; };
+  for (const int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    for (const int epoch : {0, 3}) {
+      SCOPED_TRACE(fmt::format("{} threads, epoch {}", threads, epoch));
+      const auto first = fresh_sample(c.fresh_mazes, 5, c.seed, epoch, {}, c.robot.radius);
+      const std::set<std::string> excluded = {mazes::geometry_hash(first[1]), mazes::geometry_hash(first[3])};
+      const auto got = fresh_sample(c.fresh_mazes, 5, c.seed, epoch, excluded, c.robot.radius, odd_walls);
+      const auto want = reference(5, epoch, excluded, odd_walls);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(mazes::maze_text(got[i]), want[i]) << i;
+    }
+  }
+}
+
 TEST(Training, FreshMazesAreANewSampleEachGenerationFromTheRunSeed) {
   const auto c = fresh_config(3);
   EXPECT_EQ(c.maze.name, "grid-500");  // the first seed's maze stands for the run's maze

@@ -4,6 +4,7 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
 #include "evolution/study/compare.hpp"
+#include "evolution/study/experiment.hpp"
 #include "mazes/maze_set.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
@@ -28,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Args {
-  std::string controller, mode, out, generations, config, resume;
+  std::string controller, mode, out, generations, config, resume, preset;
   std::vector<std::string> maze, set;
   std::string maze_set;
   std::optional<std::uint64_t> seed;
@@ -41,12 +42,15 @@ struct Args {
 void check(const Args& a) {
   const bool resuming = !a.resume.empty();
   if (resuming &&
-      (!a.out.empty() || !a.config.empty() || !a.controller.empty() || !a.mode.empty() || !a.generations.empty() ||
+      (!a.out.empty() || !a.config.empty() || !a.preset.empty() || !a.controller.empty() || !a.mode.empty() ||
+       !a.generations.empty() ||
        !a.maze.empty() || !a.maze_set.empty() || a.seed.has_value() || !a.set.empty() || a.population || a.neurons)) {
     throw InputError("--resume takes the run's own config: give only --threads and --quiet with it");
   }
   if (!resuming && a.out.empty()) throw InputError("give --out RUN for a new run (or --resume RUN)");
   if (!a.generations.empty()) parse_generations(a.generations);
+  if (!a.preset.empty() && a.preset != "generalist")
+    throw InputError(fmt::format("--preset {}: allowed generalist (the generalist experiment's run)", a.preset));
   if (!a.maze.empty() && !a.maze_set.empty()) throw InputError("give --maze or --maze-set, not both");
   if (!a.maze_set.empty()) mazes::parse_set_spec(a.maze_set, "--maze-set");
   if (!(a.checkpoint_every >= 0.0 && a.checkpoint_every <= 86400.0)) {
@@ -107,11 +111,16 @@ void draw_curriculum(const std::string& dir) {
 evolution::EvolutionConfig new_config(const Args& a) {
   nlohmann::json j = nlohmann::json::object();
   std::string source = "command line";
-  if (!a.config.empty()) {
-    j = io::read_json_file(a.config);
-    source = a.config;
+  if (!a.preset.empty()) {  // the generalist experiment's run over the bundled Study II set, as the base
+    j = study::generalist_run(fs::absolute(default_maze("sets/study-2")).string());
+    source = "preset " + a.preset;
   }
-  if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", source));
+  if (!a.config.empty()) {
+    const auto given = io::read_json_file(a.config);
+    if (!given.is_object()) throw InputError(fmt::format("{}: expected a JSON object", a.config));
+    j.update(given);
+    source = a.preset.empty() ? a.config : source + " with " + a.config;
+  }
   if (!a.controller.empty()) j["controller"] = a.controller;
   if (!a.mode.empty()) j["mode"] = a.mode;
   if (a.seed.has_value()) j["seed"] = *a.seed;
@@ -247,6 +256,9 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
                   "(repeatable; after --config and the other flags)");
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
+  cmd->add_option("--preset", a->preset,
+                  "generalist: start from the generalist experiment's run (CMA-ES on progress over fresh Study II "
+                  "mazes, 10^5 episodes); --config and the flags override it");
   cmd->add_option("--maze", a->maze,
                   "maze file (default mazes/training.json); repeat it to train on several mazes at once (every one in "
                   "each evaluation, objectives averaged)");

@@ -9,6 +9,9 @@
 #   adapt-1t                a CPNC MOOP run in the testing maze from a fixed pretrained population (goal 5's step)
 #   sense                   `evonav sense` at the training maze's start (start-up, goal 3)
 #   paper                   the whole `paper` preset: 180 + 40 runs, analyses, figures (goal 6; with --paper only)
+#   generalist              the generalist experiment's FFNC run (`evolve --preset generalist`: CMA-ES on progress,
+#                           8 fresh mazes a generation, 10^5 episodes) at 1 and at 2 threads (rows generalist-1t,
+#                           generalist-2t; with --only generalist)
 # Appends one row per timing to tools/bench/results/whole-runs-MACHINE.csv: job, binary label, commit, repeat,
 # wall seconds, and the 1-minute load average before the timing.
 # Usage: tools/bench/whole-runs.sh [--paper | --only JOB,...] [--repeats N] [--machine NAME] [--keep DIR]
@@ -45,7 +48,7 @@ jobs=(evolve-1t evolve-2t adapt-1t sense)
 if [ -n "$only" ]; then
   IFS=, read -r -a jobs <<< "$only"
   for j in "${jobs[@]}"; do
-    case $j in evolve-1t|evolve-2t|scaling|adapt-1t|sense|paper) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, scaling, adapt-1t, sense, paper)" >&2; exit 2 ;; esac
+    case $j in evolve-1t|evolve-2t|scaling|adapt-1t|sense|paper|generalist) ;; *) echo "whole-runs.sh: --only: unknown job '$j' (allowed: evolve-1t, evolve-2t, scaling, adapt-1t, sense, paper, generalist)" >&2; exit 2 ;; esac
   done
 fi
 out=tools/bench/results/whole-runs-$machine.csv
@@ -68,6 +71,7 @@ for r in $(seq "$repeats"); do
       bin=${b#*=}
       case $job in
         scaling) parts=(scaling-cpu0 scaling-cpu1 scaling-2t) ;;
+        generalist) parts=(generalist-1t generalist-2t) ;;
         *) parts=("$job") ;;
       esac
       for part in "${parts[@]}"; do
@@ -80,6 +84,8 @@ for r in $(seq "$repeats"); do
           scaling-cpu1) pin=(taskset -c 1); args=(evolve --threads 1 --quiet --out "$work/out") ;;
           adapt-1t) args=(evolve --threads 1 --quiet --config "$work/adapt.json" --out "$work/out") ;;
           sense) args=(sense --maze mazes/training.json --pose 10,10,0) ;;
+          generalist-1t) args=(evolve --preset generalist --controller ffnc --threads 1 --quiet --out "$work/out") ;;
+          generalist-2t) args=(evolve --preset generalist --controller ffnc --threads 2 --quiet --out "$work/out") ;;
           paper)
             dest=$work/out
             if [ -n "$keep" ]; then dest=$keep/$label; rm -rf "$dest"; mkdir -p "$keep"; fi
