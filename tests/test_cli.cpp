@@ -287,17 +287,27 @@ TEST(Cli, GenomeInspectCountsTheWinnersOfTheDriveEpisode) {
   EXPECT_NE(t.out.find("dead"), std::string::npos);
 }
 
+namespace {
+
+// A random FFNC genome (seed 3) recorded as evolved in environment `e`, saved as NAME in the test's folder.
+std::string genome_in(const evolution::Environment& e, const std::string& name) {
+  const std::string g = ::testing::TempDir() + name;
+  EXPECT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out " + g).exit_code, 0);
+  auto genome = evolution::load_genome(g);
+  genome.environment = e;
+  evolution::save_genome(g, genome);
+  return g;
+}
+
+}  // namespace
+
 TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
   // A genome evolved with a 40 cm touch radius drives under it unless --robot says otherwise: from start 2 (15, 5)
   // target 9 (51, 15) is 37.4 cm away, so after one step (at most 2.5 cm) it is within 40 cm and touched; with the
   // default R = 2.75 it cannot be.
-  const std::string g = ::testing::TempDir() + "env_genome.json";
-  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out " + g).exit_code, 0);
-  auto genome = evolution::load_genome(g);
   evolution::Environment e;
   e.robot.touch_radius = 40.0;
-  genome.environment = e;
-  evolution::save_genome(g, genome);
+  const auto g = genome_in(e, "env_genome.json");
   const auto own = run_evonav("drive --maze " + kTraining + " --start 2 --steps 1 --genome " + g);
   ASSERT_EQ(own.exit_code, 0) << own.err;
   EXPECT_NE(own.out.find("touch:9"), std::string::npos) << own.out;
@@ -312,13 +322,9 @@ TEST(Cli, DriveUsesTheGenomesOwnEnvironment) {
 TEST(Cli, DriveRunsForTheStepsTheGenomeWasEvolvedWith) {
   // A genome that records max_steps 7 drives 7 steps unless --steps says otherwise (straight ahead from start 0,
   // nothing is hit in 7 steps).
-  const std::string g = ::testing::TempDir() + "steps_genome.json";
-  ASSERT_EQ(run_evonav("genome random --kind ffnc --seed 3 --out " + g).exit_code, 0);
-  auto genome = evolution::load_genome(g);
   evolution::Environment e;
   e.episode.max_steps = 7;
-  genome.environment = e;
-  evolution::save_genome(g, genome);
+  const auto g = genome_in(e, "steps_genome.json");
   const auto own = run_evonav("drive --maze " + kTraining + " --start 0 --genome " + g);
   ASSERT_EQ(own.exit_code, 0) << own.err;
   const auto given = run_evonav("drive --maze " + kTraining + " --start 0 --steps 7 --genome " + g);

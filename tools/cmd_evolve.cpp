@@ -180,7 +180,7 @@ int run(const Args& a) {
   hooks.should_stop = [] { return stop_signal() != 0; };
   hooks.checkpoint_seconds = a.checkpoint_every;
   hooks.on_note = [](const std::string& note) { std::cerr << "evonav evolve: " << note << "\n"; };
-  // The ETA is the rate of this session's work (the part of the run its generations made, by generations or by the
+  // The ETA is the rate of this process's work (the part of the run its generations made, by generations or by the
   // budget, whichever ends the run first) over the part left; from the second generation on, as the first includes
   // the start (a resume's replay, the mazes made).
   double first_fraction = 0.0;
