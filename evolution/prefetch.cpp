@@ -3,7 +3,16 @@
 
 #include "evolution/procedure.hpp"
 
+#include <tbb/task_group.h>
+
 namespace evonav::evolution {
+
+struct SamplePrefetch::Task {
+  tbb::task_group_context context{tbb::task_group_context::isolated};
+  tbb::task_group group{context};
+};
+
+SamplePrefetch::SamplePrefetch() : task_(std::make_unique<Task>()) {}
 
 SamplePrefetch::~SamplePrefetch() {
   try {
@@ -14,7 +23,7 @@ SamplePrefetch::~SamplePrefetch() {
 
 void SamplePrefetch::wait() {
   if (!running_) return;
-  group_.wait();
+  task_->group.wait();
   running_ = false;
 }
 
@@ -26,7 +35,7 @@ void SamplePrefetch::start(const EvolutionConfig& c, int epoch, const std::set<s
   sample_ = {};
   error_ = nullptr;
   running_ = true;
-  group_.run([this, &c, epoch, &excluded, band] {
+  task_->group.run([this, &c, epoch, &excluded, band] {
     try {
       sample_ = epoch_sample(c, epoch, &excluded, band);
     } catch (...) {

@@ -7,9 +7,8 @@
 #include "evolution/curriculum.hpp"
 #include "evolution/epochs.hpp"
 
-#include <tbb/task_group.h>
-
 #include <exception>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -18,7 +17,7 @@ namespace evonav::evolution {
 
 class SamplePrefetch {
  public:
-  SamplePrefetch() = default;
+  SamplePrefetch();
   SamplePrefetch(const SamplePrefetch&) = delete;
   SamplePrefetch& operator=(const SamplePrefetch&) = delete;
   ~SamplePrefetch();
@@ -33,8 +32,8 @@ class SamplePrefetch {
 
  private:
   void wait();
-  tbb::task_group_context context_{tbb::task_group_context::isolated};
-  tbb::task_group group_{context_};
+  struct Task;  // the TBB task group, kept out of this public header
+  std::unique_ptr<Task> task_;
   bool running_ = false;
   int epoch_ = -1, level_ = -1;
   EpochSample sample_;

@@ -481,3 +481,16 @@ TEST(Faults, NamesWithCommasQuotesAndLineBreaksStayInTheirCsvCells) {
   EXPECT_EQ(summary.number(0, summary.column("trials")), 4.0);
   fs::remove_all(d);
 }
+
+TEST(Faults, TheTemporariesOfAKilledWriteInOutAreRemovedByTheNextCommand) {
+  // As a kill during `test`'s writes leaves them: one in OUT, one in OUT/figures. pid 999999999 does not run.
+  const auto d = fresh("stale_temporaries");
+  fs::create_directories(d + "/figures");
+  std::ofstream(d + "/.summary.md.tmp999999999-3") << "# half";
+  std::ofstream(d + "/figures/.reach-vs-path.png.tmp999999999-0") << "";
+  const auto r = run_evonav("test --baseline bug --maze " + source("mazes/testing.json") + " --quiet --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/.summary.md.tmp999999999-3"));
+  EXPECT_FALSE(fs::exists(d + "/figures/.reach-vs-path.png.tmp999999999-0"));
+  EXPECT_TRUE(fs::exists(d + "/summary.md"));
+}

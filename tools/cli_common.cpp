@@ -1,6 +1,7 @@
 #include "tools/cli_common.hpp"
 
 #include "evolution/training.hpp"
+#include "io/files.hpp"
 #include "mazes/cspace.hpp"
 #include "tools/mpi.hpp"
 
@@ -192,6 +193,7 @@ int stop_exit_code() { return 128 + (stop_signal() != 0 ? stop_signal() : SIGINT
 std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command) {
   auto lock = std::make_unique<io::FolderLock>(out);
   if (!lock->note().empty()) std::cerr << fmt::format("evonav {}: {}\n", command, lock->note());
+  io::remove_stale_temporaries(out);  // of a write that a kill interrupted here
   return lock;
 }
 

@@ -57,7 +57,8 @@ int stop_signal();
 std::string stop_signal_name();
 int stop_exit_code();
 // Locks the output folder of a command (OUT/.lock, io::FolderLock; a second process on it exits 2 naming the
-// holder's pid) and prints the note "evonav COMMAND: took over ..." when a killed process had left the lock.
+// holder's pid) and prints the note "evonav COMMAND: took over ..." when a killed process had left the lock; removes
+// the temporary files that writes of processes no longer running left in OUT (io::remove_stale_temporaries).
 std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command);
 // Limits oneTBB to `threads` workers (0 = all cores) for the lifetime of the returned object.
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
