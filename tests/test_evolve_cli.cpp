@@ -153,6 +153,14 @@ TEST(EvolveCli, WritesAProgressLineIntoALog) {
   EXPECT_EQ(r.err.find(" gen 2/5 "), std::string::npos) << r.err;  // within 30 s of the first
   EXPECT_NE(r.err.find("evonav evolve: ffnc-soop-f1 complete (5 generations in this session"), std::string::npos)
       << r.err;
+  // A soop run on another objective shows that objective's best first; the first generation's ETA is not a guess.
+  const auto soop = run_evonav(
+      "evolve --controller ffnc --mode soop --set 'objectives=[\"progress\"]' --generations 0+2 --population 8 --set "
+      "max_steps=30 --out " +
+      fresh("progress_soop"));
+  ASSERT_EQ(soop.exit_code, 0) << soop.err;
+  EXPECT_EQ(soop.err.rfind("ffnc-soop gen 1/2 phase 2 | best progress ", 0), 0u) << soop.err;
+  EXPECT_NE(soop.err.find(" | ETA ?\n"), std::string::npos) << soop.err;
   const auto quiet = run_evonav("evolve --controller ffnc --generations 1+1 --quiet --out " + fresh("progress_q"));
   ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
