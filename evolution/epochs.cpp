@@ -42,8 +42,7 @@ EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std
     // Each maze's poses come from streams of its own (seed, epoch, maze), so they are made side by side.
     // A failure is raised for the first maze that fails, as in a serial loop.
     s.poses.resize(s.made.size());
-    for (const auto& m : s.made)
-      s.fields.push_back(std::make_shared<mazes::SharedDistanceField>(m, c.robot.radius, c.robot.touch_radius));
+    s.fields = mazes::shared_fields(s.made, c.robot.radius, c.robot.touch_radius);
     std::vector<std::exception_ptr> errors(s.made.size());
     tbb::parallel_for(std::size_t{0}, s.made.size(), [&](std::size_t m) {
       try {

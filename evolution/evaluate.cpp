@@ -36,12 +36,8 @@ Evaluator::Evaluator(std::vector<mazes::Maze> mazes, const engine::RobotSpec& ro
 }
 
 void Evaluator::share_fields(std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields) {
-  if (fields.size() != mazes_.size()) {
-    fields.clear();
-    for (const auto& m : mazes_)
-      fields.push_back(std::make_shared<mazes::SharedDistanceField>(m, robot_.radius, robot_.touch_radius));
-  }
-  fields_ = std::move(fields);
+  fields_ = fields.size() == mazes_.size() ? std::move(fields)
+                                           : mazes::shared_fields(mazes_, robot_.radius, robot_.touch_radius);
 }
 
 Evaluator::~Evaluator() = default;

@@ -337,12 +337,14 @@ bool resume_run(const std::string& dir, const RunHooks& hooks) {
     return run_loop(dir, evo, logs, hooks);
   }
   const auto cp_path = path_in(dir, "checkpoint.json");
-  if (run_complete(dir)) {
-    run_checks::verify_finished(dir, config, run_checks::read_checkpoint(dir));
+  const std::string cp_text = io::read_text_file(cp_path);  // read once: parsed here, and its digest checked
+  const auto cp = io::parse_json(cp_text, cp_path);
+  const io::JsonFields cpf(cp, cp_path);
+  if (cpf.boolean_or("complete", false)) {
+    run_checks::verify_finished(dir, config, cp);
     return true;
   }
-  const auto cp = run_checks::read_unfinished_checkpoint(dir, config_text);
-  const io::JsonFields cpf(cp, cp_path);
+  run_checks::check_unfinished_checkpoint(dir, cp_text, cp, config_text);
   auto state = state_from_json(cp, cp_path);
   if (state.generation < 1 || state.generation >= config.generations()) {
     cpf.fail("generation", fmt::format("{} is outside 1..{} (the run has {} generations and is not complete)",

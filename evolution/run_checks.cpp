@@ -27,10 +27,9 @@ int data_rows(const std::string& text) { return static_cast<int>(std::count(text
 
 nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_file(path_in(dir, "checkpoint.json")); }
 
-// An unfinished run's checkpoint, after its digest and its record of config.json (`config_text`) are checked.
-nlohmann::json read_unfinished_checkpoint(const std::string& dir, const std::string& config_text) {
+void check_unfinished_checkpoint(const std::string& dir, const std::string& text, const nlohmann::json& cp,
+                                 const std::string& config_text) {
   const auto cp_path = path_in(dir, "checkpoint.json");
-  const std::string text = io::read_text_file(cp_path);
   switch (io::check_digest(text, "digest")) {
     case io::Seal::absent:
       damaged(cp_path, "digest: missing (an unfinished run's checkpoint carries the SHA-256 of its own text)");
@@ -39,7 +38,6 @@ nlohmann::json read_unfinished_checkpoint(const std::string& dir, const std::str
     case io::Seal::intact:
       break;
   }
-  auto cp = io::parse_json(text, cp_path);
   const io::JsonFields f(cp, cp_path);
   if (f.string("config_sha256") != io::sha256_hex(config_text)) {
     throw InputError(fmt::format(
@@ -47,7 +45,6 @@ nlohmann::json read_unfinished_checkpoint(const std::string& dir, const std::str
         "continue under other settings; restore the file, or remove the run folder to start over",
         path_in(dir, "config.json"), cp_path));
   }
-  return cp;
 }
 
 [[noreturn]] void damaged(const std::string& path, const std::string& what) {

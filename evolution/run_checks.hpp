@@ -30,8 +30,10 @@ struct FileRecord {
 FileRecord record_of(const io::JsonFields& files, const std::string& name);
 
 nlohmann::json read_checkpoint(const std::string& dir);
-// An unfinished run's checkpoint, after its digest and its record of config.json (`config_text`) are checked.
-nlohmann::json read_unfinished_checkpoint(const std::string& dir, const std::string& config_text);
+// Checks an unfinished run's checkpoint (its `text`, parsed as `cp`): its digest, and its record of config.json
+// (whose text is `config_text`).
+void check_unfinished_checkpoint(const std::string& dir, const std::string& text, const nlohmann::json& cp,
+                                 const std::string& config_text);
 // A finished run: every file its complete flag implies, checked against the manifest.
 void verify_finished(const std::string& dir, const EvolutionConfig& config, const nlohmann::json& checkpoint);
 

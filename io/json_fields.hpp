@@ -73,8 +73,8 @@ class JsonFields {
   std::string where_;
 };
 
-// The fields where `given` and `stored` differ, by dotted path with both values ("runs: 3 given, 5 stored"), at most
-// `most` of them and then "...": what a refusal to continue a folder of other settings names.
+// The fields where `given` and `stored` differ, by dotted path with both values ("runs: 3 given, 5 in the folder"),
+// at most `most` of them and then "; and N more": what a refusal to continue a folder of other settings names.
 std::string differing_fields(const nlohmann::json& given, const nlohmann::json& stored, std::size_t most = 4);
 
 // Checks that `value` is a finite number; `what` names it ("FILE: FIELD").

@@ -141,4 +141,12 @@ double DistanceField::distance(int t, Vec2 p) const {
   return fields_[static_cast<std::size_t>(t)][g.at(i, j)] + mazes::distance(p, g.centre(i, j));
 }
 
+std::vector<std::shared_ptr<const SharedDistanceField>> shared_fields(const std::vector<Maze>& mazes, double radius,
+                                                                      double touch_radius) {
+  std::vector<std::shared_ptr<const SharedDistanceField>> out;
+  out.reserve(mazes.size());
+  for (const auto& m : mazes) out.push_back(std::make_shared<SharedDistanceField>(m, radius, touch_radius));
+  return out;
+}
+
 }  // namespace evonav::mazes

@@ -67,4 +67,8 @@ class SharedDistanceField {
   mutable std::optional<DistanceField> field_;
 };
 
+// One shared field for each of `mazes`, none of them made yet.
+std::vector<std::shared_ptr<const SharedDistanceField>> shared_fields(const std::vector<Maze>& mazes, double radius,
+                                                                      double touch_radius);
+
 }  // namespace evonav::mazes

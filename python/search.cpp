@@ -28,7 +28,7 @@ class Search {
     bounds_ = k.bounds(config_.params);
     initial_ = k.initial_bounds(config_.params);
     genes_ = bounds_.size();
-    search_ = factory.make(config_, bounds_, initial_);
+    search_ = made();
   }
 
   py::array_t<double> ask() {
@@ -66,7 +66,7 @@ class Search {
   // Into a new instance, which replaces the search only when the whole state was read: a refused state leaves the
   // search as it was.
   void restore(const std::string& text) {
-    auto fresh = evolution::SearchRegistry::instance().get(config_.algorithm).make(config_, bounds_, initial_);
+    auto fresh = made();
     fresh->restore(io::parse_json(text, "state"));
     search_ = std::move(fresh);
     asked_.clear();
@@ -82,6 +82,10 @@ class Search {
   std::unique_ptr<evolution::SearchAlgorithm> search_;
   std::vector<std::vector<double>> asked_;
   std::vector<controllers::GeneBounds> bounds_, initial_;
+  // A new instance of the algorithm, as the constructor first made it.
+  std::unique_ptr<evolution::SearchAlgorithm> made() const {
+    return evolution::SearchRegistry::instance().get(config_.algorithm).make(config_, bounds_, initial_);
+  }
   std::size_t genes_ = 0;
   int generation_ = 0;
 };
