@@ -192,8 +192,8 @@ int stop_exit_code() { return 128 + (stop_signal() != 0 ? stop_signal() : SIGINT
 
 std::unique_ptr<io::FolderLock> lock_out(const std::string& out, const std::string& command) {
   auto lock = std::make_unique<io::FolderLock>(out);
+  io::remove_stale_temporaries(out);  // of a write that a kill interrupted here (before the note, which ends the start)
   if (!lock->note().empty()) std::cerr << fmt::format("evonav {}: {}\n", command, lock->note());
-  io::remove_stale_temporaries(out);  // of a write that a kill interrupted here
   return lock;
 }
 
