@@ -37,6 +37,8 @@ add_subdirectory(mazes)
 add_subdirectory(controllers)
 add_subdirectory(engine)
 add_subdirectory(evolution)
+add_subdirectory(trials)
+add_subdirectory(study)
 add_subdirectory(render)
 add_subdirectory(tools)
 

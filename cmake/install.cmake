@@ -6,7 +6,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(EVONAV_EXPORTED evonav_io evonav_mazes evonav_controllers evonav_engine evonav_evolution evonav_study)
+set(EVONAV_EXPORTED evonav_io evonav_mazes evonav_controllers evonav_engine evonav_evolution evonav_trials evonav_study)
 foreach(t ${EVONAV_EXPORTED})
   string(REPLACE "evonav_" "" short ${t})
   set_target_properties(${t} PROPERTIES EXPORT_NAME ${short})
@@ -25,13 +25,11 @@ install(FILES ${PROJECT_BINARY_DIR}/evonav.pc DESTINATION ${CMAKE_INSTALL_LIBDIR
 
 # The headers of every layer (the renderer's too, for the drawing types), but the engine's Box2D ray casts, which are
 # internal to it, and the mazes' tangent graph, internal to check_maze: no installed header includes Box2D or oneTBB.
-foreach(layer io mazes controllers engine evolution render)
+foreach(layer io mazes controllers engine evolution trials study render)
   install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evonav/${layer} COMPONENT dev
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "study" EXCLUDE PATTERN "raycast.hpp" EXCLUDE
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "raycast.hpp" EXCLUDE
           PATTERN "tangent_graph.hpp" EXCLUDE)
 endforeach()
-install(DIRECTORY evolution/study/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evonav/evolution/study COMPONENT dev
-        FILES_MATCHING PATTERN "*.hpp")
 
 # The command line finds libevonav_render.so and libevonav_mpi.so through its run path.
 set_target_properties(evonav PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

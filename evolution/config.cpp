@@ -1,6 +1,6 @@
 #include "evolution/config.hpp"
 
-#include "evolution/genome_file.hpp"
+#include "evolution/genome.hpp"
 #include "evolution/search/search.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

@@ -1,7 +1,7 @@
 #include "evolution/evaluate.hpp"
 
 #include "engine/world.hpp"
-#include "evolution/genome_file.hpp"
+#include "evolution/genome.hpp"
 #include "io/random.hpp"
 
 #include <tbb/enumerable_thread_specific.h>

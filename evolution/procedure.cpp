@@ -3,7 +3,7 @@
 #include "engine/objectives.hpp"
 #include "evolution/epochs.hpp"
 #include "evolution/initialise.hpp"
-#include "evolution/nsga2.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -266,16 +266,9 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
   const double pc = phase == 1 ? config_.crossover_phase1 : config_.crossover_phase2;
   Ops ops(cx, config_.eta_c);
   controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
-  if (!kind_->crossover(config_.params, call, ops) && cx.uniform() < pc) {
-    for (std::size_t i = 0; i < bounds.size(); ++i)
-      sbx_pair(c1.genes[i], c2.genes[i], bounds[i].lo, bounds[i].hi, config_.eta_c, cx);
-  }
+  if (!kind_->crossover(config_.params, call, ops)) crossover_pair(c1.genes, c2.genes, bounds, pc, config_.eta_c, cx);
   for (Individual* c : {&c1, &c2}) {
-    for (std::size_t i = 0; i < bounds.size(); ++i) {
-      if (mask[i] && mut.uniform() < pm) {
-        c->genes[i] = polynomial_mutation(c->genes[i], bounds[i].lo, bounds[i].hi, config_.eta_m, mut);
-      }
-    }
+    mutate(c->genes, bounds, pm, config_.eta_m, mut, &mask);
     c->f1 = c->f2 = 0.0;
     std::fill(c->extra.begin(), c->extra.end(), 0.0);
     c->touches = 0;

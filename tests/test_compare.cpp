@@ -1,6 +1,6 @@
 // `evonav compare`: two hand-made experiment folders and two hand-made test folders with known medians and a
 // rank-sum computed by hand.
-#include "evolution/study/compare.hpp"
+#include "study/compare.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 

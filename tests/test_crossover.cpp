@@ -1,6 +1,6 @@
 // The CPNC crossover hook: class matching on hand-made parents, and which genes each phase may change.
 #include "controllers/cpnc.hpp"
-#include "evolution/nsga2.hpp"
+#include "evolution/search/nsga2.hpp"
 
 #include <gtest/gtest.h>
 

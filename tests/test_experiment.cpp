@@ -1,9 +1,9 @@
 // The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/nsga2.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "evolution/run.hpp"
-#include "evolution/study/analysis.hpp"
+#include "study/analysis.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -26,6 +26,7 @@
 using namespace evonav;
 using namespace evonav::evolution;
 using namespace evonav::study;
+using namespace evonav::trials;
 namespace fs = std::filesystem;
 using evonav::testing::run_evonav;
 using evonav::testing::slurp;

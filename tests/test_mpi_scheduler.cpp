@@ -7,9 +7,9 @@
 #include "evolution/random.hpp"
 #include "evolution/run.hpp"
 #include "evolution/search/search.hpp"
-#include "evolution/study/experiment.hpp"
-#include "evolution/study/mpi_scheduler.hpp"
-#include "evolution/study/wire.hpp"
+#include "study/experiment.hpp"
+#include "study/mpi/mpi_scheduler.hpp"
+#include "study/mpi/wire.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
@@ -113,7 +113,7 @@ void expect_same_tree(const std::string& a, const std::string& b) {
 
 bool mpi_available() {
   return std::system("command -v mpirun >/dev/null 2>&1") == 0 &&
-         fs::exists(fs::path(EVONAV_BINARY).parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so");
+         fs::exists(fs::path(EVONAV_BINARY).parent_path().parent_path() / "study" / "libevonav_mpi.so");
 }
 
 const std::string kMpirun = "mpirun --allow-run-as-root --oversubscribe --mca btl self,vader";
@@ -425,7 +425,7 @@ TEST(ClusterMpi, ARankRunningAnotherBinaryIsRefused) {
   std::ofstream(other, std::ios::app) << "another build";  // an ELF binary ignores trailing bytes: it still runs
   fs::permissions(other, fs::perms::owner_all);
   // The copy finds the MPI library through the environment (it is not in the build tree).
-  const auto library = fs::path(EVONAV_BINARY).parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so";
+  const auto library = fs::path(EVONAV_BINARY).parent_path().parent_path() / "study" / "libevonav_mpi.so";
   const std::string cmd = fmt::format(
       "EVONAV_MPI_LIBRARY={} {} -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out : -x EVONAV_MPI_LIBRARY -np 1 {} {}{}/out",
       library.string(), kMpirun, EVONAV_BINARY, kJob, d, other, kJob, d);
@@ -473,9 +473,9 @@ TEST(MpiScheduler, ATrialJobOfTheOodMeasureCarriesEachGenomesRunConfig) {
   c->seed = 17;
   io::write_file_atomic(dir + "/config.json", evolution::to_json(*c).dump());
   auto rng = evolution::stream(2, "wire");
-  const study::TrialGenome g{"front.json#0", evolution::random_genome("ffnc", {}, rng), c, dir + "/config.json"};
-  const std::vector<study::TrialMaze> mazes{{"m", c->maze, {0}, std::nullopt}};
-  study::TrialOptions o;
+  const trials::TrialGenome g{"front.json#0", evolution::random_genome("ffnc", {}, rng), c, dir + "/config.json"};
+  const std::vector<trials::TrialMaze> mazes{{"m", c->maze, {0}, std::nullopt}};
+  trials::TrialOptions o;
   o.ood = true;
   const auto job = study::trial_job_of(study::trial_job_message({g}, mazes, o, 1));
   ASSERT_EQ(job.genomes.size(), 1u);

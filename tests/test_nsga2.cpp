@@ -1,5 +1,5 @@
 // NSGA-II: sorting and crowding on hand-made sets, tournament, survival, and ZDT1-3 hypervolumes.
-#include "evolution/nsga2.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "evolution/random.hpp"
 
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 #include "evolution/run.hpp"
-#include "evolution/study/trials.hpp"
+#include "trials/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "mazes/distance_field.hpp"
@@ -177,15 +177,15 @@ TEST(Objectives, AThreeObjectiveRunEvolvesResumesAndTests) {
   ASSERT_TRUE(g.objectives && g.environment);
   ASSERT_EQ(g.objectives->extra.count("travel"), 1u);
   EXPECT_EQ(g.environment->episode.objectives, c.episode.objectives);
-  study::TrialGenome tg{whole + "/best_f1.json", g};
-  study::TrialMaze tm{c.maze_file, c.maze};
-  study::TrialOptions o;
+  trials::TrialGenome tg{whole + "/best_f1.json", g};
+  trials::TrialMaze tm{c.maze_file, c.maze};
+  trials::TrialOptions o;
   o.steps = 60;
-  const auto trials = study::run_trials({tg}, {tm}, o);
+  const auto trials = trials::run_trials({tg}, {tm}, o);
   ASSERT_FALSE(trials.empty());
   ASSERT_EQ(trials[0].episode.extra.size(), 1u);
   EXPECT_EQ(trials[0].episode.extra[0].first, "travel");
-  const auto csv = study::trials_csv({tg}, {tm}, trials);
+  const auto csv = trials::trials_csv({tg}, {tm}, trials);
   EXPECT_NE(csv.find(",path_length,travel\n"), std::string::npos) << csv.substr(0, 200);
 }
 

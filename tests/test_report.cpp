@@ -1,12 +1,13 @@
 // report.md from hand-made results: Table 1 beside the paper, the generalisation counts, the clustering section
 // only when there is clustering, and figures that could not be drawn.
-#include "evolution/study/report.hpp"
+#include "study/report.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 using namespace evonav;
 using namespace evonav::study;
+using namespace evonav::trials;
 
 namespace {
 

@@ -1,9 +1,9 @@
-// The experiment's tests on whole maze-set splits (evolution/study/set_tests.hpp) and the generalist preset that uses
+// The experiment's tests on whole maze-set splits (study/set_tests.hpp) and the generalist preset that uses
 // them: a tiny SOOP experiment on one named objective, its champions and the baselines tested on a small set's splits,
 // and the preset's definition against the study's plan.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/study/set_tests.hpp"
+#include "study/set_tests.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
@@ -17,6 +17,7 @@
 
 using namespace evonav;
 using namespace evonav::study;
+using namespace evonav::trials;
 namespace fs = std::filesystem;
 using evonav::testing::run_evonav;
 using evonav::testing::slurp;

@@ -1,11 +1,11 @@
 // Statistics against values worked out by hand and published examples.
-#include "evolution/study/statistics.hpp"
+#include "trials/statistics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace evonav::study;
+using namespace evonav::trials;
 
 TEST(Statistics, QuantilesInterpolateLinearly) {
   const std::vector<double> v = {7, 1, 3, 5};  // sorted 1 3 5 7
@@ -110,4 +110,20 @@ TEST(Statistics, LargeSamplesUseTheNormalApproximation) {
   EXPECT_FALSE(r.exact);
   EXPECT_LT(r.p, 1e-4);
   EXPECT_DOUBLE_EQ(wilcoxon_rank_sum({1, 1, 1}, {1, 1}).p, 1.0);  // all tied
+}
+
+TEST(Statistics, HolmAdjustsStepDown) {
+  // Sorted 0.01, 0.03, 0.04 of m = 3: 3 * 0.01 = 0.03, max(0.03, 2 * 0.03) = 0.06, max(0.06, 1 * 0.04) = 0.06.
+  const auto adj = holm({0.01, 0.04, 0.03});
+  EXPECT_NEAR(adj[0], 0.03, 1e-15);
+  EXPECT_NEAR(adj[1], 0.06, 1e-15);
+  EXPECT_NEAR(adj[2], 0.06, 1e-15);
+  EXPECT_EQ(holm({0.6, 0.9})[1], 1.0);  // capped at 1
+}
+
+TEST(Statistics, RankBiserialSpansMinusOneToOne) {
+  // x all above y: U = nx ny, r = 1; all below: U = 0, r = -1; interleaved 1 3 / 2 4: U = 1, r = 2/4 - 1.
+  EXPECT_EQ(rank_biserial(wilcoxon_rank_sum({5, 6, 7}, {1, 2}), 3, 2), 1.0);
+  EXPECT_EQ(rank_biserial(wilcoxon_rank_sum({1, 2}, {5, 6, 7}), 2, 3), -1.0);
+  EXPECT_EQ(rank_biserial(wilcoxon_rank_sum({1, 3}, {2, 4}), 2, 2), -0.5);
 }

@@ -1,8 +1,8 @@
 // `evonav study`: plan validation, shared runs, the statistics of the comparison (Holm, rank-biserial), a tiny
 // plan end to end, and a resumed study equal to an uninterrupted one.
 #include "evolution/run.hpp"
-#include "evolution/study/study.hpp"
-#include "evolution/study/viewer.hpp"
+#include "study/study.hpp"
+#include "study/viewer.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -65,22 +65,6 @@ std::map<std::string, std::string> files(const std::string& d) {
 }
 
 }  // namespace
-
-TEST(Study, HolmAdjustsStepDown) {
-  // Sorted 0.01, 0.03, 0.04 of m = 3: 3 * 0.01 = 0.03, max(0.03, 2 * 0.03) = 0.06, max(0.06, 1 * 0.04) = 0.06.
-  const auto adj = study::holm({0.01, 0.04, 0.03});
-  EXPECT_NEAR(adj[0], 0.03, 1e-15);
-  EXPECT_NEAR(adj[1], 0.06, 1e-15);
-  EXPECT_NEAR(adj[2], 0.06, 1e-15);
-  EXPECT_EQ(study::holm({0.6, 0.9})[1], 1.0);  // capped at 1
-}
-
-TEST(Study, RankBiserialSpansMinusOneToOne) {
-  // x all above y: U = nx ny, r = 1; all below: U = 0, r = -1; interleaved 1 3 / 2 4: U = 1, r = 2/4 - 1.
-  EXPECT_EQ(study::rank_biserial(study::wilcoxon_rank_sum({5, 6, 7}, {1, 2}), 3, 2), 1.0);
-  EXPECT_EQ(study::rank_biserial(study::wilcoxon_rank_sum({1, 2}, {5, 6, 7}), 2, 3), -1.0);
-  EXPECT_EQ(study::rank_biserial(study::wilcoxon_rank_sum({1, 3}, {2, 4}), 2, 2), -0.5);
-}
 
 TEST(Study, PlanErrorsNameTheFieldAndTheVariant) {
   auto j = tiny_plan();

@@ -1,6 +1,6 @@
 // The tables of a test: reach grouped by case, family and difficulty quartile, where equal measures (to within
 // rounding) fall in one quartile and quartiles that tied values make coincide are one group that says so.
-#include "evolution/study/trials.hpp"
+#include "trials/trials.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@ namespace {
 // Mazes with the given narrowest gaps (and shortest paths 10, 20, ...), one genome, one trial per maze; the trials
 // of the mazes in `reached` reach.
 struct Fixture {
-  std::vector<study::TrialGenome> genomes;
-  std::vector<study::TrialMaze> mazes;
-  std::vector<study::Trial> trials;
+  std::vector<trials::TrialGenome> genomes;
+  std::vector<trials::TrialMaze> mazes;
+  std::vector<trials::Trial> trials;
 };
 
 Fixture with_gaps(const std::vector<double>& gaps, const std::vector<int>& reached) {
@@ -30,7 +30,7 @@ Fixture with_gaps(const std::vector<double>& gaps, const std::vector<int>& reach
     m.measures->min_clearance_cm = gaps[i];
     m.measures->shortest_path_cm = 10.0 * static_cast<double>(i + 1);
     f.mazes.push_back({m.name, m, {}, std::nullopt});
-    study::Trial t;
+    trials::Trial t;
     t.genome = 0;
     t.maze = i;
     t.episode.end = engine::EndReason::budget;
@@ -43,7 +43,7 @@ Fixture with_gaps(const std::vector<double>& gaps, const std::vector<int>& reach
 // group -> (trials, reached) of one grouping.
 std::map<std::string, std::pair<int, int>> groups_of(const Fixture& f, const std::string& grouping) {
   std::map<std::string, std::pair<int, int>> out;
-  for (const auto& r : study::grouped_reach(f.genomes, f.mazes, f.trials)) {
+  for (const auto& r : trials::grouped_reach(f.genomes, f.mazes, f.trials)) {
     if (r.grouping == grouping) out[r.group] = {r.trials, r.reached};
   }
   return out;

@@ -5,8 +5,8 @@
 #include "evolution/epochs.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/random.hpp"
-#include "evolution/study/trials.hpp"
-#include "evolution/study/viewer.hpp"
+#include "trials/trials.hpp"
+#include "study/viewer.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 
@@ -72,7 +72,7 @@ TEST(Trials, ConstantControllerReachesATargetStraightAhead) {
   const engine::RobotSpec robot;
   // Reached when the centre is within the touch radius R of (50, 20): the first step n with 10 + n d >= 50 - R.
   const int expected = static_cast<int>(std::ceil((50.0 - robot.touch_radius - 10.0) / forward_step_cm(robot)));
-  const auto trials = study::run_trials({{"g.json", constant_forward()}}, {{"open.json", corridor(false), {}, {}}}, {});
+  const auto trials = trials::run_trials({{"g.json", constant_forward()}}, {{"open.json", corridor(false), {}, {}}}, {});
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_TRUE(trials[0].reached());
   EXPECT_EQ(trials[0].episode.steps, expected);
@@ -84,7 +84,7 @@ TEST(Trials, ConstantControllerCollidesWithAWallAcrossItsWay) {
   // The body (radius R) meets the wall at x = 30 on the first step n with 10 + n d + R > 30.
   const int expected = static_cast<int>(std::floor((30.0 - robot.radius - 10.0) / forward_step_cm(robot))) + 1;
   const auto trials =
-      study::run_trials({{"g.json", constant_forward()}}, {{"blocked.json", corridor(true), {}, {}}}, {});
+      trials::run_trials({{"g.json", constant_forward()}}, {{"blocked.json", corridor(true), {}, {}}}, {});
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_EQ(trials[0].episode.end, engine::EndReason::collision);
   EXPECT_EQ(trials[0].episode.steps, expected);
@@ -97,27 +97,27 @@ TEST(Trials, EachGenomeRunsUnderItsOwnEnvironment) {
   evolution::Environment e;
   e.episode.on_contact = engine::OnContact::stop;
   g.environment = e;
-  study::TrialOptions o;
+  trials::TrialOptions o;
   o.steps = 40;
-  auto t = study::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
+  auto t = trials::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
   EXPECT_EQ(t[0].episode.end, engine::EndReason::budget);
   EXPECT_EQ(t[0].episode.steps, 40);
   // An override replaces it.
   o.environment = evolution::Environment{};
-  t = study::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
+  t = trials::run_trials({{"g.json", g}}, {{"blocked.json", corridor(true), {}, {}}}, o);
   EXPECT_EQ(t[0].episode.end, engine::EndReason::collision);
 }
 
 TEST(Trials, WilsonIntervalMatchesTheFormula) {
   // 0 of 10: [0, z^2 / (n + z^2)]; 5 of 10: the textbook [0.2366, 0.7634].
   const double z = 1.959963984540054;
-  auto [lo, hi] = study::wilson_interval(0, 10);
+  auto [lo, hi] = trials::wilson_interval(0, 10);
   EXPECT_EQ(lo, 0.0);
   EXPECT_NEAR(hi, z * z / (10 + z * z), 1e-12);
-  std::tie(lo, hi) = study::wilson_interval(5, 10);
+  std::tie(lo, hi) = trials::wilson_interval(5, 10);
   EXPECT_NEAR(lo, 0.2366, 1e-4);
   EXPECT_NEAR(hi, 0.7634, 1e-4);
-  std::tie(lo, hi) = study::wilson_interval(0, 0);
+  std::tie(lo, hi) = trials::wilson_interval(0, 0);
   EXPECT_EQ(hi, 0.0);
 }
 
@@ -294,19 +294,19 @@ TEST(Trials, RunFoldersAndPopulationFilesAreGenomes) {
           .exit_code,
       0);
   // A MOOP run folder is its final front, under the run's environment; a SOOP run folder its two best genomes.
-  const auto front = study::collect_trial_genomes(d + "/moop");
+  const auto front = trials::collect_trial_genomes(d + "/moop");
   const auto members = nlohmann::json::parse(slurp(d + "/moop/front.json"))["individuals"].size();
   ASSERT_EQ(front.size(), members);
   EXPECT_EQ(front[0].file, d + "/moop/front.json#0");
   ASSERT_TRUE(front[0].genome.environment.has_value());
   EXPECT_EQ(front[0].genome.environment->config_hash,
             evolution::load_genome(d + "/moop/best_f1.json").environment->config_hash);
-  const auto soop = study::collect_trial_genomes(d + "/soop");
+  const auto soop = trials::collect_trial_genomes(d + "/soop");
   ASSERT_EQ(soop.size(), 2u);
   EXPECT_EQ(soop[1].file, d + "/soop/best_f2.json");
   // population.json as a file; a folder of run folders takes each run's controllers, not its other files.
-  EXPECT_EQ(study::collect_trial_genomes(d + "/moop/population.json").size(), 56u);
-  EXPECT_EQ(study::collect_trial_genomes(d).size(), members + 2);
+  EXPECT_EQ(trials::collect_trial_genomes(d + "/moop/population.json").size(), 56u);
+  EXPECT_EQ(trials::collect_trial_genomes(d).size(), members + 2);
   const auto r = run_evonav("test --genomes " + d + " --maze " + evonav::testing::source("mazes/testing.json") +
                             " --quiet --out " + d + "/t");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -320,14 +320,14 @@ TEST(Trials, ReachByRunKeepsTwoSeedsOfACaseApart) {
     g.origin = evolution::Origin{run, "ffnc-moop", 10, seed, 0};
     return g;
   };
-  const std::vector<study::TrialGenome> genomes = {
+  const std::vector<trials::TrialGenome> genomes = {
       {"a.json", genome("run", 3)}, {"b.json", genome("run", 4)}, {"c.json", genome("run", 4)}};
-  std::vector<study::Trial> trials(6);
+  std::vector<trials::Trial> trials(6);
   for (std::size_t i = 0; i < trials.size(); ++i) {
     trials[i].genome = i / 2;
     trials[i].episode.end = i == 3 || i == 4 ? engine::EndReason::reached : engine::EndReason::budget;
   }
-  const auto rows = study::reach_by_run(genomes, trials);
+  const auto rows = trials::reach_by_run(genomes, trials);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].run, "run (seed 3)");
   EXPECT_EQ(rows[0].trials, 2);
@@ -335,12 +335,12 @@ TEST(Trials, ReachByRunKeepsTwoSeedsOfACaseApart) {
   EXPECT_EQ(rows[1].run, "run (seed 4)");
   EXPECT_EQ(rows[1].trials, 4);
   EXPECT_EQ(rows[1].reached, 2);
-  const auto [lo, hi] = study::wilson_interval(2, 4);
+  const auto [lo, hi] = trials::wilson_interval(2, 4);
   EXPECT_DOUBLE_EQ(rows[1].low, lo);
   EXPECT_DOUBLE_EQ(rows[1].high, hi);
-  EXPECT_TRUE(study::cases_span_runs(rows));
-  EXPECT_FALSE(study::cases_span_runs({rows[0]}));
-  EXPECT_NE(study::run_reach_markdown(rows).find("| ffnc-moop | run (seed 4) | 4 | 2 | 50.0% |"), std::string::npos);
+  EXPECT_TRUE(trials::cases_span_runs(rows));
+  EXPECT_FALSE(trials::cases_span_runs({rows[0]}));
+  EXPECT_NE(trials::run_reach_markdown(rows).find("| ffnc-moop | run (seed 4) | 4 | 2 | 50.0% |"), std::string::npos);
 }
 
 TEST(Trials, TestTablesRunsApartAndFindsTheTrainingMazeFromAnyFolder) {
@@ -495,31 +495,31 @@ TEST(Trials, TheOodReferenceOfARunsGenomeIsItsSampleEpochAtTheDrawnStarts) {
   g.origin = evolution::Origin{"run", "ffnc-moop", 3, c->seed, 1};
   g.environment = evolution::environment_of(*c);
   const auto testing = mazes::load_maze(evonav::testing::source("mazes/testing.json"));
-  study::TrialOptions o;
+  trials::TrialOptions o;
   o.ood = true;
   o.steps = 300;
-  const std::vector<study::TrialMaze> mazes{{"testing", testing, {0}, std::nullopt}};
-  const auto trials = study::run_trials({{"g.json", g, c, ""}}, mazes, o);
+  const std::vector<trials::TrialMaze> mazes{{"testing", testing, {0}, std::nullopt}};
+  const auto trials = trials::run_trials({{"g.json", g, c, ""}}, mazes, o);
   ASSERT_EQ(trials.size(), 1u);
   ASSERT_TRUE(trials[0].ood.has_value());
   // The same by hand: the episodes of generation 3's epoch, every slot, and the test episode's own inputs.
-  std::vector<study::ReferenceEpisode> episodes;
+  std::vector<trials::ReferenceEpisode> episodes;
   for (const auto& e : evolution::scored_episodes(*c, 3, -1))
     episodes.push_back({&c->training_mazes.mazes[static_cast<std::size_t>(e.maze)], e.pose});
   ASSERT_EQ(episodes.size(), 4u);
   EXPECT_NE(episodes[0].pose.x, evolution::start_pose(c->maze, 0).x);  // drawn, not the maze's fixed start
-  const auto ref = study::ood_reference(g, *g.environment, episodes);
+  const auto ref = trials::ood_reference(g, *g.environment, episodes);
   engine::EpisodeOptions test(g.environment->episode);
   test.max_steps = 300;
   test.stop_on_touch = true;
   std::vector<controllers::Inputs> inputs;
   test.inputs = &inputs;
   const auto e = evolution::run_genome(g, testing, c->robot, evolution::start_pose(testing, 0), test, false);
-  const auto want = study::ood_of(inputs, e.quantisation_error, ref);
+  const auto want = trials::ood_of(inputs, e.quantisation_error, ref);
   EXPECT_EQ(trials[0].ood->median, want.median);
   EXPECT_EQ(trials[0].ood->p90, want.p90);
   // A genome file on its own is measured against every start of the maze its environment names: another reference.
-  const auto alone = study::run_trials({{evonav::testing::source("g.json"), g}}, mazes, [&] {
+  const auto alone = trials::run_trials({{evonav::testing::source("g.json"), g}}, mazes, [&] {
     auto x = o;
     x.training_maze = c->maze;
     return x;

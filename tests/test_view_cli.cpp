@@ -1,5 +1,5 @@
 // `evonav view` and the report.html that `test` and `experiment` write beside their markdown, end to end.
-#include "evolution/study/viewer.hpp"
+#include "study/viewer.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

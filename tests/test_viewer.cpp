@@ -1,6 +1,6 @@
 // The HTML report: markdown to HTML, the episodes' binary records in report-data.js, the page's parts, the size
 // limit, and the files written.
-#include "evolution/study/viewer.hpp"
+#include "study/viewer.hpp"
 #include "io/json_fields.hpp"
 
 #include "test_util.hpp"

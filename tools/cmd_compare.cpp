@@ -1,6 +1,6 @@
 // `evonav compare A B`: two experiment (or study-variant) folders, or two test folders, side by side with a Wilcoxon
-// test per quantity (evolution/study/compare.hpp).
-#include "evolution/study/compare.hpp"
+// test per quantity (study/compare.hpp).
+#include "study/compare.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>

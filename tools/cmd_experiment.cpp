@@ -1,10 +1,10 @@
 // `evonav experiment`: the whole study in one command (runs, analyses, figures, report.md).
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/study/analysis.hpp"
-#include "evolution/study/episode_views.hpp"
-#include "evolution/study/figure_plan.hpp"
-#include "evolution/study/report.hpp"
+#include "study/analysis.hpp"
+#include "study/episode_views.hpp"
+#include "study/figure_plan.hpp"
+#include "study/report.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
 #include "tools/cli_common.hpp"
@@ -123,22 +123,22 @@ int run(const Args& a) {
     extras.command = command_line();
     if (!a.no_figures) {
       draw_path_figures(c, results, a.out, extras.figures, [&](std::size_t i, std::size_t n) {
-        if (should_stop()) throw study::Interrupted("figures");
+        if (should_stop()) throw trials::Interrupted("figures");
         step(fmt::format("path figure {}/{}", i + 1, n));
       });
       const bool gnuplot = render::gnuplot_available();
       extras.gnuplot_missing = !gnuplot;
       draw_charts(c, a.out, gnuplot, extras.figures, [&](std::size_t i, std::size_t n) {
-        if (should_stop()) throw study::Interrupted("figures");
+        if (should_stop()) throw trials::Interrupted("figures");
         step(fmt::format("chart {}/{}", i + 1, n));
       });
       // A Ctrl-C to the process group also kills a gnuplot in flight: that chart failed, and the command stops.
-      if (should_stop()) throw study::Interrupted("figures");
+      if (should_stop()) throw trials::Interrupted("figures");
     }
     step("episodes of report.html");
     viewer = study::experiment_viewer(c, a.out, results);
-    if (should_stop()) throw study::Interrupted("report.html");
-  } catch (const study::Interrupted&) {
+    if (should_stop()) throw trials::Interrupted("report.html");
+  } catch (const trials::Interrupted&) {
     line.done();
     return interrupted("analysis");
   }

@@ -1,5 +1,5 @@
 // `evonav maze set`: a maze set's splits and their overlap check, and the mazes of one split written to a folder.
-#include "evolution/study/experiment.hpp"
+#include "study/experiment.hpp"
 #include "mazes/maze_set.hpp"
 #include "tools/cli_common.hpp"
 

@@ -1,5 +1,5 @@
 // `evonav study`: every variant of a plan, with shared runs, progress and ETA, resumable; study.md.
-#include "evolution/study/study.hpp"
+#include "study/study.hpp"
 #include "render/charts.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/experiment_common.hpp"
@@ -95,20 +95,20 @@ int run(const Args& a) {
     figures = [&](const study::StudyVariant& v, const std::string& vdir, const study::ExperimentResults& r,
                   study::ReportExtras& extras) {
       draw_path_figures(v.config, r, vdir, extras.figures, [&](std::size_t i, std::size_t n) {
-        if (should_stop()) throw study::Interrupted("figures");
+        if (should_stop()) throw trials::Interrupted("figures");
         step(fmt::format("variant {}: path figure {}/{}", v.label, i + 1, n));
       });
       const bool gnuplot = render::gnuplot_available();
       extras.gnuplot_missing = !gnuplot;
       draw_charts(v.config, vdir, gnuplot, extras.figures, [&](std::size_t, std::size_t) {
-        if (should_stop()) throw study::Interrupted("figures");
+        if (should_stop()) throw trials::Interrupted("figures");
       });
-      if (should_stop()) throw study::Interrupted("figures");  // a gnuplot killed by the same Ctrl-C failed
+      if (should_stop()) throw trials::Interrupted("figures");  // a gnuplot killed by the same Ctrl-C failed
     };
   }
   try {
     study::analyse_study(plan, a.out, step, should_stop, figures);
-  } catch (const study::Interrupted&) {
+  } catch (const trials::Interrupted&) {
     line.done();
     return interrupted("analysis");
   }

@@ -2,9 +2,9 @@
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/study/episode_views.hpp"
-#include "evolution/study/trials.hpp"
-#include "evolution/study/wire.hpp"
+#include "study/episode_views.hpp"
+#include "trials/trials.hpp"
+#include "study/mpi/wire.hpp"
 #include "evolution/training.hpp"
 #include "io/files.hpp"
 #include "io/sha256.hpp"
@@ -76,9 +76,9 @@ void check(const Args& a) {
 std::string stem(const std::string& file) { return fs::path(file).stem().string(); }
 
 // One path figure per trial under OUT/figures; false when a signal stopped the drawing (the figures drawn are kept).
-bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                        const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials,
-                        const study::TrialOptions& options) {
+bool draw_trial_figures(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                        const std::vector<trials::TrialMaze>& mazes, const std::vector<trials::Trial>& trials,
+                        const trials::TrialOptions& options) {
   io::make_own_folder((fs::path(a.out) / "figures").string());
   const auto animation =
       a.animate ? animation_options(a.size, a.frame_every, a.fps, a.panel) : render::AnimationOptions{};
@@ -90,7 +90,7 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
     p.label = g.genome.origin && !g.genome.origin->case_name.empty() ? g.genome.origin->case_name : g.genome.kind;
     p.episode = t.episode;
     render::FigureOptions fo;
-    fo.robot_radius = study::trial_environment(g.genome, options).robot.radius;
+    fo.robot_radius = trials::trial_environment(g.genome, options).robot.radius;
     fo.title = fmt::format("{} in {} from start {}", g.file, mazes[t.maze].file, t.start);
     fo.caption = fmt::format("F1 {:.3f}  F2 {:.3f}  {} steps  end {}", t.episode.f1, t.episode.f2, t.episode.steps,
                              engine::to_string(t.episode.end));
@@ -98,7 +98,7 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
     draw_paths(mazes[t.maze].maze, {p}, fo, (fs::path(a.out) / "figures" / (name + ".png")).string());
     if (a.animate) {
       const render::AnimationSpec spec{
-          t.episode, study::trial_environment(g.genome, options).robot, options.steps,
+          t.episode, trials::trial_environment(g.genome, options).robot, options.steps,
           fmt::format("{} - {} from start {}", p.label, stem(mazes[t.maze].file), t.start)};
       if (!draw_animation(mazes[t.maze].maze, spec, animation,
                           (fs::path(a.out) / "figures" / (name + ".gif")).string()))
@@ -110,10 +110,10 @@ bool draw_trial_figures(const Args& a, const std::vector<study::TrialGenome>& ge
 
 // The mazes of --maze and --maze-set, for a robot of `radius`. With a maze set, or when a maze records its measures,
 // every maze carries its measures (computed here for files without them), for the difficulty columns and summaries.
-std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
-  std::vector<study::TrialMaze> mazes;
+std::vector<trials::TrialMaze> test_mazes(const Args& a, double radius) {
+  std::vector<trials::TrialMaze> mazes;
   const auto add = [&](const std::string& label, mazes::Maze maze) {
-    study::TrialMaze m{label, std::move(maze), {}, std::nullopt};
+    trials::TrialMaze m{label, std::move(maze), {}, std::nullopt};
     if (a.start >= 0) m.starts = {a.start};
     if (!a.pose.empty()) {
       engine::RobotSpec r;
@@ -146,12 +146,12 @@ std::vector<study::TrialMaze> test_mazes(const Args& a, double radius) {
 
 // Every trial, in blocks kept under OUT/.partial/PART until the test is done (PART empty: the test's own; "sweep-K":
 // level K of a sweep): a block already there (of the same inputs) is read back instead of run again. Throws
-// study::Interrupted when a signal stopped it.
-std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                                   const std::vector<study::TrialMaze>& mazes, study::TrialOptions options,
+// trials::Interrupted when a signal stopped it.
+std::vector<trials::Trial> run_kept(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                                   const std::vector<trials::TrialMaze>& mazes, trials::TrialOptions options,
                                    ProgressLine& line, const std::string& part = "") {
-  const std::size_t total = study::trial_count(genomes, mazes);
-  if (options.run_units) return study::run_trials(genomes, mazes, options);  // under mpirun: one job, not kept
+  const std::size_t total = trials::trial_count(genomes, mazes);
+  if (options.run_units) return trials::run_trials(genomes, mazes, options);  // under mpirun: one job, not kept
   const auto dir = part.empty() ? fs::path(a.out) / ".partial" : fs::path(a.out) / ".partial" / part;
   const std::string key = io::sha256_hex(study::trial_job_message(genomes, mazes, options, 0));
   if (fs::exists(dir) && (!fs::exists(dir / "key") || io::read_text_file((dir / "key").string()) != key)) {
@@ -162,12 +162,12 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
   }
   fs::create_directories(dir);
   write_file_atomic((dir / "key").string(), key);
-  std::vector<study::Trial> trials;
+  std::vector<trials::Trial> trials;
   std::size_t kept = 0;
   const std::size_t size = block_size(total);
   for (std::size_t first = 0; first < total; first += size) {
     const auto file = dir / fmt::format("block-{:09}.json", first);
-    std::vector<study::Trial> block;
+    std::vector<trials::Trial> block;
     if (fs::exists(file)) {
       block = study::trials_of(io::read_json_file(file.string()));
       kept += block.size();
@@ -177,7 +177,7 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
       options.on_progress = [&, first](int done, int) {
         if (done % 64 == 0) line.show(fmt::format("[test] trials {}/{}", first + done, total));
       };
-      block = study::run_trials(genomes, mazes, options);
+      block = trials::run_trials(genomes, mazes, options);
       write_file_atomic(file.string(), study::trials_message(first, block), io::Durability::no_fsync);
     }
     trials.insert(trials.end(), std::make_move_iterator(block.begin()), std::make_move_iterator(block.end()));
@@ -188,19 +188,19 @@ std::vector<study::Trial> run_kept(const Args& a, const std::vector<study::Trial
 }
 
 // Reach against a value of each trial per kind (8 bins of equal count).
-void draw_reach_by(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                   const std::vector<study::Trial>& trials, const std::vector<double>& values, const std::string& name,
+void draw_reach_by(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                   const std::vector<trials::Trial>& trials, const std::vector<double>& values, const std::string& name,
                    const std::string& column, const std::string& xlabel) {
   draw_bands(a.out, name, "Reach share against " + xlabel + " (95% Wilson bands, 8 bins of equal count)",
-             xlabel + ", median of each bin", study::reach_by_value(genomes, trials, values, column));
+             xlabel + ", median of each bin", trials::reach_by_value(genomes, trials, values, column));
 }
 
 // trials.csv, summary.csv and summary.md (grouped by family and difficulty when the mazes carry their measures) and
 // the figures of reach against the shortest path and the OOD measure.
-void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                   const std::vector<study::TrialMaze>& mazes, const std::vector<study::Trial>& trials) {
+void write_results(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                   const std::vector<trials::TrialMaze>& mazes, const std::vector<trials::Trial>& trials) {
   const bool measured = std::any_of(mazes.begin(), mazes.end(), [](const auto& m) { return m.maze.measures; });
-  const auto rows = study::reach_summary(genomes, mazes, trials);
+  const auto rows = trials::reach_summary(genomes, mazes, trials);
   std::string md = fmt::format(
       "# evonav test: reach per case and maze\n\n{} genomes, {} mazes, {} trials, {} steps, learning before the test: "
       "{}.{}\n\n",
@@ -208,42 +208,42 @@ void write_results(const Args& a, const std::vector<study::TrialGenome>& genomes
       a.figures ? fmt::format(" Path figures of the first {} trials in figures/.",
                               std::min<std::size_t>(trials.size(), a.figures_max))
                 : "");
-  md += study::training_note(mazes, trials);
+  md += trials::training_note(mazes, trials);
   if (measured) {
-    const auto groups = study::grouped_reach(genomes, mazes, trials);
-    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::grouped_csv(groups));
+    const auto groups = trials::grouped_reach(genomes, mazes, trials);
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), trials::grouped_csv(groups));
     std::vector<double> path, far;
     for (const auto& t : trials) {
       path.push_back(mazes[t.maze].maze.measures->shortest_path_cm);
       far.push_back(t.ood ? t.ood->median : 0.0);
     }
     draw_reach_by(a, genomes, trials, path, "reach-vs-path", "path_cm", "the shortest path to the target (cm)");
-    md += study::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
+    md += trials::grouped_markdown(groups) + "![reach against the shortest path](figures/reach-vs-path.png)\n\n";
     if (a.ood) {
       draw_reach_by(a, genomes, trials, far, "reach-vs-ood", "ood_median",
                     "the median distance of the inputs from the training ones");
       md += "![reach against the OOD measure](figures/reach-vs-ood.png)\n\n";
     }
-    if (mazes.size() <= 20) md += "## By maze\n\n" + study::reach_markdown(rows);
+    if (mazes.size() <= 20) md += "## By maze\n\n" + trials::reach_markdown(rows);
   } else {
-    write_file_atomic((fs::path(a.out) / "summary.csv").string(), study::reach_csv(rows));
-    md += study::reach_markdown(rows);
+    write_file_atomic((fs::path(a.out) / "summary.csv").string(), trials::reach_csv(rows));
+    md += trials::reach_markdown(rows);
   }
   // A case of several runs (two seeds of one cpnc-moop, say) gets a table by run as well.
-  const auto by_run = study::reach_by_run(genomes, trials);
-  if (study::cases_span_runs(by_run)) {
-    write_file_atomic((fs::path(a.out) / "summary-runs.csv").string(), study::run_reach_csv(by_run));
+  const auto by_run = trials::reach_by_run(genomes, trials);
+  if (trials::cases_span_runs(by_run)) {
+    write_file_atomic((fs::path(a.out) / "summary-runs.csv").string(), trials::run_reach_csv(by_run));
     md += "\n## By run\n\nEvery maze together, per case and run (a genome's run and seed, from its origin).\n\n" +
-          study::run_reach_markdown(by_run);
+          trials::run_reach_markdown(by_run);
   }
-  write_file_atomic((fs::path(a.out) / "trials.csv").string(), study::trials_csv(genomes, mazes, trials));
+  write_file_atomic((fs::path(a.out) / "trials.csv").string(), trials::trials_csv(genomes, mazes, trials));
   write_file_atomic((fs::path(a.out) / "summary.md").string(), md);
 }
 
 // --noise-sweep: the trials again at every level of one channel; sweep.csv (channel, sigma, kind, trials, reached,
 // share, Wilson interval) and figures/reach-vs-noise.png. Returns the markdown section, or nullopt when stopped.
-std::optional<std::string> run_sweep(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                                     const std::vector<study::TrialMaze>& mazes, const study::TrialOptions& options,
+std::optional<std::string> run_sweep(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                                     const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& options,
                                      ProgressLine& line) {
   const auto sweep = parse_sweep(a.noise_sweep);
   std::string csv = "channel,sigma,kind,trials,reached,share,wilson_low,wilson_high\n";
@@ -253,20 +253,20 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
       "|---|---|---|---|---|\n",
       sweep.channel);
   for (std::size_t k = 0; k < sweep.levels.size(); ++k) {
-    study::TrialOptions level = options;
+    trials::TrialOptions level = options;
     auto noise = options.noise.value_or(engine::RobotNoise{});
     const double sigma = sweep.levels[k];
     *noise_channel(noise, sweep.channel) = sigma;
     level.noise = noise;
-    std::vector<study::Trial> trials;
+    std::vector<trials::Trial> trials;
     try {
       trials = run_kept(a, genomes, mazes, level, line, fmt::format("sweep-{}", k));
-    } catch (const study::Interrupted&) {
+    } catch (const trials::Interrupted&) {
       return std::nullopt;
     }
-    for (const auto& [kind, tr] : study::reach_by_kind(genomes, trials)) {
+    for (const auto& [kind, tr] : trials::reach_by_kind(genomes, trials)) {
       const auto [n, r] = tr;
-      const auto [lo, hi] = study::wilson_interval(r, n);
+      const auto [lo, hi] = trials::wilson_interval(r, n);
       const double share = n > 0 ? static_cast<double>(r) / n : 0.0;
       csv += fmt::format("{},{},{},{},{},{},{},{}\n", sweep.channel, io::number(sigma), kind, n, r, io::number(share),
                          io::number(lo), io::number(hi));
@@ -284,8 +284,8 @@ std::optional<std::string> run_sweep(const Args& a, const std::vector<study::Tri
 }
 
 // The trial options of the flags: steps, learning, noise, and the robot, config and training maze they name.
-study::TrialOptions trial_options(const Args& a) {
-  study::TrialOptions options;
+trials::TrialOptions trial_options(const Args& a) {
+  trials::TrialOptions options;
   options.steps = static_cast<int>(a.steps);
   options.learn = option_choice(evolution::kTestLearnNames, a.learn, "--learn");
   options.ood = a.ood;
@@ -301,45 +301,45 @@ study::TrialOptions trial_options(const Args& a) {
 }
 
 // The first --figures-max trials again with their trajectories, drawn; false when a signal stopped the drawing.
-bool redraw_figures(const Args& a, const std::vector<study::TrialGenome>& genomes,
-                    const std::vector<study::TrialMaze>& mazes, std::size_t trials,
-                    const study::TrialOptions& options) {
-  study::TrialOptions drawn = options;
+bool redraw_figures(const Args& a, const std::vector<trials::TrialGenome>& genomes,
+                    const std::vector<trials::TrialMaze>& mazes, std::size_t trials,
+                    const trials::TrialOptions& options) {
+  trials::TrialOptions drawn = options;
   drawn.record = true;
   drawn.first = 0;
   drawn.count = std::min(trials, static_cast<std::size_t>(a.figures_max));
   drawn.on_progress = nullptr;
   drawn.run_units = nullptr;
-  return draw_trial_figures(a, genomes, mazes, study::run_trials(genomes, mazes, drawn), options);
+  return draw_trial_figures(a, genomes, mazes, trials::run_trials(genomes, mazes, drawn), options);
 }
 
 int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
-  study::TrialOptions options = trial_options(a);
-  std::vector<study::TrialGenome> genomes;
+  trials::TrialOptions options = trial_options(a);
+  std::vector<trials::TrialGenome> genomes;
   for (const auto& p : a.genomes) {
-    for (auto& g : study::collect_trial_genomes(p)) genomes.push_back(std::move(g));
+    for (auto& g : trials::collect_trial_genomes(p)) genomes.push_back(std::move(g));
   }
-  for (auto& g : study::baseline_trial_genomes(a.baselines)) genomes.push_back(std::move(g));
+  for (auto& g : trials::baseline_trial_genomes(a.baselines)) genomes.push_back(std::move(g));
   // Mazes are checked for the largest robot of the genomes tested in them.
   double radius = 0.0;
-  for (const auto& g : genomes) radius = std::max(radius, study::trial_environment(g.genome, options).robot.radius);
+  for (const auto& g : genomes) radius = std::max(radius, trials::trial_environment(g.genome, options).robot.radius);
   const auto mazes = test_mazes(a, radius);
-  study::check_distinct(mazes);
-  study::check_distinct(genomes);
-  study::load_training_mazes(genomes, options);  // every input read before OUT is made
-  const auto trained = study::training_overlap(genomes, mazes);
-  for (const auto& w : study::training_warnings(genomes, mazes, trained))
+  trials::check_distinct(mazes);
+  trials::check_distinct(genomes);
+  trials::load_training_mazes(genomes, options);  // every input read before OUT is made
+  const auto trained = trials::training_overlap(genomes, mazes);
+  for (const auto& w : trials::training_warnings(genomes, mazes, trained))
     std::cerr << "evonav test: warning: " << w << "\n";
   const auto lock = lock_out(a.out, "test");  // removes OUT again if it made it and nothing was written
   ProgressLine line(::isatty(2) != 0, a.quiet);
   install_stop_signals();
   options.should_stop = [] { return stop_signal() != 0; };
   spread_over_cluster(options, a.threads);  // under mpirun
-  std::vector<study::Trial> trials;
+  std::vector<trials::Trial> trials;
   try {
     trials = run_kept(a, genomes, mazes, options, line);
-  } catch (const study::Interrupted&) {
+  } catch (const trials::Interrupted&) {
     line.done();
     std::cerr << "evonav test: interrupted; the finished blocks of trials are kept in " << a.out
               << "/.partial. Run the same command to go on.\n";

@@ -3,7 +3,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/study/figure_plan.hpp"
+#include "study/figure_plan.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "render/charts.hpp"

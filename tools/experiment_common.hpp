@@ -2,8 +2,8 @@
 // experiment's path figures and charts.
 #pragma once
 
-#include "evolution/study/analysis.hpp"
-#include "evolution/study/report.hpp"
+#include "study/analysis.hpp"
+#include "study/report.hpp"
 
 #include <functional>
 #include <string>

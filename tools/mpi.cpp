@@ -2,7 +2,7 @@
 
 #include "tools/cli_common.hpp"
 
-#include "evolution/study/mpi_plugin.hpp"
+#include "study/mpi/mpi_plugin.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/sha256.hpp"
@@ -93,7 +93,7 @@ void* open_mpi_library() {
   if (const char* env = std::getenv("EVONAV_MPI_LIBRARY")) tried.push_back(env);
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) tried.push_back((exe.parent_path().parent_path() / "evolution" / "study" / "libevonav_mpi.so").string());
+  if (!ec) tried.push_back((exe.parent_path().parent_path() / "study" / "libevonav_mpi.so").string());
   tried.push_back("libevonav_mpi.so");
   std::string errors;
   for (const auto& path : tried) {
@@ -187,14 +187,14 @@ void spread_over_cluster(study::ExperimentHooks& hooks, int threads) {
   };
 }
 
-void spread_over_cluster(study::TrialOptions& options, int threads) {
+void spread_over_cluster(trials::TrialOptions& options, int threads) {
   if (!g_job) return;
-  options.run_units = [threads](const std::vector<study::TrialGenome>& genomes,
-                                const std::vector<study::TrialMaze>& mazes, const study::TrialOptions& o,
+  options.run_units = [threads](const std::vector<trials::TrialGenome>& genomes,
+                                const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& o,
                                 std::size_t total) {
     try {
       return study::run_trials_on_cluster(*g_job, genomes, mazes, o, total, threads);
-    } catch (const study::Interrupted&) {
+    } catch (const trials::Interrupted&) {
       throw;
     } catch (const std::exception& e) {
       std::cerr << "evonav: " << e.what() << "\n";

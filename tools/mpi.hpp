@@ -4,7 +4,7 @@
 // than one process, so plain commands never load MPI.
 #pragma once
 
-#include "evolution/study/mpi_scheduler.hpp"
+#include "study/mpi/mpi_scheduler.hpp"
 
 #include <optional>
 #include <string>
@@ -25,8 +25,8 @@ std::string build_identity();
 // Rank 0 of a job: lets `hooks` spread the runs over the job (an error ends the job with exit code 2, after the
 // message). Without a job it leaves them alone.
 void spread_over_cluster(study::ExperimentHooks& hooks, int threads);
-// The same for the trials of evonav test (a stop still throws study::Interrupted).
-void spread_over_cluster(study::TrialOptions& options, int threads);
+// The same for the trials of evonav test (a stop still throws trials::Interrupted).
+void spread_over_cluster(trials::TrialOptions& options, int threads);
 // The default --threads: all cores, or this rank's share of its machine under a job.
 int default_threads();
 

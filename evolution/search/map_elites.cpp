@@ -9,7 +9,7 @@
 // objective and is never negative for f1, f2 and the objectives that follow the maze) in archive.csv, and the run
 // writes the final archive as archive-map.csv (cell centres and their elite's fitness) for the heatmap figure.
 #include "evolution/config.hpp"
-#include "evolution/nsga2.hpp"
+#include "evolution/search/breeding.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
@@ -57,19 +57,13 @@ class MapElites final : public SearchAlgorithm {
       std::vector<const Elite*> filled;
       for (const auto& [cell, e] : archive_) filled.push_back(&e);
       const auto pick = [&]() -> const std::vector<double>& { return filled[rng.below(filled.size())]->genes; };
-      const double pm = mutation_ > 0.0 ? mutation_ : 1.0 / static_cast<double>(bounds_.size());
+      const Breeding breeding{crossover_, eta_c_, eta_m_,
+                              mutation_ > 0.0 ? mutation_ : 1.0 / static_cast<double>(bounds_.size())};
       while (out.size() < population_) {
         auto x = pick(), y = pick();
-        if (rng.uniform() < crossover_) {
-          for (std::size_t i = 0; i < bounds_.size(); ++i) sbx_pair(x[i], y[i], bounds_[i].lo, bounds_[i].hi, eta_c_, rng);
-        }
-        for (auto* child : {&x, &y}) {
-          for (std::size_t i = 0; i < bounds_.size(); ++i) {
-            if (rng.uniform() < pm)
-              (*child)[i] = polynomial_mutation((*child)[i], bounds_[i].lo, bounds_[i].hi, eta_m_, rng);
-          }
-          if (out.size() < population_) out.push_back(*child);
-        }
+        breed_pair(x, y, bounds_, breeding, rng, rng);
+        out.push_back(std::move(x));
+        if (out.size() < population_) out.push_back(std::move(y));
       }
     }
     pending_ = out;

@@ -14,7 +14,7 @@
 // offspring are bred by NSGA-II's tournaments (rank, then crowding) among the survivors. A parent keeps the fitness
 // it was evaluated with (with fresh mazes, in an earlier generation's mazes).
 #include "evolution/config.hpp"
-#include "evolution/nsga2.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
@@ -99,20 +99,12 @@ class Novelty final : public SearchAlgorithm {
       if (novelty_[a] != novelty_[b]) return novelty_[a] > novelty_[b] ? a : b;
       return rng.uniform() < 0.5 ? a : b;
     };
-    const double pm = s_.mutation > 0.0 ? s_.mutation : 1.0 / bounds_.size();
+    const Breeding breeding{s_.crossover, s_.eta_c, s_.eta_m, s_.mutation > 0.0 ? s_.mutation : 1.0 / bounds_.size()};
     while (out.size() < n) {
       auto x = genes_[pick()], y = genes_[pick()];
-      if (rng.uniform() < s_.crossover) {
-        for (std::size_t i = 0; i < bounds_.size(); ++i)
-          sbx_pair(x[i], y[i], bounds_[i].lo, bounds_[i].hi, s_.eta_c, rng);
-      }
-      for (auto* child : {&x, &y}) {
-        for (std::size_t i = 0; i < bounds_.size(); ++i) {
-          if (rng.uniform() < pm)
-            (*child)[i] = polynomial_mutation((*child)[i], bounds_[i].lo, bounds_[i].hi, s_.eta_m, rng);
-        }
-        if (out.size() < n) out.push_back(*child);
-      }
+      breed_pair(x, y, bounds_, breeding, rng, rng);
+      out.push_back(std::move(x));
+      if (out.size() < n) out.push_back(std::move(y));
     }
     pending_ = out;
     return out;

@@ -51,7 +51,7 @@ if ls "$build"/python/evonav*.so >/dev/null 2>&1; then
   grep -qF "$want" <<<"$d" || fail "python3-evonav's Depends does not name its ABI ($want): $d"
   grep -q python3-numpy <<<"$d" || fail "python3-evonav's Depends lacks python3-numpy: $d"
 fi
-if [ -f "$build/evolution/study/libevonav_mpi.so" ]; then
+if [ -f "$build/study/libevonav_mpi.so" ]; then
   mpi=$(pkg evonav-mpi)
   has "$mpi" ./usr/lib/libevonav_mpi.so
   grep -q libopenmpi <<<"$(depends "$mpi")" || fail "evonav-mpi's Depends lacks Open MPI: $(depends "$mpi")"

@@ -19,7 +19,7 @@ for f in bin/evonav lib/libevonav_render.so lib/libevonav_io.a lib/libevonav_stu
          lib/cmake/evonav/evonavConfig.cmake lib/cmake/evonav/evonavConfigVersion.cmake \
          lib/cmake/evonav/evonavTargets.cmake lib/pkgconfig/evonav.pc \
          lib/python3/dist-packages/evonav/__init__.py include/evonav/engine/episode.hpp \
-         include/evonav/evolution/evaluate.hpp include/evonav/evolution/study/trials.hpp \
+         include/evonav/evolution/evaluate.hpp include/evonav/trials/trials.hpp \
          share/evonav/mazes/training.json share/evonav/mazes/testing.json share/doc/evonav/README.md \
          share/doc/evonav/LICENSE share/doc/evonav/embedding.md; do
   [ -e "$prefix/$f" ] || fail "missing $f"
@@ -32,7 +32,7 @@ done
 # plan (which holds its JSON override).
 if grep -r -l -E '#include <(box2d/|tbb/)' "$prefix/include/evonav"; then fail "a public header includes Box2D or TBB"; fi
 if grep -r -l '#include <nlohmann/json.hpp>' "$prefix/include/evonav" |
-   grep -v -E '(io/json_fields|_file|evolution/study/study)\.hpp$'; then
+   grep -v -E '(io/json_fields|_file|study/study)\.hpp$'; then
   fail "a public header includes the full JSON header"
 fi
 

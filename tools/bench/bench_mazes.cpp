@@ -1,6 +1,6 @@
 // The maze tools: the reachability and difficulty check of the bundled mazes and of generated ones, the generator
 // per family (its check included), and the OOD measure's nearest-neighbour search.
-#include "evolution/study/ood.hpp"
+#include "trials/ood.hpp"
 #include "io/random.hpp"
 #include "mazes/cspace.hpp"
 #include "mazes/distance_field.hpp"
@@ -67,11 +67,11 @@ void BM_OodNearest(benchmark::State& state) {
     for (auto& v : x) v = rng.uniform() < 0.875 ? 0.0 : rng.uniform();
     return x;
   };
-  study::OodReference ref;
-  for (std::size_t i = 0; i < study::kOodSample; ++i) ref.sample.push_back(draw());
+  trials::OodReference ref;
+  for (std::size_t i = 0; i < trials::kOodSample; ++i) ref.sample.push_back(draw());
   if (state.range(0) == 1) ref.index();
   const auto query = draw();
-  for (auto _ : state) benchmark::DoNotOptimize(study::nearest_distance(query, ref));
+  for (auto _ : state) benchmark::DoNotOptimize(trials::nearest_distance(query, ref));
 }
 BENCHMARK(BM_OodNearest)->Arg(0)->Arg(1);
 
