@@ -1,7 +1,6 @@
 #include "evolution/config.hpp"
 
 #include "evolution/genome.hpp"
-#include "evolution/search/search.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -117,29 +116,15 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
        "the run has no validation_mazes");
   note(c.early_stop_patience != d.early_stop_patience, validated,
        fmt::format("early_stop_patience={}", c.early_stop_patience), "the run has no validation_mazes");
-  // The search settings, each with the algorithms that read it.
-  const auto uses = [&](std::initializer_list<const char*> algorithms) {
-    return std::any_of(algorithms.begin(), algorithms.end(), [&](const char* a) { return c.algorithm == a; });
-  };
-  const auto by = [&](const char* field, std::initializer_list<const char*> algorithms) {
-    return fmt::format("{} counts only with algorithm {} (this run: {})", field, fmt::join(algorithms, " or "),
-                       c.algorithm);
-  };
-  note_group({{"es_sigma", c.es_sigma != d.es_sigma},
-              {"es_learning_rate", c.es_learning_rate != d.es_learning_rate},
-              {"es_weight_decay", c.es_weight_decay != d.es_weight_decay}},
-             uses({"openai_es"}), by("it", {"openai_es"}), by("each", {"openai_es"}));
-  note(c.es_initial_sigma != d.es_initial_sigma, uses({"cmaes", "xnes"}), "es_initial_sigma",
-       by("it", {"cmaes", "xnes"}));
-  note_group({{"novelty_k", c.novelty_k != d.novelty_k},
-              {"novelty_archive_add", c.novelty_archive_add != d.novelty_archive_add},
-              {"novelty_archive_max", c.novelty_archive_max != d.novelty_archive_max},
-              {"novelty_fitness", c.novelty_fitness != d.novelty_fitness}},
-             uses({"novelty"}), by("it", {"novelty"}), by("each", {"novelty"}));
-  note(c.map_elites_cells != d.map_elites_cells, uses({"map_elites"}), "map_elites_cells", by("it", {"map_elites"}));
-  note(c.behaviour != d.behaviour, uses({"novelty", "map_elites"}), fmt::format("behaviour={}", c.behaviour),
-       by("it", {"novelty", "map_elites"}));
+  // The search settings that the run's algorithm does not read (the algorithms declare what they read).
+  for (auto& line : unread_search_settings(c.search, c.algorithm)) out.push_back(std::move(line));
   return out;
+}
+
+SearchSetup search_setup(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
+                         const std::vector<controllers::GeneBounds>& initial) {
+  return {c.search, bounds, initial, c.seed, c.population,
+          Breeding{c.crossover_phase2, c.eta_c, c.eta_m, c.mutation_probability}};
 }
 
 long long episodes_per_evaluation(const EvolutionConfig& c) {
@@ -169,7 +154,7 @@ void validate_selection(const EvolutionConfig& c, const std::string& where) {
       throw InputError(fmt::format("{}: algorithm: '{}' is unknown (allowed: nsga2, {})", where, c.algorithm,
                                    SearchRegistry::instance().known()));
     }
-    search->check(c, where);
+    search->check(c.search, c.population, c.mode == Mode::moop, where);
   }
   if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
     throw InputError(

@@ -7,6 +7,7 @@
 #include "engine/robot.hpp"
 #include "evolution/curriculum.hpp"
 #include "evolution/fresh.hpp"
+#include "evolution/search/search.hpp"
 #include "evolution/training.hpp"
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
@@ -80,18 +81,10 @@ struct EvolutionConfig {
   // evaluations past budget_evaluations, or of training episodes past budget_episodes (episodes_per_evaluation).
   long long budget_evaluations = 0;
   long long budget_episodes = 0;
-  // The search algorithm: `nsga2` (the paper's, SPEC 6), or one of evolution/search/ (openai_es, cmaes, xnes, novelty), with its settings.
+  // The search algorithm: `nsga2` (the paper's, SPEC 6), or one of evolution/search/ (openai_es, cmaes, xnes,
+  // novelty, map_elites), and the settings those declare (each in its own file), by name: search.number("es_sigma").
   std::string algorithm = "nsga2";
-  double es_sigma = 0.05;          // openai_es: noise, in half-widths of each gene's bounds
-  double es_learning_rate = 0.01;  // openai_es: Adam's step, in the same units
-  double es_weight_decay = 0.005;  // openai_es: L2 pull towards the bounds' centre
-  double es_initial_sigma = 0.3;   // cmaes, xnes: the first step size, in half-widths of each gene's bounds
-  int novelty_k = 15;              // novelty: neighbours of the mean distance (Lehman & Stanley 2011)
-  int novelty_archive_add = 2;     // novelty: the most novel members that join the archive each generation
-  int novelty_archive_max = 1000;  // novelty: the archive's bound (the oldest leave first)
-  std::string behaviour = "final_position";  // novelty, map_elites: the descriptor (evaluate.hpp)
-  bool novelty_fitness = false;    // novelty: NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)
-  int map_elites_cells = 20;       // map_elites: cells per descriptor dimension (a 20 x 20 grid)
+  SearchSettings search = default_search_settings();
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;
@@ -108,14 +101,11 @@ struct EvolutionConfig {
   // descriptor is wall_and_heading.
   engine::EpisodeOptions episode_options() const {
     engine::EpisodeOptions o(episode);
-    o.conduct = behaviour == "wall_and_heading";
+    o.conduct = search.choice("behaviour") == "wall_and_heading";
     return o;
   }
   std::string case_name() const;  // "cpnc-moop", ...
 };
-
-// The behaviour descriptors novelty and map_elites may use (EvolutionConfig::behaviour; evaluate.hpp).
-inline constexpr std::array<const char*, 2> kBehaviourDescriptors = {"final_position", "wall_and_heading"};
 
 inline std::string to_string(Mode m) { return io::name_of(kModeNames, m); }
 // "cpnc-moop", ...: the name of a (controller, mode) case.
@@ -131,6 +121,11 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c);
 // A line per setting that is not its default but cannot change this run ("maze_schedule=rotate has no effect: the
 // run trains on one maze"), for a warning: study plans share configs between kinds, so such settings are allowed.
 std::vector<std::string> inapplicable_settings(const EvolutionConfig& c);
+
+// What the run's search algorithm is built from: its settings, these bounds, the run's seed and population, and
+// the run's breeding operator (crossover_phase2, eta_c, eta_m, mutation_probability).
+SearchSetup search_setup(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
+                         const std::vector<controllers::GeneBounds>& initial);
 
 // The training episodes one evaluation runs: an Interact #a and #b per maze and start for a learning kind, #b alone
 // otherwise, over the mazes_per_evaluation mazes and, with `starts: all`, every start slot. Validation is not counted.

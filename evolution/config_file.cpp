@@ -1,7 +1,7 @@
 #include "evolution/config_file.hpp"
 
 #include "engine/objectives.hpp"
-#include "evolution/genome_file.hpp"
+#include "evolution/params_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -23,16 +23,7 @@ namespace {
 // The search algorithm and its settings.
 void put_search(nlohmann::json& j, const EvolutionConfig& c) {
   j["algorithm"] = c.algorithm;
-  j["es_sigma"] = c.es_sigma;
-  j["es_learning_rate"] = c.es_learning_rate;
-  j["es_weight_decay"] = c.es_weight_decay;
-  j["es_initial_sigma"] = c.es_initial_sigma;
-  j["novelty_k"] = c.novelty_k;
-  j["novelty_archive_add"] = c.novelty_archive_add;
-  j["novelty_archive_max"] = c.novelty_archive_max;
-  j["behaviour"] = c.behaviour;
-  j["novelty_fitness"] = c.novelty_fitness;
-  j["map_elites_cells"] = c.map_elites_cells;
+  put_settings(j, every_search_setting(), c.search);  // every algorithm's, as configs have always listed them
 }
 
 // The fields of training beyond one maze, only when they are used, so that a one-maze run keeps its bytes and hash.
@@ -111,21 +102,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
   c.algorithm = f.string_or("algorithm", c.algorithm);
-  c.es_sigma = f.number_or("es_sigma", c.es_sigma, 1e-6, 10.0);
-  c.es_learning_rate = f.number_or("es_learning_rate", c.es_learning_rate, 1e-6, 10.0);
-  c.es_weight_decay = f.number_or("es_weight_decay", c.es_weight_decay, 0.0, 1.0);
-  c.es_initial_sigma = f.number_or("es_initial_sigma", c.es_initial_sigma, 1e-6, 10.0);
-  c.novelty_k = static_cast<int>(f.integer_or("novelty_k", c.novelty_k, 1, 10000));
-  c.novelty_archive_add = static_cast<int>(f.integer_or("novelty_archive_add", c.novelty_archive_add, 0, 10000));
-  c.novelty_archive_max = static_cast<int>(f.integer_or("novelty_archive_max", c.novelty_archive_max, 0, 1000000));
-  c.novelty_fitness = f.boolean_or("novelty_fitness", c.novelty_fitness);
-  c.behaviour = f.string_or("behaviour", c.behaviour);
-  if (std::find_if(kBehaviourDescriptors.begin(), kBehaviourDescriptors.end(),
-                   [&](const char* d) { return c.behaviour == d; }) == kBehaviourDescriptors.end()) {
-    f.fail("behaviour",
-           fmt::format("'{}' is unknown (allowed: {})", c.behaviour, fmt::join(kBehaviourDescriptors, ", ")));
-  }
-  c.map_elites_cells = static_cast<int>(f.integer_or("map_elites_cells", c.map_elites_cells, 1, 1000));
+  read_settings(f, every_search_setting(), c.search);
   constexpr long long kMaxBudget = 1'000'000'000'000LL;
   // null stands for none (as `config defaults` prints it); a number must be 1..10^12.
   for (const auto& [key, slot] :
@@ -137,66 +114,23 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
 EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
                              const std::string& near_file);
 
-// Every field a config file may hold.
-constexpr std::initializer_list<const char*> kConfigFields = {"controller",
-                                                              "mode",
-                                                              "params",
-                                                              "population",
-                                                              "groups",
-                                                              "generations_phase1",
-                                                              "generations_phase2",
-                                                              "crossover_phase1",
-                                                              "crossover_phase2",
-                                                              "eta_c",
-                                                              "eta_m",
-                                                              "mutation_probability",
-                                                              "max_steps",
-                                                              "target_score",
-                                                              "objectives",
-                                                              "starts",
-                                                              "reevaluate_survivors",
-                                                              "on_contact",
-                                                              "f1_speed",
-                                                              "seed",
-                                                              "name",
-                                                              "maze_file",
-                                                              "maze",
-                                                              "robot",
-                                                              "version",
-                                                              "initial",
-                                                              "training_mazes",
-                                                              "fresh_mazes",
-                                                              "curriculum",
-                                                              "mazes_per_evaluation",
-                                                              "maze_schedule",
-                                                              "maze_rotate_every",
-                                                              "aggregate",
-                                                              "start_poses",
-                                                              "maze_learning",
-                                                              "groups_by",
-                                                              "start_heading_min_deg",
-                                                              "start_heading_max_deg",
-                                                              "start_jitter_cm",
-                                                              "start_jitter_deg",
-                                                              "start_min_path_cm",
-                                                              "validation_mazes",
-                                                              "validation_every",
-                                                              "champion",
-                                                              "early_stop_patience",
-                                                              "budget_evaluations",
-                                                              "budget_episodes",
-                                                              "algorithm",
-                                                              "es_sigma",
-                                                              "es_learning_rate",
-                                                              "es_weight_decay",
-                                                              "es_initial_sigma",
-                                                              "novelty_k",
-                                                              "novelty_archive_add",
-                                                              "novelty_archive_max",
-                                                              "novelty_fitness",
-                                                              "behaviour",
-                                                              "map_elites_cells",
-                                                              "comment"};
+// Every field a config file may hold: these, the search algorithms' settings after "algorithm", and "comment".
+constexpr std::initializer_list<const char*> kRunFields = {
+    "controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
+    "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps", "target_score",
+    "objectives", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze",
+    "robot", "version", "initial", "training_mazes", "fresh_mazes", "curriculum", "mazes_per_evaluation",
+    "maze_schedule", "maze_rotate_every", "aggregate", "start_poses", "maze_learning", "groups_by",
+    "start_heading_min_deg", "start_heading_max_deg", "start_jitter_cm", "start_jitter_deg", "start_min_path_cm",
+    "validation_mazes", "validation_every", "champion", "early_stop_patience", "budget_evaluations",
+    "budget_episodes", "algorithm"};
+
+std::vector<std::string> config_fields() {
+  std::vector<std::string> out(kRunFields.begin(), kRunFields.end());
+  for (const auto& s : every_search_setting()) out.push_back(s.name);
+  out.push_back("comment");
+  return out;
+}
 
 // "initial": gene arrays the first population starts from.
 void read_initial(const JsonFields& f, const std::string& file, EvolutionConfig& c) {
@@ -291,7 +225,7 @@ namespace {
 EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, EvolutionConfig c,
                              const std::string& near_file) {
   const JsonFields f(j, file);
-  f.only(kConfigFields);
+  f.only(config_fields());
   c.controller = f.string_or("controller", c.controller);
   c.mode = f.choice("mode", kModeNames, c.mode);
   if (f.has("params")) {

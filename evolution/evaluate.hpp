@@ -52,7 +52,7 @@ struct Evaluation {
   std::vector<double> wall_and_heading;
 };
 
-// Evaluation::behaviour or ::wall_and_heading, by the descriptor's name (kBehaviourDescriptors, config.hpp).
+// Evaluation::behaviour or ::wall_and_heading, by the descriptor's name (the setting behaviour, search.hpp).
 const std::vector<double>& descriptor(const Evaluation& e, const std::string& name);
 
 // One episode of an evaluation: maze `maze` of the evaluator's list, from start slot `slot` at `pose`.

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "evolution/genome.hpp"
+#include "evolution/params_file.hpp"
 #include "io/json_fields.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -17,11 +18,8 @@
 namespace evonav::evolution {
 
 nlohmann::json to_json(const Genome& g);
-nlohmann::json params_to_json(const controllers::ControllerParams& p);
 // `file` names the source in messages.
 Genome genome_from_json(const nlohmann::json& j, const std::string& file);
-controllers::ControllerParams params_from_json(const nlohmann::json& j, const std::string& file,
-                                               const std::string& where);
 // A genome file, or member K of a population.json or front.json named FILE#K, or `baseline:NAME` for a baseline kind
 // at its built-in parameters (baseline_genome). A population file given whole is an io::InputError that says how to
 // name a member.

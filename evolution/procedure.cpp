@@ -55,7 +55,7 @@ void Evolution::prepare() {
   if (config_.algorithm != "nsga2") {
     search_ = SearchRegistry::instance()
                   .get(config_.algorithm)
-                  .make(config_, kind_->bounds(config_.params), kind_->initial_bounds(config_.params));
+                  .make(search_setup(config_, kind_->bounds(config_.params), kind_->initial_bounds(config_.params)));
     if (!state_.search.empty()) search_->restore(nlohmann::json::parse(state_.search));
   }
 }
@@ -272,6 +272,26 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
     c->f1 = c->f2 = 0.0;
     std::fill(c->extra.begin(), c->extra.end(), 0.0);
     c->touches = 0;
+  }
+}
+
+void Evolution::enter(int generation) {
+  const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
+  if (epoch == epoch_) return;
+  epoch_ = epoch;
+  const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
+  auto ahead = prefetch_.take(epoch, state_.curriculum_level);
+  sample_ = ahead ? std::move(*ahead) : epoch_sample(config_, epoch, &excluded_, band);
+  if (!config_.fresh_mazes.empty()) {
+    const int next = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation + 1);
+    if (next != epoch) prefetch_.start(config_, next, excluded_, band, state_.curriculum_level);
+  }
+  if (!sample_.made.empty()) {
+    // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
+    evaluator_.replace_mazes(std::move(sample_.made), std::move(sample_.fields));
+    sample_.made.clear();
+    sample_.fields.clear();
+    memo_.clear();
   }
 }
 

@@ -1,6 +1,7 @@
 #include "io/json_fields.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -115,15 +116,13 @@ JsonFields JsonFields::object(const std::string& key) const {
 }
 
 void JsonFields::only(std::initializer_list<const char*> known) const {
+  only(std::vector<std::string>(known.begin(), known.end()));
+}
+
+void JsonFields::only(const std::vector<std::string>& known) const {
   for (const auto& [key, value] : object_.items()) {
-    bool ok = false;
-    std::string allowed;
-    for (const char* k : known) {
-      ok = ok || key == k;
-      allowed += allowed.empty() ? k : std::string(", ") + k;
-    }
-    if (!ok) {
-      fail(key, fmt::format("unknown field{} (allowed: {})", did_you_mean(key, {known.begin(), known.end()}), allowed));
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      fail(key, fmt::format("unknown field{} (allowed: {})", did_you_mean(key, known), fmt::join(known, ", ")));
     }
   }
 }

@@ -51,6 +51,7 @@ class JsonFields {
   JsonFields object(const std::string& key) const;
   // Rejects keys not in `known` (catches typos in hand-edited files).
   void only(std::initializer_list<const char*> known) const;
+  void only(const std::vector<std::string>& known) const;
 
   // "FILE: FIELD" for the field `key` of this object.
   std::string field(const std::string& key) const;

@@ -18,6 +18,7 @@ class Registry {
   void add(std::unique_ptr<T> item) {
     const std::string n = item->name();
     if (!items_.emplace(n, std::move(item)).second) throw std::invalid_argument(what_ + " '" + n + "' exists");
+    added_.push_back(n);
   }
   const T* find(const std::string& name) const {
     const auto it = items_.find(name);
@@ -33,6 +34,8 @@ class Registry {
     for (const auto& [n, item] : items_) out.push_back(n);
     return out;
   }
+  // The names in the order they were added.
+  const std::vector<std::string>& added() const { return added_; }
   // The names, comma-separated, for messages.
   std::string known() const {
     std::string out;
@@ -46,6 +49,7 @@ class Registry {
  private:
   std::string what_;
   std::map<std::string, std::unique_ptr<T>> items_;
+  std::vector<std::string> added_;
 };
 
 }  // namespace evonav::io

@@ -23,7 +23,7 @@ class Search {
     config_.algorithm = algorithm;
     if (config_.mode == evolution::Mode::moop) config_.mode = evolution::Mode::soop_f2;  // one fitness, told
     const auto& factory = evolution::SearchRegistry::instance().get(algorithm);
-    factory.check(config_, "config");
+    factory.check(config_.search, config_.population, config_.mode == evolution::Mode::moop, "config");
     const auto& k = controllers::KindRegistry::instance().get(kind);
     bounds_ = k.bounds(config_.params);
     initial_ = k.initial_bounds(config_.params);
@@ -84,7 +84,7 @@ class Search {
   std::vector<controllers::GeneBounds> bounds_, initial_;
   // A new instance of the algorithm, as the constructor first made it.
   std::unique_ptr<evolution::SearchAlgorithm> made() const {
-    return evolution::SearchRegistry::instance().get(config_.algorithm).make(config_, bounds_, initial_);
+    return evolution::SearchRegistry::instance().get(config_.algorithm).make(evolution::search_setup(config_, bounds_, initial_));
   }
   std::size_t genes_ = 0;
   int generation_ = 0;

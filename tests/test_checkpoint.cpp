@@ -126,9 +126,9 @@ namespace {
 // An algorithm after two generations on a 6-gene box (descriptors told for novelty and map_elites).
 std::unique_ptr<SearchAlgorithm> told(const std::string& algorithm, bool with_fitness = false) {
   auto c = small(algorithm);
-  c.novelty_fitness = with_fitness;
+  c.search.set_flag("novelty_fitness", with_fitness);
   const std::vector<controllers::GeneBounds> box(6, {-1.0, 1.0});
-  auto s = SearchRegistry::instance().get(algorithm).make(c, box, box);
+  auto s = SearchRegistry::instance().get(algorithm).make(search_setup(c, box, box));
   for (int g = 1; g <= 2; ++g) {
     const auto x = s->ask(g);
     std::vector<double> f;
@@ -220,7 +220,7 @@ TEST(Checkpoint, DescriptorsOfTheWrongWidthAreRefusedAndFarOnesLandInTheEdgeCell
   // A descriptor of 1e9 is in the last cell of its row, not (after an overflow) in cell 0.
   auto c = small("map_elites");
   const std::vector<controllers::GeneBounds> box(6, {-1.0, 1.0});
-  auto s = SearchRegistry::instance().get("map_elites").make(c, box, box);
+  auto s = SearchRegistry::instance().get("map_elites").make(search_setup(c, box, box));
   const auto x = s->ask(1);
   std::vector<double> f(x.size(), 0.0);
   f[0] = 1.0;

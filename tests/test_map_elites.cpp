@@ -28,7 +28,7 @@ EvolutionConfig map_config() {
   c.mode = Mode::soop_f2;
   c.algorithm = "map_elites";
   c.population = 20;
-  c.map_elites_cells = 5;
+  c.search.set("map_elites_cells", 5);
   return c;
 }
 
@@ -43,7 +43,7 @@ int cell_of(const std::vector<double>& x) {
 
 TEST(MapElites, EachCellKeepsTheFittestPointThatFellInIt) {
   const std::vector<evonav::controllers::GeneBounds> box(3, {0.0, 1.0}), start = {{0.0, 0.2}, {0.0, 0.2}, {0.0, 1.0}};
-  auto me = SearchRegistry::instance().get("map_elites").make(map_config(), box, start);
+  auto me = SearchRegistry::instance().get("map_elites").make(search_setup(map_config(), box, start));
   std::map<int, double> best;  // by hand: the fittest point seen in each cell
   for (int g = 1; g <= 200; ++g) {
     const auto xs = me->ask(g);
@@ -101,14 +101,14 @@ TEST(MapElites, EachCellKeepsTheFittestPointThatFellInIt) {
   EXPECT_EQ(cells, 25);
   EXPECT_EQ(empty, 25 - static_cast<int>(best.size()));
   // The state carries the archive across a resume.
-  auto copy = SearchRegistry::instance().get("map_elites").make(map_config(), box, start);
+  auto copy = SearchRegistry::instance().get("map_elites").make(search_setup(map_config(), box, start));
   copy->restore(nlohmann::json::parse(state.dump()));
   EXPECT_EQ(copy->ask(201), me->ask(201));
 }
 
 TEST(MapElites, ABehaviourOutsideTheGridFallsInTheEdgeCell) {
   const std::vector<evonav::controllers::GeneBounds> box(3, {0.0, 1.0});
-  auto me = SearchRegistry::instance().get("map_elites").make(map_config(), box, box);
+  auto me = SearchRegistry::instance().get("map_elites").make(search_setup(map_config(), box, box));
   const auto xs = me->ask(1);
   std::vector<double> fit(xs.size(), 0.5);
   std::vector<std::vector<double>> beh(xs.size(), {-3.0, 7.0});
@@ -131,7 +131,7 @@ TEST(MapElites, ARunOnTheLayoutFreeDescriptorFillsItsArchiveFromConduct) {
   c.episode.max_steps = 60;
   c.maze_file = evonav::testing::source("mazes/training.json");
   c.maze = evonav::mazes::load_maze(c.maze_file);
-  c.behaviour = "wall_and_heading";
+  c.search.set("behaviour", "wall_and_heading");
   const auto dir = ::testing::TempDir() + "evonav_map_elites_conduct";
   std::filesystem::remove_all(dir);
   ASSERT_TRUE(start_run(dir, c));

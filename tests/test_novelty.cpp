@@ -34,9 +34,9 @@ TEST(Novelty, SpreadsOverTheBehaviourSpaceItIsGiven) {
   // start covers 1 to 4 cells) cannot.
   auto c = es_config();
   c.algorithm = "novelty";
-  c.novelty_k = 5;
+  c.search.set("novelty_k", 5);
   const std::vector<evonav::controllers::GeneBounds> box(2, {0.0, 1.0}), start(2, {0.4, 0.6});
-  auto nv = SearchRegistry::instance().get("novelty").make(c, box, start);
+  auto nv = SearchRegistry::instance().get("novelty").make(search_setup(c, box, start));
   std::set<int> cells;
   for (int g = 1; g <= 40; ++g) {
     const auto xs = nv->ask(g);
@@ -50,7 +50,7 @@ TEST(Novelty, SpreadsOverTheBehaviourSpaceItIsGiven) {
   }
   EXPECT_GE(cells.size(), 20u);
   // Its state carries on: a restored copy asks the same.
-  auto copy = SearchRegistry::instance().get("novelty").make(c, box, start);
+  auto copy = SearchRegistry::instance().get("novelty").make(search_setup(c, box, start));
   copy->restore(nv->state());
   EXPECT_EQ(copy->ask(41), nv->ask(41));
 }
@@ -67,9 +67,9 @@ TEST(Novelty, PlusFitnessFindsTheOptimumWhileItSpreads) {
   const auto search = [&](bool with_fitness, std::set<int>& cells) {
     auto c = es_config();
     c.algorithm = "novelty";
-    c.novelty_k = 5;
-    c.novelty_fitness = with_fitness;
-    auto nv = SearchRegistry::instance().get("novelty").make(c, box, start);
+    c.search.set("novelty_k", 5);
+    c.search.set_flag("novelty_fitness", with_fitness);
+    auto nv = SearchRegistry::instance().get("novelty").make(search_setup(c, box, start));
     for (int g = 1; g <= 40; ++g) {
       const auto xs = nv->ask(g);
       std::vector<double> f;
@@ -82,7 +82,7 @@ TEST(Novelty, PlusFitnessFindsTheOptimumWhileItSpreads) {
     double best = -1.0;  // the fittest of the population the search keeps
     const auto state = nv->state();  // kept: a range over a temporary's member would dangle
     for (const auto& g : state.at("genes")) best = std::max(best, fit(g.get<std::vector<double>>()));
-    auto copy = SearchRegistry::instance().get("novelty").make(c, box, start);
+    auto copy = SearchRegistry::instance().get("novelty").make(search_setup(c, box, start));
     copy->restore(nv->state());
     EXPECT_EQ(copy->ask(41), nv->ask(41));
     return best;
@@ -93,7 +93,7 @@ TEST(Novelty, PlusFitnessFindsTheOptimumWhileItSpreads) {
   EXPECT_LT(search(false, without), -0.02 * 0.02);
   auto c = es_config();
   c.algorithm = "novelty";
-  c.novelty_fitness = true;
+  c.search.set_flag("novelty_fitness", true);
   c.mode = Mode::moop;
   EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("'novelty with novelty_fitness' searches on one objective"),
             std::string::npos);

@@ -33,12 +33,12 @@ double sphere(const std::vector<double>& x) {
 
 TEST(OpenAiEs, FindsTheOptimumOfASphere) {
   auto c = es_config();
-  c.es_sigma = 0.05;
-  c.es_learning_rate = 0.02;
-  c.es_weight_decay = 0.0;
+  c.search.set("es_sigma", 0.05);
+  c.search.set("es_learning_rate", 0.02);
+  c.search.set("es_weight_decay", 0.0);
   const std::vector<evonav::controllers::GeneBounds> box(5, {-1.0, 1.0});
   const auto& factory = SearchRegistry::instance().get("openai_es");
-  auto es = factory.make(c, box, box);
+  auto es = factory.make(search_setup(c, box, box));
   double first = 0.0, last = 0.0;
   for (int g = 1; g <= 300; ++g) {
     const auto xs = es->ask(g);
@@ -62,7 +62,7 @@ TEST(OpenAiEs, FindsTheOptimumOfASphere) {
   const auto z = es->state().at("z");
   for (std::size_t i = 0; i < kOptimum.size(); ++i) EXPECT_NEAR(z[i].get<double>(), kOptimum[i], 0.05) << i;
   // The state carries the search across a resume: the same asks from a restored copy.
-  auto copy = factory.make(c, box, box);
+  auto copy = factory.make(search_setup(c, box, box));
   copy->restore(es->state());
   EXPECT_EQ(copy->ask(301), es->ask(301));
   EXPECT_NE(input_error([&] {

@@ -50,7 +50,7 @@ TEST_P(EveryAlgorithm, ARunKeepsItsBytesAcrossThreadsAndAResume) {
   c.algorithm = GetParam();
   if (c.algorithm == "novelty_fitness") {  // novelty plus fitness
     c.algorithm = "novelty";
-    c.novelty_fitness = true;
+    c.search.set_flag("novelty_fitness", true);
   }
   const auto base = ::testing::TempDir() + "evonav_every_" + GetParam() + "_";
   const auto one = base + "one", two = base + "two", parts = base + "parts";

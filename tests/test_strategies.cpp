@@ -34,7 +34,7 @@ EvolutionConfig strategy(const std::string& name) {
   c.algorithm = name;
   c.population = 20;
   c.groups = 1;
-  c.es_initial_sigma = 0.3;
+  c.search.set("es_initial_sigma", 0.3);
   c.maze_file = evonav::testing::source("mazes/training.json");
   c.maze = evonav::mazes::load_maze(c.maze_file);
   return c;
@@ -64,7 +64,7 @@ class Strategy : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Strategy, FindsTheOptimumOfASphere) {
   const std::vector<evonav::controllers::GeneBounds> box(5, {-1.0, 1.0});
-  auto s = SearchRegistry::instance().get(GetParam()).make(strategy(GetParam()), box, box);
+  auto s = SearchRegistry::instance().get(GetParam()).make(search_setup(strategy(GetParam()), box, box));
   // From a random start in [-1, 1]^5 (a mean value near 1) to within 1e-4 of the optimum in 150 generations of 20.
   EXPECT_LT(minimise(*s, 150, 0.0), 1e-8);
   const auto mean = s->state().at("mean");
@@ -75,16 +75,16 @@ TEST_P(Strategy, LearnsTheShapeOfAnIllConditionedEllipsoid) {
   // A condition number of 10^6: a strategy with one step size for every axis stalls; one that adapts its
   // covariance reaches 1e-8 within 400 generations.
   const std::vector<evonav::controllers::GeneBounds> box(5, {-1.0, 1.0});
-  auto s = SearchRegistry::instance().get(GetParam()).make(strategy(GetParam()), box, box);
+  auto s = SearchRegistry::instance().get(GetParam()).make(search_setup(strategy(GetParam()), box, box));
   EXPECT_LT(minimise(*s, 400, 6.0), 1e-8);
 }
 
 TEST_P(Strategy, ItsStateCarriesTheSearchAcrossAResume) {
   const std::vector<evonav::controllers::GeneBounds> box(5, {-1.0, 1.0});
   const auto& factory = SearchRegistry::instance().get(GetParam());
-  auto s = factory.make(strategy(GetParam()), box, box);
+  auto s = factory.make(search_setup(strategy(GetParam()), box, box));
   minimise(*s, 30, 2.0);
-  auto copy = factory.make(strategy(GetParam()), box, box);
+  auto copy = factory.make(search_setup(strategy(GetParam()), box, box));
   copy->restore(nlohmann::json::parse(s->state().dump()));  // through the checkpoint's text
   EXPECT_EQ(copy->ask(31), s->ask(31));
   EXPECT_NE(input_error([&] { copy->restore({{"algorithm", "openai_es"}}); }).find("expected '" + std::string(GetParam())),

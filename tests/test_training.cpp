@@ -488,8 +488,8 @@ TEST(Training, SettingsThatCannotApplyAreNamed) {
   EXPECT_EQ(w[1], "champion=validation has no effect: the run has no validation_mazes");
   // A search setting names the algorithms that read it; under one of them it is no warning.
   EvolutionConfig s;
-  s.map_elites_cells = 8;
-  s.es_initial_sigma = 0.5;
+  s.search.set("map_elites_cells", 8);
+  s.search.set("es_initial_sigma", 0.5);
   const auto ws = inapplicable_settings(s);
   ASSERT_EQ(ws.size(), 2u);
   EXPECT_EQ(ws[0], "es_initial_sigma has no effect: it counts only with algorithm cmaes or xnes (this run: nsga2)");
@@ -507,15 +507,15 @@ TEST(Training, SettingsThatCannotApplyAreNamed) {
   EXPECT_TRUE(inapplicable_settings(f).empty());
   // A setting of a group is named alone, not with the group's others.
   EvolutionConfig e;
-  e.es_learning_rate = 0.05;
+  e.search.set("es_learning_rate", 0.05);
   e.start_jitter_deg = 3.0;
   e.start_poses = StartPoses::random;
   const auto we = inapplicable_settings(e);
   ASSERT_EQ(we.size(), 2u);
   EXPECT_EQ(we[0], "start_jitter_deg has no effect: start_poses=random draws every pose anew");
   EXPECT_EQ(we[1], "es_learning_rate has no effect: it counts only with algorithm openai_es (this run: nsga2)");
-  e.novelty_k = 5;
-  e.novelty_fitness = true;
+  e.search.set("novelty_k", 5);
+  e.search.set_flag("novelty_fitness", true);
   EXPECT_EQ(inapplicable_settings(e).back(),
             "novelty_k, novelty_fitness have no effect: each counts only with algorithm novelty (this run: nsga2)");
 }

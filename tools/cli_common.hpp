@@ -134,6 +134,7 @@ void add_genome_eval_command(CLI::App& genome, Runner& run);
 void add_genome_inspect_command(CLI::App& genome, Runner& run);
 void add_evolve_command(CLI::App& app, Runner& run);
 void add_config_defaults_command(CLI::App& config, Runner& run);
+void add_config_algorithms_command(CLI::App& config, Runner& run);
 void add_render_command(CLI::App& app, Runner& run);
 void add_maze_render_command(CLI::App& maze, Runner& run);
 void add_maze_check_command(CLI::App& maze, Runner& run);

@@ -228,7 +228,7 @@ int run(const Args& a) {
   if (!config.validation_mazes.empty() || (resuming && fs::exists(fs::path(dir) / "validation.csv"))) {
     draw_gap(dir);
   }
-  if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir, config.behaviour);
+  if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir, config.search.choice("behaviour"));
   if (fs::exists(fs::path(dir) / "curriculum.csv")) draw_curriculum(dir);
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",

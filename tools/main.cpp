@@ -26,6 +26,7 @@ void add_commands(CLI::App& app, evonav::tools::Runner& run) {
   auto* config = app.add_subcommand("config", "Show configuration");
   config->require_subcommand(1);
   add_config_defaults_command(*config, run);
+  add_config_algorithms_command(*config, run);
   add_render_command(app, run);
   auto* maze = app.add_subcommand("maze", "Maze files");
   maze->require_subcommand(1);

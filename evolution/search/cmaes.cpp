@@ -8,7 +8,6 @@
 // lambda / (c1 + c_mu) / n / 10 generations have passed since the last (the tutorial's lazy update), which keeps its
 // cost below the episodes' for controller-sized genomes. The state (mean, sigma, C, its eigenbasis, both paths) is
 // the checkpoint's, so that a resumed run makes the same samples.
-#include "evolution/config.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/linalg.hpp"
@@ -27,9 +26,8 @@ namespace {
 
 class Cmaes final : public SearchAlgorithm {
  public:
-  Cmaes(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-        const std::vector<controllers::GeneBounds>& initial)
-      : lambda_(static_cast<std::size_t>(c.population)), seed_(c.seed), space_(bounds) {
+  explicit Cmaes(const SearchSetup& s)
+      : lambda_(static_cast<std::size_t>(s.population)), seed_(s.seed), space_(s.bounds) {
     const auto n = static_cast<double>(space_.size());
     const std::size_t mu = lambda_ / 2;
     for (std::size_t i = 1; i <= mu; ++i) w_.push_back(std::log((lambda_ + 1) / 2.0) - std::log(static_cast<double>(i)));
@@ -47,8 +45,8 @@ class Cmaes final : public SearchAlgorithm {
     cmu_ = std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + mueff_));
     chin_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
     Rng rng = stream(seed_, "cmaes-initial");
-    mean_ = space_.draw(rng, initial);
-    sigma_ = c.es_initial_sigma;
+    mean_ = space_.draw(rng, s.initial);
+    sigma_ = s.settings.number("es_initial_sigma");
     cov_ = Matrix(space_.size(), 1.0);
     basis_ = Matrix(space_.size(), 1.0);
     scale_.assign(space_.size(), 1.0);
@@ -155,6 +153,8 @@ class Cmaes final : public SearchAlgorithm {
 
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_cmaes() { return std::make_unique<OneObjectiveFactory<Cmaes>>("cmaes", 4); }
+std::unique_ptr<SearchFactory> make_cmaes() {
+  return std::make_unique<OneObjectiveFactory<Cmaes>>("cmaes", 4, std::vector{initial_sigma_setting()});
+}
 
 }  // namespace evonav::evolution

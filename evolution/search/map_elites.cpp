@@ -8,7 +8,6 @@
 // the archive's coverage (filled cells / cells) and QD-score (the sum of its elites' fitness, which is the run's one
 // objective and is never negative for f1, f2 and the objectives that follow the maze) in archive.csv, and the run
 // writes the final archive as archive-map.csv (cell centres and their elite's fitness) for the heatmap figure.
-#include "evolution/config.hpp"
 #include "evolution/search/breeding.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/search.hpp"
@@ -31,17 +30,16 @@ struct Elite {
 
 class MapElites final : public SearchAlgorithm {
  public:
-  MapElites(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-            const std::vector<controllers::GeneBounds>& initial)
-      : population_(static_cast<std::size_t>(c.population)),
-        seed_(c.seed),
-        cells_(c.map_elites_cells),
-        crossover_(c.crossover_phase2),
-        mutation_(c.mutation_probability),
-        eta_c_(c.eta_c),
-        eta_m_(c.eta_m),
-        bounds_(bounds),
-        initial_(initial) {}
+  explicit MapElites(const SearchSetup& s)
+      : population_(static_cast<std::size_t>(s.population)),
+        seed_(s.seed),
+        cells_(s.settings.integer("map_elites_cells")),
+        crossover_(s.breeding.crossover),
+        mutation_(s.breeding.mutation),
+        eta_c_(s.breeding.eta_c),
+        eta_m_(s.breeding.eta_m),
+        bounds_(s.bounds),
+        initial_(s.initial) {}
 
   std::vector<std::vector<double>> ask(int generation) override {
     std::vector<std::vector<double>> out;
@@ -149,6 +147,12 @@ class MapElites final : public SearchAlgorithm {
 
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_map_elites() { return std::make_unique<OneObjectiveFactory<MapElites>>("map_elites", 1); }
+std::unique_ptr<SearchFactory> make_map_elites() {
+  return std::make_unique<OneObjectiveFactory<MapElites>>(
+      "map_elites", 1,
+      std::vector{SearchSetting::integer("map_elites_cells", 20, 1, 1000,
+                                         "cells per descriptor dimension (a 20 x 20 grid)"),
+                  behaviour_setting()});
+}
 
 }  // namespace evonav::evolution

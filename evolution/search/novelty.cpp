@@ -13,7 +13,6 @@
 // taken among them all and the archive, and the best `population` survive by non-dominated rank and crowding; the
 // offspring are bred by NSGA-II's tournaments (rank, then crowding) among the survivors. A parent keeps the fitness
 // it was evaluated with (with fresh mazes, in an earlier generation's mazes).
-#include "evolution/config.hpp"
 #include "evolution/search/nsga2.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/search.hpp"
@@ -61,20 +60,19 @@ constexpr std::size_t kDescriptorWidth = 2;  // final_position and wall_and_head
 
 class Novelty final : public SearchAlgorithm {
  public:
-  Novelty(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-          const std::vector<controllers::GeneBounds>& initial)
-      : s_{c.population,
-           c.seed,
-           c.novelty_k,
-           c.novelty_archive_add,
-           c.novelty_archive_max,
-           c.crossover_phase2,
-           c.mutation_probability,
-           c.eta_c,
-           c.eta_m,
-           c.novelty_fitness},
-        bounds_(bounds),
-        initial_(initial) {}
+  explicit Novelty(const SearchSetup& s)
+      : s_{s.population,
+           s.seed,
+           s.settings.integer("novelty_k"),
+           s.settings.integer("novelty_archive_add"),
+           s.settings.integer("novelty_archive_max"),
+           s.breeding.crossover,
+           s.breeding.mutation,
+           s.breeding.eta_c,
+           s.breeding.eta_m,
+           s.settings.flag("novelty_fitness")},
+        bounds_(s.bounds),
+        initial_(s.initial) {}
 
   std::vector<std::vector<double>> ask(int generation) override {
     const auto n = static_cast<std::size_t>(s_.population);
@@ -205,16 +203,24 @@ class Novelty final : public SearchAlgorithm {
 class NoveltyFactory final : public SearchFactory {
  public:
   std::string name() const override { return "novelty"; }
-  void check(const EvolutionConfig& c, const std::string& where) const override {
-    if (c.novelty_fitness) require_one_objective(c, where, "novelty with novelty_fitness");
-    if (c.novelty_k >= c.population + c.novelty_archive_max) {
+  std::vector<SearchSetting> settings() const override {
+    return {SearchSetting::integer("novelty_k", 15, 1, 10000, "the neighbours of the mean distance (Lehman & Stanley 2011)"),
+            SearchSetting::integer("novelty_archive_add", 2, 0, 10000,
+                                   "the most novel members that join the archive each generation"),
+            SearchSetting::integer("novelty_archive_max", 1000, 0, 1000000, "the archive's bound (the oldest leave first)"),
+            SearchSetting::boolean("novelty_fitness", false,
+                                   "NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)"),
+            behaviour_setting()};
+  }
+  void check(const SearchSettings& s, int population, bool multi_objective, const std::string& where) const override {
+    if (s.flag("novelty_fitness")) require_one_objective(multi_objective, where, "novelty with novelty_fitness");
+    if (s.integer("novelty_k") >= population + s.integer("novelty_archive_max")) {
       throw io::InputError(fmt::format("{}: novelty_k: {} neighbours need more than the population and archive hold",
-                                       where, c.novelty_k));
+                                       where, s.integer("novelty_k")));
     }
   }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<Novelty>(c, bounds, initial);
+  std::unique_ptr<SearchAlgorithm> make(const SearchSetup& setup) const override {
+    return std::make_unique<Novelty>(setup);
   }
 };
 

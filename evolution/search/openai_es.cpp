@@ -4,7 +4,6 @@
 // the gradient estimate is sum_k (u+ - u-) eps_k / (n sigma), less weight decay (a pull towards the bounds' centre);
 // Adam (beta1 0.9, beta2 0.999, epsilon 1e-8) moves theta up it. The noise of generation g comes from stream
 // ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds.
-#include "evolution/config.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/search.hpp"
@@ -22,16 +21,15 @@ namespace {
 
 class OpenAiEs final : public SearchAlgorithm {
  public:
-  OpenAiEs(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-           const std::vector<controllers::GeneBounds>& initial)
-      : n_(c.population),
-        seed_(c.seed),
-        sigma_(c.es_sigma),
-        rate_(c.es_learning_rate),
-        decay_(c.es_weight_decay),
-        space_(bounds) {
+  explicit OpenAiEs(const SearchSetup& s)
+      : n_(s.population),
+        seed_(s.seed),
+        sigma_(s.settings.number("es_sigma")),
+        rate_(s.settings.number("es_learning_rate")),
+        decay_(s.settings.number("es_weight_decay")),
+        space_(s.bounds) {
     Rng rng = stream(seed_, "es-initial");
-    z_ = space_.draw(rng, initial);
+    z_ = space_.draw(rng, s.initial);
     m_.assign(z_.size(), 0.0);
     v_.assign(z_.size(), 0.0);
   }
@@ -97,16 +95,20 @@ class OpenAiEs final : public SearchAlgorithm {
 class OpenAiEsFactory final : public SearchFactory {
  public:
   std::string name() const override { return "openai_es"; }
-  void check(const EvolutionConfig& c, const std::string& where) const override {
-    require_one_objective(c, where, name());
-    if (c.population % 2 != 0) {
+  std::vector<SearchSetting> settings() const override {
+    return {SearchSetting::number("es_sigma", 0.05, 1e-6, 10.0, "the noise, in half-widths of each gene's bounds"),
+            SearchSetting::number("es_learning_rate", 0.01, 1e-6, 10.0, "Adam's step, in the same units"),
+            SearchSetting::number("es_weight_decay", 0.005, 0.0, 1.0, "the L2 pull towards the bounds' centre")};
+  }
+  void check(const SearchSettings&, int population, bool multi_objective, const std::string& where) const override {
+    require_one_objective(multi_objective, where, name());
+    if (population % 2 != 0) {
       throw io::InputError(
-          fmt::format("{}: population: {} is odd; openai_es evaluates antithetic pairs", where, c.population));
+          fmt::format("{}: population: {} is odd; openai_es evaluates antithetic pairs", where, population));
     }
   }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<OpenAiEs>(c, bounds, initial);
+  std::unique_ptr<SearchAlgorithm> make(const SearchSetup& setup) const override {
+    return std::make_unique<OpenAiEs>(setup);
   }
 };
 

@@ -1,13 +1,13 @@
 #include "evolution/search/search.hpp"
 
-#include "evolution/config.hpp"
-
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace evonav::evolution {
 
@@ -24,8 +24,56 @@ SearchRegistry& SearchRegistry::instance() {
   return registry;
 }
 
-void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm) {
-  if (c.mode == Mode::moop) {
+std::vector<SearchSetting> every_search_setting() {
+  std::vector<SearchSetting> out;
+  for (const auto& name : SearchRegistry::instance().added()) {
+    for (auto& d : SearchRegistry::instance().get(name).settings()) {
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const SearchSetting& o) { return o.name == d.name; });
+      if (!seen) out.push_back(std::move(d));
+    }
+  }
+  return out;
+}
+
+SearchSettings default_search_settings() { return SearchSettings::defaults(every_search_setting()); }
+
+std::vector<std::string> unread_search_settings(const SearchSettings& s, const std::string& algorithm) {
+  // Each setting with the algorithms that read it; a line per set of algorithms, in the order of its first setting.
+  std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> lines;  // (readers, changed labels)
+  for (const auto& d : every_search_setting()) {
+    std::vector<std::string> readers;
+    for (const auto& name : SearchRegistry::instance().added()) {
+      const auto declared = SearchRegistry::instance().get(name).settings();
+      if (std::any_of(declared.begin(), declared.end(), [&](const SearchSetting& o) { return o.name == d.name; }))
+        readers.push_back(name);
+    }
+    if (!changed(d, s) || std::find(readers.begin(), readers.end(), algorithm) != readers.end()) continue;
+    auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == readers; });
+    if (it == lines.end()) it = lines.insert(lines.end(), {readers, {}});
+    it->second.push_back(setting_label(d, s));
+  }
+  std::vector<std::string> out;
+  for (const auto& [readers, labels] : lines) {
+    const bool one = labels.size() == 1;
+    out.push_back(fmt::format("{} {} no effect: {} counts only with algorithm {} (this run: {})", fmt::join(labels, ", "),
+                              one ? "has" : "have", one ? "it" : "each", fmt::join(readers, " or "), algorithm));
+  }
+  return out;
+}
+
+SearchSetting behaviour_setting() {
+  return SearchSetting::choice("behaviour", {"final_position", "wall_and_heading"},
+                               "the behaviour descriptor: the final position over the arena, or the shares of steps "
+                               "near a wall and heading for the target");
+}
+
+SearchSetting initial_sigma_setting() {
+  return SearchSetting::number("es_initial_sigma", 0.3, 1e-6, 10.0,
+                               "the first step size, in half-widths of each gene's bounds");
+}
+
+void require_one_objective(bool multi_objective, const std::string& where, const std::string& algorithm) {
+  if (multi_objective) {
     throw io::InputError(fmt::format(
         "{}: algorithm: '{}' searches on one objective: give mode soop-f1, soop-f2 or soop, not moop", where, algorithm));
   }
@@ -38,10 +86,10 @@ std::vector<std::size_t> best_first(const std::vector<double>& fitness) {
   return order;
 }
 
-void require_population(const EvolutionConfig& c, const std::string& where, const std::string& algorithm, int least) {
-  if (c.population < least) {
+void require_population(int population, const std::string& where, const std::string& algorithm, int least) {
+  if (population < least) {
     throw io::InputError(
-        fmt::format("{}: population: {} is too small for {} (at least {})", where, c.population, algorithm, least));
+        fmt::format("{}: population: {} is too small for {} (at least {})", where, population, algorithm, least));
   }
 }
 

@@ -2,11 +2,13 @@
 // asks for the gene vectors to evaluate, and is told their fitness (the run's one selection objective, larger
 // better). Evolution evaluates them as it evaluates NSGA-II's offspring (the same requests, threads, noise streams,
 // rows of generations.csv and summaries), and keeps the algorithm's state in the checkpoint, so that a resumed run
-// ends with the same bytes. A new algorithm is one file (a SearchAlgorithm and its factory) and one line in
-// SearchRegistry's constructor.
+// ends with the same bytes. A new algorithm is one file (a SearchAlgorithm, its settings and its factory) and one line
+// in SearchRegistry's constructor.
 #pragma once
 
 #include "controllers/kind.hpp"
+#include "evolution/search/breeding.hpp"
+#include "evolution/search/settings.hpp"
 #include "io/json_fields.hpp"
 #include "io/registry.hpp"
 
@@ -20,7 +22,17 @@
 
 namespace evonav::evolution {
 
-struct EvolutionConfig;
+// What an algorithm is built from: its settings, the gene space (each gene's bounds, and the bounds its first
+// points are drawn in), the seed of its streams, the population it asks for each generation, and the breeding
+// operator of the genetic searches (the run's crossover_phase2, eta_c, eta_m and mutation_probability, the last as
+// given: 0 or less means 1 / genes).
+struct SearchSetup {
+  SearchSettings settings;
+  std::vector<controllers::GeneBounds> bounds, initial;
+  std::uint64_t seed = 1;
+  int population = 0;
+  Breeding breeding;
+};
 
 class SearchAlgorithm {
  public:
@@ -41,11 +53,12 @@ class SearchFactory {
  public:
   virtual ~SearchFactory() = default;
   virtual std::string name() const = 0;
-  // Throws io::InputError naming the field when the config does not suit the algorithm.
-  virtual void check(const EvolutionConfig& c, const std::string& where) const = 0;
-  virtual std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c,
-                                                const std::vector<controllers::GeneBounds>& bounds,
-                                                const std::vector<controllers::GeneBounds>& initial) const = 0;
+  // The settings it reads, in the order a config lists them.
+  virtual std::vector<SearchSetting> settings() const { return {}; }
+  // Throws io::InputError naming the field when the settings, the population or a multi-objective run does not suit
+  // the algorithm.
+  virtual void check(const SearchSettings& s, int population, bool multi_objective, const std::string& where) const = 0;
+  virtual std::unique_ptr<SearchAlgorithm> make(const SearchSetup& setup) const = 0;
 };
 
 // The algorithms by name; `nsga2` is Evolution's own and is not listed here.
@@ -63,11 +76,25 @@ std::unique_ptr<SearchFactory> make_xnes();
 std::unique_ptr<SearchFactory> make_novelty();
 std::unique_ptr<SearchFactory> make_map_elites();
 
+// Every registered algorithm's settings, each name once (its first declaration), in the order the algorithms were
+// added to the registry.
+std::vector<SearchSetting> every_search_setting();
+// Their defaults.
+SearchSettings default_search_settings();
+// A line per setting that differs from its default but that `algorithm` does not read ("es_initial_sigma has no
+// effect: it counts only with algorithm cmaes or xnes (this run: nsga2)"); settings that the same algorithms read
+// share a line.
+std::vector<std::string> unread_search_settings(const SearchSettings& s, const std::string& algorithm);
+// The setting `behaviour` that novelty and map_elites read: the descriptor (evaluate.hpp's descriptor()).
+SearchSetting behaviour_setting();
+// The setting `es_initial_sigma` that cmaes and xnes read: their first step size.
+SearchSetting initial_sigma_setting();
+
 // The indices of `fitness` from the largest, ties in index order.
 std::vector<std::size_t> best_first(const std::vector<double>& fitness);
 
-// Throws io::InputError when the run's mode is moop: `algorithm` searches on one objective.
-void require_one_objective(const EvolutionConfig& c, const std::string& where, const std::string& algorithm);
+// Throws io::InputError when the run is multi-objective: `algorithm` searches on one objective.
+void require_one_objective(bool multi_objective, const std::string& where, const std::string& algorithm);
 // A state's array `key` of exactly `count` finite numbers (else io::InputError naming the field).
 std::vector<double> state_numbers(const io::JsonFields& f, const char* key, std::size_t count);
 // A state's array `key` of `rows` arrays (any number of them when `rows` is kAnyRows, at most `most`) of `width`
@@ -79,27 +106,27 @@ std::vector<std::vector<double>> state_rows(const io::JsonFields& f, const char*
 void require_descriptors(const std::vector<std::vector<double>>& behaviour, std::size_t members, std::size_t width,
                          const std::string& algorithm);
 // Throws io::InputError when the population is below `least`.
-void require_population(const EvolutionConfig& c, const std::string& where, const std::string& algorithm, int least);
+void require_population(int population, const std::string& where, const std::string& algorithm, int least);
 
-// The factory of an algorithm A(config, bounds, initial bounds) that searches on one objective with a population of
-// at least `least`.
+// The factory of an algorithm A(setup) that searches on one objective with a population of at least `least` and
+// reads `settings`.
 template <class A>
 class OneObjectiveFactory final : public SearchFactory {
  public:
-  OneObjectiveFactory(std::string name, int least) : name_(std::move(name)), least_(least) {}
+  OneObjectiveFactory(std::string name, int least, std::vector<SearchSetting> settings = {})
+      : name_(std::move(name)), least_(least), settings_(std::move(settings)) {}
   std::string name() const override { return name_; }
-  void check(const EvolutionConfig& c, const std::string& where) const override {
-    require_one_objective(c, where, name_);
-    require_population(c, where, name_, least_);
+  std::vector<SearchSetting> settings() const override { return settings_; }
+  void check(const SearchSettings&, int population, bool multi_objective, const std::string& where) const override {
+    require_one_objective(multi_objective, where, name_);
+    require_population(population, where, name_, least_);
   }
-  std::unique_ptr<SearchAlgorithm> make(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-                                        const std::vector<controllers::GeneBounds>& initial) const override {
-    return std::make_unique<A>(c, bounds, initial);
-  }
+  std::unique_ptr<SearchAlgorithm> make(const SearchSetup& setup) const override { return std::make_unique<A>(setup); }
 
  private:
   std::string name_;
   int least_;
+  std::vector<SearchSetting> settings_;
 };
 
 // novelty's measure: for each member, the mean distance from its behaviour to its k nearest among the other members

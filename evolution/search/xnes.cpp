@@ -6,7 +6,6 @@
 // from stream ("xnes", g) and evaluates mu + sigma B s_k, clipped to the bounds; then mu += eta_mu sigma B G_delta,
 // sigma *= exp(eta_sigma / 2 G_sigma) and B *= expm(eta_B / 2 G_B), the exponential of the symmetric G_B taken
 // through its eigendecomposition.
-#include "evolution/config.hpp"
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/linalg.hpp"
@@ -25,9 +24,8 @@ namespace {
 
 class Xnes final : public SearchAlgorithm {
  public:
-  Xnes(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
-       const std::vector<controllers::GeneBounds>& initial)
-      : lambda_(static_cast<std::size_t>(c.population)), seed_(c.seed), space_(bounds) {
+  explicit Xnes(const SearchSetup& s)
+      : lambda_(static_cast<std::size_t>(s.population)), seed_(s.seed), space_(s.bounds) {
     const auto d = static_cast<double>(space_.size());
     eta_ = 3.0 * (3.0 + std::log(d)) / (5.0 * d * std::sqrt(d));
     double sum = 0.0;
@@ -37,8 +35,8 @@ class Xnes final : public SearchAlgorithm {
     }
     for (auto& u : utility_) u = u / sum - 1.0 / static_cast<double>(lambda_);
     Rng rng = stream(seed_, "xnes-initial");
-    mean_ = space_.draw(rng, initial);
-    sigma_ = c.es_initial_sigma;
+    mean_ = space_.draw(rng, s.initial);
+    sigma_ = s.settings.number("es_initial_sigma");
     shape_ = Matrix(space_.size(), 1.0);
   }
 
@@ -121,6 +119,8 @@ class Xnes final : public SearchAlgorithm {
 
 }  // namespace
 
-std::unique_ptr<SearchFactory> make_xnes() { return std::make_unique<OneObjectiveFactory<Xnes>>("xnes", 4); }
+std::unique_ptr<SearchFactory> make_xnes() {
+  return std::make_unique<OneObjectiveFactory<Xnes>>("xnes", 4, std::vector{initial_sigma_setting()});
+}
 
 }  // namespace evonav::evolution

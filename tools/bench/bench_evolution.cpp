@@ -175,8 +175,8 @@ void BM_SearchOverhead(benchmark::State& state, const std::string& algorithm) {
   c.mode = evolution::Mode::soop_f2;
   c.algorithm = algorithm;
   const auto& kind = controllers::KindRegistry::instance().get("ffnc");
-  auto search = evolution::SearchRegistry::instance().get(algorithm).make(c, kind.bounds(c.params),
-                                                                          kind.initial_bounds(c.params));
+  auto search = evolution::SearchRegistry::instance().get(algorithm).make(
+      evolution::search_setup(c, kind.bounds(c.params), kind.initial_bounds(c.params)));
   int generation = 0;
   for (auto _ : state) {
     const auto xs = search->ask(++generation);

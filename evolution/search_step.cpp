@@ -25,7 +25,7 @@ GenerationRecord Evolution::search_step(int generation) {
   std::vector<double> fitness;
   std::vector<std::vector<double>> behaviour;
   for (std::size_t i = 0; i < members.size(); ++i) {
-    behaviour.push_back(descriptor(res[i], config_.behaviour));
+    behaviour.push_back(descriptor(res[i], config_.search.choice("behaviour")));
     apply(members[i], std::move(res[i]));
     const auto objs = selection_objectives(members[i]);  // minimised; the one objective, the other 0
     fitness.push_back(-(objs[0] + objs[1]));
