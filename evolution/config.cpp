@@ -121,6 +121,28 @@ std::vector<std::string> inapplicable_settings(const EvolutionConfig& c) {
   return out;
 }
 
+TrainingSchedule training_schedule(const EvolutionConfig& c) {
+  TrainingSchedule t;
+  t.seed = c.seed;
+  t.radius = c.robot.radius;
+  t.touch_radius = c.robot.touch_radius;
+  t.maze = &c.maze;
+  t.training = &c.training_mazes.mazes;
+  t.fresh = &c.fresh_mazes;
+  t.validation = &c.validation_mazes.mazes;
+  t.curriculum = &c.curriculum;
+  t.curriculum_levels = &c.curriculum_levels;
+  t.mazes_per_evaluation = c.mazes_per_evaluation;
+  t.maze_schedule = c.maze_schedule;
+  t.rotate_every = c.maze_rotate_every;
+  t.starts = c.start_sampling();
+  t.slots = c.start_slots();
+  t.assignment = c.starts;
+  t.groups_by = c.groups_by;
+  t.phase1_generations = c.generations_phase1;
+  return t;
+}
+
 SearchSetup search_setup(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
                          const std::vector<controllers::GeneBounds>& initial) {
   return {c.search, bounds, initial, c.seed, c.population,
@@ -256,7 +278,7 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: start_heading_min_deg: {} must be below start_heading_max_deg {}", where,
                                  c.start_heading_min_deg, c.start_heading_max_deg));
   }
-  if (!c.validation_mazes.empty()) check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
+  if (!c.validation_mazes.empty()) mazes::check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
   validate_selection(c, where);
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {

@@ -7,6 +7,7 @@
 #include "engine/robot.hpp"
 #include "evolution/curriculum.hpp"
 #include "evolution/fresh.hpp"
+#include "evolution/schedule.hpp"
 #include "evolution/search/search.hpp"
 #include "evolution/training.hpp"
 #include "io/enum_names.hpp"
@@ -23,10 +24,6 @@ namespace evonav::evolution {
 enum class Mode { moop, soop_f1, soop_f2, soop };
 inline constexpr io::EnumNames<Mode, 4> kModeNames{
     {{Mode::moop, "moop"}, {Mode::soop_f1, "soop-f1"}, {Mode::soop_f2, "soop-f2"}, {Mode::soop, "soop"}}};
-// A15: where an individual is evaluated in phase 2.
-enum class StartAssignment { inherit, all };
-inline constexpr io::EnumNames<StartAssignment, 2> kStartAssignmentNames{
-    {{StartAssignment::inherit, "inherit"}, {StartAssignment::all, "all"}}};
 
 struct EvolutionConfig {
   std::string controller = "cpnc";
@@ -51,7 +48,7 @@ struct EvolutionConfig {
   engine::RobotSpec robot;
   // Training beyond one maze (training.hpp). With training_mazes empty, `maze` is the one training maze; otherwise
   // `maze` and `maze_file` are the list's first (the maze a genome's environment names).
-  MazeList training_mazes;
+  mazes::MazeList training_mazes;
   // maze_schedule fresh: the sources its mazes are generated from (`maze` is then their first seed's maze, which
   // gives the start slots and the genomes' environment, not a training maze unless a generation draws it).
   std::vector<FreshSource> fresh_mazes;
@@ -73,7 +70,7 @@ struct EvolutionConfig {
   // Validation (training.hpp): every validation_every generations (and at the last) the front (MOOP) or the best
   // individual (SOOP) is evaluated on these mazes; `champion` chooses what the run's genome files name, and
   // early_stop_patience > 0 ends the run after that many validations without a better validated champion.
-  MazeList validation_mazes;
+  mazes::MazeList validation_mazes;
   int validation_every = 10;
   Champion champion = Champion::train;
   int early_stop_patience = 0;
@@ -121,6 +118,9 @@ std::vector<std::string> extra_objectives(const EvolutionConfig& c);
 // A line per setting that is not its default but cannot change this run ("maze_schedule=rotate has no effect: the
 // run trains on one maze"), for a warning: study plans share configs between kinds, so such settings are allowed.
 std::vector<std::string> inapplicable_settings(const EvolutionConfig& c);
+
+// The run's training schedule, viewing `c`'s maze lists (so `c` must outlive it).
+TrainingSchedule training_schedule(const EvolutionConfig& c);
 
 // What the run's search algorithm is built from: its settings, these bounds, the run's seed and population, and
 // the run's breeding operator (crossover_phase2, eta_c, eta_m, mutation_probability).

@@ -1,6 +1,6 @@
 #include "evolution/config_file.hpp"
 
-#include "engine/objectives.hpp"
+#include "engine/readings_file.hpp"
 #include "evolution/params_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
@@ -71,9 +71,9 @@ bool listed(const JsonFields& f, const std::string& key) {
 
 void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& near_file) {
   if (listed(f, "training_mazes")) {
-    c.training_mazes = maze_list_from(f, "training_mazes", c.robot.radius, near_file);
+    c.training_mazes = mazes::maze_list_from(f, "training_mazes", c.robot.radius, near_file);
     c.maze = c.training_mazes.mazes.front();
-    c.maze_file = maze_ref(c.training_mazes, 0);
+    c.maze_file = mazes::maze_ref(c.training_mazes, 0);
   }
   if (listed(f, "fresh_mazes")) {
     c.fresh_mazes = fresh_sources_from(f, "fresh_mazes");
@@ -97,7 +97,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
   c.start_jitter_deg = f.number_or("start_jitter_deg", c.start_jitter_deg, 0.0, 180.0);
   c.start_min_path_cm = f.number_or("start_min_path_cm", c.start_min_path_cm, 0.0, 10000.0);
   if (listed(f, "validation_mazes"))
-    c.validation_mazes = maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
+    c.validation_mazes = mazes::maze_list_from(f, "validation_mazes", c.robot.radius, near_file);
   c.validation_every = static_cast<int>(f.integer_or("validation_every", c.validation_every, 1, 1000000));
   c.champion = f.choice("champion", kChampionNames, c.champion);
   c.early_stop_patience = static_cast<int>(f.integer_or("early_stop_patience", c.early_stop_patience, 0, 1000000));
@@ -166,7 +166,7 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   j["starts"] = io::name_of(kStartAssignmentNames, c.starts);
   j["reevaluate_survivors"] = c.reevaluate_survivors;
   // f1_speed only off the paper's F1, so the files (and config hashes) of the paper's F1 keep their bytes.
-  put_readings(j, c.episode, false);
+  engine::put_readings(j, c.episode, false);
   j["seed"] = c.seed;
   j["name"] = c.name;
   j["maze_file"] = c.maze_file;
@@ -179,7 +179,7 @@ nlohmann::json to_json(const EvolutionConfig& c) {
 
 nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   nlohmann::json j = to_json(c);
-  put_readings(j, c.episode, true);
+  engine::put_readings(j, c.episode, true);
   if (!j.contains("objectives")) j["objectives"] = {"f1", "f2"};
   j["training_mazes"] = c.training_mazes.empty() ? nlohmann::json::array() : to_json(c.training_mazes);
   j["fresh_mazes"] = to_json(c.fresh_mazes);
@@ -245,7 +245,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
   c.mutation_probability = f.number_or("mutation_probability", c.mutation_probability, 0.0, 1.0);
   c.starts = f.choice("starts", kStartAssignmentNames, c.starts);
   c.reevaluate_survivors = f.boolean_or("reevaluate_survivors", c.reevaluate_survivors);
-  c.episode = readings_from(f, c.episode);
+  c.episode = engine::readings_from(f, c.episode);
   c.seed = f.unsigned_or("seed", c.seed);
   c.name = f.string_or("name", c.name);
   if (f.has("robot")) c.robot = engine::parse_robot_spec(f.require("robot"), file);
@@ -255,7 +255,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
   } else if (f.has("maze_file") || (c.maze.name.empty() && !listed(f, "training_mazes") && !listed(f, "fresh_mazes"))) {
     c.maze_file = f.path_or("maze_file", c.maze_file);
     try {
-      c.maze = mazes::load_maze(resolve_path(c.maze_file, near_file), c.robot.radius);
+      c.maze = mazes::load_maze(mazes::resolve_path(c.maze_file, near_file), c.robot.radius);
     } catch (const InputError& e) {
       if (near_file.empty()) throw;
       throw InputError(fmt::format("{}: {}", f.field("maze_file"), e.what()));
@@ -276,39 +276,6 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 
 std::string config_hash(const EvolutionConfig& c) { return fmt::format("{:016x}", fnv1a(to_json(c).dump())); }
 
-void put_readings(nlohmann::json& j, const engine::EpisodeReadings& r, bool f1_speed_always) {
-  j["max_steps"] = r.max_steps;
-  j["target_score"] = r.target_score;
-  j["on_contact"] = engine::to_string(r.on_contact);
-  if (f1_speed_always || r.f1_speed != engine::F1Speed::abs) j["f1_speed"] = engine::to_string(r.f1_speed);
-  if (!r.objectives.empty()) j["objectives"] = r.objectives;  // the paper's pair is left out (and out of the hash)
-}
-
-engine::EpisodeReadings readings_from(const io::JsonFields& f, engine::EpisodeReadings r) {
-  r.max_steps = static_cast<int>(f.integer_or("max_steps", r.max_steps, 1, 1000000));
-  r.target_score = f.number_or("target_score", r.target_score, 0.0, 1e9);
-  r.on_contact = f.choice("on_contact", engine::kOnContactNames, r.on_contact);
-  r.f1_speed = f.choice("f1_speed", engine::kF1SpeedNames, r.f1_speed);
-  if (f.has("objectives")) {
-    const auto& list = f.require("objectives");
-    if (!list.is_array() || list.empty()) f.fail("objectives", "expected a non-empty array of objective names");
-    r.objectives.clear();
-    for (const auto& name : list) {
-      if (!name.is_string()) f.fail("objectives", "expected a non-empty array of objective names");
-      const auto n = name.get<std::string>();
-      if (engine::ObjectiveRegistry::instance().find(n) == nullptr) {
-        f.fail("objectives",
-               fmt::format("unknown objective '{}' (known: {})", n, engine::ObjectiveRegistry::instance().known()));
-      }
-      if (std::find(r.objectives.begin(), r.objectives.end(), n) != r.objectives.end()) {
-        f.fail("objectives", fmt::format("'{}' is named twice", n));
-      }
-      r.objectives.push_back(n);
-    }
-    if (r.objectives == engine::paper_objectives()) r.objectives.clear();
-  }
-  return r;
-}
 
 Environment environment_of(const EvolutionConfig& c) { return {c.robot, c.episode, c.maze_file, config_hash(c)}; }
 

@@ -31,10 +31,6 @@ EvolutionConfig config_from_file(const std::string& path);
 // 16 hex digits of FNV-1a over the config's JSON text: equal configs (seed included) have equal hashes. Studies cache
 // runs by it, and genome files name their run's config by it.
 std::string config_hash(const EvolutionConfig& c);
-// The episode readings as flat fields of a config or a genome's environment (f1_speed only off the paper's F1
-// unless `f1_speed_always`), and read back on top of `r`, each field checked.
-void put_readings(nlohmann::json& j, const engine::EpisodeReadings& r, bool f1_speed_always);
-engine::EpisodeReadings readings_from(const io::JsonFields& f, engine::EpisodeReadings r);
 // The environment a run's genomes are evolved in (robot, episode readings, maze file, config hash).
 Environment environment_of(const EvolutionConfig& c);
 }  // namespace evonav::evolution

@@ -4,8 +4,9 @@
 #pragma once
 
 #include "engine/pose.hpp"
-#include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
+#include "evolution/schedule.hpp"
+#include "mazes/distance_field.hpp"
 
 #include <set>
 #include <string>
@@ -13,30 +14,27 @@
 
 namespace evonav::evolution {
 
-// Whether a run scores in its one maze from that maze's fixed starts (no training list, no drawn or jittered poses).
-bool plain_run(const EvolutionConfig& c);
-
 struct EpochSample {
-  std::vector<int> mazes;                        // indices into the training list (EvolutionConfig::training_set)
+  std::vector<int> mazes;                        // indices into the training list (TrainingSchedule::training_set)
   std::vector<std::vector<engine::Pose>> poses;  // per maze of the sample, per start slot (empty for a plain run)
   std::vector<mazes::Maze> made;                 // maze_schedule fresh: the epoch's mazes, which `mazes` index
   // maze_schedule fresh: their distance fields for the run's robot, made already where the start poses needed them
   std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields;
 };
 // The mazes and slot poses of sample epoch `epoch` of a run. A fresh run's mazes are generated here, kept apart from
-// `excluded` (fresh_exclusions; worked out from the config when null).
+// `excluded` (fresh_exclusions; worked out from the schedule when null).
 // With a curriculum, the mazes come from `band`, else from the level the run recorded for the epoch's generation
-// (EvolutionConfig::curriculum_levels; io::InputError when it has none).
-EpochSample epoch_sample(const EvolutionConfig& c, int epoch, const std::set<std::string>* excluded = nullptr,
+// (TrainingSchedule::curriculum_levels; io::InputError when it has none).
+EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const std::set<std::string>* excluded = nullptr,
                          const Band* band = nullptr);
 // The mazes the episodes of generation `generation` index: the training set, or a fresh run's sample of it.
-std::vector<mazes::Maze> episode_mazes(const EvolutionConfig& c, int generation);
+std::vector<mazes::Maze> episode_mazes(const TrainingSchedule& t, int generation);
 
 // The episodes of generation `generation` (1-based) for an individual of start slot `slot`: one per maze of the
 // epoch, from that slot, or from every slot with `starts: all` or `slot` < 0. A plain run's are its maze's starts.
-std::vector<EvalEpisode> scored_episodes(const EvolutionConfig& c, int generation, int slot);
+std::vector<EvalEpisode> scored_episodes(const TrainingSchedule& t, int generation, int slot);
 // The same episodes from an epoch's sample already drawn (a run that is not plain): under `groups_by: maze` in phase 1,
 // maze `slot` mod K of the sample from every slot.
-std::vector<EvalEpisode> sample_episodes(const EvolutionConfig& c, const EpochSample& sample, int generation, int slot);
+std::vector<EvalEpisode> sample_episodes(const TrainingSchedule& t, const EpochSample& sample, int generation, int slot);
 
 }  // namespace evonav::evolution

@@ -1,8 +1,8 @@
 #include "evolution/fresh.hpp"
 
-#include "evolution/training.hpp"
 #include "io/json_fields.hpp"
 #include "io/random.hpp"
+#include "mazes/maze_list.hpp"
 #include "mazes/maze_set.hpp"
 
 #include <fmt/format.h>
@@ -119,7 +119,7 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
   for (const auto& s : sources) {
     for (const auto& spec : s.exclude) {
       if (!seen.insert(spec).second) continue;
-      for (const auto& [entry, hash] : load_split_hashes(spec, radius, where + ": exclude"))
+      for (const auto& [entry, hash] : mazes::load_split_hashes(spec, radius, where + ": exclude"))
         refuse_overlap(hash, entry.label(), entry.family, entry.seed, entry.params, spec);
     }
   }

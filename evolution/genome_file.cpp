@@ -1,7 +1,7 @@
 #include "evolution/genome_file.hpp"
 
 #include "engine/objectives.hpp"
-#include "evolution/config_file.hpp"
+#include "engine/readings_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -52,7 +52,7 @@ nlohmann::json to_json(const Genome& g) {
 nlohmann::json to_json(const Environment& e) {
   nlohmann::json j = {
       {"robot", engine::to_json(e.robot)}, {"training_maze", e.training_maze}, {"config_hash", e.config_hash}};
-  put_readings(j, e.episode, true);
+  engine::put_readings(j, e.episode, true);
   return j;
 }
 
@@ -61,7 +61,7 @@ Environment environment_from_json(const io::JsonFields& o, const std::string& fi
       {"robot", "on_contact", "f1_speed", "max_steps", "target_score", "objectives", "training_maze", "config_hash"});
   Environment e;
   if (o.has("robot")) e.robot = engine::parse_robot_spec(o.require("robot"), file + ": environment.robot");
-  e.episode = readings_from(o, e.episode);
+  e.episode = engine::readings_from(o, e.episode);
   e.training_maze = o.string_or("training_maze", "");
   e.config_hash = o.string_or("config_hash", "");
   return e;

@@ -25,7 +25,7 @@ void SamplePrefetch::wait() {
   running_ = false;
 }
 
-void SamplePrefetch::start(const EvolutionConfig& c, int epoch, const std::set<std::string>& excluded,
+void SamplePrefetch::start(const TrainingSchedule& t, int epoch, const std::set<std::string>& excluded,
                            const Band* band, int level) {
   wait();
   epoch_ = epoch;
@@ -33,9 +33,9 @@ void SamplePrefetch::start(const EvolutionConfig& c, int epoch, const std::set<s
   sample_ = {};
   error_ = nullptr;
   running_ = true;
-  task_->group.run([this, &c, epoch, &excluded, band] {
+  task_->group.run([this, t, epoch, &excluded, band] {
     try {
-      sample_ = epoch_sample(c, epoch, &excluded, band);
+      sample_ = epoch_sample(t, epoch, &excluded, band);
     } catch (...) {
       error_ = std::current_exception();
     }

@@ -221,7 +221,7 @@ void Evolution::forget_all_but_members() {
   memo_ = std::move(kept);
 }
 
-bool Evolution::plain() const { return plain_run(config_); }
+bool Evolution::plain() const { return schedule_.plain(); }
 
 EvalRequest Evolution::request_for(const Individual& ind) const {
   EvalRequest r;
@@ -240,7 +240,7 @@ EvalRequest Evolution::request_for(const Individual& ind) const {
     }
     return r;
   }
-  r.episodes = sample_episodes(config_, sample_, eval_generation_, ind.start);
+  r.episodes = sample_episodes(schedule_, sample_, eval_generation_, ind.start);
   r.own_start = ind.start % slots;
   return r;
 }
@@ -276,15 +276,15 @@ void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1,
 }
 
 void Evolution::enter(int generation) {
-  const int epoch = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation);
+  const int epoch = schedule_.epoch_of(generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
   const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
   auto ahead = prefetch_.take(epoch, state_.curriculum_level);
-  sample_ = ahead ? std::move(*ahead) : epoch_sample(config_, epoch, &excluded_, band);
+  sample_ = ahead ? std::move(*ahead) : epoch_sample(schedule_, epoch, &excluded_, band);
   if (!config_.fresh_mazes.empty()) {
-    const int next = sample_epoch(config_.maze_schedule, config_.maze_rotate_every, generation + 1);
-    if (next != epoch) prefetch_.start(config_, next, excluded_, band, state_.curriculum_level);
+    const int next = schedule_.epoch_of(generation + 1);
+    if (next != epoch) prefetch_.start(schedule_, next, excluded_, band, state_.curriculum_level);
   }
   if (!sample_.made.empty()) {
     // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
@@ -385,10 +385,9 @@ long long Evolution::next_generation_evaluations() const {
 
 bool Evolution::members_rescored(int generation) const {
   if (generation == 1 || config_.reevaluate_survivors) return true;
-  const auto epoch_of = [this](int g) { return sample_epoch(config_.maze_schedule, config_.maze_rotate_every, g); };
   // A new sample epoch (other mazes or start poses), or phase 2's episodes after phase 1's one maze (groups_by maze).
-  const bool new_phase = config_.groups_by == GroupsBy::maze && generation == config_.generations_phase1 + 1;
-  return epoch_of(generation) != epoch_of(generation - 1) || new_phase;
+  const bool new_phase = schedule_.groups_by == GroupsBy::maze && generation == schedule_.phase1_generations + 1;
+  return schedule_.epoch_of(generation) != schedule_.epoch_of(generation - 1) || new_phase;
 }
 
 bool Evolution::over_budget() const {

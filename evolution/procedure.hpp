@@ -187,6 +187,7 @@ class Evolution {
   void validate_if_due(int generation);
 
   EvolutionConfig config_;
+  const TrainingSchedule schedule_ = training_schedule(config_);  // built once; views config_'s mazes
   const controllers::ControllerKind* kind_;
   Evaluator evaluator_;
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes

@@ -1,4 +1,4 @@
-// Training beyond one maze: the lists of mazes a run trains and validates on, which of them an evaluation uses in a
+// Training beyond one maze: which of the mazes a run trains on (mazes/maze_list.hpp) an evaluation uses in a
 // generation, and the start poses of its episodes. Every choice is drawn from the run seed's named streams, per
 // sample epoch, so a run stays a pure function of its config at any thread count.
 //
@@ -24,6 +24,7 @@
 #include "io/enum_names.hpp"
 #include "mazes/distance_field.hpp"
 #include "mazes/maze.hpp"
+#include "mazes/maze_list.hpp"
 #include "mazes/maze_set.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -59,6 +60,10 @@ inline constexpr io::EnumNames<MazeLearning, 4> kMazeLearningNames{{{MazeLearnin
                                                                      {MazeLearning::reset_mean, "reset_mean"},
                                                                      {MazeLearning::carry, "carry"},
                                                                      {MazeLearning::learn_first, "learn_first"}}};
+// A15: where an individual is evaluated in phase 2.
+enum class StartAssignment { inherit, all };
+inline constexpr io::EnumNames<StartAssignment, 2> kStartAssignmentNames{
+    {{StartAssignment::inherit, "inherit"}, {StartAssignment::all, "all"}}};
 // What a phase-1 group holds fixed over several mazes: its start slot in every maze of the evaluation (`start`), or
 // one maze of the evaluation's sample, maze g mod K, from every start slot (`maze`). Phase 2 is the same for both.
 enum class GroupsBy { start, maze };
@@ -71,59 +76,6 @@ inline constexpr io::EnumNames<StartPoses, 2> kStartPosesNames{
 enum class Champion { train, validation };
 inline constexpr io::EnumNames<Champion, 2> kChampionNames{
     {{Champion::train, "train"}, {Champion::validation, "validation"}}};
-
-// A list of mazes: files, or the mazes of a set split ("SETFILE:SPLIT"). Each is recorded with the SHA-256 of its
-// canonical text (mazes::maze_text), which a run's config.json keeps and a resume checks.
-struct MazeList {
-  std::string set;                   // "SETFILE:SPLIT" when the list is a set split
-  std::vector<std::string> sources;  // per maze: its file, or its label in the set ("grid-3")
-  std::vector<std::string> sha256;
-  std::vector<mazes::Maze> mazes;
-
-  bool empty() const { return mazes.empty(); }
-  std::size_t size() const { return mazes.size(); }
-};
-
-// The mazes of split SPLIT of a maze set, from "SETFILE:SPLIT" (mazes/maze_set.hpp): the overlap check of the whole
-// set first, then the split's mazes generated or loaded for a robot of `radius`, in parallel. `labels` name them
-// ("grid-2000", or the file's path); `where` names the option or field in messages.
-struct SetMazes {
-  std::vector<std::string> labels;
-  std::vector<mazes::Maze> mazes;
-};
-SetMazes load_set_split(const std::string& spec, double radius, const std::string& where);
-// The entries of a set split with their geometry hashes, after the same overlap check, without making the mazes where
-// the hash cache (mazes/maze_set.hpp) has them: what a leakage check needs.
-std::vector<std::pair<mazes::SetEntry, std::string>> load_split_hashes(const std::string& spec, double radius,
-                                                                      const std::string& where);
-// The maze a genome's environment names: a file, or "SETFILE:SPLIT#LABEL" for a maze of a set split (what a run on a
-// set's mazes records as its first training maze). Throws io::InputError naming the reference.
-// `ref` (a maze file or SETFILE:SPLIT#LABEL) as found from here: as written when that exists (or is absolute), else
-// beside `near_file` or in the nearest folder above it that holds it (a genome file's recorded training maze is
-// relative to where its run was started). Unchanged when found nowhere, so that the reader's error names it.
-std::string resolve_maze_ref(const std::string& ref, const std::string& near_file);
-// The same for a plain file and for "SETFILE:SPLIT" (its file part); an empty `near_file` leaves `file` as it is.
-std::string resolve_path(const std::string& file, const std::string& near_file);
-std::string resolve_set_spec(const std::string& spec, const std::string& near_file);
-mazes::Maze load_maze_ref(const std::string& ref, double radius);
-// The reference of maze i of a list: its file, or "SETFILE:SPLIT#LABEL".
-std::string maze_ref(const MazeList& list, std::size_t i);
-// A parallel loop (oneTBB) for mazes::check_overlap and the like.
-mazes::ForEach parallel_each();
-
-// Reads field `key` of `f`: a string "SETFILE:SPLIT", an array of maze files, or the array of {"path"|"label",
-// "sha256"} objects that to_json writes (with "set" beside it for a split). Mazes are loaded for `radius`; a recorded
-// SHA-256 that the maze no longer has is an error naming the maze. Throws io::InputError naming the field. With
-// `near_file` (a run's config.json), relative paths that do not exist from here are found beside it or in a folder
-// above it (resolve_path); the list keeps them as written.
-MazeList maze_list_from(const io::JsonFields& f, const std::string& key, double radius,
-                        const std::string& near_file = "");
-// Files given on the command line, in order.
-MazeList maze_list_of_files(const std::vector<std::string>& files, double radius);
-// {"set": ..., "mazes": [{"label"|"path", "sha256"}, ...]} (set only for a split).
-nlohmann::json to_json(const MazeList& list);
-// Refuses (io::InputError naming both) a maze of `validation` whose geometry (mazes::geometry_hash) is in `training`.
-void check_disjoint(const std::vector<mazes::Maze>& training, const MazeList& validation, const std::string& where);
 
 // The sample epoch of generation g (1-based) under a schedule.
 int sample_epoch(MazeSchedule schedule, int rotate_every, int generation);

@@ -118,12 +118,13 @@ std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, con
   const int generation =
       g.genome.origin && g.genome.origin->generation >= 1 ? g.genome.origin->generation : c.generations();
   const int slot = g.genome.origin ? std::max(0, g.genome.origin->start) : 0;
-  const bool varied = !evolution::plain_run(c) && c.start_sampling().varied();
+  const auto schedule = evolution::training_schedule(c);
+  const bool varied = !schedule.plain() && schedule.starts.varied();
   auto options = c.episode_options();
   options.record = true;
   std::map<int, std::vector<std::pair<double, double>>> by_maze;
-  const auto mazes = evolution::episode_mazes(c, generation);
-  for (const auto& ep : evolution::scored_episodes(c, generation, slot)) {
+  const auto mazes = evolution::episode_mazes(schedule, generation);
+  for (const auto& ep : evolution::scored_episodes(schedule, generation, slot)) {
     const auto& maze = mazes[static_cast<std::size_t>(ep.maze)];
     ViewerEpisode e;
     e.group = fs::path(g.file).filename().string();

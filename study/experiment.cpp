@@ -265,7 +265,7 @@ void validate(const ExperimentConfig& c, const std::string& where) {
   refuse_repeats(c.test_sets, self, where, "test_sets");
   refuse_repeats(c.baselines, self, where, "baselines");
   for (const auto& b : c.baselines) evolution::baseline_genome(b, fmt::format("{}: baselines: {}", where, b));
-  for (const auto& spec : c.test_sets) evolution::load_split_hashes(spec, c.run.robot.radius, where + ": test_sets");
+  for (const auto& spec : c.test_sets) mazes::load_split_hashes(spec, c.run.robot.radius, where + ": test_sets");
   if (c.adaptation_runs == 0) return;
   const auto listed = [&](const std::string& k) {
     return std::find(c.controllers.begin(), c.controllers.end(), k) != c.controllers.end();

@@ -65,8 +65,8 @@ ExperimentConfig experiment_preset(const std::string& name);
 // a config over the maze set file `set_file` (mazes/sets/study-2.json): fresh mazes, search, objective, budget.
 nlohmann::json generalist_run(const std::string& set_file);
 // The mazes of a set split (evolution/training.hpp), as the test and the experiment's suite_set load them.
-using evolution::load_set_split;
-using evolution::SetMazes;
+using mazes::load_set_split;
+using mazes::SetMazes;
 
 nlohmann::json to_json(const ExperimentConfig& c);
 // Fields present in `j` override `base`.

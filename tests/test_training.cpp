@@ -30,6 +30,7 @@
 
 using namespace evonav;
 using namespace evonav::evolution;
+using namespace evonav::mazes;
 namespace fs = std::filesystem;
 using evonav::testing::input_error;
 using evonav::testing::slurp;
@@ -109,6 +110,44 @@ TEST(Training, SampleEpochsFollowTheSchedule) {
   EXPECT_EQ(sample_epoch(MazeSchedule::rotate, 10, 300), 29);
   EXPECT_EQ(sample_epoch(MazeSchedule::per_generation, 10, 1), 0);
   EXPECT_EQ(sample_epoch(MazeSchedule::per_generation, 10, 7), 6);
+}
+
+TEST(Training, TheScheduleIsTheConfigsMazesEpochsAndStarts) {
+  // The paper's run is plain: one maze, its fixed starts, every generation in epoch 0.
+  EvolutionConfig paper;
+  paper.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
+  ASSERT_GT(paper.maze.starts.size(), 1u);
+  const auto p = training_schedule(paper);
+  EXPECT_TRUE(p.plain());
+  EXPECT_EQ(p.maze, &paper.maze);  // a view of the config's mazes, not a copy
+  EXPECT_EQ(p.slots, static_cast<int>(paper.maze.starts.size()));
+  EXPECT_EQ(p.mazes_per_evaluation_or_all(), 1);
+  EXPECT_EQ(p.training_set().size(), 1u);
+  EXPECT_EQ(p.epoch_of(300), 0);
+  // Five listed mazes, 2 an evaluation, rotated every 3 generations, random starts for 4 groups: not plain.
+  EvolutionConfig c;
+  c.training_mazes = maze_list_of_files(grid_files(maze_dir(), 0, 5), c.robot.radius);
+  c.mazes_per_evaluation = 2;
+  c.maze_schedule = MazeSchedule::rotate;
+  c.maze_rotate_every = 3;
+  c.start_poses = StartPoses::random;
+  c.groups = 4;
+  c.seed = 9;
+  const auto t = training_schedule(c);
+  EXPECT_FALSE(t.plain());
+  EXPECT_EQ(t.training, &c.training_mazes.mazes);
+  EXPECT_EQ(t.training_set().size(), 5u);
+  EXPECT_EQ(t.mazes_per_evaluation_or_all(), 2);
+  EXPECT_EQ(t.slots, 4);
+  EXPECT_EQ(t.seed, 9u);
+  EXPECT_EQ(t.epoch_of(3), 0);
+  EXPECT_EQ(t.epoch_of(4), 1);
+  EXPECT_EQ(t.radius, c.robot.radius);
+  // Its epoch's sample is the partial shuffle of the run seed's stream, with a pose per slot of each maze.
+  const auto e = epoch_sample(t, 1);
+  EXPECT_EQ(e.mazes, maze_sample(MazeSchedule::rotate, 5, 2, 9, 1));
+  ASSERT_EQ(e.poses.size(), 2u);
+  EXPECT_EQ(e.poses[0].size(), 4u);
 }
 
 TEST(Training, MazeSamplesAreThePartialShuffleOfTheEpochsStream) {
@@ -447,23 +486,6 @@ TEST(Training, BadTrainingInputIsNamed) {
       << groups;
 }
 
-TEST(Training, ARecordedMazePathResolvesNearTheGenomeFile) {
-  const auto root = fs::path(::testing::TempDir()) / "evonav_resolve";
-  fs::remove_all(root);
-  fs::create_directories(root / "mazes");
-  fs::create_directories(root / "runs" / "r1");
-  std::ofstream(root / "mazes" / "m.json") << "{}";
-  const std::string genome = (root / "runs" / "r1" / "best_f1.json").string();
-  // Relative to where the run started (an ancestor of the genome file), not to here.
-  EXPECT_EQ(evolution::resolve_maze_ref("mazes/m.json", genome), (root / "mazes" / "m.json").string());
-  EXPECT_EQ(evolution::resolve_maze_ref("mazes/m.json:test#maze-0003", genome),
-            (root / "mazes" / "m.json").string() + ":test#maze-0003");
-  EXPECT_EQ(evolution::resolve_maze_ref("/abs/none.json", genome), "/abs/none.json");    // absolute: as is
-  EXPECT_EQ(evolution::resolve_maze_ref("mazes/none.json", genome), "mazes/none.json");  // nowhere: as is
-  std::ofstream(root / "runs" / "r1" / "near.json") << "{}";
-  EXPECT_EQ(evolution::resolve_maze_ref("near.json", genome), (root / "runs" / "r1" / "near.json").string());
-}
-
 TEST(Training, ConfigDefaultsListEveryFieldAndReadBackToTheSameHash) {
   EvolutionConfig defaults;
   defaults.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));  // embedded, as in config.json
@@ -529,9 +551,9 @@ TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
   c.groups = 3;
   for (const int generation : {1, 7}) {
     const auto mazes = maze_sample(c.maze_schedule, 3, 2, c.seed, generation - 1);
-    const auto all = scored_episodes(c, generation, -1);
+    const auto all = scored_episodes(training_schedule(c), generation, -1);
     ASSERT_EQ(all.size(), 2u * 3u);
-    const auto own = scored_episodes(c, generation, 4);  // slot 4 mod 3 slots
+    const auto own = scored_episodes(training_schedule(c), generation, 4);  // slot 4 mod 3 slots
     ASSERT_EQ(own.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
       const int m = mazes[k];
@@ -547,7 +569,7 @@ TEST(Training, ScoredEpisodesAreTheSampleEpochsMazesAndDrawnPoses) {
   // A one-maze run from fixed starts: its maze's starts.
   EvolutionConfig paper;
   paper.maze = mazes::load_maze(evonav::testing::source("mazes/training.json"));
-  const auto plain = scored_episodes(paper, 300, -1);
+  const auto plain = scored_episodes(training_schedule(paper), 300, -1);
   ASSERT_EQ(plain.size(), paper.maze.starts.size());
   EXPECT_EQ(plain[2].pose.x, start_pose(paper.maze, 2).x);
 }
@@ -724,13 +746,13 @@ TEST(Training, GroupsByMazeGivesEachPhaseOneGroupOneMazeFromEverySlot) {
   c.maze_rotate_every = 10;  // one epoch: only the phase changes the episodes
   const auto samples = maze_sample(c.maze_schedule, 5, 2, c.seed, 0);
   for (int slot = 0; slot < 2; ++slot) {
-    const auto p1 = scored_episodes(c, 2, slot);
+    const auto p1 = scored_episodes(training_schedule(c), 2, slot);
     ASSERT_EQ(p1.size(), 2u);  // as many episodes as phase 2's, all in maze `slot` of the sample
     for (int s = 0; s < 2; ++s) {
       EXPECT_EQ(p1[static_cast<std::size_t>(s)].maze, samples[static_cast<std::size_t>(slot)]);
       EXPECT_EQ(p1[static_cast<std::size_t>(s)].slot, s);
     }
-    const auto p2 = scored_episodes(c, 3, slot);
+    const auto p2 = scored_episodes(training_schedule(c), 3, slot);
     ASSERT_EQ(p2.size(), 2u);
     EXPECT_NE(p2[0].maze, p2[1].maze);
     EXPECT_EQ(p2[0].slot, slot);
@@ -743,7 +765,7 @@ TEST(Training, GroupsByMazeGivesEachPhaseOneGroupOneMazeFromEverySlot) {
     e.step();
     for (const auto& ind : e.population()) {
       EvalRequest r{ind.genes, {}, ind.start};
-      r.episodes = scored_episodes(c, g, ind.start);
+      r.episodes = scored_episodes(training_schedule(c), g, ind.start);
       EXPECT_EQ(ev.evaluate(kind, c.params, r).f2, ind.f2) << "generation " << g << ", id " << ind.id;
     }
   }

@@ -484,7 +484,7 @@ TEST(Trials, TheTestPageStaysUnderTwoMegabytesFor600TrialsOf500Steps) {
 TEST(Trials, TheOodReferenceOfARunsGenomeIsItsSampleEpochAtTheDrawnStarts) {
   // A run on two mazes from random starts: its genome's reference replays both mazes from every drawn slot.
   auto c = std::make_shared<evolution::EvolutionConfig>();
-  c->training_mazes = evolution::maze_list_of_files(
+  c->training_mazes = mazes::maze_list_of_files(
       {evonav::testing::source("mazes/training.json"), evonav::testing::source("mazes/suite/cross.json")},
       c->robot.radius);
   c->maze = c->training_mazes.mazes.front();
@@ -504,7 +504,7 @@ TEST(Trials, TheOodReferenceOfARunsGenomeIsItsSampleEpochAtTheDrawnStarts) {
   ASSERT_TRUE(trials[0].ood.has_value());
   // The same by hand: the episodes of generation 3's epoch, every slot, and the test episode's own inputs.
   std::vector<trials::ReferenceEpisode> episodes;
-  for (const auto& e : evolution::scored_episodes(*c, 3, -1))
+  for (const auto& e : evolution::scored_episodes(evolution::training_schedule(*c), 3, -1))
     episodes.push_back({&c->training_mazes.mazes[static_cast<std::size_t>(e.maze)], e.pose});
   ASSERT_EQ(episodes.size(), 4u);
   EXPECT_NE(episodes[0].pose.x, evolution::start_pose(c->maze, 0).x);  // drawn, not the maze's fixed start

@@ -85,7 +85,7 @@ engine::RobotSpec load_robot(const std::string& path) {
 }
 
 mazes::Maze load_maze_for(const std::string& path, const engine::RobotSpec& robot) {
-  return evolution::load_maze_ref(path, robot.radius);  // a file, or SETFILE:SPLIT#LABEL
+  return mazes::load_maze_ref(path, robot.radius);  // a file, or SETFILE:SPLIT#LABEL
 }
 
 void warn_if_unreachable(const mazes::Maze& maze, const std::string& file, double radius, const std::string& command) {

@@ -116,11 +116,11 @@ int run(const Args& a) {
   const auto training_ref = [&]() -> std::string {
     if (!a.training_maze.empty()) return a.training_maze;
     const auto& env = genomes.front().environment;
-    if (env && !env->training_maze.empty()) return evolution::resolve_maze_ref(env->training_maze, a.genomes.front());
+    if (env && !env->training_maze.empty()) return mazes::resolve_maze_ref(env->training_maze, a.genomes.front());
     return default_maze("training");
   };
   const auto training =
-      test_learn == evolution::TestLearn::training ? evolution::load_maze_ref(training_ref(), robot.radius) : maze;
+      test_learn == evolution::TestLearn::training ? mazes::load_maze_ref(training_ref(), robot.radius) : maze;
   // Default start: where the (first) genome was evaluated, if its origin says so and the maze has it.
   int start_index = a.start;
   if (a.pose.empty() && start_index < 0) {

@@ -295,7 +295,7 @@ trials::TrialOptions trial_options(const Args& a) {
   if (!a.config.empty()) options.environment = evolution::environment_of(evolution::config_from_file(a.config));
   if (!a.training_maze.empty()) {
     options.training_maze =
-        evolution::load_maze_ref(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
+        mazes::load_maze_ref(a.training_maze, (options.robot ? *options.robot : engine::RobotSpec{}).radius);
   }
   return options;
 }

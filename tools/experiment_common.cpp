@@ -27,9 +27,9 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
   if (preset == "generalise") {  // the bundled set's train split
     const nlohmann::json j = {{"training_mazes", default_maze("sets/generalisation") + ":train"}};
     c.run.training_mazes =
-        evolution::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes", c.run.robot.radius);
+        mazes::maze_list_from(io::JsonFields(j, "preset generalise"), "training_mazes", c.run.robot.radius);
     c.run.maze = c.run.training_mazes.mazes.front();
-    c.run.maze_file = evolution::maze_ref(c.run.training_mazes, 0);
+    c.run.maze_file = mazes::maze_ref(c.run.training_mazes, 0);
   }
   if (preset == "generalist") {  // Study II's maze set, bundled
     // Absolute, so that experiment.json's recorded sets resolve from any folder the experiment is continued in.

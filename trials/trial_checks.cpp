@@ -71,8 +71,8 @@ std::set<std::string> training_hashes(const TrialGenome& tg) {
   const auto& env = tg.genome.environment;
   if (!env || env->training_maze.empty()) return out;
   try {
-    const auto ref = evolution::resolve_maze_ref(env->training_maze, tg.file.substr(0, tg.file.rfind('#')));
-    out.insert(mazes::geometry_hash(evolution::load_maze_ref(ref, env->robot.radius)));
+    const auto ref = mazes::resolve_maze_ref(env->training_maze, tg.file.substr(0, tg.file.rfind('#')));
+    out.insert(mazes::geometry_hash(mazes::load_maze_ref(ref, env->robot.radius)));
   } catch (const InputError&) {
     // A training maze that is not on this machine cannot be compared; the test goes on without the check.
   }

@@ -83,9 +83,10 @@ OodReference training_reference(std::size_t gi, const std::vector<TrialGenome>& 
   const auto& c = *tg.run;
   const int generation =
       tg.genome.origin && tg.genome.origin->generation >= 1 ? tg.genome.origin->generation : c.generations();
-  const auto mazes = evolution::episode_mazes(c, generation);  // a fresh run's are made again here
+  const auto schedule = evolution::training_schedule(c);
+  const auto mazes = evolution::episode_mazes(schedule, generation);  // a fresh run's are made again here
   std::vector<ReferenceEpisode> episodes;
-  for (const auto& e : evolution::scored_episodes(c, generation, -1))
+  for (const auto& e : evolution::scored_episodes(schedule, generation, -1))
     episodes.push_back({&mazes[static_cast<std::size_t>(e.maze)], e.pose});
   return ood_reference(tg.genome, env, episodes);
 }
@@ -106,10 +107,10 @@ TrainingMazes load_training_mazes(const std::vector<TrialGenome>& genomes, const
                                    options.ood ? "the OOD measure" : "--learn training"));
     }
     // A genome's training maze is found as its file names it, else beside the genome file or in a folder above it.
-    out.refs[gi] = evolution::resolve_maze_ref(e.training_maze, tg.file.substr(0, tg.file.rfind('#')));
+    out.refs[gi] = mazes::resolve_maze_ref(e.training_maze, tg.file.substr(0, tg.file.rfind('#')));
     if (!out.mazes.count(out.refs[gi])) {
       try {
-        out.mazes.emplace(out.refs[gi], evolution::load_maze_ref(out.refs[gi], e.robot.radius));
+        out.mazes.emplace(out.refs[gi], mazes::load_maze_ref(out.refs[gi], e.robot.radius));
       } catch (const InputError& err) {
         throw InputError(fmt::format("{}: its training maze: {}", tg.file, err.what()));
       }

@@ -80,7 +80,7 @@ void BM_TrainingRun(benchmark::State& state) {
   c.generations_phase1 = 10;
   c.generations_phase2 = 40;
   const auto grid = [&](int first, int n) {
-    evolution::MazeList list;
+    mazes::MazeList list;
     for (int s = first; s < first + n; ++s) {
       list.mazes.push_back(mazes::generate_maze("grid", static_cast<std::uint64_t>(s)).maze);
       list.sources.push_back("grid-" + std::to_string(s));
