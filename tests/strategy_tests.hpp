@@ -1,9 +1,11 @@
-// The covariance-adapting evolution strategies (cmaes, xnes) through the ask/tell interface: on a sphere and on an
-// ill-conditioned ellipsoid whose optimum is known, within the genes' bounds, and with their state carried across a
-// resume.
+// The tests that both covariance-adapting evolution strategies (cmaes, xnes) pass through the ask/tell interface: on
+// a sphere and on an ill-conditioned ellipsoid whose optimum is known, within the genes' bounds, and with their state
+// carried across a resume. test_cmaes.cpp and test_xnes.cpp run them, each for its algorithm.
+#pragma once
+
 #include "evolution/config.hpp"
-#include "mazes/maze.hpp"
 #include "evolution/search/search.hpp"
+#include "mazes/maze.hpp"
 
 #include "test_util.hpp"
 
@@ -12,22 +14,21 @@
 
 #include <cmath>
 
-using namespace evonav::evolution;
-using evonav::testing::input_error;
+namespace evonav::testing::strategies {
 
-namespace {
+using namespace evonav::evolution;
 
 const std::vector<double> kOptimum = {0.3, -0.5, 0.1, 0.7, -0.2};
 
 // sum_i s_i (x_i - x*_i)^2 with s_i = 10^(c i / 4): c = 0 is the sphere, c = 6 a condition number of 10^6.
-double ellipsoid(const std::vector<double>& x, double c) {
+inline double ellipsoid(const std::vector<double>& x, double c) {
   double s = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i)
     s += std::pow(10.0, c * static_cast<double>(i) / 4.0) * (x[i] - kOptimum[i]) * (x[i] - kOptimum[i]);
   return s;
 }
 
-EvolutionConfig strategy(const std::string& name) {
+inline EvolutionConfig strategy(const std::string& name) {
   EvolutionConfig c;
   c.controller = "ffnc";
   c.mode = Mode::soop_f2;
@@ -41,7 +42,7 @@ EvolutionConfig strategy(const std::string& name) {
 }
 
 // The best value of the last generation after `generations`, minimising `f` (the strategies maximise -f).
-double minimise(SearchAlgorithm& s, int generations, double c) {
+inline double minimise(SearchAlgorithm& s, int generations, double c) {
   double best = 0.0;
   for (int g = 1; g <= generations; ++g) {
     const auto xs = s.ask(g);
@@ -59,8 +60,6 @@ double minimise(SearchAlgorithm& s, int generations, double c) {
 }
 
 class Strategy : public ::testing::TestWithParam<const char*> {};
-
-}  // namespace
 
 TEST_P(Strategy, FindsTheOptimumOfASphere) {
   const std::vector<evonav::controllers::GeneBounds> box(5, {-1.0, 1.0});
@@ -104,4 +103,4 @@ TEST_P(Strategy, SearchesOnOneObjectiveOnly) {
   EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("population: 3 is too small"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Search, Strategy, ::testing::Values("cmaes", "xnes"));
+}  // namespace evonav::testing::strategies
