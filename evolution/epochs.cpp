@@ -8,14 +8,27 @@
 
 #include <exception>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 
 namespace evonav::evolution {
 
-EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const std::set<std::string>* excluded, const Band* band) {
+TrainingSchedule prepare_fresh(TrainingSchedule t) {
+  if (!t.is_fresh() || t.excluded) return t;
+  auto excluded = std::make_shared<const std::set<std::string>>(
+      fresh_exclusions(*t.fresh, *t.validation, t.radius, "fresh_mazes"));
+  t.bands = std::make_shared<const std::vector<Band>>(
+      t.curriculum->enabled() ? curriculum_bands(*t.curriculum, *t.fresh, t.seed, *excluded, t.radius)
+                              : std::vector<Band>{});
+  t.excluded = std::move(excluded);
+  return t;
+}
+
+EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const Band* band) {
   EpochSample s;
   if (t.is_fresh()) {
-    const auto own = excluded ? std::set<std::string>{} : fresh_exclusions(*t.fresh, *t.validation, t.radius, "fresh_mazes");
-    const auto& kept = excluded ? *excluded : own;
+    if (!t.excluded) throw std::logic_error("epoch_sample: a fresh run's schedule needs prepare_fresh first");
+    const auto& kept = *t.excluded;
     std::function<bool(const mazes::Maze&)> keep;
     Band recorded;
     if (t.curriculum->enabled()) {
@@ -27,8 +40,7 @@ EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const std::set<st
                           "curriculum.csv gives {})",
                           epoch + 1, levels.size()));
         }
-        const auto bands = curriculum_bands(*t.curriculum, *t.fresh, t.seed, kept, t.radius);
-        recorded = bands.at(static_cast<std::size_t>(levels[static_cast<std::size_t>(epoch)]));
+        recorded = t.bands->at(static_cast<std::size_t>(levels[static_cast<std::size_t>(epoch)]));
         band = &recorded;
       }
       keep = [&](const mazes::Maze& m) { return band->holds(difficulty(m, t.curriculum->measure)); };

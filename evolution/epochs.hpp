@@ -21,12 +21,13 @@ struct EpochSample {
   // maze_schedule fresh: their distance fields for the run's robot, made already where the start poses needed them
   std::vector<std::shared_ptr<const mazes::SharedDistanceField>> fields;
 };
+// `t` with a fresh run's exclusions and curriculum levels made (TrainingSchedule::excluded, ::bands); `t` as it is
+// for a run without fresh mazes. Every use of a fresh schedule's epochs needs it first (std::logic_error otherwise).
+TrainingSchedule prepare_fresh(TrainingSchedule t);
 // The mazes and slot poses of sample epoch `epoch` of a run. A fresh run's mazes are generated here, kept apart from
-// `excluded` (fresh_exclusions; worked out from the schedule when null).
-// With a curriculum, the mazes come from `band`, else from the level the run recorded for the epoch's generation
-// (TrainingSchedule::curriculum_levels; io::InputError when it has none).
-EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const std::set<std::string>* excluded = nullptr,
-                         const Band* band = nullptr);
+// the schedule's exclusions. With a curriculum, the mazes come from `band`, else from the level the run recorded for
+// the epoch's generation (TrainingSchedule::curriculum_levels; io::InputError when it has none).
+EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const Band* band = nullptr);
 // The mazes the episodes of generation `generation` index: the training set, or a fresh run's sample of it.
 std::vector<mazes::Maze> episode_mazes(const TrainingSchedule& t, int generation);
 

@@ -25,17 +25,16 @@ void SamplePrefetch::wait() {
   running_ = false;
 }
 
-void SamplePrefetch::start(const TrainingSchedule& t, int epoch, const std::set<std::string>& excluded,
-                           const Band* band, int level) {
+void SamplePrefetch::start(const TrainingSchedule& t, int epoch, const Band* band, int level) {
   wait();
   epoch_ = epoch;
   level_ = level;
   sample_ = {};
   error_ = nullptr;
   running_ = true;
-  task_->group.run([this, t, epoch, &excluded, band] {
+  task_->group.run([this, t, epoch, band] {
     try {
-      sample_ = epoch_sample(t, epoch, &excluded, band);
+      sample_ = epoch_sample(t, epoch, band);
     } catch (...) {
       error_ = std::current_exception();
     }

@@ -44,14 +44,7 @@ std::unique_ptr<Evaluator> make_validator(const EvolutionConfig& c) {
 void Evolution::prepare() {
   validate(config_, "config");
   validator_ = make_validator(config_);
-  if (!config_.fresh_mazes.empty()) {
-    excluded_ =
-        fresh_exclusions(config_.fresh_mazes, config_.validation_mazes.mazes, config_.robot.radius, "fresh_mazes");
-    if (config_.curriculum.enabled()) {
-      bands_ = evolution::curriculum_bands(config_.curriculum, config_.fresh_mazes, config_.seed, excluded_,
-                                           config_.robot.radius);
-    }
-  }
+  schedule_ = prepare_fresh(schedule_);  // a fresh run's exclusions and curriculum levels
   if (config_.algorithm != "nsga2") {
     search_ = SearchRegistry::instance()
                   .get(config_.algorithm)
@@ -108,7 +101,7 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
                                        ind.genes.size(), genes));
     }
   }
-  const int levels = bands_.empty() ? 1 : static_cast<int>(bands_.size());
+  const int levels = curriculum_bands().empty() ? 1 : static_cast<int>(curriculum_bands().size());
   if (state_.curriculum_level < 0 || state_.curriculum_level >= levels) {
     throw io::InputError(fmt::format("checkpoint: curriculum.level: {} is outside 0..{} (the run's curriculum has {} "
                                      "level{})",
@@ -221,6 +214,11 @@ void Evolution::forget_all_but_members() {
   memo_ = std::move(kept);
 }
 
+const std::vector<Band>& Evolution::curriculum_bands() const {
+  static const std::vector<Band> none;
+  return schedule_.bands ? *schedule_.bands : none;
+}
+
 bool Evolution::plain() const { return schedule_.plain(); }
 
 EvalRequest Evolution::request_for(const Individual& ind) const {
@@ -279,12 +277,13 @@ void Evolution::enter(int generation) {
   const int epoch = schedule_.epoch_of(generation);
   if (epoch == epoch_) return;
   epoch_ = epoch;
-  const Band* band = bands_.empty() ? nullptr : &bands_[static_cast<std::size_t>(state_.curriculum_level)];
+  const auto& bands = curriculum_bands();
+  const Band* band = bands.empty() ? nullptr : &bands[static_cast<std::size_t>(state_.curriculum_level)];
   auto ahead = prefetch_.take(epoch, state_.curriculum_level);
-  sample_ = ahead ? std::move(*ahead) : epoch_sample(schedule_, epoch, &excluded_, band);
+  sample_ = ahead ? std::move(*ahead) : epoch_sample(schedule_, epoch, band);
   if (!config_.fresh_mazes.empty()) {
     const int next = schedule_.epoch_of(generation + 1);
-    if (next != epoch) prefetch_.start(schedule_, next, excluded_, band, state_.curriculum_level);
+    if (next != epoch) prefetch_.start(schedule_, next, band, state_.curriculum_level);
   }
   if (!sample_.made.empty()) {
     // Fresh mazes: the evaluator's list is this epoch's, and the stored results (keyed by maze index) are of others.
@@ -359,13 +358,13 @@ GenerationRecord Evolution::step() {
 }
 
 void Evolution::advance_curriculum(int generation) {
-  if (bands_.empty()) return;
+  if (curriculum_bands().empty()) return;
   // Fresh mazes are a new epoch each generation, so every member was evaluated in this generation's mazes.
   double reached_share = 0.0;
   for (const auto& ind : state_.population) reached_share += ind.reached;
   reached_share /= static_cast<double>(state_.population.size());
   const int level = state_.curriculum_level;
-  const auto& b = bands_[static_cast<std::size_t>(level)];
+  const auto& b = curriculum_bands()[static_cast<std::size_t>(level)];
   state_.curriculum.push_back({generation, level, b.lo, b.hi, reached_share});
   if (reached_share >= config_.curriculum.advance_at && level + 1 < config_.curriculum.levels)
     state_.curriculum_level = level + 1;

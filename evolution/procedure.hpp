@@ -133,7 +133,7 @@ class Evolution {
   const EvolutionConfig& config() const { return config_; }
   const EvolutionState& state() const { return state_; }
   // A curriculum's bands of difficulty, one per level (empty without a curriculum).
-  const std::vector<Band>& curriculum_bands() const { return bands_; }
+  const std::vector<Band>& curriculum_bands() const;
   // The algorithm other than nsga2 (null for nsga2).
   const SearchAlgorithm* search() const { return search_.get(); }
   const std::vector<Individual>& population() const { return state_.population; }
@@ -187,26 +187,24 @@ class Evolution {
   void validate_if_due(int generation);
 
   EvolutionConfig config_;
-  const TrainingSchedule schedule_ = training_schedule(config_);  // built once; views config_'s mazes
+  TrainingSchedule schedule_ = training_schedule(config_);  // built once (prepare_fresh in prepare); views config_
   const controllers::ControllerKind* kind_;
   Evaluator evaluator_;
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
   int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
   EpochSample sample_;  // the epoch's mazes (indices into the training list) and slot poses; its `made` moved out
-  std::set<std::string> excluded_;
-  std::vector<Band> bands_;  // a curriculum's levels
   // After a generation's summary: a curriculum records the generation and moves up a level when it is learnt.
   void advance_curriculum(int generation);
   std::unique_ptr<SearchAlgorithm> search_;  // algorithm other than nsga2
   GenerationRecord search_step(int generation);
   // What both constructors do: validate, the validator, a fresh run's exclusions, the search algorithm (restored).
-  void prepare();  // fresh: the geometry no fresh maze may have (fresh_exclusions)
+  void prepare();
   EvolutionState state_;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
   long long computed_ = 0;
   // A fresh run's next epoch, made while this one's episodes run; last, so that it is waited for before the members
-  // it reads (config_, excluded_, bands_) go.
+  // it reads (config_ and schedule_'s levels) go.
   SamplePrefetch prefetch_;
 };
 

@@ -1,7 +1,8 @@
 // A run's training schedule: the mazes its individuals are scored in and the start slots they are scored from,
 // generation by generation (training.hpp gives the rules). It is built from the run config (training_schedule,
-// config.hpp) and handed to the epochs and their sampling in place of the whole config. It views the config's maze
-// lists, which must outlive it; everything else it holds by value.
+// config.hpp), a fresh run's made ready once (prepare_fresh, epochs.hpp), and handed to the epochs and their sampling
+// in place of the whole config. It views the config's maze lists, which must outlive it; everything else it holds by
+// value or shares.
 #pragma once
 
 #include "evolution/curriculum.hpp"
@@ -10,6 +11,9 @@
 #include "mazes/maze.hpp"
 
 #include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace evonav::evolution {
@@ -36,6 +40,10 @@ struct TrainingSchedule {
   StartAssignment assignment = StartAssignment::inherit;
   GroupsBy groups_by = GroupsBy::start;
   int phase1_generations = 0;
+  // A fresh run's geometry that no fresh maze may have (fresh_exclusions) and its curriculum's levels
+  // (curriculum_bands), made once by prepare_fresh (epochs.hpp) before its epochs are sampled.
+  std::shared_ptr<const std::set<std::string>> excluded;
+  std::shared_ptr<const std::vector<Band>> bands;
 
   bool is_fresh() const { return !fresh->empty(); }
   // Whether the run scores in its one maze from that maze's fixed starts (no list, no drawn or jittered poses).

@@ -118,7 +118,7 @@ std::pair<double, double> replay_scored(const evolution::EvolutionConfig& c, con
   const int generation =
       g.genome.origin && g.genome.origin->generation >= 1 ? g.genome.origin->generation : c.generations();
   const int slot = g.genome.origin ? std::max(0, g.genome.origin->start) : 0;
-  const auto schedule = evolution::training_schedule(c);
+  const auto schedule = evolution::prepare_fresh(evolution::training_schedule(c));
   const bool varied = !schedule.plain() && schedule.starts.varied();
   auto options = c.episode_options();
   options.record = true;

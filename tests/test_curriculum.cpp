@@ -117,14 +117,17 @@ TEST(Curriculum, ARunDrawsEachGenerationFromItsLevelAndMovesUpByTheRule) {
   const auto replay = config_from_file(one + "/config.json");
   ASSERT_EQ(replay.curriculum_levels.size(), 8u);
   const auto bands = curriculum_bands(replay.curriculum, replay.fresh_mazes, replay.seed, {}, replay.robot.radius);
+  const auto schedule = prepare_fresh(training_schedule(replay));
   for (int g = 1; g <= 8; ++g) {
     const auto& band = bands[static_cast<std::size_t>(replay.curriculum_levels[static_cast<std::size_t>(g - 1)])];
-    const auto mazes = episode_mazes(training_schedule(replay), g);
+    const auto mazes = episode_mazes(schedule, g);
     ASSERT_EQ(mazes.size(), 2u);
     for (const auto& m : mazes) EXPECT_TRUE(band.holds(m.measures->shortest_path_cm)) << g << " " << m.name;
   }
   // Without the record a replay says what it lacks.
-  EXPECT_NE(input_error([&] { episode_mazes(training_schedule(c), 3); }).find("no recorded level for generation 3"), std::string::npos);
+  const auto unrecorded = prepare_fresh(training_schedule(c));
+  EXPECT_NE(input_error([&] { episode_mazes(unrecorded, 3); }).find("no recorded level for generation 3"),
+            std::string::npos);
 }
 
 TEST(Curriculum, ALevelPastTheLevelsInACheckpointIsRefusedNamingIt) {

@@ -662,6 +662,13 @@ TEST(Training, FreshMazesAreANewSampleEachGenerationFromTheRunSeed) {
   const auto kept = fresh_sample(c.fresh_mazes, 3, c.seed, 0, excluded, c.robot.radius);
   for (const auto& m : kept) EXPECT_NE(m.name, a[0].name);
   EXPECT_EQ(kept[0].name, a[1].name);
+  // An epoch of the schedule is that sample, once the schedule is prepared (its exclusions made); not before.
+  EXPECT_THROW(epoch_sample(training_schedule(c), 0), std::logic_error);
+  const auto schedule = prepare_fresh(training_schedule(c));
+  ASSERT_TRUE(schedule.excluded);
+  const auto epoch = epoch_sample(schedule, 0);
+  ASSERT_EQ(epoch.made.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(mazes::maze_text(epoch.made[i]), mazes::maze_text(a[i])) << i;
   // The run evaluates each generation in its epoch's mazes: the same bytes at 1 and 2 threads, and a round trip of
   // its config keeps the hash.
   EXPECT_EQ(config_hash(config_from_json(to_json(c), "again.json")), config_hash(c));

@@ -504,7 +504,7 @@ TEST(Trials, TheOodReferenceOfARunsGenomeIsItsSampleEpochAtTheDrawnStarts) {
   ASSERT_TRUE(trials[0].ood.has_value());
   // The same by hand: the episodes of generation 3's epoch, every slot, and the test episode's own inputs.
   std::vector<trials::ReferenceEpisode> episodes;
-  for (const auto& e : evolution::scored_episodes(evolution::training_schedule(*c), 3, -1))
+  for (const auto& e : evolution::scored_episodes(evolution::prepare_fresh(evolution::training_schedule(*c)), 3, -1))
     episodes.push_back({&c->training_mazes.mazes[static_cast<std::size_t>(e.maze)], e.pose});
   ASSERT_EQ(episodes.size(), 4u);
   EXPECT_NE(episodes[0].pose.x, evolution::start_pose(c->maze, 0).x);  // drawn, not the maze's fixed start

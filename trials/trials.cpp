@@ -83,7 +83,7 @@ OodReference training_reference(std::size_t gi, const std::vector<TrialGenome>& 
   const auto& c = *tg.run;
   const int generation =
       tg.genome.origin && tg.genome.origin->generation >= 1 ? tg.genome.origin->generation : c.generations();
-  const auto schedule = evolution::training_schedule(c);
+  const auto schedule = evolution::prepare_fresh(evolution::training_schedule(c));
   const auto mazes = evolution::episode_mazes(schedule, generation);  // a fresh run's are made again here
   std::vector<ReferenceEpisode> episodes;
   for (const auto& e : evolution::scored_episodes(schedule, generation, -1))
