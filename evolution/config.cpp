@@ -145,8 +145,14 @@ TrainingSchedule training_schedule(const EvolutionConfig& c) {
 
 SearchSetup search_setup(const EvolutionConfig& c, const std::vector<controllers::GeneBounds>& bounds,
                          const std::vector<controllers::GeneBounds>& initial) {
-  return {c.search, bounds, initial, c.seed, c.population,
-          Breeding{c.crossover_phase2, c.eta_c, c.eta_m, c.mutation_probability}};
+  SearchSetup s;
+  s.settings = c.search;
+  s.bounds = bounds;
+  s.initial = initial;
+  s.seed = c.seed;
+  s.population = c.population;
+  s.breeding = {c.crossover_phase2, c.eta_c, c.eta_m, c.mutation_probability};
+  return s;
 }
 
 long long episodes_per_evaluation(const EvolutionConfig& c) {
@@ -278,7 +284,8 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(fmt::format("{}: start_heading_min_deg: {} must be below start_heading_max_deg {}", where,
                                  c.start_heading_min_deg, c.start_heading_max_deg));
   }
-  if (!c.validation_mazes.empty()) mazes::check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
+  if (!c.validation_mazes.empty())
+    mazes::check_disjoint(c.training_set(), c.validation_mazes, where + ": validation_mazes");
   validate_selection(c, where);
   const double steps = estimated_steps(c);
   if (steps > kMaxRunSteps) {

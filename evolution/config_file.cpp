@@ -115,15 +115,54 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
                              const std::string& near_file);
 
 // Every field a config file may hold: these, the search algorithms' settings after "algorithm", and "comment".
-constexpr std::initializer_list<const char*> kRunFields = {
-    "controller", "mode", "params", "population", "groups", "generations_phase1", "generations_phase2",
-    "crossover_phase1", "crossover_phase2", "eta_c", "eta_m", "mutation_probability", "max_steps", "target_score",
-    "objectives", "starts", "reevaluate_survivors", "on_contact", "f1_speed", "seed", "name", "maze_file", "maze",
-    "robot", "version", "initial", "training_mazes", "fresh_mazes", "curriculum", "mazes_per_evaluation",
-    "maze_schedule", "maze_rotate_every", "aggregate", "start_poses", "maze_learning", "groups_by",
-    "start_heading_min_deg", "start_heading_max_deg", "start_jitter_cm", "start_jitter_deg", "start_min_path_cm",
-    "validation_mazes", "validation_every", "champion", "early_stop_patience", "budget_evaluations",
-    "budget_episodes", "algorithm"};
+constexpr std::initializer_list<const char*> kRunFields = {"controller",
+                                                           "mode",
+                                                           "params",
+                                                           "population",
+                                                           "groups",
+                                                           "generations_phase1",
+                                                           "generations_phase2",
+                                                           "crossover_phase1",
+                                                           "crossover_phase2",
+                                                           "eta_c",
+                                                           "eta_m",
+                                                           "mutation_probability",
+                                                           "max_steps",
+                                                           "target_score",
+                                                           "objectives",
+                                                           "starts",
+                                                           "reevaluate_survivors",
+                                                           "on_contact",
+                                                           "f1_speed",
+                                                           "seed",
+                                                           "name",
+                                                           "maze_file",
+                                                           "maze",
+                                                           "robot",
+                                                           "version",
+                                                           "initial",
+                                                           "training_mazes",
+                                                           "fresh_mazes",
+                                                           "curriculum",
+                                                           "mazes_per_evaluation",
+                                                           "maze_schedule",
+                                                           "maze_rotate_every",
+                                                           "aggregate",
+                                                           "start_poses",
+                                                           "maze_learning",
+                                                           "groups_by",
+                                                           "start_heading_min_deg",
+                                                           "start_heading_max_deg",
+                                                           "start_jitter_cm",
+                                                           "start_jitter_deg",
+                                                           "start_min_path_cm",
+                                                           "validation_mazes",
+                                                           "validation_every",
+                                                           "champion",
+                                                           "early_stop_patience",
+                                                           "budget_evaluations",
+                                                           "budget_episodes",
+                                                           "algorithm"};
 
 std::vector<std::string> config_fields() {
   std::vector<std::string> out(kRunFields.begin(), kRunFields.end());
@@ -275,7 +314,6 @@ EvolutionConfig config_from_json(const nlohmann::json& j, const std::string& fil
 }
 
 std::string config_hash(const EvolutionConfig& c) { return fmt::format("{:016x}", fnv1a(to_json(c).dump())); }
-
 
 Environment environment_of(const EvolutionConfig& c) { return {c.robot, c.episode, c.maze_file, config_hash(c)}; }
 

@@ -15,8 +15,8 @@ namespace evonav::evolution {
 
 TrainingSchedule prepare_fresh(TrainingSchedule t) {
   if (!t.is_fresh() || t.excluded) return t;
-  auto excluded = std::make_shared<const std::set<std::string>>(
-      fresh_exclusions(*t.fresh, *t.validation, t.radius, "fresh_mazes"));
+  auto excluded =
+      std::make_shared<const std::set<std::string>>(fresh_exclusions(*t.fresh, *t.validation, t.radius, "fresh_mazes"));
   t.bands = std::make_shared<const std::vector<Band>>(
       t.curriculum->enabled() ? curriculum_bands(*t.curriculum, *t.fresh, t.seed, *excluded, t.radius)
                               : std::vector<Band>{});
@@ -64,9 +64,11 @@ EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const Band* band)
     for (int m = 0; m < static_cast<int>(s.made.size()); ++m) s.mazes.push_back(m);
     return s;
   }
-  const std::vector<mazes::Maze> one = t.training->empty() ? std::vector<mazes::Maze>{*t.maze} : std::vector<mazes::Maze>{};
+  const std::vector<mazes::Maze> one =
+      t.training->empty() ? std::vector<mazes::Maze>{*t.maze} : std::vector<mazes::Maze>{};
   const auto& mazes = t.training->empty() ? one : *t.training;
-  s.mazes = maze_sample(t.maze_schedule, static_cast<int>(mazes.size()), t.mazes_per_evaluation_or_all(), t.seed, epoch);
+  s.mazes =
+      maze_sample(t.maze_schedule, static_cast<int>(mazes.size()), t.mazes_per_evaluation_or_all(), t.seed, epoch);
   if (t.plain()) return s;
   for (const int m : s.mazes) {
     s.poses.push_back(slot_poses(mazes[static_cast<std::size_t>(m)], m, t.slots, t.starts, t.seed, epoch));

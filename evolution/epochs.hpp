@@ -36,6 +36,7 @@ std::vector<mazes::Maze> episode_mazes(const TrainingSchedule& t, int generation
 std::vector<EvalEpisode> scored_episodes(const TrainingSchedule& t, int generation, int slot);
 // The same episodes from an epoch's sample already drawn (a run that is not plain): under `groups_by: maze` in phase 1,
 // maze `slot` mod K of the sample from every slot.
-std::vector<EvalEpisode> sample_episodes(const TrainingSchedule& t, const EpochSample& sample, int generation, int slot);
+std::vector<EvalEpisode> sample_episodes(const TrainingSchedule& t, const EpochSample& sample, int generation,
+                                         int slot);
 
 }  // namespace evonav::evolution

@@ -193,7 +193,7 @@ class Evolution {
   std::unique_ptr<Evaluator> validator_;  // with validation_mazes
   int epoch_ = -1;
   int eval_generation_ = 1;  // the generation whose evaluations are being requested (noise streams)
-  EpochSample sample_;  // the epoch's mazes (indices into the training list) and slot poses; its `made` moved out
+  EpochSample sample_;       // the epoch's mazes (indices into the training list) and slot poses; its `made` moved out
   // After a generation's summary: a curriculum records the generation and moves up a level when it is learnt.
   void advance_curriculum(int generation);
   std::unique_ptr<SearchAlgorithm> search_;  // algorithm other than nsga2

@@ -1,8 +1,8 @@
 // A generation's summary line (summary.csv): best and mean objectives, the S-measure, the front, the share that
 // reached a target, the evaluations, and the medians of the members' clustering figures.
 #include "engine/objectives.hpp"
-#include "evolution/search/nsga2.hpp"
 #include "evolution/procedure.hpp"
+#include "evolution/search/nsga2.hpp"
 
 #include <algorithm>
 

@@ -5,8 +5,8 @@
 #include "io/sha256.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <map>
@@ -37,7 +37,7 @@ std::pair<MazeSet, std::string> open_set(const std::string& spec, const std::str
 }  // namespace
 
 std::vector<std::pair<SetEntry, std::string>> load_split_hashes(const std::string& spec, double radius,
-                                                                      const std::string& where) {
+                                                                const std::string& where) {
   const auto [set, split] = open_set(spec, where);
   const auto parallel = parallel_each();
   check_overlap(set, parallel, radius);
@@ -130,8 +130,7 @@ MazeList maze_list_of_files(const std::vector<std::string>& files, double radius
 
 namespace {
 
-Maze load_listed_maze(const std::string& path, double radius, const std::string& near_file,
-                             const std::string& where) {
+Maze load_listed_maze(const std::string& path, double radius, const std::string& near_file, const std::string& where) {
   try {
     return load_maze(resolve_path(path, near_file), radius);
   } catch (const InputError& e) {

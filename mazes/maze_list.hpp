@@ -41,7 +41,7 @@ SetMazes load_set_split(const std::string& spec, double radius, const std::strin
 // The entries of a set split with their geometry hashes, after the same overlap check, without making the mazes where
 // the hash cache (mazes/maze_set.hpp) has them: what a leakage check needs.
 std::vector<std::pair<SetEntry, std::string>> load_split_hashes(const std::string& spec, double radius,
-                                                                      const std::string& where);
+                                                                const std::string& where);
 // The maze a genome's environment names: a file, or "SETFILE:SPLIT#LABEL" for a maze of a set split (what a run on a
 // set's mazes records as its first training maze). Throws io::InputError naming the reference.
 // `ref` (a maze file or SETFILE:SPLIT#LABEL) as found from here: as written when that exists (or is absolute), else

@@ -84,7 +84,9 @@ class Search {
   std::vector<controllers::GeneBounds> bounds_, initial_;
   // A new instance of the algorithm, as the constructor first made it.
   std::unique_ptr<evolution::SearchAlgorithm> made() const {
-    return evolution::SearchRegistry::instance().get(config_.algorithm).make(evolution::search_setup(config_, bounds_, initial_));
+    return evolution::SearchRegistry::instance()
+        .get(config_.algorithm)
+        .make(evolution::search_setup(config_, bounds_, initial_));
   }
   std::size_t genes_ = 0;
   int generation_ = 0;

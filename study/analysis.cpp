@@ -7,10 +7,10 @@
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/search/nsga2.hpp"
-#include "study/figure_plan.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/number.hpp"
+#include "study/figure_plan.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -89,7 +89,7 @@ std::map<Mode, CaseTable> analyse_table1(const ExperimentConfig& c, const std::s
     CaseTable t;
     // SOOP on one named objective: its best value (summary.csv's best_OBJECTIVE).
     t.metric = m == Mode::soop && !c.run.episode.objectives.empty() ? "best_" + c.run.episode.objectives.front()
-                                                                      : metric_of(m);
+                                                                    : metric_of(m);
     for (const auto& k : c.controllers) {
       const std::string name = case_name(k, m);
       const auto& s = summaries[name];
@@ -236,7 +236,8 @@ std::vector<TestedController> generalisation_test(const ExperimentConfig& c, con
   std::string gsum = "case,tested,reached,median_steps_to_target\n";
   for (const auto& [name, tr] : reached) {
     const auto& st = steps_to_target[name];
-    gsum += fmt::format("{},{},{},{}\n", io::csv_cell(name), tr.first, tr.second, st.empty() ? "" : number(trials::median(st)));
+    gsum += fmt::format("{},{},{},{}\n", io::csv_cell(name), tr.first, tr.second,
+                        st.empty() ? "" : number(trials::median(st)));
   }
   write((fs::path(out) / "tables" / "generalisation_summary.csv").string(), gsum);
   return tested;
@@ -359,8 +360,8 @@ void analyse_adaptation(const ExperimentConfig& c, const std::string& out, Exper
       std::vector<double> p, r;
       for (const auto& run : s["pretrained"]) p.push_back(run.at("reached_fraction")[g]);
       for (const auto& run : s["random"]) r.push_back(run.at("reached_fraction")[g]);
-      reach += fmt::format("{},{},{},{},{}\n", g + 1, number(trials::median(p)), number(trials::median(r)), number(mean(p)),
-                           number(mean(r)));
+      reach += fmt::format("{},{},{},{},{}\n", g + 1, number(trials::median(p)), number(trials::median(r)),
+                           number(mean(p)), number(mean(r)));
     }
     write_series(out, SeriesNames::adapt_reach(m), reach);
   }

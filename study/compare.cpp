@@ -1,12 +1,12 @@
 #include "study/compare.hpp"
 
-#include "study/experiment.hpp"
-#include "trials/statistics.hpp"
-#include "trials/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
+#include "study/experiment.hpp"
+#include "trials/statistics.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 
@@ -240,7 +240,8 @@ std::string comparison_markdown(const Comparison& c) {
   }
   md +=
       "\nU: the Mann-Whitney U of A, the number of (A, B) pairs in which A's value is the larger, ties counting a half "
-      "(A's rank sum less n_A (n_A + 1) / 2; R's wilcox.test reports it as W). p: exact where both sides have at most 49 values (the permutation distribution of the rank sum, ties "
+      "(A's rank sum less n_A (n_A + 1) / 2; R's wilcox.test reports it as W). p: exact where both sides have at most "
+      "49 values (the permutation distribution of the rank sum, ties "
       "kept as mid-ranks); otherwise the normal approximation with tie and continuity corrections.\n";
   if (!c.reach.empty()) {
     md += "\nReach, pooled over the trials (95% Wilson interval):\n\n| case | maze | A | B |\n|---|---|---|---|\n";

@@ -26,7 +26,8 @@ std::string case_of(const evolution::Genome& g) {
 
 std::string stem(const std::string& file) { return fs::path(file).stem().string(); }
 
-ViewerEpisode trial_episode(const trials::TrialGenome& g, const trials::TrialMaze& m, const trials::Trial& t, const trials::TrialOptions& options) {
+ViewerEpisode trial_episode(const trials::TrialGenome& g, const trials::TrialMaze& m, const trials::Trial& t,
+                            const trials::TrialOptions& options) {
   ViewerEpisode e;
   e.group = case_of(g.genome);
   e.label = fmt::format("{} | {} from start {} | {} after {} steps", g.file, stem(m.file), t.start,
@@ -175,7 +176,8 @@ std::string learning_note(const evolution::EvolutionConfig& c) {
       "each maze {}, so the replayed objectives of a maze differ from the recorded ones{}.\n\n",
       reset ? "after an Interact #a there from the genome before the write-back"
             : "with the weights learnt in the evaluation's episodes before it",
-      c.maze_learning == MazeLearning::reset ? " (all but the first maze's, whose learnt weights the genome holds)" : "");
+      c.maze_learning == MazeLearning::reset ? " (all but the first maze's, whose learnt weights the genome holds)"
+                                             : "");
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 
 #include "study/analysis.hpp"
 #include "study/experiment.hpp"
-#include "trials/trials.hpp"
 #include "study/viewer.hpp"
+#include "trials/trials.hpp"
 
 #include <string>
 #include <vector>

@@ -6,8 +6,8 @@
 #include "evolution/genome_file.hpp"
 
 #include "evolution/evaluate.hpp"
-#include "evolution/search/nsga2.hpp"
 #include "evolution/run.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"

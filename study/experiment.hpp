@@ -11,10 +11,10 @@
 #pragma once
 
 #include "evolution/config.hpp"
-#include "evolution/training.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
 #include "evolution/run.hpp"
+#include "evolution/training.hpp"
 #include "trials/trials.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -134,7 +134,7 @@ class RunTally {
   int total_ = 0, done_ = 0, finished_before_ = 0;
   std::set<std::string> running_;
   std::map<std::string, std::pair<double, double>> fractions_;  // of a running run: (where it began here, now)
-  double work_here_ = 0.0;                                       // of the runs finished here
+  double work_here_ = 0.0;                                      // of the runs finished here
 };
 
 // Runs (or continues) these runs in parallel, `stage` naming them in progress reports; false if stopped early.

@@ -22,7 +22,8 @@ std::string f3(double v) { return fmt::format("{:.3f}", v); }
 
 std::string median_iqr(const std::vector<double>& v) {
   if (v.empty()) return "-";
-  return fmt::format("{} [{}, {}]", f3(trials::median(v)), f3(trials::quantile(v, 0.25)), f3(trials::quantile(v, 0.75)));
+  return fmt::format("{} [{}, {}]", f3(trials::median(v)), f3(trials::quantile(v, 0.25)),
+                     f3(trials::quantile(v, 0.75)));
 }
 
 std::string pvalue(const trials::RankSum& t) {
@@ -58,7 +59,9 @@ template <class Row>
 void training_rows(const evolution::EvolutionConfig& run, const Row& row) {
   const auto& objectives = run.episode.objectives;
   if (run.algorithm != "nsga2" || run.mode == Mode::soop) {
-    row("search", fmt::format("{} on {}", run.algorithm, objectives.empty() ? std::string("F1, F2") : fmt::format("{}", fmt::join(objectives, ", "))));
+    row("search",
+        fmt::format("{} on {}", run.algorithm,
+                    objectives.empty() ? std::string("F1, F2") : fmt::format("{}", fmt::join(objectives, ", "))));
   }
   if (!run.fresh_mazes.empty()) {
     std::vector<std::string> sources;
@@ -184,7 +187,8 @@ std::string generalisation_section(const ExperimentConfig& c, const ExperimentRe
                         : kind == "ffnc" ? (moop || f2 ? "none reached" : "not reached (not shown)")
                                          : "-";
     md += fmt::format("| {} | {} ({}) | {} | {} |{}\n", name, tr.first, moop ? "combined front" : "best of each run",
-                      tr.second, steps.empty() ? "-" : f3(trials::median(steps)), paper ? fmt::format(" {} |", claim) : "");
+                      tr.second, steps.empty() ? "-" : f3(trials::median(steps)),
+                      paper ? fmt::format(" {} |", claim) : "");
   }
   md += "\nThe controllers that reached the target:\n\n";
   int listed = 0;
@@ -220,8 +224,9 @@ std::string set_tests_section(const ExperimentConfig& c, const ExperimentResults
     md += fmt::format(
         "\n## The test on {}\n\nThe same controllers{}, frozen as in the generalisation test, for {} steps from each "
         "maze's own start; 95% Wilson intervals. Every trial: `{}/trials.csv`.\n\n",
-        split_name(t.spec), c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")),
-        c.test_steps, t.folder);
+        split_name(t.spec),
+        c.baselines.empty() ? "" : fmt::format(" and the baselines {}", fmt::join(c.baselines, ", ")), c.test_steps,
+        t.folder);
     md += t.markdown;
   }
   return md;
@@ -356,9 +361,12 @@ std::string against_baselines(const ExperimentConfig& c, const ExperimentResults
       md += fmt::format(" {}'s tested controllers reached {} of their {} trials", e->case_name,
                         share(e->reached, e->trials, e->low, e->high), e->trials);
       if (const auto* best = best_run(t, e->case_name)) {
-        md += fmt::format(", its best run ({}) {}", best->run, share(best->reached, best->trials, best->low, best->high));
+        md +=
+            fmt::format(", its best run ({}) {}", best->run, share(best->reached, best->trials, best->low, best->high));
         for (const auto* b : baselines) {
-          const char* where = best->low > b->high ? "above" : best->high < b->low ? "below" : "not distinguishable from";
+          const char* where = best->low > b->high   ? "above"
+                              : best->high < b->low ? "below"
+                                                    : "not distinguishable from";
           md += fmt::format(", {} {}", where, b->case_name);
         }
       }
@@ -373,8 +381,8 @@ std::string against_baselines(const ExperimentConfig& c, const ExperimentResults
 // The paper's procedure on the paper's maze: the reports whose title, Table 1 and comparisons are the paper's.
 bool paper_experiment(const ExperimentConfig& c) {
   const auto& run = c.run;
-  return run.algorithm == "nsga2" && run.mode != Mode::soop && run.fresh_mazes.empty() &&
-         run.training_mazes.empty() && !run.budgeted();
+  return run.algorithm == "nsga2" && run.mode != Mode::soop && run.fresh_mazes.empty() && run.training_mazes.empty() &&
+         !run.budgeted();
 }
 
 }  // namespace

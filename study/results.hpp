@@ -18,7 +18,7 @@ namespace evonav::study {
 struct CaseTable {
   std::string metric;                                 // best_f1, best_f2 or s_measure
   std::map<std::string, std::vector<double>> values;  // controller -> final value per run
-  trials::RankSum test;                                       // CPNC vs FFNC
+  trials::RankSum test;                               // CPNC vs FFNC
 };
 
 struct TestedController {
@@ -69,7 +69,8 @@ struct ExperimentResults {
   std::map<std::string, double> adaptation_final_reach;  // "moop-pretrained" -> median reached fraction at the end
   std::map<std::string, double> adaptation_start_reach;  // ... at generation 1
   std::vector<PathFigure> path_figures;
-  std::vector<trials::ReachRow> maze_reach;  // reach per case and maze: the testing maze and the suite (tables/suite.csv)
+  std::vector<trials::ReachRow>
+      maze_reach;                    // reach per case and maze: the testing maze and the suite (tables/suite.csv)
   std::vector<SetTest> set_tests;    // ExperimentConfig::test_sets, in order (set_tests.hpp)
   std::vector<int> generations_run;  // of each training run, as its summary.csv has them (a budget may end it early)
 };

@@ -1,7 +1,7 @@
 #include "study/set_tests.hpp"
 
-#include "trials/trials.hpp"
 #include "io/files.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 

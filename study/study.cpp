@@ -2,14 +2,14 @@
 
 #include "evolution/config_file.hpp"
 #include "evolution/run.hpp"
-#include "study/compare.hpp"
-#include "study/episode_views.hpp"
-#include "study/report.hpp"
-#include "trials/statistics.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
+#include "study/compare.hpp"
+#include "study/episode_views.hpp"
+#include "study/report.hpp"
+#include "trials/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -234,8 +234,10 @@ MetricRow metric_row(const CaseTable& t) {
   MetricRow r;
   const auto get = [&](const char* k) { return t.values.count(k) ? t.values.at(k) : std::vector<double>{}; };
   const auto c = get("cpnc"), f = get("ffnc");
-  if (!c.empty()) r.cpnc_median = trials::median(c), r.cpnc_q1 = trials::quantile(c, 0.25), r.cpnc_q3 = trials::quantile(c, 0.75);
-  if (!f.empty()) r.ffnc_median = trials::median(f), r.ffnc_q1 = trials::quantile(f, 0.25), r.ffnc_q3 = trials::quantile(f, 0.75);
+  if (!c.empty())
+    r.cpnc_median = trials::median(c), r.cpnc_q1 = trials::quantile(c, 0.25), r.cpnc_q3 = trials::quantile(c, 0.75);
+  if (!f.empty())
+    r.ffnc_median = trials::median(f), r.ffnc_q1 = trials::quantile(f, 0.25), r.ffnc_q3 = trials::quantile(f, 0.75);
   r.p = t.test.p;
   r.rank_biserial = trials::rank_biserial(t.test, c.size(), f.size());
   return r;

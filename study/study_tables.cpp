@@ -1,8 +1,8 @@
 // A study's tables: study.csv and study.md, from the results of its variants.
-#include "trials/statistics.hpp"
-#include "study/study.hpp"
 #include "io/csv.hpp"
 #include "io/number.hpp"
+#include "study/study.hpp"
+#include "trials/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -61,7 +61,8 @@ namespace {
 std::string gap_markdown(const std::vector<VariantResult>& rows) {
   std::string md;
   const auto mq = [](const std::vector<double>& v) {
-    return fmt::format("{:.3f} [{:.3f}, {:.3f}]", trials::median(v), trials::quantile(v, 0.25), trials::quantile(v, 0.75));
+    return fmt::format("{:.3f} [{:.3f}, {:.3f}]", trials::median(v), trials::quantile(v, 0.25),
+                       trials::quantile(v, 0.75));
   };
   for (const auto& r : rows) {
     for (const auto& [case_name, g] : r.gaps) {

@@ -307,11 +307,7 @@ std::string report_html(const std::string& markdown, const std::string& title, s
     page += fmt::format(
         "<p class=\"note\">{} episodes{}. Frame k shows the pose after step k with what the robot "
         "sensed there and did next.</p>\n</section>\n",
-        episodes,
-        left_out
-            ? fmt::format("; {} more left out (the page's size limit)",
-                          left_out)
-            : "");
+        episodes, left_out ? fmt::format("; {} more left out (the page's size limit)", left_out) : "");
   }
   page += markdown_html(markdown);
   page += "</main>\n";

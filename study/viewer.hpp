@@ -37,7 +37,7 @@ struct ViewerEpisode {
 struct ViewerData {
   std::map<std::string, mazes::Maze> mazes;
   std::vector<ViewerEpisode> episodes;
-  std::size_t left_out = 0;  // episodes not included (over the size limit)
+  std::size_t left_out = 0;   // episodes not included (over the size limit)
   std::size_t max_steps = 0;  // the most trajectory entries the page carries (0: kViewerMaxSteps)
 };
 

@@ -86,7 +86,9 @@ TEST_P(Strategy, ItsStateCarriesTheSearchAcrossAResume) {
   auto copy = factory.make(search_setup(strategy(GetParam()), box, box));
   copy->restore(nlohmann::json::parse(s->state().dump()));  // through the checkpoint's text
   EXPECT_EQ(copy->ask(31), s->ask(31));
-  EXPECT_NE(input_error([&] { copy->restore({{"algorithm", "openai_es"}}); }).find("expected '" + std::string(GetParam())),
+  EXPECT_NE(input_error([&] {
+              copy->restore({{"algorithm", "openai_es"}});
+            }).find("expected '" + std::string(GetParam())),
             std::string::npos);
   auto bad = s->state();
   bad["mean"] = {1.0, 2.0};

@@ -98,7 +98,8 @@ TEST(Breeding, APairDrawsCrossoverThenEachChildsMutationsInOrder) {
     }
     for (auto* c : {&ex, &ey}) {
       for (std::size_t i = 0; i < bounds.size(); ++i) {
-        if (emut.uniform() < b.mutation) (*c)[i] = polynomial_mutation((*c)[i], bounds[i].lo, bounds[i].hi, b.eta_m, emut);
+        if (emut.uniform() < b.mutation)
+          (*c)[i] = polynomial_mutation((*c)[i], bounds[i].lo, bounds[i].hi, b.eta_m, emut);
       }
     }
     EXPECT_EQ(x, ex) << seed;

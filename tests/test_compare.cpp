@@ -1,8 +1,8 @@
 // `evonav compare`: two hand-made experiment folders and two hand-made test folders with known medians and a
 // rank-sum computed by hand.
-#include "study/compare.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "study/compare.hpp"
 
 #include "test_util.hpp"
 

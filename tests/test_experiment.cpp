@@ -1,11 +1,11 @@
 // The whole study on a tiny preset: every file of the report is produced and consistent with the run files.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/search/nsga2.hpp"
 #include "evolution/run.hpp"
-#include "study/analysis.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "study/analysis.hpp"
 
 #include "test_util.hpp"
 

@@ -53,4 +53,3 @@ TEST(MazeList, ARecordedMazePathResolvesNearTheGenomeFile) {
   std::ofstream(root / "runs" / "r1" / "near.json") << "{}";
   EXPECT_EQ(resolve_maze_ref("near.json", genome), (root / "runs" / "r1" / "near.json").string());
 }
-

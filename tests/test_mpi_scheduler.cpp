@@ -7,12 +7,12 @@
 #include "evolution/random.hpp"
 #include "evolution/run.hpp"
 #include "evolution/search/search.hpp"
-#include "study/experiment.hpp"
-#include "study/mpi/mpi_scheduler.hpp"
-#include "study/mpi/wire.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze.hpp"
+#include "study/experiment.hpp"
+#include "study/mpi/mpi_scheduler.hpp"
+#include "study/mpi/wire.hpp"
 
 #include "test_util.hpp"
 

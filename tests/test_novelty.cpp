@@ -79,7 +79,7 @@ TEST(Novelty, PlusFitnessFindsTheOptimumWhileItSpreads) {
       }
       nv->tell(f, xs);
     }
-    double best = -1.0;  // the fittest of the population the search keeps
+    double best = -1.0;              // the fittest of the population the search keeps
     const auto state = nv->state();  // kept: a range over a temporary's member would dangle
     for (const auto& g : state.at("genes")) best = std::max(best, fit(g.get<std::vector<double>>()));
     auto copy = SearchRegistry::instance().get("novelty").make(search_setup(c, box, start));
@@ -95,7 +95,7 @@ TEST(Novelty, PlusFitnessFindsTheOptimumWhileItSpreads) {
   c.algorithm = "novelty";
   c.search.set_flag("novelty_fitness", true);
   c.mode = Mode::moop;
-  EXPECT_NE(input_error([&] { validate(c, "c.json"); }).find("'novelty with novelty_fitness' searches on one objective"),
-            std::string::npos);
+  EXPECT_NE(
+      input_error([&] { validate(c, "c.json"); }).find("'novelty with novelty_fitness' searches on one objective"),
+      std::string::npos);
 }
-

@@ -1,6 +1,6 @@
 // NSGA-II: sorting and crowding on hand-made sets, tournament, survival, and ZDT1-3 hypervolumes.
-#include "evolution/search/nsga2.hpp"
 #include "evolution/random.hpp"
+#include "evolution/search/nsga2.hpp"
 
 #include <gtest/gtest.h>
 

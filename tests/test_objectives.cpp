@@ -8,10 +8,10 @@
 #include "evolution/genome_file.hpp"
 #include "evolution/procedure.hpp"
 #include "evolution/run.hpp"
-#include "trials/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "mazes/distance_field.hpp"
+#include "trials/trials.hpp"
 
 #include "test_util.hpp"
 

@@ -88,4 +88,3 @@ TEST(OpenAiEs, ARunCountsItsEvaluationsAndKeepsItsBudget) {
   ASSERT_TRUE(start_run(b, budgeted));
   EXPECT_EQ(evonav::io::read_csv(b + "/summary.csv").rows(), 2u);
 }
-

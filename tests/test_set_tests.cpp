@@ -3,10 +3,10 @@
 // and the preset's definition against the study's plan.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "study/set_tests.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "study/set_tests.hpp"
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>

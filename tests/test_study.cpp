@@ -1,10 +1,10 @@
 // `evonav study`: plan validation, shared runs, the statistics of the comparison (Holm, rank-biserial), a tiny
 // plan end to end, and a resumed study equal to an uninterrupted one.
 #include "evolution/run.hpp"
-#include "study/study.hpp"
-#include "study/viewer.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "study/study.hpp"
+#include "study/viewer.hpp"
 
 #include "test_util.hpp"
 

@@ -75,8 +75,9 @@ TEST(ToyAlgorithm, ItsOneSettingIsReadWrittenCheckedAndWarnedOfWithoutALibraryCh
   auto other = read;
   other.algorithm = "nsga2";
   const auto w = inapplicable_settings(other);
-  EXPECT_NE(std::find(w.begin(), w.end(), "toy_step has no effect: it counts only with algorithm toy (this run: nsga2)"),
-            w.end());
+  EXPECT_NE(
+      std::find(w.begin(), w.end(), "toy_step has no effect: it counts only with algorithm toy (this run: nsga2)"),
+      w.end());
   // `config algorithms` of this process would list it; the registry declares it once.
   const auto every = every_search_setting();
   EXPECT_EQ(std::count_if(every.begin(), every.end(), [](const SearchSetting& s) { return s.name == "toy_step"; }), 1);

@@ -5,10 +5,10 @@
 #include "evolution/epochs.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/random.hpp"
-#include "trials/trials.hpp"
-#include "study/viewer.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
+#include "study/viewer.hpp"
+#include "trials/trials.hpp"
 
 #include "test_util.hpp"
 
@@ -72,7 +72,8 @@ TEST(Trials, ConstantControllerReachesATargetStraightAhead) {
   const engine::RobotSpec robot;
   // Reached when the centre is within the touch radius R of (50, 20): the first step n with 10 + n d >= 50 - R.
   const int expected = static_cast<int>(std::ceil((50.0 - robot.touch_radius - 10.0) / forward_step_cm(robot)));
-  const auto trials = trials::run_trials({{"g.json", constant_forward()}}, {{"open.json", corridor(false), {}, {}}}, {});
+  const auto trials =
+      trials::run_trials({{"g.json", constant_forward()}}, {{"open.json", corridor(false), {}, {}}}, {});
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_TRUE(trials[0].reached());
   EXPECT_EQ(trials[0].episode.steps, expected);

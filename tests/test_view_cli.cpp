@@ -1,8 +1,8 @@
 // `evonav view` and the report.html that `test` and `experiment` write beside their markdown, end to end.
-#include "study/viewer.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "study/viewer.hpp"
 
 #include "test_util.hpp"
 

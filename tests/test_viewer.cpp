@@ -1,7 +1,7 @@
 // The HTML report: markdown to HTML, the episodes' binary records in report-data.js, the page's parts, the size
 // limit, and the files written.
-#include "study/viewer.hpp"
 #include "io/json_fields.hpp"
+#include "study/viewer.hpp"
 
 #include "test_util.hpp"
 

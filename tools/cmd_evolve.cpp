@@ -3,10 +3,10 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
-#include "study/compare.hpp"
-#include "study/experiment.hpp"
 #include "mazes/maze_set.hpp"
 #include "render/charts.hpp"
+#include "study/compare.hpp"
+#include "study/experiment.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 // `evonav maze set`: a maze set's splits and their overlap check, and the mazes of one split written to a folder.
-#include "study/experiment.hpp"
 #include "mazes/maze_set.hpp"
+#include "study/experiment.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>

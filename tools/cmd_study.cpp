@@ -1,6 +1,6 @@
 // `evonav study`: every variant of a plan, with shared runs, progress and ETA, resumable; study.md.
-#include "study/study.hpp"
 #include "render/charts.hpp"
+#include "study/study.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/experiment_common.hpp"
 #include "tools/mpi.hpp"

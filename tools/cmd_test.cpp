@@ -2,9 +2,6 @@
 // it was evolved in (its genome file's robot and episode readings) unless --robot or --config say otherwise.
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
-#include "study/episode_views.hpp"
-#include "trials/trials.hpp"
-#include "study/mpi/wire.hpp"
 #include "evolution/training.hpp"
 #include "io/files.hpp"
 #include "io/sha256.hpp"
@@ -12,11 +9,14 @@
 #include "mazes/maze_set.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
+#include "study/episode_views.hpp"
+#include "study/mpi/wire.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/mpi.hpp"
 #include "tools/noise_options.hpp"
 #include "tools/renderer.hpp"
 #include "tools/test_charts.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 
@@ -148,8 +148,8 @@ std::vector<trials::TrialMaze> test_mazes(const Args& a, double radius) {
 // level K of a sweep): a block already there (of the same inputs) is read back instead of run again. Throws
 // trials::Interrupted when a signal stopped it.
 std::vector<trials::Trial> run_kept(const Args& a, const std::vector<trials::TrialGenome>& genomes,
-                                   const std::vector<trials::TrialMaze>& mazes, trials::TrialOptions options,
-                                   ProgressLine& line, const std::string& part = "") {
+                                    const std::vector<trials::TrialMaze>& mazes, trials::TrialOptions options,
+                                    ProgressLine& line, const std::string& part = "") {
   const std::size_t total = trials::trial_count(genomes, mazes);
   if (options.run_units) return trials::run_trials(genomes, mazes, options);  // under mpirun: one job, not kept
   const auto dir = part.empty() ? fs::path(a.out) / ".partial" : fs::path(a.out) / ".partial" / part;

@@ -1,8 +1,8 @@
 // `evonav view PATH`: writes the HTML report with its episode viewer (study/viewer.hpp) for a run folder,
 // an experiment, a test folder or a study, and prints its file:// URL.
+#include "io/files.hpp"
 #include "study/episode_views.hpp"
 #include "study/viewer.hpp"
-#include "io/files.hpp"
 #include "tools/cli_common.hpp"
 
 #include <fmt/format.h>

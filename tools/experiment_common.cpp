@@ -3,11 +3,11 @@
 #include "evolution/config_file.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
-#include "study/figure_plan.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "render/charts.hpp"
 #include "render/figure.hpp"
+#include "study/figure_plan.hpp"
 #include "tools/cli_common.hpp"
 #include "tools/renderer.hpp"
 

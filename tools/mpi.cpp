@@ -2,10 +2,10 @@
 
 #include "tools/cli_common.hpp"
 
-#include "study/mpi/mpi_plugin.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/sha256.hpp"
+#include "study/mpi/mpi_plugin.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>

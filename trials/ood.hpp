@@ -23,7 +23,7 @@ namespace evonav::trials {
 
 struct OodReference {
   std::vector<controllers::Inputs> sample;  // in the order of ascending norm when `norms` is set
-  double training_qe = 0.0;  // mean quantisation error of the training episodes (0 for a kind without classes)
+  double training_qe = 0.0;   // mean quantisation error of the training episodes (0 for a kind without classes)
   std::vector<double> norms;  // each sample vector's Euclidean norm (index() sets it; optional)
   // Sorts the sample by norm and records the norms, for the faster search.
   void index();

@@ -1,8 +1,8 @@
 // Checks of a test's inputs: every maze once, and which tested mazes a genome was trained on.
-#include "trials/trials.hpp"
 #include "evolution/training.hpp"
 #include "io/json_fields.hpp"
 #include "mazes/maze_set.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -2,9 +2,9 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run_files.hpp"
-#include "trials/trials.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,8 +1,8 @@
 // The tables of a generalisation test: trials.csv, and the reach summaries by maze, run, family and difficulty.
-#include "trials/statistics.hpp"
-#include "trials/trials.hpp"
 #include "io/csv.hpp"
 #include "io/number.hpp"
+#include "trials/statistics.hpp"
+#include "trials/trials.hpp"
 
 #include <fmt/format.h>
 
@@ -224,7 +224,8 @@ std::pair<std::vector<int>, std::vector<std::string>> quartiles(const std::vecto
     const bool open = std::any_of(ties.begin(), ties.end(), [&](const auto& t) { return std::get<0>(t) == edges[k]; });
     labels.push_back(fmt::format("Q{} [{:.3g}, {:.3g}{}", k, edges[k - 1], edges[k], open ? ")" : "]"));
   }
-  for (const auto& [t, first, last] : ties) labels.push_back(fmt::format("Q{}-Q{} [{:.3g}, {:.3g}]", first, last, t, t));
+  for (const auto& [t, first, last] : ties)
+    labels.push_back(fmt::format("Q{}-Q{} [{:.3g}, {:.3g}]", first, last, t, t));
   std::vector<int> bin;
   for (double v : values) {
     int group = v <= q1 ? 1 : v <= q2 ? 2 : v <= q3 ? 3 : 4;

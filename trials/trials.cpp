@@ -3,13 +3,13 @@
 #include "evolution/config_file.hpp"
 #include "evolution/epochs.hpp"
 #include "evolution/genome_file.hpp"
-#include "trials/statistics.hpp"
 #include "evolution/training.hpp"
 #include "io/csv.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/number.hpp"
 #include "io/random.hpp"
+#include "trials/statistics.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>

@@ -12,9 +12,9 @@
 #include "evolution/config.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome.hpp"
+#include "mazes/maze.hpp"
 #include "trials/interrupted.hpp"
 #include "trials/ood.hpp"
-#include "mazes/maze.hpp"
 
 #include <functional>
 #include <map>

@@ -8,8 +8,8 @@
 // the archive's coverage (filled cells / cells) and QD-score (the sum of its elites' fitness, which is the run's one
 // objective and is never negative for f1, f2 and the objectives that follow the maze) in archive.csv, and the run
 // writes the final archive as archive-map.csv (cell centres and their elite's fitness) for the heatmap figure.
-#include "evolution/search/breeding.hpp"
 #include "evolution/random.hpp"
+#include "evolution/search/breeding.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
 
@@ -150,9 +150,9 @@ class MapElites final : public SearchAlgorithm {
 std::unique_ptr<SearchFactory> make_map_elites() {
   return std::make_unique<OneObjectiveFactory<MapElites>>(
       "map_elites", 1,
-      std::vector{SearchSetting::integer("map_elites_cells", 20, 1, 1000,
-                                         "cells per descriptor dimension (a 20 x 20 grid)"),
-                  behaviour_setting()});
+      std::vector{
+          SearchSetting::integer("map_elites_cells", 20, 1, 1000, "cells per descriptor dimension (a 20 x 20 grid)"),
+          behaviour_setting()});
 }
 
 }  // namespace evonav::evolution

@@ -13,8 +13,8 @@
 // taken among them all and the archive, and the best `population` survive by non-dominated rank and crowding; the
 // offspring are bred by NSGA-II's tournaments (rank, then crowding) among the survivors. A parent keeps the fitness
 // it was evaluated with (with fresh mazes, in an earlier generation's mazes).
-#include "evolution/search/nsga2.hpp"
 #include "evolution/random.hpp"
+#include "evolution/search/nsga2.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
 
@@ -204,13 +204,15 @@ class NoveltyFactory final : public SearchFactory {
  public:
   std::string name() const override { return "novelty"; }
   std::vector<SearchSetting> settings() const override {
-    return {SearchSetting::integer("novelty_k", 15, 1, 10000, "the neighbours of the mean distance (Lehman & Stanley 2011)"),
-            SearchSetting::integer("novelty_archive_add", 2, 0, 10000,
-                                   "the most novel members that join the archive each generation"),
-            SearchSetting::integer("novelty_archive_max", 1000, 0, 1000000, "the archive's bound (the oldest leave first)"),
-            SearchSetting::boolean("novelty_fitness", false,
-                                   "NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)"),
-            behaviour_setting()};
+    return {
+        SearchSetting::integer("novelty_k", 15, 1, 10000,
+                               "the neighbours of the mean distance (Lehman & Stanley 2011)"),
+        SearchSetting::integer("novelty_archive_add", 2, 0, 10000,
+                               "the most novel members that join the archive each generation"),
+        SearchSetting::integer("novelty_archive_max", 1000, 0, 1000000, "the archive's bound (the oldest leave first)"),
+        SearchSetting::boolean("novelty_fitness", false,
+                               "NSGA-II on (novelty, the one objective) (Shorten & Nitschke 2015)"),
+        behaviour_setting()};
   }
   void check(const SearchSettings& s, int population, bool multi_objective, const std::string& where) const override {
     if (s.flag("novelty_fitness")) require_one_objective(multi_objective, where, "novelty with novelty_fitness");

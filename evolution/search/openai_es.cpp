@@ -1,9 +1,9 @@
 // openai_es: the evolution strategy of Salimans et al. 2017 (arXiv:1703.03864). A search distribution N(theta,
-// sigma^2) over the genes, in the coordinates of GeneSpace. Each generation: n / 2 noise vectors, each evaluated antithetic
-// (theta + sigma eps and theta - sigma eps, clipped to the bounds); the fitnesses become centred ranks in [-0.5, 0.5];
-// the gradient estimate is sum_k (u+ - u-) eps_k / (n sigma), less weight decay (a pull towards the bounds' centre);
-// Adam (beta1 0.9, beta2 0.999, epsilon 1e-8) moves theta up it. The noise of generation g comes from stream
-// ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds.
+// sigma^2) over the genes, in the coordinates of GeneSpace. Each generation: n / 2 noise vectors, each evaluated
+// antithetic (theta + sigma eps and theta - sigma eps, clipped to the bounds); the fitnesses become centred ranks in
+// [-0.5, 0.5]; the gradient estimate is sum_k (u+ - u-) eps_k / (n sigma), less weight decay (a pull towards the
+// bounds' centre); Adam (beta1 0.9, beta2 0.999, epsilon 1e-8) moves theta up it. The noise of generation g comes
+// from stream ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds.
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/search.hpp"

@@ -55,8 +55,9 @@ std::vector<std::string> unread_search_settings(const SearchSettings& s, const s
   std::vector<std::string> out;
   for (const auto& [readers, labels] : lines) {
     const bool one = labels.size() == 1;
-    out.push_back(fmt::format("{} {} no effect: {} counts only with algorithm {} (this run: {})", fmt::join(labels, ", "),
-                              one ? "has" : "have", one ? "it" : "each", fmt::join(readers, " or "), algorithm));
+    out.push_back(fmt::format("{} {} no effect: {} counts only with algorithm {} (this run: {})",
+                              fmt::join(labels, ", "), one ? "has" : "have", one ? "it" : "each",
+                              fmt::join(readers, " or "), algorithm));
   }
   return out;
 }

@@ -17,8 +17,10 @@ SearchSetting SearchSetting::number(std::string name, double value, double lo, d
 }
 
 SearchSetting SearchSetting::integer(std::string name, int value, int lo, int hi, std::string doc) {
-  return {std::move(name), Type::integer, static_cast<double>(value), static_cast<double>(lo), static_cast<double>(hi),
-          {}, std::move(doc)};
+  SearchSetting s{std::move(name), Type::integer, static_cast<double>(value), 0.0, 0.0, {}, std::move(doc)};
+  s.lo = lo;
+  s.hi = hi;
+  return s;
 }
 
 SearchSetting SearchSetting::boolean(std::string name, bool value, std::string doc) {
@@ -105,10 +107,13 @@ void read_settings(const io::JsonFields& f, const std::vector<SearchSetting>& de
   for (const auto& d : declared) {
     values = with_default(d, values);
     switch (d.type) {
-      case SearchSetting::Type::number: values.set(d.name, f.number_or(d.name, values.number(d.name), d.lo, d.hi)); break;
+      case SearchSetting::Type::number:
+        values.set(d.name, f.number_or(d.name, values.number(d.name), d.lo, d.hi));
+        break;
       case SearchSetting::Type::integer:
-        values.set(d.name, static_cast<double>(f.integer_or(d.name, values.integer(d.name),
-                                                            static_cast<long long>(d.lo), static_cast<long long>(d.hi))));
+        values.set(d.name,
+                   static_cast<double>(f.integer_or(d.name, values.integer(d.name), static_cast<long long>(d.lo),
+                                                    static_cast<long long>(d.hi))));
         break;
       case SearchSetting::Type::boolean: values.set_flag(d.name, f.boolean_or(d.name, values.flag(d.name))); break;
       case SearchSetting::Type::choice: {

@@ -263,8 +263,8 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
 }
 
 std::vector<trials::Trial> run_trials_on_cluster(Transport& t, const std::vector<trials::TrialGenome>& genomes,
-                                         const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& options,
-                                         std::size_t total, int threads) {
+                                                 const std::vector<trials::TrialMaze>& mazes,
+                                                 const trials::TrialOptions& options, std::size_t total, int threads) {
   // Blocks small enough to balance the load (about 8 per process), large enough to keep messages few.
   const std::size_t block = std::max<std::size_t>(1, total / (8 * static_cast<std::size_t>(t.size())));
   using Block = std::pair<std::size_t, std::size_t>;  // first trial, count

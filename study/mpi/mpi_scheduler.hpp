@@ -9,8 +9,8 @@
 #pragma once
 
 #include "study/experiment.hpp"
-#include "trials/trials.hpp"
 #include "study/mpi/wire.hpp"
+#include "trials/trials.hpp"
 
 #include <functional>
 #include <map>
@@ -51,8 +51,8 @@ bool run_runs_on_cluster(Transport& t, const std::vector<RunRef>& refs, const st
 // run_trials (`total` trials; Interrupted when should_stop ends it). The inputs travel with the job, so no rank
 // reads a file, except the training mazes of --learn training without --training-maze.
 std::vector<trials::Trial> run_trials_on_cluster(Transport& t, const std::vector<trials::TrialGenome>& genomes,
-                                         const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& options,
-                                         std::size_t total, int threads);
+                                                 const std::vector<trials::TrialMaze>& mazes,
+                                                 const trials::TrialOptions& options, std::size_t total, int threads);
 // Rank 0, at the end: tells every other rank to stop serving, and waits until each has.
 void dismiss_workers(Transport& t);
 

@@ -79,8 +79,8 @@ engine::EpisodeResult episode_of(const nlohmann::json& j) {
   return e;
 }
 
-std::string trial_job_message(const std::vector<trials::TrialGenome>& genomes, const std::vector<trials::TrialMaze>& mazes,
-                              const trials::TrialOptions& o, int threads) {
+std::string trial_job_message(const std::vector<trials::TrialGenome>& genomes,
+                              const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& o, int threads) {
   nlohmann::json j;
   for (const auto& g : genomes) {
     nlohmann::json gj = {{"file", g.file}, {"genome", evolution::to_json(g.genome)}};
@@ -118,7 +118,7 @@ TrialJob trial_job_of(const std::string& message) {
   }
   for (const auto& m : j.at("mazes")) {
     trials::TrialMaze tm{m.at("file").get<std::string>(), mazes::parse_maze(m.at("maze"), "trial job", 0.0),
-                 m.at("starts").get<std::vector<int>>(), std::nullopt};
+                         m.at("starts").get<std::vector<int>>(), std::nullopt};
     if (m.contains("pose")) tm.pose = pose_of(m.at("pose"));
     job.mazes.push_back(std::move(tm));
   }

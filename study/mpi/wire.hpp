@@ -22,8 +22,8 @@ struct TrialJob {
   trials::TrialOptions options;
   int threads = 0;
 };
-std::string trial_job_message(const std::vector<trials::TrialGenome>& genomes, const std::vector<trials::TrialMaze>& mazes,
-                              const trials::TrialOptions& o, int threads);
+std::string trial_job_message(const std::vector<trials::TrialGenome>& genomes,
+                              const std::vector<trials::TrialMaze>& mazes, const trials::TrialOptions& o, int threads);
 TrialJob trial_job_of(const std::string& message);
 
 // A block of trials from `first`, with their episodes (trajectories included), and one episode back.

@@ -1,10 +1,10 @@
 // The maze tools: the reachability and difficulty check of the bundled mazes and of generated ones, the generator
 // per family (its check included), and the OOD measure's nearest-neighbour search.
-#include "trials/ood.hpp"
 #include "io/random.hpp"
 #include "mazes/cspace.hpp"
 #include "mazes/distance_field.hpp"
 #include "mazes/generate.hpp"
+#include "trials/ood.hpp"
 
 #include <benchmark/benchmark.h>
 
