@@ -30,13 +30,10 @@ std::vector<double> selection_objectives(Mode m, double f1, double f2) {
   return {};
 }
 
-std::vector<mazes::Maze> EvolutionConfig::training_set() const {
-  return training_mazes.empty() ? std::vector<mazes::Maze>{maze} : training_mazes.mazes;
-}
+std::vector<mazes::Maze> EvolutionConfig::training_set() const { return training_schedule(*this).training_set(); }
 
 int EvolutionConfig::mazes_per_evaluation_or_all() const {
-  const int n = training_mazes.empty() ? 1 : static_cast<int>(training_mazes.size());
-  return mazes_per_evaluation > 0 ? mazes_per_evaluation : n;  // fresh: its K (validate refuses 0)
+  return training_schedule(*this).mazes_per_evaluation_or_all();  // fresh: its K (validate refuses 0)
 }
 
 int EvolutionConfig::start_slots() const {

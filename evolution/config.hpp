@@ -13,7 +13,6 @@
 #include "io/enum_names.hpp"
 #include "mazes/maze.hpp"
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>

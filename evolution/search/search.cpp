@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <utility>
 
@@ -39,14 +40,13 @@ SearchSettings default_search_settings() { return SearchSettings::defaults(every
 
 std::vector<std::string> unread_search_settings(const SearchSettings& s, const std::string& algorithm) {
   // Each setting with the algorithms that read it; a line per set of algorithms, in the order of its first setting.
+  std::map<std::string, std::vector<std::string>> readers_of;  // setting -> the algorithms that declare it
+  for (const auto& name : SearchRegistry::instance().added()) {
+    for (const auto& d : SearchRegistry::instance().get(name).settings()) readers_of[d.name].push_back(name);
+  }
   std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> lines;  // (readers, changed labels)
   for (const auto& d : every_search_setting()) {
-    std::vector<std::string> readers;
-    for (const auto& name : SearchRegistry::instance().added()) {
-      const auto declared = SearchRegistry::instance().get(name).settings();
-      if (std::any_of(declared.begin(), declared.end(), [&](const SearchSetting& o) { return o.name == d.name; }))
-        readers.push_back(name);
-    }
+    const auto& readers = readers_of[d.name];
     if (!changed(d, s) || std::find(readers.begin(), readers.end(), algorithm) != readers.end()) continue;
     auto it = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == readers; });
     if (it == lines.end()) it = lines.insert(lines.end(), {readers, {}});

@@ -63,37 +63,30 @@ void SearchSettings::set(const std::string& name, double value) { numbers_[name]
 
 void SearchSettings::set(const std::string& name, const std::string& value) { choices_[name] = value; }
 
-SearchSettings SearchSettings::defaults(const std::vector<SearchSetting>& declared) {
-  SearchSettings s;
-  for (const auto& d : declared) {
-    if (d.type == SearchSetting::Type::choice) {
-      s.choices_.emplace(d.name, d.choices.front());
-    } else {
-      s.numbers_.emplace(d.name, d.value);
-    }
-  }
-  return s;
-}
-
 namespace {
 
-// The values with `d`'s default where they hold none.
-SearchSettings with_default(const SearchSetting& d, SearchSettings values) {
-  if (!values.has(d.name)) {
-    if (d.type == SearchSetting::Type::choice) {
-      values.set(d.name, d.choices.front());
-    } else {
-      values.set(d.name, d.value);
-    }
+// `d`'s default into `values` where they hold no value of it.
+void fill_default(const SearchSetting& d, SearchSettings& values) {
+  if (values.has(d.name)) return;
+  if (d.type == SearchSetting::Type::choice) {
+    values.set(d.name, d.choices.front());
+  } else {
+    values.set(d.name, d.value);
   }
-  return values;
 }
 
 }  // namespace
 
+SearchSettings SearchSettings::defaults(const std::vector<SearchSetting>& declared) {
+  SearchSettings s;
+  for (const auto& d : declared) fill_default(d, s);
+  return s;
+}
+
 void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared, const SearchSettings& given) {
+  SearchSettings values = given;
   for (const auto& d : declared) {
-    const auto values = with_default(d, given);
+    fill_default(d, values);
     switch (d.type) {
       case SearchSetting::Type::number: j[d.name] = values.number(d.name); break;
       case SearchSetting::Type::integer: j[d.name] = values.integer(d.name); break;
@@ -105,7 +98,7 @@ void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared,
 
 void read_settings(const io::JsonFields& f, const std::vector<SearchSetting>& declared, SearchSettings& values) {
   for (const auto& d : declared) {
-    values = with_default(d, values);
+    fill_default(d, values);
     switch (d.type) {
       case SearchSetting::Type::number:
         values.set(d.name, f.number_or(d.name, values.number(d.name), d.lo, d.hi));
@@ -128,8 +121,8 @@ void read_settings(const io::JsonFields& f, const std::vector<SearchSetting>& de
   }
 }
 
-bool changed(const SearchSetting& s, const SearchSettings& given) {
-  const auto values = with_default(s, given);
+bool changed(const SearchSetting& s, const SearchSettings& values) {
+  if (!values.has(s.name)) return false;  // at its default
   return s.type == SearchSetting::Type::choice ? values.choice(s.name) != s.choices.front()
                                                : values.number(s.name) != s.value;
 }
