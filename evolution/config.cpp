@@ -1,6 +1,7 @@
 #include "evolution/config.hpp"
 
 #include "evolution/genome.hpp"
+#include "evolution/search/restarts.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -149,6 +150,8 @@ SearchSetup search_setup(const EvolutionConfig& c, const std::vector<controllers
   s.seed = c.seed;
   s.population = c.population;
   s.breeding = {c.crossover_phase2, c.eta_c, c.eta_m, c.mutation_probability};
+  s.episodes_per_evaluation = episodes_per_evaluation(c);
+  s.start = c.initial_genome.genes;
   return s;
 }
 
@@ -181,6 +184,11 @@ void validate_selection(const EvolutionConfig& c, const std::string& where) {
     }
     search->check(c.search, c.population, c.mode == Mode::moop, where);
   }
+  const auto* factory = SearchRegistry::instance().find(c.algorithm);
+  bool restarts = false;  // whether the algorithm declares the setting
+  for (const auto& s : factory ? factory->settings() : std::vector<SearchSetting>{})
+    restarts = restarts || s.name == "restarts";
+  check_restarts(c.search, c.algorithm, restarts, !c.validation_mazes.empty(), where);
   if (c.mode == Mode::soop && c.episode.objectives.size() != 1) {
     throw InputError(
         fmt::format("{}: mode: 'soop' selects on one objective: give objectives as a list of one name "
@@ -296,6 +304,19 @@ void validate(const EvolutionConfig& c, const std::string& where) {
     throw InputError(
         fmt::format("{}: estimated memory {:.3g} GB for the population's genes is beyond the limit of {:.0f} GB", where,
                     bytes / 1e9, kMaxRunBytes / 1e9));
+  }
+  if (!c.initial_genome.from.empty()) {
+    if (!c.initial.empty()) {
+      throw InputError(
+          fmt::format("{}: initial_genome: give initial (a whole first population) or initial_genome, "
+                      "not both",
+                      where));
+    }
+    Genome g;
+    g.kind = c.controller;
+    g.params = c.params;
+    g.genes = c.initial_genome.genes;
+    validate(g, fmt::format("{}: initial_genome ({})", where, c.initial_genome.from));
   }
   if (!c.initial.empty()) {
     if (static_cast<int>(c.initial.size()) != c.population) {

@@ -24,6 +24,16 @@ enum class Mode { moop, soop_f1, soop_f2, soop };
 inline constexpr io::EnumNames<Mode, 4> kModeNames{
     {{Mode::moop, "moop"}, {Mode::soop_f1, "soop-f1"}, {Mode::soop_f2, "soop-f2"}, {Mode::soop, "soop"}}};
 
+// A warm start: where the genome came from (a genome file, FILE#K or baseline:NAME, as given), the SHA-256 of that
+// file's bytes (of the baseline's genome text for a baseline), and its genes. The evolution strategies take the genes
+// as their first mean; NSGA-II, novelty and MAP-Elites start from a population of the genome and its mutants (each
+// gene mutated as a child's is, stream "initial"). Empty `from`: none.
+struct WarmStart {
+  std::string from, sha256;
+  std::vector<double> genes;
+  bool operator==(const WarmStart&) const = default;
+};
+
 struct EvolutionConfig {
   std::string controller = "cpnc";
   Mode mode = Mode::moop;
@@ -84,6 +94,8 @@ struct EvolutionConfig {
   // Optional initial population (genes per member) instead of random genomes, e.g. pre-trained controllers for the
   // adaptation study; its size must equal `population`.
   std::vector<std::vector<double>> initial;
+  // A warm start (initial_genome): the genome the search starts from, as read when the run was configured.
+  WarmStart initial_genome;
 
   int generations() const { return generations_phase1 + generations_phase2; }
   bool budgeted() const { return budget_evaluations > 0 || budget_episodes > 0; }

@@ -1,9 +1,11 @@
 #include "evolution/config_file.hpp"
 
 #include "engine/readings_file.hpp"
+#include "evolution/genome_file.hpp"
 #include "evolution/params_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/sha256.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,10 +22,10 @@ using io::JsonFields;
 
 namespace {
 
-// The search algorithm and its settings.
-void put_search(nlohmann::json& j, const EvolutionConfig& c) {
+// The search algorithm and its settings (those written only when changed too, with `every`).
+void put_search(nlohmann::json& j, const EvolutionConfig& c, bool every = false) {
   j["algorithm"] = c.algorithm;
-  put_settings(j, every_search_setting(), c.search);  // every algorithm's, as configs have always listed them
+  put_settings(j, every_search_setting(), c.search, every);  // every algorithm's, as configs have always listed them
 }
 
 // The fields of training beyond one maze, only when they are used, so that a one-maze run keeps its bytes and hash.
@@ -141,6 +143,7 @@ constexpr std::initializer_list<const char*> kRunFields = {"controller",
                                                            "robot",
                                                            "version",
                                                            "initial",
+                                                           "initial_genome",
                                                            "training_mazes",
                                                            "fresh_mazes",
                                                            "curriculum",
@@ -186,6 +189,50 @@ void read_initial(const JsonFields& f, const std::string& file, EvolutionConfig&
   }
 }
 
+// "initial_genome": a genome file, FILE#K or baseline:NAME to load (a path beside the config file as maze files are
+// found), or the object a run's config.json holds (from, sha256, genes), which is read as it is.
+void read_initial_genome(const JsonFields& f, EvolutionConfig& c, const std::string& near_file) {
+  const auto& v = f.require("initial_genome");
+  if (v.is_null()) {
+    c.initial_genome = {};
+    return;
+  }
+  if (v.is_object()) {
+    const auto o = f.object("initial_genome");
+    o.only({"from", "sha256", "genes"});
+    c.initial_genome.from = o.string("from");
+    c.initial_genome.sha256 = o.string("sha256");
+    c.initial_genome.genes.clear();
+    const auto& genes = o.require("genes");
+    if (!genes.is_array()) o.fail("genes", "expected an array of numbers");
+    for (const auto& x : genes) c.initial_genome.genes.push_back(io::finite_number(x, o.field("genes")));
+    return;
+  }
+  const auto spec = f.path("initial_genome");
+  const bool baseline = spec.starts_with("baseline:") && !std::filesystem::exists(spec);
+  const auto hash = spec.rfind('#');
+  const bool member = !baseline && hash != std::string::npos && !std::filesystem::exists(spec);
+  const auto file = baseline ? spec : mazes::resolve_path(member ? spec.substr(0, hash) : spec, near_file);
+  const auto path = member ? file + spec.substr(hash) : file;
+  Genome g;
+  try {
+    g = load_genome(path);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", f.field("initial_genome"), e.what()));
+  }
+  if (g.kind != c.controller) {
+    throw InputError(fmt::format("{}: {} is a genome of kind '{}', the run's kind is '{}'", f.field("initial_genome"),
+                                 spec, g.kind, c.controller));
+  }
+  if (params_to_json(g.params) != params_to_json(c.params)) {
+    throw InputError(fmt::format("{}: {} has params {}, the run's are {}", f.field("initial_genome"), spec,
+                                 params_to_json(g.params).dump(), params_to_json(c.params).dump()));
+  }
+  c.initial_genome.from = spec;
+  c.initial_genome.sha256 = io::sha256_hex(baseline ? genome_text(g) : io::read_text_file(file, io::kAnySize));
+  c.initial_genome.genes = g.genes;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const EvolutionConfig& c) {
@@ -212,6 +259,10 @@ nlohmann::json to_json(const EvolutionConfig& c) {
   if (!c.maze.name.empty()) j["maze"] = mazes::to_json(c.maze);
   j["robot"] = engine::to_json(c.robot);
   if (!c.initial.empty()) j["initial"] = c.initial;
+  if (!c.initial_genome.from.empty()) {  // only then, so that other configs keep their bytes and hashes
+    j["initial_genome"] = {
+        {"from", c.initial_genome.from}, {"sha256", c.initial_genome.sha256}, {"genes", c.initial_genome.genes}};
+  }
   put_training(j, c);
   return j;
 }
@@ -241,9 +292,10 @@ nlohmann::json to_json_with_every_field(const EvolutionConfig& c) {
   j["early_stop_patience"] = c.early_stop_patience;
   // null for none (a budget in a file is 1..10^12).
   j["budget_evaluations"] = c.budget_evaluations > 0 ? nlohmann::json(c.budget_evaluations) : nlohmann::json(nullptr);
-  put_search(j, c);
+  put_search(j, c, true);
   j["budget_episodes"] = c.budget_episodes > 0 ? nlohmann::json(c.budget_episodes) : nlohmann::json(nullptr);
   if (!j.contains("initial")) j["initial"] = nlohmann::json::array();
+  if (!j.contains("initial_genome")) j["initial_genome"] = nullptr;
   return j;
 }
 
@@ -302,6 +354,7 @@ EvolutionConfig parse_config(const nlohmann::json& j, const std::string& file, E
   }
   read_training(f, c, near_file);
   if (f.has("initial")) read_initial(f, file, c);
+  if (f.has("initial_genome")) read_initial_genome(f, c, near_file);
   validate(c, file);
   return c;
 }

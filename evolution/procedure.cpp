@@ -2,7 +2,6 @@
 
 #include "engine/objectives.hpp"
 #include "evolution/epochs.hpp"
-#include "evolution/initialise.hpp"
 #include "evolution/search/nsga2.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
@@ -59,28 +58,7 @@ Evolution::Evolution(EvolutionConfig config)
       evaluator_(config_.training_set(), config_.robot, config_.episode_options(), config_.aggregate,
                  config_.maze_learning) {
   prepare();
-  const auto bounds = kind_->initial_bounds(config_.params);
-  const int sampled = kind_->sampled_prototypes(config_.params);
-  const auto gs = groups(1);
-  for (int g = 0; g < static_cast<int>(gs.size()); ++g) {
-    Rng rng = stream(config_.seed, "initial", static_cast<std::uint64_t>(g));
-    for (int i = gs[g].first; i < gs[g].second; ++i) {
-      Individual ind;
-      ind.id = state_.next_id++;
-      ind.start = g % config_.start_slots();
-      if (config_.initial.empty()) {
-        for (const auto& b : bounds) ind.genes.push_back(rng.uniform(b.lo, b.hi));
-        if (sampled > 0) {  // A20: prototypes from a random-wheel episode at the individual's start
-          const auto inputs = random_wheel_inputs(config_.maze, config_.robot, config_.episode_options(),
-                                                  start_pose(config_.maze, ind.start), rng);
-          sample_prototypes(ind.genes, sampled, inputs, rng);
-        }
-      } else {
-        ind.genes = config_.initial[static_cast<std::size_t>(i)];
-      }
-      state_.population.push_back(std::move(ind));
-    }
-  }
+  first_population();
 }
 
 Evolution::Evolution(EvolutionConfig config, EvolutionState state)
@@ -91,9 +69,11 @@ Evolution::Evolution(EvolutionConfig config, EvolutionState state)
       state_(std::move(state)) {
   prepare();
   const std::size_t genes = kind_->bounds(config_.params).size();
-  if (state_.population.size() != static_cast<std::size_t>(config_.population)) {
-    throw io::InputError(fmt::format("checkpoint: population has {} members, the config says {}",
-                                     state_.population.size(), config_.population));
+  const int restarted = search_ ? search_->population() : 0;  // the population of the algorithm's restart
+  const int population = restarted > 0 ? restarted : config_.population;
+  if (state_.population.size() != static_cast<std::size_t>(population)) {
+    throw io::InputError(fmt::format("checkpoint: population has {} members, {} {}", state_.population.size(),
+                                     restarted > 0 ? "the search's restart has" : "the config says", population));
   }
   for (const auto& ind : state_.population) {
     if (ind.genes.size() != genes) {
@@ -254,13 +234,17 @@ void Evolution::apply(Individual& ind, Evaluation&& e) const {
   ind.learning_steps = e.learning_steps;
 }
 
+double Evolution::mutation_rate(const std::vector<bool>& mask) const {
+  const auto mutable_count = std::count(mask.begin(), mask.end(), true);
+  return config_.mutation_probability > 0.0 ? config_.mutation_probability
+                                            : 1.0 / static_cast<double>(std::max<long>(1, mutable_count));
+}
+
 void Evolution::vary(const Individual& p1, const Individual& p2, Individual& c1, Individual& c2, int phase, Rng& cx,
                      Rng& mut) const {
   const auto bounds = kind_->bounds(config_.params);
   const auto mask = kind_->mutable_genes(config_.params, phase);
-  const auto mutable_count = std::count(mask.begin(), mask.end(), true);
-  const double pm = config_.mutation_probability > 0.0 ? config_.mutation_probability
-                                                       : 1.0 / static_cast<double>(std::max<long>(1, mutable_count));
+  const double pm = mutation_rate(mask);
   const double pc = phase == 1 ? config_.crossover_phase1 : config_.crossover_phase2;
   Ops ops(cx, config_.eta_c);
   controllers::CrossoverCall call{p1.genes, p2.genes, c1.genes, c2.genes, phase, pc};
@@ -377,7 +361,10 @@ void Evolution::validate_if_due(int generation) {
 }
 
 long long Evolution::next_generation_evaluations() const {
-  if (search_) return static_cast<long long>(state_.population.size());  // one population a generation
+  if (search_) {  // one population a generation, which a restart may change
+    const int next = search_->next_population();
+    return next > 0 ? next : config_.population;
+  }
   const auto n = static_cast<long long>(state_.population.size());
   return n + (members_rescored(state_.generation + 1) ? n : 0);  // the offspring, and the members again
 }

@@ -155,6 +155,13 @@ class Evolution {
 
   // [begin, end) of each group in `phase`.
   std::vector<std::pair<int, int>> groups(int phase) const;
+  // A phase-1 group's first members under a warm start: the genome and its mutants (draws of `rng`); empty without
+  // one, or when another algorithm makes the population.
+  std::vector<std::vector<double>> warm_group(int members, Rng& rng) const;
+  // The population before generation 1 (first_population.cpp).
+  void first_population();
+  // The probability that mutation changes a gene that `mask` marks: mutation_probability, else 1 / marked genes.
+  double mutation_rate(const std::vector<bool>& mask) const;
 
   // What NSGA-II minimises for a member: moop every objective of the config (negated when larger is better),
   // soop-f1 (-F1, 0), soop-f2 (0, -F2).

@@ -42,11 +42,11 @@ GenerationRecord Evolution::search_step(int generation) {
   state_.population = std::move(members);
   state_.evaluations += static_cast<long long>(reqs.size());
   state_.generation = generation;
-  state_.search = search_->state().dump();  // doubles print to round-trip
-  memo_.clear();                            // no later generation asks for the same genes
+  memo_.clear();  // no later generation asks for the same genes
   rec.summary = summarise(generation);
   advance_curriculum(generation);
-  validate_if_due(generation);
+  validate_if_due(generation);              // a restart rule reads the validation
+  state_.search = search_->state().dump();  // doubles print to round-trip
   return rec;
 }
 

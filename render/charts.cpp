@@ -27,6 +27,23 @@ std::string heatmap_settings() {
          "set cblabel 'fitness (grey: empty)'\nunset grid\n";
 }
 
+// Within gnuplot's single quotes, a quote is written twice.
+std::string quoted(std::string t) {
+  for (std::size_t i = t.find('\''); i != std::string::npos; i = t.find('\'', i + 2)) t.insert(i, 1, '\'');
+  return t;
+}
+
+// A dashed vertical line and its label for each of spec.marks.
+std::string marks(const ChartSpec& spec) {
+  std::string s;
+  for (const auto& [x, label] : spec.marks) {
+    s += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lw 1.2 lc rgb '#555555'\n", x);
+    s += fmt::format("set label '{}' at {}, graph 0.97 offset 0.4, 0 font 'sans,9' tc rgb '#555555'\n", quoted(label),
+                     x);
+  }
+  return s;
+}
+
 }  // namespace
 
 void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
@@ -35,10 +52,6 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
   // run_gnuplot sets `out` to a temporary name and renames it on success; run by hand, the script writes the PNG.
   s += fmt::format("if (!exists('out')) out = '{}'\nset output out\n", spec.png);
   s += "set datafile separator ','\n";
-  const auto quoted = [](std::string t) {  // within gnuplot's single quotes, a quote is written twice
-    for (std::size_t i = t.find('\''); i != std::string::npos; i = t.find('\'', i + 2)) t.insert(i, 1, '\'');
-    return t;
-  };
   s += fmt::format("set title '{}'\nset xlabel '{}'\nset ylabel '{}'\n", quoted(spec.title), quoted(spec.xlabel),
                    quoted(spec.ylabel));
   s += "set grid lc rgb '#dddddd'\nset key outside right top\nset border lw 1.2\n";
@@ -80,6 +93,7 @@ void write_chart_script(const ChartSpec& spec, const std::string& script_path) {
     }
     case ChartKind::lines: {
       s += spec.unit_y ? "set yrange [0:1.05]\n" : "set yrange [0:*]\n";
+      s += marks(spec);
       for (const auto& c : spec.series) {
         const auto colon = c.csv.rfind(':');
         plots.push_back(fmt::format("'{}' skip 1 using 1:{} with lines lw 2 lc rgb '{}' title '{}'",

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace evonav::render {
@@ -28,6 +29,8 @@ struct ChartSpec {
   std::string png;     // output file name, relative to the script's folder
   bool unit_y = true;  // lines: y from 0 to 1.05 (fractions); false lets gnuplot choose
   std::vector<ChartSeries> series;
+  // lines: a dashed vertical line at each x (a run's restarts), each labelled at its top.
+  std::vector<std::pair<double, std::string>> marks = {};
 };
 
 // Writes `script_path` (a gnuplot script); the PNG goes next to it.

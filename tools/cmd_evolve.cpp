@@ -3,6 +3,7 @@
 #include "evolution/config_file.hpp"
 #include "evolution/genome_file.hpp"
 #include "evolution/run.hpp"
+#include "io/csv.hpp"
 #include "mazes/maze_set.hpp"
 #include "render/charts.hpp"
 #include "study/compare.hpp"
@@ -105,6 +106,29 @@ void draw_curriculum(const std::string& dir) {
   spec.unit_y = false;
   spec.series = {{"../curriculum.csv:2", "level", "#1f77b4", ""}, {"../curriculum.csv:5", "reached", "#d62728", ""}};
   draw_run_chart(dir, spec, "curriculum");
+}
+
+// RUN/figures/restarts.png (gnuplot): the validation reach of each validation (else the population's reached share
+// in training, summary.csv) against the generation, with a dashed line where each restart began (RUN/restarts.csv).
+void draw_restarts(const std::string& dir) {
+  const auto rows = io::read_csv((fs::path(dir) / "restarts.csv").string());
+  const bool validated = fs::exists(fs::path(dir) / "validation.csv");
+  render::ChartSpec spec;
+  spec.kind = render::ChartKind::lines;
+  spec.title = validated
+                   ? "Restarts: the validated member's reach on the validation mazes, a dashed line at each restart"
+                   : "Restarts: the population's reached share in training, a dashed line at each restart";
+  spec.xlabel = "generation";
+  spec.ylabel = validated ? "validation reach" : "reached share";
+  spec.series = {
+      {validated ? "../validation.csv:7" : "../summary.csv:9", validated ? "validation" : "training", "#1f77b4", ""}};
+  const auto first = rows.column("first_generation"), regime = rows.column("regime"),
+             population = rows.column("population"), ended = rows.column("ended_by");
+  for (std::size_t r = 1; r < rows.rows(); ++r) {  // "2 small 24 (stagnation)": restart, regime, population, cause
+    spec.marks.push_back({rows.number(r, first), fmt::format("{} {} {} ({})", r, rows.cell(r, regime),
+                                                             rows.cell(r, population), rows.cell(r - 1, ended))});
+  }
+  draw_run_chart(dir, spec, "restarts");
 }
 
 // The config of a new run: --config, then the flags, then --set, then the mazes; warnings for what cannot apply.
@@ -230,6 +254,7 @@ int run(const Args& a) {
   }
   if (fs::exists(fs::path(dir) / "archive-map.csv")) draw_archive(dir, config.search.choice("behaviour"));
   if (fs::exists(fs::path(dir) / "curriculum.csv")) draw_curriculum(dir);
+  if (fs::exists(fs::path(dir) / "restarts.csv")) draw_restarts(dir);
   if (!a.quiet) {
     std::cerr << fmt::format("evonav evolve: {} complete ({} generations in this session, {:.1f} s); results in {}/\n",
                              config.case_name(), done_here, elapsed, dir);

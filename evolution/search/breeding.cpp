@@ -59,6 +59,14 @@ void mutate(std::vector<double>& x, const std::vector<controllers::GeneBounds>& 
   }
 }
 
+std::vector<std::vector<double>> warm_population(const std::vector<double>& start, std::size_t count,
+                                                 const std::vector<controllers::GeneBounds>& bounds, double probability,
+                                                 double eta_m, Rng& rng, const std::vector<bool>* mask) {
+  std::vector<std::vector<double>> out(count, start);
+  for (std::size_t i = 1; i < count; ++i) mutate(out[i], bounds, probability, eta_m, rng, mask);
+  return out;
+}
+
 void breed_pair(std::vector<double>& x, std::vector<double>& y, const std::vector<controllers::GeneBounds>& bounds,
                 const Breeding& b, Rng& cx, Rng& mut) {
   crossover_pair(x, y, bounds, b.crossover, b.eta_c, cx);

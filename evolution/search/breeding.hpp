@@ -34,6 +34,11 @@ void crossover_pair(std::vector<double>& x, std::vector<double>& y, const std::v
 // considered, then the mutation's own.
 void mutate(std::vector<double>& x, const std::vector<controllers::GeneBounds>& bounds, double probability,
             double eta_m, Rng& mut, const std::vector<bool>* mask = nullptr);
+// The first population of a warm-started genetic search: `start`, then count - 1 copies of it, each mutated as a
+// child is (mutate, draws of `rng`).
+std::vector<std::vector<double>> warm_population(const std::vector<double>& start, std::size_t count,
+                                                 const std::vector<controllers::GeneBounds>& bounds, double probability,
+                                                 double eta_m, Rng& rng, const std::vector<bool>* mask = nullptr);
 // Parents x and y become two children: crossover_pair, then x mutated, then y.
 void breed_pair(std::vector<double>& x, std::vector<double>& y, const std::vector<controllers::GeneBounds>& bounds,
                 const Breeding& b, Rng& cx, Rng& mut);

@@ -2,15 +2,16 @@
 // adaptation, rank-one and rank-mu updates, with the default parameters of Hansen's tutorial (arXiv:1604.00772,
 // Table 1 and Fig. 7): lambda the population, mu = lambda / 2, weights ln((lambda + 1) / 2) - ln i. It searches in
 // the coordinates of GeneSpace, from a mean drawn uniformly in the kind's initial bounds (stream "cmaes-initial")
-// with step size `es_initial_sigma`. A sample outside the bounds is evaluated as its clipped genes, and the update
-// uses the sample itself (the genes' box is a repair, not a constraint of the distribution). The samples of
-// generation g come from stream ("cmaes", g). The eigendecomposition of C is renewed when more than
-// lambda / (c1 + c_mu) / n / 10 generations have passed since the last (the tutorial's lazy update), which keeps its
-// cost below the episodes' for controller-sized genomes. The state (mean, sigma, C, its eigenbasis, both paths) is
-// the checkpoint's, so that a resumed run makes the same samples.
+// with step size `es_initial_sigma` (or from the run's warm start). A sample outside the bounds is evaluated as its
+// clipped genes, and the update uses the sample itself (the genes' box is a repair, not a constraint of the
+// distribution). The samples of generation g come from stream ("cmaes", g). The eigendecomposition of C is renewed when
+// more than lambda / (c1 + c_mu) / n / 10 generations have passed since the last (the tutorial's lazy update), which
+// keeps its cost below the episodes' for controller-sized genomes. The state (mean, sigma, C, its eigenbasis, both
+// paths) is the checkpoint's, so that a resumed run makes the same samples.
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/linalg.hpp"
+#include "evolution/search/restarts.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
 
@@ -44,9 +45,8 @@ class Cmaes final : public SearchAlgorithm {
     c1_ = 2.0 / ((n + 1.3) * (n + 1.3) + mueff_);
     cmu_ = std::min(1.0 - c1_, 2.0 * (mueff_ - 2.0 + 1.0 / mueff_) / ((n + 2.0) * (n + 2.0) + mueff_));
     chin_ = std::sqrt(n) * (1.0 - 1.0 / (4.0 * n) + 1.0 / (21.0 * n * n));
-    Rng rng = stream(seed_, "cmaes-initial");
-    mean_ = space_.draw(rng, s.initial);
-    sigma_ = s.settings.number("es_initial_sigma");
+    mean_ = space_.first(s.start, s.initial, seed_, "cmaes-initial");
+    sigma_ = sigma0_ = s.settings.number("es_initial_sigma");
     cov_ = Matrix(space_.size(), 1.0);
     basis_ = Matrix(space_.size(), 1.0);
     scale_.assign(space_.size(), 1.0);
@@ -115,6 +115,12 @@ class Cmaes final : public SearchAlgorithm {
             {"generations", generations_},             {"eigen_generation", eigen_generation_}};
   }
 
+  std::string stalled(int generation) const override {
+    StrategyShape shape{mean_, sigma_, sigma0_, pc_, {}, basis_, scale_};
+    for (std::size_t i = 0; i < mean_.size(); ++i) shape.cov_diagonal.push_back(cov_(i, i));
+    return shape_stall(shape, generation);
+  }
+
   void restore(const nlohmann::json& j) override {
     const io::JsonFields f(j, "checkpoint", "search");
     if (f.string("algorithm") != "cmaes") f.fail("algorithm", "expected 'cmaes' (the run's algorithm)");
@@ -145,7 +151,7 @@ class Cmaes final : public SearchAlgorithm {
   std::vector<double> w_;
   double mueff_, cs_, ds_, cc_, c1_, cmu_, chin_;
   std::vector<double> mean_, scale_, pc_, ps_;
-  double sigma_;
+  double sigma_, sigma0_;
   Matrix cov_, basis_;
   int generations_ = 0, eigen_generation_ = 0;
   std::vector<std::vector<double>> y_;  // the last ask's B D N(0, I) samples
@@ -154,7 +160,7 @@ class Cmaes final : public SearchAlgorithm {
 }  // namespace
 
 std::unique_ptr<SearchFactory> make_cmaes() {
-  return std::make_unique<OneObjectiveFactory<Cmaes>>("cmaes", 4, std::vector{initial_sigma_setting()});
+  return std::make_unique<RestartingFactory<Cmaes>>("cmaes", 4, std::vector{initial_sigma_setting()});
 }
 
 }  // namespace evonav::evolution

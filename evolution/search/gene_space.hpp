@@ -34,6 +34,19 @@ class GeneSpace {
     for (std::size_t i = 0; i < mean.size(); ++i) out[i] = gene(i, mean[i] + sigma * step[i]);
     return out;
   }
+  // The point of `genes` (a warm start).
+  std::vector<double> point(const std::vector<double>& genes) const {
+    std::vector<double> z(genes.size());
+    for (std::size_t i = 0; i < genes.size(); ++i) z[i] = (genes[i] - centre_[i]) / half_[i];
+    return z;
+  }
+  // A strategy's first point: the warm start's when it has one, else drawn (draw) from stream `name` of `seed`.
+  std::vector<double> first(const std::vector<double>& start, const std::vector<controllers::GeneBounds>& initial,
+                            std::uint64_t seed, const char* name) const {
+    if (!start.empty()) return point(start);
+    Rng rng = stream(seed, name);
+    return draw(rng, initial);
+  }
   // A point drawn uniformly within the kind's initial bounds, gene by gene.
   std::vector<double> draw(Rng& rng, const std::vector<controllers::GeneBounds>& initial) const {
     std::vector<double> z;

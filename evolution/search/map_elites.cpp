@@ -2,12 +2,13 @@
 // run on maze robots. The archive is a grid of `map_elites_cells` x `map_elites_cells` cells over the behaviour
 // descriptor (Evaluation::behaviour, two numbers in [0, 1]; a value outside is put in the edge cell), each holding
 // the fittest genes seen with a behaviour in that cell (a tie keeps the older). Generation 1 is uniform in the kind's
-// initial bounds (stream "map_elites-initial"); each later generation breeds the population from elites drawn
-// uniformly from the filled cells (stream ("map_elites", g)), by SBX (eta_c, crossover_phase2) and polynomial
-// mutation (eta_m, mutation_probability, else 1/genes) within the bounds, as novelty breeds. Each generation records
-// the archive's coverage (filled cells / cells) and QD-score (the sum of its elites' fitness, which is the run's one
-// objective and is never negative for f1, f2 and the objectives that follow the maze) in archive.csv, and the run
-// writes the final archive as archive-map.csv (cell centres and their elite's fitness) for the heatmap figure.
+// initial bounds (stream "map_elites-initial"), or the run's warm start and its mutants from that stream; each later
+// generation breeds the population from elites drawn uniformly from the filled cells (stream ("map_elites", g)), by SBX
+// (eta_c, crossover_phase2) and polynomial mutation (eta_m, mutation_probability, else 1/genes) within the bounds, as
+// novelty breeds. Each generation records the archive's coverage (filled cells / cells) and QD-score (the sum of its
+// elites' fitness, which is the run's one objective and is never negative for f1, f2 and the objectives that follow the
+// maze) in archive.csv, and the run writes the final archive as archive-map.csv (cell centres and their elite's
+// fitness) for the heatmap figure.
 #include "evolution/random.hpp"
 #include "evolution/search/breeding.hpp"
 #include "evolution/search/search.hpp"
@@ -39,13 +40,18 @@ class MapElites final : public SearchAlgorithm {
         eta_c_(s.breeding.eta_c),
         eta_m_(s.breeding.eta_m),
         bounds_(s.bounds),
-        initial_(s.initial) {}
+        initial_(s.initial),
+        start_(s.start) {}
 
   std::vector<std::vector<double>> ask(int generation) override {
     std::vector<std::vector<double>> out;
     if (archive_.empty()) {
       Rng rng = stream(seed_, "map_elites-initial", static_cast<std::uint64_t>(generation));
-      for (std::size_t i = 0; i < population_; ++i) {
+      if (!start_.empty()) {
+        const double pm = mutation_ > 0.0 ? mutation_ : 1.0 / static_cast<double>(bounds_.size());
+        out = warm_population(start_, population_, bounds_, pm, eta_m_, rng);
+      }
+      for (std::size_t i = out.size(); i < population_; ++i) {
         std::vector<double> g;
         for (const auto& b : initial_) g.push_back(rng.uniform(b.lo, b.hi));
         out.push_back(std::move(g));
@@ -139,6 +145,7 @@ class MapElites final : public SearchAlgorithm {
   int cells_;
   double crossover_, mutation_, eta_c_, eta_m_;
   std::vector<controllers::GeneBounds> bounds_, initial_;
+  std::vector<double> start_;     // a warm start's genes (empty: none)
   std::map<int, Elite> archive_;  // by cell, y-major
   std::vector<std::vector<double>> pending_;
   std::vector<std::vector<double>> history_;  // generation, filled, QD-score, best

@@ -5,8 +5,9 @@
 // `novelty_archive_add` most novel members join the archive (at most `novelty_archive_max`, the oldest leaving
 // first). The next generation is bred from the last: binary tournaments on novelty (the larger wins, then a fair
 // coin), SBX (eta_c, crossover_phase2) and polynomial mutation (eta_m, mutation_probability, else 1/genes), within the
-// bounds; its streams are ("novelty", g). Generation 1 is uniform in the initial bounds, from ("novelty-initial").
-// The fitness is recorded, and the run's best genome files come from it, but selection never sees it.
+// bounds; its streams are ("novelty", g). Generation 1 is uniform in the initial bounds, from ("novelty-initial"), or
+// the run's warm start and its mutants (warm_population) from the same stream. The fitness is recorded, and the run's
+// best genome files come from it, but selection never sees it.
 //
 // With `novelty_fitness`, the "novelty plus fitness" of Shorten & Nitschke (2015): NSGA-II on two objectives, the
 // novelty and the run's one objective. The parents and the generation's offspring are merged, each one's novelty
@@ -72,14 +73,19 @@ class Novelty final : public SearchAlgorithm {
            s.breeding.eta_m,
            s.settings.flag("novelty_fitness")},
         bounds_(s.bounds),
-        initial_(s.initial) {}
+        initial_(s.initial),
+        start_(s.start) {}
 
   std::vector<std::vector<double>> ask(int generation) override {
     const auto n = static_cast<std::size_t>(s_.population);
     std::vector<std::vector<double>> out;
     if (genes_.empty()) {
       Rng rng = stream(s_.seed, "novelty-initial");
-      for (std::size_t i = 0; i < n; ++i) {
+      if (!start_.empty()) {
+        const double pm = s_.mutation > 0.0 ? s_.mutation : 1.0 / static_cast<double>(bounds_.size());
+        out = warm_population(start_, n, bounds_, pm, s_.eta_m, rng);
+      }
+      for (std::size_t i = out.size(); i < n; ++i) {
         std::vector<double> g;
         for (const auto& b : initial_) g.push_back(rng.uniform(b.lo, b.hi));
         out.push_back(std::move(g));
@@ -195,6 +201,7 @@ class Novelty final : public SearchAlgorithm {
   } s_;
   std::vector<std::vector<double>> genes_, pending_;  // the generation just told, as asked; the last ask
   std::vector<controllers::GeneBounds> bounds_, initial_;
+  std::vector<double> start_;                         // a warm start's genes (empty: none)
   std::vector<double> novelty_, fitness_;             // with_fitness: the parents' fitness and behaviour too
   std::vector<std::vector<double>> behaviour_;
   std::deque<std::vector<double>> archive_;

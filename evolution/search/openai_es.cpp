@@ -3,7 +3,8 @@
 // antithetic (theta + sigma eps and theta - sigma eps, clipped to the bounds); the fitnesses become centred ranks in
 // [-0.5, 0.5]; the gradient estimate is sum_k (u+ - u-) eps_k / (n sigma), less weight decay (a pull towards the
 // bounds' centre); Adam (beta1 0.9, beta2 0.999, epsilon 1e-8) moves theta up it. The noise of generation g comes
-// from stream ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds.
+// from stream ("es-noise", g) and the first theta from ("es-initial"), uniform in the kind's initial bounds (or the
+// run's warm start).
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/search.hpp"
@@ -28,8 +29,7 @@ class OpenAiEs final : public SearchAlgorithm {
         rate_(s.settings.number("es_learning_rate")),
         decay_(s.settings.number("es_weight_decay")),
         space_(s.bounds) {
-    Rng rng = stream(seed_, "es-initial");
-    z_ = space_.draw(rng, s.initial);
+    z_ = space_.first(s.start, s.initial, seed_, "es-initial");
     m_.assign(z_.size(), 0.0);
     v_.assign(z_.size(), 0.0);
   }

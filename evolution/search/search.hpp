@@ -32,6 +32,11 @@ struct SearchSetup {
   std::uint64_t seed = 1;
   int population = 0;
   Breeding breeding;
+  // A warm start's genes (the run's initial_genome): the first mean of an evolution strategy, the first member of a
+  // genetic search's population. Empty: drawn in `initial`.
+  std::vector<double> start = {};
+  // The episodes of one evaluation, for the episodes a restart spent (restarts.csv).
+  long long episodes_per_evaluation = 1;
 };
 
 class SearchAlgorithm {
@@ -47,6 +52,15 @@ class SearchAlgorithm {
   virtual void restore(const nlohmann::json& state) = 0;
   // Files the algorithm adds to a finished run's folder, by name and text (map_elites' archive); none by default.
   virtual std::vector<std::pair<std::string, std::string>> files() const { return {}; }
+  // The size of the last ask's population and of the next one, which an algorithm that restarts changes; 0 for the
+  // setup's population.
+  virtual int population() const { return 0; }
+  virtual int next_population() const { return 0; }
+  // The validation objective (larger better) of the member validated after the last tell; a restart rule reads it.
+  virtual void validated(double /*objective*/) {}
+  // The trigger that says the search has stalled, by the algorithm's own state after its last tell (restarts.hpp),
+  // or empty; only an evolution strategy that can restart has any.
+  virtual std::string stalled(int /*generation*/) const { return {}; }
 };
 
 class SearchFactory {

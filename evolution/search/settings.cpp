@@ -83,10 +83,12 @@ SearchSettings SearchSettings::defaults(const std::vector<SearchSetting>& declar
   return s;
 }
 
-void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared, const SearchSettings& given) {
+void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared, const SearchSettings& given,
+                  bool every) {
   SearchSettings values = given;
   for (const auto& d : declared) {
     fill_default(d, values);
+    if (d.only_when_changed && !every && !changed(d, values)) continue;
     switch (d.type) {
       case SearchSetting::Type::number: j[d.name] = values.number(d.name); break;
       case SearchSetting::Type::integer: j[d.name] = values.integer(d.name); break;

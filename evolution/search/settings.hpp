@@ -8,6 +8,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace evonav::io {
@@ -24,6 +25,9 @@ struct SearchSetting {
   double lo = 0.0, hi = 0.0;         // the allowed range (number, integer)
   std::vector<std::string> choices;  // choice: the allowed names, the first the default
   std::string doc;
+  // Written to a config only when it differs from its default: a setting declared after configs were first hashed,
+  // so that the configs made before it keep their bytes and hashes.
+  bool only_when_changed = false;
 
   static SearchSetting number(std::string name, double value, double lo, double hi, std::string doc);
   static SearchSetting integer(std::string name, int value, int lo, int hi, std::string doc);
@@ -31,6 +35,11 @@ struct SearchSetting {
   static SearchSetting choice(std::string name, std::vector<std::string> choices, std::string doc);
   // "0.05 (1e-06..10)", "15 (1..10000)", "false", "final_position (final_position, wall_and_heading)"
   std::string allowed() const;
+  // This setting, written only when changed.
+  SearchSetting written_when_changed() && {
+    only_when_changed = true;
+    return std::move(*this);
+  }
 };
 
 // The values of settings by name. Reading a name that holds no value is a program error (std::logic_error); the
@@ -55,8 +64,10 @@ class SearchSettings {
   std::map<std::string, std::string> choices_;
 };
 
-// Every declared setting's value as a config field of its type (number, integer, boolean, string).
-void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared, const SearchSettings& values);
+// Every declared setting's value as a config field of its type (number, integer, boolean, string); a setting
+// written only when changed is left out at its default unless `every` (`config defaults`).
+void put_settings(nlohmann::json& j, const std::vector<SearchSetting>& declared, const SearchSettings& values,
+                  bool every = false);
 // Each declared setting the object holds, checked against its range or names (io::InputError naming the field).
 void read_settings(const io::JsonFields& f, const std::vector<SearchSetting>& declared, SearchSettings& values);
 // Whether the setting's value differs from its default.

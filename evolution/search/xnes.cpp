@@ -2,13 +2,14 @@
 // with its default parameters: utilities max(0, ln(lambda / 2 + 1) - ln k) normalised to sum 1, less 1 / lambda, by
 // rank k (1 the best); eta_mu = 1 and eta_sigma = eta_B = 3 (3 + ln d) / (5 d sqrt d). The distribution is
 // N(mu, sigma^2 B B^T) with det B = 1, in the coordinates of GeneSpace, from a mean drawn uniformly in the kind's
-// initial bounds (stream "xnes-initial") with sigma `es_initial_sigma` and B = I. Generation g draws s_k ~ N(0, I)
-// from stream ("xnes", g) and evaluates mu + sigma B s_k, clipped to the bounds; then mu += eta_mu sigma B G_delta,
-// sigma *= exp(eta_sigma / 2 G_sigma) and B *= expm(eta_B / 2 G_B), the exponential of the symmetric G_B taken
-// through its eigendecomposition.
+// initial bounds (stream "xnes-initial") or at the run's warm start, with sigma `es_initial_sigma` and B = I.
+// Generation g draws s_k ~ N(0, I) from stream ("xnes", g) and evaluates mu + sigma B s_k, clipped to the bounds; then
+// mu += eta_mu sigma B G_delta, sigma *= exp(eta_sigma / 2 G_sigma) and B *= expm(eta_B / 2 G_B), the exponential of
+// the symmetric G_B taken through its eigendecomposition.
 #include "evolution/random.hpp"
 #include "evolution/search/gene_space.hpp"
 #include "evolution/search/linalg.hpp"
+#include "evolution/search/restarts.hpp"
 #include "evolution/search/search.hpp"
 #include "io/json_fields.hpp"
 
@@ -34,9 +35,8 @@ class Xnes final : public SearchAlgorithm {
       sum += utility_.back();
     }
     for (auto& u : utility_) u = u / sum - 1.0 / static_cast<double>(lambda_);
-    Rng rng = stream(seed_, "xnes-initial");
-    mean_ = space_.draw(rng, s.initial);
-    sigma_ = s.settings.number("es_initial_sigma");
+    mean_ = space_.first(s.start, s.initial, seed_, "xnes-initial");
+    sigma_ = sigma0_ = s.settings.number("es_initial_sigma");
     shape_ = Matrix(space_.size(), 1.0);
   }
 
@@ -79,6 +79,24 @@ class Xnes final : public SearchAlgorithm {
     return {{"algorithm", "xnes"}, {"mean", mean_}, {"sigma", sigma_}, {"shape", shape_.a}};
   }
 
+  // The triggers read C = B B^T, its eigenbasis made for the check.
+  std::string stalled(int generation) const override {
+    const std::size_t n = mean_.size();
+    Matrix cov(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t k = 0; k < n; ++k) cov(i, j) += shape_(i, k) * shape_(j, k);
+      }
+    }
+    const auto e = symmetric_eigen(cov);
+    StrategyShape shape{mean_, sigma_, sigma0_, {}, {}, e.vectors, {}};
+    for (std::size_t i = 0; i < n; ++i) {
+      shape.cov_diagonal.push_back(cov(i, i));
+      shape.scale.push_back(std::sqrt(std::max(e.values[i], 1e-300)));
+    }
+    return shape_stall(shape, generation);
+  }
+
   void restore(const nlohmann::json& j) override {
     const io::JsonFields f(j, "checkpoint", "search");
     if (f.string("algorithm") != "xnes") f.fail("algorithm", "expected 'xnes' (the run's algorithm)");
@@ -112,7 +130,7 @@ class Xnes final : public SearchAlgorithm {
   GeneSpace space_;
   double eta_;
   std::vector<double> utility_, mean_;
-  double sigma_;
+  double sigma_, sigma0_;
   Matrix shape_;
   std::vector<std::vector<double>> s_;  // the last ask's N(0, I) draws
 };
@@ -120,7 +138,7 @@ class Xnes final : public SearchAlgorithm {
 }  // namespace
 
 std::unique_ptr<SearchFactory> make_xnes() {
-  return std::make_unique<OneObjectiveFactory<Xnes>>("xnes", 4, std::vector{initial_sigma_setting()});
+  return std::make_unique<RestartingFactory<Xnes>>("xnes", 4, std::vector{initial_sigma_setting()});
 }
 
 }  // namespace evonav::evolution
