@@ -5,7 +5,6 @@
 #include "evolution/params_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
-#include "io/sha256.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -213,7 +212,7 @@ void read_initial_genome(const JsonFields& f, EvolutionConfig& c, const std::str
   const auto hash = spec.rfind('#');
   const bool member = !baseline && hash != std::string::npos && !std::filesystem::exists(spec);
   const auto file = baseline ? spec : mazes::resolve_path(member ? spec.substr(0, hash) : spec, near_file);
-  const auto path = member ? file + spec.substr(hash) : file;
+  const auto path = member ? file + spec.substr(hash) : file;  // as found from the config's folder
   Genome g;
   try {
     g = load_genome(path);
@@ -229,7 +228,7 @@ void read_initial_genome(const JsonFields& f, EvolutionConfig& c, const std::str
                                  params_to_json(g.params).dump(), params_to_json(c.params).dump()));
   }
   c.initial_genome.from = spec;
-  c.initial_genome.sha256 = io::sha256_hex(baseline ? genome_text(g) : io::read_text_file(file, io::kAnySize));
+  c.initial_genome.sha256 = genome_source_sha256(path, g);
   c.initial_genome.genes = g.genes;
 }
 

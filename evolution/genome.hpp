@@ -55,6 +55,14 @@ struct Genome {
   // A23 lifetime: Kohonen learning steps the genome has already lived through (0 for a new genome).
   long long learning_steps = 0;
   std::optional<Environment> environment;
+  // A student fitted to imitate a teacher (`evonav imitate`): the teacher (as given, and the SHA-256 of its file or
+  // baseline genome text), the fitter, the steps of the data set it was fitted on and its loss there.
+  struct Imitation {
+    std::string teacher, teacher_sha256, fitter;
+    long long data = 0;
+    double loss = 0.0;
+  };
+  std::optional<Imitation> imitation;
 
   const controllers::ControllerKind& kind_ref() const;
 };

@@ -4,6 +4,7 @@
 #include "engine/readings_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "io/sha256.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -46,6 +47,13 @@ nlohmann::json to_json(const Genome& g) {
                    {"start", g.origin->start}};
   }
   if (g.environment) j["environment"] = to_json(*g.environment);
+  if (g.imitation) {
+    j["imitation"] = {{"teacher", g.imitation->teacher},
+                      {"teacher_sha256", g.imitation->teacher_sha256},
+                      {"fitter", g.imitation->fitter},
+                      {"data", g.imitation->data},
+                      {"loss", g.imitation->loss}};
+  }
   return j;
 }
 
@@ -77,7 +85,7 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
         file, n, file, n == 0 ? 0 : n - 1));
   }
   f.only({"kind", "params", "slope", "genes", "objectives", "objectives_scored_on", "validation_objectives", "origin",
-          "learning_steps", "environment"});
+          "learning_steps", "environment", "imitation"});
   if (f.has("objectives_scored_on") && f.string("objectives_scored_on") != "training")
     f.fail("objectives_scored_on", "expected 'training' (the objectives of a genome file are its training values)");
   Genome g;
@@ -123,6 +131,13 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file) {
       }
       g.validation->extra[name] = v.number(name, -big, big);
     }
+  }
+  if (f.has("imitation")) {
+    const JsonFields m = f.object("imitation");
+    m.only({"teacher", "teacher_sha256", "fitter", "data", "loss"});
+    g.imitation = Genome::Imitation{m.string("teacher"), m.string_or("teacher_sha256", ""), m.string_or("fitter", ""),
+                                    m.integer_or("data", 0, 0, std::numeric_limits<long long>::max()),
+                                    m.number_or("loss", 0.0, 0.0, std::numeric_limits<double>::max())};
   }
   if (f.has("origin")) {
     const JsonFields o = f.object("origin");
@@ -179,13 +194,20 @@ Genome load_genome(const std::string& path) {
   return genome_from_json(all[k], fmt::format("{}: individuals[{}]", file, k));
 }
 
+std::string genome_source_sha256(const std::string& spec, const Genome& g) {
+  if (spec.starts_with("baseline:") && !std::filesystem::exists(spec)) return io::sha256_hex(genome_text(g));
+  const auto hash = spec.rfind('#');
+  const bool member = hash != std::string::npos && !std::filesystem::exists(spec);
+  return io::sha256_hex(io::read_text_file(member ? spec.substr(0, hash) : spec, io::kAnySize));
+}
+
 std::string genome_text(const Genome& g) {
   // One field per line in a fixed, readable order; each value compact.
   const nlohmann::json j = to_json(g);
   std::string out = "{\n";
   bool first = true;
   for (const char* key : {"kind", "params", "slope", "objectives", "objectives_scored_on", "validation_objectives",
-                          "origin", "learning_steps", "environment", "genes"}) {
+                          "origin", "learning_steps", "environment", "imitation", "genes"}) {
     if (!j.contains(key)) continue;
     out += fmt::format("{} \"{}\": {}", first ? "" : ",\n", key, j[key].dump());
     first = false;

@@ -24,6 +24,9 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file);
 // at its built-in parameters (baseline_genome). A population file given whole is an io::InputError that says how to
 // name a member.
 Genome load_genome(const std::string& path);
+// The SHA-256 of the file that `spec` (as load_genome takes it) names: of the whole file for FILE#K, of the genome's
+// text (genome_text of `g`, the genome it loaded) for a baseline.
+std::string genome_source_sha256(const std::string& spec, const Genome& g);
 // The genome of baseline kind `name` (a kind with built-in genes, ControllerKind::default_genes) at those genes, under
 // the default robot. Any other name is an io::InputError after `where`, listing the baselines.
 Genome baseline_genome(const std::string& name, const std::string& where);

@@ -90,6 +90,7 @@ void bind_genome(py::module_& m);
 void bind_episodes(py::module_& m);  // EpisodeResult, run_episode
 void bind_outside(py::module_& m);   // gene_count, gene_bounds, Genome.from_genes, evaluate
 void bind_search(py::module_& m);    // Search, evolve
+void bind_imitate(py::module_& m);   // imitate
 
 // The JSON of `config`: None (no fields), a dict of config fields or a config file's path, which `source` names.
 nlohmann::json config_fields(const py::object& config, std::string& source);

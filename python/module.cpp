@@ -254,6 +254,7 @@ PYBIND11_MODULE(evonav, m) {
   bind_episodes(m);
   bind_outside(m);
   bind_search(m);
+  bind_imitate(m);
   bind_maze_env(m);
   bind_maze_tools(m);
 }

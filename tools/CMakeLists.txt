@@ -1,7 +1,7 @@
 add_executable(evonav main.cpp cli_common.cpp cmd_sense.cpp cmd_drive.cpp cmd_genome_random.cpp cmd_genome_eval.cpp
                       cmd_genome_inspect.cpp cmd_evolve.cpp cmd_config_defaults.cpp cmd_config_algorithms.cpp cmd_render.cpp cmd_maze_render.cpp cmd_maze_check.cpp
                       cmd_maze_generate.cpp cmd_maze_set.cpp cmd_compare.cpp cmd_view.cpp
-                      cmd_experiment.cpp experiment_common.cpp cmd_test.cpp noise_options.cpp test_charts.cpp cmd_study.cpp renderer.cpp mpi.cpp)
+                      cmd_experiment.cpp experiment_common.cpp cmd_test.cpp cmd_imitate.cpp noise_options.cpp test_charts.cpp cmd_study.cpp renderer.cpp mpi.cpp)
 target_include_directories(evonav PRIVATE ${PROJECT_SOURCE_DIR})
 
 target_link_libraries(evonav PRIVATE evonav_study evonav_evolution evonav_charts evonav_engine evonav_mazes CLI11::CLI11 TBB::tbb fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})

@@ -142,6 +142,7 @@ void add_maze_generate_command(CLI::App& maze, Runner& run);
 void add_maze_set_command(CLI::App& maze, Runner& run);
 void add_experiment_command(CLI::App& app, Runner& run);
 void add_test_command(CLI::App& app, Runner& run);
+void add_imitate_command(CLI::App& app, Runner& run);
 void add_study_command(CLI::App& app, Runner& run);
 void add_compare_command(CLI::App& app, Runner& run);
 void add_view_command(CLI::App& app, Runner& run);

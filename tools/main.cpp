@@ -36,6 +36,7 @@ void add_commands(CLI::App& app, evonav::tools::Runner& run) {
   add_maze_set_command(*maze, run);
   add_experiment_command(app, run);
   add_test_command(app, run);
+  add_imitate_command(app, run);
   add_study_command(app, run);
   add_compare_command(app, run);
   add_view_command(app, run);
