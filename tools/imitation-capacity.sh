@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# What each kind can hold: `evonav imitate` of each kind and size by each fitter that suits it, with wall_follow and
+# bug as teachers, on a maze set's development split; then `evonav test` of each student on the same split, frozen,
+# and for the CPNC also after an Interact #a in each test maze (--learn testing). Prints the markdown table of
+# docs/controllers.md ("What each kind can hold"). Resumable: a finished imitation or test is reused.
+# Usage: tools/imitation-capacity.sh [WORK_DIR] [EVONAV_BINARY] [SET:SPLIT]
+set -euo pipefail
+work=${1:-capacity}
+bin=${2:-build/tools/evonav}
+split=${3:-mazes/sets/study-2.json:dev}
+mkdir -p "$work"
+# kind|params (--set)|fitter
+rows=(
+  'ffnc|neurons=9|adam'
+  'ffnc|neurons=9|es'
+  'elman|neurons=9|es'
+  'ctrnn|neurons=9|es'
+  'cpnc|neurons=9|rule'
+  'cpnc|neurons=9|es'
+  'cpnc|neurons=36|rule'
+  'cpnc|neurons=36|es'
+  'cpnc|neurons=144|rule'
+)
+# "reached of trials, share [Wilson low, high]" of the student's row of a test's summary.csv.
+reach() {
+  /usr/bin/python3 - "$1" <<'EOF'
+import csv, sys
+for r in csv.DictReader(open(sys.argv[1])):
+    if r["grouping"] == "case" and r["kind"] not in ("wall_follow", "bug"):
+        print(f'{float(r["share"]) * 100:.1f}% [{float(r["wilson_low"]) * 100:.1f}, {float(r["wilson_high"]) * 100:.1f}]')
+        break
+EOF
+}
+echo "| teacher | student | fitter | data (steps) | loss (train / held out) | reach, frozen [95% Wilson] | reach after an Interact #a in the test maze | seconds |"
+echo "|---|---|---|---:|---|---|---|---:|"
+for teacher in wall_follow bug; do
+  for row in "${rows[@]}"; do
+    IFS='|' read -r kind params fitter <<<"$row"
+    name="$teacher-$kind-${params#neurons=}-$fitter"
+    dir="$work/$name"
+    if [ ! -f "$dir/student.json" ]; then
+      start=$(date +%s.%N)
+      "$bin" imitate --teacher "baseline:$teacher" --kind "$kind" --set "$params" --fitter "$fitter" \
+        --maze-set "$split" --out "$dir" --quiet
+      echo "$(date +%s.%N) - $start" | bc > "$dir/seconds"
+    fi
+    [ -f "$dir/test/summary.csv" ] || "$bin" test --genomes "$dir/student.json" --maze-set "$split" --out "$dir/test" --quiet
+    learnt="-"
+    if [ "$kind" = cpnc ]; then
+      [ -f "$dir/test-learn/summary.csv" ] || "$bin" test --genomes "$dir/student.json" --maze-set "$split" \
+        --learn testing --out "$dir/test-learn" --quiet
+      learnt=$(reach "$dir/test-learn/summary.csv")
+    fi
+    last=$(tail -1 "$dir/imitate.csv")
+    IFS=',' read -r _ data train held _ <<<"$last"
+    printf '| %s | %s %s | %s | %s | %.4f / %.4f | %s | %s | %.0f |\n' "$teacher" "$kind" "$params" "$fitter" "$data" \
+      "$train" "$held" "$(reach "$dir/test/summary.csv")" "$learnt" "$(cat "$dir/seconds")"
+  done
+done
