@@ -25,9 +25,10 @@ student() {  # the kind's imitation of wall_follow on dev: the warm arm's first 
   if [ ! -f "$dir/student.json" ]; then
     case $kind in
       ffnc) "$bin" imitate --teacher baseline:wall_follow --kind ffnc --fitter adam --maze-set "$dev" --out "$dir" --quiet ;;
-      cpnc-nolearn) "$bin" imitate --teacher baseline:wall_follow --kind cpnc --set alpha0=0 --maze-set "$dev" \
+      cpnc-nolearn) "$bin" imitate --teacher baseline:wall_follow --kind cpnc --set alpha0=0 --generations 2000 \
+        --maze-set "$dev" --out "$dir" --quiet ;;
+      *) "$bin" imitate --teacher baseline:wall_follow --kind "$kind" --generations 2000 --maze-set "$dev" \
         --out "$dir" --quiet ;;
-      *) "$bin" imitate --teacher baseline:wall_follow --kind "$kind" --maze-set "$dev" --out "$dir" --quiet ;;
     esac
   fi
   echo "$dir/student.json"
