@@ -42,8 +42,10 @@ double imitation_loss(const controllers::ControllerKind& kind, const controllers
 void check_fit(const FitOptions& o, const std::string& kind) {
   if (std::find(std::begin(kFitters), std::end(kFitters), o.fitter) == std::end(kFitters))
     throw io::InputError(fmt::format("--fitter {}: unknown (allowed: es, adam, rule)", o.fitter));
-  if (o.fitter == "adam" && kind != "ffnc")
-    throw io::InputError(fmt::format("--fitter adam: fits an ffnc only (this student: {}); es fits any kind", kind));
+  if (o.fitter == "adam" && kind != "ffnc" && kind != "elman") {
+    throw io::InputError(
+        fmt::format("--fitter adam: fits an ffnc or an elman network (this student: {}); es fits any kind", kind));
+  }
   if (o.fitter == "rule" && kind != "cpnc")
     throw io::InputError(fmt::format("--fitter rule: fits a cpnc only (this student: {}); es fits any kind", kind));
   const auto positive = [](double v, const char* name, double hi) {
@@ -55,6 +57,7 @@ void check_fit(const FitOptions& o, const std::string& kind) {
   positive(static_cast<double>(o.epochs), "--epochs", 1e6);
   positive(static_cast<double>(o.rule_iterations), "--rule-iterations", 1e6);
   positive(static_cast<double>(o.batch), "--batch", 1e9);
+  positive(static_cast<double>(o.bptt), "--bptt", 1e6);
   if (o.population != 0 && o.population < 4)
     throw io::InputError(fmt::format("--population {}: allowed 0 (CMA-ES's default) or at least 4", o.population));
 }
@@ -209,7 +212,7 @@ std::vector<double> fit_imitation(const controllers::ControllerKind& kind, const
   check_fit(options, kind.name());
   if (options.fitter == "rule") return fit_cpnc_by_rule(params, data, options);
   if (start.empty()) start = drawn_genes(kind, params, options.seed);
-  if (options.fitter == "adam") return fit_ffnc_by_adam(params, std::move(start), data, options);
+  if (options.fitter == "adam") return fit_by_adam(kind, params, std::move(start), data, options);
   return fit_by_es(kind, params, std::move(start), data, options);
 }
 

@@ -5,8 +5,9 @@
 //   (whole episodes, so that a recurrent student runs through them in order), the same minibatch for every sample of
 //   a generation (stream ("imitate-batch", g)), keeping the best genes of any generation on the whole data set. No
 //   episode is run.
-// - `adam`, ffnc: gradient descent with Adam (Kingma & Ba 2015) on the loss of minibatches of steps, the gradient of
-//   the FFNC's two sigmoid layers and shared slope written out by hand, each gene kept within its bounds.
+// - `adam`, ffnc and elman: gradient descent with Adam (Kingma & Ba 2015) on the loss, the gradient of the two sigmoid
+//   layers and their shared slope written out by hand (imitation_adam.cpp), through time for the Elman network
+//   (truncated every `bptt` steps), each gene kept within its bounds.
 // - `rule`, cpnc: counter-propagation's own supervised rule (Hecht-Nielsen 1987) in batch form: the Kohonen layer by
 //   competitive learning on the teacher's inputs (Lloyd iterations, the winner as the kind's switches choose it:
 //   normalise, dot), from prototypes drawn among the inputs (stream "imitate-rule"); then the Grossberg layer as the
@@ -56,12 +57,13 @@ struct FitOptions {
   // adam
   int epochs = 100;
   double learning_rate = 0.01;
-  std::size_t adam_batch = 64;  // steps a gradient step averages
+  std::size_t adam_batch = 64;  // ffnc: steps a gradient step averages
+  std::size_t bptt = 20;        // elman: steps of a window of truncated backpropagation through time
   // rule
   int rule_iterations = 25;
 };
 
-// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc only; rule: cpnc only) or a number is out of
+// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc and elman; rule: cpnc only) or a number is out of
 // range (naming it).
 void check_fit(const FitOptions& o, const std::string& kind);
 
@@ -74,8 +76,12 @@ std::vector<double> fit_imitation(const controllers::ControllerKind& kind, const
 // The fitters behind fit_imitation.
 std::vector<double> fit_by_es(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                               std::vector<double> start, const ImitationData& data, const FitOptions& options);
-std::vector<double> fit_ffnc_by_adam(const controllers::ControllerParams& params, std::vector<double> start,
-                                     const ImitationData& data, const FitOptions& options);
+std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
+                                std::vector<double> start, const ImitationData& data, const FitOptions& options);
+// The gradient of the loss summed over the steps of `steps` (not their mean) for an FFNC's or an Elman network's genes
+// (told apart by their count), from a zero hidden state, truncated every `bptt` steps.
+std::vector<double> imitation_gradient(const controllers::ControllerParams& params, std::span<const double> genes,
+                                       const Demonstration& steps, std::size_t bptt);
 std::vector<double> fit_cpnc_by_rule(const controllers::ControllerParams& params, const ImitationData& data,
                                      const FitOptions& options);
 

@@ -1,10 +1,14 @@
-// fit_ffnc_by_adam: the imitation loss of an FFNC (controllers/ffnc.hpp: h = sigma(s U x), o = sigma(s V h), wheels
-// o - 0.5) brought down by Adam (Kingma & Ba 2015: beta1 0.9, beta2 0.999, epsilon 1e-8) on minibatches of steps.
-// The gradient of one step's (dl^2 + dr^2) / 2, with d_k = (o_k - 0.5 - y_k) o_k (1 - o_k) and
-// e_j = h_j (1 - h_j) s sum_k d_k V_kj:
-//   dL/dV_kj = d_k s h_j,   dL/dU_ji = e_j s x_i,   dL/ds = sum_k d_k (V h)_k + sum_j e_j (U x)_j.
-// Each epoch visits the steps in an order from stream ("imitate-adam", epoch); each gene is clamped to its bounds
-// after every step (A9). Serial, so that its bytes do not depend on the threads.
+// fit_by_adam: the imitation loss of an FFNC or an Elman network (controllers/ffnc.hpp, elman.hpp:
+// h_t = sigma(s (U x_t + W h_{t-1})), o = sigma(s V h_t), wheels o - 0.5; the FFNC has no W) brought down by Adam
+// (Kingma & Ba 2015: beta1 0.9, beta2 0.999, epsilon 1e-8). The gradient of one window of steps, with
+// d_k = (o_k - 0.5 - y_k) o_k (1 - o_k), a_t = U x_t + W h_{t-1}, and e_t = h_t (1 - h_t) (s V^T d_t + r_t):
+//   dL/dV_kj = d_k s h_j,   dL/dU_ji = e_j s x_i,   dL/dW_ji = e_j s h_{t-1,i},
+//   dL/ds = sum_k d_k (V h_t)_k + sum_j e_j a_t,j,   r_{t-1} = s W^T e_t within the window (0 at its start).
+// So an Elman network learns through time, truncated every `bptt` steps (Williams & Peng 1990), its hidden state
+// carried on from window to window of a demonstration. The FFNC's minibatches are `adam_batch` steps in an order
+// from stream ("imitate-adam", epoch); an Elman network's are the windows of each demonstration in turn, the
+// demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step. Serial, so that its
+// bytes do not depend on the threads.
 #include "evolution/imitation.hpp"
 
 #include "controllers/layout.hpp"
@@ -12,80 +16,163 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace evonav::evolution {
 
 namespace {
 
-// Adds one step's gradient of (dl^2 + dr^2) / 2 to `grad`.
-void add_gradient(const controllers::Layout& l, const std::vector<double>& g, const Labelled& step,
-                  std::vector<double>& grad) {
+struct Step {  // one step's forward pass
+  std::vector<double> before, a, h;
+  double q[2], o[2];
+};
+
+// Steps [begin, end) of `steps` forward from the hidden state `h` (left at the state after the last).
+std::vector<Step> forward(const controllers::Layout& l, std::span<const double> g, bool recurrent,
+                          const Demonstration& steps, std::size_t begin, std::size_t end, std::vector<double>& h) {
   const int n = l.neurons;
   const double s = g[static_cast<std::size_t>(l.slope())];
-  std::vector<double> ux(static_cast<std::size_t>(n), 0.0), h(ux.size());
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < controllers::kInputs; ++i) ux[j] += g[static_cast<std::size_t>(l.first(j, i))] * step.x[i];
-    h[j] = controllers::sigmoid(s * ux[j]);
-  }
-  double vh[2] = {0.0, 0.0}, d[2];
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < n; ++j) vh[k] += g[static_cast<std::size_t>(l.second(j, k))] * h[j];
-    const double o = controllers::sigmoid(s * vh[k]);
-    const double target = k == 0 ? step.y.left : step.y.right;
-    d[k] = (o - 0.5 - target) * o * (1.0 - o);
-  }
-  double ds = d[0] * vh[0] + d[1] * vh[1];
-  for (int j = 0; j < n; ++j) {
-    double back = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      grad[static_cast<std::size_t>(l.second(j, k))] += d[k] * s * h[j];
-      back += d[k] * g[static_cast<std::size_t>(l.second(j, k))];
+  std::vector<Step> out;
+  for (std::size_t t = begin; t < end; ++t) {
+    Step f;
+    f.before = h;
+    f.a.assign(static_cast<std::size_t>(n), 0.0);
+    f.h.resize(f.a.size());
+    for (int j = 0; j < n; ++j) {
+      double a = 0.0;
+      for (int i = 0; i < controllers::kInputs; ++i) a += g[static_cast<std::size_t>(l.first(j, i))] * steps[t].x[i];
+      for (int i = 0; recurrent && i < n; ++i) a += g[static_cast<std::size_t>(l.count() + n * j + i)] * h[i];
+      f.a[j] = a;
+      f.h[j] = controllers::sigmoid(s * a);
     }
-    const double e = h[j] * (1.0 - h[j]) * s * back;  // dL / d(s U x)_j
-    ds += e * ux[j];
-    for (int i = 0; i < controllers::kInputs; ++i) grad[static_cast<std::size_t>(l.first(j, i))] += e * s * step.x[i];
+    for (int k = 0; k < 2; ++k) {
+      f.q[k] = 0.0;
+      for (int j = 0; j < n; ++j) f.q[k] += g[static_cast<std::size_t>(l.second(j, k))] * f.h[j];
+      f.o[k] = controllers::sigmoid(s * f.q[k]);
+    }
+    h = f.h;
+    out.push_back(std::move(f));
   }
-  grad[static_cast<std::size_t>(l.slope())] += ds;
+  return out;
+}
+
+// Adds the gradient of the loss summed over steps [begin, end) to `grad`, truncated at `begin`; `h` as forward().
+void add_window_gradient(const controllers::Layout& l, std::span<const double> g, bool recurrent,
+                         const Demonstration& steps, std::size_t begin, std::size_t end, std::vector<double>& h,
+                         std::vector<double>& grad) {
+  const int n = l.neurons;
+  const double s = g[static_cast<std::size_t>(l.slope())];
+  const auto passes = forward(l, g, recurrent, steps, begin, end, h);
+  std::vector<double> r(static_cast<std::size_t>(n), 0.0), e(r.size());
+  double& ds = grad[static_cast<std::size_t>(l.slope())];
+  for (std::size_t t = end; t-- > begin;) {
+    const Step& f = passes[t - begin];
+    const double y[2] = {steps[t].y.left, steps[t].y.right};
+    double d[2];
+    for (int k = 0; k < 2; ++k) {
+      d[k] = (f.o[k] - 0.5 - y[k]) * f.o[k] * (1.0 - f.o[k]);
+      ds += d[k] * f.q[k];
+    }
+    for (int j = 0; j < n; ++j) {
+      double back = r[j];
+      for (int k = 0; k < 2; ++k) {
+        grad[static_cast<std::size_t>(l.second(j, k))] += d[k] * s * f.h[j];
+        back += s * d[k] * g[static_cast<std::size_t>(l.second(j, k))];
+      }
+      e[j] = f.h[j] * (1.0 - f.h[j]) * back;
+      ds += e[j] * f.a[j];
+      for (int i = 0; i < controllers::kInputs; ++i)
+        grad[static_cast<std::size_t>(l.first(j, i))] += e[j] * s * steps[t].x[i];
+      for (int i = 0; recurrent && i < n; ++i)
+        grad[static_cast<std::size_t>(l.count() + n * j + i)] += e[j] * s * f.before[i];
+    }
+    for (int i = 0; i < n; ++i) {  // into the step before, within the window
+      r[i] = 0.0;
+      for (int j = 0; recurrent && t > begin && j < n; ++j)
+        r[i] += s * g[static_cast<std::size_t>(l.count() + n * j + i)] * e[j];
+    }
+  }
+}
+
+class Adam {
+ public:
+  Adam(std::size_t genes, double rate) : m_(genes, 0.0), v_(genes, 0.0), rate_(rate) {}
+  // One step down `grad` (already averaged), each gene clamped to its bounds.
+  void step(std::vector<double>& g, const std::vector<double>& grad, const std::vector<controllers::GeneBounds>& b) {
+    ++t_;
+    const double c1 = 1.0 - std::pow(0.9, static_cast<double>(t_)), c2 = 1.0 - std::pow(0.999, static_cast<double>(t_));
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      m_[i] = 0.9 * m_[i] + 0.1 * grad[i];
+      v_[i] = 0.999 * v_[i] + 0.001 * grad[i] * grad[i];
+      g[i] = std::clamp(g[i] - rate_ * (m_[i] / c1) / (std::sqrt(v_[i] / c2) + 1e-8), b[i].lo, b[i].hi);
+    }
+  }
+
+ private:
+  std::vector<double> m_, v_;
+  double rate_;
+  long long t_ = 0;
+};
+
+template <class T>
+void shuffle(std::vector<T>& v, Rng& rng) {  // Fisher-Yates
+  for (std::size_t k = v.size(); k > 1; --k) {
+    const auto j = std::min(k - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(k)));
+    std::swap(v[k - 1], v[j]);
+  }
 }
 
 }  // namespace
 
-std::vector<double> fit_ffnc_by_adam(const controllers::ControllerParams& params, std::vector<double> start,
-                                     const ImitationData& data, const FitOptions& o) {
-  const auto& kind = controllers::KindRegistry::instance().get("ffnc");
+std::vector<double> imitation_gradient(const controllers::ControllerParams& params, std::span<const double> genes,
+                                       const Demonstration& steps, std::size_t bptt) {
+  const controllers::Layout l{params.neurons};
+  const bool recurrent = static_cast<int>(genes.size()) > l.count();
+  std::vector<double> grad(genes.size(), 0.0), h(static_cast<std::size_t>(l.neurons), 0.0);
+  for (std::size_t begin = 0; begin < steps.size(); begin += bptt)
+    add_window_gradient(l, genes, recurrent, steps, begin, std::min(steps.size(), begin + bptt), h, grad);
+  return grad;
+}
+
+std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
+                                std::vector<double> start, const ImitationData& data, const FitOptions& o) {
   const auto bounds = kind.bounds(params);
   const controllers::Layout l{params.neurons};
-  std::vector<const Labelled*> steps;
-  for (const auto& e : data.episodes) {
-    for (const auto& s : e) steps.push_back(&s);
-  }
-  std::vector<double> g = start, m(g.size(), 0.0), v(g.size(), 0.0), grad(g.size());
+  const bool recurrent = kind.name() == "elman";
+  std::vector<double> g = start, grad(g.size());
   std::vector<double> best = std::move(start);
   double best_loss = imitation_loss(kind, params, best, data);
-  long long t = 0;
-  const double b1 = 0.9, b2 = 0.999, eps = 1e-8;
-  for (int epoch = 1; epoch <= o.epochs && !steps.empty(); ++epoch) {
+  Adam adam(g.size(), o.learning_rate);
+  const auto down = [&](std::size_t steps) {
+    for (auto& x : grad) x /= static_cast<double>(steps);
+    adam.step(g, grad, bounds);
+    std::fill(grad.begin(), grad.end(), 0.0);
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> units;  // (demonstration, step); a whole demonstration for elman
+  for (std::size_t e = 0; e < data.episodes.size(); ++e) {
+    for (std::size_t t = 0; t < (recurrent ? 1 : data.episodes[e].size()); ++t) units.push_back({e, t});
+  }
+  for (int epoch = 1; epoch <= o.epochs && data.steps() > 0; ++epoch) {
     Rng rng = stream(o.seed, "imitate-adam", static_cast<std::uint64_t>(epoch));
-    for (std::size_t k = steps.size(); k > 1; --k) {  // Fisher-Yates
-      const auto j = std::min(k - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(k)));
-      std::swap(steps[k - 1], steps[j]);
-    }
-    for (std::size_t begin = 0; begin < steps.size(); begin += o.adam_batch) {
-      const std::size_t end = std::min(steps.size(), begin + o.adam_batch);
-      std::fill(grad.begin(), grad.end(), 0.0);
-      for (std::size_t k = begin; k < end; ++k) add_gradient(l, g, *steps[k], grad);
-      ++t;
-      const double scale = 1.0 / static_cast<double>(end - begin);
-      const double c1 = 1.0 - std::pow(b1, static_cast<double>(t)), c2 = 1.0 - std::pow(b2, static_cast<double>(t));
-      for (std::size_t i = 0; i < g.size(); ++i) {
-        const double gi = grad[i] * scale;
-        m[i] = b1 * m[i] + (1.0 - b1) * gi;
-        v[i] = b2 * v[i] + (1.0 - b2) * gi * gi;
-        g[i] =
-            std::clamp(g[i] - o.learning_rate * (m[i] / c1) / (std::sqrt(v[i] / c2) + eps), bounds[i].lo, bounds[i].hi);
+    shuffle(units, rng);
+    std::size_t held = 0;
+    for (const auto& [e, t] : units) {
+      const auto& steps = data.episodes[e];
+      std::vector<double> h(static_cast<std::size_t>(l.neurons), 0.0);
+      if (recurrent) {  // each window of the demonstration in turn, a step of Adam each
+        for (std::size_t begin = 0; begin < steps.size(); begin += o.bptt) {
+          const auto end = std::min(steps.size(), begin + o.bptt);
+          add_window_gradient(l, g, true, steps, begin, end, h, grad);
+          down(end - begin);
+        }
+        continue;
+      }
+      add_window_gradient(l, g, false, steps, t, t + 1, h, grad);
+      if (++held == o.adam_batch) {
+        down(held);
+        held = 0;
       }
     }
+    if (held > 0) down(held);
     const double loss = imitation_loss(kind, params, g, data);
     if (loss < best_loss) {
       best_loss = loss;

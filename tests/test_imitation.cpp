@@ -20,6 +20,7 @@ namespace evonav {
 namespace {
 
 using evolution::ImitationData;
+using evolution::Demonstration;
 using evolution::Labelled;
 
 const controllers::ControllerKind& kind(const std::string& name) {
@@ -77,6 +78,67 @@ TEST(Imitation, AdamMatchesAnFfncTeacherOfTheStudentsSizeOnHeldOutStates) {
     EXPECT_GE(student[i], kind("ffnc").bounds(p)[i].lo);
     EXPECT_LE(student[i], kind("ffnc").bounds(p)[i].hi);
   }
+}
+
+// `count` steps of a random walk of the inputs (each reading moves by up to 0.1 a step), labelled by `teacher` in
+// order, so that a recurrent teacher's state matters.
+Demonstration walk_labelled_by(controllers::Controller& teacher, int count, std::uint64_t seed) {
+  io::Rng rng = io::stream(seed, "walk");
+  controllers::Inputs x;
+  for (auto& v : x) v = rng.uniform();
+  teacher.begin_episode(false);
+  Demonstration d;
+  for (int k = 0; k < count; ++k) {
+    for (auto& v : x) v = std::clamp(v + rng.uniform(-0.1, 0.1), 0.0, 1.0);
+    d.push_back({x, teacher.act(x)});
+  }
+  return d;
+}
+
+TEST(Imitation, TheGradientIsTheLossesByFiniteDifferences) {
+  // The loss summed over 12 steps, against central differences of step 1e-6, for an FFNC and an Elman network;
+  // with a window of all 12 steps the Elman gradient is the whole one through time.
+  controllers::ControllerParams p;
+  p.neurons = 3;
+  for (const char* name : {"ffnc", "elman"}) {
+    auto teacher = kind(name).build(drawn(name, p, 11), p);
+    const auto steps = walk_labelled_by(*teacher, 12, 12);
+    auto genes = drawn(name, p, 13);
+    const auto grad = evolution::imitation_gradient(p, genes, steps, 12);
+    ImitationData d;
+    d.episodes = {steps};
+    const auto total = [&](const std::vector<double>& g) {
+      return evolution::imitation_loss(kind(name), p, g, d) * static_cast<double>(steps.size());
+    };
+    double largest = 0.0;
+    for (const double v : grad) largest = std::max(largest, std::abs(v));
+    EXPECT_GT(largest, 1e-2) << name;  // a gradient worth checking
+    for (std::size_t i = 0; i < genes.size(); ++i) {
+      auto up = genes, down = genes;
+      up[i] += 1e-6;
+      down[i] -= 1e-6;
+      EXPECT_NEAR(grad[i], (total(up) - total(down)) / 2e-6, 1e-7) << name << " gene " << i;
+    }
+  }
+}
+
+TEST(Imitation, AdamThroughTimeMatchesAnElmanTeacherBetterThanAnFfncCan) {
+  controllers::ControllerParams p;
+  p.neurons = 3;
+  auto teacher = kind("elman").build(drawn("elman", p, 21), p);
+  ImitationData train, held;
+  for (int e = 0; e < 20; ++e) train.episodes.push_back(walk_labelled_by(*teacher, 100, 100 + e));
+  for (int e = 0; e < 5; ++e) held.episodes.push_back(walk_labelled_by(*teacher, 100, 200 + e));
+  evolution::FitOptions o;
+  o.fitter = "adam";
+  o.epochs = 200;
+  const auto elman = evolution::fit_imitation(kind("elman"), p, {}, train, o);
+  const auto ffnc = evolution::fit_imitation(kind("ffnc"), p, {}, train, o);
+  const double elman_loss = evolution::imitation_loss(kind("elman"), p, elman, held);
+  const double ffnc_loss = evolution::imitation_loss(kind("ffnc"), p, ffnc, held);
+  // Measured: 6.6e-5 for the Elman student against 3.7e-4 for the FFNC, which has no memory of the walk.
+  EXPECT_LT(elman_loss, 0.5 * ffnc_loss);
+  EXPECT_LT(elman_loss, 2e-4);
 }
 
 TEST(Imitation, TheEvolutionStrategyLowersTheLossOfAnyKind) {
@@ -202,7 +264,7 @@ TEST(Imitation, BadOptionsAreRefusedNamingThem) {
   EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--kind nope: unknown"), std::string::npos);
   o = wall_follow_in_the_training_maze();
   o.kind = "cpnc";
-  EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--fitter adam: fits an ffnc only"),
+  EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--fitter adam: fits an ffnc or an elman"),
             std::string::npos);
   o = wall_follow_in_the_training_maze();
   o.fit.fitter = "rule";

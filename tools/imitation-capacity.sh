@@ -9,17 +9,23 @@ work=${1:-capacity}
 bin=${2:-build/tools/evonav}
 split=${3:-mazes/sets/study-2.json:dev}
 mkdir -p "$work"
-# kind|params (--set)|fitter
+# kind|params (--set)|fitter|more imitate options
 rows=(
-  'ffnc|neurons=9|adam'
-  'ffnc|neurons=9|es'
-  'elman|neurons=9|es'
-  'ctrnn|neurons=9|es'
-  'cpnc|neurons=9|rule'
-  'cpnc|neurons=9|es'
-  'cpnc|neurons=36|rule'
-  'cpnc|neurons=36|es'
-  'cpnc|neurons=144|rule'
+  'ffnc|neurons=9|adam|'
+  'ffnc|neurons=9|es|'
+  'ffnc|neurons=9|es|--generations 2000'
+  'elman|neurons=9|adam|'
+  'elman|neurons=9|es|'
+  'elman|neurons=9|es|--generations 2000'
+  'ctrnn|neurons=9|es|'
+  'ctrnn|neurons=9|es|--generations 2000'
+  'cpnc|neurons=9|rule|'
+  'cpnc|neurons=9|es|'
+  'cpnc|neurons=9|es|--generations 2000'
+  'cpnc|neurons=36|rule|'
+  'cpnc|neurons=36|es|'
+  'cpnc|neurons=36|es|--generations 2000'
+  'cpnc|neurons=144|rule|'
 )
 # "reached of trials, share [Wilson low, high]" of the student's row of a test's summary.csv.
 reach() {
@@ -35,12 +41,13 @@ echo "| teacher | student | fitter | data (steps) | loss (train / held out) | re
 echo "|---|---|---|---:|---|---|---|---:|"
 for teacher in wall_follow bug; do
   for row in "${rows[@]}"; do
-    IFS='|' read -r kind params fitter <<<"$row"
-    name="$teacher-$kind-${params#neurons=}-$fitter"
+    IFS='|' read -r kind params fitter more <<<"$row"
+    name="$teacher-$kind-${params#neurons=}-$fitter${more:+-g${more##* }}"
     dir="$work/$name"
     if [ ! -f "$dir/student.json" ]; then
       start=$(date +%s.%N)
-      "$bin" imitate --teacher "baseline:$teacher" --kind "$kind" --set "$params" --fitter "$fitter" \
+      # shellcheck disable=SC2086
+      "$bin" imitate --teacher "baseline:$teacher" --kind "$kind" --set "$params" --fitter "$fitter" $more \
         --maze-set "$split" --out "$dir" --quiet
       echo "$(date +%s.%N) - $start" | bc > "$dir/seconds"
     fi
@@ -53,7 +60,7 @@ for teacher in wall_follow bug; do
     fi
     last=$(tail -1 "$dir/imitate.csv")
     IFS=',' read -r _ data train held _ <<<"$last"
-    printf '| %s | %s %s | %s | %s | %.4f / %.4f | %s | %s | %.0f |\n' "$teacher" "$kind" "$params" "$fitter" "$data" \
+    printf '| %s | %s %s | %s | %s | %.4f / %.4f | %s | %s | %.0f |\n' "$teacher" "$kind" "$params" "$fitter${more:+ $more}" "$data" \
       "$train" "$held" "$(reach "$dir/test/summary.csv")" "$learnt" "$(cat "$dir/seconds")"
   done
 done
