@@ -2,6 +2,7 @@
 // generation worked out from its rule; IPOP's doubling and BIPOP's regimes; the better optimum IPOP finds on a
 // multimodal function; the budget across restarts; and a resume inside a restart.
 #include "evolution/procedure.hpp"
+#include "evolution/run.hpp"
 #include "evolution/search/restarts.hpp"
 #include "io/csv.hpp"
 #include "mazes/maze_list.hpp"
@@ -10,9 +11,11 @@
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 
@@ -321,6 +324,21 @@ TEST(Restarts, ARunsBudgetSpansItsRestartsAndAResumeKeepsTheBytes) {
   }
 }
 
+TEST(Restarts, ARestartingRunWritesTheSameFilesAtOneAndTwoThreads) {
+  const auto c = restarting_run();
+  const auto base = ::testing::TempDir() + "evonav_restarts_";
+  for (const int t : {1, 2}) {
+    std::filesystem::remove_all(base + std::to_string(t));
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(t));
+    ASSERT_TRUE(start_run(base + std::to_string(t), c));
+  }
+  const auto rows = io::read_csv(base + "1/restarts.csv");
+  EXPECT_GE(rows.rows(), 2u);  // a restart happened
+  for (const char* f : {"restarts.csv", "generations.csv", "summary.csv", "validation.csv", "population.json",
+                        "best_f2.json", "checkpoint.json"})
+    EXPECT_EQ(evonav::testing::slurp(base + "1/" + f), evonav::testing::slurp(base + "2/" + f)) << f;
+}
+
 TEST(Restarts, RestartsNeedAStrategyThatAdaptsItsStep) {
   auto c = evonav::testing::es_config();  // openai_es
   c.search.set("restarts", std::string("ipop"));
@@ -333,6 +351,17 @@ TEST(Restarts, RestartsNeedAStrategyThatAdaptsItsStep) {
   c.search.set("restarts", std::string("none"));
   message = evonav::testing::input_error([&] { validate(c, "run.json"); });
   EXPECT_NE(message.find("restart_patience: 3 needs restarts ipop or bipop"), std::string::npos) << message;
+}
+
+TEST(Restarts, TheCommandRefusesRestartsOfAFixedStepWithExitTwoAndNothingWritten) {
+  const auto out = ::testing::TempDir() + "evonav_restarts_refused";
+  std::filesystem::remove_all(out);
+  const auto r = evonav::testing::run_evonav(
+      "evolve --controller ffnc --mode soop-f2 --set algorithm=openai_es --set restarts=ipop --generations 0+2 --out " +
+      out);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("restarts: 'ipop' needs algorithm cmaes or xnes"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
