@@ -42,9 +42,9 @@ double imitation_loss(const controllers::ControllerKind& kind, const controllers
 void check_fit(const FitOptions& o, const std::string& kind) {
   if (std::find(std::begin(kFitters), std::end(kFitters), o.fitter) == std::end(kFitters))
     throw io::InputError(fmt::format("--fitter {}: unknown (allowed: es, adam, rule)", o.fitter));
-  if (o.fitter == "adam" && kind != "ffnc" && kind != "elman") {
+  if (o.fitter == "adam" && kind != "ffnc" && kind != "elman" && kind != "ctrnn") {
     throw io::InputError(
-        fmt::format("--fitter adam: fits an ffnc or an elman network (this student: {}); es fits any kind", kind));
+        fmt::format("--fitter adam: fits an ffnc, elman or ctrnn (this student: {}); es fits any kind", kind));
   }
   if (o.fitter == "rule" && kind != "cpnc")
     throw io::InputError(fmt::format("--fitter rule: fits a cpnc only (this student: {}); es fits any kind", kind));

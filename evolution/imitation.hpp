@@ -5,9 +5,9 @@
 //   (whole episodes, so that a recurrent student runs through them in order), the same minibatch for every sample of
 //   a generation (stream ("imitate-batch", g)), keeping the best genes of any generation on the whole data set. No
 //   episode is run.
-// - `adam`, ffnc and elman: gradient descent with Adam (Kingma & Ba 2015) on the loss, the gradient of the two sigmoid
-//   layers and their shared slope written out by hand (imitation_adam.cpp), through time for the Elman network
-//   (truncated every `bptt` steps), each gene kept within its bounds.
+// - `adam`, ffnc, elman and ctrnn: gradient descent with Adam (Kingma & Ba 2015) on the loss, the gradient written
+//   out by hand (imitation_adam.cpp), through time for the recurrent kinds (truncated every `bptt` steps), each gene
+//   kept within its bounds.
 // - `rule`, cpnc: counter-propagation's own supervised rule (Hecht-Nielsen 1987) in batch form: the Kohonen layer by
 //   competitive learning on the teacher's inputs (Lloyd iterations, the winner as the kind's switches choose it:
 //   normalise, dot), from prototypes drawn among the inputs (stream "imitate-rule"); then the Grossberg layer as the
@@ -63,7 +63,7 @@ struct FitOptions {
   int rule_iterations = 25;
 };
 
-// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc and elman; rule: cpnc only) or a number is out of
+// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc, elman, ctrnn; rule: cpnc only) or a number is out of
 // range (naming it).
 void check_fit(const FitOptions& o, const std::string& kind);
 
@@ -78,10 +78,10 @@ std::vector<double> fit_by_es(const controllers::ControllerKind& kind, const con
                               std::vector<double> start, const ImitationData& data, const FitOptions& options);
 std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const controllers::ControllerParams& params,
                                 std::vector<double> start, const ImitationData& data, const FitOptions& options);
-// The gradient of the loss summed over the steps of `steps` (not their mean) for an FFNC's or an Elman network's genes
-// (told apart by their count), from a zero hidden state, truncated every `bptt` steps.
-std::vector<double> imitation_gradient(const controllers::ControllerParams& params, std::span<const double> genes,
-                                       const Demonstration& steps, std::size_t bptt);
+// The gradient of the loss summed over the steps of `steps` (not their mean) for the genes of an ffnc, elman or
+// ctrnn `kind`, from a zero state, truncated every `bptt` steps.
+std::vector<double> imitation_gradient(const std::string& kind, const controllers::ControllerParams& params,
+                                       std::span<const double> genes, const Demonstration& steps, std::size_t bptt);
 std::vector<double> fit_cpnc_by_rule(const controllers::ControllerParams& params, const ImitationData& data,
                                      const FitOptions& options);
 

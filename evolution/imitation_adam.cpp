@@ -1,13 +1,14 @@
-// fit_by_adam: the imitation loss of an FFNC or an Elman network (controllers/ffnc.hpp, elman.hpp:
+// fit_by_adam: the imitation loss of an FFNC, an Elman network or a CTRNN (controllers/ffnc.hpp, elman.hpp, ctrnn.hpp;
+// for the first two
 // h_t = sigma(s (U x_t + W h_{t-1})), o = sigma(s V h_t), wheels o - 0.5; the FFNC has no W) brought down by Adam
 // (Kingma & Ba 2015: beta1 0.9, beta2 0.999, epsilon 1e-8). The gradient of one window of steps, with
 // d_k = (o_k - 0.5 - y_k) o_k (1 - o_k), a_t = U x_t + W h_{t-1}, and e_t = h_t (1 - h_t) (s V^T d_t + r_t):
 //   dL/dV_kj = d_k s h_j,   dL/dU_ji = e_j s x_i,   dL/dW_ji = e_j s h_{t-1,i},
 //   dL/ds = sum_k d_k (V h_t)_k + sum_j e_j a_t,j,   r_{t-1} = s W^T e_t within the window (0 at its start).
-// So an Elman network learns through time, truncated every `bptt` steps (Williams & Peng 1990), its hidden state
-// carried on from window to window of a demonstration. The FFNC's minibatches are `adam_batch` steps in an order
-// from stream ("imitate-adam", epoch); an Elman network's are the windows of each demonstration in turn, the
-// demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step. Serial, so that its
+// So an Elman network (and a CTRNN, add_ctrnn_window_gradient) learns through time, truncated every `bptt` steps
+// (Williams & Peng 1990), its state carried on from window to window of a demonstration. The FFNC's minibatches are
+// `adam_batch` steps in an order from stream ("imitate-adam", epoch); a recurrent network's are the windows of each
+// demonstration in turn, the demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step. Serial, so that its
 // bytes do not depend on the threads.
 #include "evolution/imitation.hpp"
 
@@ -93,6 +94,83 @@ void add_window_gradient(const controllers::Layout& l, std::span<const double> g
   }
 }
 
+// The CTRNN's (controllers/ctrnn.hpp) gradient of the loss summed over steps [begin, end), truncated at `begin`;
+// `y` is the state before `begin`, left at the state after the last step. With f_t = sigma(y_{t-1} + theta),
+// d_t = U x_t + W f_t, y_t = y_{t-1} + (d_t - y_{t-1}) / tau, g_t = sigma(y_t + theta), o = sigma(s V g_t), and Y the
+// loss's derivative by y_t (through the output and through y_{t+1}):
+//   dL/dU_ji = Y_j x_i / tau_j,   dL/dW_ji = Y_j f_i / tau_j,   dL/dtau_j = -Y_j (d_j - y_{t-1,j}) / tau_j^2,
+//   dL/dtheta_i = F_i f_i (1 - f_i) + G_i g_i (1 - g_i),   Y_{t-1,i} = Y_i (1 - 1 / tau_i) + F_i f_i (1 - f_i),
+// with F_i = sum_j Y_j W_ji / tau_j and G_j = s sum_k d_k V_kj.
+void add_ctrnn_window_gradient(const controllers::Layout& l, std::span<const double> g, const Demonstration& steps,
+                               std::size_t begin, std::size_t end, std::vector<double>& y,
+                               std::vector<double>& grad) {
+  const int n = l.neurons;
+  const std::size_t w0 = static_cast<std::size_t>(l.count()), theta0 = w0 + n * n, tau0 = theta0 + n;
+  const double s = g[static_cast<std::size_t>(l.slope())];
+  struct Pass {
+    std::vector<double> before, f, d, after, out;
+    double q[2], o[2];
+  };
+  std::vector<Pass> passes;
+  for (std::size_t t = begin; t < end; ++t) {
+    Pass p;
+    p.before = y;
+    p.f.resize(static_cast<std::size_t>(n));
+    p.d.assign(p.f.size(), 0.0);
+    p.after.resize(p.f.size());
+    p.out.resize(p.f.size());
+    for (int i = 0; i < n; ++i) p.f[i] = controllers::sigmoid(y[i] + g[theta0 + i]);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < controllers::kInputs; ++i) p.d[j] += g[static_cast<std::size_t>(l.first(j, i))] * steps[t].x[i];
+      for (int i = 0; i < n; ++i) p.d[j] += g[w0 + n * j + i] * p.f[i];
+      p.after[j] = y[j] + (p.d[j] - y[j]) / g[tau0 + j];
+      p.out[j] = controllers::sigmoid(p.after[j] + g[theta0 + j]);
+    }
+    for (int k = 0; k < 2; ++k) {
+      p.q[k] = 0.0;
+      for (int j = 0; j < n; ++j) p.q[k] += g[static_cast<std::size_t>(l.second(j, k))] * p.out[j];
+      p.o[k] = controllers::sigmoid(s * p.q[k]);
+    }
+    y = p.after;
+    passes.push_back(std::move(p));
+  }
+  std::vector<double> carry(static_cast<std::size_t>(n), 0.0), big_y(carry.size()), big_f(carry.size());
+  for (std::size_t t = end; t-- > begin;) {
+    const Pass& p = passes[t - begin];
+    const double target[2] = {steps[t].y.left, steps[t].y.right};
+    double d[2];
+    for (int k = 0; k < 2; ++k) {
+      d[k] = (p.o[k] - 0.5 - target[k]) * p.o[k] * (1.0 - p.o[k]);
+      grad[static_cast<std::size_t>(l.slope())] += d[k] * p.q[k];
+    }
+    for (int j = 0; j < n; ++j) {
+      double gj = 0.0;  // G_j
+      for (int k = 0; k < 2; ++k) {
+        grad[static_cast<std::size_t>(l.second(j, k))] += d[k] * s * p.out[j];
+        gj += s * d[k] * g[static_cast<std::size_t>(l.second(j, k))];
+      }
+      const double through_out = gj * p.out[j] * (1.0 - p.out[j]);
+      grad[theta0 + j] += through_out;
+      big_y[j] = through_out + carry[j];
+    }
+    std::fill(big_f.begin(), big_f.end(), 0.0);
+    for (int j = 0; j < n; ++j) {
+      const double tau = g[tau0 + j], by = big_y[j] / tau;  // dL/dd_j
+      for (int i = 0; i < controllers::kInputs; ++i) grad[static_cast<std::size_t>(l.first(j, i))] += by * steps[t].x[i];
+      for (int i = 0; i < n; ++i) {
+        grad[w0 + n * j + i] += by * p.f[i];
+        big_f[i] += by * g[w0 + n * j + i];
+      }
+      grad[tau0 + j] -= big_y[j] * (p.d[j] - p.before[j]) / (tau * tau);
+    }
+    for (int i = 0; i < n; ++i) {
+      const double through_f = big_f[i] * p.f[i] * (1.0 - p.f[i]);
+      grad[theta0 + i] += through_f;
+      carry[i] = t > begin ? big_y[i] * (1.0 - 1.0 / g[tau0 + i]) + through_f : 0.0;
+    }
+  }
+}
+
 class Adam {
  public:
   Adam(std::size_t genes, double rate) : m_(genes, 0.0), v_(genes, 0.0), rate_(rate) {}
@@ -123,13 +201,24 @@ void shuffle(std::vector<T>& v, Rng& rng) {  // Fisher-Yates
 
 }  // namespace
 
-std::vector<double> imitation_gradient(const controllers::ControllerParams& params, std::span<const double> genes,
-                                       const Demonstration& steps, std::size_t bptt) {
+namespace {
+
+// A window's gradient of the kind's loss (ffnc, elman or ctrnn), its state `h` carried.
+void add_gradient(const std::string& kind, const controllers::Layout& l, std::span<const double> genes,
+                  const Demonstration& steps, std::size_t begin, std::size_t end, std::vector<double>& h,
+                  std::vector<double>& grad) {
+  if (kind == "ctrnn") return add_ctrnn_window_gradient(l, genes, steps, begin, end, h, grad);
+  add_window_gradient(l, genes, kind == "elman", steps, begin, end, h, grad);
+}
+
+}  // namespace
+
+std::vector<double> imitation_gradient(const std::string& kind, const controllers::ControllerParams& params,
+                                       std::span<const double> genes, const Demonstration& steps, std::size_t bptt) {
   const controllers::Layout l{params.neurons};
-  const bool recurrent = static_cast<int>(genes.size()) > l.count();
   std::vector<double> grad(genes.size(), 0.0), h(static_cast<std::size_t>(l.neurons), 0.0);
   for (std::size_t begin = 0; begin < steps.size(); begin += bptt)
-    add_window_gradient(l, genes, recurrent, steps, begin, std::min(steps.size(), begin + bptt), h, grad);
+    add_gradient(kind, l, genes, steps, begin, std::min(steps.size(), begin + bptt), h, grad);
   return grad;
 }
 
@@ -137,7 +226,7 @@ std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const c
                                 std::vector<double> start, const ImitationData& data, const FitOptions& o) {
   const auto bounds = kind.bounds(params);
   const controllers::Layout l{params.neurons};
-  const bool recurrent = kind.name() == "elman";
+  const bool recurrent = kind.name() != "ffnc";
   std::vector<double> g = start, grad(g.size());
   std::vector<double> best = std::move(start);
   double best_loss = imitation_loss(kind, params, best, data);
@@ -161,7 +250,7 @@ std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const c
       if (recurrent) {  // each window of the demonstration in turn, a step of Adam each
         for (std::size_t begin = 0; begin < steps.size(); begin += o.bptt) {
           const auto end = std::min(steps.size(), begin + o.bptt);
-          add_window_gradient(l, g, true, steps, begin, end, h, grad);
+          add_gradient(kind.name(), l, g, steps, begin, end, h, grad);
           down(end - begin);
         }
         continue;

@@ -96,15 +96,15 @@ Demonstration walk_labelled_by(controllers::Controller& teacher, int count, std:
 }
 
 TEST(Imitation, TheGradientIsTheLossesByFiniteDifferences) {
-  // The loss summed over 12 steps, against central differences of step 1e-6, for an FFNC and an Elman network;
-  // with a window of all 12 steps the Elman gradient is the whole one through time.
+  // The loss summed over 12 steps, against central differences of step 1e-6, for an FFNC, an Elman network and a
+  // CTRNN; with a window of all 12 steps a recurrent kind's gradient is the whole one through time.
   controllers::ControllerParams p;
   p.neurons = 3;
-  for (const char* name : {"ffnc", "elman"}) {
+  for (const char* name : {"ffnc", "elman", "ctrnn"}) {
     auto teacher = kind(name).build(drawn(name, p, 11), p);
     const auto steps = walk_labelled_by(*teacher, 12, 12);
     auto genes = drawn(name, p, 13);
-    const auto grad = evolution::imitation_gradient(p, genes, steps, 12);
+    const auto grad = evolution::imitation_gradient(name, p, genes, steps, 12);
     ImitationData d;
     d.episodes = {steps};
     const auto total = [&](const std::vector<double>& g) {
@@ -139,6 +139,12 @@ TEST(Imitation, AdamThroughTimeMatchesAnElmanTeacherBetterThanAnFfncCan) {
   // Measured: 6.6e-5 for the Elman student against 3.7e-4 for the FFNC, which has no memory of the walk.
   EXPECT_LT(elman_loss, 0.5 * ffnc_loss);
   EXPECT_LT(elman_loss, 2e-4);
+  // A CTRNN learns through time too: its loss falls well below its start's.
+  o.epochs = 30;
+  const auto start = drawn("ctrnn", p, 22);
+  const auto ctrnn = evolution::fit_imitation(kind("ctrnn"), p, start, train, o);
+  EXPECT_LT(evolution::imitation_loss(kind("ctrnn"), p, ctrnn, held),
+            0.5 * evolution::imitation_loss(kind("ctrnn"), p, start, held));
 }
 
 TEST(Imitation, TheEvolutionStrategyLowersTheLossOfAnyKind) {
@@ -264,7 +270,7 @@ TEST(Imitation, BadOptionsAreRefusedNamingThem) {
   EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--kind nope: unknown"), std::string::npos);
   o = wall_follow_in_the_training_maze();
   o.kind = "cpnc";
-  EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--fitter adam: fits an ffnc or an elman"),
+  EXPECT_NE(evonav::testing::input_error([&] { study::check(o); }).find("--fitter adam: fits an ffnc, elman or ctrnn"),
             std::string::npos);
   o = wall_follow_in_the_training_maze();
   o.fit.fitter = "rule";

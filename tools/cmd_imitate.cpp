@@ -106,7 +106,7 @@ void add_imitate_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--iterations", o.iterations, "DAgger iterations after the teacher's own rollout")
       ->capture_default_str();
   cmd->add_option("--steps", o.steps, "steps of an episode")->capture_default_str();
-  cmd->add_option("--fitter", o.fit.fitter, "es (any kind), adam (ffnc, elman) or rule (cpnc)")->capture_default_str();
+  cmd->add_option("--fitter", o.fit.fitter, "es (any kind), adam (ffnc, elman, ctrnn) or rule (cpnc)")->capture_default_str();
   cmd->add_option("--generations", o.fit.generations, "es: CMA-ES generations of each fit")->capture_default_str();
   cmd->add_option("--population", o.fit.population, "es: CMA-ES population (0: 4 + 3 ln genes)")->capture_default_str();
   cmd->add_option("--sigma", o.fit.sigma, "es: first step size, in half-widths of the genes' bounds")
@@ -114,7 +114,7 @@ void add_imitate_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--batch", o.fit.batch, "es: steps of a generation's minibatch")->capture_default_str();
   cmd->add_option("--epochs", o.fit.epochs, "adam: passes over the data of each fit")->capture_default_str();
   cmd->add_option("--learning-rate", o.fit.learning_rate, "adam: step size")->capture_default_str();
-  cmd->add_option("--bptt", o.fit.bptt, "adam, elman: steps of a window of backpropagation through time")
+  cmd->add_option("--bptt", o.fit.bptt, "adam, elman and ctrnn: steps of a window of backpropagation through time")
       ->capture_default_str();
   cmd->add_option("--rule-iterations", o.fit.rule_iterations, "rule: competitive-learning iterations")
       ->capture_default_str();
