@@ -63,8 +63,8 @@ struct FitOptions {
   int rule_iterations = 25;
 };
 
-// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc, elman, ctrnn; rule: cpnc only) or a number is out of
-// range (naming it).
+// Throws io::InputError when `fitter` does not suit `kind` (adam: ffnc, elman, ctrnn; rule: cpnc only) or a number is
+// out of range (naming it).
 void check_fit(const FitOptions& o, const std::string& kind);
 
 // The student's genes after fitting, from `start`: the previous fit's genes, or when empty genes uniform in the

@@ -8,8 +8,8 @@
 // So an Elman network (and a CTRNN, add_ctrnn_window_gradient) learns through time, truncated every `bptt` steps
 // (Williams & Peng 1990), its state carried on from window to window of a demonstration. The FFNC's minibatches are
 // `adam_batch` steps in an order from stream ("imitate-adam", epoch); a recurrent network's are the windows of each
-// demonstration in turn, the demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step. Serial, so that its
-// bytes do not depend on the threads.
+// demonstration in turn, the demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step.
+// Serial, so that its bytes do not depend on the threads.
 #include "evolution/imitation.hpp"
 
 #include "controllers/layout.hpp"
@@ -102,8 +102,7 @@ void add_window_gradient(const controllers::Layout& l, std::span<const double> g
 //   dL/dtheta_i = F_i f_i (1 - f_i) + G_i g_i (1 - g_i),   Y_{t-1,i} = Y_i (1 - 1 / tau_i) + F_i f_i (1 - f_i),
 // with F_i = sum_j Y_j W_ji / tau_j and G_j = s sum_k d_k V_kj.
 void add_ctrnn_window_gradient(const controllers::Layout& l, std::span<const double> g, const Demonstration& steps,
-                               std::size_t begin, std::size_t end, std::vector<double>& y,
-                               std::vector<double>& grad) {
+                               std::size_t begin, std::size_t end, std::vector<double>& y, std::vector<double>& grad) {
   const int n = l.neurons;
   const std::size_t w0 = static_cast<std::size_t>(l.count()), theta0 = w0 + n * n, tau0 = theta0 + n;
   const double s = g[static_cast<std::size_t>(l.slope())];
@@ -121,7 +120,8 @@ void add_ctrnn_window_gradient(const controllers::Layout& l, std::span<const dou
     p.out.resize(p.f.size());
     for (int i = 0; i < n; ++i) p.f[i] = controllers::sigmoid(y[i] + g[theta0 + i]);
     for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < controllers::kInputs; ++i) p.d[j] += g[static_cast<std::size_t>(l.first(j, i))] * steps[t].x[i];
+      for (int i = 0; i < controllers::kInputs; ++i)
+        p.d[j] += g[static_cast<std::size_t>(l.first(j, i))] * steps[t].x[i];
       for (int i = 0; i < n; ++i) p.d[j] += g[w0 + n * j + i] * p.f[i];
       p.after[j] = y[j] + (p.d[j] - y[j]) / g[tau0 + j];
       p.out[j] = controllers::sigmoid(p.after[j] + g[theta0 + j]);
@@ -156,7 +156,8 @@ void add_ctrnn_window_gradient(const controllers::Layout& l, std::span<const dou
     std::fill(big_f.begin(), big_f.end(), 0.0);
     for (int j = 0; j < n; ++j) {
       const double tau = g[tau0 + j], by = big_y[j] / tau;  // dL/dd_j
-      for (int i = 0; i < controllers::kInputs; ++i) grad[static_cast<std::size_t>(l.first(j, i))] += by * steps[t].x[i];
+      for (int i = 0; i < controllers::kInputs; ++i)
+        grad[static_cast<std::size_t>(l.first(j, i))] += by * steps[t].x[i];
       for (int i = 0; i < n; ++i) {
         grad[w0 + n * j + i] += by * p.f[i];
         big_f[i] += by * g[w0 + n * j + i];

@@ -19,8 +19,8 @@
 namespace evonav {
 namespace {
 
-using evolution::ImitationData;
 using evolution::Demonstration;
+using evolution::ImitationData;
 using evolution::Labelled;
 
 const controllers::ControllerKind& kind(const std::string& name) {

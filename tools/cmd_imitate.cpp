@@ -106,7 +106,8 @@ void add_imitate_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--iterations", o.iterations, "DAgger iterations after the teacher's own rollout")
       ->capture_default_str();
   cmd->add_option("--steps", o.steps, "steps of an episode")->capture_default_str();
-  cmd->add_option("--fitter", o.fit.fitter, "es (any kind), adam (ffnc, elman, ctrnn) or rule (cpnc)")->capture_default_str();
+  cmd->add_option("--fitter", o.fit.fitter, "es (any kind), adam (ffnc, elman, ctrnn) or rule (cpnc)")
+      ->capture_default_str();
   cmd->add_option("--generations", o.fit.generations, "es: CMA-ES generations of each fit")->capture_default_str();
   cmd->add_option("--population", o.fit.population, "es: CMA-ES population (0: 4 + 3 ln genes)")->capture_default_str();
   cmd->add_option("--sigma", o.fit.sigma, "es: first step size, in half-widths of the genes' bounds")
