@@ -38,8 +38,9 @@ std::string marks(const ChartSpec& spec) {
   std::string s;
   for (const auto& [x, label] : spec.marks) {
     s += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lw 1.2 lc rgb '#555555'\n", x);
-    s += fmt::format("set label '{}' at {}, graph 0.97 offset 0.4, 0 font 'sans,9' tc rgb '#555555'\n", quoted(label),
-                     x);
+    // Upright along its line, ending at the top: labels of close marks do not run into each other or the key.
+    s += fmt::format("set label '{}' at {}, graph 0.98 rotate by 90 right offset 1, 0 font 'sans,9' tc rgb '#555555'\n",
+                     quoted(label), x);
   }
   return s;
 }
