@@ -87,3 +87,16 @@ TEST(Charts, AFailingScriptLeavesNoPng) {
   for (const auto& e : fs::directory_iterator(d)) files += e.path().extension() != ".gp";
   EXPECT_EQ(files, 0u);
 }
+
+TEST(Charts, AMarkIsADashedLineAtItsXWithItsLabelQuoted) {
+  const auto d = hostile_dir();
+  auto spec = line_chart();
+  spec.marks = {{136, "1 large 112 (stagnation)"}, {300, "it's 2"}};
+  const auto script = d + "/chart.gp";
+  render::write_chart_script(spec, script);
+  const auto text = io::read_text_file(script);
+  EXPECT_NE(text.find("set arrow from 136, graph 0 to 136, graph 1 nohead dt 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("set label '1 large 112 (stagnation)' at 136, graph 0.98 rotate by 90"), std::string::npos);
+  EXPECT_NE(text.find("set label 'it''s 2' at 300,"), std::string::npos) << text;  // a quote written twice
+  EXPECT_NE(text.find("set arrow from 300,"), std::string::npos);
+}
