@@ -43,15 +43,7 @@ arm_sets() {  # the evolve options of an arm for a kind
   esac
 }
 
-dev_reach() {  # "reached of 200, share%" from a test's summary.csv
-  /usr/bin/python3 - "$1" <<'EOF'
-import csv, sys
-for r in csv.DictReader(open(sys.argv[1])):
-    if r["grouping"] == "case" and r["kind"] not in ("wall_follow", "bug"):
-        print(f'{r["reached"]} of {r["trials"]} | {float(r["share"]) * 100:.1f}% [{float(r["wilson_low"]) * 100:.1f}, {float(r["wilson_high"]) * 100:.1f}]')
-        break
-EOF
-}
+dev_reach() { /usr/bin/python3 "$(dirname "$0")/summary-reach.py" "$1" --counts; }  # "reached of 200 | share% [...]"
 
 echo "| arm | kind | seed | dev mazes reached | dev reach [95% Wilson] | restarts | seconds |"
 echo "|---|---|---|---|---|---:|---:|"

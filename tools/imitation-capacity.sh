@@ -17,6 +17,7 @@ rows=(
   'elman|neurons=9|adam|'
   'elman|neurons=9|es|'
   'elman|neurons=9|es|--generations 2000'
+  'ctrnn|neurons=9|adam|'
   'ctrnn|neurons=9|es|'
   'ctrnn|neurons=9|es|--generations 2000'
   'cpnc|neurons=9|rule|'
@@ -27,16 +28,8 @@ rows=(
   'cpnc|neurons=36|es|--generations 2000'
   'cpnc|neurons=144|rule|'
 )
-# "reached of trials, share [Wilson low, high]" of the student's row of a test's summary.csv.
-reach() {
-  /usr/bin/python3 - "$1" <<'EOF'
-import csv, sys
-for r in csv.DictReader(open(sys.argv[1])):
-    if r["grouping"] == "case" and r["kind"] not in ("wall_follow", "bug"):
-        print(f'{float(r["share"]) * 100:.1f}% [{float(r["wilson_low"]) * 100:.1f}, {float(r["wilson_high"]) * 100:.1f}]')
-        break
-EOF
-}
+# "share% [Wilson low, high]" of the student's row of a test's summary.csv.
+reach() { /usr/bin/python3 "$(dirname "$0")/summary-reach.py" "$1"; }
 echo "| teacher | student | fitter | data (steps) | loss (train / held out) | reach, frozen [95% Wilson] | reach after an Interact #a in the test maze | seconds |"
 echo "|---|---|---|---:|---|---|---|---:|"
 for teacher in wall_follow bug; do
