@@ -23,8 +23,7 @@ namespace {
 // Drives by the student (the teacher without one) and records each step's readings with the teacher's speeds there.
 class Labeller final : public controllers::Controller {
  public:
-  Labeller(controllers::Controller& teacher, controllers::Controller* student, double max_wheel,
-           evolution::Demonstration& out)
+  Labeller(controllers::Controller& teacher, controllers::Controller* student, double max_wheel, Demonstration& out)
       : teacher_(teacher), student_(student), max_(max_wheel), out_(out) {}
   void begin_episode(bool) override {
     teacher_.begin_episode(false);
@@ -40,11 +39,11 @@ class Labeller final : public controllers::Controller {
   controllers::Controller& teacher_;
   controllers::Controller* student_;
   double max_;
-  evolution::Demonstration& out_;
+  Demonstration& out_;
 };
 
 struct Rollout {
-  evolution::ImitationData train, held_out;
+  ImitationData train, held_out;
   double reach = 0.0;
 };
 
@@ -60,7 +59,7 @@ Rollout roll_out(const ImitateOptions& o, const evolution::Environment& env, con
   for (std::size_t m = 0; m < o.mazes.size(); ++m) {
     for (int s = 0; s < static_cast<int>(o.mazes[m].starts.size()); ++s) jobs.push_back({m, s});
   }
-  std::vector<evolution::Demonstration> episodes(jobs.size());
+  std::vector<Demonstration> episodes(jobs.size());
   std::vector<char> reached(jobs.size(), 0);
   tbb::parallel_for(std::size_t{0}, jobs.size(), std::size_t{1}, [&](std::size_t i) {
     const auto teacher = o.teacher.kind_ref().build(o.teacher.genes, o.teacher.params);
@@ -87,7 +86,7 @@ Rollout roll_out(const ImitateOptions& o, const evolution::Environment& env, con
   return r;
 }
 
-void append(evolution::ImitationData& to, evolution::ImitationData&& from) {
+void append(ImitationData& to, ImitationData&& from) {
   for (auto& e : from.episodes) to.episodes.push_back(std::move(e));
 }
 
@@ -113,7 +112,7 @@ void check_options(const ImitateOptions& o) {
   if (o.iterations < 0 || o.iterations > 1000)
     throw io::InputError(fmt::format("--iterations {}: allowed 0..1000", o.iterations));
   if (o.steps < 1 || o.steps > 1'000'000) throw io::InputError(fmt::format("--steps {}: allowed 1..1000000", o.steps));
-  evolution::check_fit(o.fit, o.kind);
+  check_fit(o.fit, o.kind);
 }
 
 ImitateResult imitate(const ImitateOptions& o, const std::function<void(const ImitateRow&)>& on_row) {
@@ -121,7 +120,7 @@ ImitateResult imitate(const ImitateOptions& o, const std::function<void(const Im
   const auto& kind = controllers::KindRegistry::instance().get(o.kind);
   const evolution::Environment env = o.teacher.environment ? *o.teacher.environment : evolution::Environment{};
   ImitateResult result;
-  evolution::ImitationData train, held_out;
+  ImitationData train, held_out;
   evolution::Genome student;
   student.kind = o.kind;
   student.params = o.params;
@@ -137,13 +136,13 @@ ImitateResult imitate(const ImitateOptions& o, const std::function<void(const Im
     append(held_out, std::move(rollout.held_out));
     auto fit = o.fit;
     fit.seed = io::stream_seed(o.fit.seed, "imitate-fit", static_cast<std::uint64_t>(it));
-    student.genes = evolution::fit_imitation(kind, o.params, student.genes, train, fit);
+    student.genes = fit_imitation(kind, o.params, student.genes, train, fit);
     ImitateRow row;
     row.iteration = it;
     row.data = static_cast<long long>(train.steps());
-    row.train_loss = evolution::imitation_loss(kind, o.params, student.genes, train);
+    row.train_loss = imitation_loss(kind, o.params, student.genes, train);
     row.held_out_loss = held_out.steps() == 0 ? std::numeric_limits<double>::quiet_NaN()
-                                              : evolution::imitation_loss(kind, o.params, student.genes, held_out);
+                                              : imitation_loss(kind, o.params, student.genes, held_out);
     result.rows.push_back(row);
   }
   result.rows.back().reach = roll_out(o, env, &student, o.iterations + 1).reach;

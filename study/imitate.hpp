@@ -12,8 +12,8 @@
 #pragma once
 
 #include "evolution/genome.hpp"
-#include "evolution/imitation.hpp"
 #include "mazes/maze.hpp"
+#include "study/imitation.hpp"
 
 #include <functional>
 #include <string>
@@ -29,7 +29,7 @@ struct ImitateOptions {
   std::vector<mazes::Maze> mazes;  // the split's
   int iterations = 4;              // DAgger iterations after iteration 0
   int steps = 500;                 // SPEC 4: the test's step budget
-  evolution::FitOptions fit;
+  FitOptions fit;
   std::uint64_t seed = 1;  // the noise streams
 };
 

@@ -5,8 +5,8 @@
 #include "engine/episode.hpp"
 #include "evolution/evaluate.hpp"
 #include "evolution/genome_file.hpp"
-#include "evolution/imitation.hpp"
 #include "study/imitate.hpp"
+#include "study/imitation.hpp"
 
 #include "test_util.hpp"
 
@@ -19,9 +19,9 @@
 namespace evonav {
 namespace {
 
-using evolution::Demonstration;
-using evolution::ImitationData;
-using evolution::Labelled;
+using study::Demonstration;
+using study::ImitationData;
+using study::Labelled;
 
 const controllers::ControllerKind& kind(const std::string& name) {
   return controllers::KindRegistry::instance().get(name);
@@ -56,7 +56,7 @@ TEST(Imitation, TheLossIsHalfTheMeanSquaredErrorOfTheWheels) {
   genes.back() = 1.0;  // the slope
   ImitationData d;
   d.episodes = {{Labelled{{}, {0.1, -0.2}}, Labelled{{}, {0.3, 0.0}}}};
-  EXPECT_NEAR(evolution::imitation_loss(kind("ffnc"), p, genes, d), ((0.01 + 0.04) / 2 + (0.09 + 0.0) / 2) / 2, 1e-15);
+  EXPECT_NEAR(study::imitation_loss(kind("ffnc"), p, genes, d), ((0.01 + 0.04) / 2 + (0.09 + 0.0) / 2) / 2, 1e-15);
 }
 
 TEST(Imitation, AdamMatchesAnFfncTeacherOfTheStudentsSizeOnHeldOutStates) {
@@ -65,12 +65,12 @@ TEST(Imitation, AdamMatchesAnFfncTeacherOfTheStudentsSizeOnHeldOutStates) {
   const auto teacher_genes = drawn("ffnc", p, 7);
   auto teacher = kind("ffnc").build(teacher_genes, p);
   const auto train = labelled_by(*teacher, 2000, 1), held = labelled_by(*teacher, 500, 2);
-  evolution::FitOptions o;
+  study::FitOptions o;
   o.fitter = "adam";
   o.epochs = 600;
-  const auto before = evolution::imitation_loss(kind("ffnc"), p, std::vector<double>(teacher_genes.size(), 0.5), held);
-  const auto student = evolution::fit_imitation(kind("ffnc"), p, {}, train, o);
-  const double loss = evolution::imitation_loss(kind("ffnc"), p, student, held);
+  const auto before = study::imitation_loss(kind("ffnc"), p, std::vector<double>(teacher_genes.size(), 0.5), held);
+  const auto student = study::fit_imitation(kind("ffnc"), p, {}, train, o);
+  const double loss = study::imitation_loss(kind("ffnc"), p, student, held);
   // Measured: the held-out loss falls from 0.026 to 4e-14 (the teacher's function, found again); the tolerance,
   // 1e-6, is a wheel's error of about 0.001 rad/s on speeds up to 0.5.
   EXPECT_LT(loss, 1e-6) << "before " << before;
@@ -104,11 +104,11 @@ TEST(Imitation, TheGradientIsTheLossesByFiniteDifferences) {
     auto teacher = kind(name).build(drawn(name, p, 11), p);
     const auto steps = walk_labelled_by(*teacher, 12, 12);
     auto genes = drawn(name, p, 13);
-    const auto grad = evolution::imitation_gradient(name, p, genes, steps, 12);
+    const auto grad = study::imitation_gradient(name, p, genes, steps, 12);
     ImitationData d;
     d.episodes = {steps};
     const auto total = [&](const std::vector<double>& g) {
-      return evolution::imitation_loss(kind(name), p, g, d) * static_cast<double>(steps.size());
+      return study::imitation_loss(kind(name), p, g, d) * static_cast<double>(steps.size());
     };
     double largest = 0.0;
     for (const double v : grad) largest = std::max(largest, std::abs(v));
@@ -129,22 +129,22 @@ TEST(Imitation, AdamThroughTimeMatchesAnElmanTeacherBetterThanAnFfncCan) {
   ImitationData train, held;
   for (int e = 0; e < 20; ++e) train.episodes.push_back(walk_labelled_by(*teacher, 100, 100 + e));
   for (int e = 0; e < 5; ++e) held.episodes.push_back(walk_labelled_by(*teacher, 100, 200 + e));
-  evolution::FitOptions o;
+  study::FitOptions o;
   o.fitter = "adam";
   o.epochs = 200;
-  const auto elman = evolution::fit_imitation(kind("elman"), p, {}, train, o);
-  const auto ffnc = evolution::fit_imitation(kind("ffnc"), p, {}, train, o);
-  const double elman_loss = evolution::imitation_loss(kind("elman"), p, elman, held);
-  const double ffnc_loss = evolution::imitation_loss(kind("ffnc"), p, ffnc, held);
+  const auto elman = study::fit_imitation(kind("elman"), p, {}, train, o);
+  const auto ffnc = study::fit_imitation(kind("ffnc"), p, {}, train, o);
+  const double elman_loss = study::imitation_loss(kind("elman"), p, elman, held);
+  const double ffnc_loss = study::imitation_loss(kind("ffnc"), p, ffnc, held);
   // Measured: 6.6e-5 for the Elman student against 3.7e-4 for the FFNC, which has no memory of the walk.
   EXPECT_LT(elman_loss, 0.5 * ffnc_loss);
   EXPECT_LT(elman_loss, 2e-4);
   // A CTRNN learns through time too: its loss falls well below its start's.
   o.epochs = 30;
   const auto start = drawn("ctrnn", p, 22);
-  const auto ctrnn = evolution::fit_imitation(kind("ctrnn"), p, start, train, o);
-  EXPECT_LT(evolution::imitation_loss(kind("ctrnn"), p, ctrnn, held),
-            0.5 * evolution::imitation_loss(kind("ctrnn"), p, start, held));
+  const auto ctrnn = study::fit_imitation(kind("ctrnn"), p, start, train, o);
+  EXPECT_LT(study::imitation_loss(kind("ctrnn"), p, ctrnn, held),
+            0.5 * study::imitation_loss(kind("ctrnn"), p, start, held));
 }
 
 TEST(Imitation, TheEvolutionStrategyLowersTheLossOfAnyKind) {
@@ -153,13 +153,13 @@ TEST(Imitation, TheEvolutionStrategyLowersTheLossOfAnyKind) {
   const auto teacher_genes = drawn("ffnc", p, 3);
   auto teacher = kind("ffnc").build(teacher_genes, p);
   const auto data = labelled_by(*teacher, 300, 4);
-  evolution::FitOptions o;
+  study::FitOptions o;
   o.generations = 150;
   for (const char* student : {"ffnc", "elman", "ctrnn", "cpnc"}) {
     const auto start = drawn(student, p, 5);
-    const double first = evolution::imitation_loss(kind(student), p, start, data);
+    const double first = study::imitation_loss(kind(student), p, start, data);
     const double fitted =
-        evolution::imitation_loss(kind(student), p, evolution::fit_by_es(kind(student), p, start, data, o), data);
+        study::imitation_loss(kind(student), p, study::fit_by_es(kind(student), p, start, data, o), data);
     EXPECT_LT(fitted, 0.7 * first) << student;
   }
 }
@@ -178,9 +178,9 @@ TEST(Imitation, TheCpncRuleGivesEachClusterItsMeanInputAndItsMeanAction) {
   ImitationData d;
   d.episodes = {{{input(0, 0.9), {0.2, -0.1}}, {input(1, 0.9), {-0.2, 0.4}}},
                 {{input(0, 0.8), {0.1, -0.3}}, {input(1, 0.7), {-0.4, 0.2}}}};
-  evolution::FitOptions o;
+  study::FitOptions o;
   o.fitter = "rule";
-  const auto genes = evolution::fit_imitation(kind("cpnc"), p, {}, d, o);
+  const auto genes = study::fit_imitation(kind("cpnc"), p, {}, d, o);
   const controllers::Layout l{2};
   const int a = genes[static_cast<std::size_t>(l.first(0, 0))] > 0.5 ? 0 : 1, b = 1 - a;
   const auto prototype = [&](int j, int i) { return genes[static_cast<std::size_t>(l.first(j, i))]; };

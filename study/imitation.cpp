@@ -1,4 +1,4 @@
-#include "evolution/imitation.hpp"
+#include "study/imitation.hpp"
 
 #include "controllers/cpnc.hpp"
 #include "evolution/random.hpp"
@@ -13,7 +13,13 @@
 #include <cmath>
 #include <limits>
 
-namespace evonav::evolution {
+namespace evonav::study {
+
+using evolution::default_search_settings;
+using evolution::Rng;
+using evolution::SearchRegistry;
+using evolution::SearchSetup;
+using evolution::stream;
 
 std::size_t ImitationData::steps() const {
   std::size_t n = 0;
@@ -216,4 +222,4 @@ std::vector<double> fit_imitation(const controllers::ControllerKind& kind, const
   return fit_by_es(kind, params, std::move(start), data, options);
 }
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace evonav::evolution {
+namespace evonav::study {
 
 struct Labelled {
   controllers::Inputs x;
@@ -85,4 +85,4 @@ std::vector<double> imitation_gradient(const std::string& kind, const controller
 std::vector<double> fit_cpnc_by_rule(const controllers::ControllerParams& params, const ImitationData& data,
                                      const FitOptions& options);
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study

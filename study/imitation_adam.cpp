@@ -10,7 +10,7 @@
 // `adam_batch` steps in an order from stream ("imitate-adam", epoch); a recurrent network's are the windows of each
 // demonstration in turn, the demonstrations in such an order. Each gene is clamped to its bounds (A9) after every step.
 // Serial, so that its bytes do not depend on the threads.
-#include "evolution/imitation.hpp"
+#include "study/imitation.hpp"
 
 #include "controllers/layout.hpp"
 #include "evolution/random.hpp"
@@ -18,7 +18,10 @@
 #include <algorithm>
 #include <cmath>
 
-namespace evonav::evolution {
+namespace evonav::study {
+
+using evolution::Rng;
+using evolution::stream;
 
 namespace {
 
@@ -272,4 +275,4 @@ std::vector<double> fit_by_adam(const controllers::ControllerKind& kind, const c
   return best;
 }
 
-}  // namespace evonav::evolution
+}  // namespace evonav::study
