@@ -223,9 +223,18 @@ void read_initial_genome(const JsonFields& f, EvolutionConfig& c, const std::str
     throw InputError(fmt::format("{}: {} is a genome of kind '{}', the run's kind is '{}'", f.field("initial_genome"),
                                  spec, g.kind, c.controller));
   }
-  if (params_to_json(g.params) != params_to_json(c.params)) {
-    throw InputError(fmt::format("{}: {} has params {}, the run's are {}", f.field("initial_genome"), spec,
-                                 params_to_json(g.params).dump(), params_to_json(c.params).dump()));
+  // Only the params the kind reads must agree (an FFNC genome holds the CPNC's switches at whatever they were).
+  const auto& kind = controllers::KindRegistry::instance().get(c.controller);
+  const auto theirs = params_to_json(kind.used_params(g.params)), ours = params_to_json(kind.used_params(c.params));
+  if (theirs != ours) {
+    std::vector<std::string> differ;  // "neurons 4, the run's 9"
+    for (const auto& [key, value] : theirs.items()) {
+      if (!ours.contains(key) || ours[key] != value)
+        differ.push_back(
+            fmt::format("{} {}, the run's {}", key, value.dump(), ours.value(key, nlohmann::json()).dump()));
+    }
+    throw InputError(fmt::format("{}: {} has other params than the run's: {}", f.field("initial_genome"), spec,
+                                 fmt::join(differ, "; ")));
   }
   c.initial_genome.from = spec;
   c.initial_genome.sha256 = genome_source_sha256(path, g);

@@ -95,6 +95,24 @@ TEST(WarmStart, AGenomeOfAnotherKindIsRefusedNamingBoth) {
   EXPECT_NE(message.find("missing.json"), std::string::npos) << message;
 }
 
+TEST(WarmStart, OnlyTheParamsTheKindReadsMustAgree) {
+  const auto dir = temp_dir("params");
+  auto g = quarter_genome("ffnc", evonav::testing::es_config().params);
+  g.params.alpha0 = 0.0;  // a CPNC switch, which an FFNC ignores
+  save_genome(dir + "/teacher.json", g);
+  EXPECT_EQ(warm_config(dir, "teacher.json", "cmaes").initial_genome.genes, g.genes);
+  g = quarter_genome("ffnc", [] {
+    controllers::ControllerParams p;
+    p.neurons = 4;
+    return p;
+  }());
+  save_genome(dir + "/small.json", g);
+  const auto message = evonav::testing::input_error([&] { warm_config(dir, "small.json", "cmaes"); });
+  EXPECT_NE(message.find("initial_genome: small.json has other params than the run's: neurons 4, the run's 9"),
+            std::string::npos)
+      << message;
+}
+
 TEST(WarmStart, TheEvolutionStrategiesFirstMeanIsTheGenome) {
   const auto dir = temp_dir("mean");
   const auto c0 = evonav::testing::es_config();
