@@ -43,7 +43,7 @@ void Evolution::run_validation(int generation) {
                : config_.mode == Mode::soop_f1 ? c.f1
                                                : c.f2;
       };
-      if (search_) search_->validated(score(v));
+      if (search_) search_->validated(score(v), v.reached);
       if (champions.empty() || score(v) > score(champions.front())) {
         champions = {v};
         better = true;

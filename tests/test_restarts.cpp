@@ -206,10 +206,10 @@ TEST(Restarts, PatienceRestartsAfterThatManyValidationsWithoutABetterObjective) 
   auto a = SearchRegistry::instance().get("xnes").make(s);
   const auto sphere = [](const std::vector<double>& x, std::size_t) { return -x[0] * x[0] - x[1] * x[1]; };
   drive(*a, 1, 3, sphere);
-  a->validated(0.5);
-  a->validated(0.4);
+  a->validated(0.5, 0.1);
+  a->validated(0.4, 0.1);
   EXPECT_EQ(a->next_population(), 8);
-  a->validated(0.5);  // not better than 0.5: the second in a row
+  a->validated(0.5, 0.1);  // not better than 0.5: the second in a row
   EXPECT_EQ(a->next_population(), 16);
   drive(*a, 4, 4, sphere);
   const auto rows = restart_rows(*a);
@@ -218,6 +218,30 @@ TEST(Restarts, PatienceRestartsAfterThatManyValidationsWithoutABetterObjective) 
   EXPECT_EQ(rows[0].at("best_validation"), "0.5");
   EXPECT_EQ(rows[1].at("first_generation"), "4");
   EXPECT_EQ(rows[1].at("best_validation"), "");
+}
+
+TEST(Restarts, TheFloorSparesARestartWhoseReachCameToIt) {
+  auto s = box_setup("ipop", 3, 1.0, 8, 5);
+  s.settings.set("restart_patience", 2.0);
+  s.settings.set("restart_floor", 0.3);
+  auto a = SearchRegistry::instance().get("cmaes").make(s);
+  a->ask(1);
+  a->tell(std::vector<double>(8, 0.0), {});
+  a->validated(0.5, 0.1);
+  a->validated(0.4, 0.2);
+  a->validated(0.4, 0.2);  // two without a better objective, its best reach 0.2 below the floor: a restart
+  EXPECT_EQ(a->next_population(), 16);
+  auto b = SearchRegistry::instance().get("cmaes").make(s);
+  b->ask(1);
+  b->tell(std::vector<double>(8, 0.0), {});
+  b->validated(0.5, 0.35);  // the gait found: 35% of the validation episodes reached
+  for (int k = 0; k < 5; ++k) b->validated(0.4, 0.1);
+  EXPECT_EQ(b->next_population(), 8);  // spared
+  // The best reach is in the state, so a resume spares it too.
+  auto c = SearchRegistry::instance().get("cmaes").make(s);
+  c->restore(b->state());
+  c->validated(0.4, 0.1);
+  EXPECT_EQ(c->next_population(), 8);
 }
 
 TEST(Restarts, NoneIsThePlainStrategyAndRestartZeroIsItToo) {
@@ -351,6 +375,11 @@ TEST(Restarts, RestartsNeedAStrategyThatAdaptsItsStep) {
   c.search.set("restarts", std::string("none"));
   message = evonav::testing::input_error([&] { validate(c, "run.json"); });
   EXPECT_NE(message.find("restart_patience: 3 needs restarts ipop or bipop"), std::string::npos) << message;
+  c.search.set("restarts", std::string("ipop"));
+  c.search.set("restart_patience", 0.0);
+  c.search.set("restart_floor", 0.25);
+  message = evonav::testing::input_error([&] { validate(c, "run.json"); });
+  EXPECT_NE(message.find("restart_floor: 0.25 needs restart_patience"), std::string::npos) << message;
 }
 
 TEST(Restarts, TheCommandRefusesRestartsOfAFixedStepWithExitTwoAndNothingWritten) {

@@ -21,6 +21,10 @@ std::vector<SearchSetting> restart_settings() {
           SearchSetting::integer("restart_patience", 0, 0, 1'000'000,
                                  "also restart after this many validations without a better validation objective "
                                  "(0: off)")
+              .written_when_changed(),
+          SearchSetting::number("restart_floor", 0.0, 0.0, 1.0,
+                                "the patience spares a restart whose validation reach has reached this share (0: "
+                                "it spares none)")
               .written_when_changed()};
 }
 
@@ -37,6 +41,9 @@ void check_restarts(const SearchSettings& s, const std::string& algorithm, bool 
   if (s.integer("restart_patience") > 0 && mode == "none") {
     throw io::InputError(
         fmt::format("{}: restart_patience: {} needs restarts ipop or bipop", where, s.integer("restart_patience")));
+  }
+  if (s.number("restart_floor") > 0.0 && s.integer("restart_patience") == 0) {
+    throw io::InputError(fmt::format("{}: restart_floor: {} needs restart_patience", where, s.number("restart_floor")));
   }
   if (s.integer("restart_patience") > 0 && !validated) {
     throw io::InputError(fmt::format("{}: restart_patience: needs validation_mazes", where));
@@ -141,6 +148,7 @@ struct RestartRow {
   std::string ended_by;  // the trigger that ended it; empty while it runs
   bool validated = false;
   double best_validation = 0.0;  // its best validation objective, when validated
+  double best_reached = 0.0;     // the best reach of its validations (restart_floor), in the state only
 };
 
 nlohmann::json row_json(const RestartRow& r) {
@@ -149,6 +157,7 @@ nlohmann::json row_json(const RestartRow& r) {
                       {"sigma", r.sigma},           {"regime", r.regime},
                       {"ended_by", r.ended_by}};
   if (r.validated) j["best_validation"] = r.best_validation;
+  if (r.best_reached > 0.0) j["best_reached"] = r.best_reached;
   return j;
 }
 
@@ -163,6 +172,7 @@ RestartRow row_from(const io::JsonFields& f) {
   if (r.regime != "first" && r.regime != "large" && r.regime != "small")
     f.fail("regime", "expected first, large or small");
   r.ended_by = f.string_or("ended_by", "");
+  r.best_reached = f.number_or("best_reached", 0.0, 0.0, 1.0);
   r.validated = f.has("best_validation");
   if (r.validated)
     r.best_validation =
@@ -178,6 +188,7 @@ class Restarts final : public SearchAlgorithm {
         make_(std::move(make)),
         mode_(s.settings.choice("restarts")),
         patience_(s.settings.integer("restart_patience")),
+        floor_(s.settings.number("restart_floor")),
         sigma0_(s.settings.number("es_initial_sigma")) {
     rows_.push_back({0, 1, s.population, 0, sigma0_, "first", ""});
     inner_ = make_(setup_of(rows_.back()));
@@ -196,8 +207,9 @@ class Restarts final : public SearchAlgorithm {
     pending_ = trigger();
   }
 
-  void validated(double objective) override {
+  void validated(double objective, double reached) override {
     auto& r = rows_.back();
+    r.best_reached = std::max(r.best_reached, reached);
     if (!r.validated || objective > r.best_validation) {
       r.validated = true;
       r.best_validation = objective;
@@ -205,7 +217,8 @@ class Restarts final : public SearchAlgorithm {
     } else {
       ++since_better_;
     }
-    if (pending_.empty() && patience_ > 0 && since_better_ >= patience_) pending_ = "patience";
+    const bool spared = floor_ > 0.0 && r.best_reached >= floor_;  // it has found something: let it refine
+    if (pending_.empty() && patience_ > 0 && since_better_ >= patience_ && !spared) pending_ = "patience";
   }
 
   int population() const override { return rows_.back().population; }
@@ -332,6 +345,7 @@ class Restarts final : public SearchAlgorithm {
   StrategyMaker make_;
   std::string mode_;
   int patience_;
+  double floor_;
   double sigma0_;
   std::vector<RestartRow> rows_;
   std::unique_ptr<SearchAlgorithm> inner_;

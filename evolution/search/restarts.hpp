@@ -8,10 +8,11 @@
 // The triggers are those of Hansen's tutorial (arXiv:1604.00772, Appendix B.3), with its defaults, checked after
 // each generation in this order: tolfun, tolx, noeffectaxis, noeffectcoord, conditioncov, stagnation, maxiter (100 +
 // 50 (n + 3)^2 / sqrt(lambda) generations, the BBOB setting); then `restart_patience` validations in a row that did
-// not improve the restart's best validation objective. Restart r > 0 draws from seed stream ("restart", r), so
-// restart 0 is the plain strategy, byte for byte; every restart starts from the warm start where the run has one.
-// The run's budget spans all restarts (Evolution stops before a generation it cannot pay for), and its champion is
-// chosen across them on validation, as in any run.
+// not improve the restart's best validation objective, unless the restart's best validation reach has come to
+// `restart_floor` (a run that has found the gait is left to refine it). Restart r > 0 draws from seed stream
+// ("restart", r), so restart 0 is the plain strategy, byte for byte; every restart starts from the warm start where the
+// run has one. The run's budget spans all restarts (Evolution stops before a generation it cannot pay for), and its
+// champion is chosen across them on validation, as in any run.
 #pragma once
 
 #include "evolution/search/linalg.hpp"
@@ -24,10 +25,11 @@
 
 namespace evonav::evolution {
 
-// `restarts` (none, ipop, bipop) and `restart_patience` (0: off), written to a config only when changed.
+// `restarts` (none, ipop, bipop), `restart_patience` (0: off) and `restart_floor` (0: off), written to a config only
+// when changed.
 std::vector<SearchSetting> restart_settings();
-// Throws io::InputError when the settings ask for restarts that the algorithm does not take, or a patience without
-// restarts or without validation.
+// Throws io::InputError when the settings ask for restarts that the algorithm does not take, a patience without
+// restarts or without validation, or a floor without a patience.
 void check_restarts(const SearchSettings& s, const std::string& algorithm, bool declared, bool validated,
                     const std::string& where);
 

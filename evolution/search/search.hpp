@@ -56,8 +56,9 @@ class SearchAlgorithm {
   // setup's population.
   virtual int population() const { return 0; }
   virtual int next_population() const { return 0; }
-  // The validation objective (larger better) of the member validated after the last tell; a restart rule reads it.
-  virtual void validated(double /*objective*/) {}
+  // The validation objective (larger better) of the member validated after the last tell, and the share of its
+  // validation episodes that reached a target; a restart rule reads them.
+  virtual void validated(double /*objective*/, double /*reached*/) {}
   // The trigger that says the search has stalled, by the algorithm's own state after its last tell (restarts.hpp),
   // or empty; only an evolution strategy that can restart has any.
   virtual std::string stalled(int /*generation*/) const { return {}; }
