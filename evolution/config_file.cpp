@@ -208,11 +208,12 @@ void read_initial_genome(const JsonFields& f, EvolutionConfig& c, const std::str
     return;
   }
   const auto spec = f.path("initial_genome");
-  const bool baseline = spec.starts_with("baseline:") && !std::filesystem::exists(spec);
-  const auto hash = spec.rfind('#');
-  const bool member = !baseline && hash != std::string::npos && !std::filesystem::exists(spec);
-  const auto file = baseline ? spec : mazes::resolve_path(member ? spec.substr(0, hash) : spec, near_file);
-  const auto path = member ? file + spec.substr(hash) : file;  // as found from the config's folder
+  const auto parsed = parse_genome_spec(spec);
+  std::string path = spec;  // as found from the config's folder
+  if (parsed.baseline.empty()) {
+    path = mazes::resolve_path(parsed.file, near_file);
+    if (parsed.member != std::string::npos) path += spec.substr(spec.rfind('#'));
+  }
   Genome g;
   try {
     g = load_genome(path);

@@ -170,23 +170,37 @@ Genome baseline_genome(const std::string& name, const std::string& where) {
   return g;
 }
 
-Genome load_genome(const std::string& path) {
+GenomeSpec parse_genome_spec(const std::string& spec) {
   constexpr std::string_view kBaseline = "baseline:";
-  if (path.starts_with(kBaseline) && !std::filesystem::exists(path)) {
-    return baseline_genome(path.substr(kBaseline.size()), path);
+  GenomeSpec out;
+  if (spec.starts_with(kBaseline) && !std::filesystem::exists(spec)) {
+    out.baseline = spec.substr(kBaseline.size());
+    return out;
   }
-  const auto hash = path.rfind('#');
-  const bool member = hash != std::string::npos && hash + 1 < path.size() &&
-                      path.find_first_not_of("0123456789", hash + 1) == std::string::npos &&
-                      !std::filesystem::exists(path);
-  if (!member) return genome_from_json(io::read_json_file(path), path);
-  const auto file = path.substr(0, hash);
+  out.file = spec;
+  const auto hash = spec.rfind('#');
+  const bool member = hash != std::string::npos && hash + 1 < spec.size() &&
+                      spec.find_first_not_of("0123456789", hash + 1) == std::string::npos &&
+                      !std::filesystem::exists(spec);
+  if (member) {
+    out.file = spec.substr(0, hash);
+    const auto digits = spec.substr(hash + 1);  // more digits than any file's members: one that does not exist
+    out.member = digits.size() > 18 ? std::string::npos - 1 : std::stoull(digits);
+  }
+  return out;
+}
+
+Genome load_genome(const std::string& path) {
+  const auto spec = parse_genome_spec(path);
+  if (!spec.baseline.empty()) return baseline_genome(spec.baseline, path);
+  if (spec.member == std::string::npos) return genome_from_json(io::read_json_file(path), path);
+  const auto& file = spec.file;
   const auto j = io::read_json_file(file);
   if (!j.is_object() || !j.contains("individuals") || !j.at("individuals").is_array())
     throw InputError(
         fmt::format("{}: not a population file (no \"individuals\" array), so {} names no member", file, path));
   const auto& all = j.at("individuals");
-  const auto k = std::stoull(path.substr(hash + 1));
+  const auto k = spec.member;
   if (k >= all.size()) {
     throw InputError(fmt::format("{}: member {} does not exist (the file has {} genomes, 0..{})", path, k, all.size(),
                                  all.empty() ? 0 : all.size() - 1));
@@ -195,10 +209,9 @@ Genome load_genome(const std::string& path) {
 }
 
 std::string genome_source_sha256(const std::string& spec, const Genome& g) {
-  if (spec.starts_with("baseline:") && !std::filesystem::exists(spec)) return io::sha256_hex(genome_text(g));
-  const auto hash = spec.rfind('#');
-  const bool member = hash != std::string::npos && !std::filesystem::exists(spec);
-  return io::sha256_hex(io::read_text_file(member ? spec.substr(0, hash) : spec, io::kAnySize));
+  const auto parsed = parse_genome_spec(spec);
+  if (!parsed.baseline.empty()) return io::sha256_hex(genome_text(g));
+  return io::sha256_hex(io::read_text_file(parsed.file, io::kAnySize));
 }
 
 std::string genome_text(const Genome& g) {

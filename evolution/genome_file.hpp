@@ -24,6 +24,13 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& file);
 // at its built-in parameters (baseline_genome). A population file given whole is an io::InputError that says how to
 // name a member.
 Genome load_genome(const std::string& path);
+// What load_genome reads for `spec`: a baseline's name, or a file with the member K of FILE#K (npos for a whole
+// genome file). A path that exists is always a file.
+struct GenomeSpec {
+  std::string baseline, file;
+  std::size_t member = std::string::npos;
+};
+GenomeSpec parse_genome_spec(const std::string& spec);
 // The SHA-256 of the file that `spec` (as load_genome takes it) names: of the whole file for FILE#K, of the genome's
 // text (genome_text of `g`, the genome it loaded) for a baseline.
 std::string genome_source_sha256(const std::string& spec, const Genome& g);

@@ -27,7 +27,7 @@ void bind_imitate(py::module_& m) {
         o.fit.generations = generations;
         o.fit.epochs = epochs;
         o.fit.learning_rate = learning_rate;
-        o.fit.seed = o.seed = seed;
+        o.fit.seed = seed;
         study::check_options(o);
         const auto radius = o.teacher.environment ? o.teacher.environment->robot.radius : engine::RobotSpec{}.radius;
         study::ImitateResult r;

@@ -69,7 +69,7 @@ Rollout roll_out(const ImitateOptions& o, const evolution::Environment& env, con
     test.max_steps = o.steps;
     test.stop_on_touch = true;
     if (env.robot.noisy())
-      test.noise_seed = io::stream_seed(o.seed, "imitate", static_cast<std::uint64_t>(iteration), i);
+      test.noise_seed = io::stream_seed(o.fit.seed, "imitate", static_cast<std::uint64_t>(iteration), i);
     const auto& maze = o.mazes[jobs[i].maze];
     const auto result =
         engine::run_episode(maze, env.robot, evolution::start_pose(maze, jobs[i].start), labeller, test);

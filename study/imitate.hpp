@@ -29,8 +29,7 @@ struct ImitateOptions {
   std::vector<mazes::Maze> mazes;  // the split's
   int iterations = 4;              // DAgger iterations after iteration 0
   int steps = 500;                 // SPEC 4: the test's step budget
-  FitOptions fit;
-  std::uint64_t seed = 1;  // the noise streams
+  FitOptions fit;                  // its seed seeds the noise streams too
 };
 
 // imitate.csv's row of one iteration: the training steps after it, the student's loss on them and on the held-out

@@ -51,7 +51,6 @@ int run(const Args& a) {
   study::set_teacher(o, a.teacher);
   o.kind = a.kind;
   o.params = student_params(a.set);
-  o.seed = o.fit.seed;
   study::check_options(o);  // before the mazes are made
   const auto radius = o.teacher.environment ? o.teacher.environment->robot.radius : engine::RobotSpec{}.radius;
   o.mazes = mazes::load_set_split(a.maze_set, radius, "--maze-set").mazes;
