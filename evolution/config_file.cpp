@@ -5,6 +5,7 @@
 #include "evolution/params_file.hpp"
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
+#include "mazes/maze_cache.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -80,7 +81,7 @@ void read_training(const JsonFields& f, EvolutionConfig& c, const std::string& n
     c.fresh_mazes = fresh_sources_from(f, "fresh_mazes");
     if (c.maze.name.empty() || !f.has("maze")) {  // the first source's first seed stands for the run's maze
       const auto& s = c.fresh_mazes.front();
-      c.maze = mazes::generate_maze(s.family, s.lo, s.params, c.robot.radius).maze;
+      c.maze = mazes::cached_maze(s.family, s.lo, s.params, c.robot.radius).maze;
       c.maze_file = c.maze.name;
     }
   }

@@ -45,7 +45,9 @@ EpochSample epoch_sample(const TrainingSchedule& t, int epoch, const Band* band)
       }
       keep = [&](const mazes::Maze& m) { return band->holds(difficulty(m, t.curriculum->measure)); };
     }
-    s.made = fresh_sample(*t.fresh, t.mazes_per_evaluation, t.seed, epoch, kept, t.radius, keep);
+    // A curriculum reads each maze's difficulty from its measures; the episodes need only its walls.
+    s.made = fresh_sample(*t.fresh, t.mazes_per_evaluation, t.seed, epoch, kept, t.radius, keep,
+                          keep ? mazes::Measured::all : mazes::Measured::walls);
     // Each maze's poses come from streams of its own (seed, epoch, maze), so they are made side by side.
     // A failure is raised for the first maze that fails, as in a serial loop.
     s.poses.resize(s.made.size());

@@ -2,6 +2,7 @@
 
 #include "io/json_fields.hpp"
 #include "io/random.hpp"
+#include "mazes/maze_cache.hpp"
 #include "mazes/maze_list.hpp"
 #include "mazes/maze_set.hpp"
 
@@ -128,7 +129,7 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
 
 std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, int k, std::uint64_t seed, int epoch,
                                       const std::set<std::string>& excluded, double radius,
-                                      const std::function<bool(const mazes::Maze&)>& keep) {
+                                      const std::function<bool(const mazes::Maze&)>& keep, mazes::Measured measured) {
   // The ranges' total, saturating: a draw below it picks a source and a seed in it.
   std::uint64_t total = 0;
   for (const auto& s : sources) total = std::min(kMaxSeed, total + std::min(kMaxSeed - total, s.hi - s.lo + 1));
@@ -168,7 +169,7 @@ std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, i
     tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t j) {
       try {
         const auto& src = sources[batch[j].first];
-        made[j] = mazes::generate_maze(src.family, batch[j].second, src.params, radius).maze;
+        made[j] = mazes::cached_maze(src.family, batch[j].second, src.params, radius, measured).maze;
         if (!excluded.empty()) hashes[j] = mazes::geometry_hash(made[j]);
       } catch (...) {
         errors[j] = std::current_exception();  // raised only if the candidate is reached, as a serial loop would

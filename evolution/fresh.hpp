@@ -44,10 +44,12 @@ std::set<std::string> fresh_exclusions(const std::vector<FreshSource>& sources,
                                        const std::vector<mazes::Maze>& validation, double radius,
                                        const std::string& where);
 
-// The K mazes of sample epoch `epoch`, for a robot of `radius`.
+// The K mazes of sample epoch `epoch`, for a robot of `radius`, measured as `measured` asks (a training episode needs
+// no measures; a curriculum's difficulty does).
 // With `keep`, a drawn maze it refuses is passed over as an excluded one is.
 std::vector<mazes::Maze> fresh_sample(const std::vector<FreshSource>& sources, int k, std::uint64_t seed, int epoch,
                                       const std::set<std::string>& excluded, double radius,
-                                      const std::function<bool(const mazes::Maze&)>& keep = {});
+                                      const std::function<bool(const mazes::Maze&)>& keep = {},
+                                      mazes::Measured measured = mazes::Measured::all);
 
 }  // namespace evonav::evolution

@@ -194,6 +194,14 @@ void Evolution::forget_all_but_members() {
   memo_ = std::move(kept);
 }
 
+const EvolutionState& Evolution::state() const {
+  if (!search_printed_ && search_) {
+    state_.search = search_->state().dump();  // doubles print to round-trip
+    search_printed_ = true;
+  }
+  return state_;
+}
+
 const std::vector<Band>& Evolution::curriculum_bands() const {
   static const std::vector<Band> none;
   return schedule_.bands ? *schedule_.bands : none;

@@ -131,7 +131,8 @@ class Evolution {
   GenerationRecord step();
 
   const EvolutionConfig& config() const { return config_; }
-  const EvolutionState& state() const { return state_; }
+  // The run's state; an algorithm's (state().search) is written out from it here, when first read after a generation.
+  const EvolutionState& state() const;
   // A curriculum's bands of difficulty, one per level (empty without a curriculum).
   const std::vector<Band>& curriculum_bands() const;
   // The algorithm other than nsga2 (null for nsga2).
@@ -207,7 +208,10 @@ class Evolution {
   GenerationRecord search_step(int generation);
   // What both constructors do: validate, the validator, a fresh run's exclusions, the search algorithm (restored).
   void prepare();
-  EvolutionState state_;
+  // Mutable for its `search` only: the algorithm's state as JSON text, which takes longer to print than to keep (a
+  // covariance matrix of 163 x 163 each generation), so it is printed when state() is read (a checkpoint, the end).
+  mutable EvolutionState state_;
+  mutable bool search_printed_ = true;
   std::map<std::string, Evaluation> memo_;  // request (memo_key) -> its evaluation
   long long computed_ = 0;
   // A fresh run's next epoch, made while this one's episodes run; last, so that it is waited for before the members

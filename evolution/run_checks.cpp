@@ -21,8 +21,6 @@ namespace {
 
 std::string path_in(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
-int data_rows(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1; }
-
 }  // namespace
 
 nlohmann::json read_checkpoint(const std::string& dir) { return io::read_json_file(path_in(dir, "checkpoint.json")); }

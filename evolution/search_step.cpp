@@ -46,7 +46,7 @@ GenerationRecord Evolution::search_step(int generation) {
   rec.summary = summarise(generation);
   advance_curriculum(generation);
   validate_if_due(generation);              // a restart rule reads the validation
-  state_.search = search_->state().dump();  // doubles print to round-trip
+  search_printed_ = false;                  // state() prints the algorithm's state when it is read
   return rec;
 }
 

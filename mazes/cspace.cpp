@@ -247,19 +247,14 @@ MazeCheck check_maze(const Maze& maze, const CheckOptions& options) {
     }
   }
   // The free area on a grid of points 0.25 cm apart, each at the centre of its cell.
-  const double h = 0.25;
-  const int nx = std::max(1, static_cast<int>(std::lround(maze.width / h)));
-  const int ny = std::max(1, static_cast<int>(std::lround(maze.height / h)));
-  long free = 0;
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      free += g.free_point({(i + 0.5) * maze.width / nx, (j + 0.5) * maze.height / ny}) ? 1 : 0;
-    }
+  if (options.free_area) {
+    const double h = 0.25;
+    const int nx = std::max(1, static_cast<int>(std::lround(maze.width / h)));
+    const int ny = std::max(1, static_cast<int>(std::lround(maze.height / h)));
+    out.free_area_fraction = static_cast<double>(g.free_grid_points(nx, ny)) / (static_cast<double>(nx) * ny);
   }
-  out.free_area_fraction = static_cast<double>(free) / (static_cast<double>(nx) * ny);
   return out;
 }
-
 std::vector<bool> reachable_points(const Maze& maze, const std::vector<Vec2>& points, const CheckOptions& options) {
   const double touch = touch_of(options);
   TangentGraph g(maze, options.radius);

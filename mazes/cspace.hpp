@@ -31,6 +31,7 @@ struct CheckOptions {
   double turn_threshold_deg = 20.0;   // a bend of the shortest path of at least this angle counts as a turn
   // Whether the pairs get min_clearance_cm (none: they keep 0, and min_clearance gives one pair's on demand).
   enum class Clearances { every_pair, none } clearances = Clearances::every_pair;
+  bool free_area = true;  // whether the check gets free_area_fraction (false: it keeps 0)
 };
 
 // One start and one target.

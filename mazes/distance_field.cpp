@@ -3,10 +3,9 @@
 #include "mazes/geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <functional>
-#include <queue>
 #include <utility>
 
 namespace evonav::mazes {
@@ -21,7 +20,8 @@ struct Grid {
 };
 
 // Marks blocked every cell whose centre passes `blocked` within the box [lo, hi] (cm), clipped to the grid.
-void mark(const Grid& g, std::vector<char>& free, Vec2 lo, Vec2 hi, const std::function<bool(Vec2)>& blocked) {
+template <class Blocked>
+void mark(const Grid& g, std::vector<char>& free, Vec2 lo, Vec2 hi, const Blocked& blocked) {
   const int i0 = std::max(0, static_cast<int>(std::floor(lo.x / g.h))),
             i1 = std::min(g.nx - 1, static_cast<int>(std::ceil(hi.x / g.h)));
   const int j0 = std::max(0, static_cast<int>(std::floor(lo.y / g.h))),
@@ -81,10 +81,65 @@ const Move* moves() {
   return m;
 }
 
+// The field of one target by Dijkstra's algorithm on a bucket queue (Dial's): a bucket holds the cells whose
+// distance lies in [k h, (k + 1) h), and no move is shorter than h, so no cell of a bucket can shorten another of the
+// same bucket and each bucket's cells are final when it is reached. Every distance is the least over paths of the
+// sums taken along them, the one fixed point of d(v) = min(start(v), min over moves u -> v of d(u) + length), which
+// a binary heap reaches too: the same bits, in fewer operations. A sum that rounds into the bucket being emptied is
+// put in that bucket and still taken, so rounding can never lose a shortening.
+// Each move as offsets on a grid `w` cells wide: to the cell it reaches and, for a knight move, to the two cells
+// beside its line that must be free (the cell itself for the other moves, which is free).
+struct Step {
+  std::ptrdiff_t to, a, b;
+  double length;  // cm
+};
+std::array<Step, kMoves> padded_steps(int w, double h) {
+  std::array<Step, kMoves> steps;
+  const Move* m = moves();
+  const auto row = static_cast<std::ptrdiff_t>(w);
+  for (int k = 0; k < kMoves; ++k) {
+    const int di = m[k].di, dj = m[k].dj;
+    std::ptrdiff_t a = 0, b = 0;
+    if (std::abs(di) + std::abs(dj) == 3) {
+      const bool tall = std::abs(dj) == 2;
+      a = (tall ? dj / 2 : 0) * row + (tall ? 0 : di / 2);
+      b = (tall ? dj / 2 : dj) * row + (tall ? di : di / 2);
+    }
+    steps[static_cast<std::size_t>(k)] = {dj * row + di, a, b, m[k].length * h};
+  }
+  return steps;
+}
+
 std::vector<double> field_of(const Grid& g, const std::vector<char>& free, Vec2 target, double touch) {
-  std::vector<double> d(free.size(), DistanceField::kInfinity);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  // The search runs on a copy of the grid with a border of two blocked cells, so that every move and the cells a
+  // knight move passes over are fixed offsets, with no bounds to test.
+  const int w = g.nx + 4;
+  const auto padded = [w](int i, int j) {
+    return static_cast<std::size_t>(j + 2) * w + static_cast<std::size_t>(i + 2);
+  };
+  std::vector<char> open(static_cast<std::size_t>(w) * (g.ny + 4), 0);
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) open[padded(i, j)] = free[g.at(i, j)];
+  }
+  std::vector<double> d(open.size(), DistanceField::kInfinity);
+  struct Item {
+    double d;
+    std::uint32_t cell;
+  };
+  // A move is at most sqrt(5) cells, so a cell lands at most 3 buckets past the one being emptied (and the start
+  // cells within 3 of the first): a ring of 4 buckets is enough; 8 keeps the index a mask.
+  constexpr std::size_t kRing = 8;
+  std::vector<Item> ring[kRing];
+  std::size_t pending = 0;
+  std::size_t current = 0;  // the bucket being emptied
+  const auto bucket_of = [&](double v) {
+    const double k = std::floor(v / g.h);
+    return std::max(current, k < 0.0 ? std::size_t{0} : static_cast<std::size_t>(k));
+  };
+  const auto push = [&](double v, std::size_t cell) {
+    ring[bucket_of(v) % kRing].push_back({v, static_cast<std::uint32_t>(cell)});
+    ++pending;
+  };
   // Cells near the disc start at their straight-line distance to it.
   const double reach = touch + 2.0 * g.h;
   const int i0 = std::max(0, static_cast<int>(std::floor((target.x - reach) / g.h))),
@@ -95,33 +150,36 @@ std::vector<double> field_of(const Grid& g, const std::vector<char>& free, Vec2 
     for (int i = i0; i <= i1; ++i) {
       const double r = distance(g.centre(i, j), target);
       if (!free[g.at(i, j)] || r > reach) continue;
-      d[g.at(i, j)] = std::max(0.0, r - touch);
-      queue.push({d[g.at(i, j)], g.at(i, j)});
+      d[padded(i, j)] = std::max(0.0, r - touch);
+      push(d[padded(i, j)], padded(i, j));
     }
   }
-  const Move* m = moves();
-  while (!queue.empty()) {
-    const auto [du, u] = queue.top();
-    queue.pop();
-    if (du > d[u]) continue;
-    const int ui = static_cast<int>(u % static_cast<std::size_t>(g.nx)), uj = static_cast<int>(u / g.nx);
-    for (int k = 0; k < kMoves; ++k) {
-      const int vi = ui + m[k].di, vj = uj + m[k].dj;
-      if (vi < 0 || vj < 0 || vi >= g.nx || vj >= g.ny || !free[g.at(vi, vj)]) continue;
-      if (std::abs(m[k].di) + std::abs(m[k].dj) == 3) {  // a knight move: over the two cells beside its line
-        const bool tall = std::abs(m[k].dj) == 2;
-        const int ai = ui + (tall ? 0 : m[k].di / 2), aj = uj + (tall ? m[k].dj / 2 : 0);
-        const int bi = ui + (tall ? m[k].di : m[k].di / 2), bj = uj + (tall ? m[k].dj / 2 : m[k].dj);
-        if (!free[g.at(ai, aj)] || !free[g.at(bi, bj)]) continue;
-      }
-      const double dv = du + m[k].length * g.h;
-      if (dv < d[g.at(vi, vj)]) {
-        d[g.at(vi, vj)] = dv;
-        queue.push({dv, g.at(vi, vj)});
+  const auto steps = padded_steps(w, g.h);
+  for (; pending > 0; ++current) {
+    auto& bucket = ring[current % kRing];
+    for (std::size_t n = 0; n < bucket.size(); ++n) {  // the bucket may grow while it is emptied
+      const Item item = bucket[n];
+      --pending;
+      const std::ptrdiff_t u = item.cell;
+      if (item.d > d[static_cast<std::size_t>(u)]) continue;  // shortened since it was put here
+      for (const Step& st : steps) {
+        const auto v = static_cast<std::size_t>(u + st.to);
+        if (!open[v] || !open[static_cast<std::size_t>(u + st.a)] || !open[static_cast<std::size_t>(u + st.b)])
+          continue;
+        const double dv = item.d + st.length;
+        if (dv < d[v]) {
+          d[v] = dv;
+          push(dv, v);
+        }
       }
     }
+    bucket.clear();
   }
-  return d;
+  std::vector<double> out(free.size());
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) out[g.at(i, j)] = d[padded(i, j)];
+  }
+  return out;
 }
 
 }  // namespace

@@ -142,7 +142,8 @@ MazeParams resolve_params(const FamilyInfo& family, const MazeParams& given) {
   return out;
 }
 
-Generated generate_maze(const std::string& name, std::uint64_t seed, const MazeParams& params, double radius) {
+Generated generate_maze(const std::string& name, std::uint64_t seed, const MazeParams& params, double radius,
+                        Measured measured) {
   const auto& family = find_family(name);
   const auto p = resolve_params(family.info, params);
   for (int attempt = 0; attempt < kGenerateTries; ++attempt) {
@@ -161,12 +162,14 @@ Generated generate_maze(const std::string& name, std::uint64_t seed, const MazeP
     CheckOptions o;
     o.radius = radius;
     o.clearances = CheckOptions::Clearances::none;  // made below for the maze that is kept
+    o.free_area = measured == Measured::all;
     const auto check = check_maze(m, o);
     if (!check.reachable()) continue;
     const bool apart = std::all_of(check.pairs.begin(), check.pairs.end(), [](const PathCheck& c) {
       return c.shortest_path_cm >= kMinStartPathCm;
     });
     if (!apart) continue;  // a start beside a target: an episode won at once
+    if (measured == Measured::walls) return {std::move(m), attempt};
     m.measures = measures_of(check, radius);
     m.measures->min_clearance_cm = min_clearance(m, 0, 0, o);  // the file records start 0 and target 0
     return {std::move(m), attempt};

@@ -55,10 +55,16 @@ struct Generated {
   int attempt = 0;  // the sub-seed that gave a reachable maze (0: the first try)
 };
 
+// What generate_maze measures of the maze it keeps. Both make the same maze: the same tries, each kept or passed over
+// by the same exact reachability and start-to-target checks. `all` adds the measures a maze file records (its
+// min_clearance_cm and free_area_fraction are most of the cost of making a maze); `walls` leaves the maze without
+// measures, for a caller that needs only its walls, starts and targets (a training episode, a geometry hash).
+enum class Measured { all, walls };
+
 // The maze of `family` for `seed` and `params` (resolved here), reachable for a robot of `radius`, named
-// "<family>-<seed>", with its provenance and measures. Throws InputError when no try of kGenerateTries gives a
-// reachable maze.
+// "<family>-<seed>", with its provenance and (with Measured::all) its measures. Throws InputError when no try of
+// kGenerateTries gives a reachable maze.
 Generated generate_maze(const std::string& family, std::uint64_t seed, const MazeParams& params = {},
-                        double radius = kDefaultClearance);
+                        double radius = kDefaultClearance, Measured measured = Measured::all);
 
 }  // namespace evonav::mazes

@@ -3,6 +3,7 @@
 #include "io/files.hpp"
 #include "io/json_fields.hpp"
 #include "io/sha256.hpp"
+#include "mazes/maze_cache.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -167,7 +168,7 @@ MazeSet load_maze_set(const std::string& path) {
 
 Maze make_entry(const SetEntry& e, double radius) {
   if (e.family.empty()) return load_maze(e.file, radius);
-  return generate_maze(e.family, e.seed, e.params, radius).maze;
+  return cached_maze(e.family, e.seed, e.params, radius).maze;
 }
 
 std::string geometry_hash(const Maze& m) {
@@ -239,7 +240,9 @@ std::vector<HashedEntry> hashed_entries(const MazeSet& set, const ForEach& for_e
   for_each(todo.size(), [&](std::size_t k) {
     auto& it = items[todo[k]];
     try {
-      it.hash = geometry_hash(make_entry(it.entry, radius));
+      const auto& e = it.entry;  // a hash needs the walls only
+      it.hash = geometry_hash(e.family.empty() ? load_maze(e.file, radius)
+                                               : cached_maze(e.family, e.seed, e.params, radius, Measured::walls).maze);
     } catch (const InputError& e) {
       errors[k] = e.what();
     }

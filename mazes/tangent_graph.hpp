@@ -28,6 +28,10 @@ class TangentGraph {
   bool free_piece(Vec2 p, Vec2 q) const;
   // Distance from p to the nearest wall, box, disc or border side (not grown).
   double clearance(Vec2 p) const;
+  // How many points ((i + 0.5) * width / nx, (j + 0.5) * height / ny), 0 <= i < nx, 0 <= j < ny, free_point takes:
+  // its answers, counted row by row from each shape's blocked stretch of the row, with free_point itself for the
+  // points near a stretch's ends and the rows that only graze a shape.
+  long free_grid_points(int nx, int ny) const;
 
   // A point that every circle is joined to by its tangents (in build).
   int add_point(Vec2 p);

@@ -134,4 +134,75 @@ double TangentGraph::clearance(Vec2 p) const {
   return d;
 }
 
+namespace {
+
+// Where a row of points may meet a grown shape: `blocked` points are certainly closer to it than the limit, `near`
+// ones are left to the exact test.
+enum class Row : unsigned char { clear, near, blocked };
+
+// Marks, on the row of points `xs` (ascending), the points in (a, b) blocked (unless near already) and those within
+// kMargin of a or b near; with `graze`, every point in [a, b] near.
+void mark_row(const std::vector<double>& xs, double a, double b, bool graze, std::vector<Row>& row) {
+  constexpr double kMargin = 1e-4;  // cm: far beyond the rounding of the bounds and of the exact distances
+  const auto first = [&](double x) {
+    return static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), x) - xs.begin());
+  };
+  const std::size_t lo = first(a - kMargin), hi = first(b + kMargin);
+  if (graze || b - a <= 2 * kMargin) {
+    for (std::size_t i = lo; i < hi; ++i) row[i] = row[i] == Row::blocked ? Row::blocked : Row::near;
+    return;
+  }
+  const std::size_t in_lo = first(a + kMargin), in_hi = first(b - kMargin);
+  for (std::size_t i = lo; i < in_lo; ++i) row[i] = row[i] == Row::blocked ? Row::blocked : Row::near;
+  for (std::size_t i = in_lo; i < in_hi; ++i) row[i] = Row::blocked;
+  for (std::size_t i = in_hi; i < hi; ++i) row[i] = row[i] == Row::blocked ? Row::blocked : Row::near;
+}
+
+}  // namespace
+
+long TangentGraph::free_grid_points(int nx, int ny) const {
+  std::vector<double> xs(static_cast<std::size_t>(nx));
+  for (int i = 0; i < nx; ++i) xs[static_cast<std::size_t>(i)] = (i + 0.5) * maze_.width / nx;
+  std::vector<Row> row(xs.size());
+  long free = 0;
+  for (int j = 0; j < ny; ++j) {
+    const double y = (j + 0.5) * maze_.height / ny;
+    std::fill(row.begin(), row.end(), Row::clear);
+    for (const auto& g : grown_) {
+      if (y < g.lo.y || y > g.hi.y) continue;  // free_point passes over the shape too
+      // Every shape but an oblique wall is the set within g.reach of an upright rectangle [lx, hx] x [ly, hy] (a
+      // box, an upright or level wall, a disc's centre): on the row, the stretch within half of [lx, hx], where
+      // half^2 + dy^2 = limit^2 and dy is the row's distance from [ly, hy].
+      Vec2 lo, hi;
+      if (g.kind == Grown::box) {
+        lo = g.b.lo, hi = g.b.hi;
+      } else if (g.kind == Grown::disc) {
+        lo = hi = g.c;
+      } else if (g.s.a.x == g.s.b.x || g.s.a.y == g.s.b.y) {
+        lo = {std::min(g.s.a.x, g.s.b.x), std::min(g.s.a.y, g.s.b.y)};
+        hi = {std::max(g.s.a.x, g.s.b.x), std::max(g.s.a.y, g.s.b.y)};
+      } else {
+        mark_row(xs, g.lo.x, g.hi.x, true, row);  // an oblique wall: every point of its box to the exact test
+        continue;
+      }
+      const double limit = g.reach - kEps;
+      const double dy = std::max({lo.y - y, y - hi.y, 0.0});
+      const double l2 = limit * limit, d2 = dy * dy;
+      if (limit <= 0.0 || d2 > l2 * (1.0 + 1e-9)) continue;  // the row passes clear of it
+      const bool graze = d2 >= l2 * (1.0 - 1e-9);            // a row near its tangent: the exact test decides
+      const double half = graze ? std::sqrt(std::max(l2 - d2, 0.0)) + 1e-3 : std::sqrt(l2 - d2);
+      mark_row(xs, lo.x - half, hi.x + half, graze, row);
+    }
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 p{xs[static_cast<std::size_t>(i)], y};
+      switch (row[static_cast<std::size_t>(i)]) {
+        case Row::blocked: break;
+        case Row::near: free += free_point(p) ? 1 : 0; break;
+        case Row::clear: free += in_border(p) ? 1 : 0; break;
+      }
+    }
+  }
+  return free;
+}
+
 }  // namespace evonav::mazes

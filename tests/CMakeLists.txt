@@ -9,7 +9,9 @@ function(evonav_test name label)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE EVONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              EVONAV_BINARY="$<TARGET_FILE:evonav>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  # The tests' made mazes and hashes are cached in the build folder, not the user's.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label}
+                       ENVIRONMENT "EVONAV_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")
 endfunction()
 
 evonav_test(test_io io evonav_io)
@@ -23,6 +25,7 @@ evonav_test(test_distance_field mazes evonav_mazes)
 evonav_test(test_generate mazes evonav_mazes TBB::tbb)
 evonav_test(test_maze_set mazes evonav_mazes)
 evonav_test(test_maze_list mazes evonav_mazes)
+evonav_test(test_maze_cache mazes evonav_mazes TBB::tbb)
 evonav_test(test_maze_cli cli evonav_mazes)
 add_dependencies(test_maze_cli evonav)
 evonav_test(test_robot engine evonav_engine)

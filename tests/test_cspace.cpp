@@ -1,11 +1,15 @@
 // Reachability and shortest paths in configuration space, against geometry computed by hand.
 #include "mazes/cspace.hpp"
+#include "mazes/generate.hpp"
+#include "mazes/tangent_graph.hpp"
 
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 using namespace evonav;
 using evonav::testing::arena;
@@ -220,5 +224,33 @@ TEST(Cspace, TheBundledMazesAreReachable) {
   for (const auto* f : {"mazes/training.json", "mazes/testing.json"}) {
     const auto c = mazes::check_maze(mazes::load_maze(evonav::testing::source(f)));
     EXPECT_TRUE(c.reachable()) << f << ": " << mazes::unreachable_message(c);
+  }
+}
+
+TEST(Cspace, TheFreeAreaCountedRowByRowIsThePointByPointCount) {
+  // free_grid_points against free_point at every point of the grid: generated mazes of each family (walls level and
+  // upright, boxes, discs), the bundled mazes (oblique walls among them), and an arena whose walls, box and disc put
+  // grid points exactly on the grown boundaries and rows on their tangents.
+  std::vector<mazes::Maze> all;
+  for (const char* family : {"grid", "rooms", "pillars", "corridors"}) {
+    for (std::uint64_t seed = 0; seed < 6; ++seed) all.push_back(mazes::generate_maze(family, seed).maze);
+  }
+  for (const char* file : {"mazes/training.json", "mazes/testing.json", "mazes/suite/zigzag.json",
+                           "mazes/suite/cross.json", "tests/mazes/diagonal-door.json"})
+    all.push_back(mazes::load_maze(evonav::testing::source(file)));
+  // The limit is r - 1e-7 and the points lie at 0.125 + 0.25 k: the upright wall's stretch ends 1e-7 from points, and
+  // the level wall's rows at y = 10.125 and the disc's at y = 45.375 pass it a hair inside the limit (a tangent).
+  const double hair = 2.75 - 1.000001e-7;
+  all.push_back(arena(100, 60, {{{22.875, 10}, {22.875, 40}}, {{40, 10.125 + hair}, {70, 10.125 + hair}}}, {{90, 30}},
+                      {{{60.0, 30.0}, {64.0, 34.0}}}, {{{30.125, 45.375 + 2.0 + hair}, 2.0}}));
+  for (const auto& m : all) {
+    const mazes::TangentGraph g(m, r);
+    for (const auto& [nx, ny] : std::vector<std::pair<int, int>>{{400, 240}, {397, 251}, {64, 41}}) {
+      long want = 0;
+      for (int i = 0; i < nx; ++i) {
+        for (int j = 0; j < ny; ++j) want += g.free_point({(i + 0.5) * m.width / nx, (j + 0.5) * m.height / ny});
+      }
+      EXPECT_EQ(g.free_grid_points(nx, ny), want) << m.name << " " << nx << "x" << ny;
+    }
   }
 }

@@ -4,13 +4,17 @@
 // 16 directions of the grid, and the lookup from a cell's centre), as mazes/distance_field.hpp states.
 #include "mazes/cspace.hpp"
 #include "mazes/distance_field.hpp"
+#include "mazes/generate.hpp"
 
 #include "test_util.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <queue>
+#include <vector>
 
 using namespace evonav::mazes;
 
@@ -91,4 +95,80 @@ TEST(DistanceField, ATargetInAPocketIsReachedByTouchThroughItsMouth) {
   const DistanceField f(m, kR, kR);
   expect_near_geodesic(f, 0, {70, 30}, 70.0 - 46.75);
   EXPECT_FALSE(f.free(static_cast<int>(44.0 / f.cell()), static_cast<int>(30.0 / f.cell())));  // the pocket is shut
+}
+
+namespace {
+
+// The field of target t on f's free cells by Dijkstra's algorithm with a binary heap, written out: the 16 moves, a
+// knight move only over two free cells, and the cells within two of the touch disc starting at their straight-line
+// distance to it.
+std::vector<double> heap_field(const DistanceField& f, Vec2 target, double touch) {
+  const double h = f.cell();
+  const int nx = f.columns(), ny = f.rows();
+  const auto at = [nx](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
+  std::vector<double> d(static_cast<std::size_t>(nx) * ny, DistanceField::kInfinity);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double r = distance(Vec2{(i + 0.5) * h, (j + 0.5) * h}, target);
+      if (!f.free(i, j) || r > touch + 2.0 * h) continue;
+      d[at(i, j)] = std::max(0.0, r - touch);
+      queue.push({d[at(i, j)], at(i, j)});
+    }
+  }
+  const int moves[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1}, {1, 1},  {1, -1}, {-1, 1},  {-1, -1},
+                            {1, 2}, {2, 1},  {-1, 2}, {-2, 1}, {1, -2}, {2, -1}, {-1, -2}, {-2, -1}};
+  while (!queue.empty()) {
+    const auto [du, u] = queue.top();
+    queue.pop();
+    if (du > d[u]) continue;
+    const int ui = static_cast<int>(u % nx), uj = static_cast<int>(u / nx);
+    for (const auto& mv : moves) {
+      const int vi = ui + mv[0], vj = uj + mv[1];
+      if (vi < 0 || vj < 0 || vi >= nx || vj >= ny || !f.free(vi, vj)) continue;
+      const int steps = std::abs(mv[0]) + std::abs(mv[1]);
+      if (steps == 3) {
+        const bool tall = std::abs(mv[1]) == 2;
+        if (!f.free(ui + (tall ? 0 : mv[0] / 2), uj + (tall ? mv[1] / 2 : 0)) ||
+            !f.free(ui + (tall ? mv[0] : mv[0] / 2), uj + (tall ? mv[1] / 2 : mv[1])))
+          continue;
+      }
+      const double dv = du + (steps == 1 ? 1.0 : steps == 2 ? std::sqrt(2.) : std::sqrt(5.)) * h;
+      if (dv < d[at(vi, vj)]) {
+        d[at(vi, vj)] = dv;
+        queue.push({dv, at(vi, vj)});
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(DistanceField, TheBucketQueueGivesTheHeapsFieldToTheBit) {
+  // Every cell of every target's field of generated mazes of each family, and of a hand-made one with three targets,
+  // against the binary-heap Dijkstra above: the distances are the one fixed point of the same sums.
+  std::vector<Maze> mazes;
+  for (const char* family : {"grid", "rooms", "pillars", "corridors"}) {
+    for (std::uint64_t seed : {1, 2, 3}) mazes.push_back(generate_maze(family, seed).maze);
+  }
+  mazes.push_back(evonav::testing::arena(100, 60, {{{50, 0}, {50, 25}}, {{50, 35}, {50, 60}}},
+                                         {{90, 30}, {10.3, 7.7}, {71.1, 52.9}}));
+  for (const auto& m : mazes) {
+    for (const double cell : {0.5, 0.37}) {
+      const DistanceField f(m, kR, kR, cell);
+      for (int t = 0; t < f.targets(); ++t) {
+        const auto want = heap_field(f, m.targets[static_cast<std::size_t>(t)], kR);
+        int differ = 0;
+        for (int j = 0; j < f.rows(); ++j) {
+          for (int i = 0; i < f.columns(); ++i) {
+            const double got = f.distance(t, {(i + 0.5) * cell, (j + 0.5) * cell});
+            differ += got == want[static_cast<std::size_t>(j) * f.columns() + i] ? 0 : 1;
+          }
+        }
+        EXPECT_EQ(differ, 0) << m.name << " cell " << cell << " target " << t;
+      }
+    }
+  }
 }

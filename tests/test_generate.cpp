@@ -69,6 +69,31 @@ TEST(Generate, EveryMazeOfTwoHundredSeedsLoadsAndIsReachable) {
   }
 }
 
+TEST(Generate, AMazeMadeForItsWallsIsTheMeasuredOneWithoutItsMeasures) {
+  // Measured::walls takes the same tries and checks: the same sub-seed and the same file but for "measures", at
+  // settings where some seeds need a retry (a 11 cm grid: narrow corridors; four starts and targets in the rooms).
+  const std::vector<std::pair<std::string, mazes::MazeParams>> kinds = {{"grid", {}},
+                                                                        {"grid", {{"cell", 11}, {"loops", 0.3}}},
+                                                                        {"rooms", {}},
+                                                                        {"rooms", {{"starts", 2}, {"targets", 2}}},
+                                                                        {"pillars", {{"density", 0.3}}},
+                                                                        {"corridors", {}}};
+  int retried = 0;
+  for (const auto& [family, params] : kinds) {
+    for (int seed = 0; seed < 40; ++seed) {
+      const auto all = mazes::generate_maze(family, seed, params);
+      const auto walls = mazes::generate_maze(family, seed, params, mazes::kDefaultClearance, mazes::Measured::walls);
+      retried += all.attempt > 0 ? 1 : 0;
+      EXPECT_EQ(walls.attempt, all.attempt) << family << " " << seed;
+      EXPECT_FALSE(walls.maze.measures) << family << " " << seed;
+      auto stripped = all.maze;
+      stripped.measures.reset();
+      EXPECT_EQ(mazes::maze_text(walls.maze), mazes::maze_text(stripped)) << family << " " << seed;
+    }
+  }
+  EXPECT_GT(retried, 0);  // the retries were taken alike, not only the first tries
+}
+
 TEST(Generate, EveryStartIsAtLeastTheLeastPathFromEveryTarget) {
   // Two starts and two targets, where a second start could fall beside a target; 1,000 seeds of every family.
   for (const auto& f : family_names()) {

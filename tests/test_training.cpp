@@ -16,6 +16,8 @@
 #include "io/random.hpp"
 #include "mazes/cspace.hpp"
 #include "mazes/generate.hpp"
+#include "mazes/maze_cache.hpp"
+#include "mazes/maze_set.hpp"
 
 #include "test_util.hpp"
 
@@ -668,7 +670,12 @@ TEST(Training, FreshMazesAreANewSampleEachGenerationFromTheRunSeed) {
   ASSERT_TRUE(schedule.excluded);
   const auto epoch = epoch_sample(schedule, 0);
   ASSERT_EQ(epoch.made.size(), 3u);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(mazes::maze_text(epoch.made[i]), mazes::maze_text(a[i])) << i;
+  for (std::size_t i = 0; i < 3; ++i) {  // without a curriculum, the episodes take the mazes without their measures
+    EXPECT_FALSE(epoch.made[i].measures) << i;
+    auto walls = a[i];
+    walls.measures.reset();
+    EXPECT_EQ(mazes::maze_text(epoch.made[i]), mazes::maze_text(walls)) << i;
+  }
   // The run evaluates each generation in its epoch's mazes: the same bytes at 1 and 2 threads, and a round trip of
   // its config keeps the hash.
   EXPECT_EQ(config_hash(config_from_json(to_json(c), "again.json")), config_hash(c));
@@ -683,6 +690,43 @@ TEST(Training, FreshMazesAreANewSampleEachGenerationFromTheRunSeed) {
   // Every member is evaluated again each generation (a new epoch): 8 + 8 at generation 1, then 16 a generation.
   const auto summary = io::read_csv(one + "/summary.csv");
   EXPECT_EQ(summary.cell(4, summary.column("evaluations")), std::to_string(16 * 5));
+}
+
+TEST(Training, AFreshRunIsTheSameWithAColdAWarmAndADamagedMazeCache) {
+  // The mazes come from the cache of made mazes, else are made: a run with an empty cache, one with every maze kept
+  // (memory and disk), one with the memory emptied and every file damaged, and one with no cache at all.
+  const auto c = fresh_config(3);
+  const auto cache = fresh_dir("fresh-cache");
+  const auto run = [&](const std::string& name, const std::string& cache_dir, bool keep_memory) {
+    if (!keep_memory) mazes::set_maze_cache(cache_dir, {});
+    const auto d = fresh_dir(name);
+    EXPECT_TRUE(start_run(d, c));
+    std::string all;
+    for (const char* f : {"generations.csv", "summary.csv", "population.json", "best_f2.json"})
+      all += slurp(d + "/" + f);
+    return all;
+  };
+  const auto cold = run("fresh-cold", cache, false);
+  const auto made = mazes::maze_cache_counts().made;
+  EXPECT_GT(made, 0);
+  EXPECT_EQ(run("fresh-warm-memory", cache, true), cold);
+  EXPECT_EQ(mazes::maze_cache_counts().made, made);  // nothing made again
+  EXPECT_EQ(run("fresh-warm-disk", cache, false), cold);
+  EXPECT_EQ(mazes::maze_cache_counts().made, 0);
+  EXPECT_GT(mazes::maze_cache_counts().disk_hits, 0);
+  int damaged = 0;
+  for (const auto& e : fs::recursive_directory_iterator(cache)) {
+    if (e.path().extension() != ".maze") continue;
+    auto text = slurp(e.path().string());
+    text[text.size() / 2] ^= 1;
+    io::write_file_atomic(e.path().string(), text, io::Durability::no_fsync);
+    ++damaged;
+  }
+  EXPECT_GT(damaged, 0);
+  EXPECT_EQ(run("fresh-damaged", cache, false), cold);
+  EXPECT_EQ(mazes::maze_cache_counts().damaged, damaged);
+  EXPECT_EQ(run("fresh-no-cache", "", false), cold);
+  mazes::set_maze_cache(mazes::cache_dir().empty() ? "" : mazes::cache_dir() + "/mazes", {});
 }
 
 TEST(Training, AFreshRangeThatGivesAnExcludedMazeIsRefused) {
