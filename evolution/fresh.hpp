@@ -6,7 +6,8 @@
 // Sample epoch e (one per generation) draws its K seeds from stream ("fresh", e) of the run seed: an index below the
 // ranges' total, taken in their order, redrawn when the epoch has it already. A drawn maze whose walls (its geometry
 // hash) are those of a maze in an `exclude` split or in the run's validation_mazes is never trained on: the next
-// draw takes its place. Nothing is cached, so nothing grows: a generation makes its K mazes anew.
+// draw takes its place. The mazes come from the bounded cache of made mazes (mazes/maze_cache.hpp), else are made; the
+// run keeps only the epoch's, so its memory does not grow.
 #pragma once
 
 #include "mazes/generate.hpp"
