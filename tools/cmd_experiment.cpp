@@ -79,6 +79,8 @@ int run(const Args& a) {
   const auto threads = limit_threads(a.threads);
   const auto c = experiment_config(a);
   warn_unreachable_mazes(c, "experiment");
+  // Before the lock: a stop asked for as soon as the folder is taken is a clean stop that releases it.
+  install_stop_signals();
   const auto lock = lock_out(a.out, "experiment");
   ProgressLine line(::isatty(2) != 0, a.quiet);
   std::mutex mu;
@@ -106,7 +108,6 @@ int run(const Args& a) {
     for (std::size_t i = 0; i < p.running.size() && i < 3; ++i) running += (i ? ", " : "") + p.running[i];
     line.show(fmt::format("[{}] runs {}/{} done | running {} | ETA {}", p.stage, p.done, p.total, running, eta));
   };
-  install_stop_signals();
   const bool complete = study::run_experiment(c, a.out, hooks);
   line.done();
   if (!complete) return interrupted("runs");
