@@ -166,9 +166,9 @@ MazeSet load_maze_set(const std::string& path) {
   return set;
 }
 
-Maze make_entry(const SetEntry& e, double radius) {
+Maze make_entry(const SetEntry& e, double radius, Measured measured) {
   if (e.family.empty()) return load_maze(e.file, radius);
-  return cached_maze(e.family, e.seed, e.params, radius).maze;
+  return cached_maze(e.family, e.seed, e.params, radius, measured).maze;
 }
 
 std::string geometry_hash(const Maze& m) {
@@ -240,9 +240,7 @@ std::vector<HashedEntry> hashed_entries(const MazeSet& set, const ForEach& for_e
   for_each(todo.size(), [&](std::size_t k) {
     auto& it = items[todo[k]];
     try {
-      const auto& e = it.entry;  // a hash needs the walls only
-      it.hash = geometry_hash(e.family.empty() ? load_maze(e.file, radius)
-                                               : cached_maze(e.family, e.seed, e.params, radius, Measured::walls).maze);
+      it.hash = geometry_hash(make_entry(it.entry, radius, Measured::walls));  // a hash needs the walls only
     } catch (const InputError& e) {
       errors[k] = e.what();
     }

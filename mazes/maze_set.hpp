@@ -51,8 +51,9 @@ struct MazeSet {
 // Reads and checks a set file (families, params, ranges, files that exist). Throws InputError naming the field.
 MazeSet load_maze_set(const std::string& path);
 
-// The maze of an entry: generated, or loaded and validated for `radius`.
-Maze make_entry(const SetEntry& e, double radius = kDefaultClearance);
+// The maze of an entry: generated (through the cache of made mazes, measured as `measured` asks), or loaded and
+// validated for `radius`.
+Maze make_entry(const SetEntry& e, double radius = kDefaultClearance, Measured measured = Measured::all);
 
 // A generator family and its parameters as a set part gives them: "family" (empty when absent) and "params",
 // resolved (every parameter, checked). Throws InputError naming the field.

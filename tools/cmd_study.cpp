@@ -62,6 +62,8 @@ int run(const Args& a) {
     }
     return 0;
   }
+  // Before the lock: a stop asked for as soon as the folder is taken is a clean stop that releases it.
+  install_stop_signals();
   const auto lock = lock_out(a.out, "study");
   if (!a.quiet) std::cerr << summary << "\n";
   ProgressLine line(::isatty(2) != 0, a.quiet);
@@ -82,7 +84,6 @@ int run(const Args& a) {
     line.show(
         fmt::format("[study {}] runs {}/{} done | {} | ETA {}", p.stage, p.done, p.total, clock_text(elapsed), eta));
   };
-  install_stop_signals();
   const bool complete = study::run_study(plan, a.out, hooks);
   line.done();
   if (!complete) return interrupted("runs");
