@@ -367,6 +367,38 @@ TEST(ClusterMpi, EverySearchAlgorithmWritesTheFolderOfOneProcess) {
   fs::remove_all(three);
 }
 
+TEST(ClusterMpi, AFreshMazeStudyWritesTheFolderOfOneProcessWithAColdOrAWarmMazeCache) {
+  if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
+  // Runs on fresh training mazes, spread over 3 ranks that share one maze cache (cold, then warm, then another cold
+  // one), equal those of one process with a cache of its own.
+  nlohmann::json plan = {{"name", "fresh"}, {"preset", "tiny"},   {"runs", 2},
+                         {"seed", 5},       {"adaptation", false}, {"figures", false}};
+  plan["base"] = {{"modes", {"soop-f2"}},
+                  {"controllers", {"ffnc"}},
+                  {"run",
+                   {{"generations_phase1", 0}, {"generations_phase2", 3}, {"population", 8}, {"groups", 1},
+                    {"max_steps", 60}, {"maze_schedule", "fresh"}, {"mazes_per_evaluation", 2},
+                    {"fresh_mazes", {{{"family", "grid"}, {"params", {{"cell", 12}}}, {"seeds", {100, 999}}}}}}}};
+  plan["variants"] = {{{"label", "fresh"}, {"override", nlohmann::json::object()}}};
+  const auto file = fresh("fresh_plan") + ".json";
+  evonav::io::write_file_atomic(file, plan.dump());
+  const auto cache = [](const std::string& d) { return fmt::format("EVONAV_CACHE_DIR={} ", d); };
+  const auto shared = fresh("fresh_cache_shared"), own = fresh("fresh_cache_own"), other = fresh("fresh_cache_other");
+  const auto one = fresh("fresh1");
+  const auto r1 = run_evonav(fmt::format("study --plan {} --quiet --out {}", file, one), cache(own));
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  for (const auto& [label, dir] : {std::pair{"cold", shared}, std::pair{"warm", shared}, std::pair{"other", other}}) {
+    const auto three = fresh(std::string("fresh3_") + label);
+    const auto r3 = run_evonav(fmt::format("study --plan {} --quiet --out {}", file, three),
+                               cache(dir) + mpirun(3) + " -x EVONAV_CACHE_DIR");
+    ASSERT_EQ(r3.exit_code, 0) << label << ": " << r3.err;
+    expect_same_tree(one, three);
+    fs::remove_all(three);
+  }
+  EXPECT_TRUE(fs::exists(fs::path(shared) / "mazes")) << "the ranks wrote no maze to their cache";
+  for (const auto& d : {one, shared, own, other}) fs::remove_all(d);
+}
+
 TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
   if (!mpi_available()) GTEST_SKIP() << "no mpirun or no libevonav_mpi.so";
   const auto d = fresh("stopped"), err = d + ".err";
