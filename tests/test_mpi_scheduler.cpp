@@ -396,7 +396,7 @@ TEST(ClusterMpi, AFreshMazeStudyWritesTheFolderOfOneProcessWithAColdOrAWarmMazeC
     fs::remove_all(three);
   }
   EXPECT_TRUE(fs::exists(fs::path(shared) / "mazes")) << "the ranks wrote no maze to their cache";
-  for (const auto& d : {one, shared, own, other}) fs::remove_all(d);
+  for (const auto& d : {one, shared, own, other, file}) fs::remove_all(d);
 }
 
 TEST(ClusterMpi, AStoppedJobContinuesWithAnotherNumberOfProcesses) {
