@@ -1,5 +1,6 @@
 #include "study/experiment.hpp"
 
+#include "mazes/maze_list.hpp"
 #include "mazes/maze_set.hpp"
 
 #include "evolution/config_file.hpp"
@@ -129,6 +130,7 @@ nlohmann::json to_json(const ExperimentConfig& c) {
   }
   if (!c.test_sets.empty()) j["test_sets"] = c.test_sets;  // only then: other experiments keep their bytes
   if (!c.baselines.empty()) j["baselines"] = c.baselines;
+  if (!c.initial_genomes.empty()) j["initial_genomes"] = c.initial_genomes;  // only then, as test_sets
   j["test_steps"] = c.test_steps;
   j["test_learn"] = to_string(c.test_learn);
   j["adaptation_runs"] = c.adaptation_runs;
@@ -179,7 +181,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   const io::JsonFields f(j, file);
   f.only({"preset", "runs", "controllers", "modes", "seed", "run", "testing_maze_file", "testing_maze", "suite_files",
           "suite", "suite_set", "test_steps", "test_learn", "adaptation_runs", "adaptation_controller",
-          "adaptation_modes", "test_sets", "baselines", "comment"});
+          "adaptation_modes", "test_sets", "baselines", "initial_genomes", "comment"});
   c.preset = f.string_or("preset", c.preset);
   c.runs = static_cast<int>(f.integer_or("runs", c.runs, 1, 10000));
   const auto strings = [&](const char* key) {
@@ -228,6 +230,19 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   read_suite(f, file, strings, c);
   if (f.has("test_sets")) c.test_sets = strings("test_sets");
   if (f.has("baselines")) c.baselines = strings("baselines");
+  if (f.has("initial_genomes")) {
+    const auto o = f.object("initial_genomes");
+    c.initial_genomes.clear();
+    for (const auto& [kind, spec] : o.json().items()) {
+      const auto file_part = o.path(kind);
+      // A path beside the experiment file, as its maze files are found; FILE#K keeps its member.
+      const auto hash = file_part.rfind('#');
+      const auto path = hash == std::string::npos ? file_part : file_part.substr(0, hash);
+      // Absolute, so that experiment.json's record resolves from any folder the experiment is continued in.
+      c.initial_genomes[kind] = fs::absolute(mazes::resolve_path(path, file)).string() +
+                                (hash == std::string::npos ? "" : file_part.substr(hash));
+    }
+  }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
@@ -235,6 +250,10 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   for (const auto& k : c.controllers) {
     if (!controllers::KindRegistry::instance().find(k))
       f.fail("controllers", fmt::format("unknown controller kind '{}'", k));
+  }
+  for (const auto& [kind, spec] : c.initial_genomes) {
+    if (std::find(c.controllers.begin(), c.controllers.end(), kind) == c.controllers.end())
+      f.fail("initial_genomes", fmt::format("'{}' is not among the controllers ({})", kind, fmt::join(c.controllers, ", ")));
   }
   return c;
 }
@@ -297,6 +316,8 @@ std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& 
         if (const auto* kind = controllers::KindRegistry::instance().find(k))
           r.config.params = kind->used_params(c.run.params);
         r.config.mode = m;
+        if (const auto it = c.initial_genomes.find(k); it != c.initial_genomes.end())
+          r.config = evolution::config_from_json({{"initial_genome", it->second}}, "initial_genomes." + k, r.config);
         r.config.seed = stream_seed(c.seed, name, static_cast<std::uint64_t>(i));
         r.config.name = fmt::format("{}/run-{:02}", name, i);
         refs.push_back(std::move(r));

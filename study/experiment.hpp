@@ -51,6 +51,9 @@ struct ExperimentConfig {
   // with the baselines (kinds with built-in genes) beside them (set_tests.hpp); none by default.
   std::vector<std::string> test_sets;
   std::vector<std::string> baselines;
+  // Warm starts by kind: every training run of a kind named here starts its search from that genome file (FILE or
+  // FILE#K; a run's initial_genome), read and checked against the kind when the runs are configured. Empty: none.
+  std::map<std::string, std::string> initial_genomes;
   int adaptation_runs = 10;  // per (mode, initial population); 0 skips the adaptation study
   std::string adaptation_controller = "cpnc";
   std::vector<evolution::Mode> adaptation_modes = {evolution::Mode::soop_f2, evolution::Mode::moop};

@@ -322,6 +322,47 @@ TEST(Experiment, TheSuiteMayBeASplitOfAMazeSet) {
             std::string::npos);
 }
 
+TEST(Experiment, TheRunsOfAKindWithAnInitialGenomeStartFromIt) {
+  const auto d = ::testing::TempDir() + "evonav_initial_genomes_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  fs::create_directories(d + "/students");
+  auto rng = stream(21, "t");
+  const auto ffnc = random_genome("ffnc", {}, rng), cpnc = random_genome("cpnc", {}, rng);
+  save_genome(d + "/students/ffnc.json", ffnc);
+  save_genome(d + "/students/cpnc.json", cpnc);
+  auto base = experiment_preset("tiny");
+  base.testing_maze_file = evonav::testing::source("mazes/testing.json");
+  base.testing_maze = mazes::load_maze(base.testing_maze_file);
+  base.run.maze_file = evonav::testing::source("mazes/training.json");
+  base.run.maze = mazes::load_maze(base.run.maze_file);
+  // A path beside the experiment file, kept absolute.
+  const auto c = experiment_from_json({{"initial_genomes", {{"ffnc", "students/ffnc.json"}}}}, d + "/x.json", base);
+  ASSERT_EQ(c.initial_genomes.size(), 1u);
+  EXPECT_EQ(c.initial_genomes.at("ffnc"), fs::absolute(d + "/students/ffnc.json").string());
+  EXPECT_EQ(to_json(c)["initial_genomes"]["ffnc"], c.initial_genomes.at("ffnc"));
+  EXPECT_FALSE(to_json(base).contains("initial_genomes"));  // other experiments keep their bytes
+  int warm = 0;
+  for (const auto& r : training_runs(c, d + "/out")) {
+    if (r.config.controller == "ffnc") {
+      ++warm;
+      EXPECT_EQ(r.config.initial_genome.genes, ffnc.genes) << r.case_name;
+      EXPECT_EQ(r.config.initial_genome.from, c.initial_genomes.at("ffnc"));
+    } else {
+      EXPECT_TRUE(r.config.initial_genome.genes.empty()) << r.case_name;
+    }
+  }
+  EXPECT_EQ(warm, base.runs * static_cast<int>(base.modes.size()));
+  // A kind the experiment does not train, and a genome of another kind than its key, are refused by name.
+  EXPECT_NE(evonav::testing::input_error([&] {
+              experiment_from_json({{"initial_genomes", {{"elman", "students/ffnc.json"}}}}, d + "/x.json", base);
+            }).find("initial_genomes: 'elman' is not among the controllers (cpnc, ffnc)"),
+            std::string::npos);
+  const auto wrong = experiment_from_json({{"initial_genomes", {{"cpnc", "students/ffnc.json"}}}}, d + "/x.json", base);
+  EXPECT_NE(evonav::testing::input_error([&] { training_runs(wrong, d + "/out"); }).find("is a genome of kind 'ffnc', the run's kind is 'cpnc'"),
+            std::string::npos);
+  fs::remove_all(d);
+}
+
 TEST(Experiment, TheReportsCommandIsTheOneThatRan) {
   const auto d = experiment_dir();
   EXPECT_NE(slurp(d + "/report.md").find("Command: `evonav experiment --preset tiny --quiet --out " + d + "`"),
