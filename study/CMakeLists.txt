@@ -1,4 +1,4 @@
-add_library(evonav_study experiment.cpp study_tables.cpp analysis.cpp set_tests.cpp study.cpp figure_plan.cpp report.cpp
+add_library(evonav_study experiment.cpp presets.cpp study_tables.cpp analysis.cpp set_tests.cpp study.cpp figure_plan.cpp report.cpp
                          run_units.cpp compare.cpp viewer.cpp episode_views.cpp imitate.cpp imitation.cpp imitation_adam.cpp mpi/mpi_scheduler.cpp mpi/wire.cpp)
 target_include_directories(evonav_study PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/evonav>)
 target_link_libraries(evonav_study PUBLIC evonav_trials evonav_evolution evonav_io TBB::tbb

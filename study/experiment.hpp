@@ -61,11 +61,13 @@ struct ExperimentConfig {
 
 // "paper" (the paper's numbers), "quick" (about a minute), "tiny" (seconds; tests), "generalise" (the paper's budget
 // under the training regime the generalisation study recommends; its training mazes are the caller's to load),
-// "generalist" (Study II's winning arm for cpnc, ffnc and elman; its run is generalist_run over the caller's maze
-// set, and its test_sets that set's test and ood splits). Throws InputError otherwise.
+// "generalist" (Study III's winning arm for cpnc, ffnc and elman; its run is generalist_run over the caller's maze
+// set, its test_sets that set's test and ood splits, and its initial_genomes the caller's copies of the study's
+// students). Throws InputError otherwise.
 ExperimentConfig experiment_preset(const std::string& name);
-// The one definition of the generalist preset's training run (docs/generalisation/study-2/PLAN.md's winning arm), as
-// a config over the maze set file `set_file` (mazes/sets/study-2.json): fresh mazes, search, objective, budget.
+// The one definition of the generalist preset's training run (docs/generalisation/study-3/PLAN.md's arms share it;
+// its winning arm adds the warm start), as a config over the maze set file `set_file` (mazes/sets/study-3.json):
+// fresh mazes, search, objective, budget.
 nlohmann::json generalist_run(const std::string& set_file);
 // The mazes of a set split (evolution/training.hpp), as the test and the experiment's suite_set load them.
 using mazes::load_set_split;

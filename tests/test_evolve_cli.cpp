@@ -248,8 +248,17 @@ TEST(EvolveCli, ThePresetGeneralistIsTheExperimentsRunAndTheFlagsOverrideIt) {
   EXPECT_EQ(stored["budget_episodes"], 896);
   EXPECT_EQ(stored["maze_schedule"], "fresh");
   EXPECT_EQ(stored["fresh_mazes"].size(), 2u);
+  // Warm-started from the kind's bundled student, as the experiment's runs.
+  const std::string from = stored["initial_genome"]["from"];
+  EXPECT_TRUE(from.ends_with("mazes/students/study-3-ffnc.json")) << from;
   EXPECT_TRUE(fs::exists(d + "/best_progress.json"));
   EXPECT_EQ(evonav::io::read_csv(d + "/summary.csv").rows(), 2u);
+  // --set initial_genome=null starts it cold.
+  const auto cold = fresh("preset_generalist_cold");
+  const auto rc = run_evonav("evolve --preset generalist --controller ffnc --set budget_episodes=448 "
+                             "--set initial_genome=null --quiet --out " + cold);
+  ASSERT_EQ(rc.exit_code, 0) << rc.err;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(cold + "/config.json")).contains("initial_genome"));
 }
 
 TEST(EvolveCli, SettingsFromFlagsAndSetByDottedPath) {

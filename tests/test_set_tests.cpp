@@ -123,17 +123,28 @@ TEST(SetTests, TheGeneralistPresetIsTheStudysWinningArmForEveryKind) {
   EXPECT_EQ(g.runs, 10);
   EXPECT_EQ(g.adaptation_runs, 0);
   EXPECT_EQ(g.baselines, (std::vector<std::string>{"wall_follow", "bug"}));
-  // Its run over the bundled set, as the plan's arm trains: 10^5 episodes of 400 steps, chosen on validation.
-  const auto set = evonav::testing::source("mazes/sets/study-2.json");
+  // Its run over the bundled set, as the plan's arms train: 3x10^5 episodes of 400 steps, chosen on validation.
+  const auto set = evonav::testing::source("mazes/sets/study-3.json");
   const auto run = evolution::config_from_json(generalist_run(set), "generalist");
-  EXPECT_EQ(run.budget_episodes, 100000);
+  EXPECT_EQ(run.budget_episodes, 300000);
   EXPECT_EQ(run.episode.max_steps, 400);
   EXPECT_EQ(run.mode, evolution::Mode::soop);
   EXPECT_EQ(run.champion, evolution::Champion::validation);
   EXPECT_EQ(run.validation_mazes.size(), 50u);
   EXPECT_EQ(run.maze_schedule, evolution::MazeSchedule::fresh);
-  // The bundled set is the study's.
+  // The plan's base is this run: every field of docs/generalisation/study-3/base.json but its comment and kind.
+  auto base = io::read_json_file(evonav::testing::source("docs/generalisation/study-3/base.json"));
+  auto ours = generalist_run("docs/generalisation/sets/study-3.json");
+  for (const char* k : {"comment", "controller"}) base.erase(k);
+  EXPECT_EQ(ours, base);
+  // The bundled set is the study's, and the bundled students are the study's warm arm's first means.
   EXPECT_EQ(io::read_json_file(set)["parts"],
-            io::read_json_file(evonav::testing::source("docs/generalisation/sets/study-2.json"))["parts"]);
+            io::read_json_file(evonav::testing::source("docs/generalisation/sets/study-3.json"))["parts"]);
+  for (const char* k : {"ffnc", "elman", "cpnc"}) {
+    EXPECT_EQ(slurp(evonav::testing::source(std::string("mazes/students/study-3-") + k + ".json")),
+              slurp(evonav::testing::source(std::string("docs/generalisation/study-3/results/students/") + k +
+                                            "/student.json")))
+        << k;
+  }
   EXPECT_NE(run_evonav("experiment --help").out.find("generalist"), std::string::npos);
 }

@@ -9,6 +9,7 @@
 #include "study/compare.hpp"
 #include "study/experiment.hpp"
 #include "tools/cli_common.hpp"
+#include "tools/experiment_common.hpp"
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -135,8 +136,8 @@ void draw_restarts(const std::string& dir) {
 evolution::EvolutionConfig new_config(const Args& a) {
   nlohmann::json j = nlohmann::json::object();
   std::string source = "command line";
-  if (!a.preset.empty()) {  // the generalist experiment's run over the bundled Study II set, as the base
-    j = study::generalist_run(fs::absolute(default_maze("sets/study-2")).string());
+  if (!a.preset.empty()) {  // the generalist experiment's run over the bundled Study III set, as the base
+    j = study::generalist_run(fs::absolute(default_maze("sets/study-3")).string());
     source = "preset " + a.preset;
   }
   if (!a.config.empty()) {
@@ -146,6 +147,10 @@ evolution::EvolutionConfig new_config(const Args& a) {
     source = a.preset.empty() ? a.config : source + " with " + a.config;
   }
   if (!a.controller.empty()) j["controller"] = a.controller;
+  if (!a.preset.empty() && !j.contains("initial_genome")) {  // the kind's bundled student, as the experiment's runs
+    const auto kind = j.value("controller", evolution::EvolutionConfig{}.controller);
+    if (kind == "ffnc" || kind == "elman" || kind == "cpnc") j["initial_genome"] = generalist_student(kind);
+  }
   if (!a.mode.empty()) j["mode"] = a.mode;
   if (a.seed.has_value()) j["seed"] = *a.seed;
   if (!a.generations.empty()) {
@@ -282,8 +287,9 @@ void add_evolve_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--threads", a->threads, "worker threads (default 0 = all cores)");
   cmd->add_option("--config", a->config, "config file (JSON; see `evonav config defaults`); flags override it");
   cmd->add_option("--preset", a->preset,
-                  "generalist: start from the generalist experiment's run (CMA-ES on progress over fresh Study II "
-                  "mazes, 10^5 episodes); --config and the flags override it");
+                  "generalist: start from the generalist experiment's run (CMA-ES on progress over fresh Study III "
+                  "mazes, 3x10^5 episodes, from the kind's bundled imitation of wall_follow for ffnc, elman and "
+                  "cpnc); --config and the flags override it (--set initial_genome=null starts cold)");
   cmd->add_option("--maze", a->maze,
                   "maze file (default mazes/training.json); repeat it to train on several mazes at once (every one in "
                   "each evaluation, objectives averaged)");

@@ -163,8 +163,9 @@ void add_experiment_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--preset", a->preset,
                   "paper (the paper's numbers), quick (about a minute), tiny, generalise (the paper's budget on 4 "
                   "of 20 generated mazes at a time, rotating, from random starts: docs/generalisation/REPORT.md), or "
-                  "generalist (Study II's winning arm for cpnc, ffnc and elman, tested on its test and out-of-family "
-                  "splits beside the baselines: docs/generalisation/study-2/REPORT.md)")
+                  "generalist (Study III's winning arm for cpnc, ffnc and elman: CMA-ES on progress over fresh mazes "
+                  "from an imitation of wall_follow, tested on its test and out-of-family splits beside the "
+                  "baselines: docs/generalisation/study-3/REPORT.md)")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "experiment folder (re-running on it continues)")->required();
   cmd->add_option("--runs", a->runs, "runs per case (paper: 30)");

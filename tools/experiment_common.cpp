@@ -31,12 +31,13 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
     c.run.maze = c.run.training_mazes.mazes.front();
     c.run.maze_file = mazes::maze_ref(c.run.training_mazes, 0);
   }
-  if (preset == "generalist") {  // Study II's maze set, bundled
+  if (preset == "generalist") {  // Study III's maze set and students, bundled
     // Absolute, so that experiment.json's recorded sets resolve from any folder the experiment is continued in.
-    const auto set = fs::absolute(default_maze("sets/study-2")).string();
+    const auto set = fs::absolute(default_maze("sets/study-3")).string();
     auto j = study::generalist_run(set);
     c.run = evolution::config_from_json(j, "preset generalist", c.run);
     c.test_sets = {set + ":test", set + ":ood"};
+    for (const auto& k : c.controllers) c.initial_genomes[k] = generalist_student(k);
   }
   c.testing_maze_file = default_maze("testing");
   c.testing_maze = mazes::load_maze(c.testing_maze_file, c.run.robot.radius);
@@ -47,6 +48,10 @@ study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite
     }
   }
   return c;
+}
+
+std::string generalist_student(const std::string& kind) {
+  return fs::absolute(default_maze("students/study-3-" + kind)).string();
 }
 
 void warn_unreachable_mazes(const study::ExperimentConfig& c, const std::string& command) {

@@ -13,6 +13,9 @@ namespace evonav::tools {
 
 // The preset's experiment with the bundled training and testing mazes, and the generalisation suite when `suite`.
 study::ExperimentConfig bundled_experiment(const std::string& preset, bool suite);
+// The generalist preset's first genome of `kind` (ffnc, elman, cpnc): Study III's imitation of wall_follow,
+// bundled as mazes/students/study-3-KIND.json; an absolute path.
+std::string generalist_student(const std::string& kind);
 
 // warn_if_unreachable for the experiment's training, testing and suite mazes.
 void warn_unreachable_mazes(const study::ExperimentConfig& c, const std::string& command);
