@@ -177,7 +177,8 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   }
   for (const auto& [kind, spec] : c.initial_genomes) {
     if (std::find(c.controllers.begin(), c.controllers.end(), kind) == c.controllers.end())
-      f.fail("initial_genomes", fmt::format("'{}' is not among the controllers ({})", kind, fmt::join(c.controllers, ", ")));
+      f.fail("initial_genomes",
+             fmt::format("'{}' is not among the controllers ({})", kind, fmt::join(c.controllers, ", ")));
   }
   return c;
 }

@@ -358,7 +358,8 @@ TEST(Experiment, TheRunsOfAKindWithAnInitialGenomeStartFromIt) {
             }).find("initial_genomes: 'elman' is not among the controllers (cpnc, ffnc)"),
             std::string::npos);
   const auto wrong = experiment_from_json({{"initial_genomes", {{"cpnc", "students/ffnc.json"}}}}, d + "/x.json", base);
-  EXPECT_NE(evonav::testing::input_error([&] { training_runs(wrong, d + "/out"); }).find("is a genome of kind 'ffnc', the run's kind is 'cpnc'"),
+  EXPECT_NE(evonav::testing::input_error([&] { training_runs(wrong, d + "/out"); })
+                .find("is a genome of kind 'ffnc', the run's kind is 'cpnc'"),
             std::string::npos);
   fs::remove_all(d);
 }
