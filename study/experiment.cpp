@@ -99,6 +99,24 @@ void read_suite(const io::JsonFields& f, const std::string& file,
   }
 }
 
+// "initial_genomes": {"KIND": "FILE" or "FILE#K"}, each file found beside the experiment file as its maze files are,
+// and kept absolute, so that experiment.json's record resolves from any folder the experiment is continued in. Each
+// kind must be one the experiment trains (c.controllers is read first).
+void read_initial_genomes(const io::JsonFields& f, const std::string& file, ExperimentConfig& c) {
+  const auto o = f.object("initial_genomes");
+  c.initial_genomes.clear();
+  for (const auto& item : o.json().items()) {
+    const auto& kind = item.key();
+    if (std::find(c.controllers.begin(), c.controllers.end(), kind) == c.controllers.end())
+      f.fail("initial_genomes",
+             fmt::format("'{}' is not among the controllers ({})", kind, fmt::join(c.controllers, ", ")));
+    const auto spec = o.path(kind);
+    const auto hash = spec.rfind('#');
+    const auto member = hash == std::string::npos ? std::string() : spec.substr(hash);
+    c.initial_genomes[kind] = fs::absolute(mazes::resolve_path(spec.substr(0, hash), file)).string() + member;
+  }
+}
+
 }  // namespace
 
 ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string& file, ExperimentConfig c) {
@@ -154,19 +172,6 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
   read_suite(f, file, strings, c);
   if (f.has("test_sets")) c.test_sets = strings("test_sets");
   if (f.has("baselines")) c.baselines = strings("baselines");
-  if (f.has("initial_genomes")) {
-    const auto o = f.object("initial_genomes");
-    c.initial_genomes.clear();
-    for (const auto& [kind, spec] : o.json().items()) {
-      const auto file_part = o.path(kind);
-      // A path beside the experiment file, as its maze files are found; FILE#K keeps its member.
-      const auto hash = file_part.rfind('#');
-      const auto path = hash == std::string::npos ? file_part : file_part.substr(0, hash);
-      // Absolute, so that experiment.json's record resolves from any folder the experiment is continued in.
-      c.initial_genomes[kind] = fs::absolute(mazes::resolve_path(path, file)).string() +
-                                (hash == std::string::npos ? "" : file_part.substr(hash));
-    }
-  }
   c.test_steps = static_cast<int>(f.integer_or("test_steps", c.test_steps, 1, 1000000));
   c.test_learn = f.choice("test_learn", kTestLearnNames, c.test_learn);
   c.adaptation_runs = static_cast<int>(f.integer_or("adaptation_runs", c.adaptation_runs, 0, 10000));
@@ -175,11 +180,7 @@ ExperimentConfig experiment_from_json(const nlohmann::json& j, const std::string
     if (!controllers::KindRegistry::instance().find(k))
       f.fail("controllers", fmt::format("unknown controller kind '{}'", k));
   }
-  for (const auto& [kind, spec] : c.initial_genomes) {
-    if (std::find(c.controllers.begin(), c.controllers.end(), kind) == c.controllers.end())
-      f.fail("initial_genomes",
-             fmt::format("'{}' is not among the controllers ({})", kind, fmt::join(c.controllers, ", ")));
-  }
+  if (f.has("initial_genomes")) read_initial_genomes(f, file, c);
   return c;
 }
 
@@ -233,16 +234,18 @@ void validate(const ExperimentConfig& c, const std::string& where) {
 std::vector<RunRef> training_runs(const ExperimentConfig& c, const std::string& out) {
   std::vector<RunRef> refs;
   for (const auto& k : c.controllers) {
+    // The kind's template: its controller, the params it reads and its warm start (read once, for all its runs).
+    EvolutionConfig kind_run = c.run;
+    kind_run.controller = k;
+    if (const auto* kind = controllers::KindRegistry::instance().find(k))
+      kind_run.params = kind->used_params(c.run.params);
+    if (const auto it = c.initial_genomes.find(k); it != c.initial_genomes.end())
+      kind_run = evolution::config_from_json({{"initial_genome", it->second}}, "initial_genomes." + k, kind_run);
     for (Mode m : c.modes) {
       const std::string name = case_name(k, m);
       for (int i = 1; i <= c.runs; ++i) {
-        RunRef r{name, i, run_dir((fs::path(out) / "runs").string(), name, i), c.run};
-        r.config.controller = k;
-        if (const auto* kind = controllers::KindRegistry::instance().find(k))
-          r.config.params = kind->used_params(c.run.params);
+        RunRef r{name, i, run_dir((fs::path(out) / "runs").string(), name, i), kind_run};
         r.config.mode = m;
-        if (const auto it = c.initial_genomes.find(k); it != c.initial_genomes.end())
-          r.config = evolution::config_from_json({{"initial_genome", it->second}}, "initial_genomes." + k, r.config);
         r.config.seed = stream_seed(c.seed, name, static_cast<std::uint64_t>(i));
         r.config.name = fmt::format("{}/run-{:02}", name, i);
         refs.push_back(std::move(r));

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -149,7 +150,8 @@ evolution::EvolutionConfig new_config(const Args& a) {
   if (!a.controller.empty()) j["controller"] = a.controller;
   if (!a.preset.empty() && !j.contains("initial_genome")) {  // the kind's bundled student, as the experiment's runs
     const auto kind = j.value("controller", evolution::EvolutionConfig{}.controller);
-    if (kind == "ffnc" || kind == "elman" || kind == "cpnc") j["initial_genome"] = generalist_student(kind);
+    const auto kinds = study::experiment_preset("generalist").controllers;  // the kinds with a bundled student
+    if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) j["initial_genome"] = generalist_student(kind);
   }
   if (!a.mode.empty()) j["mode"] = a.mode;
   if (a.seed.has_value()) j["seed"] = *a.seed;
